@@ -1,0 +1,47 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Rehab Control Workbench: top-level build.
+cmake_minimum_required(VERSION 3.22)
+project(RehabControlWorkbench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)          # -std=c++20: no FMA contraction, float stays float
+set(CMAKE_AUTOMOC ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(REHAB_WERROR "Treat warnings as errors" ON)
+option(REHAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(REHAB_BUILD_GUI "Build the widgets library and rehab-workbench" ON)
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort Test)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+if(REHAB_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets PrintSupport Svg LinguistTools)
+  find_package(QCustomPlotQt6 REQUIRED)
+endif()
+
+# Project-wide warning and sanitizer flags, applied through an interface target
+add_library(rehab_build_flags INTERFACE)
+target_compile_options(rehab_build_flags INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off)
+if(REHAB_WERROR)
+  target_compile_options(rehab_build_flags INTERFACE -Werror)
+endif()
+if(REHAB_SANITIZE)
+  target_compile_options(rehab_build_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(rehab_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+target_compile_definitions(rehab_build_flags INTERFACE
+  REHAB_VERSION="${PROJECT_VERSION}")
+
+add_subdirectory(core)
+if(REHAB_BUILD_GUI AND EXISTS ${PROJECT_SOURCE_DIR}/widgets/CMakeLists.txt)
+  add_subdirectory(widgets)
+endif()
+add_subdirectory(app)
+
+enable_testing()
+add_subdirectory(tests)

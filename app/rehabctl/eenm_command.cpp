@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `rehabctl eenm design|simulate`: the stimulator's PID design and the simulated digital loop.
+#include "cli_common.h"
+#include "commands.h"
+#include "study_options.h"
+
+#include "core/eenm/firmware_format.h"
+#include "core/io/csv.h"
+#include "core/io/study_json.h"
+
+#include <cmath>
+
+namespace rehab::cli {
+
+using namespace rehab::eenm;
+
+namespace {
+QString sci(double v)
+{
+    return formatFirmwareFloat(v).value_or(QString::number(v, 'e', 4));
+}
+
+QString num(double v, int digits = 5)
+{
+    return std::isfinite(v) ? QString::number(v, 'g', digits) : QStringLiteral("-");
+}
+
+void printDesignText(const StudySpec &s, const StudyResult &r)
+{
+    const PidDesign &d = *r.design.design;
+    const Patient &p = s.patient;
+    printLine(QStringLiteral("Patient: %1 (beta %2 N.s, xi %3, wn %4 rad/s)").arg(p.name).arg(p.beta).arg(p.xi).arg(p.wnRadS));
+    printLine(QStringLiteral("G(s) = %1 / (s^2 + %2 s + %3)")
+                  .arg(num(d.plant.num.coefficient(0), 6), num(d.plant.den.coefficient(1), 6), num(d.plant.den.coefficient(0), 6)));
+    printLine(QStringLiteral("Method: %1, Ts = %2 s, settling time %3 s, clock %4 MHz")
+                  .arg(d.method == DesignMethod::ZPlane ? QStringLiteral("z-plane pole-zero cancellation")
+                                                        : QStringLiteral("analog pole placement"))
+                  .arg(s.design.samplingTimeS)
+                  .arg(s.design.settlingTimeS)
+                  .arg(s.clockMHz));
+    printLine(QStringLiteral("Kp = %1").arg(sci(d.gains.kp)));
+    printLine(QStringLiteral("Ki = %1").arg(sci(d.gains.ki)));
+    printLine(QStringLiteral("Kd = %1").arg(sci(d.gains.kd)));
+    printLine(QStringLiteral("Ti = %1").arg(sci(d.tiS)));
+    printLine(QStringLiteral("Td = %1").arg(sci(d.tdS)));
+    if (r.timer.config) {
+        const PicTimerConfig &t = *r.timer.config;
+        printLine(QStringLiteral("Timer 0: N = %1 increments, prescaler 1:%2, T0CON code %3, real Ts = %4 s")
+                      .arg(formatFirmwareIncrements(t.increments).value_or(QString::number(t.increments)))
+                      .arg(t.prescaler)
+                      .arg(t.t0conCode)
+                      .arg(t.actualTsS, 0, 'g', 8));
+    }
+    printLine(QStringLiteral("A/D: %1 bits needed (%2 for %3 V at %4)")
+                  .arg(r.adcSizing.bits)
+                  .arg(num(r.adcSizing.exactBits, 5))
+                  .arg(r.adcSizing.rangeV)
+                  .arg(r.adcSizing.precision));
+    printLine(QStringLiteral("D/A: %1 bits needed (%2 for %3 V x DC gain %4 at %5)")
+                  .arg(r.dacSizing.bits)
+                  .arg(num(r.dacSizing.exactBits, 5))
+                  .arg(r.dacSizing.rangeV)
+                  .arg(num(d.plant.dcGain(), 6))
+                  .arg(r.dacSizing.precision));
+    printLine(QStringLiteral("Word length: %1 bits (%2 = %3 = 2^%4: %5 mantissa bits + sign)")
+                  .arg(r.wordLength.totalBits)
+                  .arg(r.wordLength.smallestName)
+                  .arg(sci(r.wordLength.smallestValue))
+                  .arg(num(r.wordLength.exponent, 4))
+                  .arg(r.wordLength.mantissaBits));
+}
+
+void printMetricsText(const StudySpec &s, const StudyResult &r)
+{
+    const auto &m = r.metrics;
+    printLine(QStringLiteral("Simulated %1 s (%2 samples): %3")
+                  .arg(s.simulation.durationS)
+                  .arg(r.loop ? r.loop->trace.t.size() : 0)
+                  .arg(s.simulation.adc.enabled || s.simulation.dac.enabled || s.simulation.arithmetic == control::Arithmetic::Float32
+                           ? QStringLiteral("digital loop with converters/arithmetic as configured")
+                           : QStringLiteral("ideal digital loop")));
+    printLine(QStringLiteral("Rise time (10-90 %) = %1 s").arg(num(m.riseTimeS)));
+    printLine(QStringLiteral("Settling time (%1 % band) = %2 s").arg(s.simulation.metrics.settlingBand * 100.0).arg(num(m.settlingTimeS)));
+    printLine(QStringLiteral("Overshoot = %1 %, peak %2 at %3 s").arg(num(m.overshootPct, 4), num(m.peak), num(m.peakTimeS)));
+    printLine(QStringLiteral("Steady-state error = %1").arg(num(m.steadyStateError, 4)));
+    printLine(QStringLiteral("Output range y = [%1, %2], controller output u = [%3, %4] V")
+                  .arg(num(r.yRange.min), num(r.yRange.max), num(r.uRange.min), num(r.uRange.max)));
+}
+
+void printWarnings(const StudyResult &r)
+{
+    for (const Diagnostic &w : r.warnings)
+        printLine(QStringLiteral("Warning: %1").arg(w.message));
+}
+
+int runDesign(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral("Design the stimulator's PID for a patient."));
+    addDesignOptions(p);
+    parseOrThrow(p, args);
+    const StudySpec spec = studySpecFromOptions(p, false);
+    const StudyResult r = runStudyOrThrow(spec);
+    if (p.isSet(QStringLiteral("json"))) {
+        QJsonObject o = io::designToJson(r);
+        o.insert(QStringLiteral("spec"), io::studySpecToJson(spec));
+        o.insert(QStringLiteral("firmwareFields"), io::firmwareFieldsToJson(r, spec.simulation.setpoint, spec.design.samplingTimeS));
+        o.insert(QStringLiteral("idealLoop"), io::simulationToJson(r).value(QStringLiteral("metrics")));
+        printJson(o);
+    } else {
+        printDesignText(spec, r);
+        printWarnings(r);
+    }
+    return ExitOk;
+}
+
+int runSimulate(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral("Simulate the stimulator's digital loop."));
+    addDesignOptions(p);
+    addSimulationOptions(p);
+    parseOrThrow(p, args);
+    const StudySpec spec = studySpecFromOptions(p, true);
+    const StudyResult r = runStudyOrThrow(spec);
+    if (p.isSet(QStringLiteral("csv"))) {
+        const auto &t = r.loop->trace;
+        if (auto e = io::writeCsvFile(p.value(QStringLiteral("csv")),
+                                      {QStringLiteral("t"), QStringLiteral("r"), QStringLiteral("y"), QStringLiteral("u"), QStringLiteral("e")},
+                                      {&t.t, &t.r, &t.y, &t.u, &t.e}))
+            throw UsageError(QStringLiteral("--csv: %1").arg(*e));
+    }
+    if (p.isSet(QStringLiteral("json"))) {
+        QJsonObject o = io::simulationToJson(r);
+        o.insert(QStringLiteral("spec"), io::studySpecToJson(spec));
+        o.insert(QStringLiteral("design"), io::designToJson(r));
+        printJson(o);
+    } else {
+        printDesignText(spec, r);
+        printMetricsText(spec, r);
+        printWarnings(r);
+    }
+    return ExitOk;
+}
+} // namespace
+
+int runEenmCommand(const QStringList &args)
+{
+    const QString sub = args.size() > 1 ? args[1] : QString();
+    const QStringList rest = QStringList{QStringLiteral("rehabctl eenm ") + sub} + args.mid(2);
+    if (sub == QLatin1String("design"))
+        return runDesign(rest);
+    if (sub == QLatin1String("simulate"))
+        return runSimulate(rest);
+    throw UsageError(QStringLiteral("eenm: unknown command \"%1\"; use design or simulate").arg(sub));
+}
+
+} // namespace rehab::cli

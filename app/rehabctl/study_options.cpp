@@ -1,0 +1,211 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The plant, design and simulation options shared by `rehabctl eenm`, `report` and `device push`.
+#include "study_options.h"
+
+#include "cli_common.h"
+#include "core/io/patient_file.h"
+
+#include <QStringList>
+
+namespace rehab::cli {
+
+using namespace rehab::eenm;
+using namespace rehab::control;
+
+namespace {
+QCommandLineOption opt(const char *name, const char *help, const char *valueName = nullptr, const char *def = nullptr)
+{
+    QCommandLineOption o{QString::fromLatin1(name), QString::fromLatin1(help)};
+    if (valueName)
+        o.setValueName(QLatin1String(valueName));
+    if (def)
+        o.setDefaultValue(QLatin1String(def));
+    return o;
+}
+
+void requirePositive(const char *name, double v)
+{
+    if (!(v > 0.0))
+        throw UsageError(QStringLiteral("--%1 must be above 0 (got %2)").arg(QLatin1String(name)).arg(v));
+}
+
+void applyConverterOptions(const QCommandLineParser &p, const char *prefix, ConverterSpec &c, double defaultLow,
+                           double defaultHigh)
+{
+    const QString pre = QLatin1String(prefix);
+    const auto bits = optionalInt(p, pre + QStringLiteral("-bits"), 1, 24);
+    const auto range = optionalRange(p, pre + QStringLiteral("-range"));
+    const auto offset = optionalInt(p, pre + QStringLiteral("-offset"), -(1 << 24), 1 << 24);
+    const auto overflow = optionalChoice(p, pre + QStringLiteral("-overflow"), {QStringLiteral("wrap"), QStringLiteral("clamp")});
+    const auto rounding = optionalChoice(p, pre + QStringLiteral("-rounding"),
+                                         {QStringLiteral("toward-zero"), QStringLiteral("floor"), QStringLiteral("nearest")});
+    if (!bits && !range && !offset && !overflow && !rounding)
+        return;
+    if (!c.enabled) {
+        c.enabled = true;
+        c.lowV = defaultLow;
+        c.highV = defaultHigh;
+    }
+    const bool geometryChanged = bits || range;
+    if (bits)
+        c.bits = *bits;
+    if (range) {
+        c.lowV = range->first;
+        c.highV = range->second;
+    }
+    if (geometryChanged)
+        c.codeOffset = ConverterSpec::naturalOffset(c.lowV, c.highV, c.bits);
+    if (offset)
+        c.codeOffset = *offset;
+    if (overflow)
+        c.overflow = *overflow == QLatin1String("wrap") ? Overflow::Wrap : Overflow::Clamp;
+    if (rounding)
+        c.rounding = *rounding == QLatin1String("floor")   ? Rounding::Floor
+                     : *rounding == QLatin1String("nearest") ? Rounding::Nearest
+                                                             : Rounding::TowardZero;
+}
+} // namespace
+
+void addDesignOptions(QCommandLineParser &p)
+{
+    p.addOptions({
+        opt("preset", "Patient preset: avg, p1, p2, p3, p4 (thesis table 4.1).", "name"),
+        opt("beta", "Static gain beta [N.s].", "B"),
+        opt("xi", "Damping ratio xi.", "X"),
+        opt("wn", "Natural frequency wn [rad/s].", "W"),
+        opt("patient", "Patient file (JSON) to read beta, xi and wn from.", "file"),
+        opt("ts", "Sampling time [s].", "seconds", "0.001"),
+        opt("settling", "Desired settling time [s].", "seconds", "4"),
+        opt("clock-mhz", "Microcontroller clock [MHz].", "MHz", "40"),
+        opt("method", "Design method: zplane (pole-zero cancellation) or analog (pole placement).", "method", "zplane"),
+        opt("alpha", "Analog method: weight of the third pole.", "alpha", "5"),
+        opt("overshoot", "Analog method: allowed overshoot [%].", "pct", "0"),
+        opt("psi", "z-plane method: damping factor psi of the EENM-PID program.", "psi", "1"),
+        opt("precision", "Output precision for converter sizing, as a fraction of the setpoint.", "fraction", "0.01"),
+        opt("json", "Print JSON instead of text."),
+    });
+}
+
+void addSimulationOptions(QCommandLineParser &p)
+{
+    p.addOptions({
+        opt("kp", "Override Kp.", "K"),
+        opt("ki", "Override Ki.", "K"),
+        opt("kd", "Override Kd.", "K"),
+        opt("duration", "Simulated time [s].", "seconds", "10"),
+        opt("setpoint", "Reference step [V of force signal].", "value", "1"),
+        opt("derivative", "Derivative on the error or on the measurement.", "error|measurement"),
+        opt("arithmetic", "Controller arithmetic.", "double|float32"),
+        opt("adc-bits", "A/D bits.", "N"),
+        opt("adc-range", "A/D range [V].", "LO:HI"),
+        opt("adc-offset", "A/D code the firmware subtracts (default: the code of 0 V).", "code"),
+        opt("adc-overflow", "A/D out of range: clamp or wrap.", "clamp|wrap"),
+        opt("adc-rounding", "A/D rounding.", "floor|nearest|toward-zero"),
+        opt("dac-bits", "D/A bits.", "N"),
+        opt("dac-range", "D/A range [V].", "LO:HI"),
+        opt("dac-offset", "D/A code the firmware adds (default: the code of 0 V).", "code"),
+        opt("dac-overflow", "D/A out of range: wrap (as the firmware) or clamp.", "wrap|clamp"),
+        opt("dac-rounding", "D/A rounding.", "toward-zero|floor|nearest"),
+        opt("firmware", "Simulate the PIC18F4520 program: 10-bit converters as the firmware scales them, float32, "
+                        "derivative on the measurement, gains as parsed from their 11 characters."),
+        opt("ideal", "No quantization, double arithmetic, derivative on the error (the default)."),
+        opt("settling-band", "Settling band as a fraction of the final value.", "fraction", "0.02"),
+        opt("csv", "Write the trace t,r,y,u,e to this CSV file.", "file"),
+    });
+}
+
+StudySpec studySpecFromOptions(const QCommandLineParser &p, bool withSim)
+{
+    StudySpec s;
+    const bool explicitPlant = p.isSet(QStringLiteral("beta")) || p.isSet(QStringLiteral("xi")) || p.isSet(QStringLiteral("wn"));
+    const int sources = int(p.isSet(QStringLiteral("preset"))) + int(p.isSet(QStringLiteral("patient"))) + int(explicitPlant);
+    if (sources > 1)
+        throw UsageError(QStringLiteral("give the patient one way only: --preset, --patient FILE, or --beta --xi --wn"));
+    if (p.isSet(QStringLiteral("preset"))) {
+        const auto patient = presetPatient(p.value(QStringLiteral("preset")));
+        if (!patient)
+            throw UsageError(QStringLiteral("--preset: unknown preset \"%1\"; use avg, p1, p2, p3 or p4")
+                                 .arg(p.value(QStringLiteral("preset"))));
+        s.patient = *patient;
+    } else if (p.isSet(QStringLiteral("patient"))) {
+        const auto file = io::readPatientFile(p.value(QStringLiteral("patient")));
+        if (!file.patient)
+            throw UsageError(QStringLiteral("--patient: %1").arg(file.error));
+        s.patient = *file.patient;
+    } else if (explicitPlant) {
+        if (!(p.isSet(QStringLiteral("beta")) && p.isSet(QStringLiteral("xi")) && p.isSet(QStringLiteral("wn"))))
+            throw UsageError(QStringLiteral("--beta, --xi and --wn go together; give all three"));
+        s.patient = Patient{};
+        s.patient.id = QStringLiteral("custom");
+        s.patient.name = QStringLiteral("Custom patient");
+        s.patient.beta = *optionalDouble(p, QStringLiteral("beta"));
+        s.patient.xi = *optionalDouble(p, QStringLiteral("xi"));
+        s.patient.wnRadS = *optionalDouble(p, QStringLiteral("wn"));
+    } else {
+        s.patient = *presetPatient(QStringLiteral("avg"));
+    }
+    if (auto e = validatePatient(s.patient))
+        throw UsageError(*e);
+
+    s.design.samplingTimeS = doubleOption(p, QStringLiteral("ts"), 1e-3);
+    s.design.settlingTimeS = doubleOption(p, QStringLiteral("settling"), 4.0);
+    s.clockMHz = doubleOption(p, QStringLiteral("clock-mhz"), 40.0);
+    const auto method = designMethodFromKey(p.value(QStringLiteral("method")));
+    if (!method)
+        throw UsageError(QStringLiteral("--method: \"%1\" is not zplane or analog").arg(p.value(QStringLiteral("method"))));
+    s.design.method = *method;
+    s.design.alpha = doubleOption(p, QStringLiteral("alpha"), 5.0);
+    s.design.overshootPct = doubleOption(p, QStringLiteral("overshoot"), 0.0);
+    s.design.psi = doubleOption(p, QStringLiteral("psi"), 1.0);
+    s.precisionFraction = doubleOption(p, QStringLiteral("precision"), 0.01);
+    requirePositive("clock-mhz", s.clockMHz);
+    requirePositive("precision", s.precisionFraction);
+    if (auto e = validateDesignSpec(s.design))
+        throw UsageError(*e);
+
+    if (!withSim)
+        return s;
+    if (p.isSet(QStringLiteral("firmware")) && p.isSet(QStringLiteral("ideal")))
+        throw UsageError(QStringLiteral("--firmware and --ideal exclude each other"));
+    SimulationOptions &o = s.simulation;
+    o = p.isSet(QStringLiteral("firmware")) ? firmwareSimulation() : idealSimulation();
+    o.durationS = doubleOption(p, QStringLiteral("duration"), 10.0);
+    requirePositive("duration", o.durationS);
+    o.setpoint = doubleOption(p, QStringLiteral("setpoint"), 1.0);
+    o.metrics.settlingBand = doubleOption(p, QStringLiteral("settling-band"), 0.02);
+    if (!(o.metrics.settlingBand > 0.0 && o.metrics.settlingBand < 1.0))
+        throw UsageError(QStringLiteral("--settling-band must be a fraction above 0 and below 1, e.g. 0.02 for 2 %"));
+    if (const auto d = optionalChoice(p, QStringLiteral("derivative"), {QStringLiteral("error"), QStringLiteral("measurement")}))
+        o.derivative = *d == QLatin1String("error") ? DerivativeOn::Error : DerivativeOn::Measurement;
+    if (const auto a = optionalChoice(p, QStringLiteral("arithmetic"), {QStringLiteral("double"), QStringLiteral("float32")}))
+        o.arithmetic = *a == QLatin1String("double") ? Arithmetic::Double : Arithmetic::Float32;
+    applyConverterOptions(p, "adc", o.adc, -0.1, 1.1);
+    applyConverterOptions(p, "dac", o.dac, -0.1, 0.1);
+    const auto kp = optionalDouble(p, QStringLiteral("kp"));
+    const auto ki = optionalDouble(p, QStringLiteral("ki"));
+    const auto kd = optionalDouble(p, QStringLiteral("kd"));
+    if (kp || ki || kd) {
+        const DesignResult base = designPid(s.patient, s.design);
+        const PidGains g = base.design ? base.design->gains : PidGains{};
+        o.gainsOverride = PidGains{kp.value_or(g.kp), ki.value_or(g.ki), kd.value_or(g.kd)};
+    }
+    return s;
+}
+
+StudyResult runStudyOrThrow(const StudySpec &spec)
+{
+    StudyResult r = runStudy(spec);
+    if (!r.ok())
+        throw UsageError(r.error);
+    const PidDesign &d = *r.design.design;
+    if (!d.gainsNonNegative && !spec.simulation.gainsOverride)
+        throw UsageError(QStringLiteral("the %1 design gives a negative gain (Kp %2, Ki %3, Kd %4): the specification "
+                                        "cannot be met with this method; ask for a longer --settling or use --method zplane")
+                             .arg(designMethodKey(d.method))
+                             .arg(d.gains.kp, 0, 'g', 5)
+                             .arg(d.gains.ki, 0, 'g', 5)
+                             .arg(d.gains.kd, 0, 'g', 5));
+    return r;
+}
+
+} // namespace rehab::cli

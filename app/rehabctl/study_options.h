@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The plant, design and simulation options shared by `rehabctl eenm`, `report` and `device push`.
+#pragma once
+
+#include "core/eenm/eenm_study.h"
+
+#include <QCommandLineParser>
+
+namespace rehab::cli {
+
+/// --preset, --beta/--xi/--wn, --patient, --ts, --settling, --clock-mhz, --method, --alpha, --overshoot, --psi,
+/// --precision.
+void addDesignOptions(QCommandLineParser &p);
+/// --kp/--ki/--kd, --duration, --setpoint, --derivative, --arithmetic, converters, --firmware, --ideal,
+/// --settling-band.
+void addSimulationOptions(QCommandLineParser &p);
+
+/// Builds the study from the options; throws UsageError naming the bad field.
+eenm::StudySpec studySpecFromOptions(const QCommandLineParser &p, bool withSimulationOptions);
+
+/// Runs the study and throws UsageError for the failures the user must fix (bad values, negative gains).
+eenm::StudyResult runStudyOrThrow(const eenm::StudySpec &spec);
+
+} // namespace rehab::cli

@@ -1,0 +1,11 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# core/control: polynomials, transfer functions, discretization, loop simulation, metrics.
+target_sources(rehab_core PRIVATE
+  polynomial.cpp
+  transfer_function.cpp
+  state_space.cpp
+  discretize.cpp
+  quantizer.cpp
+  loop_simulator.cpp
+  step_metrics.cpp
+)

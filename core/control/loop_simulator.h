@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The closed digital loop as a microcontroller runs it: ZOH plant, PID at Ts, converters, float or double.
+#pragma once
+
+#include "core/control/quantizer.h"
+#include "core/control/state_space.h"
+#include "core/control/step_metrics.h"
+
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace rehab::control {
+
+struct PidGains {
+    double kp = 0.0;
+    double ki = 0.0;
+    double kd = 0.0;
+};
+
+enum class DerivativeOn { Error, Measurement };
+enum class Arithmetic { Double, Float32 };
+
+/// Everything the loop needs besides the plant. The controller law is the firmware's (thesis eqs. 2.9-2.14):
+/// I(k) = I(k-1) + Ki*e(k)*Ts, P = Kp*e(k), D = (Kd/Ts)*(e(k)-e(k-1)) or (Kd/Ts)*(y(k-1)-y(k)),
+/// u = P + I + D, evaluated in that order in the chosen arithmetic.
+struct LoopConfig {
+    double samplingTimeS = 1e-3;     ///< Ts as the controller uses it in its law
+    double plantPeriodS = 0.0;       ///< the real sampling period (timer); 0 means samplingTimeS
+    double durationS = 10.0;
+    double setpoint = 1.0;           ///< step of the reference at t = 0
+    PidGains gains;
+    DerivativeOn derivative = DerivativeOn::Error;
+    Arithmetic arithmetic = Arithmetic::Double;
+    ConverterSpec adc;               ///< disabled: the controller sees y exactly
+    ConverterSpec dac;               ///< disabled: the plant receives u exactly
+    std::optional<double> actuatorMinV; ///< saturation of the stimulator output after the D/A
+    std::optional<double> actuatorMaxV;
+
+    double periodS() const { return plantPeriodS > 0.0 ? plantPeriodS : samplingTimeS; }
+    std::size_t sampleCount() const;
+};
+
+/// A run of consecutive samples in which something went out of range.
+struct LoopEvent {
+    enum class Kind { DacWrap, DacClamp, AdcWrap, AdcClamp, ActuatorSaturation };
+    Kind kind = Kind::DacWrap;
+    double startS = 0.0;
+    double endS = 0.0;
+    std::size_t samples = 0;
+    double worstValue = 0.0; ///< the controller output (D/A, saturation) or plant output (A/D) farthest out
+};
+
+QString eventKindKey(LoopEvent::Kind kind);
+
+struct LoopTrace {
+    std::vector<double> t, r, y, u, uApplied, e;
+};
+
+struct LoopResult {
+    LoopTrace trace;
+    std::vector<LoopEvent> events;
+    bool diverged = false; ///< the state became non-finite or enormous; the run stopped there
+};
+
+/// Checks a configuration; returns a message naming the bad field, or nullopt when it can run.
+std::optional<QString> validateLoopConfig(const LoopConfig &config);
+
+/// Runs the loop on a plant already discretized at config.periodS() (strictly proper, SISO).
+LoopResult simulateLoop(const StateSpace &plantDiscrete, const LoopConfig &config);
+
+/// Discretizes a continuous plant with a ZOH at config.periodS() and runs the loop.
+std::optional<LoopResult> simulateLoop(const TransferFunction &plantContinuous, const LoopConfig &config);
+
+/// One plant's outcome in a batch run (no traces kept).
+struct BatchOutcome {
+    StepMetrics metrics;
+    Range y;
+    Range u;
+    std::size_t dacWrapSamples = 0;
+    std::size_t saturationSamples = 0;
+    bool diverged = false;
+};
+
+/// Runs the same loop on many discretized plants, over `threads` worker threads (0: all cores).
+std::vector<BatchOutcome> simulateBatch(const std::vector<StateSpace> &plantsDiscrete, const LoopConfig &config,
+                                        const StepMetricsSpec &metricsSpec, unsigned threads = 0);
+
+} // namespace rehab::control

@@ -1,0 +1,7 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# core/io: patient and session files, CSV.
+target_sources(rehab_core PRIVATE
+  patient_file.cpp
+  csv.cpp
+  study_json.cpp
+)

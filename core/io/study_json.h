@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// JSON views of an EENM study: the configuration (hashed for the report) and the results (CLI, files).
+#pragma once
+
+#include "core/eenm/eenm_study.h"
+
+#include <QJsonArray>
+#include <QJsonObject>
+
+namespace rehab::io {
+
+QJsonValue jsonNumber(double v); ///< null for NaN and infinities
+QJsonArray jsonArray(const std::vector<double> &v);
+QJsonArray jsonRange(const control::Range &r);
+
+QJsonObject patientToJsonObject(const eenm::Patient &p);
+QJsonObject converterToJson(const control::ConverterSpec &c);
+/// Everything that determines the results, in a stable key order: the input of the report's SHA-256.
+QJsonObject studySpecToJson(const eenm::StudySpec &spec);
+/// SHA-256 (hex) of the compact JSON of studySpecToJson.
+QString studySpecSha256(const eenm::StudySpec &spec);
+
+QJsonObject designToJson(const eenm::StudyResult &r);     ///< gains, timer, sizing, warnings
+QJsonObject simulationToJson(const eenm::StudyResult &r); ///< metrics, ranges, events, warnings
+
+/// The fields as the firmware receives them ("TS", "Kp", "Ki", "Kd", "Y", "N", "T0CON"); absent when a value
+/// cannot be represented.
+QJsonObject firmwareFieldsToJson(const eenm::StudyResult &r, double setpoint, double samplingTimeS);
+
+} // namespace rehab::io
