@@ -37,17 +37,18 @@ CsvReadResult parseCsv(const QString &text, int minColumns)
         const QStringList cells = line.split(sep);
         std::vector<double> values;
         bool numeric = true;
+        bool anyNumber = false;
         for (const QString &c : cells) {
             bool ok = false;
             const double v = c.trimmed().toDouble(&ok);
-            if (!ok || !std::isfinite(v)) {
+            anyNumber = anyNumber || ok;
+            if (!ok || !std::isfinite(v))
                 numeric = false;
-                break;
-            }
             values.push_back(v);
         }
         if (!numeric) {
-            if (width < 0 && t.header.isEmpty()) {
+            // A first row without a single number is the header; anything else is a bad cell.
+            if (width < 0 && t.header.isEmpty() && !anyNumber) {
                 for (const QString &c : cells)
                     t.header << c.trimmed();
                 continue;

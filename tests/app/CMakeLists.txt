@@ -1,1 +1,4 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
+# Tests of the executables' contracts (run build/bin/... with QProcess).
+rehab_add_test(tst_rehabctl_eenm)
+add_dependencies(tst_rehabctl_eenm rehabctl)

@@ -1,0 +1,182 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The `rehabctl eenm` contract: JSON keys, CSV columns, and one clear line with exit code 2 on bad input.
+#include <QtTest>
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+class TestRehabctlEenm : public QObject {
+    Q_OBJECT
+private slots:
+    void designJson();
+    void designByParameters();
+    void simulateJsonAndCsv();
+    void firmwareAndIdeal();
+    void patientFile();
+    void badInput_data();
+    void badInput();
+    void textOutput();
+
+private:
+    struct Run {
+        int code;
+        QByteArray out;
+        QByteArray err;
+    };
+    static Run rehabctl(const QStringList &args)
+    {
+        QProcess p;
+        p.start(QStringLiteral(REHAB_BIN_DIR "/rehabctl"), args);
+        if (!p.waitForFinished(60000))
+            return {-1, {}, "timeout"};
+        return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2, p.readAllStandardOutput(), p.readAllStandardError()};
+    }
+    static QJsonObject json(const QByteArray &b)
+    {
+        QJsonParseError e;
+        const QJsonDocument d = QJsonDocument::fromJson(b, &e);
+        return d.object();
+    }
+};
+
+void TestRehabctlEenm::designJson()
+{
+    const Run r = rehabctl({"eenm", "design", "--preset", "avg", "--settling", "3", "--json"});
+    QCOMPARE(r.code, 0);
+    const QJsonObject o = json(r.out);
+    const QJsonObject g = o.value("gains").toObject();
+    QCOMPARE_LT(std::abs(g.value("Kp").toDouble() - 4.7605e-3), 4.7605e-3 * 5e-4);
+    QCOMPARE_LT(std::abs(g.value("Ki").toDouble() - 5.0198e-2), 5.0198e-2 * 5e-4);
+    QCOMPARE_LT(std::abs(g.value("Kd").toDouble() - 2.3969e-4), 2.3969e-4 * 5e-4);
+    QCOMPARE_LT(std::abs(g.value("Ti").toDouble() - 9.4835e-2), 9.4835e-2 * 5e-4);
+    QCOMPARE_LT(std::abs(g.value("Td").toDouble() - 5.0349e-2), 5.0349e-2 * 5e-4);
+    const QJsonObject t = o.value("timer").toObject();
+    QCOMPARE(t.value("increments").toInt(), 10000);
+    QCOMPARE(t.value("prescaler").toInt(), 1);
+    QCOMPARE(t.value("t0con").toString(), QStringLiteral("08"));
+    QCOMPARE(t.value("actualTs").toDouble(), 1e-3);
+    QCOMPARE(o.value("wordLengthBits").toInt(), 16);
+    QCOMPARE(o.value("converters").toObject().value("adcBits").toInt(), 7);
+    QCOMPARE(o.value("converters").toObject().value("dacBits").toInt(), 10);
+    QVERIFY(o.value("warnings").isArray());
+    QCOMPARE(o.value("warnings").toArray().size(), 0);
+    QCOMPARE(o.value("firmwareFields").toObject().value("Kp").toString(), QStringLiteral("4.7604e-003"));
+    QCOMPARE(o.value("firmwareFields").toObject().value("N").toString(), QStringLiteral("10000"));
+}
+
+void TestRehabctlEenm::designByParameters()
+{
+    const Run r = rehabctl({"eenm", "design", "--beta", "32.1", "--xi", "0.65", "--wn", "14.5", "--json"});
+    QCOMPARE(r.code, 0);
+    QCOMPARE_LT(std::abs(json(r.out).value("gains").toObject().value("Kd").toDouble() - 1.6861e-4), 1.6861e-4 * 5e-4);
+    const Run slow = rehabctl({"eenm", "design", "--preset", "p1", "--ts", "0.1", "--clock-mhz", "40", "--json"});
+    QCOMPARE(slow.code, 0);
+    const QJsonObject t = json(slow.out).value("timer").toObject();
+    QCOMPARE(t.value("prescaler").toInt(), 16);
+    QCOMPARE(t.value("t0con").toString(), QStringLiteral("03"));
+    QCOMPARE(t.value("increments").toInt(), 62500);
+}
+
+void TestRehabctlEenm::simulateJsonAndCsv()
+{
+    QTemporaryDir dir;
+    const QString csv = dir.filePath("trace.csv");
+    const Run r = rehabctl({"eenm", "simulate", "--preset", "p4", "--settling-band", "0.01", "--duration", "8", "--csv", csv, "--json"});
+    QCOMPARE(r.code, 0);
+    const QJsonObject o = json(r.out);
+    const QJsonObject m = o.value("metrics").toObject();
+    for (const char *k : {"riseTime", "settlingTime", "overshootPct", "peak", "peakTime", "steadyStateError"})
+        QVERIFY2(m.contains(QLatin1String(k)), k);
+    QCOMPARE_LT(std::abs(m.value("settlingTime").toDouble() - 4.0), 0.01);
+    QCOMPARE(o.value("ranges").toObject().value("y").toArray().size(), 2);
+    QCOMPARE(o.value("ranges").toObject().value("u").toArray().size(), 2);
+    QVERIFY(o.value("events").isArray());
+    QVERIFY(o.value("warnings").isArray());
+    QFile f(csv);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QList<QByteArray> lines = f.readAll().split('\n');
+    QCOMPARE(lines.first(), QByteArray("t,r,y,u,e"));
+    QCOMPARE(lines.size(), 8001 + 2); // header, 8001 samples, final newline
+}
+
+void TestRehabctlEenm::firmwareAndIdeal()
+{
+    const Run fw = rehabctl({"eenm", "simulate", "--preset", "avg", "--settling", "3", "--firmware", "--derivative", "error", "--json"});
+    QCOMPARE(fw.code, 0);
+    const QJsonObject o = json(fw.out);
+    const QJsonArray events = o.value("events").toArray();
+    QVERIFY(!events.isEmpty());
+    QCOMPARE(events.first().toObject().value("kind").toString(), QStringLiteral("dac-wrap"));
+    QVERIFY(o.value("warningCodes").toArray().contains(QStringLiteral("dac-wrap")));
+    const Run ideal = rehabctl({"eenm", "simulate", "--preset", "avg", "--ideal", "--json"});
+    QCOMPARE(ideal.code, 0);
+    QVERIFY(json(ideal.out).value("events").toArray().isEmpty());
+    const Run override = rehabctl({"eenm", "simulate", "--preset", "avg", "--kp", "0.01", "--ki", "0", "--kd", "0", "--json"});
+    QCOMPARE(override.code, 0);
+    // Proportional only: steady-state error 1/(1 + 30.5 * 0.01)
+    QCOMPARE_LT(std::abs(json(override.out).value("metrics").toObject().value("steadyStateError").toDouble() - 1.0 / 1.305), 1e-3);
+}
+
+void TestRehabctlEenm::patientFile()
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath("p.json");
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(R"({"format":"rehab-workbench/patient","version":1,"patient":{"name":"X","beta":27,"xi":0.63,"wnRadS":15.8}})");
+    f.close();
+    const Run r = rehabctl({"eenm", "design", "--patient", path, "--json"});
+    QCOMPARE(r.code, 0);
+    QCOMPARE_LT(std::abs(json(r.out).value("gains").toObject().value("Kp").toDouble() - 3.3503e-3), 3.3503e-3 * 5e-4);
+}
+
+void TestRehabctlEenm::badInput_data()
+{
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("mentions");
+    QTest::newRow("NaN beta") << QStringList{"eenm", "design", "--beta", "nan", "--xi", "0.7", "--wn", "14"} << "--beta";
+    QTest::newRow("zero xi") << QStringList{"eenm", "design", "--beta", "30", "--xi", "0", "--wn", "14"} << "xi";
+    QTest::newRow("negative wn") << QStringList{"eenm", "design", "--beta", "30", "--xi", "0.7", "--wn", "-1"} << "wn";
+    QTest::newRow("partial plant") << QStringList{"eenm", "design", "--beta", "30"} << "--xi";
+    QTest::newRow("zero Ts") << QStringList{"eenm", "design", "--ts", "0"} << "Ts";
+    QTest::newRow("negative settling") << QStringList{"eenm", "design", "--settling", "-4"} << "settling";
+    QTest::newRow("settling of 3 samples") << QStringList{"eenm", "design", "--settling", "0.003"} << "samples";
+    QTest::newRow("unknown preset") << QStringList{"eenm", "design", "--preset", "p9"} << "p9";
+    QTest::newRow("malformed file") << QStringList{"eenm", "design", "--patient", "/dev/null"} << "--patient";
+    QTest::newRow("missing file") << QStringList{"eenm", "design", "--patient", "/no/such.json"} << "/no/such.json";
+    QTest::newRow("negative gains") << QStringList{"eenm", "design", "--method", "analog"} << "negative";
+    QTest::newRow("unknown method") << QStringList{"eenm", "design", "--method", "magic"} << "--method";
+    QTest::newRow("bad range") << QStringList{"eenm", "simulate", "--dac-range", "1:0"} << "--dac-range";
+    QTest::newRow("bad bits") << QStringList{"eenm", "simulate", "--adc-bits", "99"} << "--adc-bits";
+    QTest::newRow("bad band") << QStringList{"eenm", "simulate", "--settling-band", "2"} << "--settling-band";
+    QTest::newRow("unknown option") << QStringList{"eenm", "design", "--frobnicate"} << "frobnicate";
+    QTest::newRow("unknown command") << QStringList{"eenm", "tune"} << "tune";
+    QTest::newRow("both presets") << QStringList{"eenm", "simulate", "--firmware", "--ideal"} << "--firmware";
+    QTest::newRow("huge clock") << QStringList{"eenm", "design", "--clock-mhz", "inf"} << "--clock-mhz";
+}
+
+void TestRehabctlEenm::badInput()
+{
+    QFETCH(QStringList, args);
+    QFETCH(QString, mentions);
+    const Run r = rehabctl(args);
+    QCOMPARE(r.code, 2);
+    QVERIFY(r.out.isEmpty());
+    const QString err = QString::fromUtf8(r.err).trimmed();
+    QVERIFY2(!err.contains(QLatin1Char('\n')), qPrintable(err));
+    QVERIFY2(err.contains(mentions), qPrintable(err));
+    QVERIFY(err.startsWith(QLatin1String("rehabctl: ")));
+}
+
+void TestRehabctlEenm::textOutput()
+{
+    const Run r = rehabctl({"eenm", "simulate", "--preset", "avg", "--firmware"});
+    QCOMPARE(r.code, 0);
+    QVERIFY(r.out.contains("Kp = 3.5"));
+    QVERIFY(r.out.contains("Settling time"));
+    QVERIFY(r.out.contains("T0CON code 08"));
+}
+
+QTEST_GUILESS_MAIN(TestRehabctlEenm)
+#include "tst_rehabctl_eenm.moc"

@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The digital loop on hand-computed sequences: PID law, derivative modes, float32, events, batch.
+#include "core/control/loop_simulator.h"
+#include "core/control/discretize.h"
+#include "core/eenm/eenm_study.h"
+
+#include <QtTest>
+
+using namespace rehab::control;
+
+class TestLoopSimulator : public QObject {
+    Q_OBJECT
+private slots:
+    void derivativeOnError();
+    void derivativeOnMeasurement();
+    void float32FollowsFirmwareOrder();
+    void dacWrapIsReported();
+    void saturationIsReported();
+    void divergenceStops();
+    void timerPeriodDiffersFromTs();
+    void batchEqualsSingleRuns();
+    void invalidConfig();
+};
+
+// x(k+1) = 0.5 x(k) + u(k), y = x
+static StateSpace firstOrder(double a = 0.5, double b = 1.0)
+{
+    StateSpace ss;
+    ss.a = Eigen::MatrixXd::Constant(1, 1, a);
+    ss.b = Eigen::VectorXd::Constant(1, b);
+    ss.c = Eigen::RowVectorXd::Constant(1, 1.0);
+    ss.samplingTimeS = 0.1;
+    return ss;
+}
+
+static LoopConfig baseConfig()
+{
+    LoopConfig c;
+    c.samplingTimeS = 0.1;
+    c.durationS = 0.2; // three samples
+    c.gains = {0.2, 1.0, 0.01};
+    return c;
+}
+
+void TestLoopSimulator::derivativeOnError()
+{
+    // k=0: e=1, D=0.1*(1-0)=0.1, I=0.1, P=0.2 -> u=0.4; x=0.4
+    // k=1: e=0.6, D=0.1*(0.6-1)=-0.04, I=0.16, P=0.12 -> u=0.24; x=0.44
+    // k=2: e=0.56, D=-0.004, I=0.216, P=0.112 -> u=0.324
+    const LoopResult r = simulateLoop(firstOrder(), baseConfig());
+    QCOMPARE(r.trace.t.size(), std::size_t{3});
+    const double y[] = {0.0, 0.4, 0.44};
+    const double u[] = {0.4, 0.24, 0.324};
+    for (int k = 0; k < 3; ++k) {
+        QCOMPARE_LT(std::abs(r.trace.y[k] - y[k]), 1e-15);
+        QCOMPARE_LT(std::abs(r.trace.u[k] - u[k]), 1e-15);
+        QCOMPARE_LT(std::abs(r.trace.e[k] - (1.0 - y[k])), 1e-15);
+        QCOMPARE(r.trace.r[k], 1.0);
+    }
+    QCOMPARE(r.trace.t[2], 0.2);
+    QVERIFY(r.events.empty());
+}
+
+void TestLoopSimulator::derivativeOnMeasurement()
+{
+    // k=0: D=0.1*(0-0)=0 -> u=0.3; x=0.3.  k=1: e=0.7, D=0.1*(0-0.3)=-0.03, I=0.17, P=0.14 -> u=0.28
+    LoopConfig c = baseConfig();
+    c.derivative = DerivativeOn::Measurement;
+    const LoopResult r = simulateLoop(firstOrder(), c);
+    QCOMPARE_LT(std::abs(r.trace.u[0] - 0.3), 1e-15);
+    QCOMPARE_LT(std::abs(r.trace.y[1] - 0.3), 1e-15);
+    QCOMPARE_LT(std::abs(r.trace.u[1] - 0.28), 1e-15);
+}
+
+void TestLoopSimulator::float32FollowsFirmwareOrder()
+{
+    // A plant that never moves (b = 0): e = 1 every sample, so the law is easy to follow by hand in float.
+    LoopConfig c = baseConfig();
+    c.samplingTimeS = 0.01;
+    c.plantPeriodS = 0.01;
+    c.durationS = 0.05;
+    c.gains = {0.1, 0.3, 0.7};
+    c.arithmetic = Arithmetic::Float32;
+    const LoopResult r = simulateLoop(firstOrder(0.5, 0.0), c);
+    float integral = 0.0f;
+    float errorPrev = 0.0f;
+    for (std::size_t k = 0; k < r.trace.u.size(); ++k) {
+        const float e = 1.0f - 0.0f;
+        const float d = (0.7f / 0.01f) * (e - errorPrev);
+        integral = integral + 0.3f * e * 0.01f;
+        const float p = 0.1f * e;
+        const float u = p + integral + d;
+        errorPrev = e;
+        QCOMPARE(r.trace.u[k], static_cast<double>(u));
+    }
+    // The same run in double differs (0.1 and 0.3 are not floats).
+    c.arithmetic = Arithmetic::Double;
+    const LoopResult rd = simulateLoop(firstOrder(0.5, 0.0), c);
+    QVERIFY(rd.trace.u[3] != r.trace.u[3]);
+    QCOMPARE_LT(std::abs(rd.trace.u[3] - r.trace.u[3]), 1e-6);
+}
+
+void TestLoopSimulator::dacWrapIsReported()
+{
+    // u(0) = 0.4 V asked of a firmware D/A that spans -0.1 .. 0.1 V: the code wraps.
+    LoopConfig c = baseConfig();
+    c.dac = rehab::eenm::firmwareDac();
+    const LoopResult r = simulateLoop(firstOrder(), c);
+    QVERIFY(!r.events.empty());
+    const LoopEvent &e = r.events.front();
+    QCOMPARE(e.kind, LoopEvent::Kind::DacWrap);
+    QCOMPARE(e.startS, 0.0);
+    QCOMPARE_LT(std::abs(r.trace.u[0] - 0.4), 1e-12);
+    QVERIFY(e.worstValue >= 0.4); // the wrapped output never lifts the plant: u keeps growing
+    // trunc(0.4 * 5120) + 511 = 2559 -> 2559 mod 1024 = 511 -> -0.1 + 511 * 0.2/1024
+    QCOMPARE(r.trace.uApplied[0], -0.1 + 511 * 0.2 / 1024);
+    QCOMPARE(eventKindKey(e.kind), QStringLiteral("dac-wrap"));
+}
+
+void TestLoopSimulator::saturationIsReported()
+{
+    LoopConfig c = baseConfig();
+    c.actuatorMaxV = 0.25;
+    c.durationS = 1.0;
+    const LoopResult r = simulateLoop(firstOrder(), c);
+    QVERIFY(!r.events.empty());
+    QCOMPARE(r.events.front().kind, LoopEvent::Kind::ActuatorSaturation);
+    QCOMPARE(r.trace.uApplied[0], 0.25);
+    QCOMPARE_LT(std::abs(r.trace.y[1] - 0.25), 1e-15);
+    for (double v : r.trace.uApplied)
+        QVERIFY(v <= 0.25);
+}
+
+void TestLoopSimulator::divergenceStops()
+{
+    LoopConfig c = baseConfig();
+    c.gains = {-5.0, 0.0, 0.0};
+    c.durationS = 100.0;
+    const LoopResult r = simulateLoop(firstOrder(1.2), c);
+    QVERIFY(r.diverged);
+    QVERIFY(r.trace.t.size() < c.sampleCount());
+    for (double y : r.trace.y)
+        QVERIFY(std::isfinite(y));
+}
+
+void TestLoopSimulator::timerPeriodDiffersFromTs()
+{
+    LoopConfig c = baseConfig();
+    c.plantPeriodS = 0.125;
+    c.durationS = 1.0;
+    QCOMPARE(c.sampleCount(), std::size_t{9});
+    const LoopResult r = simulateLoop(firstOrder(), c);
+    QCOMPARE(r.trace.t.back(), 1.0);
+}
+
+void TestLoopSimulator::batchEqualsSingleRuns()
+{
+    const rehab::eenm::Patient p = *rehab::eenm::presetPatient(QStringLiteral("p2"));
+    std::vector<StateSpace> plants;
+    for (int i = 0; i < 7; ++i) {
+        rehab::eenm::Patient q = p;
+        q.beta *= 0.8 + 0.05 * i;
+        plants.push_back(c2dZoh(*realize(rehab::eenm::plantTransferFunction(q)), 1e-3));
+    }
+    LoopConfig c;
+    c.gains = {4e-3, 4e-2, 2e-4};
+    c.durationS = 5.0;
+    c.derivative = DerivativeOn::Measurement;
+    c.arithmetic = Arithmetic::Float32;
+    c.adc = rehab::eenm::firmwareAdc();
+    c.dac = rehab::eenm::firmwareDac();
+    const auto batch = simulateBatch(plants, c, {}, 2);
+    QCOMPARE(batch.size(), plants.size());
+    for (std::size_t i = 0; i < plants.size(); ++i) {
+        const LoopResult single = simulateLoop(plants[i], c);
+        const StepMetrics m = computeStepMetrics(single.trace.t, single.trace.y, 1.0);
+        QCOMPARE(batch[i].metrics.settlingTimeS, m.settlingTimeS);
+        QCOMPARE(batch[i].metrics.peak, m.peak);
+        QCOMPARE(batch[i].u.max, rangeOf(single.trace.u).max);
+        QVERIFY(!batch[i].diverged);
+    }
+}
+
+void TestLoopSimulator::invalidConfig()
+{
+    LoopConfig c = baseConfig();
+    c.samplingTimeS = 0.0;
+    QVERIFY(validateLoopConfig(c));
+    QVERIFY(simulateLoop(firstOrder(), c).diverged);
+    c = baseConfig();
+    c.gains.kp = std::nan("");
+    QVERIFY(validateLoopConfig(c)->contains(QLatin1String("gains")));
+    c = baseConfig();
+    c.dac = rehab::eenm::firmwareDac();
+    c.dac.highV = -1.0;
+    QVERIFY(validateLoopConfig(c)->contains(QLatin1String("D/A")));
+    QVERIFY(!validateLoopConfig(baseConfig()));
+}
+
+QTEST_GUILESS_MAIN(TestLoopSimulator)
+#include "tst_loop_simulator.moc"
