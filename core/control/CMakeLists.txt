@@ -5,7 +5,6 @@ target_sources(rehab_core PRIVATE
   transfer_function.cpp
   state_space.cpp
   discretize.cpp
-  quantizer.cpp
   loop_simulator.cpp
   step_metrics.cpp
 )

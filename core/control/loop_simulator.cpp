@@ -75,8 +75,9 @@ struct FlatPlant {
     }
 };
 
-/// The loop in the controller's arithmetic `Real`, in the firmware's order of operations.
-template <typename Real>
+/// The loop in the controller's arithmetic `Real`, in the firmware's order of operations; Order > 0 fixes the
+/// plant order at compile time (the muscle model is 2), 0 takes it from the plant.
+template <typename Real, int Order>
 bool runLoop(const FlatPlant &plant, const LoopConfig &cfg, LoopTrace &trace, std::vector<LoopEvent> *events)
 {
     const std::size_t count = cfg.sampleCount();
@@ -87,7 +88,7 @@ bool runLoop(const FlatPlant &plant, const LoopConfig &cfg, LoopTrace &trace, st
     trace.uApplied.resize(count);
     trace.e.resize(count);
 
-    const int n = plant.n;
+    const int n = Order > 0 ? Order : plant.n;
     std::array<double, MaxPlantOrder> x{};
     std::array<double, MaxPlantOrder> xNext{};
 
@@ -101,6 +102,8 @@ bool runLoop(const FlatPlant &plant, const LoopConfig &cfg, LoopTrace &trace, st
     const ConverterSpec &adc = cfg.adc;
     const ConverterSpec &dac = cfg.dac;
     const Real adcScale = static_cast<Real>(adc.rangeV()) / static_cast<Real>(adc.codeCount());
+    const double adcLsb = adc.lsbV(); // the hardware's step, as adcConvert() uses it
+    const double dacLsb = dac.lsbV();
     const Real dacCodes = static_cast<Real>(dac.codeCount());
     const Real dacRange = static_cast<Real>(dac.rangeV());
     const bool saturates = cfg.actuatorMinV || cfg.actuatorMaxV;
@@ -129,7 +132,7 @@ bool runLoop(const FlatPlant &plant, const LoopConfig &cfg, LoopTrace &trace, st
         // A/D: the hardware converts, the firmware rescales the code.
         sensorPrev = sensor;
         if (adc.enabled) {
-            const CodeResult code = adcConvert(y, adc);
+            const CodeResult code = fitCode(roundToCode((y - adc.lowV) / adcLsb, adc.rounding), adc);
             if (events)
                 adcEvents.mark(code.overflowed, t, y, *events);
             sensor = static_cast<Real>(code.code - adc.codeOffset) * adcScale;
@@ -152,7 +155,7 @@ bool runLoop(const FlatPlant &plant, const LoopConfig &cfg, LoopTrace &trace, st
             const CodeResult code = fitCode(roundToCode(static_cast<double>(scaled), dac.rounding) + dac.codeOffset, dac);
             if (events)
                 dacEvents.mark(code.overflowed, t, static_cast<double>(u), *events);
-            out = dacOutput(code.code, dac);
+            out = dac.lowV + static_cast<double>(code.code) * dacLsb;
         } else {
             out = static_cast<double>(u);
         }
@@ -178,7 +181,8 @@ bool runLoop(const FlatPlant &plant, const LoopConfig &cfg, LoopTrace &trace, st
                 acc += row[j] * x[static_cast<std::size_t>(j)];
             xNext[static_cast<std::size_t>(i)] = acc;
         }
-        x = xNext;
+        for (int i = 0; i < n; ++i)
+            x[static_cast<std::size_t>(i)] = xNext[static_cast<std::size_t>(i)];
     }
     if (k < count) {
         trace.t.resize(k);
@@ -198,10 +202,21 @@ bool runLoop(const FlatPlant &plant, const LoopConfig &cfg, LoopTrace &trace, st
     return !diverged;
 }
 
+template <typename Real>
+bool runInArithmetic(const FlatPlant &plant, const LoopConfig &cfg, LoopTrace &trace, std::vector<LoopEvent> *events)
+{
+    switch (plant.n) {
+    case 1: return runLoop<Real, 1>(plant, cfg, trace, events);
+    case 2: return runLoop<Real, 2>(plant, cfg, trace, events);
+    case 3: return runLoop<Real, 3>(plant, cfg, trace, events);
+    default: return runLoop<Real, 0>(plant, cfg, trace, events);
+    }
+}
+
 bool run(const FlatPlant &plant, const LoopConfig &cfg, LoopTrace &trace, std::vector<LoopEvent> *events)
 {
-    return cfg.arithmetic == Arithmetic::Float32 ? runLoop<float>(plant, cfg, trace, events)
-                                                 : runLoop<double>(plant, cfg, trace, events);
+    return cfg.arithmetic == Arithmetic::Float32 ? runInArithmetic<float>(plant, cfg, trace, events)
+                                                 : runInArithmetic<double>(plant, cfg, trace, events);
 }
 
 std::optional<QString> validateConverter(const ConverterSpec &c, const char *name)
@@ -265,14 +280,22 @@ std::optional<QString> validateLoopConfig(const LoopConfig &c)
     return std::nullopt;
 }
 
+bool simulateLoopInto(const StateSpace &plantDiscrete, const LoopConfig &config, LoopTrace &trace,
+                      std::vector<LoopEvent> *events)
+{
+    if (plantDiscrete.order() > MaxPlantOrder || validateLoopConfig(config)) {
+        trace = {};
+        return false;
+    }
+    if (events)
+        events->clear();
+    return run(FlatPlant(plantDiscrete), config, trace, events);
+}
+
 LoopResult simulateLoop(const StateSpace &plantDiscrete, const LoopConfig &config)
 {
     LoopResult result;
-    if (plantDiscrete.order() > MaxPlantOrder || validateLoopConfig(config)) {
-        result.diverged = true;
-        return result;
-    }
-    result.diverged = !run(FlatPlant(plantDiscrete), config, result.trace, &result.events);
+    result.diverged = !simulateLoopInto(plantDiscrete, config, result.trace, &result.events);
     return result;
 }
 

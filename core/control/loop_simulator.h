@@ -69,6 +69,9 @@ std::optional<QString> validateLoopConfig(const LoopConfig &config);
 
 /// Runs the loop on a plant already discretized at config.periodS() (strictly proper, SISO).
 LoopResult simulateLoop(const StateSpace &plantDiscrete, const LoopConfig &config);
+/// The same into caller-owned buffers (reused without reallocating); false when it diverged or cannot run.
+bool simulateLoopInto(const StateSpace &plantDiscrete, const LoopConfig &config, LoopTrace &trace,
+                      std::vector<LoopEvent> *events);
 
 /// Discretizes a continuous plant with a ZOH at config.periodS() and runs the loop.
 std::optional<LoopResult> simulateLoop(const TransferFunction &plantContinuous, const LoopConfig &config);

@@ -39,21 +39,54 @@ struct CodeResult {
     std::int64_t rawCode = 0;
 };
 
-double applyRounding(double x, Rounding mode);
+inline double applyRounding(double x, Rounding mode)
+{
+    switch (mode) {
+    case Rounding::TowardZero: return std::trunc(x);
+    case Rounding::Floor: return std::floor(x);
+    case Rounding::Nearest: return std::round(x);
+    }
+    return x;
+}
 
-/// Brings an integer code into 0 .. 2^bits - 1 as the spec's overflow mode says.
-CodeResult fitCode(std::int64_t raw, const ConverterSpec &spec);
+/// Rounds a scaled value to an integer code; beyond +/-4e18 it saturates there, NaN gives 0.
+inline std::int64_t roundToCode(double scaled, Rounding mode)
+{
+    constexpr double Limit = 4.0e18;
+    if (!(scaled == scaled))
+        return 0;
+    const double clamped = scaled < -Limit ? -Limit : (scaled > Limit ? Limit : scaled);
+    return static_cast<std::int64_t>(applyRounding(clamped, mode));
+}
+
+/// Brings an integer code into 0 .. 2^bits - 1 as the spec's overflow mode says (wrap keeps the low bits).
+inline CodeResult fitCode(std::int64_t raw, const ConverterSpec &spec)
+{
+    const std::int64_t count = spec.codeCount();
+    CodeResult r;
+    r.rawCode = raw;
+    if (raw >= 0 && raw < count) {
+        r.code = raw;
+        return r;
+    }
+    r.overflowed = true;
+    if (spec.overflow == Overflow::Clamp)
+        r.code = raw < 0 ? 0 : count - 1;
+    else
+        r.code = raw & (count - 1); // two's complement: the low `bits` bits, as the port pins see them
+    return r;
+}
 
 /// The A/D conversion done by the hardware: analog volts to a code.
-CodeResult adcConvert(double volts, const ConverterSpec &spec);
+inline CodeResult adcConvert(double volts, const ConverterSpec &spec)
+{
+    return fitCode(roundToCode((volts - spec.lowV) / spec.lsbV(), spec.rounding), spec);
+}
 
 /// The D/A output of a code, in volts.
 inline double dacOutput(std::int64_t code, const ConverterSpec &spec)
 {
     return spec.lowV + static_cast<double>(code) * spec.lsbV();
 }
-
-/// Rounds a scaled value to an integer code; a value beyond the int64 range saturates (and is reported).
-std::int64_t roundToCode(double scaled, Rounding mode);
 
 } // namespace rehab::control

@@ -1,2 +1,14 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
+# Benchmarks: built by `cmake --build build --target benchmarks`, never part of ctest.
 add_custom_target(benchmarks)
+
+# rehab_add_benchmark(<name> [LIBS lib...]): builds <name>.cpp of this folder, excluded from `all`.
+function(rehab_add_benchmark name)
+  cmake_parse_arguments(B "" "" "LIBS" ${ARGN})
+  add_executable(${name} EXCLUDE_FROM_ALL ${name}.cpp)
+  target_link_libraries(${name} PRIVATE rehab_core rehab_build_flags ${B_LIBS})
+  target_compile_definitions(${name} PRIVATE REHAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(benchmarks ${name})
+endfunction()
+
+rehab_add_benchmark(bench_loop_simulator)

@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Loop-simulator throughput: firmware preset and ideal loop on one core, the batch on all cores,
+// and the ratio to SciPy's dlsim on the same ideal loop, measured in the same run.
+#include "core/control/discretize.h"
+#include "core/control/loop_simulator.h"
+#include "core/eenm/eenm_study.h"
+
+#include <QCoreApplication>
+#include <QFile>
+#include <QProcess>
+
+#include <chrono>
+#include <cstdio>
+#include <random>
+
+using namespace rehab::control;
+using namespace rehab::eenm;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+double secondsSince(Clock::time_point t0)
+{
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// Best of `repeats` runs of one long loop (2 million steps, recorded); returns loop steps per second.
+double stepsPerSecond(const StateSpace &plant, const LoopConfig &cfg, int repeats)
+{
+    double best = 0.0;
+    LoopTrace trace; // reused: the first run pays for the memory, the others measure the loop
+    std::vector<LoopEvent> events;
+    for (int i = 0; i < repeats; ++i) {
+        const auto t0 = Clock::now();
+        simulateLoopInto(plant, cfg, trace, &events);
+        const double s = secondsSince(t0);
+        best = std::max(best, static_cast<double>(trace.t.size()) / s);
+    }
+    return best;
+}
+} // namespace
+
+int main(int argc, char **argv)
+{
+    QCoreApplication app(argc, argv);
+    StudySpec spec;
+    spec.patient = *presetPatient(QStringLiteral("avg"));
+    spec.design.settlingTimeS = 3.0;
+    const StudyResult study = runStudy(spec);
+    const PidGains gains = study.design.design->gains;
+    const StateSpace plant = c2dZoh(*realize(plantTransferFunction(spec.patient)), 1e-3);
+
+    spec.simulation = idealSimulation();
+    spec.simulation.durationS = 2000.0; // 2 million steps
+    const LoopConfig ideal = loopConfigFor(spec, gains, 1e-3);
+    spec.simulation = firmwareSimulation();
+    spec.simulation.durationS = 2000.0;
+    const LoopConfig firmware = loopConfigFor(spec, gains, 1e-3);
+
+    const double idealRate = stepsPerSecond(plant, ideal, 5);
+    const double firmwareRate = stepsPerSecond(plant, firmware, 5);
+    std::printf("ideal loop, one core:     %.1f M steps/s\n", idealRate / 1e6);
+    std::printf("firmware loop, one core:  %.1f M steps/s (target >= 20)\n", firmwareRate / 1e6);
+
+    // Batch: 10,000 patients x 10 s at 1 ms, firmware preset, one thread and all threads.
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> spread(0.7, 1.3);
+    std::vector<StateSpace> plants;
+    for (int i = 0; i < 10000; ++i) {
+        Patient p = spec.patient;
+        p.beta *= spread(rng);
+        p.xi *= spread(rng);
+        p.wnRadS *= spread(rng);
+        plants.push_back(c2dZoh(*realize(plantTransferFunction(p)), 1e-3));
+    }
+    LoopConfig batchCfg = firmware;
+    batchCfg.durationS = 10.0;
+    auto t0 = Clock::now();
+    simulateBatch(plants, batchCfg, {}, 1);
+    const double oneThread = secondsSince(t0);
+    t0 = Clock::now();
+    simulateBatch(plants, batchCfg, {}, 0);
+    const double allThreads = secondsSince(t0);
+    const double steps = 10000.0 * 10001.0;
+    std::printf("batch 10000 x 10 s at 1 ms (with metrics): 1 thread %.2f s (%.1f M steps/s), all threads %.2f s "
+                "(%.1f M steps/s), speed-up %.2f\n",
+                oneThread, steps / oneThread / 1e6, allThreads, steps / allThreads / 1e6, oneThread / allThreads);
+
+    // SciPy's dlsim on the same ideal closed loop, timed now, on this machine.
+    const QString script = QStringLiteral(REHAB_SOURCE_DIR "/tests/bench/scipy_dlsim_baseline.py");
+    if (QFile::exists(script) && QFile::exists(QStringLiteral("/usr/bin/python3"))) {
+        QProcess py;
+        py.start(QStringLiteral("/usr/bin/python3"), {script});
+        py.waitForFinished(300000);
+        bool ok = false;
+        const double scipyRate = QString::fromLatin1(py.readAllStandardOutput()).trimmed().section(QLatin1Char(' '), -1).toDouble(&ok);
+        if (ok && scipyRate > 0)
+            std::printf("scipy.signal.dlsim, same ideal loop: %.2f M steps/s -> ideal loop is %.1fx, firmware loop "
+                        "%.1fx SciPy\n",
+                        scipyRate / 1e6, idealRate / scipyRate, firmwareRate / scipyRate);
+        else
+            std::printf("scipy baseline failed: %s\n", py.readAllStandardError().constData());
+    }
+    return 0;
+}
