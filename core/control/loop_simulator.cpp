@@ -106,6 +106,12 @@ bool runLoop(const FlatPlant &plant, const LoopConfig &cfg, LoopTrace &trace, st
     const double dacLsb = dac.lsbV();
     const Real dacCodes = static_cast<Real>(dac.codeCount());
     const Real dacRange = static_cast<Real>(dac.rangeV());
+    const bool limited = cfg.outputLimitMinV || cfg.outputLimitMaxV;
+    const Real limitMin = static_cast<Real>(cfg.outputLimitMinV.value_or(-HUGE_VAL));
+    const Real limitMax = static_cast<Real>(cfg.outputLimitMaxV.value_or(HUGE_VAL));
+    const Real trackingGain = static_cast<Real>(cfg.samplingTimeS / effectiveTrackingTime(cfg));
+    const bool hasProfile = !cfg.setpointProfile.empty();
+    const bool hasInputGain = !cfg.plantInputGain.empty();
     const bool saturates = cfg.actuatorMinV || cfg.actuatorMaxV;
     const double uMin = cfg.actuatorMinV.value_or(-HUGE_VAL);
     const double uMax = cfg.actuatorMaxV.value_or(HUGE_VAL);
@@ -113,6 +119,7 @@ bool runLoop(const FlatPlant &plant, const LoopConfig &cfg, LoopTrace &trace, st
     EventTracker dacEvents(dac.overflow == Overflow::Wrap ? LoopEvent::Kind::DacWrap : LoopEvent::Kind::DacClamp);
     EventTracker adcEvents(adc.overflow == Overflow::Wrap ? LoopEvent::Kind::AdcWrap : LoopEvent::Kind::AdcClamp);
     EventTracker satEvents(LoopEvent::Kind::ActuatorSaturation);
+    EventTracker limitEvents(LoopEvent::Kind::OutputLimit);
 
     Real sensorPrev = 0, sensor = 0, errorPrev = 0, error = 0, integral = 0;
     double applied = 0.0;
@@ -141,12 +148,27 @@ bool runLoop(const FlatPlant &plant, const LoopConfig &cfg, LoopTrace &trace, st
         }
 
         // The PID law (thesis eqs. 2.9-2.14), operand order as in the firmware listing.
+        const Real reference = hasProfile ? static_cast<Real>(cfg.setpointProfile[std::min(k, cfg.setpointProfile.size() - 1)])
+                                          : setpoint;
         errorPrev = error;
-        error = setpoint - sensor;
+        error = reference - sensor;
         const Real derivative = onMeasurement ? (kd / ts) * (sensorPrev - sensor) : (kd / ts) * (error - errorPrev);
+        const Real integralBefore = integral;
         integral = integral + ki * error * ts;
         const Real proportional = kp * error;
-        const Real u = proportional + integral + derivative;
+        Real u = proportional + integral + derivative;
+        if (limited) {
+            const Real held = std::clamp(u, limitMin, limitMax);
+            if (events)
+                limitEvents.mark(held != u, t, static_cast<double>(u), *events);
+            if (held != u) {
+                if (cfg.antiWindup == AntiWindup::ConditionalIntegration && (u > held) == (error > 0))
+                    integral = integralBefore;
+                else if (cfg.antiWindup == AntiWindup::BackCalculation)
+                    integral = integral + (held - u) * trackingGain;
+            }
+            u = held;
+        }
 
         // D/A: the firmware scales and truncates; codes out of range wrap (or are clamped).
         double out;
@@ -168,14 +190,16 @@ bool runLoop(const FlatPlant &plant, const LoopConfig &cfg, LoopTrace &trace, st
         applied = out;
 
         trace.t[k] = t;
-        trace.r[k] = cfg.setpoint;
+        trace.r[k] = static_cast<double>(hasProfile ? cfg.setpointProfile[std::min(k, cfg.setpointProfile.size() - 1)]
+                                                    : cfg.setpoint);
         trace.y[k] = y;
         trace.u[k] = static_cast<double>(u);
         trace.uApplied[k] = out;
         trace.e[k] = static_cast<double>(error);
 
+        const double input = hasInputGain ? out * cfg.plantInputGain[std::min(k, cfg.plantInputGain.size() - 1)] : out;
         for (int i = 0; i < n; ++i) {
-            double acc = plant.b[static_cast<std::size_t>(i)] * out;
+            double acc = plant.b[static_cast<std::size_t>(i)] * input;
             const double *row = &plant.a[static_cast<std::size_t>(i * n)];
             for (int j = 0; j < n; ++j)
                 acc += row[j] * x[static_cast<std::size_t>(j)];
@@ -196,6 +220,7 @@ bool runLoop(const FlatPlant &plant, const LoopConfig &cfg, LoopTrace &trace, st
         dacEvents.flush(*events);
         adcEvents.flush(*events);
         satEvents.flush(*events);
+        limitEvents.flush(*events);
         std::sort(events->begin(), events->end(),
                   [](const LoopEvent &a, const LoopEvent &b) { return a.startS < b.startS; });
     }
@@ -234,6 +259,17 @@ std::optional<QString> validateConverter(const ConverterSpec &c, const char *nam
 }
 } // namespace
 
+double effectiveTrackingTime(const LoopConfig &c)
+{
+    if (c.trackingTimeS > 0.0)
+        return c.trackingTimeS;
+    const double ti = c.gains.ki != 0.0 ? c.gains.kp / c.gains.ki : 0.0;
+    const double td = c.gains.kp != 0.0 ? c.gains.kd / c.gains.kp : 0.0;
+    if (ti > 0.0 && td > 0.0)
+        return std::sqrt(ti * td);
+    return ti > 0.0 ? ti : c.samplingTimeS;
+}
+
 QString eventKindKey(LoopEvent::Kind kind)
 {
     switch (kind) {
@@ -242,6 +278,7 @@ QString eventKindKey(LoopEvent::Kind kind)
     case LoopEvent::Kind::AdcWrap: return QStringLiteral("adc-wrap");
     case LoopEvent::Kind::AdcClamp: return QStringLiteral("adc-clamp");
     case LoopEvent::Kind::ActuatorSaturation: return QStringLiteral("actuator-saturation");
+    case LoopEvent::Kind::OutputLimit: return QStringLiteral("output-limit");
     }
     return {};
 }
@@ -277,6 +314,14 @@ std::optional<QString> validateLoopConfig(const LoopConfig &c)
         return e;
     if (c.actuatorMinV && c.actuatorMaxV && !(*c.actuatorMaxV > *c.actuatorMinV))
         return tr("The actuator limits must have the maximum above the minimum.");
+    if (c.outputLimitMinV && c.outputLimitMaxV && !(*c.outputLimitMaxV > *c.outputLimitMinV))
+        return tr("The output limit must have its maximum above its minimum.");
+    if (!std::isfinite(c.trackingTimeS) || c.trackingTimeS < 0.0)
+        return tr("The anti-windup tracking time must be 0 (automatic) or a positive number of seconds.");
+    for (const auto *profile : {&c.setpointProfile, &c.plantInputGain})
+        for (double v : *profile)
+            if (!std::isfinite(v))
+                return tr("A setpoint or plant-gain profile holds a value that is not a finite number.");
     return std::nullopt;
 }
 

@@ -21,6 +21,10 @@ struct PidGains {
 
 enum class DerivativeOn { Error, Measurement };
 enum class Arithmetic { Double, Float32 };
+/// What the integrator does while the controller's output limit holds u:
+/// None keeps integrating (the firmware), ConditionalIntegration skips the step that pushes further into the
+/// limit, BackCalculation feeds (u_limited - u) Ts / Tt back into the integrator.
+enum class AntiWindup { None, ConditionalIntegration, BackCalculation };
 
 /// Everything the loop needs besides the plant. The controller law is the firmware's (thesis eqs. 2.9-2.14):
 /// I(k) = I(k-1) + Ki*e(k)*Ts, P = Kp*e(k), D = (Kd/Ts)*(e(k)-e(k-1)) or (Kd/Ts)*(y(k-1)-y(k)),
@@ -35,8 +39,14 @@ struct LoopConfig {
     Arithmetic arithmetic = Arithmetic::Double;
     ConverterSpec adc;               ///< disabled: the controller sees y exactly
     ConverterSpec dac;               ///< disabled: the plant receives u exactly
-    std::optional<double> actuatorMinV; ///< saturation of the stimulator output after the D/A
+    std::optional<double> actuatorMinV; ///< saturation of the stimulator output after the D/A (controller unaware)
     std::optional<double> actuatorMaxV;
+    std::optional<double> outputLimitMinV; ///< the controller's own limit on u (the clinician's largest stimulus)
+    std::optional<double> outputLimitMaxV;
+    AntiWindup antiWindup = AntiWindup::None;
+    double trackingTimeS = 0.0;      ///< back-calculation Tt; 0: sqrt(Ti Td), or Ti without derivative
+    std::vector<double> setpointProfile; ///< r(k) per sample (the last value holds); empty: the step `setpoint`
+    std::vector<double> plantInputGain;  ///< multiplies the plant input per sample (fatigue); empty: 1
 
     double periodS() const { return plantPeriodS > 0.0 ? plantPeriodS : samplingTimeS; }
     std::size_t sampleCount() const;
@@ -44,7 +54,7 @@ struct LoopConfig {
 
 /// A run of consecutive samples in which something went out of range.
 struct LoopEvent {
-    enum class Kind { DacWrap, DacClamp, AdcWrap, AdcClamp, ActuatorSaturation };
+    enum class Kind { DacWrap, DacClamp, AdcWrap, AdcClamp, ActuatorSaturation, OutputLimit };
     Kind kind = Kind::DacWrap;
     double startS = 0.0;
     double endS = 0.0;
@@ -53,6 +63,9 @@ struct LoopEvent {
 };
 
 QString eventKindKey(LoopEvent::Kind kind);
+
+/// The back-calculation tracking time the loop uses: trackingTimeS, or sqrt(Ti Td), or Ti, or Ts.
+double effectiveTrackingTime(const LoopConfig &c);
 
 struct LoopTrace {
     std::vector<double> t, r, y, u, uApplied, e;

@@ -25,7 +25,7 @@ double asFirmwareReads(double v)
 
 void addEventWarnings(const LoopResult &loop, std::vector<Diagnostic> &out)
 {
-    std::size_t wrapSamples = 0, clampSamples = 0, satSamples = 0, adcSamples = 0;
+    std::size_t wrapSamples = 0, clampSamples = 0, satSamples = 0, adcSamples = 0, limitSamples = 0;
     double firstWrap = -1.0, worstWrap = 0.0;
     for (const LoopEvent &e : loop.events) {
         switch (e.kind) {
@@ -40,6 +40,7 @@ void addEventWarnings(const LoopResult &loop, std::vector<Diagnostic> &out)
         case LoopEvent::Kind::ActuatorSaturation: satSamples += e.samples; break;
         case LoopEvent::Kind::AdcWrap:
         case LoopEvent::Kind::AdcClamp: adcSamples += e.samples; break;
+        case LoopEvent::Kind::OutputLimit: limitSamples += e.samples; break;
         }
     }
     if (wrapSamples > 0)
@@ -59,6 +60,11 @@ void addEventWarnings(const LoopResult &loop, std::vector<Diagnostic> &out)
     if (satSamples > 0)
         out.push_back({QStringLiteral("actuator-saturation"),
                        tr("The stimulator output was at its limit for %1 samples.").arg(satSamples)});
+    if (limitSamples > 0)
+        out.push_back({QStringLiteral("output-limit"),
+                       tr("The controller held the stimulus at the clinical output limit for %1 samples; the force "
+                          "rises more slowly than designed.")
+                           .arg(limitSamples)});
     if (adcSamples > 0)
         out.push_back({QStringLiteral("adc-range"),
                        tr("The force signal left the A/D range for %1 samples; widen the A/D range.")

@@ -20,6 +20,8 @@ private slots:
     void timerPeriodDiffersFromTs();
     void batchEqualsSingleRuns();
     void invalidConfig();
+    void antiWindupShortensRecovery();
+    void fatigueNeedsMoreStimulus();
 };
 
 // x(k+1) = 0.5 x(k) + u(k), y = x
@@ -195,6 +197,65 @@ void TestLoopSimulator::invalidConfig()
     c.dac.highV = -1.0;
     QVERIFY(validateLoopConfig(c)->contains(QLatin1String("D/A")));
     QVERIFY(!validateLoopConfig(baseConfig()));
+}
+
+// Time from the setpoint drop at `dropS` until y stays within 2 % of the new setpoint.
+static double recoveryTime(const LoopTrace &tr, double dropS, double target)
+{
+    double last = dropS;
+    for (std::size_t k = 0; k < tr.t.size(); ++k)
+        if (tr.t[k] >= dropS && std::abs(tr.y[k] - target) > 0.02 * target)
+            last = tr.t[k];
+    return last - dropS;
+}
+
+void TestLoopSimulator::antiWindupShortensRecovery()
+{
+    // The average patient needs 1/30.5 = 0.0328 V for a force of 1; the clinician allows 0.02 V. After 4 s the
+    // setpoint drops to 0.4 (0.0131 V): a wound-up integrator keeps the stimulus at the limit far longer.
+    const StateSpace plant = c2dZoh(*realize(rehab::eenm::plantTransferFunction(*rehab::eenm::presetPatient(QStringLiteral("avg")))), 1e-3);
+    LoopConfig c;
+    c.gains = {4.7604e-3, 5.0196e-2, 2.3968e-4};
+    c.durationS = 12.0;
+    c.outputLimitMaxV = 0.02;
+    c.outputLimitMinV = 0.0;
+    c.setpointProfile.assign(c.sampleCount(), 1.0);
+    std::fill(c.setpointProfile.begin() + 4000, c.setpointProfile.end(), 0.4);
+    double recovery[3];
+    const AntiWindup modes[] = {AntiWindup::None, AntiWindup::ConditionalIntegration, AntiWindup::BackCalculation};
+    for (int i = 0; i < 3; ++i) {
+        c.antiWindup = modes[i];
+        const LoopResult r = simulateLoop(plant, c);
+        QVERIFY(!r.diverged);
+        QVERIFY(!r.events.empty());
+        QCOMPARE(r.events.front().kind, LoopEvent::Kind::OutputLimit);
+        for (double u : r.trace.u)
+            QVERIFY(u <= 0.02 && u >= 0.0);
+        QCOMPARE(r.trace.r[3999], 1.0);
+        QCOMPARE(r.trace.r[4000], 0.4);
+        recovery[i] = recoveryTime(r.trace, 4.0, 0.4);
+    }
+    qInfo("recovery after the drop: none %.3f s, conditional %.3f s, back-calculation %.3f s", recovery[0], recovery[1],
+          recovery[2]);
+    QCOMPARE_GT(recovery[0], 2.0 * recovery[1]);
+    QCOMPARE_GT(recovery[0], 2.0 * recovery[2]);
+}
+
+void TestLoopSimulator::fatigueNeedsMoreStimulus()
+{
+    // The muscle's gain falls linearly to 60 % over 20 s, then holds: during the fall the integrator lags the
+    // ramp (a type-1 loop against a ramp disturbance), afterwards it restores the force with 1/0.6 the stimulus.
+    const StateSpace plant = c2dZoh(*realize(rehab::eenm::plantTransferFunction(*rehab::eenm::presetPatient(QStringLiteral("avg")))), 1e-3);
+    LoopConfig c;
+    c.gains = {4.7604e-3, 5.0196e-2, 2.3968e-4};
+    c.durationS = 40.0;
+    const std::size_t n = c.sampleCount();
+    for (std::size_t k = 0; k < n; ++k)
+        c.plantInputGain.push_back(std::max(0.6, 1.0 - 0.4 * double(k) / 20000.0));
+    const LoopResult r = simulateLoop(plant, c);
+    QCOMPARE_GT(1.0 - r.trace.y[19999], 0.015); // lagging the fatigue
+    QCOMPARE_LT(std::abs(r.trace.y.back() - 1.0), 0.005);
+    QCOMPARE_LT(std::abs(r.trace.u.back() - 1.0 / (30.5 * 0.6)), 1e-3);
 }
 
 QTEST_GUILESS_MAIN(TestLoopSimulator)
