@@ -355,8 +355,28 @@ std::optional<LoopResult> simulateLoop(const TransferFunction &plantContinuous, 
     return simulateLoop(c2dZoh(*ss, config.periodS()), config);
 }
 
+namespace {
+void initEnvelope(LoopEnvelope &e, std::size_t n)
+{
+    e.yMin.assign(n, HUGE_VAL);
+    e.uMin.assign(n, HUGE_VAL);
+    e.yMax.assign(n, -HUGE_VAL);
+    e.uMax.assign(n, -HUGE_VAL);
+}
+
+void widenEnvelope(LoopEnvelope &e, const std::vector<double> &y, const std::vector<double> &u)
+{
+    for (std::size_t k = 0; k < y.size() && k < e.yMin.size(); ++k) {
+        e.yMin[k] = std::min(e.yMin[k], y[k]);
+        e.yMax[k] = std::max(e.yMax[k], y[k]);
+        e.uMin[k] = std::min(e.uMin[k], u[k]);
+        e.uMax[k] = std::max(e.uMax[k], u[k]);
+    }
+}
+} // namespace
+
 std::vector<BatchOutcome> simulateBatch(const std::vector<StateSpace> &plants, const LoopConfig &config,
-                                        const StepMetricsSpec &metricsSpec, unsigned threads)
+                                        const StepMetricsSpec &metricsSpec, unsigned threads, LoopEnvelope *envelope)
 {
     std::vector<BatchOutcome> out(plants.size());
     if (validateLoopConfig(config)) {
@@ -368,7 +388,11 @@ std::vector<BatchOutcome> simulateBatch(const std::vector<StateSpace> &plants, c
         threads = std::max(1u, std::thread::hardware_concurrency());
     threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(plants.size(), 1)));
 
-    auto work = [&](std::size_t begin, std::size_t end) {
+    const std::size_t samples = config.sampleCount();
+    std::vector<LoopEnvelope> partial(envelope ? threads : 0);
+    for (LoopEnvelope &e : partial)
+        initEnvelope(e, samples);
+    auto work = [&](std::size_t begin, std::size_t end, unsigned worker) {
         LoopTrace trace;
         std::vector<LoopEvent> events;
         for (std::size_t i = begin; i < end; ++i) {
@@ -382,6 +406,8 @@ std::vector<BatchOutcome> simulateBatch(const std::vector<StateSpace> &plants, c
             o.metrics = computeStepMetrics(trace.t, trace.y, config.setpoint, metricsSpec);
             o.y = rangeOf(trace.y);
             o.u = rangeOf(trace.u);
+            if (envelope && !o.diverged)
+                widenEnvelope(partial[worker], trace.y, trace.u);
             for (const LoopEvent &e : events) {
                 if (e.kind == LoopEvent::Kind::DacWrap)
                     o.dacWrapSamples += e.samples;
@@ -394,11 +420,25 @@ std::vector<BatchOutcome> simulateBatch(const std::vector<StateSpace> &plants, c
     const std::size_t chunk = (plants.size() + threads - 1) / threads;
     for (unsigned w = 1; w < threads; ++w) {
         const std::size_t begin = std::min(plants.size(), w * chunk);
-        pool.emplace_back(work, begin, std::min(plants.size(), begin + chunk));
+        pool.emplace_back(work, begin, std::min(plants.size(), begin + chunk), w);
     }
-    work(0, std::min(plants.size(), chunk));
+    work(0, std::min(plants.size(), chunk), 0);
     for (auto &t : pool)
         t.join();
+    if (envelope) {
+        initEnvelope(*envelope, samples);
+        envelope->t.resize(samples);
+        for (std::size_t k = 0; k < samples; ++k)
+            envelope->t[k] = static_cast<double>(k) * config.periodS();
+        for (const LoopEnvelope &p : partial) {
+            for (std::size_t k = 0; k < samples; ++k) {
+                envelope->yMin[k] = std::min(envelope->yMin[k], p.yMin[k]);
+                envelope->yMax[k] = std::max(envelope->yMax[k], p.yMax[k]);
+                envelope->uMin[k] = std::min(envelope->uMin[k], p.uMin[k]);
+                envelope->uMax[k] = std::max(envelope->uMax[k], p.uMax[k]);
+            }
+        }
+    }
     return out;
 }
 

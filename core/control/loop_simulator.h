@@ -99,8 +99,15 @@ struct BatchOutcome {
     bool diverged = false;
 };
 
-/// Runs the same loop on many discretized plants, over `threads` worker threads (0: all cores).
+/// Per-sample extremes over a batch: the band every response stayed in.
+struct LoopEnvelope {
+    std::vector<double> t, yMin, yMax, uMin, uMax;
+};
+
+/// Runs the same loop on many discretized plants, over `threads` worker threads (0: all cores); fills the
+/// envelope of y and u over the plants that did not diverge when one is given.
 std::vector<BatchOutcome> simulateBatch(const std::vector<StateSpace> &plantsDiscrete, const LoopConfig &config,
-                                        const StepMetricsSpec &metricsSpec, unsigned threads = 0);
+                                        const StepMetricsSpec &metricsSpec, unsigned threads = 0,
+                                        LoopEnvelope *envelope = nullptr);
 
 } // namespace rehab::control

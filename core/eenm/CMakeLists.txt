@@ -7,4 +7,5 @@ target_sources(rehab_core PRIVATE
   sizing.cpp
   firmware_format.cpp
   eenm_study.cpp
+  robustness.cpp
 )

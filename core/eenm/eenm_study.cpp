@@ -121,6 +121,8 @@ SimulationOptions firmwareSimulation()
     o.dac = firmwareDac();
     o.gainsAsFirmwareReadsThem = true;
     o.samplePeriodFromTimer = true;
+    o.antiWindup = AntiWindup::None;
+    o.limitOutsideController = true;
     return o;
 }
 
@@ -141,6 +143,14 @@ LoopConfig loopConfigFor(const StudySpec &spec, const PidGains &gains, double ti
     c.arithmetic = o.arithmetic;
     c.adc = o.adc;
     c.dac = o.dac;
+    if (o.outputLimitV) {
+        if (o.limitOutsideController) {
+            c.actuatorMaxV = *o.outputLimitV;
+        } else {
+            c.outputLimitMaxV = *o.outputLimitV;
+            c.antiWindup = o.antiWindup;
+        }
+    }
     return c;
 }
 

@@ -26,6 +26,11 @@ struct SimulationOptions {
     bool gainsAsFirmwareReadsThem = false; ///< round the gains and Ts to the 11-character transfer format
     bool samplePeriodFromTimer = false;    ///< run the plant at the period Timer 0 really gives
     std::optional<control::PidGains> gainsOverride;
+    std::optional<double> outputLimitV; ///< the largest stimulus the clinician allows (inside the D/A range)
+    control::AntiWindup antiWindup = control::AntiWindup::ConditionalIntegration;
+    /// The firmware knows no limit: the limit then acts on the stimulator after the D/A, and the integrator
+    /// winds up. Otherwise the controller limits u itself, with the chosen anti-windup.
+    bool limitOutsideController = false;
 };
 
 /// No quantization, double arithmetic, derivative on the error: the loop the z-plane design assumes.

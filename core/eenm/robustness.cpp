@@ -1,0 +1,287 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// One design over a family of patients (grid or seeded Monte Carlo), and the fatigue scenario.
+#include "core/eenm/robustness.h"
+
+#include "core/control/discretize.h"
+
+#include <QCoreApplication>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+namespace rehab::eenm {
+
+using namespace rehab::control;
+
+namespace {
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("rehab::eenm", text);
+}
+
+constexpr std::size_t MaxFamilySize = 100000;
+
+Distribution summarize(std::vector<double> v)
+{
+    Distribution d;
+    v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+    d.count = v.size();
+    if (v.empty())
+        return d;
+    std::sort(v.begin(), v.end());
+    const auto at = [&](double q) {
+        const double pos = q * static_cast<double>(v.size() - 1);
+        const std::size_t i = static_cast<std::size_t>(std::floor(pos));
+        const std::size_t j = std::min(i + 1, v.size() - 1);
+        return v[i] + (pos - static_cast<double>(i)) * (v[j] - v[i]);
+    };
+    d.min = v.front();
+    d.max = v.back();
+    d.p5 = at(0.05);
+    d.median = at(0.5);
+    d.p95 = at(0.95);
+    d.mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+    return d;
+}
+
+std::optional<QString> checkRange(const char *name, const ParameterRange &r)
+{
+    if (!std::isfinite(r.lo) || !std::isfinite(r.hi) || r.lo <= 0.0 || r.hi < r.lo)
+        return tr("The %1 range must be positive with its upper end at or above its lower end (got %2 .. %3).")
+            .arg(QLatin1String(name))
+            .arg(r.lo)
+            .arg(r.hi);
+    return std::nullopt;
+}
+
+std::vector<Patient> family(const RobustnessSpec &s)
+{
+    std::vector<Patient> out;
+    const Patient base = s.nominal.patient;
+    const auto make = [&](double b, double x, double w) {
+        Patient p = base;
+        p.beta = b;
+        p.xi = x;
+        p.wnRadS = w;
+        p.name = QStringLiteral("beta %1, xi %2, wn %3").arg(b, 0, 'g', 4).arg(x, 0, 'g', 3).arg(w, 0, 'g', 4);
+        out.push_back(p);
+    };
+    if (s.sampling == FamilySampling::Grid) {
+        const int n = std::max(1, s.gridPoints);
+        const auto axis = [n](const ParameterRange &r, int i) {
+            return n == 1 ? 0.5 * (r.lo + r.hi) : r.lo + (r.hi - r.lo) * i / (n - 1);
+        };
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j)
+                for (int k = 0; k < n; ++k)
+                    make(axis(s.beta, i), axis(s.xi, j), axis(s.wn, k));
+    } else {
+        std::mt19937_64 rng(s.seed);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        for (int i = 0; i < s.samples; ++i) {
+            const double b = s.beta.lo + (s.beta.hi - s.beta.lo) * unit(rng);
+            const double x = s.xi.lo + (s.xi.hi - s.xi.lo) * unit(rng);
+            const double w = s.wn.lo + (s.wn.hi - s.wn.lo) * unit(rng);
+            make(b, x, w);
+        }
+    }
+    return out;
+}
+} // namespace
+
+RobustnessSpec robustnessAroundNominal(const StudySpec &nominal, double betaPct, double xiPct, double wnPct)
+{
+    RobustnessSpec s;
+    s.nominal = nominal;
+    const Patient &p = nominal.patient;
+    s.beta = {p.beta * (1 - betaPct / 100), p.beta * (1 + betaPct / 100)};
+    s.xi = {p.xi * (1 - xiPct / 100), p.xi * (1 + xiPct / 100)};
+    s.wn = {p.wnRadS * (1 - wnPct / 100), p.wnRadS * (1 + wnPct / 100)};
+    return s;
+}
+
+RobustnessResult runRobustness(const RobustnessSpec &spec)
+{
+    RobustnessResult r;
+    for (const auto &[name, range] : {std::pair{"beta", spec.beta}, std::pair{"xi", spec.xi}, std::pair{"wn", spec.wn}})
+        if (auto e = checkRange(name, range)) {
+            r.error = *e;
+            return r;
+        }
+    const std::size_t size = spec.sampling == FamilySampling::Grid
+                                 ? static_cast<std::size_t>(std::pow(std::max(1, spec.gridPoints), 3))
+                                 : static_cast<std::size_t>(std::max(0, spec.samples));
+    if (size == 0 || size > MaxFamilySize) {
+        r.error = tr("The family must have between 1 and %1 plants (asked for %2).").arg(MaxFamilySize).arg(size);
+        return r;
+    }
+    const StudyResult nominal = runStudy(spec.nominal);
+    if (!nominal.ok()) {
+        r.error = nominal.error;
+        return r;
+    }
+    r.gains = spec.nominal.simulation.gainsOverride.value_or(nominal.design.design->gains);
+    const double timerPeriod = nominal.timer.config ? nominal.timer.config->actualTsS : 0.0;
+    const LoopConfig cfg = loopConfigFor(spec.nominal, r.gains, timerPeriod);
+
+    const std::vector<Patient> patients = family(spec);
+    std::vector<StateSpace> plants;
+    plants.reserve(patients.size());
+    for (const Patient &p : patients) {
+        if (auto e = validatePatient(p)) {
+            r.error = tr("A plant of the family is invalid: %1").arg(*e);
+            return r;
+        }
+        plants.push_back(c2dZoh(*realize(plantTransferFunction(p)), cfg.periodS()));
+    }
+    const auto outcomes = simulateBatch(plants, cfg, spec.nominal.simulation.metrics, spec.threads, &r.envelope);
+
+    const double te = spec.nominal.design.settlingTimeS;
+    const double setpoint = cfg.setpoint;
+    std::vector<double> settling, overshoot, sse, peakU;
+    std::size_t meeting = 0;
+    const auto badness = [](const FamilyMember &m) {
+        const BatchOutcome &o = m.outcome;
+        const double s = o.metrics.settled ? o.metrics.settlingTimeS : 1e9;
+        return (o.diverged || !o.metrics.settled ? 2e12 : 0.0) + (o.dacWrapSamples > 0 ? 1e12 : 0.0) + s;
+    };
+    for (std::size_t i = 0; i < patients.size(); ++i) {
+        FamilyMember m{patients[i], outcomes[i], false};
+        const StepMetrics &mt = m.outcome.metrics;
+        const bool unstable = m.outcome.diverged || !mt.settled;
+        if (unstable)
+            ++r.unstable;
+        if (m.outcome.dacWrapSamples > 0)
+            ++r.dacWrapPlants;
+        m.meetsSpec = !unstable && m.outcome.dacWrapSamples == 0
+                      && mt.settlingTimeS <= te * (1.0 + spec.acceptance.settlingTolerance)
+                      && mt.overshootPct <= spec.acceptance.maxOvershootPct
+                      && std::abs(mt.steadyStateError) <= spec.acceptance.maxSteadyStateErrorFraction * std::abs(setpoint);
+        meeting += m.meetsSpec ? 1 : 0;
+        settling.push_back(mt.settlingTimeS);
+        overshoot.push_back(mt.overshootPct);
+        sse.push_back(mt.steadyStateError);
+        peakU.push_back(std::max(std::abs(m.outcome.u.max), std::abs(m.outcome.u.min)));
+        if (!r.worst || badness(m) > badness(r.members[*r.worst]))
+            r.worst = r.members.size();
+        r.members.push_back(std::move(m));
+    }
+    r.settlingTimeS = summarize(settling);
+    r.overshootPct = summarize(overshoot);
+    r.steadyStateError = summarize(sse);
+    r.peakOutputV = summarize(peakU);
+    r.shareMeetingSpec = static_cast<double>(meeting) / static_cast<double>(patients.size());
+
+    const QString worstName = r.worst ? r.members[*r.worst].patient.name : QString();
+    if (r.unstable > 0)
+        r.verdict.push_back({QStringLiteral("family-unstable"),
+                             tr("DANGER: %1 of %2 patients in this range do not settle or are unstable with these "
+                                "gains (worst: %3). Do not use this design on a patient whose parameters are "
+                                "uncertain in this range; ask for a longer settling time.")
+                                 .arg(r.unstable)
+                                 .arg(patients.size())
+                                 .arg(worstName)});
+    if (r.dacWrapPlants > 0)
+        r.verdict.push_back({QStringLiteral("family-dac-wrap"),
+                             tr("DANGER: for %1 of %2 patients the stimulator output wraps around (D/A out of range). "
+                                "Widen the D/A range or soften the design.")
+                                 .arg(r.dacWrapPlants)
+                                 .arg(patients.size())});
+    r.verdict.push_back({QStringLiteral("family-share"),
+                         tr("%1 % of the %2 patients meet the specification (settling within %3 s, overshoot at most "
+                            "%4 %, steady-state error at most %5 % of the setpoint). Slowest settling: %6 s (%7).")
+                             .arg(r.shareMeetingSpec * 100.0, 0, 'f', 1)
+                             .arg(patients.size())
+                             .arg(te * (1.0 + spec.acceptance.settlingTolerance), 0, 'g', 4)
+                             .arg(spec.acceptance.maxOvershootPct)
+                             .arg(spec.acceptance.maxSteadyStateErrorFraction * 100.0)
+                             .arg(r.settlingTimeS.max, 0, 'g', 4)
+                             .arg(worstName)});
+    return r;
+}
+
+FatigueResult runFatigue(const FatigueSpec &spec)
+{
+    FatigueResult r;
+    if (!(spec.finalFraction > 0.0 && spec.finalFraction <= 1.0) || !(spec.overTimeS > 0.0) || !(spec.durationS > 0.0)) {
+        r.error = tr("Fatigue: the final fraction must be in (0, 1], and the fatigue time and duration positive.");
+        return r;
+    }
+    const StudyResult nominal = runStudy(spec.nominal);
+    if (!nominal.ok()) {
+        r.error = nominal.error;
+        return r;
+    }
+    const PidGains gains = spec.nominal.simulation.gainsOverride.value_or(nominal.design.design->gains);
+    const double timerPeriod = nominal.timer.config ? nominal.timer.config->actualTsS : 0.0;
+    StudySpec s = spec.nominal;
+    s.simulation.durationS = spec.durationS;
+    LoopConfig cfg = loopConfigFor(s, gains, timerPeriod);
+    const std::size_t n = cfg.sampleCount();
+    r.betaFraction.resize(n);
+    cfg.plantInputGain.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        const double t = static_cast<double>(k) * cfg.periodS();
+        const double f = spec.profile == FatigueProfile::Linear
+                             ? 1.0 - (1.0 - spec.finalFraction) * std::min(1.0, t / spec.overTimeS)
+                             : spec.finalFraction + (1.0 - spec.finalFraction) * std::exp(-t / spec.overTimeS);
+        r.betaFraction[k] = f;
+        cfg.plantInputGain[k] = f;
+    }
+    if (!spec.setpointSteps.empty()) {
+        cfg.setpointProfile.assign(n, cfg.setpoint);
+        for (const auto &[at, value] : spec.setpointSteps)
+            for (std::size_t k = static_cast<std::size_t>(std::max(0.0, std::ceil(at / cfg.periodS() - 1e-9))); k < n; ++k)
+                cfg.setpointProfile[k] = value;
+    }
+    const auto plant = realize(plantTransferFunction(s.patient));
+    r.loop = simulateLoop(c2dZoh(*plant, cfg.periodS()), cfg);
+    const LoopTrace &t = r.loop.trace;
+    const double settleAfter = spec.nominal.design.settlingTimeS;
+    for (std::size_t k = 0; k < t.t.size(); ++k) {
+        if (t.t[k] < settleAfter)
+            continue;
+        // Skip the settling after each setpoint step as well.
+        bool nearStep = false;
+        for (const auto &step : spec.setpointSteps)
+            nearStep = nearStep || (t.t[k] >= step.first && t.t[k] < step.first + settleAfter);
+        if (nearStep)
+            continue;
+        const double err = std::abs(t.r[k] - t.y[k]);
+        if (err > r.worstTrackingError) {
+            r.worstTrackingError = err;
+            r.worstTrackingTimeS = t.t[k];
+        }
+    }
+    for (const LoopEvent &e : r.loop.events) {
+        if (!r.firstLimitS || e.startS < *r.firstLimitS)
+            r.firstLimitS = e.startS;
+    }
+    const double band = spec.nominal.simulation.metrics.settlingBand * std::abs(cfg.setpoint);
+    r.holdsForce = !r.loop.diverged && r.worstTrackingError <= band;
+    if (r.holdsForce)
+        r.verdict.push_back({QStringLiteral("fatigue-holds"),
+                             tr("The integral action keeps up: as the muscle's gain falls to %1 % the force stays "
+                                "within %2 of the setpoint (worst %3 at t = %4 s).")
+                                 .arg(spec.finalFraction * 100.0)
+                                 .arg(band, 0, 'g', 3)
+                                 .arg(r.worstTrackingError, 0, 'g', 3)
+                                 .arg(r.worstTrackingTimeS, 0, 'g', 4)});
+    else
+        r.verdict.push_back({QStringLiteral("fatigue-lags"),
+                             tr("The force drops behind the setpoint as the muscle tires: worst error %1 at t = %2 s, "
+                                "beyond the %3 band. Consider a faster design, or shorter sessions.")
+                                 .arg(r.worstTrackingError, 0, 'g', 3)
+                                 .arg(r.worstTrackingTimeS, 0, 'g', 4)
+                                 .arg(band, 0, 'g', 3)});
+    if (r.firstLimitS)
+        r.verdict.push_back({QStringLiteral("fatigue-limit"),
+                             tr("The stimulus reaches its limit (or the D/A range) at t = %1 s: from then on the "
+                                "controller cannot compensate further fatigue.")
+                                 .arg(*r.firstLimitS, 0, 'g', 4)});
+    return r;
+}
+
+} // namespace rehab::eenm
