@@ -7,5 +7,7 @@
 namespace rehab::cli {
 
 int runEenmCommand(const QStringList &args);
+int runRobustnessCommand(const QStringList &args); ///< eenm robustness
+int runFatigueCommand(const QStringList &args);    ///< eenm fatigue
 
 } // namespace rehab::cli

@@ -152,7 +152,11 @@ int runEenmCommand(const QStringList &args)
         return runDesign(rest);
     if (sub == QLatin1String("simulate"))
         return runSimulate(rest);
-    throw UsageError(QStringLiteral("eenm: unknown command \"%1\"; use design or simulate").arg(sub));
+    if (sub == QLatin1String("robustness"))
+        return runRobustnessCommand(rest);
+    if (sub == QLatin1String("fatigue"))
+        return runFatigueCommand(rest);
+    throw UsageError(QStringLiteral("eenm: unknown command \"%1\"; use design, simulate, robustness or fatigue").arg(sub));
 }
 
 } // namespace rehab::cli

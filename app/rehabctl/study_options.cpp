@@ -110,6 +110,9 @@ void addSimulationOptions(QCommandLineParser &p)
                         "derivative on the measurement, gains as parsed from their 11 characters."),
         opt("ideal", "No quantization, double arithmetic, derivative on the error (the default)."),
         opt("settling-band", "Settling band as a fraction of the final value.", "fraction", "0.02"),
+        opt("output-limit", "Largest stimulus the clinician allows [V].", "V"),
+        opt("anti-windup", "With --output-limit: none, conditional or back-calculation (the firmware preset has none "
+                           "and the limit acts after the D/A).", "mode"),
         opt("csv", "Write the trace t,r,y,u,e to this CSV file.", "file"),
     });
 }
@@ -181,6 +184,18 @@ StudySpec studySpecFromOptions(const QCommandLineParser &p, bool withSim)
         o.arithmetic = *a == QLatin1String("double") ? Arithmetic::Double : Arithmetic::Float32;
     applyConverterOptions(p, "adc", o.adc, -0.1, 1.1);
     applyConverterOptions(p, "dac", o.dac, -0.1, 0.1);
+    if (const auto limit = optionalDouble(p, QStringLiteral("output-limit"))) {
+        if (!(*limit > 0.0))
+            throw UsageError(QStringLiteral("--output-limit must be a stimulus above 0 V (got %1)").arg(*limit));
+        o.outputLimitV = *limit;
+    }
+    if (const auto aw = optionalChoice(p, QStringLiteral("anti-windup"),
+                                       {QStringLiteral("none"), QStringLiteral("conditional"), QStringLiteral("back-calculation")})) {
+        o.antiWindup = *aw == QLatin1String("none")          ? AntiWindup::None
+                       : *aw == QLatin1String("conditional") ? AntiWindup::ConditionalIntegration
+                                                             : AntiWindup::BackCalculation;
+        o.limitOutsideController = false;
+    }
     const auto kp = optionalDouble(p, QStringLiteral("kp"));
     const auto ki = optionalDouble(p, QStringLiteral("ki"));
     const auto kd = optionalDouble(p, QStringLiteral("kd"));

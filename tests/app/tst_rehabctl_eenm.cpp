@@ -17,6 +17,7 @@ private slots:
     void badInput_data();
     void badInput();
     void textOutput();
+    void robustnessAndFatigue();
 
 private:
     struct Run {
@@ -176,6 +177,31 @@ void TestRehabctlEenm::textOutput()
     QVERIFY(r.out.contains("Kp = 3.5"));
     QVERIFY(r.out.contains("Settling time"));
     QVERIFY(r.out.contains("T0CON code 08"));
+}
+
+void TestRehabctlEenm::robustnessAndFatigue()
+{
+    const QStringList args{"eenm", "robustness", "--preset", "p2", "--samples", "30", "--seed", "5", "--beta-range", "25:35", "--json"};
+    const Run a = rehabctl(args);
+    QCOMPARE(a.code, 0);
+    QCOMPARE(a.out, rehabctl(args).out); // same seed, same family
+    const QJsonObject o = json(a.out);
+    QCOMPARE(o.value("plants").toInt(), 30);
+    QVERIFY(o.value("settlingTime").toObject().contains("p95"));
+    QVERIFY(o.value("worst").toObject().value("patient").toObject().value("beta").toDouble() >= 25.0);
+    const Run grid = rehabctl({"eenm", "robustness", "--grid", "2", "--xi-range", "10%", "--json"});
+    QCOMPARE(grid.code, 0);
+    QCOMPARE(json(grid.out).value("plants").toInt(), 8);
+    QCOMPARE(rehabctl({"eenm", "robustness", "--beta-range", "-1:3"}).code, 2);
+    QCOMPARE(rehabctl({"eenm", "robustness", "--grid", "3", "--samples", "3"}).code, 2);
+
+    // The firmware ignores the clinician's limit: the integrator winds up until the D/A wraps around.
+    const Run fw = rehabctl({"eenm", "fatigue", "--firmware", "--output-limit", "0.04", "--json"});
+    QCOMPARE(fw.code, 1);
+    QCOMPARE(json(fw.out).value("holdsForce").toBool(), false);
+    const Run aw = rehabctl({"eenm", "fatigue", "--output-limit", "0.06", "--anti-windup", "conditional", "--final-fraction", "0.7", "--json"});
+    QCOMPARE(aw.code, 0);
+    QVERIFY(json(aw.out).value("holdsForce").toBool());
 }
 
 QTEST_GUILESS_MAIN(TestRehabctlEenm)

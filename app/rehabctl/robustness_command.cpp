@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `rehabctl eenm robustness|fatigue`: one design over a family of patients, and a tiring muscle.
+#include "cli_common.h"
+#include "commands.h"
+#include "study_options.h"
+
+#include "core/eenm/robustness.h"
+#include "core/io/csv.h"
+#include "core/io/study_json.h"
+
+#include <QJsonArray>
+
+namespace rehab::cli {
+
+using namespace rehab::eenm;
+
+namespace {
+/// "LO:HI" absolute, or "P%" around the nominal value.
+ParameterRange rangeOption(const QCommandLineParser &p, const QString &name, double nominal, double defaultPct)
+{
+    if (!p.isSet(name))
+        return {nominal * (1 - defaultPct / 100), nominal * (1 + defaultPct / 100)};
+    const QString v = p.value(name).trimmed();
+    if (v.endsWith(QLatin1Char('%'))) {
+        bool ok = false;
+        const double pct = v.chopped(1).toDouble(&ok);
+        if (!ok || !(pct >= 0.0) || pct >= 100.0)
+            throw UsageError(QStringLiteral("--%1: \"%2\" must be a percentage from 0 to below 100, e.g. 20%").arg(name, v));
+        return {nominal * (1 - pct / 100), nominal * (1 + pct / 100)};
+    }
+    const auto r = optionalRange(p, name);
+    if (r->first <= 0.0)
+        throw UsageError(QStringLiteral("--%1: the range must stay above 0 (got %2)").arg(name, v));
+    return {r->first, r->second};
+}
+
+QJsonObject distributionToJson(const Distribution &d)
+{
+    return {{QStringLiteral("min"), io::jsonNumber(d.min)},   {QStringLiteral("p5"), io::jsonNumber(d.p5)},
+            {QStringLiteral("median"), io::jsonNumber(d.median)}, {QStringLiteral("mean"), io::jsonNumber(d.mean)},
+            {QStringLiteral("p95"), io::jsonNumber(d.p95)},   {QStringLiteral("max"), io::jsonNumber(d.max)},
+            {QStringLiteral("count"), static_cast<qint64>(d.count)}};
+}
+
+QJsonArray verdictToJson(const std::vector<Diagnostic> &v)
+{
+    QJsonArray a;
+    for (const Diagnostic &d : v)
+        a.append(QJsonObject{{QStringLiteral("code"), d.code}, {QStringLiteral("message"), d.message}});
+    return a;
+}
+} // namespace
+
+int runRobustnessCommand(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral("Evaluate one design over a family of patients."));
+    addDesignOptions(p);
+    addSimulationOptions(p);
+    p.addOptions({
+        {QStringLiteral("beta-range"), QStringLiteral("beta range: LO:HI or P% around the patient (default 20%)."), QStringLiteral("range")},
+        {QStringLiteral("xi-range"), QStringLiteral("xi range: LO:HI or P% (default 20%)."), QStringLiteral("range")},
+        {QStringLiteral("wn-range"), QStringLiteral("wn range: LO:HI or P% (default 20%)."), QStringLiteral("range")},
+        {QStringLiteral("samples"), QStringLiteral("Monte Carlo plants (default 200)."), QStringLiteral("N")},
+        {QStringLiteral("grid"), QStringLiteral("Grid of N points per parameter instead of Monte Carlo."), QStringLiteral("N")},
+        {QStringLiteral("seed"), QStringLiteral("Monte Carlo seed (default 1)."), QStringLiteral("seed")},
+    });
+    parseOrThrow(p, args);
+    RobustnessSpec spec;
+    spec.nominal = studySpecFromOptions(p, true);
+    const Patient &n = spec.nominal.patient;
+    spec.beta = rangeOption(p, QStringLiteral("beta-range"), n.beta, 20);
+    spec.xi = rangeOption(p, QStringLiteral("xi-range"), n.xi, 20);
+    spec.wn = rangeOption(p, QStringLiteral("wn-range"), n.wnRadS, 20);
+    if (p.isSet(QStringLiteral("grid")) && p.isSet(QStringLiteral("samples")))
+        throw UsageError(QStringLiteral("--grid and --samples exclude each other"));
+    if (const auto g = optionalInt(p, QStringLiteral("grid"), 1, 46)) {
+        spec.sampling = FamilySampling::Grid;
+        spec.gridPoints = *g;
+    }
+    spec.samples = optionalInt(p, QStringLiteral("samples"), 1, 100000).value_or(200);
+    spec.seed = static_cast<std::uint64_t>(optionalInt(p, QStringLiteral("seed"), 0, 2147483647).value_or(1));
+    runStudyOrThrow(spec.nominal); // the nominal design must be valid first
+    const RobustnessResult r = runRobustness(spec);
+    if (!r.ok())
+        throw UsageError(r.error);
+
+    if (p.isSet(QStringLiteral("csv"))) {
+        std::vector<double> beta, xi, wn, settling, overshoot, sse, peakU, meets;
+        for (const FamilyMember &m : r.members) {
+            beta.push_back(m.patient.beta);
+            xi.push_back(m.patient.xi);
+            wn.push_back(m.patient.wnRadS);
+            settling.push_back(m.outcome.metrics.settlingTimeS);
+            overshoot.push_back(m.outcome.metrics.overshootPct);
+            sse.push_back(m.outcome.metrics.steadyStateError);
+            peakU.push_back(m.outcome.u.max);
+            meets.push_back(m.meetsSpec ? 1.0 : 0.0);
+        }
+        if (auto e = io::writeCsvFile(p.value(QStringLiteral("csv")),
+                                      {"beta", "xi", "wn", "settlingTime", "overshootPct", "steadyStateError", "peakU", "meetsSpec"},
+                                      {&beta, &xi, &wn, &settling, &overshoot, &sse, &peakU, &meets}))
+            throw UsageError(QStringLiteral("--csv: %1").arg(*e));
+    }
+    QJsonObject o{{QStringLiteral("plants"), static_cast<qint64>(r.members.size())},
+                  {QStringLiteral("shareMeetingSpec"), r.shareMeetingSpec},
+                  {QStringLiteral("unstable"), static_cast<qint64>(r.unstable)},
+                  {QStringLiteral("dacWrapPlants"), static_cast<qint64>(r.dacWrapPlants)},
+                  {QStringLiteral("settlingTime"), distributionToJson(r.settlingTimeS)},
+                  {QStringLiteral("overshootPct"), distributionToJson(r.overshootPct)},
+                  {QStringLiteral("steadyStateError"), distributionToJson(r.steadyStateError)},
+                  {QStringLiteral("peakOutput"), distributionToJson(r.peakOutputV)},
+                  {QStringLiteral("gains"), QJsonObject{{QStringLiteral("Kp"), r.gains.kp}, {QStringLiteral("Ki"), r.gains.ki}, {QStringLiteral("Kd"), r.gains.kd}}},
+                  {QStringLiteral("verdict"), verdictToJson(r.verdict)}};
+    if (r.worst) {
+        const FamilyMember &w = r.members[*r.worst];
+        o.insert(QStringLiteral("worst"), QJsonObject{{QStringLiteral("patient"), io::patientToJsonObject(w.patient)},
+                                                      {QStringLiteral("settlingTime"), io::jsonNumber(w.outcome.metrics.settlingTimeS)},
+                                                      {QStringLiteral("overshootPct"), io::jsonNumber(w.outcome.metrics.overshootPct)},
+                                                      {QStringLiteral("dacWrapSamples"), static_cast<qint64>(w.outcome.dacWrapSamples)}});
+    }
+    if (p.isSet(QStringLiteral("json"))) {
+        printJson(o);
+    } else {
+        printLine(QStringLiteral("%1 plants, %2 % meet the specification; settling time median %3 s, worst %4 s")
+                      .arg(r.members.size())
+                      .arg(r.shareMeetingSpec * 100.0, 0, 'f', 1)
+                      .arg(r.settlingTimeS.median, 0, 'g', 4)
+                      .arg(r.settlingTimeS.max, 0, 'g', 4));
+        for (const Diagnostic &d : r.verdict)
+            printLine(d.message);
+    }
+    return ExitOk;
+}
+
+int runFatigueCommand(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral("Hold a force while the muscle tires."));
+    addDesignOptions(p);
+    addSimulationOptions(p);
+    p.addOptions({
+        {QStringLiteral("profile"), QStringLiteral("Fatigue profile: linear or exponential (default)."), QStringLiteral("profile")},
+        {QStringLiteral("final-fraction"), QStringLiteral("beta falls to this fraction (default 0.6)."), QStringLiteral("fraction")},
+        {QStringLiteral("fatigue-time"), QStringLiteral("Linear: time to reach it; exponential: time constant [s] (default 60)."), QStringLiteral("seconds")},
+        {QStringLiteral("steps"), QStringLiteral("Setpoint steps \"t:value,t:value\"."), QStringLiteral("list")},
+    });
+    parseOrThrow(p, args);
+    FatigueSpec f;
+    f.nominal = studySpecFromOptions(p, true);
+    f.durationS = p.isSet(QStringLiteral("duration")) ? f.nominal.simulation.durationS : 120.0;
+    if (const auto prof = optionalChoice(p, QStringLiteral("profile"), {QStringLiteral("linear"), QStringLiteral("exponential")}))
+        f.profile = *prof == QLatin1String("linear") ? FatigueProfile::Linear : FatigueProfile::Exponential;
+    f.finalFraction = doubleOption(p, QStringLiteral("final-fraction"), 0.6);
+    f.overTimeS = doubleOption(p, QStringLiteral("fatigue-time"), 60.0);
+    if (p.isSet(QStringLiteral("steps"))) {
+        for (const QString &item : p.value(QStringLiteral("steps")).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+            const QStringList tv = item.split(QLatin1Char(':'));
+            bool ok1 = false, ok2 = false;
+            const double t = tv.size() == 2 ? tv[0].toDouble(&ok1) : 0.0;
+            const double v = tv.size() == 2 ? tv[1].toDouble(&ok2) : 0.0;
+            if (!ok1 || !ok2 || t < 0.0 || !std::isfinite(v))
+                throw UsageError(QStringLiteral("--steps: \"%1\" must be time:value, e.g. 30:0.8").arg(item));
+            f.setpointSteps.emplace_back(t, v);
+        }
+    }
+    runStudyOrThrow(f.nominal);
+    const FatigueResult r = runFatigue(f);
+    if (!r.ok())
+        throw UsageError(r.error);
+    if (p.isSet(QStringLiteral("csv"))) {
+        const auto &t = r.loop.trace;
+        if (auto e = io::writeCsvFile(p.value(QStringLiteral("csv")), {"t", "r", "y", "u", "e", "betaFraction"},
+                                      {&t.t, &t.r, &t.y, &t.u, &t.e, &r.betaFraction}))
+            throw UsageError(QStringLiteral("--csv: %1").arg(*e));
+    }
+    QJsonObject o{{QStringLiteral("holdsForce"), r.holdsForce},
+                  {QStringLiteral("worstTrackingError"), r.worstTrackingError},
+                  {QStringLiteral("worstTrackingTime"), r.worstTrackingTimeS},
+                  {QStringLiteral("firstLimitTime"), r.firstLimitS ? QJsonValue(*r.firstLimitS) : QJsonValue(QJsonValue::Null)},
+                  {QStringLiteral("finalOutput"), r.loop.trace.u.empty() ? QJsonValue() : QJsonValue(r.loop.trace.u.back())},
+                  {QStringLiteral("verdict"), verdictToJson(r.verdict)}};
+    if (p.isSet(QStringLiteral("json"))) {
+        printJson(o);
+    } else {
+        for (const Diagnostic &d : r.verdict)
+            printLine(d.message);
+    }
+    return r.holdsForce ? ExitOk : ExitFailure;
+}
+
+} // namespace rehab::cli
