@@ -134,6 +134,19 @@ def plant_ss(beta, xi, wn, ts):
     return ad, bd, cd
 
 
+def zplane_gains_exact(b1, b0, a1, a0, ts, te):
+    """The same formulas in 50-digit decimals from the 50-digit ZOH: Ki = (K - Kp - Kd/Ts)/Ts cancels
+    about (1 - p)^2 of K, so double arithmetic would lose up to 1e-8 at Ts = 1e-4."""
+    ts, te = _dec(ts), _dec(te)
+    w = Decimal("4.6") / te
+    r = (-w * ts).exp()
+    k = -r * (r - 1) / (b1 * r + b0)
+    kd = k * a0 * ts
+    kp = -k * a1 - 2 * kd / ts
+    ki = (k - kp - kd / ts) / ts
+    return float(kp), float(ki), float(kd)
+
+
 def closed_loop_ss(plant, ts, gains, derivative):
     """State x = [plant x1, plant x2, I(k-1), e(k-1) or y(k-1)], input r, outputs [y, u]."""
     kp, ki, kd = gains
@@ -261,6 +274,7 @@ def fmt(x):
 def main():
     c2d_rows = []
     worst_c2d = [0.0]
+    worst_gain_double = [0.0]
     worst_vs_exact = {}
     loops = []  # (loop id, plant tuple, ts, gains label, te or '', gains)
     for name, beta, xi, wn in PLANTS:
@@ -279,7 +293,10 @@ def main():
             c2d_rows.append((name, beta, xi, wn, ts, *exact, poles, (b1, b0, a1, a0)))
             tes = [3.0, 4.0] if name == "avg" else [4.0]
             for te in tes:
-                gains = zplane_gains(*exact, ts, te)
+                gains = zplane_gains_exact(*ex, ts, te)
+                approx = zplane_gains(*exact, ts, te)
+                for g_exact, g_double in zip(gains, approx):
+                    worst_gain_double[0] = max(worst_gain_double[0], abs(g_double - g_exact) / abs(g_exact))
                 loops.append((f"{name}-ts{ts:g}-zplane-te{te:g}", (name, beta, xi, wn), ts, "zplane", te, gains,
                               (b1, b0, a1, a0)))
     plant_by_name = {p[0]: p for p in PLANTS}
@@ -368,6 +385,8 @@ def main():
           f"{len(resp_rows)} stored samples")
     print(f"max |dlsim - lfilter on the closed-loop TF| / max|.| (for comparison only): {worst_ss_vs_tf:.3g}")
     print(f"max relative difference of the SciPy c2d coefficients from the 50-digit ZOH: {worst_c2d[0]:.3g}")
+    print(f"max relative difference of the z-plane gains evaluated in double from the 50-digit ones: "
+          f"{worst_gain_double[0]:.3g}")
     for ts in sorted(worst_vs_exact):
         print(f"Ts = {ts:g}: max |dlsim - 50-digit recursion| / max|.| (y and u): {worst_vs_exact[ts]:.3g}")
     print(f"max scaled residual of the closed-loop poles in the characteristic polynomial: {worst_pole_check:.3g}")
