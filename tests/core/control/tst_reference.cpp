@@ -178,7 +178,7 @@ private:
     // The worst differences found, printed at the end for the record.
     double worstTf_ = 0.0, worstSs_ = 0.0, worstPole_ = 0.0, worstGain_ = 0.0, worstDesignPole_ = 0.0;
     double worstLoopPole_ = 0.0, worstY_ = 0.0, worstU_ = 0.0;
-    double worstLimitedPole_ = 0.0, worstLimitedRatio_ = 0.0, worstLimitedGain_ = 0.0;
+    double worstLimitedPole_ = 0.0, worstLimitedDoublePole_ = 0.0, worstLimitedRatio_ = 0.0, worstLimitedGain_ = 0.0;
     int conditionLimitedPoles_ = 0, conditionLimitedGains_ = 0;
 };
 
@@ -213,10 +213,10 @@ void TestReference::cleanupTestCase()
 {
     qInfo("worst relative differences from the references: c2d TF %.3g, c2d SS %.3g, discrete poles %.3g, "
           "z-plane gains %.3g (and %.3g for the %d gains limited by their condition), z-plane closed-loop poles %.3g, "
-          "closed-loop poles by the TF route %.3g (and %.3g, at most %.2g of the allowed, for the %d poles limited "
-          "by their condition), step y %.3g, step u %.3g",
+          "closed-loop poles by the TF route %.3g (and %.3g for simple, %.3g for double poles, at most %.2g of the "
+          "allowed, for the %d poles limited by their condition), step y %.3g, step u %.3g",
           worstTf_, worstSs_, worstPole_, worstGain_, worstLimitedGain_, conditionLimitedGains_, worstDesignPole_,
-          worstLoopPole_, worstLimitedPole_, worstLimitedRatio_, conditionLimitedPoles_, worstY_, worstU_);
+          worstLoopPole_, worstLimitedPole_, worstLimitedDoublePole_, worstLimitedRatio_, conditionLimitedPoles_, worstY_, worstU_);
 }
 
 void TestReference::c2dRows()
@@ -316,7 +316,8 @@ void TestReference::comparePoles(const std::vector<std::complex<double>> &got,
                 tol = limit;
                 limited = true;
                 ++conditionLimitedPoles_;
-                worstLimitedPole_ = std::max(worstLimitedPole_, error);
+                double &worstLimited = isDoublePole(want, j) ? worstLimitedDoublePole_ : worstLimitedPole_;
+                worstLimited = std::max(worstLimited, error);
                 worstLimitedRatio_ = std::max(worstLimitedRatio_, error / tol);
             }
         }
