@@ -7,6 +7,9 @@
 
 #include <QCoreApplication>
 #include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 
 #include <chrono>
@@ -85,17 +88,17 @@ int main(int argc, char **argv)
                 "(%.1f M steps/s), speed-up %.2f\n",
                 oneThread, steps / oneThread / 1e6, allThreads, steps / allThreads / 1e6, oneThread / allThreads);
 
-    // SciPy's dlsim on the same ideal closed loop, timed now, on this machine.
-    const QString script = QStringLiteral(REHAB_SOURCE_DIR "/tests/bench/scipy_dlsim_baseline.py");
+    // SciPy's dlsim on the same ideal closed loop (tests/bench/make_scipy_baseline.py), timed now, on this machine.
+    const QString script = QStringLiteral(REHAB_SOURCE_DIR "/tests/bench/make_scipy_baseline.py");
     if (QFile::exists(script) && QFile::exists(QStringLiteral("/usr/bin/python3"))) {
         QProcess py;
-        py.start(QStringLiteral("/usr/bin/python3"), {script});
+        py.start(QStringLiteral("/usr/bin/python3"), {script, QStringLiteral("--json"), QStringLiteral("--settling"), QStringLiteral("3")});
         py.waitForFinished(300000);
-        bool ok = false;
-        const double scipyRate = QString::fromLatin1(py.readAllStandardOutput()).trimmed().section(QLatin1Char(' '), -1).toDouble(&ok);
-        if (ok && scipyRate > 0)
-            std::printf("scipy.signal.dlsim, same ideal loop: %.2f M steps/s -> ideal loop is %.1fx, firmware loop "
-                        "%.1fx SciPy\n",
+        const QJsonArray runs = QJsonDocument::fromJson(py.readAllStandardOutput()).object().value(QStringLiteral("runs")).toArray();
+        const double scipyRate = runs.isEmpty() ? 0.0 : runs.last().toObject().value(QStringLiteral("stepsPerSecond")).toDouble();
+        if (scipyRate > 0)
+            std::printf("scipy.signal.dlsim, same ideal loop (100 s): %.2f M steps/s -> ideal loop %.0fx, firmware loop "
+                        "%.0fx SciPy\n",
                         scipyRate / 1e6, idealRate / scipyRate, firmwareRate / scipyRate);
         else
             std::printf("scipy baseline failed: %s\n", py.readAllStandardError().constData());
