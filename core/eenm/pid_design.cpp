@@ -3,6 +3,7 @@
 #include "core/eenm/pid_design.h"
 
 #include "core/control/discretize.h"
+#include "core/control/state_space.h"
 
 #include <QCoreApplication>
 
@@ -38,10 +39,22 @@ void checkSigns(PidDesign &d)
     }
 }
 
+/// Eigenvalues of the closed-loop state matrix: better conditioned than the roots of 1 + Gc Gp at small Ts.
 std::vector<std::complex<double>> digitalLoopPoles(const PidDesign &d)
 {
-    const TransferFunction open = d.controller.series(d.plantDiscrete);
-    return open.unityFeedback().den.roots();
+    const auto plant = control::realize(d.plantDiscrete);
+    const auto pid = control::realize(d.controller);
+    if (!plant || !pid)
+        return d.controller.series(d.plantDiscrete).unityFeedback().den.roots();
+    const int n = plant->order(), m = pid->order();
+    Eigen::MatrixXd a(n + m, n + m);
+    // x+ = A x + B (Cc xc - Dc C x), xc+ = Ac xc - Bc C x  (e = -y for the poles)
+    a.topLeftCorner(n, n) = plant->a - pid->d * plant->b * plant->c;
+    a.topRightCorner(n, m) = plant->b * pid->c;
+    a.bottomLeftCorner(m, n) = -pid->b * plant->c;
+    a.bottomRightCorner(m, m) = pid->a;
+    Eigen::EigenSolver<Eigen::MatrixXd> solver(a, false);
+    return {solver.eigenvalues().begin(), solver.eigenvalues().end()};
 }
 
 DesignResult designZPlane(const Patient &patient, const DesignSpec &spec)

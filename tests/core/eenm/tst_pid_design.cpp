@@ -133,6 +133,20 @@ void TestPidDesign::analogMatchesCharacteristicPolynomial()
     QCOMPARE_LT(std::abs(want.coefficient(2) - (a1 + b * g.kd)), 1e-9 * want.coefficient(2));
     QCOMPARE_LT(std::abs(want.coefficient(1) - (a0 + b * g.kp)), 1e-9 * want.coefficient(1));
     QCOMPARE_LT(std::abs(want.coefficient(0) - b * g.ki), 1e-9 * want.coefficient(0));
+    // The digital loop's poles (state-matrix eigenvalues) are the roots of 1 + Gc(z) Gp(z), and near
+    // exp(s Ts) of the analog poles that were placed.
+    const auto &poles = r.design->closedLoopPoles;
+    QCOMPARE(poles.size(), std::size_t{4});
+    const auto charPoly = r.design->controller.series(r.design->plantDiscrete).unityFeedback().den;
+    for (const auto &z : poles)
+        QCOMPARE_LT(std::abs(charPoly.evaluate(z)) / std::abs(charPoly.leading()), 1e-9);
+    const auto placed = want.roots();
+    for (const auto &s : placed) {
+        double best = 1e9;
+        for (const auto &z : poles)
+            best = std::min(best, std::abs(z - std::exp(s * spec.samplingTimeS)));
+        QCOMPARE_LT(best, 0.02);
+    }
 }
 
 void TestPidDesign::analogNegativeGainsAreFlagged()
