@@ -134,7 +134,7 @@ void TestPidDesign::analogMatchesCharacteristicPolynomial()
     QCOMPARE_LT(std::abs(want.coefficient(1) - (a0 + b * g.kp)), 1e-9 * want.coefficient(1));
     QCOMPARE_LT(std::abs(want.coefficient(0) - b * g.ki), 1e-9 * want.coefficient(0));
     // The digital loop's poles (state-matrix eigenvalues) are the roots of 1 + Gc(z) Gp(z), and near
-    // exp(s Ts) of the analog poles that were placed.
+    // exp(s Ts) of the analog poles that were placed (the fourth is the PID's pole at the origin, moved).
     const auto &poles = r.design->closedLoopPoles;
     QCOMPARE(poles.size(), std::size_t{4});
     const auto charPoly = r.design->controller.series(r.design->plantDiscrete).unityFeedback().den;
@@ -145,7 +145,7 @@ void TestPidDesign::analogMatchesCharacteristicPolynomial()
         double best = 1e9;
         for (const auto &z : poles)
             best = std::min(best, std::abs(z - std::exp(s * spec.samplingTimeS)));
-        QCOMPARE_LT(best, 0.02);
+        QCOMPARE_LT(best, 0.25 * std::abs(s) * spec.samplingTimeS); // the digital PID is an O(s Ts) approximation
     }
 }
 
