@@ -6,5 +6,6 @@ add_executable(rehabctl
   study_options.cpp
   eenm_command.cpp
   robustness_command.cpp
+  identify_command.cpp
 )
 target_link_libraries(rehabctl PRIVATE rehab_core rehab_build_flags)

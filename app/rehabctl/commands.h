@@ -9,5 +9,6 @@ namespace rehab::cli {
 int runEenmCommand(const QStringList &args);
 int runRobustnessCommand(const QStringList &args); ///< eenm robustness
 int runFatigueCommand(const QStringList &args);    ///< eenm fatigue
+int runIdentifyCommand(const QStringList &args);   ///< eenm identify
 
 } // namespace rehab::cli

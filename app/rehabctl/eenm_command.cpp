@@ -156,7 +156,9 @@ int runEenmCommand(const QStringList &args)
         return runRobustnessCommand(rest);
     if (sub == QLatin1String("fatigue"))
         return runFatigueCommand(rest);
-    throw UsageError(QStringLiteral("eenm: unknown command \"%1\"; use design, simulate, robustness or fatigue").arg(sub));
+    if (sub == QLatin1String("identify"))
+        return runIdentifyCommand(rest);
+    throw UsageError(QStringLiteral("eenm: unknown command \"%1\"; use design, simulate, robustness, fatigue or identify").arg(sub));
 }
 
 } // namespace rehab::cli

@@ -8,4 +8,5 @@ target_sources(rehab_core PRIVATE
   firmware_format.cpp
   eenm_study.cpp
   robustness.cpp
+  identification.cpp
 )

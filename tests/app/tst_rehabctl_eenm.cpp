@@ -18,6 +18,7 @@ private slots:
     void badInput();
     void textOutput();
     void robustnessAndFatigue();
+    void identify();
 
 private:
     struct Run {
@@ -202,6 +203,38 @@ void TestRehabctlEenm::robustnessAndFatigue()
     const Run aw = rehabctl({"eenm", "fatigue", "--output-limit", "0.06", "--anti-windup", "conditional", "--final-fraction", "0.7", "--json"});
     QCOMPARE(aw.code, 0);
     QVERIFY(json(aw.out).value("holdsForce").toBool());
+}
+
+void TestRehabctlEenm::identify()
+{
+    // A recording made by the simulator itself: patient 3 stimulated by the ideal loop, sampled at 1 ms.
+    QTemporaryDir dir;
+    const QString trace = dir.filePath("trace.csv");
+    QCOMPARE(rehabctl({"eenm", "simulate", "--preset", "p3", "--duration", "3", "--csv", trace}).code, 0);
+    QFile in(trace);
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    QByteArray rec = "time,stimulus,force\n";
+    for (const QByteArray &line : in.readAll().split('\n').mid(1)) {
+        const QList<QByteArray> c = line.split(',');
+        if (c.size() == 5)
+            rec += c[0] + ',' + c[3] + ',' + c[2] + '\n'; // t, u (the stimulus), y (the force)
+    }
+    const QString recording = dir.filePath("recording.csv");
+    QFile out(recording);
+    QVERIFY(out.open(QIODevice::WriteOnly));
+    out.write(rec);
+    out.close();
+    const QString saved = dir.filePath("identified.json");
+    const Run r = rehabctl({"eenm", "identify", "--csv", recording, "--save-patient", saved, "--json"});
+    QCOMPARE(r.code, 0);
+    const QJsonObject o = json(r.out);
+    QCOMPARE_LT(std::abs(o.value("beta").toDouble() / 27.0 - 1), 1e-3);
+    QCOMPARE_LT(std::abs(o.value("xi").toDouble() / 0.63 - 1), 1e-3);
+    QCOMPARE_LT(std::abs(o.value("wn").toDouble() / 15.8 - 1), 1e-3);
+    QCOMPARE_LT(o.value("nrmse").toDouble(), 0.1);
+    QCOMPARE(rehabctl({"eenm", "design", "--patient", saved}).code, 0);
+    QCOMPARE(rehabctl({"eenm", "identify", "--csv", trace}).code, 2); // the u column is not a step: refused
+    QCOMPARE(rehabctl({"eenm", "identify"}).code, 2);
 }
 
 QTEST_GUILESS_MAIN(TestRehabctlEenm)
