@@ -215,8 +215,8 @@ StudyResult runStudyOrThrow(const StudySpec &spec)
     const PidDesign &d = *r.design.design;
     if (!d.gainsNonNegative && !spec.simulation.gainsOverride)
         throw UsageError(QStringLiteral("the %1 design gives a negative gain (Kp %2, Ki %3, Kd %4): the specification "
-                                        "cannot be met with this method (the muscle is faster than asked); ask for a shorter --settling, "
-                                        "allow --overshoot, or use --method zplane")
+                                        "cannot be met with this method (the muscle is faster than asked); ask for a shorter --settling "
+                                        "or use --method zplane")
                              .arg(designMethodKey(d.method))
                              .arg(d.gains.kp, 0, 'g', 5)
                              .arg(d.gains.ki, 0, 'g', 5)

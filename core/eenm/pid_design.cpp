@@ -32,7 +32,7 @@ void checkSigns(PidDesign &d)
         d.warnings.push_back({QStringLiteral("negative-gain"),
                               tr("A gain came out negative (Kp %1, Ki %2, Kd %3): this patient's muscle responds "
                                  "faster than the settling time asked for, and pole placement cannot slow it down "
-                                 "with positive gains. Ask for a shorter settling time, allow some overshoot, or use "
+                                 "with positive gains. Ask for a shorter settling time or use "
                                  "the z-plane method.")
                                   .arg(g.kp, 0, 'g', 5)
                                   .arg(g.ki, 0, 'g', 5)
