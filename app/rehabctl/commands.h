@@ -7,5 +7,7 @@
 namespace rehab::cli {
 
 int runEenmCommand(const QStringList &args);
+int runDeviceCommand(const QStringList &args);
+int runDevsimCommand(const QStringList &args);
 
 } // namespace rehab::cli

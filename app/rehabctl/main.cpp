@@ -16,6 +16,8 @@ struct CommandGroup {
 
 constexpr CommandGroup Groups[] = {
     {"eenm", "design | simulate: the stimulator's PID", rehab::cli::runEenmCommand},
+    {"device", "push | read: configure the PIC18F4520 stimulator, verified", rehab::cli::runDeviceCommand},
+    {"devsim", "pic18f4520: the virtual stimulator on a pseudo-terminal", rehab::cli::runDevsimCommand},
 };
 
 void printUsage()

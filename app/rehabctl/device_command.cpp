@@ -1,0 +1,292 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `rehabctl device push|read`: configure the PIC18F4520 stimulator over a serial port, verified, and read it back.
+#include "cli_common.h"
+#include "commands.h"
+#include "study_options.h"
+
+#include "core/device/audit_log.h"
+#include "core/device/pic18_session.h"
+#include "core/eenm/pic_timer.h"
+
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QJsonArray>
+#include <QJsonObject>
+
+#include <cstdio>
+
+namespace rehab::cli {
+
+using namespace rehab::device;
+
+namespace {
+QCommandLineOption opt(const char *name, const char *help, const char *valueName = nullptr)
+{
+    QCommandLineOption o{QString::fromLatin1(name), QString::fromLatin1(help)};
+    if (valueName)
+        o.setValueName(QLatin1String(valueName));
+    return o;
+}
+
+QJsonObject configJson(const Pic18Config &c)
+{
+    QJsonObject o;
+    for (Pic18Field f : Pic18Fields)
+        o.insert(fieldName(f), printableValue(c[f]));
+    return o;
+}
+
+QJsonObject readoutJson(const Pic18Readout &r)
+{
+    QJsonObject fields;
+    const Pic18Config eff = r.effective();
+    for (Pic18Field f : Pic18Fields) {
+        const ReadoutField &rf = r[f];
+        QJsonObject o{{QStringLiteral("stored"), rf.stored}, {QStringLiteral("effective"), printableValue(eff[f])}};
+        if (rf.stored) {
+            o.insert(QStringLiteral("value"), printableValue(rf.value));
+            o.insert(QStringLiteral("label"), rf.label);
+        }
+        fields.insert(fieldName(f), o);
+    }
+    return fields;
+}
+
+SerialSettings portSettings(const QCommandLineParser &p)
+{
+    if (!p.isSet(QStringLiteral("port")) || p.value(QStringLiteral("port")).isEmpty())
+        throw UsageError(QStringLiteral("--port is required: the serial port of the board (e.g. /dev/ttyUSB0) or the link of "
+                                        "`rehabctl devsim pic18f4520`"));
+    SerialSettings s;
+    s.portName = p.value(QStringLiteral("port"));
+    return s;
+}
+
+double timeScaleOption(const QCommandLineParser &p)
+{
+    const double scale = doubleOption(p, QStringLiteral("time-scale"), 1.0);
+    if (!(scale > 0.0 && scale <= 100.0))
+        throw UsageError(QStringLiteral("--time-scale must be above 0 and at most 100 (1 for a real board)"));
+    return scale;
+}
+
+int waitMsOption(const QCommandLineParser &p)
+{
+    const double s = doubleOption(p, QStringLiteral("wait"), Pic18Timeouts::PromptWaitMs / 1000.0);
+    if (!(s > 0.0 && s <= 3600.0))
+        throw UsageError(QStringLiteral("--wait must be above 0 and at most 3600 s"));
+    return int(s * 1000.0);
+}
+
+/// The configuration from explicit --kp --ki --kd (with --ts, --y, --increments, --t0con) or from the design.
+Pic18Config configFromOptions(const QCommandLineParser &p, QString &patient)
+{
+    const bool explicitGains = p.isSet(QStringLiteral("kp")) || p.isSet(QStringLiteral("ki")) || p.isSet(QStringLiteral("kd"));
+    Pic18Values v;
+    const eenm::StudySpec spec = studySpecFromOptions(p, false);
+    v.tsS = spec.design.samplingTimeS;
+    v.setpoint = doubleOption(p, QStringLiteral("y"), 1.0);
+    if (explicitGains) {
+        if (!(p.isSet(QStringLiteral("kp")) && p.isSet(QStringLiteral("ki")) && p.isSet(QStringLiteral("kd"))))
+            throw UsageError(QStringLiteral("--kp, --ki and --kd go together; give all three, or none to use the design"));
+        v.kp = *optionalDouble(p, QStringLiteral("kp"));
+        v.ki = *optionalDouble(p, QStringLiteral("ki"));
+        v.kd = *optionalDouble(p, QStringLiteral("kd"));
+        patient = p.isSet(QStringLiteral("preset")) || p.isSet(QStringLiteral("patient")) || p.isSet(QStringLiteral("beta"))
+                      ? (spec.patient.id.isEmpty() ? spec.patient.name : spec.patient.id)
+                      : QString();
+    } else {
+        const eenm::StudyResult r = runStudyOrThrow(spec);
+        const control::PidGains &g = r.design.design->gains;
+        v.kp = g.kp;
+        v.ki = g.ki;
+        v.kd = g.kd;
+        patient = spec.patient.id.isEmpty() ? spec.patient.name : spec.patient.id;
+    }
+    const bool explicitTimer = p.isSet(QStringLiteral("increments")) || p.isSet(QStringLiteral("t0con"));
+    if (explicitTimer) {
+        if (!(p.isSet(QStringLiteral("increments")) && p.isSet(QStringLiteral("t0con"))))
+            throw UsageError(QStringLiteral("--increments and --t0con go together; give both, or none to compute them from "
+                                            "--ts and --clock-mhz"));
+        bool ok = false;
+        v.increments = p.value(QStringLiteral("increments")).toLong(&ok);
+        if (!ok)
+            throw UsageError(QStringLiteral("--increments: \"%1\" is not a whole number").arg(p.value(QStringLiteral("increments"))));
+        v.t0conCode = p.value(QStringLiteral("t0con"));
+    } else {
+        const eenm::PicTimerResult t = eenm::picTimer0(v.tsS, spec.clockMHz);
+        if (!t.config)
+            throw UsageError(t.error);
+        if (!t.config->matchesRequest && !t.config->warning.isEmpty())
+            std::fprintf(stderr, "rehabctl: warning: %s\n", qPrintable(t.config->warning));
+        v.increments = t.config->increments;
+        v.t0conCode = t.config->t0conCode;
+    }
+    const Pic18ConfigResult c = makePic18Config(v);
+    if (!c.config)
+        throw UsageError(c.error);
+    return *c.config;
+}
+
+int runPush(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral("Push a PID configuration to the PIC18F4520 stimulator and verify it."));
+    addDesignOptions(p);
+    p.addOptions({
+        opt("port", "Serial port of the board, or the link of a virtual board.", "path"),
+        opt("kp", "Kp to send instead of the design's.", "K"),
+        opt("ki", "Ki to send instead of the design's.", "K"),
+        opt("kd", "Kd to send instead of the design's.", "K"),
+        opt("y", "Setpoint Y to send (default 1).", "value"),
+        opt("increments", "Timer 0 increments N to send instead of the ones computed from --ts and --clock-mhz.", "N"),
+        opt("t0con", "T0CON code to send (08 without prescaler, 00 .. 07 for 2 .. 256).", "code"),
+        opt("wait", "How long to wait for the board's prompt [s] (default 60).", "seconds"),
+        opt("no-send-c", "Never send `C` when the prompt was missed; only answer the prompt."),
+        opt("time-scale", "Scale every timeout (for a virtual board faster than real time).", "factor"),
+        opt("audit-log", "Audit log file (default: device-audit.jsonl in the user's data folder).", "file"),
+        opt("dry-run", "Show what would be sent, and send nothing."),
+    });
+    parseOrThrow(p, args);
+    QString patient;
+    const Pic18Config config = configFromOptions(p, patient);
+    const bool json = p.isSet(QStringLiteral("json"));
+    if (p.isSet(QStringLiteral("dry-run"))) {
+        if (json)
+            printJson(QJsonObject{{QStringLiteral("sent"), configJson(config)}, {QStringLiteral("dryRun"), true}});
+        else
+            printLine(QStringLiteral("Would send: %1 (%2 characters)").arg(describeConfig(config)).arg(Pic18TotalChars));
+        return ExitOk;
+    }
+    const SerialSettings settings = portSettings(p);
+    Pic18ProtocolOptions options = Pic18ProtocolOptions{}.scaled(timeScaleOption(p));
+    options.promptWaitMs = waitMsOption(p);
+    options.sendCWhenPromptMissed = !p.isSet(QStringLiteral("no-send-c"));
+    const QString auditPath = p.isSet(QStringLiteral("audit-log")) ? p.value(QStringLiteral("audit-log")) : defaultAuditLogPath();
+
+    if (!json) {
+        printLine(QStringLiteral("Sending %1 to %2").arg(describeConfig(config), settings.portName));
+        printLine(QStringLiteral("Set SW1 to config (RE0 = 0) and reset the board; waiting up to %1 s for its prompt.")
+                      .arg(options.promptWaitMs / 1000.0));
+    }
+    Pic18Session session;
+    QObject::connect(&session, &Pic18Session::progress, [&](int done, int total, const QString &) {
+        if (json)
+            return;
+        for (Pic18Field f : Pic18Fields)
+            if (done == fieldPushOffset(f) + fieldWidth(f))
+                std::fprintf(stderr, "  %s stored and echoed (%d/%d characters)\n", qPrintable(fieldName(f)), done, total);
+    });
+    Pic18PushResult result;
+    QEventLoop loop;
+    bool done = false;
+    QObject::connect(&session, &Pic18Session::pushFinished, [&](const Pic18PushResult &r) {
+        result = r;
+        done = true;
+        loop.quit();
+    });
+    QElapsedTimer clock;
+    clock.start();
+    session.startPush(settings, config, options);
+    if (!done)
+        loop.exec();
+    const qint64 elapsedMs = clock.elapsed();
+
+    AuditEntry entry = auditEntryForPush(settings.portName, patient, result);
+    entry.details.insert(QStringLiteral("elapsedMs"), double(elapsedMs));
+    const auto auditError = appendAuditEntry(entry, auditPath);
+
+    if (json) {
+        QJsonObject o{{QStringLiteral("port"), settings.portName},
+                      {QStringLiteral("patient"), patient},
+                      {QStringLiteral("sent"), configJson(config)},
+                      {QStringLiteral("result"), outcomeKey(result.outcome)},
+                      {QStringLiteral("verified"), result.verified()},
+                      {QStringLiteral("message"), result.message},
+                      {QStringLiteral("boardState"), result.boardState},
+                      {QStringLiteral("confirmedChars"), result.confirmedChars},
+                      {QStringLiteral("elapsedMs"), double(elapsedMs)},
+                      {QStringLiteral("auditLog"), auditPath},
+                      {QStringLiteral("timingMs"), QJsonObject{{QStringLiteral("cSent"), double(result.timing.cSentMs)},
+                                                               {QStringLiteral("firstChar"), double(result.timing.firstCharMs)},
+                                                               {QStringLiteral("lastEcho"), double(result.timing.lastEchoMs)},
+                                                               {QStringLiteral("finished"), double(result.timing.finishedMs)}}}};
+        if (!result.error.isEmpty())
+            o.insert(QStringLiteral("error"), result.error);
+        if (result.readout)
+            o.insert(QStringLiteral("readout"), readoutJson(*result.readout));
+        if (result.verification) {
+            QJsonArray diffs;
+            for (const FieldDifference &d : result.verification->differences)
+                diffs.append(fieldName(d.field));
+            o.insert(QStringLiteral("differingFields"), diffs);
+        }
+        if (auditError)
+            o.insert(QStringLiteral("auditError"), *auditError);
+        printJson(o);
+    } else {
+        printLine(result.message);
+        const auto &t = result.timing;
+        printLine(QStringLiteral("(%1 characters confirmed; %2 s in all%3)")
+                      .arg(result.confirmedChars)
+                      .arg(elapsedMs / 1000.0, 0, 'f', 2)
+                      .arg(t.firstCharMs >= 0 && t.lastEchoMs >= t.firstCharMs
+                               ? QStringLiteral(", first character to last echo %1 s").arg((t.lastEchoMs - t.firstCharMs) / 1000.0, 0, 'f', 2)
+                               : QString()));
+    }
+    if (auditError)
+        std::fprintf(stderr, "rehabctl: warning: %s\n", qPrintable(*auditError));
+    return result.verified() ? ExitOk : ExitFailure;
+}
+
+int runRead(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral("Wait for the PIC18F4520's boot readout and print its configuration."));
+    p.addOptions({
+        opt("port", "Serial port of the board, or the link of a virtual board.", "path"),
+        opt("wait", "How long to wait for the readout [s] (default 60).", "seconds"),
+        opt("json", "Print JSON instead of text."),
+    });
+    parseOrThrow(p, args);
+    const SerialSettings settings = portSettings(p);
+    const int waitMs = waitMsOption(p);
+    const bool json = p.isSet(QStringLiteral("json"));
+    if (!json)
+        printLine(QStringLiteral("Reset the board; waiting up to %1 s for its boot readout on %2.").arg(waitMs / 1000.0).arg(settings.portName));
+    const Pic18ReadResult r = Pic18Session::read(settings, waitMs);
+    if (json) {
+        QJsonObject o{{QStringLiteral("port"), settings.portName}, {QStringLiteral("ok"), r.ok()}};
+        if (r.readout) {
+            o.insert(QStringLiteral("fields"), readoutJson(*r.readout));
+            o.insert(QStringLiteral("allStored"), r.readout->allStored());
+        } else {
+            o.insert(QStringLiteral("error"), r.error);
+        }
+        printJson(o);
+    } else if (r.readout) {
+        const Pic18Config eff = r.readout->effective();
+        for (Pic18Field f : Pic18Fields) {
+            const ReadoutField &rf = (*r.readout)[f];
+            printLine(rf.stored ? QStringLiteral("%1 = %2").arg(fieldName(f), printableValue(rf.value))
+                                : QStringLiteral("%1 not stored: the firmware uses its default %2").arg(fieldName(f), printableValue(eff[f])));
+        }
+    } else {
+        printLine(r.error);
+    }
+    return r.ok() ? ExitOk : ExitFailure;
+}
+} // namespace
+
+int runDeviceCommand(const QStringList &args)
+{
+    const QString sub = args.size() > 1 ? args[1] : QString();
+    const QStringList rest = QStringList{QStringLiteral("rehabctl device ") + sub} + args.mid(2);
+    if (sub == QLatin1String("push"))
+        return runPush(rest);
+    if (sub == QLatin1String("read"))
+        return runRead(rest);
+    throw UsageError(QStringLiteral("device: unknown command \"%1\"; use push or read").arg(sub));
+}
+
+} // namespace rehab::cli

@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `rehabctl devsim pic18f4520`: the virtual stimulator on a pseudo-terminal, until interrupted.
+#include "cli_common.h"
+#include "commands.h"
+
+#include "core/device/virtual/pic18_device.h"
+#include "core/eenm/patient.h"
+
+#include <QCoreApplication>
+#include <QTimer>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <mutex>
+
+namespace rehab::cli {
+
+using namespace rehab::device;
+
+namespace {
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void onSignal(int)
+{
+    g_interrupted = true;
+}
+
+QCommandLineOption opt(const char *name, const char *help, const char *valueName = nullptr, const char *def = nullptr)
+{
+    QCommandLineOption o{QString::fromLatin1(name), QString::fromLatin1(help)};
+    if (valueName)
+        o.setValueName(QLatin1String(valueName));
+    if (def)
+        o.setDefaultValue(QLatin1String(def));
+    return o;
+}
+
+int runPic18(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral("Run a virtual PIC18F4520 stimulator (thesis appendix F) on a pseudo-terminal."));
+    p.addOptions({
+        opt("link", "Path of the link to the pseudo-terminal, to give as --port to the client.", "path"),
+        opt("eeprom", "File holding the board's EEPROM (256 bytes; created erased).", "file"),
+        opt("mode", "Switch SW1 at power-up: config or normal.", "config|normal", "normal"),
+        opt("fault", "Inject a fault at configuration character N (0 .. 61): drop:N, corrupt:N, stop:N, disconnect:N.", "kind:N"),
+        opt("time-scale", "1 for real time; 0.1 runs every delay and the baud rate 10 times faster.", "factor", "1"),
+        opt("power-up-delay-ms", "Delay before the firmware starts, so that a client can open the link first.", "ms", "1000"),
+        opt("boot-on-open", "Count the power-up delay from the moment a client opens the link."),
+        opt("once", "Exit after the boot readout (config mode: after the configuration and its readout)."),
+        opt("preset", "Patient preset for the plant in normal mode: avg, p1 .. p4.", "name", "avg"),
+        opt("beta", "Plant static gain beta [N.s].", "B"),
+        opt("xi", "Plant damping ratio xi.", "X"),
+        opt("wn", "Plant natural frequency wn [rad/s].", "W"),
+        opt("clock-mhz", "Board clock [MHz] (Timer 0 period).", "MHz", "40"),
+        opt("duration", "Response computed when the control loop starts [s].", "seconds", "10"),
+        opt("trace", "Write the response (t, r, y, u, e) to this CSV file.", "file"),
+    });
+    parseOrThrow(p, args);
+    Pic18DeviceParams params;
+    params.linkPath = p.value(QStringLiteral("link"));
+    params.eepromPath = p.value(QStringLiteral("eeprom"));
+    if (params.linkPath.isEmpty() || params.eepromPath.isEmpty())
+        throw UsageError(QStringLiteral("--link PATH and --eeprom FILE are required"));
+    const QString mode = *optionalChoice(p, QStringLiteral("mode"), {QStringLiteral("config"), QStringLiteral("normal")});
+    params.mode = mode == QLatin1String("config") ? Pic18DeviceParams::Mode::Config : Pic18DeviceParams::Mode::Normal;
+    if (p.isSet(QStringLiteral("fault"))) {
+        QString error;
+        const auto fault = parsePic18DeviceFault(p.value(QStringLiteral("fault")), &error);
+        if (!fault)
+            throw UsageError(QStringLiteral("--fault: %1").arg(error));
+        params.fault = *fault;
+    }
+    params.timeScale = doubleOption(p, QStringLiteral("time-scale"), 1.0);
+    params.powerUpDelayMs = *optionalInt(p, QStringLiteral("power-up-delay-ms"), 0, 600000);
+    params.powerUpWhenOpened = p.isSet(QStringLiteral("boot-on-open"));
+    const bool explicitPlant = p.isSet(QStringLiteral("beta")) || p.isSet(QStringLiteral("xi")) || p.isSet(QStringLiteral("wn"));
+    if (explicitPlant) {
+        if (!(p.isSet(QStringLiteral("beta")) && p.isSet(QStringLiteral("xi")) && p.isSet(QStringLiteral("wn"))))
+            throw UsageError(QStringLiteral("--beta, --xi and --wn go together; give all three"));
+        params.patient.id = QStringLiteral("custom");
+        params.patient.name = QStringLiteral("Custom patient");
+        params.patient.beta = *optionalDouble(p, QStringLiteral("beta"));
+        params.patient.xi = *optionalDouble(p, QStringLiteral("xi"));
+        params.patient.wnRadS = *optionalDouble(p, QStringLiteral("wn"));
+    } else {
+        const auto preset = eenm::presetPatient(p.value(QStringLiteral("preset")));
+        if (!preset)
+            throw UsageError(QStringLiteral("--preset: unknown preset \"%1\"; use avg, p1, p2, p3 or p4").arg(p.value(QStringLiteral("preset"))));
+        params.patient = *preset;
+    }
+    if (auto e = eenm::validatePatient(params.patient))
+        throw UsageError(*e);
+    params.clockMHz = doubleOption(p, QStringLiteral("clock-mhz"), 40.0);
+    params.simulateS = doubleOption(p, QStringLiteral("duration"), 10.0);
+    if (!(params.clockMHz > 0.0) || !(params.simulateS > 0.0))
+        throw UsageError(QStringLiteral("--clock-mhz and --duration must be above 0"));
+    params.tracePath = p.value(QStringLiteral("trace"));
+    static std::mutex outMutex;
+    params.log = [](const QString &s) {
+        std::lock_guard lock(outMutex);
+        std::fprintf(stdout, "[board] %s\n", qPrintable(s));
+        std::fflush(stdout);
+    };
+
+    Pic18VirtualDevice device;
+    if (auto e = device.start(params)) {
+        std::fprintf(stderr, "rehabctl: %s\n", qPrintable(*e));
+        return ExitFailure;
+    }
+    std::fprintf(stdout, "Virtual PIC18F4520 on %s (%s), EEPROM %s, SW1 at %s, time scale %g; power-up in %d ms%s.\n",
+                 qPrintable(params.linkPath), qPrintable(device.slaveName()), qPrintable(params.eepromPath), qPrintable(mode),
+                 params.timeScale, params.powerUpDelayMs, params.powerUpWhenOpened ? " after a client opens the link" : "");
+    std::fflush(stdout);
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    const bool once = p.isSet(QStringLiteral("once"));
+    QTimer poll;
+    int rc = ExitOk;
+    QObject::connect(&poll, &QTimer::timeout, [&] {
+        const Pic18DeviceStatus st = device.status();
+        if (g_interrupted || !st.running || (once && st.readoutDone))
+            QCoreApplication::quit();
+    });
+    poll.start(20);
+    QCoreApplication::exec();
+    const Pic18DeviceStatus st = device.status();
+    device.stop();
+    std::fprintf(stdout, "Virtual PIC18F4520 off (%d configuration characters stored%s).\n", st.configCharsStored,
+                 st.overrun ? QStringLiteral(", UART overrun: %1 bytes lost").arg(st.bytesLost).toLatin1().constData() : "");
+    return rc;
+}
+} // namespace
+
+int runDevsimCommand(const QStringList &args)
+{
+    const QString sub = args.size() > 1 ? args[1] : QString();
+    const QStringList rest = QStringList{QStringLiteral("rehabctl devsim ") + sub} + args.mid(2);
+    if (sub == QLatin1String("pic18f4520"))
+        return runPic18(rest);
+    throw UsageError(QStringLiteral("devsim: unknown device \"%1\"; use pic18f4520").arg(sub));
+}
+
+} // namespace rehab::cli

@@ -1,0 +1,13 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# core/device: the PIC18F4520 stimulator's serial dialogue, the serial link, the audit log, the virtual board.
+target_sources(rehab_core PRIVATE
+  pic18_config.cpp
+  readout_parser.cpp
+  pic18_protocol.cpp
+  serial_link.cpp
+  pic18_session.cpp
+  audit_log.cpp
+  virtual/pic18_device.cpp
+)
+# serial_link.h exposes QSerialPort's enums in SerialSettings.
+target_link_libraries(rehab_core PUBLIC Qt6::SerialPort)
