@@ -210,7 +210,9 @@ int runPush(const QStringList &args)
                       {QStringLiteral("timingMs"), QJsonObject{{QStringLiteral("cSent"), double(result.timing.cSentMs)},
                                                                {QStringLiteral("firstChar"), double(result.timing.firstCharMs)},
                                                                {QStringLiteral("lastEcho"), double(result.timing.lastEchoMs)},
-                                                               {QStringLiteral("finished"), double(result.timing.finishedMs)}}}};
+                                                               {QStringLiteral("finished"), double(result.timing.finishedMs)},
+                                                               {QStringLiteral("echoWaitTotal"), double(result.timing.echoWaitTotalMs)},
+                                                               {QStringLiteral("echoWaitMax"), double(result.timing.echoWaitMaxMs)}}}};
         if (!result.error.isEmpty())
             o.insert(QStringLiteral("error"), result.error);
         if (result.readout)
@@ -231,7 +233,9 @@ int runPush(const QStringList &args)
                       .arg(result.confirmedChars)
                       .arg(elapsedMs / 1000.0, 0, 'f', 2)
                       .arg(t.firstCharMs >= 0 && t.lastEchoMs >= t.firstCharMs
-                               ? QStringLiteral(", first character to last echo %1 s").arg((t.lastEchoMs - t.firstCharMs) / 1000.0, 0, 'f', 2)
+                               ? QStringLiteral(", first character to last echo %1 s, echo wait %2 ms per character")
+                                     .arg((t.lastEchoMs - t.firstCharMs) / 1000.0, 0, 'f', 2)
+                                     .arg(t.echoWaitTotalMs / double(std::max(1, result.confirmedChars)), 0, 'f', 1)
                                : QString()));
     }
     if (auditError)

@@ -42,9 +42,10 @@ QString normalModeError()
 Pic18ProtocolOptions Pic18ProtocolOptions::scaled(double factor) const
 {
     Pic18ProtocolOptions o = *this;
-    const auto s = [factor](int ms) { return std::max(1, int(ms * factor)); };
+    // Host latency does not scale with a faster virtual board: keep at least MinScaledTimeoutMs.
+    const auto s = [factor](int ms) { return std::max(std::min(ms, Pic18Timeouts::MinScaledTimeoutMs), int(ms * factor)); };
     o.promptWaitMs = s(promptWaitMs);
-    o.missedPromptMs = s(missedPromptMs);
+    o.missedPromptMs = std::max(1, int(missedPromptMs * factor));
     o.confirmMs = s(confirmMs);
     o.retryAfterPromptMs = s(retryAfterPromptMs);
     o.fieldPromptMs = s(fieldPromptMs);
@@ -107,6 +108,8 @@ void Pic18PushEngine::send(char c, qint64 nowMs)
         m_result.timing.cSentMs = nowMs - m_startMs;
     if (m_state == State::WaitEcho && m_confirmed == 0)
         m_result.timing.firstCharMs = nowMs - m_startMs;
+    if (m_state == State::WaitEcho)
+        m_charSentMs = nowMs;
     m_out.append(c);
     m_stateSinceMs = nowMs;
 }
@@ -225,6 +228,8 @@ void Pic18PushEngine::process(qint64 nowMs)
             m_charInFlight = false;
             ++m_confirmed;
             m_result.timing.lastEchoMs = nowMs - m_startMs;
+            m_result.timing.echoWaitTotalMs += nowMs - m_charSentMs;
+            m_result.timing.echoWaitMaxMs = std::max(m_result.timing.echoWaitMaxMs, nowMs - m_charSentMs);
             if (m_confirmed == Pic18TotalChars) {
                 enter(State::WaitReadout, nowMs);
                 continue;
@@ -379,7 +384,7 @@ QString Pic18PushEngine::boardStateText() const
                           .arg(fieldName(f))
                           .arg(std::max(0, m_confirmed - begin))
                           .arg(fieldWidth(f))
-                          .arg(m_charInFlight ? tr(", one more sent without its echo") : QString());
+                          .arg(m_charInFlight ? tr(", one more sent without its echo: it may or may not be stored") : QString());
         else
             untouched << fieldName(f);
     }

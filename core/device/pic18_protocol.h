@@ -23,6 +23,7 @@ struct Pic18Timeouts {
     static constexpr int EchoMs = 500;           ///< character -> its echo
     static constexpr int ReadoutMs = 8000;       ///< last echo -> end of the boot readout
     static constexpr int MaxBufferBytes = 64 * 1024;
+    static constexpr int MinScaledTimeoutMs = 300; ///< floor of a scaled timeout (host latency)
 };
 
 struct Pic18ProtocolOptions {
@@ -60,6 +61,8 @@ struct Pic18PushResult {
         qint64 firstCharMs = -1;
         qint64 lastEchoMs = -1;
         qint64 finishedMs = -1;
+        qint64 echoWaitTotalMs = 0; ///< sum over the confirmed characters of (echo time - send time)
+        qint64 echoWaitMaxMs = 0;
     } timing;
 
     bool verified() const { return outcome == Outcome::Verified; }
@@ -114,6 +117,7 @@ private:
     bool m_configStarted = false;
     qint64 m_startMs = 0;
     qint64 m_nowMs = 0;
+    qint64 m_charSentMs = 0;
     qint64 m_stateSinceMs = 0;
     qint64 m_lastByteMs = 0;
     qint64 m_promptSeenMs = -1;
@@ -141,6 +145,7 @@ private:
     int m_timeoutMs;
     qint64 m_startMs = 0;
     qint64 m_nowMs = 0;
+    qint64 m_charSentMs = 0;
     qint64 m_lastByteMs = 0;
     bool m_finished = false;
     QByteArray m_buffer;

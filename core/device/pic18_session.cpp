@@ -91,6 +91,9 @@ void Pic18Session::onTick()
 
 void Pic18Session::afterEngine()
 {
+    if (m_inAfterEngine)
+        return; // the outer call finishes the job
+    m_inAfterEngine = true;
     if (m_push) {
         const QByteArray out = m_push->takeOutgoing();
         if (!out.isEmpty()) {
@@ -107,7 +110,9 @@ void Pic18Session::afterEngine()
             m_link.close();
             const Pic18PushResult r = m_push->result();
             m_push.reset();
+            m_inAfterEngine = false;
             emit pushFinished(r);
+            return;
         }
     }
     if (m_read && m_read->finished()) {
@@ -115,8 +120,11 @@ void Pic18Session::afterEngine()
         m_link.close();
         const Pic18ReadResult r = m_read->result();
         m_read.reset();
+        m_inAfterEngine = false;
         emit readFinished(r);
+        return;
     }
+    m_inAfterEngine = false;
 }
 
 Pic18PushResult Pic18Session::push(const SerialSettings &settings, const Pic18Config &config, const Pic18ProtocolOptions &options)

@@ -50,6 +50,7 @@ private:
     std::unique_ptr<Pic18PushEngine> m_push;
     std::unique_ptr<Pic18ReadEngine> m_read;
     int m_lastProgress = -1;
+    bool m_inAfterEngine = false; ///< a slot connected to progress() may call cancel()
 };
 
 } // namespace rehab::device

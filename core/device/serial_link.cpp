@@ -96,7 +96,8 @@ void SerialLink::onPortError(QSerialPort::SerialPortError error)
         return; // only reported by the blocking waits, which this link does not use
     const QString what = error == QSerialPort::ResourceError
                              ? tr("%1 disappeared (unplugged, or the board's link was closed)").arg(m_settings.portName)
-                             : tr("%1: %2").arg(m_settings.portName, m_port->errorString());
+                             : tr("%1 stopped working (%2); if the adapter was unplugged, plug it in again")
+                                   .arg(m_settings.portName, m_port->errorString());
     reportError(what);
     // Leave the event handler before deleting the port.
     QTimer::singleShot(0, this, &SerialLink::close);

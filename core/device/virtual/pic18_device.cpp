@@ -101,7 +101,7 @@ public:
                 throw PowerOff{};
             const auto now = Clock::now();
             pump(now);
-            if (now >= deadline)
+            if (now >= deadline || (m_readerPolling && !m_fifo.empty()))
                 return;
             auto wake = std::min(deadline, now + std::chrono::duration_cast<Clock::duration>(Ms(WaitSliceMs)));
             if (!m_wire.empty())
@@ -112,6 +112,7 @@ public:
 
     void delayMs(double ms) { waitUntil(Clock::now() + std::chrono::duration_cast<Clock::duration>(Ms(scaledMs(ms)))); }
 
+    /// Usart_Data_Ready() in the firmware's busy loop: it sees a byte the moment its stop bit arrives.
     bool dataReady()
     {
         pump(Clock::now());
@@ -121,24 +122,29 @@ public:
     /// while(!Usart_Data_Ready()) {} then Usart_Read().
     char readBlocking()
     {
+        m_readerPolling = true;
         while (!dataReady()) {
             auto wake = Clock::now() + std::chrono::duration_cast<Clock::duration>(Ms(WaitSliceMs));
             if (!m_wire.empty())
                 wake = std::min(wake, m_wire.front().first);
             waitUntil(wake);
         }
+        m_readerPolling = false;
         const char c = m_fifo.front();
         m_fifo.pop_front();
         return c;
     }
 
-    /// Usart_Write: waits while the transmitter is busy, then the byte leaves one byte time later.
+    /// Usart_Write: the byte takes one byte time on the line and reaches the host at its stop bit. Bytes follow
+    /// each other on a schedule that does not drift with the host's sleeping accuracy.
     void write(char c)
     {
+        const auto byteTime = std::chrono::duration_cast<Clock::duration>(Ms(m_byteMs));
         waitUntil(m_txFreeAt);
         const auto now = Clock::now();
-        m_txFreeAt = now + std::chrono::duration_cast<Clock::duration>(Ms(m_byteMs));
-        waitUntil(m_txFreeAt); // on the line: the byte is complete at the far end after one byte time
+        const auto start = now - m_txFreeAt < byteTime ? m_txFreeAt : now;
+        m_txFreeAt = start + byteTime;
+        waitUntil(m_txFreeAt);
         if (clientConnected()) {
             const ssize_t n = ::write(m_s.masterFd, &c, 1);
             Q_UNUSED(n) // a full buffer loses the byte, as a board talking to a host that does not read
@@ -167,7 +173,8 @@ private:
         }
     }
 
-    /// Bytes the host wrote start on the wire back to back; each enters the FIFO at its stop bit.
+    /// Bytes the host wrote start on the wire back to back; each enters the FIFO at its stop bit. A reader polling
+    /// for data takes the first byte before later ones complete, however late this thread woke up.
     void pump(Clock::time_point now)
     {
         if (m_s.masterFd >= 0) {
@@ -197,6 +204,8 @@ private:
                 continue;
             }
             m_fifo.push_back(c);
+            if (m_readerPolling)
+                return;
         }
     }
 
@@ -205,6 +214,7 @@ private:
     std::deque<std::pair<Clock::time_point, char>> m_wire;
     std::deque<char> m_fifo;
     bool m_overrun = false;
+    bool m_readerPolling = false; ///< the firmware sits in while(!Usart_Data_Ready())
     Clock::time_point m_rxLineFreeAt{};
     Clock::time_point m_txFreeAt{};
 };

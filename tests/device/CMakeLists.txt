@@ -1,0 +1,9 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# tests/device: the PIC18F4520 formatter, readout parser, protocol engine, and the virtual board over pseudo-terminals.
+rehab_add_test(tst_firmware_fields LABELS device TIMEOUT 30)
+rehab_add_test(tst_readout_parser LABELS device TIMEOUT 30)
+rehab_add_test(tst_pic18_protocol LABELS device TIMEOUT 30)
+rehab_add_test(tst_audit_log LABELS device TIMEOUT 30)
+rehab_add_test(tst_pic18_device LIBS Qt6::SerialPort LABELS device TIMEOUT 90)
+rehab_add_test(tst_device_cli LABELS device TIMEOUT 90)
+add_dependencies(tst_device_cli rehabctl)
