@@ -310,8 +310,8 @@ void Pic18PushEngine::onTick(qint64 nowMs)
         if (inState > m_opt.confirmMs)
             fail(tr("The board did not answer the `C` within %1 s.").arg(m_opt.confirmMs / 1000.0));
         return;
-    case State::WaitFieldPrompt:
-        if (inState > m_opt.fieldPromptMs)
+    case State::WaitFieldPrompt: // the prompt streams in (the T0CON menu takes 0.5 s): time the silence
+        if (nowMs - std::max(m_stateSinceMs, m_lastByteMs) > m_opt.fieldPromptMs)
             fail(tr("The board did not ask for %1 within %2 s: it stopped answering.")
                      .arg(fieldName(m_field))
                      .arg(m_opt.fieldPromptMs / 1000.0));
@@ -325,9 +325,9 @@ void Pic18PushEngine::onTick(qint64 nowMs)
                      .arg(fieldWidth(m_field))
                      .arg(m_opt.echoMs));
         return;
-    case State::WaitReadout:
-        if (inState > m_opt.readoutMs)
-            fail(tr("All 62 characters were echoed, but the board's readout did not come within %1 s.")
+    case State::WaitReadout: // about 2 s of text with pauses of 0.25 s at most: time the silence
+        if (nowMs - std::max(m_stateSinceMs, m_lastByteMs) > m_opt.readoutMs)
+            fail(tr("All 62 characters were echoed, but the board's readout stopped or did not come (silent for %1 s).")
                      .arg(m_opt.readoutMs / 1000.0));
         return;
     case State::Idle:

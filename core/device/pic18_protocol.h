@@ -19,9 +19,9 @@ struct Pic18Timeouts {
     static constexpr int MissedPromptMs = 3000;  ///< silence after which `C` is sent once, in case the prompt was missed
     static constexpr int ConfirmMs = 2000;       ///< `C` -> "Iniciando configuração"
     static constexpr int RetryAfterPromptMs = 500; ///< a blind `C` not confirmed this long after the prompt: send it again
-    static constexpr int FieldPromptMs = 3000;   ///< last echo of a field -> the next field's prompt
+    static constexpr int FieldPromptMs = 3000;   ///< silence while waiting for the next field's prompt
     static constexpr int EchoMs = 500;           ///< character -> its echo
-    static constexpr int ReadoutMs = 8000;       ///< last echo -> end of the boot readout
+    static constexpr int ReadoutMs = 8000;       ///< silence while waiting for the end of the boot readout
     static constexpr int MaxBufferBytes = 64 * 1024;
     static constexpr int MinScaledTimeoutMs = 300; ///< floor of a scaled timeout (host latency)
 };
