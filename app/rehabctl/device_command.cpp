@@ -83,6 +83,7 @@ Pic18Config configFromOptions(const QCommandLineParser &p, QString &patient)
 {
     const bool explicitGains = p.isSet(QStringLiteral("kp")) || p.isSet(QStringLiteral("ki")) || p.isSet(QStringLiteral("kd"));
     Pic18Values v;
+    std::optional<eenm::PicTimerResult> timer; // the study's, when the gains come from the design
     const eenm::StudySpec spec = studySpecFromOptions(p, false);
     v.tsS = spec.design.samplingTimeS;
     v.setpoint = doubleOption(p, QStringLiteral("y"), 1.0);
@@ -101,6 +102,7 @@ Pic18Config configFromOptions(const QCommandLineParser &p, QString &patient)
         v.kp = g.kp;
         v.ki = g.ki;
         v.kd = g.kd;
+        timer = r.timer;
         patient = spec.patient.id.isEmpty() ? spec.patient.name : spec.patient.id;
     }
     const bool explicitTimer = p.isSet(QStringLiteral("increments")) || p.isSet(QStringLiteral("t0con"));
@@ -114,7 +116,7 @@ Pic18Config configFromOptions(const QCommandLineParser &p, QString &patient)
             throw UsageError(QStringLiteral("--increments: \"%1\" is not a whole number").arg(p.value(QStringLiteral("increments"))));
         v.t0conCode = p.value(QStringLiteral("t0con"));
     } else {
-        const eenm::PicTimerResult t = eenm::picTimer0(v.tsS, spec.clockMHz);
+        const eenm::PicTimerResult t = timer ? *timer : eenm::picTimer0(v.tsS, spec.clockMHz);
         if (!t.config)
             throw UsageError(t.error);
         if (!t.config->matchesRequest && !t.config->warning.isEmpty())

@@ -63,7 +63,8 @@ int runPic18(const QStringList &args)
     params.eepromPath = p.value(QStringLiteral("eeprom"));
     if (params.linkPath.isEmpty() || params.eepromPath.isEmpty())
         throw UsageError(QStringLiteral("--link PATH and --eeprom FILE are required"));
-    const QString mode = *optionalChoice(p, QStringLiteral("mode"), {QStringLiteral("config"), QStringLiteral("normal")});
+    const QString mode = optionalChoice(p, QStringLiteral("mode"), {QStringLiteral("config"), QStringLiteral("normal")})
+                             .value_or(QStringLiteral("normal"));
     params.mode = mode == QLatin1String("config") ? Pic18DeviceParams::Mode::Config : Pic18DeviceParams::Mode::Normal;
     if (p.isSet(QStringLiteral("fault"))) {
         QString error;
@@ -73,7 +74,7 @@ int runPic18(const QStringList &args)
         params.fault = *fault;
     }
     params.timeScale = doubleOption(p, QStringLiteral("time-scale"), 1.0);
-    params.powerUpDelayMs = *optionalInt(p, QStringLiteral("power-up-delay-ms"), 0, 600000);
+    params.powerUpDelayMs = optionalInt(p, QStringLiteral("power-up-delay-ms"), 0, 600000).value_or(1000);
     params.powerUpWhenOpened = p.isSet(QStringLiteral("boot-on-open"));
     const bool explicitPlant = p.isSet(QStringLiteral("beta")) || p.isSet(QStringLiteral("xi")) || p.isSet(QStringLiteral("wn"));
     if (explicitPlant) {

@@ -234,9 +234,8 @@ void Pic18PushEngine::process(qint64 nowMs)
                 enter(State::WaitReadout, nowMs);
                 continue;
             }
-            const Pic18Field next = Pic18Fields[static_cast<int>(m_field) + 1];
-            if (m_confirmed == fieldPushOffset(next)) {
-                m_field = next;
+            if (m_confirmed == fieldPushOffset(m_field) + fieldWidth(m_field)) { // T0CON ends at 62, handled above
+                m_field = Pic18Fields[static_cast<int>(m_field) + 1];
                 enter(State::WaitFieldPrompt, nowMs);
                 continue;
             }

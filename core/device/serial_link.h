@@ -23,8 +23,6 @@ struct SerialSettings {
 class SerialLink : public QObject {
     Q_OBJECT
 public:
-    static constexpr int WriteTimeoutMs = 1000; ///< a write that does not leave the host within this is an error
-
     explicit SerialLink(QObject *parent = nullptr);
     ~SerialLink() override;
 

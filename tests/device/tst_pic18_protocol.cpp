@@ -258,6 +258,34 @@ private slots:
         QVERIFY(s.engine.result().message.contains(QLatin1String("PARTIAL")));
     }
 
+    void thesisTranscript()
+    {
+        // The board's side of figures 4.13 to 4.15 as the thesis transcribes them (UTF-8, \n), echoes included.
+        Script s;
+        s.engine.start(thesisConfig(), 0);
+        s.feed("Configuração do controlador PID.\n\nDigite 'C' caso realmente queira realizar a configuração do Controlador.");
+        QCOMPARE(s.take(), QByteArray("C"));
+        s.feed("\nIniciando configuração do Controlador PID.\n\n");
+        const char *prompts[] = {"Digite o tempo de amostragem (TS): ", "\nDigite o ganho proporcional (Kp): ",
+                                 "\nDigite o ganho integral (Ki): ", "\nDigite o ganho derivativo (Kd): ",
+                                 "\nDigite o saída desejada (Y): ", "\nDigite o número de incrementos (N): ",
+                                 "\nDigite a configuração do registrador TOCON:\n(08) --> 16 bits sem divisor de frequência\n"
+                                 "(07) --> 16 bits com divisor de frequência igual a 256\n\n"};
+        const QByteArray push = thesisConfig().pushBytes();
+        int i = 0;
+        for (Pic18Field f : Pic18Fields) {
+            s.feed(prompts[static_cast<int>(f)], 20);
+            for (int k = 0; k < fieldWidth(f); ++k, ++i) {
+                const QByteArray ch = s.take();
+                QCOMPARE(ch, push.mid(i, 1));
+                s.feed(ch, 41);
+            }
+        }
+        QCOMPARE(s.engine.state(), Pic18PushEngine::State::WaitReadout);
+        s.feed(firmwareReadout(thesisConfig()));
+        QCOMPARE(s.engine.result().outcome, Pic18PushResult::Outcome::Verified);
+    }
+
     void readEngine()
     {
         Pic18ReadEngine e(1000);
