@@ -6,8 +6,11 @@
 
 #include <QElapsedTimer>
 #include <QSerialPort>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <memory>
 
 using namespace rehab::device;
 using namespace rehab::device::test;
@@ -228,6 +231,32 @@ private slots:
         // The 16th was written to the port as the user cancelled: the board may or may not have got it.
         const int stored = board.status().configCharsStored;
         QVERIFY2(stored == 15 || stored == 16, qPrintable(QString::number(stored)));
+    }
+
+    void serialLinkReportsOneErrorPerConnection()
+    {
+        SerialLink link;
+        QSignalSpy errors(&link, &SerialLink::errorOccurred);
+        QSignalSpy connected(&link, &SerialLink::connected);
+        SerialSettings missing;
+        missing.portName = m_dir.filePath(QStringLiteral("no-such-port"));
+        QVERIFY(!link.open(missing));
+        QCOMPARE(errors.count(), 1);
+        QCOMPARE(connected.count(), 0);
+        QVERIFY(errors.at(0).at(0).toString().contains(QLatin1String("Cannot open")));
+
+        auto board = std::make_unique<Pic18VirtualDevice>();
+        const Pic18DeviceParams p = params(Pic18DeviceParams::Mode::Normal, FastScale, QString());
+        QVERIFY(!board->start(p));
+        errors.clear();
+        QVERIFY(link.open(port(p)));
+        QCOMPARE(connected.count(), 1);
+        QCOMPARE(link.settings().baudRate, 9600);
+        board.reset(); // powered off: the pseudo-terminal goes away
+        QTRY_COMPARE_WITH_TIMEOUT(errors.count(), 1, 3000);
+        QTest::qWait(200);
+        QCOMPARE(errors.count(), 1);
+        QVERIFY(!link.isOpen());
     }
 
     void refusesToReplaceAFile()
