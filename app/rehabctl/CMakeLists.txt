@@ -7,5 +7,7 @@ add_executable(rehabctl
   eenm_command.cpp
   robustness_command.cpp
   identify_command.cpp
+  device_command.cpp
+  devsim_command.cpp
 )
 target_link_libraries(rehabctl PRIVATE rehab_core rehab_build_flags)

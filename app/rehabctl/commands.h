@@ -10,5 +10,7 @@ int runEenmCommand(const QStringList &args);
 int runRobustnessCommand(const QStringList &args); ///< eenm robustness
 int runFatigueCommand(const QStringList &args);    ///< eenm fatigue
 int runIdentifyCommand(const QStringList &args);   ///< eenm identify
+int runDeviceCommand(const QStringList &args);
+int runDevsimCommand(const QStringList &args);
 
 } // namespace rehab::cli
