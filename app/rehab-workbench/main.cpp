@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// rehab-workbench: the GUI of Rehab Control Workbench (EENM-PID first). `--lang en|pt_BR` overrides the locale.
+#include "widgets/main_window.h"
+#include "widgets/translations.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QSettings>
+
+int main(int argc, char **argv)
+{
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("rehab-workbench"));
+    QApplication::setOrganizationName(QStringLiteral("rehab-workbench"));
+    QApplication::setApplicationVersion(QStringLiteral(REHAB_VERSION));
+    QApplication::setDesktopFileName(QStringLiteral("rehab-workbench"));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Rehab Control Workbench"));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    const QCommandLineOption lang(QStringLiteral("lang"), QStringLiteral("Interface language: en or pt_BR."),
+                                  QStringLiteral("code"));
+    const QCommandLineOption patient(QStringLiteral("patient"), QStringLiteral("Patient file to open."),
+                                     QStringLiteral("file"));
+    parser.addOptions({lang, patient});
+    parser.process(app);
+
+    const QString wanted = parser.isSet(lang) ? parser.value(lang) : QSettings().value(QStringLiteral("language")).toString();
+    if (parser.isSet(lang) && !rehab::widgets::availableLanguages().contains(wanted)) {
+        std::fprintf(stderr, "rehab-workbench: --lang must be en or pt_BR\n");
+        return 2;
+    }
+    rehab::widgets::installTranslations(rehab::widgets::resolveLanguage(wanted));
+
+    rehab::widgets::MainWindow window;
+    window.show();
+    if (parser.isSet(patient))
+        window.openPatientFile(parser.value(patient));
+    return app.exec();
+}

@@ -1,0 +1,34 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# rehab_widgets: the Qt Widgets parts (plots, EENM-PID tab, report, main window) and the compiled-in translations.
+add_library(rehab_widgets STATIC
+  plot/response_plot.cpp
+  eenm/patient_panel.cpp
+  eenm/spec_panel.cpp
+  eenm/results_panel.cpp
+  eenm/eenm_tab.cpp
+  eenm/clinician_words.cpp
+  eenm/study_plots.cpp
+  report/eenm_report.cpp
+  main_window.cpp
+  translations.cpp
+)
+target_link_libraries(rehab_widgets
+  PUBLIC rehab_core Qt6::Widgets Qt6::PrintSupport Qt6::Svg QCustomPlotQt6::QCustomPlotQt6
+  PRIVATE rehab_build_flags)
+
+qt_add_resources(rehab_widgets rehab_widgets_icons
+  PREFIX /rehab
+  BASE ${PROJECT_SOURCE_DIR}/resources
+  FILES ${PROJECT_SOURCE_DIR}/resources/icons/rehab-workbench.svg)
+
+# Brazilian Portuguese, compiled and embedded under :/i18n/. `cmake --build build --target update_translations`
+# refreshes the .ts from the sources of core, widgets and the apps.
+file(GLOB_RECURSE REHAB_TR_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/core/*.cpp ${PROJECT_SOURCE_DIR}/core/*.h
+  ${PROJECT_SOURCE_DIR}/widgets/*.cpp ${PROJECT_SOURCE_DIR}/widgets/*.h
+  ${PROJECT_SOURCE_DIR}/app/*.cpp)
+qt_add_translations(rehab_widgets
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/rehab_pt_BR.ts
+  SOURCES ${REHAB_TR_SOURCES}
+  RESOURCE_PREFIX /i18n
+  LUPDATE_OPTIONS -no-obsolete -locations none)

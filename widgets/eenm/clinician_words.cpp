@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Short clinician-facing headlines for the study's diagnostics and the labels of the engine's choices.
+#include "widgets/eenm/clinician_words.h"
+
+#include "core/eenm/firmware_format.h"
+
+#include <QCoreApplication>
+
+#include <cmath>
+
+namespace rehab::widgets {
+
+namespace {
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("rehab::widgets", text);
+}
+} // namespace
+
+ClinicianWarning clinicianWarning(const eenm::Diagnostic &d)
+{
+    ClinicianWarning w;
+    w.detail = d.message;
+    const QString &c = d.code;
+    if (c == QLatin1String("dac-wrap")) {
+        w.severity = Severity::Danger;
+        w.headline = tr("The stimulator output would jump from one extreme to the other.");
+    } else if (c == QLatin1String("unstable")) {
+        w.severity = Severity::Danger;
+        w.headline = tr("The loop is unstable: the force would grow out of control.");
+    } else if (c == QLatin1String("negative-gain")) {
+        w.severity = Severity::Danger;
+        w.headline = tr("These gains cannot be sent to the stimulator: one of them is negative.");
+    } else if (c == QLatin1String("timer-mismatch")) {
+        w.headline = tr("The microcontroller cannot sample at exactly the requested period.");
+    } else if (c == QLatin1String("timer-unreachable")) {
+        w.severity = Severity::Danger;
+        w.headline = tr("The microcontroller's timer cannot produce this sampling period.");
+    } else if (c == QLatin1String("dac-clamp") || c == QLatin1String("actuator-saturation")) {
+        w.headline = tr("The stimulator output reaches its limit: the response is slower than designed.");
+    } else if (c == QLatin1String("adc-range")) {
+        w.headline = tr("The force signal goes beyond what the sensor input can measure.");
+    } else if (c == QLatin1String("adc-bits") || c == QLatin1String("dac-bits")) {
+        w.headline = tr("The converter is too coarse for the precision asked for.");
+    } else if (c == QLatin1String("word-length")) {
+        w.headline = tr("A gain is too small for the microcontroller's number format.");
+    } else if (c == QLatin1String("not-settled")) {
+        w.headline = tr("The force has not settled by the end of the simulation.");
+    } else {
+        w.severity = Severity::Note;
+        w.headline = tr("Note");
+    }
+    return w;
+}
+
+QString methodLabel(eenm::DesignMethod m)
+{
+    return m == eenm::DesignMethod::ZPlane ? tr("Digital, z-plane pole-zero cancellation")
+                                           : tr("Analog pole placement (Astrom & Hagglund)");
+}
+
+QString derivativeLabel(control::DerivativeOn d)
+{
+    return d == control::DerivativeOn::Error ? tr("on the error") : tr("on the measurement (as the firmware)");
+}
+
+QString arithmeticLabel(control::Arithmetic a)
+{
+    return a == control::Arithmetic::Double ? tr("double precision (64 bits)")
+                                            : tr("single precision (32-bit float, as the PIC)");
+}
+
+QString overflowLabel(control::Overflow o)
+{
+    return o == control::Overflow::Wrap ? tr("wraps around (as the firmware)") : tr("held at the limit");
+}
+
+QString firmwareText(double v)
+{
+    if (auto s = eenm::formatFirmwareFloat(v))
+        return *s;
+    if (std::isfinite(v) && v < 0.0)
+        return tr("negative (%1): cannot be sent").arg(v, 0, 'e', 4);
+    return tr("not representable");
+}
+
+QString numberText(double v, const QString &unit, int significant)
+{
+    if (!std::isfinite(v))
+        return QStringLiteral("—");
+    QString s = QString::number(v, 'g', significant);
+    if (!unit.isEmpty())
+        s += QLatin1Char(' ') + unit;
+    return s;
+}
+
+QStringList metricDefinitions(const control::StepMetricsSpec &spec)
+{
+    return {
+        tr("Final value y_f: the last sample of the simulated response."),
+        tr("Rise time: from the first crossing of %1 % to the first crossing of %2 % of the way from the start to "
+           "y_f, interpolated between samples.")
+            .arg(spec.riseLow * 100.0)
+            .arg(spec.riseHigh * 100.0),
+        tr("Settling time: the first instant after which every sample stays within ±%1 % of y_f (relative to "
+           "the change from the start to y_f).")
+            .arg(spec.settlingBand * 100.0),
+        tr("Overshoot: (peak − y_f) / (y_f − start) × 100 %, and 0 when the peak does not exceed y_f."),
+        tr("Steady-state error: setpoint − y_f."),
+    };
+}
+
+} // namespace rehab::widgets

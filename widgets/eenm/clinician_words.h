@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Short clinician-facing headlines for the study's diagnostics and the labels of the engine's choices.
+#pragma once
+
+#include "core/eenm/eenm_study.h"
+
+#include <QString>
+
+namespace rehab::widgets {
+
+enum class Severity { Danger, Warning, Note };
+
+struct ClinicianWarning {
+    Severity severity = Severity::Warning;
+    QString headline; ///< one short sentence: what it means for the patient
+    QString detail;   ///< the engine's message: numbers and what to change
+};
+
+ClinicianWarning clinicianWarning(const eenm::Diagnostic &d);
+QString methodLabel(eenm::DesignMethod m);
+QString derivativeLabel(control::DerivativeOn d);
+QString arithmeticLabel(control::Arithmetic a);
+QString overflowLabel(control::Overflow o);
+/// The firmware's 11 characters, or a readable reason why the value cannot be sent.
+QString firmwareText(double v);
+/// A number for the results with its unit, "—" for NaN.
+QString numberText(double v, const QString &unit = {}, int significant = 5);
+/// The metric definitions of core/control/step_metrics.h, in words, for the UI and the report.
+QStringList metricDefinitions(const control::StepMetricsSpec &spec);
+
+} // namespace rehab::widgets

@@ -1,0 +1,277 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The EENM-PID tab: patient and specification panels, design & simulate (debounced), results, plots, files.
+#include "widgets/eenm/eenm_tab.h"
+
+#include "core/io/csv.h"
+#include "core/io/patient_file.h"
+#include "widgets/eenm/patient_panel.h"
+#include "widgets/eenm/results_panel.h"
+#include "widgets/eenm/spec_panel.h"
+#include "widgets/plot/response_plot.h"
+#include "widgets/report/eenm_report.h"
+
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QVBoxLayout>
+
+namespace rehab::widgets {
+
+using namespace rehab::eenm;
+
+EenmTab::EenmTab(QWidget *parent)
+    : QWidget(parent)
+{
+    setObjectName(QStringLiteral("eenmTab"));
+    m_patient = new PatientPanel(this);
+    m_spec = new SpecPanel(this);
+    m_results = new ResultsPanel(this);
+    m_forcePlot = new ResponsePlot(this);
+    m_forcePlot->setObjectName(QStringLiteral("forcePlot"));
+    m_controlPlot = new ResponsePlot(this);
+    m_controlPlot->setObjectName(QStringLiteral("controlPlot"));
+
+    auto *left = new QWidget(this);
+    auto *lv = new QVBoxLayout(left);
+    lv->setContentsMargins(0, 0, 0, 0);
+    lv->addWidget(m_patient);
+    lv->addWidget(m_spec);
+    lv->addStretch(1);
+    auto *leftScroll = new QScrollArea(this);
+    leftScroll->setWidget(left);
+    leftScroll->setWidgetResizable(true);
+    leftScroll->setFrameShape(QFrame::NoFrame);
+    leftScroll->setMinimumWidth(left->sizeHint().width() + 24);
+
+    auto *design = new QPushButton(tr("&Design && simulate"), this);
+    design->setObjectName(QStringLiteral("designButton"));
+    design->setDefault(true);
+    design->setToolTip(tr("Compute the PID gains and simulate the loop now (F5). This also happens by itself "
+                          "after every change."));
+    connect(design, &QPushButton::clicked, this, &EenmTab::designNow);
+    m_compareButton = new QPushButton(tr("Add to c&omparison"), this);
+    m_compareButton->setObjectName(QStringLiteral("compareButton"));
+    m_compareButton->setToolTip(tr("Keep this response on the plots to compare it with other patients or designs "
+                                   "(up to %1).")
+                                    .arg(MaxComparisons));
+    connect(m_compareButton, &QPushButton::clicked, this, &EenmTab::addComparison);
+    auto *clearCompare = new QPushButton(tr("C&lear comparison"), this);
+    clearCompare->setObjectName(QStringLiteral("clearCompareButton"));
+    clearCompare->setToolTip(tr("Remove the kept responses and the imported measurement from the plots."));
+    connect(clearCompare, &QPushButton::clicked, this, &EenmTab::clearComparisons);
+    auto *reset = new QPushButton(tr("&Reset zoom"), this);
+    reset->setObjectName(QStringLiteral("resetZoomButton"));
+    reset->setToolTip(tr("Show all the data again (Ctrl+0, or double-click a plot)."));
+    connect(reset, &QPushButton::clicked, this, &EenmTab::resetZoom);
+
+    auto *buttons = new QHBoxLayout;
+    buttons->addWidget(design);
+    buttons->addWidget(m_compareButton);
+    buttons->addWidget(clearCompare);
+    buttons->addStretch(1);
+    buttons->addWidget(reset);
+
+    auto *plots = new QSplitter(Qt::Vertical, this);
+    plots->addWidget(m_forcePlot);
+    plots->addWidget(m_controlPlot);
+    plots->setStretchFactor(0, 3);
+    plots->setStretchFactor(1, 2);
+    auto *center = new QWidget(this);
+    auto *cv = new QVBoxLayout(center);
+    cv->setContentsMargins(0, 0, 0, 0);
+    cv->addLayout(buttons);
+    cv->addWidget(plots, 1);
+
+    auto *rightScroll = new QScrollArea(this);
+    rightScroll->setWidget(m_results);
+    rightScroll->setWidgetResizable(true);
+    rightScroll->setFrameShape(QFrame::NoFrame);
+    rightScroll->setMinimumWidth(330);
+
+    auto *split = new QSplitter(Qt::Horizontal, this);
+    split->setObjectName(QStringLiteral("eenmSplitter"));
+    split->addWidget(leftScroll);
+    split->addWidget(center);
+    split->addWidget(rightScroll);
+    split->setStretchFactor(0, 0);
+    split->setStretchFactor(1, 1);
+    split->setStretchFactor(2, 0);
+    auto *layout = new QHBoxLayout(this);
+    layout->setContentsMargins(6, 6, 6, 6);
+    layout->addWidget(split);
+
+    m_debounce.setSingleShot(true);
+    m_debounce.setInterval(DebounceMs);
+    connect(&m_debounce, &QTimer::timeout, this, &EenmTab::designNow);
+    connect(m_patient, &PatientPanel::changed, this, [this] {
+        setModified(true);
+        scheduleDesign();
+    });
+    connect(m_spec, &SpecPanel::changed, this, &EenmTab::scheduleDesign);
+
+    designNow();
+}
+
+StudySpec EenmTab::studySpec() const
+{
+    StudySpec s = m_spec->spec();
+    s.patient = m_patient->patient();
+    return s;
+}
+
+void EenmTab::setStudySpec(const StudySpec &spec)
+{
+    m_patient->setPatient(spec.patient);
+    m_spec->setSpec(spec);
+    designNow();
+}
+
+void EenmTab::setModified(bool modified)
+{
+    if (m_modified == modified)
+        return;
+    m_modified = modified;
+    emit modifiedChanged(modified);
+}
+
+void EenmTab::scheduleDesign()
+{
+    m_debounce.start();
+}
+
+void EenmTab::designNow()
+{
+    m_debounce.stop();
+    QElapsedTimer clock;
+    clock.start();
+    m_lastSpec = studySpec();
+    m_result = runStudy(m_lastSpec);
+    m_results->showResult(m_lastSpec, m_result);
+    redraw();
+    const double ms = double(clock.nsecsElapsed()) / 1e6;
+    emit designed(ms);
+}
+
+void EenmTab::redraw()
+{
+    fillForcePlot(*m_forcePlot, m_lastSpec, m_result, m_comparisons, m_measured ? &*m_measured : nullptr);
+    fillControlPlot(*m_controlPlot, m_lastSpec, m_result, m_comparisons);
+    m_compareButton->setEnabled(comparisonCount() < MaxComparisons && m_result.loop.has_value());
+}
+
+void EenmTab::resetZoom()
+{
+    m_forcePlot->resetView();
+    m_controlPlot->resetView();
+}
+
+void EenmTab::copyGains()
+{
+    m_results->copyAllGains();
+    emit statusMessage(tr("Gains copied to the clipboard."));
+}
+
+bool EenmTab::addComparison()
+{
+    if (comparisonCount() >= MaxComparisons || !m_result.loop)
+        return false;
+    const control::LoopTrace &t = m_result.loop->trace;
+    m_comparisons.push_back({studyLabel(m_lastSpec), t.t, t.y, t.u});
+    redraw();
+    emit statusMessage(tr("Response kept for comparison (%1 of %2).").arg(comparisonCount()).arg(MaxComparisons));
+    return true;
+}
+
+void EenmTab::clearComparisons()
+{
+    m_comparisons.clear();
+    m_measured.reset();
+    redraw();
+}
+
+void EenmTab::adoptPath(const QString &path)
+{
+    m_path = path;
+    emit patientPathChanged(m_path);
+}
+
+void EenmTab::newPatient()
+{
+    Patient p = *presetPatient(QStringLiteral("avg"));
+    p.name.clear();
+    p.id.clear();
+    m_patient->setPatient(p);
+    m_path.clear();
+    emit patientPathChanged(m_path);
+    setModified(false);
+    designNow();
+}
+
+std::optional<QString> EenmTab::openPatient(const QString &path)
+{
+    const io::PatientFileResult file = io::readPatientFile(path);
+    if (!file.patient)
+        return file.error;
+    m_patient->setPatient(*file.patient);
+    m_path = path;
+    emit patientPathChanged(m_path);
+    setModified(false);
+    designNow();
+    return std::nullopt;
+}
+
+std::optional<QString> EenmTab::savePatient(const QString &path)
+{
+    if (auto e = io::writePatientFile(path, m_patient->patient()))
+        return e;
+    m_path = path;
+    emit patientPathChanged(m_path);
+    setModified(false);
+    return std::nullopt;
+}
+
+std::optional<QString> EenmTab::importMeasured(const QString &path)
+{
+    const io::CsvReadResult csv = io::readCsvFile(path, 2);
+    if (!csv.table)
+        return csv.error;
+    const io::CsvTable &table = *csv.table;
+    int tCol = 0, yCol = 1;
+    for (int i = 0; i < table.header.size(); ++i) {
+        const QString h = table.header[i].trimmed().toLower();
+        if (h == QLatin1String("t") || h.startsWith(QLatin1String("t_")) || h.startsWith(QLatin1String("time")))
+            tCol = i;
+        else if (h == QLatin1String("y") || h.startsWith(QLatin1String("force")))
+            yCol = i;
+    }
+    if (tCol == yCol)
+        yCol = tCol == 0 ? 1 : 0;
+    m_measured = OverlayTrace{tr("Measured: %1").arg(QFileInfo(path).fileName()), table.columns[std::size_t(tCol)],
+                              table.columns[std::size_t(yCol)], {}};
+    redraw();
+    emit statusMessage(tr("Imported %1 measured samples from %2.").arg(table.rowCount()).arg(QFileInfo(path).fileName()));
+    return std::nullopt;
+}
+
+std::optional<QString> EenmTab::exportTraceCsv(const QString &path) const
+{
+    if (!m_result.loop)
+        return tr("There is no simulated response to export; fix the design first.");
+    const control::LoopTrace &t = m_result.loop->trace;
+    return io::writeCsvFile(path,
+                            {QStringLiteral("t"), QStringLiteral("r"), QStringLiteral("y"), QStringLiteral("u"),
+                             QStringLiteral("u_applied"), QStringLiteral("e")},
+                            {&t.t, &t.r, &t.y, &t.u, &t.uApplied, &t.e});
+}
+
+std::optional<QString> EenmTab::exportReport(const QString &path)
+{
+    if (m_debounce.isActive())
+        designNow();
+    return writeEenmReport(path, m_lastSpec, m_result);
+}
+
+} // namespace rehab::widgets

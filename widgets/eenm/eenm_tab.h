@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The EENM-PID tab: patient and specification panels, design & simulate (debounced), results, plots, files.
+#pragma once
+
+#include "core/eenm/eenm_study.h"
+#include "widgets/eenm/study_plots.h"
+
+#include <QTimer>
+#include <QWidget>
+
+#include <optional>
+
+class QPushButton;
+
+namespace rehab::widgets {
+
+class PatientPanel;
+class SpecPanel;
+class ResultsPanel;
+class ResponsePlot;
+
+class EenmTab : public QWidget {
+    Q_OBJECT
+public:
+    static constexpr int DebounceMs = 150;
+
+    explicit EenmTab(QWidget *parent = nullptr);
+
+    eenm::StudySpec studySpec() const;
+    void setStudySpec(const eenm::StudySpec &spec); ///< designs at once; leaves the modified flag alone
+    const eenm::StudyResult &result() const { return m_result; }
+
+    bool isModified() const { return m_modified; }
+    void setModified(bool modified);
+    QString patientPath() const { return m_path; }
+
+    /// Takes over the file path of a tab this one replaces (language switch); no file is touched.
+    void adoptPath(const QString &path);
+    void newPatient();
+    std::optional<QString> openPatient(const QString &path);  ///< error text, or nullopt on success
+    std::optional<QString> savePatient(const QString &path);
+    std::optional<QString> importMeasured(const QString &path);
+    std::optional<QString> exportTraceCsv(const QString &path) const;
+    std::optional<QString> exportReport(const QString &path);
+
+    bool addComparison(); ///< false when MaxComparisons are already shown or there is nothing to compare
+    void clearComparisons();
+    int comparisonCount() const { return int(m_comparisons.size()); }
+    bool hasMeasured() const { return m_measured.has_value(); }
+
+    ResponsePlot *forcePlot() const { return m_forcePlot; }
+    ResponsePlot *controlPlot() const { return m_controlPlot; }
+    ResultsPanel *resultsPanel() const { return m_results; }
+    bool designPending() const { return m_debounce.isActive(); }
+
+public slots:
+    void designNow();
+    void resetZoom();
+    void copyGains();
+
+signals:
+    void modifiedChanged(bool modified);
+    void patientPathChanged(const QString &path);
+    void designed(double elapsedMs);
+    void statusMessage(const QString &message);
+
+private:
+    void scheduleDesign();
+    void redraw();
+
+    PatientPanel *m_patient = nullptr;
+    SpecPanel *m_spec = nullptr;
+    ResultsPanel *m_results = nullptr;
+    ResponsePlot *m_forcePlot = nullptr;
+    ResponsePlot *m_controlPlot = nullptr;
+    QPushButton *m_compareButton = nullptr;
+    QTimer m_debounce;
+    eenm::StudySpec m_lastSpec;
+    eenm::StudyResult m_result;
+    std::vector<OverlayTrace> m_comparisons;
+    std::optional<OverlayTrace> m_measured;
+    QString m_path;
+    bool m_modified = false;
+};
+
+} // namespace rehab::widgets

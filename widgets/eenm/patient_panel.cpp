@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The patient panel: identity, notes, the muscle model's beta, xi, wn with units and ranges, presets, formula.
+#include "widgets/eenm/patient_panel.h"
+
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPlainTextEdit>
+
+namespace rehab::widgets {
+
+namespace {
+QDoubleSpinBox *spin(QWidget *parent, const char *name, double min, double max, int decimals, double step,
+                     const QString &suffix)
+{
+    auto *s = new QDoubleSpinBox(parent);
+    s->setObjectName(QLatin1String(name));
+    s->setRange(min, max);
+    s->setDecimals(decimals);
+    s->setSingleStep(step);
+    s->setSuffix(suffix);
+    s->setKeyboardTracking(true);
+    s->setAccelerated(true);
+    return s;
+}
+} // namespace
+
+PatientPanel::PatientPanel(QWidget *parent)
+    : QGroupBox(tr("Patient"), parent)
+{
+    setObjectName(QStringLiteral("patientPanel"));
+    auto *form = new QFormLayout(this);
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+
+    m_preset = new QComboBox(this);
+    m_preset->setObjectName(QStringLiteral("presetCombo"));
+    m_preset->addItem(tr("Custom"), QString());
+    for (const eenm::PatientPreset &p : eenm::patientPresets())
+        m_preset->addItem(QCoreApplication::translate("rehab::eenm", p.label), QLatin1String(p.key));
+    m_preset->setToolTip(tr("Muscle parameters measured by Law & Shields (2006), thesis table 4.1."));
+    form->addRow(tr("&Preset:"), m_preset);
+
+    m_name = new QLineEdit(this);
+    m_name->setObjectName(QStringLiteral("nameEdit"));
+    m_name->setPlaceholderText(tr("Patient's name"));
+    form->addRow(tr("&Name:"), m_name);
+    m_id = new QLineEdit(this);
+    m_id->setObjectName(QStringLiteral("idEdit"));
+    m_id->setPlaceholderText(tr("Record number"));
+    form->addRow(tr("&ID:"), m_id);
+
+    m_beta = spin(this, "betaSpin", 0.001, eenm::PatientLimits::BetaMax, 3, 0.1, tr(" N·s"));
+    m_beta->setToolTip(tr("Static gain β of the muscle: force per unit of stimulus, 0.001 to %1 N·s.")
+                           .arg(eenm::PatientLimits::BetaMax));
+    form->addRow(tr("Static gain &β:"), m_beta);
+    m_xi = spin(this, "xiSpin", 0.001, eenm::PatientLimits::XiMax, 3, 0.01, QString());
+    m_xi->setToolTip(tr("Damping ratio ξ of the muscle response, 0.001 to %1 (below 1: oscillatory).")
+                         .arg(eenm::PatientLimits::XiMax));
+    form->addRow(tr("Damping &ξ:"), m_xi);
+    m_wn = spin(this, "wnSpin", 0.001, eenm::PatientLimits::WnMaxRadS, 3, 0.1, tr(" rad/s"));
+    m_wn->setToolTip(tr("Natural frequency ωn of the muscle, 0.001 to %1 rad/s.").arg(eenm::PatientLimits::WnMaxRadS));
+    form->addRow(tr("Natural frequency ω&n:"), m_wn);
+
+    m_formula = new QLabel(this);
+    m_formula->setObjectName(QStringLiteral("formulaLabel"));
+    m_formula->setTextFormat(Qt::RichText);
+    m_formula->setToolTip(tr("The muscle force model G(s) = β ωn² / (s² + 2 ξ ωn s + ωn²) (thesis eq. 1.1)."));
+    form->addRow(tr("Model:"), m_formula);
+
+    m_notes = new QPlainTextEdit(this);
+    m_notes->setObjectName(QStringLiteral("notesEdit"));
+    m_notes->setPlaceholderText(tr("Notes (session, electrode placement, ...)"));
+    m_notes->setMaximumHeight(70);
+    form->addRow(tr("N&otes:"), m_notes);
+
+    setPatient(*eenm::presetPatient(QStringLiteral("avg")));
+
+    connect(m_preset, &QComboBox::activated, this, &PatientPanel::applyPreset);
+    for (QDoubleSpinBox *s : {m_beta, m_xi, m_wn}) {
+        connect(s, &QDoubleSpinBox::valueChanged, this, [this] {
+            if (m_loading)
+                return;
+            // a hand-edited value is no longer the preset
+            const QString key = m_preset->currentData().toString();
+            if (!key.isEmpty()) {
+                const auto p = eenm::presetPatient(key);
+                if (p && (p->beta != m_beta->value() || p->xi != m_xi->value() || p->wnRadS != m_wn->value()))
+                    m_preset->setCurrentIndex(0);
+            }
+            updateFormula();
+            emit changed();
+        });
+    }
+    connect(m_name, &QLineEdit::textEdited, this, &PatientPanel::changed);
+    connect(m_id, &QLineEdit::textEdited, this, &PatientPanel::changed);
+    connect(m_notes, &QPlainTextEdit::textChanged, this, [this] {
+        if (!m_loading)
+            emit changed();
+    });
+}
+
+eenm::Patient PatientPanel::patient() const
+{
+    eenm::Patient p;
+    p.name = m_name->text().trimmed();
+    p.id = m_id->text().trimmed();
+    p.notes = m_notes->toPlainText();
+    p.beta = m_beta->value();
+    p.xi = m_xi->value();
+    p.wnRadS = m_wn->value();
+    return p;
+}
+
+void PatientPanel::setPatient(const eenm::Patient &p)
+{
+    m_loading = true;
+    m_name->setText(p.name);
+    m_id->setText(p.id);
+    m_notes->setPlainText(p.notes);
+    m_beta->setValue(p.beta);
+    m_xi->setValue(p.xi);
+    m_wn->setValue(p.wnRadS);
+    int presetIndex = 0;
+    for (int i = 1; i < m_preset->count(); ++i) {
+        const auto preset = eenm::presetPatient(m_preset->itemData(i).toString());
+        if (preset && preset->beta == p.beta && preset->xi == p.xi && preset->wnRadS == p.wnRadS)
+            presetIndex = i;
+    }
+    m_preset->setCurrentIndex(presetIndex);
+    m_loading = false;
+    updateFormula();
+}
+
+void PatientPanel::applyPreset(int index)
+{
+    const auto p = eenm::presetPatient(m_preset->itemData(index).toString());
+    if (!p)
+        return;
+    eenm::Patient now = patient();
+    now.beta = p->beta;
+    now.xi = p->xi;
+    now.wnRadS = p->wnRadS;
+    if (now.name.isEmpty() || now.id.isEmpty()) {
+        now.name = now.name.isEmpty() ? p->name : now.name;
+        now.id = now.id.isEmpty() ? p->id : now.id;
+    }
+    setPatient(now);
+    emit changed();
+}
+
+void PatientPanel::updateFormula()
+{
+    const double b = m_beta->value(), xi = m_xi->value(), wn = m_wn->value();
+    const QString num = QString::number(b * wn * wn, 'g', 5);
+    const QString s1 = QString::number(2.0 * xi * wn, 'g', 5);
+    const QString s0 = QString::number(wn * wn, 'g', 5);
+    m_formula->setText(QStringLiteral("<table cellspacing=0 cellpadding=0><tr><td rowspan=2 valign=middle>"
+                                      "<i>G</i>(<i>s</i>) =&nbsp;</td>"
+                                      "<td align=center style='border-bottom:1px solid palette(text)'>%1</td></tr>"
+                                      "<tr><td align=center><i>s</i>² + %2 <i>s</i> + %3</td></tr></table>")
+                           .arg(num, s1, s0));
+}
+
+} // namespace rehab::widgets

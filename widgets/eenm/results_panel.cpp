@@ -1,0 +1,223 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The results panel: gains in the firmware's 11 characters (copyable), metrics with definitions, sizing, warnings.
+#include "widgets/eenm/results_panel.h"
+
+#include "core/eenm/firmware_format.h"
+#include "widgets/eenm/clinician_words.h"
+
+#include <QApplication>
+#include <QClipboard>
+#include <QFontDatabase>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QStyle>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace rehab::widgets {
+
+using namespace rehab::eenm;
+
+ResultsPanel::ResultsPanel(QWidget *parent)
+    : QWidget(parent)
+{
+    setObjectName(QStringLiteral("resultsPanel"));
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+
+    m_summary = new QLabel(this);
+    m_summary->setObjectName(QStringLiteral("summaryLabel"));
+    m_summary->setWordWrap(true);
+    layout->addWidget(m_summary);
+
+    auto *gainsBox = new QGroupBox(tr("PID gains (as sent to the stimulator)"), this);
+    auto *g = new QGridLayout(gainsBox);
+    m_kp = gainField("kpEdit", tr("Kp"), tr("Proportional gain"), 0, g);
+    m_ki = gainField("kiEdit", tr("Ki"), tr("Integral gain [1/s]"), 1, g);
+    m_kd = gainField("kdEdit", tr("Kd"), tr("Derivative gain [s]"), 2, g);
+    m_ti = gainField("tiEdit", tr("Ti"), tr("Integral time Ti = Kp/Ki [s]"), 3, g);
+    m_td = gainField("tdEdit", tr("Td"), tr("Derivative time Td = Kd/Kp [s]"), 4, g);
+    m_tsField = gainField("tsFirmwareEdit", tr("Ts"), tr("Sampling time as sent to the stimulator [s]"), 5, g);
+    auto *copyAll = new QToolButton(gainsBox);
+    copyAll->setObjectName(QStringLiteral("copyAllButton"));
+    copyAll->setText(tr("Copy all"));
+    copyAll->setToolTip(tr("Copy Kp, Ki, Kd, Ti, Td and Ts to the clipboard (Ctrl+Shift+C)."));
+    connect(copyAll, &QToolButton::clicked, this, &ResultsPanel::copyAllGains);
+    g->addWidget(copyAll, 6, 1, 1, 2, Qt::AlignRight);
+    layout->addWidget(gainsBox);
+
+    auto *metricsBox = new QGroupBox(tr("Simulated step response"), this);
+    auto *mv = new QVBoxLayout(metricsBox);
+    m_metrics = new QLabel(metricsBox);
+    m_metrics->setObjectName(QStringLiteral("metricsLabel"));
+    m_metrics->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_metrics->setWordWrap(true);
+    mv->addWidget(m_metrics);
+    layout->addWidget(metricsBox);
+
+    auto *sizingBox = new QGroupBox(tr("Digital implementation"), this);
+    auto *sv = new QVBoxLayout(sizingBox);
+    m_sizing = new QLabel(sizingBox);
+    m_sizing->setObjectName(QStringLiteral("sizingLabel"));
+    m_sizing->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_sizing->setWordWrap(true);
+    sv->addWidget(m_sizing);
+    layout->addWidget(sizingBox);
+
+    auto *warnBox = new QGroupBox(tr("Warnings"), this);
+    auto *wv = new QVBoxLayout(warnBox);
+    m_warnings = new QListWidget(warnBox);
+    m_warnings->setObjectName(QStringLiteral("warningsList"));
+    m_warnings->setWordWrap(true);
+    m_warnings->setMinimumHeight(90);
+    m_warnings->setTextElideMode(Qt::ElideNone);
+    wv->addWidget(m_warnings);
+    layout->addWidget(warnBox, 1);
+}
+
+QLineEdit *ResultsPanel::gainField(const char *name, const QString &label, const QString &tip, int row, QGridLayout *g)
+{
+    auto *l = new QLabel(label, this);
+    auto *e = new QLineEdit(this);
+    e->setObjectName(QLatin1String(name));
+    e->setReadOnly(true);
+    e->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+    e->setToolTip(tip);
+    l->setBuddy(e);
+    auto *copy = new QToolButton(this);
+    copy->setObjectName(QLatin1String(name).chopped(4) + QStringLiteral("CopyButton"));
+    copy->setText(tr("Copy"));
+    copy->setToolTip(tr("Copy %1 to the clipboard").arg(label));
+    connect(copy, &QToolButton::clicked, this, [e] { QGuiApplication::clipboard()->setText(e->text()); });
+    g->addWidget(l, row, 0);
+    g->addWidget(e, row, 1);
+    g->addWidget(copy, row, 2);
+    return e;
+}
+
+QString ResultsPanel::gainsText() const
+{
+    QStringList lines;
+    const std::pair<const char *, QLineEdit *> rows[] = {{"Kp", m_kp}, {"Ki", m_ki}, {"Kd", m_kd},
+                                                         {"Ti", m_ti}, {"Td", m_td}, {"Ts", m_tsField}};
+    for (const auto &[name, edit] : rows)
+        lines << QStringLiteral("%1 = %2").arg(QLatin1String(name), edit->text());
+    return lines.join(QLatin1Char('\n'));
+}
+
+void ResultsPanel::copyAllGains()
+{
+    QGuiApplication::clipboard()->setText(gainsText());
+}
+
+void ResultsPanel::showResult(const StudySpec &spec, const StudyResult &r)
+{
+    m_warnings->clear();
+    const bool haveDesign = r.design.design.has_value();
+    if (!haveDesign) {
+        for (QLineEdit *e : {m_kp, m_ki, m_kd, m_ti, m_td, m_tsField})
+            e->clear();
+        m_metrics->clear();
+        m_sizing->clear();
+        m_summary->setText(QStringLiteral("<span style='color:#b00020'><b>%1</b></span> %2")
+                               .arg(tr("No design:").toHtmlEscaped(), r.error.toHtmlEscaped()));
+        return;
+    }
+    const PidDesign &d = *r.design.design;
+    m_kp->setText(firmwareText(d.gains.kp));
+    m_ki->setText(firmwareText(d.gains.ki));
+    m_kd->setText(firmwareText(d.gains.kd));
+    m_ti->setText(firmwareText(d.tiS));
+    m_td->setText(firmwareText(d.tdS));
+    m_tsField->setText(firmwareText(spec.design.samplingTimeS));
+
+    const control::StepMetrics &m = r.metrics;
+    const double bandPct = spec.simulation.metrics.settlingBand * 100.0;
+    if (!r.ok()) {
+        m_summary->setText(QStringLiteral("<span style='color:#b00020'><b>%1</b></span> %2")
+                               .arg(tr("Not simulated:").toHtmlEscaped(), r.error.toHtmlEscaped()));
+    } else if (m.settled) {
+        m_summary->setText(tr("The PID gains were computed. The simulated settling time is %1 s for the %2 % "
+                              "criterion.")
+                               .arg(QString::number(m.settlingTimeS, 'f', 3))
+                               .arg(bandPct));
+    } else {
+        m_summary->setText(tr("The PID gains were computed, but the simulated response does not settle within "
+                              "%1 s.")
+                               .arg(spec.simulation.durationS));
+    }
+
+    const QStringList defs = metricDefinitions(spec.simulation.metrics);
+    auto row = [](const QString &name, const QString &value, const QString &tip) {
+        return QStringLiteral("<tr><td title=\"%3\">%1</td><td align=right>&nbsp;&nbsp;<b>%2</b></td></tr>")
+            .arg(name.toHtmlEscaped(), value.toHtmlEscaped(), tip.toHtmlEscaped());
+    };
+    QString html = QStringLiteral("<table>");
+    html += row(tr("Rise time (%1-%2 %)").arg(spec.simulation.metrics.riseLow * 100).arg(spec.simulation.metrics.riseHigh * 100),
+                numberText(m.riseTimeS, tr("s"), 4), defs[1]);
+    html += row(tr("Settling time (±%1 %)").arg(bandPct), m.settled ? numberText(m.settlingTimeS, tr("s"), 4) : tr("not settled"),
+                defs[2]);
+    html += row(tr("Overshoot"), numberText(m.overshootPct, tr("%"), 3), defs[3]);
+    html += row(tr("Peak"), tr("%1 at %2").arg(numberText(m.peak, tr("V"), 4), numberText(m.peakTimeS, tr("s"), 4)),
+                QString());
+    html += row(tr("Final value"), numberText(m.finalValue, tr("V"), 5), defs[0]);
+    html += row(tr("Steady-state error"), numberText(m.steadyStateError, tr("V"), 3), defs[4]);
+    html += row(tr("Force signal range"),
+                tr("%1 to %2").arg(numberText(r.yRange.min, QString(), 4), numberText(r.yRange.max, tr("V"), 4)),
+                QString());
+    html += row(tr("Controller output range"),
+                tr("%1 to %2").arg(numberText(r.uRange.min, QString(), 4), numberText(r.uRange.max, tr("V"), 4)),
+                QString());
+    html += QStringLiteral("</table><p style='color:#555555'><small>%1</small></p>")
+                .arg(defs.join(QStringLiteral("<br>")).toHtmlEscaped().replace(QStringLiteral("&lt;br&gt;"),
+                                                                             QStringLiteral("<br>")));
+    m_metrics->setText(html);
+
+    QString sz = QStringLiteral("<table>");
+    sz += row(tr("A/D bits needed"),
+              tr("%1 (exactly %2)").arg(r.adcSizing.bits).arg(r.adcSizing.exactBits, 0, 'f', 2),
+              tr("log2(range / precision), thesis eq. 2.7"));
+    sz += row(tr("D/A bits needed"),
+              tr("%1 (exactly %2)").arg(r.dacSizing.bits).arg(r.dacSizing.exactBits, 0, 'f', 2),
+              tr("log2(range × static gain / precision), thesis eq. 2.8"));
+    sz += row(tr("Word length"),
+              tr("%1 bits (%2 = 2^%3)")
+                  .arg(r.wordLength.totalBits)
+                  .arg(r.wordLength.smallestName)
+                  .arg(r.wordLength.exponent, 0, 'f', 2),
+              tr("The smallest of Kp, Ki, Kd and Ki·Ts needs ceil(−log2) mantissa bits plus a sign bit."));
+    if (r.timer.config) {
+        const PicTimerConfig &t = *r.timer.config;
+        sz += row(tr("Timer 0 increments N"), formatFirmwareIncrements(t.increments).value_or(QString::number(t.increments)),
+                  tr("N = Ts × f / 4, loaded as 65536 − N"));
+        sz += row(tr("Prescaler / T0CON code"),
+                  tr("1:%1 / %2").arg(t.prescaler).arg(t.t0conCode), tr("The firmware writes T0CON = 0x80 + code."));
+        sz += row(tr("Real sampling period"), numberText(t.actualTsS, tr("s"), 6), QString());
+    } else {
+        sz += row(tr("Timer 0"), r.timer.error, QString());
+    }
+    sz += QStringLiteral("</table>");
+    m_sizing->setText(sz);
+
+    for (const Diagnostic &diag : r.warnings) {
+        const ClinicianWarning w = clinicianWarning(diag);
+        auto *item = new QListWidgetItem(QStringLiteral("%1\n%2").arg(w.headline, w.detail), m_warnings);
+        item->setData(Qt::UserRole, diag.code);
+        item->setIcon(style()->standardIcon(w.severity == Severity::Danger    ? QStyle::SP_MessageBoxCritical
+                                            : w.severity == Severity::Warning ? QStyle::SP_MessageBoxWarning
+                                                                              : QStyle::SP_MessageBoxInformation));
+        if (w.severity == Severity::Danger)
+            item->setForeground(QColor(0xb0, 0x00, 0x20));
+    }
+    if (r.warnings.empty()) {
+        auto *item = new QListWidgetItem(tr("No warnings: the design can be sent to the stimulator."), m_warnings);
+        item->setIcon(style()->standardIcon(QStyle::SP_DialogApplyButton));
+    }
+}
+
+} // namespace rehab::widgets

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The results panel: gains in the firmware's 11 characters (copyable), metrics with definitions, sizing, warnings.
+#pragma once
+
+#include "core/eenm/eenm_study.h"
+
+#include <QWidget>
+
+class QGridLayout;
+class QLabel;
+class QLineEdit;
+class QListWidget;
+class QToolButton;
+
+namespace rehab::widgets {
+
+class ResultsPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit ResultsPanel(QWidget *parent = nullptr);
+
+    void showResult(const eenm::StudySpec &spec, const eenm::StudyResult &r);
+    /// "Kp = 3.1727e-003" lines for the clipboard.
+    QString gainsText() const;
+
+public slots:
+    void copyAllGains();
+
+private:
+    QLineEdit *gainField(const char *name, const QString &label, const QString &tip, int row, QGridLayout *g);
+
+    QLabel *m_summary = nullptr;
+    QLineEdit *m_kp = nullptr;
+    QLineEdit *m_ki = nullptr;
+    QLineEdit *m_kd = nullptr;
+    QLineEdit *m_ti = nullptr;
+    QLineEdit *m_td = nullptr;
+    QLineEdit *m_tsField = nullptr;
+    QLabel *m_metrics = nullptr;
+    QLabel *m_sizing = nullptr;
+    QListWidget *m_warnings = nullptr;
+};
+
+} // namespace rehab::widgets

@@ -1,0 +1,358 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The workbench's main window: tabs (EENM-PID first), menus, shortcuts, status bar, settings, language.
+#include "widgets/main_window.h"
+
+#include "widgets/eenm/eenm_tab.h"
+#include "widgets/plot/response_plot.h"
+#include "widgets/translations.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTabWidget>
+
+namespace rehab::widgets {
+
+namespace {
+constexpr const char *RecentKey = "recentPatientFiles";
+constexpr const char *GeometryKey = "mainWindow/geometry";
+constexpr const char *StateKey = "mainWindow/state";
+constexpr const char *LanguageKey = "language";
+constexpr int StatusTimeoutMs = 5000;
+
+QString patientFilter()
+{
+    return QCoreApplication::translate("rehab::widgets::MainWindow", "Patient files (*.json);;All files (*)");
+}
+} // namespace
+
+MainWindow::MainWindow(QWidget *parent)
+    : QMainWindow(parent)
+{
+    setObjectName(QStringLiteral("mainWindow"));
+    setWindowIcon(QIcon(QStringLiteral(":/rehab/icons/rehab-workbench.svg")));
+    buildUi();
+    QSettings settings;
+    restoreGeometry(settings.value(QLatin1String(GeometryKey)).toByteArray());
+    restoreState(settings.value(QLatin1String(StateKey)).toByteArray());
+    if (!settings.contains(QLatin1String(GeometryKey)))
+        resize(1400, 860);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildUi()
+{
+    m_tabs = new QTabWidget(this);
+    m_tabs->setObjectName(QStringLiteral("mainTabs"));
+    m_tabs->setDocumentMode(true);
+    m_eenm = new EenmTab(m_tabs);
+    m_tabs->addTab(m_eenm, tr("EENM-PID"));
+    m_tabs->setTabToolTip(0, tr("Design the digital PID of the neuromuscular electrical stimulator."));
+    setCentralWidget(m_tabs);
+
+    delete m_designStatus;
+    m_designStatus = new QLabel(this);
+    m_designStatus->setObjectName(QStringLiteral("designStatusLabel"));
+    statusBar()->addPermanentWidget(m_designStatus);
+    connect(m_eenm, &EenmTab::designed, this, [this](double ms) {
+        const auto &r = m_eenm->result();
+        m_designStatus->setText(r.ok() ? tr("Designed and simulated in %1 ms").arg(ms, 0, 'f', 1)
+                                       : tr("Cannot design: see the results"));
+    });
+    connect(m_eenm, &EenmTab::statusMessage, this, [this](const QString &m) { statusBar()->showMessage(m, StatusTimeoutMs); });
+    connect(m_eenm, &EenmTab::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(m_eenm, &EenmTab::patientPathChanged, this, &MainWindow::updateTitle);
+    m_eenm->designNow();
+    buildMenus();
+    updateTitle();
+}
+
+void MainWindow::buildMenus()
+{
+    menuBar()->clear();
+    QMenu *file = menuBar()->addMenu(tr("&File"));
+    auto add = [this](QMenu *menu, const QString &text, QKeySequence key, const QString &tip, auto slot,
+                      const char *name) {
+        QAction *a = menu->addAction(text);
+        a->setObjectName(QLatin1String(name));
+        if (!key.isEmpty())
+            a->setShortcut(key);
+        a->setStatusTip(tip);
+        a->setToolTip(tip);
+        connect(a, &QAction::triggered, this, slot);
+        return a;
+    };
+    add(file, tr("&New patient"), QKeySequence::New, tr("Start a new patient with the average muscle parameters."),
+        [this] {
+            if (maybeSave())
+                m_eenm->newPatient();
+        },
+        "actionNew");
+    add(file, tr("&Open patient…"), QKeySequence::Open, tr("Open a patient file."), [this] { open(); }, "actionOpen");
+    m_recentMenu = file->addMenu(tr("Open &recent"));
+    m_recentMenu->setObjectName(QStringLiteral("recentMenu"));
+    rebuildRecentMenu();
+    add(file, tr("&Save patient"), QKeySequence::Save, tr("Save the patient to its file."), [this] { save(); },
+        "actionSave");
+    add(file, tr("Save patient &as…"), QKeySequence::SaveAs, tr("Save the patient to a new file."),
+        [this] { saveAs(); }, "actionSaveAs");
+    file->addSeparator();
+    add(file, tr("&Import measured response (CSV)…"), QKeySequence(tr("Ctrl+I")),
+        tr("Overlay a measured force recording (columns t and y) on the plot."), [this] { importMeasured(); },
+        "actionImport");
+    add(file, tr("Export &data (CSV)…"), QKeySequence(tr("Ctrl+E")),
+        tr("Save the simulated t, r, y, u, u applied and e as CSV."), [this] { exportCsv(); }, "actionExportCsv");
+    add(file, tr("Export &plot…"), QKeySequence(tr("Ctrl+Shift+E")), tr("Save the force plot as PNG, SVG or PDF."),
+        [this] { exportPlot(); }, "actionExportPlot");
+    add(file, tr("Export &report (PDF)…"), QKeySequence::Print,
+        tr("Write the PDF report for the patient's record."), [this] { exportReport(); }, "actionExportReport");
+    file->addSeparator();
+    add(file, tr("&Quit"), QKeySequence::Quit, tr("Close the workbench."), [this] { close(); }, "actionQuit");
+
+    QMenu *design = menuBar()->addMenu(tr("&Design"));
+    add(design, tr("&Design && simulate"), QKeySequence(Qt::Key_F5), tr("Compute the gains and simulate now."),
+        [this] { m_eenm->designNow(); }, "actionDesign");
+    add(design, tr("&Copy gains"), QKeySequence(tr("Ctrl+Shift+C")),
+        tr("Copy Kp, Ki, Kd, Ti, Td and Ts in the firmware's format."), [this] { m_eenm->copyGains(); },
+        "actionCopyGains");
+
+    QMenu *view = menuBar()->addMenu(tr("&View"));
+    add(view, tr("&Reset zoom"), QKeySequence(tr("Ctrl+0")), tr("Show all the data on the plots."),
+        [this] { m_eenm->resetZoom(); }, "actionResetZoom");
+    add(view, tr("&Add to comparison"), QKeySequence(tr("Ctrl+K")),
+        tr("Keep the current response on the plots for comparison."), [this] { m_eenm->addComparison(); },
+        "actionCompare");
+    add(view, tr("C&lear comparison"), QKeySequence(tr("Ctrl+Shift+K")),
+        tr("Remove the kept and measured responses from the plots."), [this] { m_eenm->clearComparisons(); },
+        "actionClearCompare");
+
+    QMenu *language = menuBar()->addMenu(tr("&Language"));
+    language->setObjectName(QStringLiteral("languageMenu"));
+    auto *group = new QActionGroup(language);
+    const std::pair<const char *, QString> langs[] = {{"en", QStringLiteral("English")},
+                                                      {"pt_BR", QStringLiteral("Português (Brasil)")}};
+    for (const auto &[code, label] : langs) {
+        QAction *a = language->addAction(label);
+        a->setObjectName(QStringLiteral("actionLanguage_%1").arg(QLatin1String(code)));
+        a->setCheckable(true);
+        a->setChecked(currentLanguage() == QLatin1String(code));
+        group->addAction(a);
+        const QString c = QLatin1String(code);
+        connect(a, &QAction::triggered, this, [this, c] { switchLanguage(c); });
+    }
+
+    QMenu *help = menuBar()->addMenu(tr("&Help"));
+    add(help, tr("&About Rehab Control Workbench"), QKeySequence(), tr("Version and licence."), [this] { about(); },
+        "actionAbout");
+}
+
+QStringList MainWindow::recentFiles() const
+{
+    return QSettings().value(QLatin1String(RecentKey)).toStringList();
+}
+
+void MainWindow::rebuildRecentMenu()
+{
+    m_recentMenu->clear();
+    const QStringList files = recentFiles();
+    for (const QString &f : files) {
+        QAction *a = m_recentMenu->addAction(QFileInfo(f).fileName());
+        a->setToolTip(f);
+        a->setStatusTip(f);
+        connect(a, &QAction::triggered, this, [this, f] {
+            if (maybeSave())
+                openPatientFile(f);
+        });
+    }
+    m_recentMenu->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::addRecentFile(const QString &path)
+{
+    QStringList files = recentFiles();
+    const QString abs = QFileInfo(path).absoluteFilePath();
+    files.removeAll(abs);
+    files.prepend(abs);
+    while (files.size() > MaxRecentFiles)
+        files.removeLast();
+    QSettings().setValue(QLatin1String(RecentKey), files);
+    rebuildRecentMenu();
+}
+
+void MainWindow::updateTitle()
+{
+    const QString path = m_eenm->patientPath();
+    const QString name = path.isEmpty() ? tr("Untitled patient") : QFileInfo(path).fileName();
+    setWindowTitle(tr("%1[*] — Rehab Control Workbench").arg(name));
+    setWindowModified(m_eenm->isModified());
+}
+
+void MainWindow::showError(const QString &title, const QString &message)
+{
+    statusBar()->showMessage(message, StatusTimeoutMs * 2);
+    QMessageBox box(QMessageBox::Warning, title, message, QMessageBox::Ok, this);
+    box.setObjectName(QStringLiteral("errorBox"));
+    box.exec();
+}
+
+bool MainWindow::openPatientFile(const QString &path)
+{
+    if (auto e = m_eenm->openPatient(path)) {
+        showError(tr("Cannot open the patient file"), *e);
+        return false;
+    }
+    addRecentFile(path);
+    statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), StatusTimeoutMs);
+    return true;
+}
+
+bool MainWindow::savePatientTo(const QString &path)
+{
+    if (auto e = m_eenm->savePatient(path)) {
+        showError(tr("Cannot save the patient file"), *e);
+        return false;
+    }
+    addRecentFile(path);
+    statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), StatusTimeoutMs);
+    return true;
+}
+
+bool MainWindow::save()
+{
+    if (m_eenm->patientPath().isEmpty())
+        return saveAs();
+    return savePatientTo(m_eenm->patientPath());
+}
+
+bool MainWindow::saveAs()
+{
+    QString path = QFileDialog::getSaveFileName(this, tr("Save patient"), m_eenm->patientPath(), patientFilter());
+    if (path.isEmpty())
+        return false;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".json");
+    return savePatientTo(path);
+}
+
+void MainWindow::open()
+{
+    if (!maybeSave())
+        return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open patient"), QString(), patientFilter());
+    if (!path.isEmpty())
+        openPatientFile(path);
+}
+
+bool MainWindow::maybeSave()
+{
+    if (!m_eenm->isModified())
+        return true;
+    QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
+                    tr("The patient has changes that are not saved. Save them before going on?"),
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+    box.setObjectName(QStringLiteral("unsavedChangesBox"));
+    box.setDefaultButton(QMessageBox::Save);
+    const int answer = box.exec();
+    if (answer == QMessageBox::Save)
+        return save();
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::exportReport()
+{
+    QString path = QFileDialog::getSaveFileName(this, tr("Export report"), QString(), tr("PDF files (*.pdf)"));
+    if (path.isEmpty())
+        return;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".pdf");
+    if (auto e = m_eenm->exportReport(path))
+        showError(tr("Cannot export the report"), *e);
+    else
+        statusBar()->showMessage(tr("Report written to %1").arg(QDir::toNativeSeparators(path)), StatusTimeoutMs);
+}
+
+void MainWindow::exportPlot()
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export plot"), QString(),
+                                                      tr("PNG image (*.png);;SVG drawing (*.svg);;PDF (*.pdf)"));
+    if (path.isEmpty())
+        return;
+    if (auto e = m_eenm->forcePlot()->exportTo(path))
+        showError(tr("Cannot export the plot"), *e);
+    else
+        statusBar()->showMessage(tr("Plot written to %1").arg(QDir::toNativeSeparators(path)), StatusTimeoutMs);
+}
+
+void MainWindow::exportCsv()
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export data"), QString(), tr("CSV files (*.csv)"));
+    if (path.isEmpty())
+        return;
+    if (auto e = m_eenm->exportTraceCsv(path))
+        showError(tr("Cannot export the data"), *e);
+    else
+        statusBar()->showMessage(tr("Data written to %1").arg(QDir::toNativeSeparators(path)), StatusTimeoutMs);
+}
+
+void MainWindow::importMeasured()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import measured response"), QString(),
+                                                      tr("CSV files (*.csv *.txt);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    if (auto e = m_eenm->importMeasured(path))
+        showError(tr("Cannot import the measurement"), *e);
+}
+
+void MainWindow::about()
+{
+    QMessageBox::about(this, tr("About Rehab Control Workbench"),
+                       tr("<b>Rehab Control Workbench %1</b><p>Design, simulation and configuration of the digital "
+                          "PID of a neuromuscular electrical stimulator (EENM).</p><p>GPL-3.0-or-later. Plots by "
+                          "QCustomPlot.</p>")
+                           .arg(QStringLiteral(REHAB_VERSION)));
+}
+
+void MainWindow::switchLanguage(const QString &code)
+{
+    if (code == currentLanguage())
+        return;
+    installTranslations(code);
+    QSettings().setValue(QLatin1String(LanguageKey), code);
+    // Rebuild the widgets in the new language, keeping the study, the file and the modified flag.
+    const auto spec = m_eenm->studySpec();
+    const QString path = m_eenm->patientPath();
+    const bool modified = m_eenm->isModified();
+    QWidget *old = m_tabs;
+    buildUi();
+    delete old;
+    m_eenm->setStudySpec(spec);
+    m_eenm->adoptPath(path);
+    m_eenm->setModified(modified);
+    updateTitle();
+}
+
+void MainWindow::closeEvent(QCloseEvent *event)
+{
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    QSettings settings;
+    settings.setValue(QLatin1String(GeometryKey), saveGeometry());
+    settings.setValue(QLatin1String(StateKey), saveState());
+    event->accept();
+}
+
+} // namespace rehab::widgets

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The workbench's main window: tabs (EENM-PID first), menus, shortcuts, status bar, settings, language.
+#pragma once
+
+#include <QMainWindow>
+#include <QStringList>
+
+class QAction;
+class QLabel;
+class QMenu;
+class QTabWidget;
+
+namespace rehab::widgets {
+
+class EenmTab;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    static constexpr int MaxRecentFiles = 8;
+
+    explicit MainWindow(QWidget *parent = nullptr);
+    ~MainWindow() override;
+
+    EenmTab *eenmTab() const { return m_eenm; }
+    QTabWidget *tabs() const { return m_tabs; }
+    QStringList recentFiles() const;
+
+    /// Opens a patient file, reporting errors in a message box (when interactive) and the status bar.
+    bool openPatientFile(const QString &path);
+    bool savePatientTo(const QString &path);
+    /// Asks what to do with unsaved changes; true when it is fine to go on (saved or discarded).
+    bool maybeSave();
+    /// Switches the UI language, keeping the study; "en" or "pt_BR".
+    void switchLanguage(const QString &code);
+
+protected:
+    void closeEvent(QCloseEvent *event) override;
+
+private:
+    void buildUi();
+    void buildMenus();
+    void rebuildRecentMenu();
+    void addRecentFile(const QString &path);
+    void updateTitle();
+    void showError(const QString &title, const QString &message);
+    bool save();
+    bool saveAs();
+    void open();
+    void exportReport();
+    void exportPlot();
+    void exportCsv();
+    void importMeasured();
+    void about();
+
+    QTabWidget *m_tabs = nullptr;
+    EenmTab *m_eenm = nullptr;
+    QMenu *m_recentMenu = nullptr;
+    QLabel *m_designStatus = nullptr;
+};
+
+} // namespace rehab::widgets

@@ -1,0 +1,278 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The project's time-response plot: series, reference lines, a band, markers, zoom/pan, export. Wraps QCustomPlot.
+#include "widgets/plot/response_plot.h"
+
+#include "core/io/csv.h"
+
+#include <QFileInfo>
+#include <QPicture>
+#include <QSaveFile>
+#include <QSvgGenerator>
+#include <QVBoxLayout>
+
+#include <qcustomplot.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rehab::widgets {
+
+namespace {
+Qt::PenStyle penStyle(ResponsePlot::Style s)
+{
+    switch (s) {
+    case ResponsePlot::Style::Dashed: return Qt::DashLine;
+    case ResponsePlot::Style::Dotted: return Qt::DotLine;
+    case ResponsePlot::Style::Line:
+    case ResponsePlot::Style::Points: return Qt::SolidLine;
+    }
+    return Qt::SolidLine;
+}
+
+/// Keeps at most about 4000 points per series for drawing; the full data stays in PlotSeriesData.
+void decimate(const std::vector<double> &x, const std::vector<double> &y, QVector<double> &dx, QVector<double> &dy)
+{
+    const std::size_t n = std::min(x.size(), y.size());
+    const std::size_t step = n > 4000 ? n / 2000 : 1;
+    if (step == 1) {
+        dx = QVector<double>(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n));
+        dy = QVector<double>(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(n));
+        return;
+    }
+    // min/max per bucket keeps the peaks and any wrap-around spikes visible
+    dx.reserve(static_cast<qsizetype>(2 * n / step + 2));
+    dy.reserve(dx.capacity());
+    for (std::size_t i = 0; i < n; i += step) {
+        const std::size_t end = std::min(n, i + step);
+        std::size_t lo = i, hi = i;
+        for (std::size_t k = i; k < end; ++k) {
+            if (y[k] < y[lo])
+                lo = k;
+            if (y[k] > y[hi])
+                hi = k;
+        }
+        const std::size_t a = std::min(lo, hi), b = std::max(lo, hi);
+        dx.push_back(x[a]);
+        dy.push_back(y[a]);
+        if (b != a) {
+            dx.push_back(x[b]);
+            dy.push_back(y[b]);
+        }
+    }
+    if (dx.isEmpty() || dx.back() != x[n - 1]) {
+        dx.push_back(x[n - 1]);
+        dy.push_back(y[n - 1]);
+    }
+}
+} // namespace
+
+ResponsePlot::ResponsePlot(QWidget *parent)
+    : QWidget(parent)
+    , m_plot(new QCustomPlot(this))
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_plot);
+    m_plot->setObjectName(QStringLiteral("customPlot"));
+    m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    m_plot->legend->setVisible(true);
+    QFont legendFont = font();
+    legendFont.setPointSizeF(legendFont.pointSizeF() * 0.85);
+    m_plot->legend->setFont(legendFont);
+    m_plot->legend->setBrush(QColor(255, 255, 255, 220));
+    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignRight | Qt::AlignBottom);
+    m_plot->setMinimumHeight(160);
+    connect(m_plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent *) { resetView(); });
+    setToolTip(tr("Drag to pan, wheel to zoom, double-click to reset the view."));
+}
+
+ResponsePlot::~ResponsePlot() = default;
+
+void ResponsePlot::setAxisLabels(const QString &x, const QString &y)
+{
+    m_plot->xAxis->setLabel(x);
+    m_plot->yAxis->setLabel(y);
+}
+
+void ResponsePlot::clear()
+{
+    m_plot->clearGraphs();
+    m_plot->clearItems();
+    m_series.clear();
+    m_markers.clear();
+}
+
+void ResponsePlot::addSeries(const QString &name, const std::vector<double> &x, const std::vector<double> &y,
+                             const QColor &color, Style style, double widthPx)
+{
+    QCPGraph *g = m_plot->addGraph();
+    g->setName(name);
+    QVector<double> dx, dy;
+    decimate(x, y, dx, dy);
+    g->setData(dx, dy, true);
+    if (style == Style::Points) {
+        g->setLineStyle(QCPGraph::lsNone);
+        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, color, color, 3));
+    } else {
+        g->setPen(QPen(color, widthPx, penStyle(style)));
+    }
+    m_series.push_back({name, x, y, true});
+}
+
+void ResponsePlot::addLevel(const QString &name, double y, double xFrom, double xTo, const QColor &color, Style style)
+{
+    QCPGraph *g = m_plot->addGraph();
+    g->setName(name);
+    g->setData(QVector<double>{xFrom, xTo}, QVector<double>{y, y}, true);
+    g->setPen(QPen(color, 1.2, penStyle(style)));
+    m_series.push_back({name, {xFrom, xTo}, {y, y}, true});
+}
+
+void ResponsePlot::addBand(const QString &name, double yLow, double yHigh, double xFrom, double xTo, const QColor &color)
+{
+    QCPGraph *low = m_plot->addGraph();
+    low->setData(QVector<double>{xFrom, xTo}, QVector<double>{yLow, yLow}, true);
+    QColor edge = color;
+    edge.setAlpha(160);
+    low->setPen(QPen(edge, 0.8, Qt::DotLine));
+    low->removeFromLegend();
+    QCPGraph *high = m_plot->addGraph();
+    high->setName(name);
+    high->setData(QVector<double>{xFrom, xTo}, QVector<double>{yHigh, yHigh}, true);
+    high->setPen(QPen(edge, 0.8, Qt::DotLine));
+    QColor fill = color;
+    fill.setAlpha(45);
+    high->setBrush(fill);
+    high->setChannelFillGraph(low);
+    m_series.push_back({name + QStringLiteral(" (low)"), {xFrom, xTo}, {yLow, yLow}, false});
+    m_series.push_back({name, {xFrom, xTo}, {yHigh, yHigh}, true});
+}
+
+void ResponsePlot::setMarkers(const std::vector<PlotMarker> &markers)
+{
+    m_markers = markers;
+    static const QCPScatterStyle::ScatterShape shapes[] = {QCPScatterStyle::ssTriangle, QCPScatterStyle::ssDiamond,
+                                                           QCPScatterStyle::ssSquare, QCPScatterStyle::ssCross};
+    const QColor markerColor(200, 30, 30);
+    int i = 0;
+    for (const PlotMarker &m : markers) {
+        if (!std::isfinite(m.x) || !std::isfinite(m.y))
+            continue;
+        QCPGraph *g = m_plot->addGraph();
+        g->setName(m.label);
+        g->setData(QVector<double>{m.x}, QVector<double>{m.y}, true);
+        g->setLineStyle(QCPGraph::lsNone);
+        g->setScatterStyle(QCPScatterStyle(shapes[i % 4], markerColor, QColor(255, 255, 255), 9));
+        auto *line = new QCPItemStraightLine(m_plot);
+        line->point1->setCoords(m.x, 0.0);
+        line->point2->setCoords(m.x, 1.0);
+        line->setPen(QPen(QColor(200, 30, 30, 90), 1.0, Qt::DotLine));
+        ++i;
+    }
+}
+
+void ResponsePlot::finish()
+{
+    resetView();
+}
+
+void ResponsePlot::resetView()
+{
+    if (m_series.empty()) {
+        m_plot->replot();
+        return;
+    }
+    double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+    for (const PlotSeriesData &s : m_series) {
+        for (double v : s.x)
+            if (std::isfinite(v)) {
+                x0 = std::min(x0, v);
+                x1 = std::max(x1, v);
+            }
+        for (double v : s.y)
+            if (std::isfinite(v)) {
+                y0 = std::min(y0, v);
+                y1 = std::max(y1, v);
+            }
+    }
+    if (!(x1 > x0))
+        x1 = x0 + 1.0;
+    if (!(y1 > y0)) {
+        y0 -= 0.5;
+        y1 += 0.5;
+    }
+    const double pad = 0.06 * (y1 - y0);
+    m_plot->xAxis->setRange(x0, x1);
+    m_plot->yAxis->setRange(y0 - pad, y1 + pad);
+    m_plot->replot();
+}
+
+double ResponsePlot::xMin() const { return m_plot->xAxis->range().lower; }
+double ResponsePlot::xMax() const { return m_plot->xAxis->range().upper; }
+double ResponsePlot::yMin() const { return m_plot->yAxis->range().lower; }
+double ResponsePlot::yMax() const { return m_plot->yAxis->range().upper; }
+
+std::optional<QString> ResponsePlot::exportTo(const QString &path, int widthPx, int heightPx)
+{
+    const QString ext = QFileInfo(path).suffix().toLower();
+    bool ok = false;
+    if (ext == QLatin1String("png")) {
+        ok = m_plot->savePng(path, widthPx, heightPx, 2.0);
+    } else if (ext == QLatin1String("pdf")) {
+        ok = m_plot->savePdf(path, widthPx, heightPx);
+    } else if (ext == QLatin1String("svg")) {
+        QSvgGenerator svg;
+        svg.setFileName(path);
+        svg.setSize(QSize(widthPx, heightPx));
+        svg.setViewBox(QRect(0, 0, widthPx, heightPx));
+        svg.setTitle(tr("Rehab Control Workbench plot"));
+        QCPPainter painter;
+        if (painter.begin(&svg)) {
+            painter.setMode(QCPPainter::pmVectorized);
+            m_plot->toPainter(&painter, widthPx, heightPx);
+            ok = painter.end();
+        }
+    } else {
+        return tr("Unknown image type \"%1\": use a file name ending in .png, .svg or .pdf.").arg(ext);
+    }
+    if (!ok)
+        return tr("Could not write the plot to %1; check that the folder exists and is writable.").arg(path);
+    return std::nullopt;
+}
+
+std::optional<QString> ResponsePlot::exportCsv(const QString &path) const
+{
+    QStringList header;
+    std::vector<std::vector<double>> cols;
+    std::size_t rows = 0;
+    for (const PlotSeriesData &s : m_series)
+        rows = std::max(rows, s.x.size());
+    for (const PlotSeriesData &s : m_series) {
+        header << s.name + QStringLiteral(" x") << s.name + QStringLiteral(" y");
+        std::vector<double> x = s.x, y = s.y;
+        x.resize(rows, std::numeric_limits<double>::quiet_NaN());
+        y.resize(rows, std::numeric_limits<double>::quiet_NaN());
+        cols.push_back(std::move(x));
+        cols.push_back(std::move(y));
+    }
+    std::vector<const std::vector<double> *> ptrs;
+    for (const auto &c : cols)
+        ptrs.push_back(&c);
+    return io::writeCsvFile(path, header, ptrs);
+}
+
+void ResponsePlot::renderTo(QPainter *painter, double x, double y, int w, int h)
+{
+    // Recorded as vector commands, then replayed onto the target (a PDF page stays vector).
+    QPicture picture;
+    QCPPainter recorder;
+    if (!recorder.begin(&picture))
+        return;
+    recorder.setMode(QCPPainter::pmVectorized);
+    m_plot->toPainter(&recorder, w, h);
+    recorder.end();
+    painter->drawPicture(QPointF(x, y), picture);
+}
+
+} // namespace rehab::widgets

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The project's time-response plot: series, reference lines, a band, markers, zoom/pan, export. Wraps QCustomPlot.
+#pragma once
+
+#include <QColor>
+#include <QString>
+#include <QWidget>
+
+#include <optional>
+#include <vector>
+
+class QCustomPlot;
+class QPainter;
+
+namespace rehab::widgets {
+
+/// A labelled point on the plot (rise time, settling time, peak).
+struct PlotMarker {
+    QString label;
+    double x = 0.0;
+    double y = 0.0;
+};
+
+/// What the plot holds, independent of the plotting library: tests and the report read it.
+struct PlotSeriesData {
+    QString name;
+    std::vector<double> x;
+    std::vector<double> y;
+    bool inLegend = true;
+};
+
+class ResponsePlot : public QWidget {
+    Q_OBJECT
+public:
+    enum class Style { Line, Dashed, Dotted, Points };
+
+    explicit ResponsePlot(QWidget *parent = nullptr);
+    ~ResponsePlot() override;
+
+    void setAxisLabels(const QString &x, const QString &y);
+    void clear();
+    void addSeries(const QString &name, const std::vector<double> &x, const std::vector<double> &y,
+                   const QColor &color, Style style = Style::Line, double widthPx = 1.8);
+    /// A horizontal line over xFrom .. xTo (setpoint, converter limits).
+    void addLevel(const QString &name, double y, double xFrom, double xTo, const QColor &color,
+                  Style style = Style::Dashed);
+    /// A shaded horizontal band (the settling band).
+    void addBand(const QString &name, double yLow, double yHigh, double xFrom, double xTo, const QColor &color);
+    void setMarkers(const std::vector<PlotMarker> &markers);
+    /// Redraws after the add* calls and fits the view to the data.
+    void finish();
+    void resetView();
+
+    const std::vector<PlotSeriesData> &series() const { return m_series; }
+    const std::vector<PlotMarker> &markers() const { return m_markers; }
+    double xMin() const;
+    double xMax() const;
+    double yMin() const;
+    double yMax() const;
+
+    /// By the file's extension: .png (raster, 2x), .svg or .pdf (vector). Returns the error, if any.
+    std::optional<QString> exportTo(const QString &path, int widthPx = 900, int heightPx = 450);
+    /// Every series as columns "name x" and "name y" (shorter series padded with empty cells). Atomic.
+    std::optional<QString> exportCsv(const QString &path) const;
+    /// Draws the plot as vector graphics into painter at (x, y) with size w x h in the painter's units.
+    void renderTo(QPainter *painter, double x, double y, int w, int h);
+
+private:
+    QCustomPlot *m_plot = nullptr;
+    std::vector<PlotSeriesData> m_series;
+    std::vector<PlotMarker> m_markers;
+};
+
+} // namespace rehab::widgets

@@ -1,0 +1,353 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The EENM-PID report: an A4 PDF rendered without a window (works under QT_QPA_PLATFORM=offscreen).
+#include "widgets/report/eenm_report.h"
+
+#include "core/eenm/firmware_format.h"
+#include "core/io/study_json.h"
+#include "widgets/eenm/clinician_words.h"
+#include "widgets/eenm/study_plots.h"
+#include "widgets/plot/response_plot.h"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <QLocale>
+#include <QPageLayout>
+#include <QPageSize>
+#include <QPainter>
+#include <QPdfWriter>
+#include <QSaveFile>
+
+#include <cmath>
+
+namespace rehab::widgets {
+
+using namespace rehab::eenm;
+
+namespace {
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("rehab::widgets::report", text);
+}
+
+constexpr int Dpi = 96; // one painter unit is one CSS pixel: the plots draw at their on-screen scale
+
+/// A top-to-bottom flow of blocks on A4 pages, with a footer on each page.
+class PageFlow {
+public:
+    PageFlow(QPdfWriter &writer, QPainter &painter, QString footer)
+        : m_writer(writer)
+        , m_p(painter)
+        , m_footer(std::move(footer))
+    {
+        const QRect page = writer.pageLayout().paintRectPixels(Dpi);
+        m_area = QRectF(0, 0, page.width(), page.height() - 28);
+        m_y = m_area.top();
+        m_body = QFont(QStringLiteral("DejaVu Sans"));
+        m_body.setPointSizeF(9.5);
+    }
+
+    double width() const { return m_area.width(); }
+    QFont body() const { return m_body; }
+
+    void ensure(double h)
+    {
+        if (m_y + h > m_area.bottom())
+            newPage();
+    }
+
+    void newPage()
+    {
+        drawFooter();
+        m_writer.newPage();
+        ++m_page;
+        m_y = m_area.top();
+    }
+
+    void finish() { drawFooter(); }
+
+    void title(const QString &text, const QString &sub)
+    {
+        QFont f = m_body;
+        f.setPointSizeF(18);
+        f.setBold(true);
+        m_p.setFont(f);
+        m_p.setPen(QColor(0x1f, 0x3f, 0x6f));
+        const QRectF r = m_p.boundingRect(QRectF(0, m_y, width(), 200), Qt::TextWordWrap, text);
+        m_p.drawText(r, Qt::TextWordWrap, text);
+        m_y = r.bottom() + 2;
+        paragraph(sub, QColor(0x55, 0x55, 0x55));
+        m_p.setPen(QPen(QColor(0x1f, 0x3f, 0x6f), 1.5));
+        m_p.drawLine(QPointF(0, m_y), QPointF(width(), m_y));
+        m_y += 8;
+    }
+
+    void heading(const QString &text)
+    {
+        QFont f = m_body;
+        f.setPointSizeF(12.5);
+        f.setBold(true);
+        m_p.setFont(f);
+        const double h = QFontMetricsF(f, &m_writer).height();
+        ensure(h + 60); // never a heading alone at the bottom
+        m_y += 6;
+        m_p.setPen(QColor(0x1f, 0x3f, 0x6f));
+        m_p.drawText(QRectF(0, m_y, width(), h), Qt::AlignLeft | Qt::AlignVCenter, text);
+        m_y += h + 4;
+    }
+
+    void paragraph(const QString &text, const QColor &color = QColor(0x20, 0x20, 0x20), bool small = false)
+    {
+        QFont f = m_body;
+        if (small)
+            f.setPointSizeF(8.5);
+        m_p.setFont(f);
+        const QRectF r = m_p.boundingRect(QRectF(0, 0, width(), 10000), Qt::TextWordWrap, text);
+        ensure(r.height());
+        m_p.setPen(color);
+        m_p.drawText(QRectF(0, m_y, width(), r.height()), Qt::TextWordWrap, text);
+        m_y += r.height() + 4;
+    }
+
+    void table(const QList<QPair<QString, QString>> &rows, const QColor &valueColor = QColor(0x10, 0x10, 0x10))
+    {
+        m_p.setFont(m_body);
+        const double keyW = width() * 0.38, pad = 3;
+        bool shade = false;
+        for (const auto &[key, value] : rows) {
+            const QRectF kr = m_p.boundingRect(QRectF(0, 0, keyW - 2 * pad, 10000), Qt::TextWordWrap, key);
+            const QRectF vr = m_p.boundingRect(QRectF(0, 0, width() - keyW - 2 * pad, 10000), Qt::TextWordWrap, value);
+            const double h = std::max(kr.height(), vr.height()) + 2 * pad;
+            ensure(h);
+            if (shade)
+                m_p.fillRect(QRectF(0, m_y, width(), h), QColor(0xf0, 0xf3, 0xf8));
+            shade = !shade;
+            m_p.setPen(QColor(0x40, 0x40, 0x40));
+            m_p.drawText(QRectF(pad, m_y + pad, keyW - 2 * pad, h), Qt::TextWordWrap, key);
+            m_p.setPen(valueColor);
+            m_p.drawText(QRectF(keyW + pad, m_y + pad, width() - keyW - 2 * pad, h), Qt::TextWordWrap, value);
+            m_y += h;
+        }
+        m_y += 6;
+    }
+
+    void plot(ResponsePlot &plot, const QString &caption, int h)
+    {
+        ensure(h + 24);
+        plot.renderTo(&m_p, 0, m_y, int(width()), h);
+        m_y += h + 2;
+        paragraph(caption, QColor(0x55, 0x55, 0x55), true);
+    }
+
+private:
+    void drawFooter()
+    {
+        QFont f = m_body;
+        f.setPointSizeF(7.5);
+        m_p.setFont(f);
+        m_p.setPen(QColor(0x70, 0x70, 0x70));
+        const QRectF r(0, m_area.bottom() + 8, width(), 18);
+        m_p.drawLine(QPointF(0, r.top() - 2), QPointF(width(), r.top() - 2));
+        m_p.drawText(r, Qt::AlignLeft | Qt::AlignVCenter, m_footer);
+        m_p.drawText(r, Qt::AlignRight | Qt::AlignVCenter, tr("Page %1").arg(m_page));
+    }
+
+    QPdfWriter &m_writer;
+    QPainter &m_p;
+    QString m_footer;
+    QRectF m_area;
+    QFont m_body;
+    double m_y = 0.0;
+    int m_page = 1;
+};
+
+QString num(double v, int significant = 5)
+{
+    return numberText(v, QString(), significant);
+}
+
+QString converterText(const control::ConverterSpec &c)
+{
+    if (!c.enabled)
+        return tr("not simulated (ideal)");
+    return tr("%1 bits over %2 .. %3 V, code offset %4, out of range: %5")
+        .arg(c.bits)
+        .arg(c.lowV)
+        .arg(c.highV)
+        .arg(c.codeOffset)
+        .arg(overflowLabel(c.overflow));
+}
+} // namespace
+
+std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &spec, const StudyResult &r,
+                                       const ReportOptions &options)
+{
+    QSaveFile file(pdfPath);
+    if (!file.open(QIODevice::WriteOnly))
+        return tr("Cannot write the report to %1: %2. Choose another folder.").arg(pdfPath, file.errorString());
+
+    const QString version = options.softwareVersion.isEmpty() ? QStringLiteral(REHAB_VERSION) : options.softwareVersion;
+    const QString sha = io::studySpecSha256(spec);
+    const QString when = QLocale().toString(options.generatedAt, QLocale::LongFormat);
+    const QString who = spec.patient.name.isEmpty() ? tr("(no name)") : spec.patient.name;
+    {
+        QPdfWriter writer(&file);
+        writer.setResolution(Dpi);
+        writer.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait, QMarginsF(16, 14, 16, 12),
+                                         QPageLayout::Millimeter));
+        writer.setTitle(tr("EENM-PID report: %1").arg(who));
+        writer.setCreator(QStringLiteral("Rehab Control Workbench %1").arg(version));
+        QPainter painter;
+        if (!painter.begin(&writer))
+            return tr("Cannot start the PDF for %1.").arg(pdfPath);
+        painter.setRenderHint(QPainter::Antialiasing);
+        PageFlow flow(writer, painter, tr("Rehab Control Workbench %1 · %2 · %3").arg(version, who, when));
+
+        flow.title(tr("EENM-PID report"),
+                   tr("Digital PID for neuromuscular electrical stimulation · %1 · Rehab Control Workbench %2")
+                       .arg(when, version));
+
+        flow.heading(tr("Patient"));
+        const Patient &p = spec.patient;
+        QList<QPair<QString, QString>> patientRows = {
+            {tr("Name"), who},
+            {tr("ID"), p.id.isEmpty() ? tr("(none)") : p.id},
+            {tr("Static gain β"), tr("%1 N·s").arg(num(p.beta))},
+            {tr("Damping ξ"), num(p.xi)},
+            {tr("Natural frequency ωn"), tr("%1 rad/s").arg(num(p.wnRadS))},
+            {tr("Muscle model G(s)"), tr("β ωn² / (s² + 2 ξ ωn s + ωn²) = %1 / (s² + %2 s + %3)")
+                                          .arg(num(p.beta * p.wnRadS * p.wnRadS), num(2 * p.xi * p.wnRadS),
+                                               num(p.wnRadS * p.wnRadS))},
+        };
+        if (!p.notes.trimmed().isEmpty())
+            patientRows.append({tr("Notes"), p.notes.trimmed()});
+        flow.table(patientRows);
+
+        flow.heading(tr("Specifications and method"));
+        QList<QPair<QString, QString>> specRows = {
+            {tr("Microcontroller clock"), tr("%1 MHz").arg(spec.clockMHz)},
+            {tr("Sampling time Ts"), tr("%1 s").arg(num(spec.design.samplingTimeS, 6))},
+            {tr("Desired settling time"), tr("%1 s").arg(num(spec.design.settlingTimeS))},
+            {tr("Design method"), methodLabel(spec.design.method)},
+        };
+        if (spec.design.method == DesignMethod::ZPlane)
+            specRows.append({tr("Method parameters"), tr("ψ = %1").arg(num(spec.design.psi))});
+        else
+            specRows.append({tr("Method parameters"), tr("overshoot %1 %, α = %2")
+                                                         .arg(num(spec.design.overshootPct))
+                                                         .arg(num(spec.design.alpha))});
+        const SimulationOptions &o = spec.simulation;
+        specRows.append({tr("Precision for sizing"), tr("%1 % of the setpoint").arg(spec.precisionFraction * 100.0)});
+        specRows.append({tr("Simulation"), tr("%1 s, step of %2 V").arg(num(o.durationS)).arg(num(o.setpoint))});
+        specRows.append({tr("Derivative"), derivativeLabel(o.derivative)});
+        specRows.append({tr("Arithmetic"), arithmeticLabel(o.arithmetic)});
+        specRows.append({tr("A/D converter"), converterText(o.adc)});
+        specRows.append({tr("D/A converter"), converterText(o.dac)});
+        specRows.append({tr("Gains as the firmware reads them"), o.gainsAsFirmwareReadsThem ? tr("yes") : tr("no")});
+        specRows.append({tr("Sampling at the timer's real period"), o.samplePeriodFromTimer ? tr("yes") : tr("no")});
+        specRows.append({tr("Settling band"), tr("±%1 %").arg(o.metrics.settlingBand * 100.0)});
+        flow.table(specRows);
+
+        flow.heading(tr("PID gains"));
+        if (r.design.design) {
+            const PidDesign &d = *r.design.design;
+            auto gainRow = [](const QString &name, double v, const QString &unit) {
+                return QPair<QString, QString>{name, tr("%1    (%2%3)").arg(firmwareText(v), num(v, 10), unit)};
+            };
+            flow.table({gainRow(tr("Kp"), d.gains.kp, QString()), gainRow(tr("Ki"), d.gains.ki, tr(" 1/s")),
+                        gainRow(tr("Kd"), d.gains.kd, tr(" s")), gainRow(tr("Ti = Kp/Ki"), d.tiS, tr(" s")),
+                        gainRow(tr("Td = Kd/Kp"), d.tdS, tr(" s")),
+                        gainRow(tr("Ts"), spec.design.samplingTimeS, tr(" s"))});
+            flow.paragraph(tr("The first column is the 11-character form the stimulator's firmware receives; the "
+                              "value in parentheses is the full-precision result."),
+                           QColor(0x55, 0x55, 0x55), true);
+        } else {
+            flow.paragraph(tr("No design: %1").arg(r.error), QColor(0xb0, 0x00, 0x20));
+        }
+
+        if (r.loop) {
+            flow.heading(tr("Simulated step response"));
+            const control::StepMetrics &m = r.metrics;
+            const double band = o.metrics.settlingBand * 100.0;
+            flow.table({
+                {tr("Rise time (%1-%2 %)").arg(o.metrics.riseLow * 100).arg(o.metrics.riseHigh * 100),
+                 numberText(m.riseTimeS, tr("s"), 4)},
+                {tr("Settling time (±%1 %)").arg(band), m.settled ? numberText(m.settlingTimeS, tr("s"), 4) : tr("not settled")},
+                {tr("Overshoot"), numberText(m.overshootPct, tr("%"), 3)},
+                {tr("Peak"), tr("%1 at %2").arg(numberText(m.peak, tr("V"), 4), numberText(m.peakTimeS, tr("s"), 4))},
+                {tr("Final value"), numberText(m.finalValue, tr("V"), 5)},
+                {tr("Steady-state error"), numberText(m.steadyStateError, tr("V"), 3)},
+                {tr("Force signal range"), tr("%1 to %2 V").arg(num(r.yRange.min, 4), num(r.yRange.max, 4))},
+                {tr("Controller output range"), tr("%1 to %2 V").arg(num(r.uRange.min, 4), num(r.uRange.max, 4))},
+            });
+            flow.paragraph(tr("Definitions"), QColor(0x40, 0x40, 0x40));
+            for (const QString &def : metricDefinitions(o.metrics))
+                flow.paragraph(QStringLiteral("• ") + def, QColor(0x40, 0x40, 0x40), true);
+        }
+
+        flow.heading(tr("Digital implementation"));
+        QList<QPair<QString, QString>> implRows = {
+            {tr("A/D bits needed"), tr("%1 (log2(range / precision) = %2, thesis eq. 2.7)")
+                                        .arg(r.adcSizing.bits)
+                                        .arg(r.adcSizing.exactBits, 0, 'f', 2)},
+            {tr("D/A bits needed"), tr("%1 (log2(range × static gain / precision) = %2, thesis eq. 2.8)")
+                                        .arg(r.dacSizing.bits)
+                                        .arg(r.dacSizing.exactBits, 0, 'f', 2)},
+            {tr("Word length"), tr("%1 bits: the smallest value %2 = %3 = 2^%4 needs %5 mantissa bits plus a sign bit")
+                                    .arg(r.wordLength.totalBits)
+                                    .arg(r.wordLength.smallestName)
+                                    .arg(num(r.wordLength.smallestValue))
+                                    .arg(r.wordLength.exponent, 0, 'f', 2)
+                                    .arg(r.wordLength.mantissaBits)},
+            {tr("Fits 32-bit float"), r.wordLength.fitsFloat32 ? tr("yes") : tr("no")},
+        };
+        if (r.timer.config) {
+            const PicTimerConfig &t = *r.timer.config;
+            implRows.append({tr("Timer 0 increments N"),
+                             formatFirmwareIncrements(t.increments).value_or(QString::number(t.increments))});
+            implRows.append({tr("Prescaler / T0CON code"), tr("1:%1 / %2 (T0CON = 0x80 + code)").arg(t.prescaler).arg(t.t0conCode)});
+            implRows.append({tr("Real sampling period"), tr("%1 s").arg(num(t.actualTsS, 8))});
+        } else {
+            implRows.append({tr("Timer 0"), r.timer.error});
+        }
+        flow.table(implRows);
+
+        flow.heading(tr("Warnings"));
+        if (r.warnings.empty())
+            flow.paragraph(tr("No warnings: the design can be sent to the stimulator."));
+        for (const Diagnostic &d : r.warnings) {
+            const ClinicianWarning w = clinicianWarning(d);
+            flow.paragraph(QStringLiteral("• ") + w.headline,
+                           w.severity == Severity::Danger ? QColor(0xb0, 0x00, 0x20) : QColor(0x80, 0x50, 0x00));
+            flow.paragraph(w.detail, QColor(0x30, 0x30, 0x30), true);
+        }
+
+        if (r.loop) {
+            ResponsePlot force, control;
+            force.resize(int(flow.width()), 330);
+            control.resize(int(flow.width()), 240);
+            fillForcePlot(force, spec, r);
+            fillControlPlot(control, spec, r);
+            flow.heading(tr("Plots"));
+            flow.plot(force, tr("Figure 1. Force signal y(t) of the simulated digital loop, with the setpoint, the "
+                                "settling band and the rise-time, settling-time and peak markers."),
+                      330);
+            flow.plot(control, tr("Figure 2. Controller output u(t) with the D/A converter's range."), 240);
+        }
+
+        flow.heading(tr("Configuration"));
+        flow.table({{tr("Software version"), version},
+                    {tr("Report date"), when},
+                    {tr("SHA-256 of the configuration"), sha.left(32) + QLatin1Char(' ') + sha.mid(32)}});
+        flow.paragraph(tr("The SHA-256 identifies every input of this study (patient, specifications, method and "
+                          "simulation options); the same configuration always gives the same digest."),
+                       QColor(0x55, 0x55, 0x55), true);
+        flow.finish();
+        if (!painter.end())
+            return tr("Could not finish the PDF for %1.").arg(pdfPath);
+    }
+    if (!file.commit())
+        return tr("Cannot write the report to %1: %2. Choose another folder.").arg(pdfPath, file.errorString());
+    return std::nullopt;
+}
+
+} // namespace rehab::widgets

@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The EENM-PID report: an A4 PDF rendered without a window (works under QT_QPA_PLATFORM=offscreen).
+#pragma once
+
+#include "core/eenm/eenm_study.h"
+
+#include <QDateTime>
+#include <QString>
+
+#include <optional>
+
+namespace rehab::widgets {
+
+struct ReportOptions {
+    QDateTime generatedAt = QDateTime::currentDateTime();
+    QString softwareVersion; ///< empty: this build's REHAB_VERSION
+};
+
+/// Writes the report for a study already run (spec and its result). Needs a QApplication (the plots are
+/// widgets) but never shows a window. Returns the error, if any; the file is written atomically.
+std::optional<QString> writeEenmReport(const QString &pdfPath, const eenm::StudySpec &spec,
+                                       const eenm::StudyResult &result, const ReportOptions &options = {});
+
+} // namespace rehab::widgets
