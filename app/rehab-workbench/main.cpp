@@ -1,14 +1,23 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // rehab-workbench: the GUI of Rehab Control Workbench (EENM-PID first). `--lang en|pt_BR` overrides the locale.
 #include "widgets/main_window.h"
+#include "widgets/report/eenm_report.h"
 #include "widgets/translations.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDir>
 #include <QSettings>
+
+#include <cstdio>
 
 int main(int argc, char **argv)
 {
+    // With no display at all, do the useful thing: write the average patient's report and say where.
+    const bool headless = qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
+                          qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM");
+    if (headless)
+        qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("rehab-workbench"));
     QApplication::setOrganizationName(QStringLiteral("rehab-workbench"));
@@ -33,6 +42,17 @@ int main(int argc, char **argv)
     }
     rehab::widgets::installTranslations(rehab::widgets::resolveLanguage(wanted));
 
+    if (headless) {
+        rehab::eenm::StudySpec spec;
+        spec.patient = *rehab::eenm::presetPatient(QStringLiteral("avg"));
+        const QString out = QDir::current().absoluteFilePath(QStringLiteral("eenm-report-average-patient.pdf"));
+        if (auto e = rehab::widgets::writeEenmReport(out, spec, rehab::eenm::runStudy(spec))) {
+            std::fprintf(stderr, "rehab-workbench: %s\n", qPrintable(*e));
+            return 1;
+        }
+        std::printf("No display found: wrote the EENM-PID report for the average patient to %s\n", qPrintable(out));
+        return 0;
+    }
     rehab::widgets::MainWindow window;
     window.show();
     if (parser.isSet(patient))

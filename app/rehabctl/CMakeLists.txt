@@ -7,3 +7,8 @@ add_executable(rehabctl
   eenm_command.cpp
 )
 target_link_libraries(rehabctl PRIVATE rehab_core rehab_build_flags)
+if(TARGET rehab_widgets)
+  target_sources(rehabctl PRIVATE report_command.cpp)
+  target_link_libraries(rehabctl PRIVATE rehab_widgets)
+  target_compile_definitions(rehabctl PRIVATE REHAB_CLI_WITH_GUI)
+endif()

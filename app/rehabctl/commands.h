@@ -7,5 +7,7 @@
 namespace rehab::cli {
 
 int runEenmCommand(const QStringList &args);
+int runReportCommand(const QStringList &args); ///< needs a QApplication: rehabctl's main calls runReportMain
+int runReportMain(int argc, char **argv);      ///< creates the (offscreen when headless) QApplication, runs report
 
 } // namespace rehab::cli

@@ -6,6 +6,7 @@
 #include <QCoreApplication>
 
 #include <cstdio>
+#include <cstring>
 
 namespace {
 struct CommandGroup {
@@ -16,6 +17,9 @@ struct CommandGroup {
 
 constexpr CommandGroup Groups[] = {
     {"eenm", "design | simulate: the stimulator's PID", rehab::cli::runEenmCommand},
+#ifdef REHAB_CLI_WITH_GUI
+    {"report", "the EENM-PID PDF report (--out FILE.pdf, --lang en|pt_BR)", rehab::cli::runReportCommand},
+#endif
 };
 
 void printUsage()
@@ -28,6 +32,10 @@ void printUsage()
 
 int main(int argc, char **argv)
 {
+#ifdef REHAB_CLI_WITH_GUI
+    if (argc > 1 && std::strcmp(argv[1], "report") == 0)
+        return rehab::cli::runReportMain(argc, argv); // a QApplication instead of the QCoreApplication below
+#endif
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("rehabctl"));
     QCoreApplication::setApplicationVersion(QStringLiteral(REHAB_VERSION));

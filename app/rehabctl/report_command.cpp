@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `rehabctl report`: the EENM-PID study's PDF report, rendered offscreen (no display needed).
+#include "cli_common.h"
+#include "commands.h"
+#include "study_options.h"
+
+#include "widgets/report/eenm_report.h"
+#include "widgets/translations.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QFileInfo>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+namespace rehab::cli {
+
+int runReportCommand(const QStringList &args)
+{
+    if (!qobject_cast<QApplication *>(QCoreApplication::instance()))
+        throw UsageError(QStringLiteral("report needs the GUI libraries; run it through rehabctl's main"));
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral("Write the EENM-PID report (PDF, A4) for a patient and a design."));
+    p.addHelpOption();
+    addDesignOptions(p);
+    addSimulationOptions(p);
+    p.addOption({QStringLiteral("out"), QStringLiteral("The PDF file to write."), QStringLiteral("file.pdf")});
+    p.addOption({QStringLiteral("lang"), QStringLiteral("Language of the report: en or pt_BR (default: the system's)."),
+                 QStringLiteral("code")});
+    parseOrThrow(p, args);
+    if (!p.isSet(QStringLiteral("out")))
+        throw UsageError(QStringLiteral("report: give the PDF to write with --out FILE.pdf"));
+    const QString out = p.value(QStringLiteral("out"));
+    const auto lang = optionalChoice(p, QStringLiteral("lang"), widgets::availableLanguages());
+    widgets::installTranslations(widgets::resolveLanguage(lang.value_or(QString())));
+
+    const eenm::StudySpec spec = studySpecFromOptions(p, true);
+    const eenm::StudyResult result = runStudyOrThrow(spec);
+    if (auto e = widgets::writeEenmReport(out, spec, result)) {
+        std::fprintf(stderr, "rehabctl: %s\n", qPrintable(*e));
+        return ExitFailure;
+    }
+    printLine(QStringLiteral("report written to %1").arg(QDir::toNativeSeparators(QFileInfo(out).absoluteFilePath())));
+    return ExitOk;
+}
+
+int runReportMain(int argc, char **argv)
+{
+    // Reports are drawn with the GUI libraries; without a display, draw them offscreen.
+    const bool noDisplay = qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
+    if (noDisplay && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("rehabctl"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(REHAB_VERSION));
+    try {
+        return runReportCommand(QCoreApplication::arguments().mid(1));
+    } catch (const UsageError &e) {
+        std::fprintf(stderr, "rehabctl: %s\n", e.what());
+        return ExitUsage;
+    }
+}
+
+} // namespace rehab::cli
