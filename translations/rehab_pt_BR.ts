@@ -2,1706 +2,1697 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="pt_BR">
 <context>
-    <name>EenmTab</name>
-    <message>
-        <source>&amp;Design &amp;&amp; simulate</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Compute the PID gains and simulate the loop now (F5). This also happens by itself after every change.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Add to c&amp;omparison</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Keep this response on the plots to compare it with other patients or designs (up to %1).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>C&amp;lear comparison</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Remove the kept responses and the imported measurement from the plots.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Reset zoom</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Show all the data again (Ctrl+0, or double-click a plot).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Gains copied to the clipboard.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Response kept for comparison (%1 of %2).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Measured: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Imported %1 measured samples from %2.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>There is no simulated response to export; fix the design first.</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>MainWindow</name>
-    <message>
-        <source>EENM-PID</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Design the digital PID of the neuromuscular electrical stimulator.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Designed and simulated in %1 ms</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot design: see the results</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;File</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;New patient</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Start a new patient with the average muscle parameters.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Open patient…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Open a patient file.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Open &amp;recent</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Save patient</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Save the patient to its file.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Save patient &amp;as…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Save the patient to a new file.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Import measured response (CSV)…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ctrl+I</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Overlay a measured force recording (columns t and y) on the plot.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export &amp;data (CSV)…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ctrl+E</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Save the simulated t, r, y, u, u applied and e as CSV.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export &amp;plot…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ctrl+Shift+E</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Save the force plot as PNG, SVG or PDF.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export &amp;report (PDF)…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Write the PDF report for the patient&apos;s record.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Close the workbench.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Design</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Design &amp;&amp; simulate</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Compute the gains and simulate now.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Copy gains</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ctrl+Shift+C</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Copy Kp, Ki, Kd, Ti, Td and Ts in the firmware&apos;s format.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;View</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Reset zoom</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ctrl+0</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Show all the data on the plots.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Add to comparison</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ctrl+K</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Keep the current response on the plots for comparison.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>C&amp;lear comparison</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ctrl+Shift+K</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Remove the kept and measured responses from the plots.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;About Rehab Control Workbench</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Version and licence.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Untitled patient</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1[*] — Rehab Control Workbench</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot open the patient file</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Opened %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot save the patient file</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Saved %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Save patient</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Open patient</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Unsaved changes</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The patient has changes that are not saved. Save them before going on?</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export report</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>PDF files (*.pdf)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot export the report</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Report written to %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export plot</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF (*.pdf)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot export the plot</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Plot written to %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export data</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>CSV files (*.csv)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot export the data</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Data written to %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Import measured response</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>CSV files (*.csv *.txt);;All files (*)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot import the measurement</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>About Rehab Control Workbench</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;Rehab Control Workbench %1&lt;/b&gt;&lt;p&gt;Design, simulation and configuration of the digital PID of a neuromuscular electrical stimulator (EENM).&lt;/p&gt;&lt;p&gt;GPL-3.0-or-later. Plots by QCustomPlot.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>PatientPanel</name>
-    <message>
-        <source>Patient</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Custom</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Muscle parameters measured by Law &amp; Shields (2006), thesis table 4.1.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Preset:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Patient&apos;s name</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Name:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Record number</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;ID:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source> N·s</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Static gain β of the muscle: force per unit of stimulus, 0.001 to %1 N·s.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Static gain &amp;β:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Damping ratio ξ of the muscle response, 0.001 to %1 (below 1: oscillatory).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Damping &amp;ξ:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source> rad/s</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Natural frequency ωn of the muscle, 0.001 to %1 rad/s.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Natural frequency ω&amp;n:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The muscle force model G(s) = β ωn² / (s² + 2 ξ ωn s + ωn²) (thesis eq. 1.1).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Model:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Notes (session, electrode placement, ...)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>N&amp;otes:</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>ResponsePlot</name>
-    <message>
-        <source>Drag to pan, wheel to zoom, double-click to reset the view.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Rehab Control Workbench plot</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Unknown image type &quot;%1&quot;: use a file name ending in .png, .svg or .pdf.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Could not write the plot to %1; check that the folder exists and is writable.</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>ResultsPanel</name>
-    <message>
-        <source>PID gains (as sent to the stimulator)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Kp</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Proportional gain</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ki</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Integral gain [1/s]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Kd</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Derivative gain [s]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ti</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Integral time Ti = Kp/Ki [s]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Td</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Derivative time Td = Kd/Kp [s]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ts</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Sampling time as sent to the stimulator [s]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Copy all</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Copy Kp, Ki, Kd, Ti, Td and Ts to the clipboard (Ctrl+Shift+C).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Simulated step response</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Digital implementation</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Warnings</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Copy</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Copy %1 to the clipboard</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>No design:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Not simulated:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The PID gains were computed. The simulated settling time is %1 s for the %2 % criterion.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The PID gains were computed, but the simulated response does not settle within %1 s.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Rise time (%1-%2 %)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>s</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Settling time (±%1 %)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>not settled</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Overshoot</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Peak</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 at %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>V</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Final value</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Steady-state error</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Force signal range</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 to %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Controller output range</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>A/D bits needed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 (exactly %2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>log2(range / precision), thesis eq. 2.7</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>D/A bits needed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>log2(range × static gain / precision), thesis eq. 2.8</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Word length</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 bits (%2 = 2^%3)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The smallest of Kp, Ki, Kd and Ki·Ts needs ceil(−log2) mantissa bits plus a sign bit.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Timer 0 increments N</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>N = Ts × f / 4, loaded as 65536 − N</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Prescaler / T0CON code</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>1:%1 / %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The firmware writes T0CON = 0x80 + code.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Real sampling period</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Timer 0</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>No warnings: the design can be sent to the stimulator.</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>SpecPanel</name>
-    <message>
-        <source>Specifications of the digital PID</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source> MHz</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Clock of the microcontroller, 0.001 to 1000 MHz (the PIC18F4520 board: 40 MHz).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Clock:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source> s</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Sampling time Ts of the controller, up to 10 s (thesis: 0.001 s).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Sampling &amp;time Ts:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Settling time the design aims at (thesis: 3 or 4 s).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Desired &amp;settling time:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>z-plane: the EENM-PID program&apos;s design, the PID&apos;s zeros cancel the muscle&apos;s poles. Analog: the closed loop&apos;s poles are placed at (s + αω)(s² + 2ξωs + ω²).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Method:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>z-plane: damping factor ψ of the EENM-PID program (1 in the thesis), 0.01 to 10.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>ψ (z-plane):</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source> %</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Analog: overshoot allowed, 0 to 99 %; gives the damping ξ of the closed loop.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Overshoot (analog):</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Analog: weight α of the third pole (s + αω), 0.01 to 1000.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>α (analog):</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Output precision wanted, as a percentage of the setpoint; sizes the converters (thesis: 1 %).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Precision:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Simulation</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ideal (as the design assumes)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Firmware (PIC18F4520 as programmed)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Custom</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ideal: no converters, double precision, derivative on the error. Firmware: the 10-bit converters, 32-bit float, derivative on the measurement, the gains as the firmware reads them and the timer&apos;s real period.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Pr&amp;eset:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Simulated time, 0.01 to 1000 s.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Duration:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source> V</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Step of the reference, in volts of the force signal (1 V in the thesis).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Set&amp;point:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The z-plane design assumes the derivative on the error; the firmware takes it on the measurement, which avoids the kick at the step.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Deri&amp;vative:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Number format of the controller&apos;s computations.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Arithmetic:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Gains as the firmware reads them (5 digits)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Round Ts and the gains to the 11 characters sent to the stimulator.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Sample at the timer&apos;s real period</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Run the muscle at the period Timer 0 really produces, which may differ from Ts.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>A/D</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Simulate the A/D converter that reads the force sensor.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>A/D resolution, 1 to 24 bits (PIC18F4520: 10).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Lowest voltage the A/D reads.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Highest voltage the A/D reads.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>D/A</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Simulate the D/A converter that drives the stimulator.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>D/A resolution, 1 to 24 bits (the board: 10).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Lowest voltage of the D/A output.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Highest voltage of the D/A output.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Converters:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>What the D/A does with a value beyond its range. The firmware does not clamp: the code wraps around and the output jumps.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>D/A out of range:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Settling band for the settling time, 0.1 to 20 % of the final value (2 % by default; the thesis quotes 1 %).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Settling &amp;band:</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
     <name>rehab::control</name>
     <message>
         <source>%1: bits must be between 1 and 32 (got %2).</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: os bits devem estar entre 1 e 32 (recebido %2).</translation>
     </message>
     <message>
         <source>%1: the range must be finite with its upper end above its lower end (got %2 .. %3 V).</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: a faixa deve ser finita, com o limite superior acima do inferior (recebido %2 .. %3 V).</translation>
     </message>
     <message>
         <source>Sampling time Ts must be a positive number of seconds (got %1).</source>
-        <translation type="unfinished"></translation>
+        <translation>O tempo de amostragem Ts deve ser um número positivo de segundos (recebido %1).</translation>
     </message>
     <message>
         <source>The real sampling period must be positive, or 0 for Ts (got %1).</source>
-        <translation type="unfinished"></translation>
+        <translation>O período de amostragem real deve ser positivo, ou 0 para usar Ts (recebido %1).</translation>
     </message>
     <message>
         <source>Duration must be a positive number of seconds (got %1).</source>
-        <translation type="unfinished"></translation>
+        <translation>A duração deve ser um número positivo de segundos (recebido %1).</translation>
     </message>
     <message>
         <source>Duration %1 s at a sampling period of %2 s needs more than 50 million samples; shorten the duration or lengthen Ts.</source>
-        <translation type="unfinished"></translation>
+        <translation>A duração de %1 s com período de amostragem de %2 s exige mais de 50 milhões de amostras; reduza a duração ou aumente Ts.</translation>
     </message>
     <message>
         <source>The setpoint must be a finite number (got %1).</source>
-        <translation type="unfinished"></translation>
+        <translation>A referência deve ser um número finito (recebido %1).</translation>
     </message>
     <message>
         <source>The gains Kp, Ki and Kd must be finite numbers.</source>
-        <translation type="unfinished"></translation>
+        <translation>Os ganhos Kp, Ki e Kd devem ser números finitos.</translation>
     </message>
     <message>
         <source>The actuator limits must have the maximum above the minimum.</source>
-        <translation type="unfinished"></translation>
+        <translation>Os limites do atuador devem ter o máximo acima do mínimo.</translation>
     </message>
 </context>
 <context>
     <name>rehab::eenm</name>
     <message>
-        <source>DANGER: the controller asked for %1 V, outside the D/A range, and the firmware&apos;s code wrapped around (first at t = %2 s, %3 samples in all): the stimulator output jumps to the opposite end. Widen the D/A range, lower the gains, use the derivative on the measurement, or ask for a longer settling time.</source>
-        <translation type="unfinished"></translation>
+        <source>DANGER: the controller asked for %1 V, outside the D/A range, and the firmware's code wrapped around (first at t = %2 s, %3 samples in all): the stimulator output jumps to the opposite end. Widen the D/A range, lower the gains, use the derivative on the measurement, or ask for a longer settling time.</source>
+        <translation>PERIGO: o controlador pediu %1 V, fora da faixa do D/A, e o código do firmware deu a volta (primeiro em t = %2 s, %3 amostras ao todo): a saída do estimulador salta para o extremo oposto. Amplie a faixa do D/A, reduza os ganhos, use a derivada sobre a medição ou peça um tempo de estabelecimento maior.</translation>
     </message>
     <message>
         <source>The controller output went beyond the D/A range for %1 samples and was held at its limit; the response is slower than designed.</source>
-        <translation type="unfinished"></translation>
+        <translation>A saída do controlador passou da faixa do D/A durante %1 amostras e foi mantida no limite; a resposta fica mais lenta que o projetado.</translation>
     </message>
     <message>
         <source>The stimulator output was at its limit for %1 samples.</source>
-        <translation type="unfinished"></translation>
+        <translation>A saída do estimulador ficou no limite durante %1 amostras.</translation>
     </message>
     <message>
         <source>The force signal left the A/D range for %1 samples; widen the A/D range.</source>
-        <translation type="unfinished"></translation>
+        <translation>O sinal de força saiu da faixa do A/D durante %1 amostras; amplie a faixa do A/D.</translation>
     </message>
     <message>
         <source>The simulated loop is unstable: its output grew without bound. Do not use these gains.</source>
-        <translation type="unfinished"></translation>
+        <translation>A malha simulada é instável: sua saída cresceu sem limite. Não use estes ganhos.</translation>
     </message>
     <message>
         <source>%1 = %2 needs %3 bits of mantissa, more than IEEE single precision has: the firmware will lose it to rounding.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 = %2 precisa de %3 bits de mantissa, mais do que a precisão simples IEEE tem: o firmware o perderá no arredondamento.</translation>
     </message>
     <message>
         <source>The A/D has %1 bits; %2 are needed for a precision of %3 % of the setpoint.</source>
-        <translation type="unfinished"></translation>
+        <translation>O A/D tem %1 bits; são necessários %2 para uma precisão de %3 % da referência.</translation>
     </message>
     <message>
         <source>The D/A has %1 bits; %2 are needed for a precision of %3 % of the setpoint.</source>
-        <translation type="unfinished"></translation>
+        <translation>O D/A tem %1 bits; são necessários %2 para uma precisão de %3 % da referência.</translation>
     </message>
     <message>
         <source>The loop could not be simulated for this plant.</source>
-        <translation type="unfinished"></translation>
+        <translation>Não foi possível simular a malha para esta planta.</translation>
     </message>
     <message>
         <source>The response has not settled within the %1 s simulated; simulate longer or check the design.</source>
-        <translation type="unfinished"></translation>
+        <translation>A resposta não se estabeleceu nos %1 s simulados; simule por mais tempo ou verifique o projeto.</translation>
     </message>
     <message>
         <source>Average patient (EENM-PID program)</source>
-        <translation type="unfinished"></translation>
+        <translation>Paciente médio (programa EENM-PID)</translation>
     </message>
     <message>
         <source>Patient 1 (Law &amp; Shields 2006)</source>
-        <translation type="unfinished"></translation>
+        <translation>Paciente 1 (Law &amp; Shields 2006)</translation>
     </message>
     <message>
         <source>Patient 2 (Law &amp; Shields 2006)</source>
-        <translation type="unfinished"></translation>
+        <translation>Paciente 2 (Law &amp; Shields 2006)</translation>
     </message>
     <message>
         <source>Patient 3 (Law &amp; Shields 2006)</source>
-        <translation type="unfinished"></translation>
+        <translation>Paciente 3 (Law &amp; Shields 2006)</translation>
     </message>
     <message>
         <source>Patient 4 (Law &amp; Shields 2006)</source>
-        <translation type="unfinished"></translation>
+        <translation>Paciente 4 (Law &amp; Shields 2006)</translation>
     </message>
     <message>
         <source>%1 must be a number above 0 and at most %2%3 (got %4).</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 deve ser um número acima de 0 e no máximo %2%3 (recebido %4).</translation>
     </message>
     <message>
         <source>The clock must be above 0 and at most 1000 MHz (got %1).</source>
-        <translation type="unfinished"></translation>
+        <translation>A frequência deve estar acima de 0 e no máximo 1000 MHz (recebido %1).</translation>
     </message>
     <message>
         <source>Ts must be a positive number of seconds (got %1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ts deve ser um número positivo de segundos (recebido %1).</translation>
     </message>
     <message>
         <source>Ts = %1 s is too long for Timer 0 at %2 MHz: even the 1:256 prescaler reaches only %3 s. Use a shorter Ts or a slower clock.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ts = %1 s é longo demais para o Timer 0 a %2 MHz: mesmo o prescaler 1:256 alcança apenas %3 s. Use um Ts menor ou uma frequência mais baixa.</translation>
     </message>
     <message>
         <source>Ts = %1 s is shorter than one Timer 0 increment at %2 MHz (%3 s).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ts = %1 s é menor que um incremento do Timer 0 a %2 MHz (%3 s).</translation>
     </message>
     <message>
         <source>Timer 0 cannot make exactly Ts = %1 s at %2 MHz: it will sample every %3 s (%4 % off). The controller still computes with Ts = %1 s; choose a Ts that is a whole number of %5 s steps to remove the mismatch.</source>
-        <translation type="unfinished"></translation>
+        <translation>O Timer 0 não consegue gerar exatamente Ts = %1 s a %2 MHz: ele amostrará a cada %3 s (%4 % de diferença). O controlador continua calculando com Ts = %1 s; escolha um Ts que seja um número inteiro de passos de %5 s para eliminar a diferença.</translation>
     </message>
     <message>
         <source>A gain came out negative (Kp %1, Ki %2, Kd %3): this specification cannot be met with this method for this patient. Ask for a longer settling time, or use the z-plane method.</source>
-        <translation type="unfinished"></translation>
+        <translation>Um ganho saiu negativo (Kp %1, Ki %2, Kd %3): esta especificação não pode ser atendida com este método para este paciente. Peça um tempo de estabelecimento maior ou use o método do plano z.</translation>
     </message>
     <message>
         <source>The plant could not be discretized at Ts = %1 s.</source>
-        <translation type="unfinished"></translation>
+        <translation>Não foi possível discretizar a planta com Ts = %1 s.</translation>
     </message>
     <message>
         <source>The discretized plant has a zero at the target pole; change Ts or the settling time.</source>
-        <translation type="unfinished"></translation>
+        <translation>A planta discretizada tem um zero no polo desejado; mude Ts ou o tempo de estabelecimento.</translation>
     </message>
     <message>
         <source>Ts must be a sampling time above 0 and at most 10 s (got %1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ts deve ser um tempo de amostragem acima de 0 e no máximo 10 s (recebido %1).</translation>
     </message>
     <message>
         <source>The settling time must be above 0 and at most 10000 s (got %1).</source>
-        <translation type="unfinished"></translation>
+        <translation>O tempo de estabelecimento deve estar acima de 0 e no máximo 10000 s (recebido %1).</translation>
     </message>
     <message>
         <source>The settling time %1 s is shorter than %2 samples of Ts = %3 s; ask for at least %4 s or a shorter Ts.</source>
-        <translation type="unfinished"></translation>
+        <translation>O tempo de estabelecimento de %1 s é menor que %2 amostras de Ts = %3 s; peça pelo menos %4 s ou um Ts menor.</translation>
     </message>
     <message>
         <source>psi must be above 0 and at most 10 (got %1).</source>
-        <translation type="unfinished"></translation>
+        <translation>psi deve estar acima de 0 e no máximo 10 (recebido %1).</translation>
     </message>
     <message>
         <source>The overshoot must be at least 0 % and below 100 % (got %1).</source>
-        <translation type="unfinished"></translation>
+        <translation>O sobressinal deve ser de pelo menos 0 % e abaixo de 100 % (recebido %1).</translation>
     </message>
     <message>
         <source>alpha must be above 0 and at most 1000 (got %1).</source>
-        <translation type="unfinished"></translation>
+        <translation>alfa deve estar acima de 0 e no máximo 1000 (recebido %1).</translation>
     </message>
 </context>
 <context>
     <name>rehab::io</name>
     <message>
-        <source>Line %1 of the CSV has a cell that is not a finite number: &quot;%2&quot;.</source>
-        <translation type="unfinished"></translation>
+        <source>Line %1 of the CSV has a cell that is not a finite number: "%2".</source>
+        <translation>A linha %1 do CSV tem uma célula que não é um número finito: "%2".</translation>
     </message>
     <message>
         <source>The CSV has %1 columns; at least %2 are needed.</source>
-        <translation type="unfinished"></translation>
+        <translation>O CSV tem %1 colunas; são necessárias pelo menos %2.</translation>
     </message>
     <message>
         <source>Line %1 of the CSV has %2 columns where the first data line has %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>A linha %1 do CSV tem %2 colunas, enquanto a primeira linha de dados tem %3.</translation>
     </message>
     <message>
         <source>The CSV has no data rows.</source>
-        <translation type="unfinished"></translation>
+        <translation>O CSV não tem linhas de dados.</translation>
     </message>
     <message>
         <source>Cannot open %1: %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Não foi possível abrir %1: %2.</translation>
     </message>
     <message>
         <source>%1 is larger than 512 MiB; split the recording.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 é maior que 512 MiB; divida o registro.</translation>
     </message>
     <message>
         <source>Cannot write %1: %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Não foi possível gravar %1: %2.</translation>
     </message>
     <message>
         <source>Cannot save %1: %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Não foi possível salvar %1: %2.</translation>
     </message>
     <message>
         <source>This is not a patient file: the JSON is malformed (%1 at byte %2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Este não é um arquivo de paciente: o JSON está malformado (%1 no byte %2).</translation>
     </message>
     <message>
-        <source>This is not a patient file of Rehab Control Workbench (no &quot;format&quot;: &quot;%1&quot;).</source>
-        <translation type="unfinished"></translation>
+        <source>This is not a patient file of Rehab Control Workbench (no "format": "%1").</source>
+        <translation>Este não é um arquivo de paciente do Rehab Control Workbench (sem "format": "%1").</translation>
     </message>
     <message>
         <source>This patient file was written by a newer version of Rehab Control Workbench (file format %1; this version reads up to %2). Update the program to open it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Este arquivo de paciente foi gravado por uma versão mais nova do Rehab Control Workbench (formato %1; esta versão lê até o %2). Atualize o programa para abri-lo.</translation>
     </message>
     <message>
         <source>This patient file has no valid format version.</source>
-        <translation type="unfinished"></translation>
+        <translation>Este arquivo de paciente não tem uma versão de formato válida.</translation>
     </message>
     <message>
-        <source>The patient file has no number for &quot;%1&quot;.</source>
-        <translation type="unfinished"></translation>
+        <source>The patient file has no number for "%1".</source>
+        <translation>O arquivo de paciente não tem um número para "%1".</translation>
     </message>
     <message>
         <source>The patient file holds invalid parameters: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>O arquivo de paciente contém parâmetros inválidos: %1</translation>
     </message>
     <message>
         <source>Cannot open the patient file %1: %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Não foi possível abrir o arquivo de paciente %1: %2.</translation>
     </message>
     <message>
         <source>%1 is too large to be a patient file.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 é grande demais para ser um arquivo de paciente.</translation>
     </message>
 </context>
 <context>
     <name>rehab::widgets</name>
     <message>
         <source>The stimulator output would jump from one extreme to the other.</source>
-        <translation type="unfinished"></translation>
+        <translation>A saída do estimulador saltaria de um extremo ao outro.</translation>
     </message>
     <message>
         <source>The loop is unstable: the force would grow out of control.</source>
-        <translation type="unfinished"></translation>
+        <translation>A malha é instável: a força cresceria sem controle.</translation>
     </message>
     <message>
         <source>These gains cannot be sent to the stimulator: one of them is negative.</source>
-        <translation type="unfinished"></translation>
+        <translation>Estes ganhos não podem ser enviados ao estimulador: um deles é negativo.</translation>
     </message>
     <message>
         <source>The microcontroller cannot sample at exactly the requested period.</source>
-        <translation type="unfinished"></translation>
+        <translation>O microcontrolador não consegue amostrar exatamente no período pedido.</translation>
     </message>
     <message>
-        <source>The microcontroller&apos;s timer cannot produce this sampling period.</source>
-        <translation type="unfinished"></translation>
+        <source>The microcontroller's timer cannot produce this sampling period.</source>
+        <translation>O timer do microcontrolador não consegue produzir este período de amostragem.</translation>
     </message>
     <message>
         <source>The stimulator output reaches its limit: the response is slower than designed.</source>
-        <translation type="unfinished"></translation>
+        <translation>A saída do estimulador atinge o limite: a resposta fica mais lenta que o projetado.</translation>
     </message>
     <message>
         <source>The force signal goes beyond what the sensor input can measure.</source>
-        <translation type="unfinished"></translation>
+        <translation>O sinal de força vai além do que a entrada do sensor consegue medir.</translation>
     </message>
     <message>
         <source>The converter is too coarse for the precision asked for.</source>
-        <translation type="unfinished"></translation>
+        <translation>O conversor é grosseiro demais para a precisão pedida.</translation>
     </message>
     <message>
-        <source>A gain is too small for the microcontroller&apos;s number format.</source>
-        <translation type="unfinished"></translation>
+        <source>A gain is too small for the microcontroller's number format.</source>
+        <translation>Um ganho é pequeno demais para o formato numérico do microcontrolador.</translation>
     </message>
     <message>
         <source>The force has not settled by the end of the simulation.</source>
-        <translation type="unfinished"></translation>
+        <translation>A força não se estabeleceu até o fim da simulação.</translation>
     </message>
     <message>
         <source>Note</source>
-        <translation type="unfinished"></translation>
+        <translation>Observação</translation>
     </message>
     <message>
         <source>Digital, z-plane pole-zero cancellation</source>
-        <translation type="unfinished"></translation>
+        <translation>Digital, cancelamento polo-zero no plano z</translation>
     </message>
     <message>
         <source>Analog pole placement (Astrom &amp; Hagglund)</source>
-        <translation type="unfinished"></translation>
+        <translation>Alocação de polos analógica (Åström &amp; Hägglund)</translation>
     </message>
     <message>
         <source>on the error</source>
-        <translation type="unfinished"></translation>
+        <translation>sobre o erro</translation>
     </message>
     <message>
         <source>on the measurement (as the firmware)</source>
-        <translation type="unfinished"></translation>
+        <translation>sobre a medição (como o firmware)</translation>
     </message>
     <message>
         <source>double precision (64 bits)</source>
-        <translation type="unfinished"></translation>
+        <translation>precisão dupla (64 bits)</translation>
     </message>
     <message>
         <source>single precision (32-bit float, as the PIC)</source>
-        <translation type="unfinished"></translation>
+        <translation>precisão simples (float de 32 bits, como o PIC)</translation>
     </message>
     <message>
         <source>wraps around (as the firmware)</source>
-        <translation type="unfinished"></translation>
+        <translation>dá a volta (como o firmware)</translation>
     </message>
     <message>
         <source>held at the limit</source>
-        <translation type="unfinished"></translation>
+        <translation>mantido no limite</translation>
     </message>
     <message>
         <source>negative (%1): cannot be sent</source>
-        <translation type="unfinished"></translation>
+        <translation>negativo (%1): não pode ser enviado</translation>
     </message>
     <message>
         <source>not representable</source>
-        <translation type="unfinished"></translation>
+        <translation>não representável</translation>
     </message>
     <message>
         <source>Final value y_f: the last sample of the simulated response.</source>
-        <translation type="unfinished"></translation>
+        <translation>Valor final y_f: a última amostra da resposta simulada.</translation>
     </message>
     <message>
         <source>Rise time: from the first crossing of %1 % to the first crossing of %2 % of the way from the start to y_f, interpolated between samples.</source>
-        <translation type="unfinished"></translation>
+        <translation>Tempo de subida: da primeira passagem por %1 % à primeira passagem por %2 % do caminho entre o início e y_f, interpolado entre amostras.</translation>
     </message>
     <message>
         <source>Settling time: the first instant after which every sample stays within ±%1 % of y_f (relative to the change from the start to y_f).</source>
-        <translation type="unfinished"></translation>
+        <translation>Tempo de estabelecimento: o primeiro instante a partir do qual todas as amostras ficam dentro de ±%1 % de y_f (relativo à variação entre o início e y_f).</translation>
     </message>
     <message>
         <source>Overshoot: (peak − y_f) / (y_f − start) × 100 %, and 0 when the peak does not exceed y_f.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sobressinal: (pico − y_f) / (y_f − início) × 100 %, e 0 quando o pico não passa de y_f.</translation>
     </message>
     <message>
         <source>Steady-state error: setpoint − y_f.</source>
-        <translation type="unfinished"></translation>
+        <translation>Erro em regime permanente: referência − y_f.</translation>
     </message>
     <message>
         <source>Patient</source>
-        <translation type="unfinished"></translation>
+        <translation>Paciente</translation>
     </message>
     <message>
         <source>z-plane</source>
-        <translation type="unfinished"></translation>
+        <translation>plano z</translation>
     </message>
     <message>
         <source>analog</source>
-        <translation type="unfinished"></translation>
+        <translation>analógico</translation>
     </message>
     <message>
         <source>%1 · %2, te = %3 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 · %2, te = %3 s</translation>
     </message>
     <message>
         <source>Time [s]</source>
-        <translation type="unfinished"></translation>
+        <translation>Tempo [s]</translation>
     </message>
     <message>
         <source>Force signal y [V]</source>
-        <translation type="unfinished"></translation>
+        <translation>Sinal de força y [V]</translation>
     </message>
     <message>
         <source>Settling band ±%1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>Faixa de estabelecimento ±%1 %</translation>
     </message>
     <message>
         <source>Setpoint</source>
-        <translation type="unfinished"></translation>
+        <translation>Referência</translation>
     </message>
     <message>
         <source>y(t): %1</source>
-        <translation type="unfinished"></translation>
+        <translation>y(t): %1</translation>
     </message>
     <message>
         <source>Rise time %1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Tempo de subida %1 s</translation>
     </message>
     <message>
         <source>Settling time %1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Tempo de estabelecimento %1 s</translation>
     </message>
     <message>
         <source>Peak %1 V (%2 % overshoot)</source>
-        <translation type="unfinished"></translation>
+        <translation>Pico %1 V (sobressinal de %2 %)</translation>
     </message>
     <message>
         <source>Controller output u [V]</source>
-        <translation type="unfinished"></translation>
+        <translation>Saída do controlador u [V]</translation>
     </message>
     <message>
         <source>D/A range %1 .. %2 V</source>
-        <translation type="unfinished"></translation>
+        <translation>Faixa do D/A %1 .. %2 V</translation>
     </message>
     <message>
         <source>D/A lower limit</source>
-        <translation type="unfinished"></translation>
+        <translation>Limite inferior do D/A</translation>
     </message>
     <message>
         <source>Stimulator output after the D/A</source>
-        <translation type="unfinished"></translation>
+        <translation>Saída do estimulador após o D/A</translation>
     </message>
     <message>
         <source>u(t): PID output</source>
-        <translation type="unfinished"></translation>
+        <translation>u(t): saída do PID</translation>
+    </message>
+    <message>
+        <source>Page %1</source>
+        <translation>Página %1</translation>
     </message>
     <message>
         <source>not simulated (ideal)</source>
-        <translation type="unfinished"></translation>
+        <translation>não simulado (ideal)</translation>
     </message>
     <message>
         <source>%1 bits over %2 .. %3 V, code offset %4, out of range: %5</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 bits em %2 .. %3 V, deslocamento de código %4, fora da faixa: %5</translation>
     </message>
     <message>
         <source>Cannot write the report to %1: %2. Choose another folder.</source>
-        <translation type="unfinished"></translation>
+        <translation>Não foi possível gravar o relatório em %1: %2. Escolha outra pasta.</translation>
     </message>
     <message>
         <source>(no name)</source>
-        <translation type="unfinished"></translation>
+        <translation>(sem nome)</translation>
     </message>
     <message>
         <source>EENM-PID report: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Relatório EENM-PID: %1</translation>
     </message>
     <message>
         <source>Cannot start the PDF for %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Não foi possível iniciar o PDF para %1.</translation>
     </message>
     <message>
         <source>Rehab Control Workbench %1 · %2 · %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Rehab Control Workbench %1 · %2 · %3</translation>
     </message>
     <message>
         <source>EENM-PID report</source>
-        <translation type="unfinished"></translation>
+        <translation>Relatório EENM-PID</translation>
     </message>
     <message>
         <source>Digital PID for neuromuscular electrical stimulation · %1 · Rehab Control Workbench %2</source>
-        <translation type="unfinished"></translation>
+        <translation>PID digital para estimulação elétrica neuromuscular · %1 · Rehab Control Workbench %2</translation>
     </message>
     <message>
         <source>Name</source>
-        <translation type="unfinished"></translation>
+        <translation>Nome</translation>
     </message>
     <message>
         <source>ID</source>
-        <translation type="unfinished"></translation>
+        <translation>ID</translation>
     </message>
     <message>
         <source>(none)</source>
-        <translation type="unfinished"></translation>
+        <translation>(nenhum)</translation>
     </message>
     <message>
         <source>Static gain β</source>
-        <translation type="unfinished"></translation>
+        <translation>Ganho estático β</translation>
     </message>
     <message>
         <source>%1 N·s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 N·s</translation>
     </message>
     <message>
         <source>Damping ξ</source>
-        <translation type="unfinished"></translation>
+        <translation>Amortecimento ξ</translation>
     </message>
     <message>
         <source>Natural frequency ωn</source>
-        <translation type="unfinished"></translation>
+        <translation>Frequência natural ωn</translation>
     </message>
     <message>
         <source>%1 rad/s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 rad/s</translation>
     </message>
     <message>
         <source>Muscle model G(s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Modelo muscular G(s)</translation>
     </message>
     <message>
         <source>β ωn² / (s² + 2 ξ ωn s + ωn²) = %1 / (s² + %2 s + %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>β ωn² / (s² + 2 ξ ωn s + ωn²) = %1 / (s² + %2 s + %3)</translation>
     </message>
     <message>
         <source>Notes</source>
-        <translation type="unfinished"></translation>
+        <translation>Observações</translation>
     </message>
     <message>
         <source>Specifications and method</source>
-        <translation type="unfinished"></translation>
+        <translation>Especificações e método</translation>
     </message>
     <message>
         <source>Microcontroller clock</source>
-        <translation type="unfinished"></translation>
+        <translation>Frequência do microcontrolador</translation>
     </message>
     <message>
         <source>%1 MHz</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 MHz</translation>
     </message>
     <message>
         <source>Sampling time Ts</source>
-        <translation type="unfinished"></translation>
+        <translation>Tempo de amostragem Ts</translation>
     </message>
     <message>
         <source>%1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s</translation>
     </message>
     <message>
         <source>Desired settling time</source>
-        <translation type="unfinished"></translation>
+        <translation>Tempo de estabelecimento desejado</translation>
     </message>
     <message>
         <source>Design method</source>
-        <translation type="unfinished"></translation>
+        <translation>Método de projeto</translation>
     </message>
     <message>
         <source>Method parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>Parâmetros do método</translation>
     </message>
     <message>
         <source>ψ = %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ψ = %1</translation>
     </message>
     <message>
         <source>overshoot %1 %, α = %2</source>
-        <translation type="unfinished"></translation>
+        <translation>sobressinal %1 %, α = %2</translation>
     </message>
     <message>
         <source>Precision for sizing</source>
-        <translation type="unfinished"></translation>
+        <translation>Precisão para o dimensionamento</translation>
     </message>
     <message>
         <source>%1 % of the setpoint</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 % da referência</translation>
     </message>
     <message>
         <source>Simulation</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulação</translation>
     </message>
     <message>
         <source>%1 s, step of %2 V</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s, degrau de %2 V</translation>
     </message>
     <message>
         <source>Derivative</source>
-        <translation type="unfinished"></translation>
+        <translation>Derivada</translation>
     </message>
     <message>
         <source>Arithmetic</source>
-        <translation type="unfinished"></translation>
+        <translation>Aritmética</translation>
     </message>
     <message>
         <source>A/D converter</source>
-        <translation type="unfinished"></translation>
+        <translation>Conversor A/D</translation>
     </message>
     <message>
         <source>D/A converter</source>
-        <translation type="unfinished"></translation>
+        <translation>Conversor D/A</translation>
     </message>
     <message>
         <source>Gains as the firmware reads them</source>
-        <translation type="unfinished"></translation>
+        <translation>Ganhos como o firmware os lê</translation>
     </message>
     <message>
         <source>yes</source>
-        <translation type="unfinished"></translation>
+        <translation>sim</translation>
     </message>
     <message>
         <source>no</source>
-        <translation type="unfinished"></translation>
+        <translation>não</translation>
     </message>
     <message>
-        <source>Sampling at the timer&apos;s real period</source>
-        <translation type="unfinished"></translation>
+        <source>Sampling at the timer's real period</source>
+        <translation>Amostragem no período real do timer</translation>
     </message>
     <message>
         <source>Settling band</source>
-        <translation type="unfinished"></translation>
+        <translation>Faixa de estabelecimento</translation>
     </message>
     <message>
         <source>±%1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>±%1 %</translation>
     </message>
     <message>
         <source>PID gains</source>
-        <translation type="unfinished"></translation>
+        <translation>Ganhos do PID</translation>
     </message>
     <message>
         <source>%1    (%2%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1    (%2%3)</translation>
     </message>
     <message>
         <source>Kp</source>
-        <translation type="unfinished"></translation>
+        <translation>Kp</translation>
     </message>
     <message>
         <source>Ki</source>
-        <translation type="unfinished"></translation>
+        <translation>Ki</translation>
     </message>
     <message>
         <source> 1/s</source>
-        <translation type="unfinished"></translation>
+        <translation> 1/s</translation>
     </message>
     <message>
         <source>Kd</source>
-        <translation type="unfinished"></translation>
+        <translation>Kd</translation>
     </message>
     <message>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <source>Ti = Kp/Ki</source>
-        <translation type="unfinished"></translation>
+        <translation>Ti = Kp/Ki</translation>
     </message>
     <message>
         <source>Td = Kd/Kp</source>
-        <translation type="unfinished"></translation>
+        <translation>Td = Kd/Kp</translation>
     </message>
     <message>
         <source>Ts</source>
-        <translation type="unfinished"></translation>
+        <translation>Ts</translation>
     </message>
     <message>
-        <source>The first column is the 11-character form the stimulator&apos;s firmware receives; the value in parentheses is the full-precision result.</source>
-        <translation type="unfinished"></translation>
+        <source>The first column is the 11-character form the stimulator's firmware receives; the value in parentheses is the full-precision result.</source>
+        <translation>A primeira coluna é a forma de 11 caracteres que o firmware do estimulador recebe; o valor entre parênteses é o resultado com precisão completa.</translation>
     </message>
     <message>
         <source>No design: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sem projeto: %1</translation>
     </message>
     <message>
         <source>Simulated step response</source>
-        <translation type="unfinished"></translation>
+        <translation>Resposta ao degrau simulada</translation>
     </message>
     <message>
         <source>Rise time (%1-%2 %)</source>
-        <translation type="unfinished"></translation>
+        <translation>Tempo de subida (%1-%2 %)</translation>
     </message>
     <message>
         <source>s</source>
-        <translation type="unfinished"></translation>
+        <translation>s</translation>
     </message>
     <message>
         <source>Settling time (±%1 %)</source>
-        <translation type="unfinished"></translation>
+        <translation>Tempo de estabelecimento (±%1 %)</translation>
     </message>
     <message>
         <source>not settled</source>
-        <translation type="unfinished"></translation>
+        <translation>não estabelecido</translation>
     </message>
     <message>
         <source>Overshoot</source>
-        <translation type="unfinished"></translation>
+        <translation>Sobressinal</translation>
     </message>
     <message>
         <source>%</source>
-        <translation type="unfinished"></translation>
+        <translation>%</translation>
     </message>
     <message>
         <source>Peak</source>
-        <translation type="unfinished"></translation>
+        <translation>Pico</translation>
     </message>
     <message>
         <source>%1 at %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 em %2</translation>
     </message>
     <message>
         <source>V</source>
-        <translation type="unfinished"></translation>
+        <translation>V</translation>
     </message>
     <message>
         <source>Final value</source>
-        <translation type="unfinished"></translation>
+        <translation>Valor final</translation>
     </message>
     <message>
         <source>Steady-state error</source>
-        <translation type="unfinished"></translation>
+        <translation>Erro em regime permanente</translation>
     </message>
     <message>
         <source>Force signal range</source>
-        <translation type="unfinished"></translation>
+        <translation>Faixa do sinal de força</translation>
     </message>
     <message>
         <source>%1 to %2 V</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 a %2 V</translation>
     </message>
     <message>
         <source>Controller output range</source>
-        <translation type="unfinished"></translation>
+        <translation>Faixa da saída do controlador</translation>
     </message>
     <message>
         <source>Definitions</source>
-        <translation type="unfinished"></translation>
+        <translation>Definições</translation>
     </message>
     <message>
         <source>Digital implementation</source>
-        <translation type="unfinished"></translation>
+        <translation>Implementação digital</translation>
     </message>
     <message>
         <source>A/D bits needed</source>
-        <translation type="unfinished"></translation>
+        <translation>Bits necessários no A/D</translation>
     </message>
     <message>
         <source>%1 (log2(range / precision) = %2, thesis eq. 2.7)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (log2(faixa / precisão) = %2, eq. 2.7 da dissertação)</translation>
     </message>
     <message>
         <source>D/A bits needed</source>
-        <translation type="unfinished"></translation>
+        <translation>Bits necessários no D/A</translation>
     </message>
     <message>
         <source>%1 (log2(range × static gain / precision) = %2, thesis eq. 2.8)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (log2(faixa × ganho estático / precisão) = %2, eq. 2.8 da dissertação)</translation>
     </message>
     <message>
         <source>Word length</source>
-        <translation type="unfinished"></translation>
+        <translation>Comprimento de palavra</translation>
     </message>
     <message>
         <source>%1 bits: the smallest value %2 = %3 = 2^%4 needs %5 mantissa bits plus a sign bit</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 bits: o menor valor %2 = %3 = 2^%4 precisa de %5 bits de mantissa mais um bit de sinal</translation>
     </message>
     <message>
         <source>Fits 32-bit float</source>
-        <translation type="unfinished"></translation>
+        <translation>Cabe em float de 32 bits</translation>
     </message>
     <message>
         <source>Timer 0 increments N</source>
-        <translation type="unfinished"></translation>
+        <translation>Incrementos N do Timer 0</translation>
     </message>
     <message>
         <source>Prescaler / T0CON code</source>
-        <translation type="unfinished"></translation>
+        <translation>Prescaler / código T0CON</translation>
     </message>
     <message>
         <source>1:%1 / %2 (T0CON = 0x80 + code)</source>
-        <translation type="unfinished"></translation>
+        <translation>1:%1 / %2 (T0CON = 0x80 + código)</translation>
     </message>
     <message>
         <source>Real sampling period</source>
-        <translation type="unfinished"></translation>
+        <translation>Período de amostragem real</translation>
     </message>
     <message>
         <source>Timer 0</source>
-        <translation type="unfinished"></translation>
+        <translation>Timer 0</translation>
     </message>
     <message>
         <source>Warnings</source>
-        <translation type="unfinished"></translation>
+        <translation>Avisos</translation>
     </message>
     <message>
         <source>No warnings: the design can be sent to the stimulator.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nenhum aviso: o projeto pode ser enviado ao estimulador.</translation>
     </message>
     <message>
         <source>Plots</source>
-        <translation type="unfinished"></translation>
+        <translation>Gráficos</translation>
     </message>
     <message>
         <source>Figure 1. Force signal y(t) of the simulated digital loop, with the setpoint, the settling band and the rise-time, settling-time and peak markers.</source>
-        <translation type="unfinished"></translation>
+        <translation>Figura 1. Sinal de força y(t) da malha digital simulada, com a referência, a faixa de estabelecimento e os marcadores de tempo de subida, tempo de estabelecimento e pico.</translation>
     </message>
     <message>
-        <source>Figure 2. Controller output u(t) with the D/A converter&apos;s range.</source>
-        <translation type="unfinished"></translation>
+        <source>Figure 2. Controller output u(t) with the D/A converter's range.</source>
+        <translation>Figura 2. Saída do controlador u(t) com a faixa do conversor D/A.</translation>
     </message>
     <message>
         <source>Configuration</source>
-        <translation type="unfinished"></translation>
+        <translation>Configuração</translation>
     </message>
     <message>
         <source>Software version</source>
-        <translation type="unfinished"></translation>
+        <translation>Versão do software</translation>
     </message>
     <message>
         <source>Report date</source>
-        <translation type="unfinished"></translation>
+        <translation>Data do relatório</translation>
     </message>
     <message>
         <source>SHA-256 of the configuration</source>
-        <translation type="unfinished"></translation>
+        <translation>SHA-256 da configuração</translation>
     </message>
     <message>
         <source>The SHA-256 identifies every input of this study (patient, specifications, method and simulation options); the same configuration always gives the same digest.</source>
-        <translation type="unfinished"></translation>
+        <translation>O SHA-256 identifica todas as entradas deste estudo (paciente, especificações, método e opções de simulação); a mesma configuração sempre gera o mesmo resumo.</translation>
     </message>
     <message>
         <source>Could not finish the PDF for %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Não foi possível concluir o PDF para %1.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::EenmTab</name>
+    <message>
+        <source>&amp;Design &amp;&amp; simulate</source>
+        <translation>&amp;Projetar e simular</translation>
+    </message>
+    <message>
+        <source>Compute the PID gains and simulate the loop now (F5). This also happens by itself after every change.</source>
+        <translation>Calcula os ganhos do PID e simula a malha agora (F5). Isso também acontece sozinho após cada alteração.</translation>
+    </message>
+    <message>
+        <source>Add to c&amp;omparison</source>
+        <translation>Adicionar à c&amp;omparação</translation>
+    </message>
+    <message>
+        <source>Keep this response on the plots to compare it with other patients or designs (up to %1).</source>
+        <translation>Mantém esta resposta nos gráficos para compará-la com outros pacientes ou projetos (até %1).</translation>
+    </message>
+    <message>
+        <source>C&amp;lear comparison</source>
+        <translation>&amp;Limpar comparação</translation>
+    </message>
+    <message>
+        <source>Remove the kept responses and the imported measurement from the plots.</source>
+        <translation>Remove dos gráficos as respostas mantidas e a medição importada.</translation>
+    </message>
+    <message>
+        <source>&amp;Reset zoom</source>
+        <translation>&amp;Restaurar zoom</translation>
+    </message>
+    <message>
+        <source>Show all the data again (Ctrl+0, or double-click a plot).</source>
+        <translation>Mostra todos os dados novamente (Ctrl+0, ou clique duplo em um gráfico).</translation>
+    </message>
+    <message>
+        <source>Gains copied to the clipboard.</source>
+        <translation>Ganhos copiados para a área de transferência.</translation>
+    </message>
+    <message>
+        <source>Response kept for comparison (%1 of %2).</source>
+        <translation>Resposta mantida para comparação (%1 de %2).</translation>
+    </message>
+    <message>
+        <source>Measured: %1</source>
+        <translation>Medido: %1</translation>
+    </message>
+    <message>
+        <source>Imported %1 measured samples from %2.</source>
+        <translation>%1 amostras medidas importadas de %2.</translation>
+    </message>
+    <message>
+        <source>There is no simulated response to export; fix the design first.</source>
+        <translation>Não há resposta simulada para exportar; corrija o projeto primeiro.</translation>
     </message>
 </context>
 <context>
     <name>rehab::widgets::MainWindow</name>
     <message>
         <source>Patient files (*.json);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Arquivos de paciente (*.json);;Todos os arquivos (*)</translation>
+    </message>
+    <message>
+        <source>EENM-PID</source>
+        <translation>EENM-PID</translation>
+    </message>
+    <message>
+        <source>Design the digital PID of the neuromuscular electrical stimulator.</source>
+        <translation>Projete o PID digital do estimulador elétrico neuromuscular.</translation>
+    </message>
+    <message>
+        <source>Designed and simulated in %1 ms</source>
+        <translation>Projetado e simulado em %1 ms</translation>
+    </message>
+    <message>
+        <source>Cannot design: see the results</source>
+        <translation>Não foi possível projetar: veja os resultados</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Arquivo</translation>
+    </message>
+    <message>
+        <source>&amp;New patient</source>
+        <translation>&amp;Novo paciente</translation>
+    </message>
+    <message>
+        <source>Start a new patient with the average muscle parameters.</source>
+        <translation>Começa um novo paciente com os parâmetros musculares médios.</translation>
+    </message>
+    <message>
+        <source>&amp;Open patient…</source>
+        <translation>&amp;Abrir paciente…</translation>
+    </message>
+    <message>
+        <source>Open a patient file.</source>
+        <translation>Abre um arquivo de paciente.</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>Abrir &amp;recente</translation>
+    </message>
+    <message>
+        <source>&amp;Save patient</source>
+        <translation>&amp;Salvar paciente</translation>
+    </message>
+    <message>
+        <source>Save the patient to its file.</source>
+        <translation>Salva o paciente no seu arquivo.</translation>
+    </message>
+    <message>
+        <source>Save patient &amp;as…</source>
+        <translation>Salvar paciente &amp;como…</translation>
+    </message>
+    <message>
+        <source>Save the patient to a new file.</source>
+        <translation>Salva o paciente em um novo arquivo.</translation>
+    </message>
+    <message>
+        <source>&amp;Import measured response (CSV)…</source>
+        <translation>&amp;Importar resposta medida (CSV)…</translation>
+    </message>
+    <message>
+        <source>Ctrl+I</source>
+        <translation>Ctrl+I</translation>
+    </message>
+    <message>
+        <source>Overlay a measured force recording (columns t and y) on the plot.</source>
+        <translation>Sobrepõe ao gráfico um registro de força medido (colunas t e y).</translation>
+    </message>
+    <message>
+        <source>Export &amp;data (CSV)…</source>
+        <translation>Exportar &amp;dados (CSV)…</translation>
+    </message>
+    <message>
+        <source>Ctrl+E</source>
+        <translation>Ctrl+E</translation>
+    </message>
+    <message>
+        <source>Save the simulated t, r, y, u, u applied and e as CSV.</source>
+        <translation>Salva t, r, y, u, u aplicado e e simulados em CSV.</translation>
+    </message>
+    <message>
+        <source>Export &amp;plot…</source>
+        <translation>Exportar &amp;gráfico…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+E</source>
+        <translation>Ctrl+Shift+E</translation>
+    </message>
+    <message>
+        <source>Save the force plot as PNG, SVG or PDF.</source>
+        <translation>Salva o gráfico de força em PNG, SVG ou PDF.</translation>
+    </message>
+    <message>
+        <source>Export &amp;report (PDF)…</source>
+        <translation>Exportar &amp;relatório (PDF)…</translation>
+    </message>
+    <message>
+        <source>Write the PDF report for the patient's record.</source>
+        <translation>Gera o relatório em PDF para o prontuário do paciente.</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>Sa&amp;ir</translation>
+    </message>
+    <message>
+        <source>Close the workbench.</source>
+        <translation>Fecha a bancada.</translation>
+    </message>
+    <message>
+        <source>&amp;Design</source>
+        <translation>&amp;Projeto</translation>
+    </message>
+    <message>
+        <source>&amp;Design &amp;&amp; simulate</source>
+        <translation>&amp;Projetar e simular</translation>
+    </message>
+    <message>
+        <source>Compute the gains and simulate now.</source>
+        <translation>Calcula os ganhos e simula agora.</translation>
+    </message>
+    <message>
+        <source>&amp;Copy gains</source>
+        <translation>&amp;Copiar ganhos</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+C</source>
+        <translation>Ctrl+Shift+C</translation>
+    </message>
+    <message>
+        <source>Copy Kp, Ki, Kd, Ti, Td and Ts in the firmware's format.</source>
+        <translation>Copia Kp, Ki, Kd, Ti, Td e Ts no formato do firmware.</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Exibir</translation>
+    </message>
+    <message>
+        <source>&amp;Reset zoom</source>
+        <translation>&amp;Restaurar zoom</translation>
+    </message>
+    <message>
+        <source>Ctrl+0</source>
+        <translation>Ctrl+0</translation>
+    </message>
+    <message>
+        <source>Show all the data on the plots.</source>
+        <translation>Mostra todos os dados nos gráficos.</translation>
+    </message>
+    <message>
+        <source>&amp;Add to comparison</source>
+        <translation>&amp;Adicionar à comparação</translation>
+    </message>
+    <message>
+        <source>Ctrl+K</source>
+        <translation>Ctrl+K</translation>
+    </message>
+    <message>
+        <source>Keep the current response on the plots for comparison.</source>
+        <translation>Mantém a resposta atual nos gráficos para comparação.</translation>
+    </message>
+    <message>
+        <source>C&amp;lear comparison</source>
+        <translation>&amp;Limpar comparação</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+K</source>
+        <translation>Ctrl+Shift+K</translation>
+    </message>
+    <message>
+        <source>Remove the kept and measured responses from the plots.</source>
+        <translation>Remove dos gráficos as respostas mantidas e medidas.</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Idioma</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>Aj&amp;uda</translation>
+    </message>
+    <message>
+        <source>&amp;About Rehab Control Workbench</source>
+        <translation>&amp;Sobre o Rehab Control Workbench</translation>
+    </message>
+    <message>
+        <source>Version and licence.</source>
+        <translation>Versão e licença.</translation>
+    </message>
+    <message>
+        <source>Untitled patient</source>
+        <translation>Paciente sem título</translation>
+    </message>
+    <message>
+        <source>%1[*] — Rehab Control Workbench</source>
+        <translation>%1[*] — Rehab Control Workbench</translation>
+    </message>
+    <message>
+        <source>Cannot open the patient file</source>
+        <translation>Não foi possível abrir o arquivo do paciente</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 aberto</translation>
+    </message>
+    <message>
+        <source>Cannot save the patient file</source>
+        <translation>Não foi possível salvar o arquivo do paciente</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 salvo</translation>
+    </message>
+    <message>
+        <source>Save patient</source>
+        <translation>Salvar paciente</translation>
+    </message>
+    <message>
+        <source>Open patient</source>
+        <translation>Abrir paciente</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Alterações não salvas</translation>
+    </message>
+    <message>
+        <source>The patient has changes that are not saved. Save them before going on?</source>
+        <translation>O paciente tem alterações que não foram salvas. Salvá-las antes de continuar?</translation>
+    </message>
+    <message>
+        <source>Export report</source>
+        <translation>Exportar relatório</translation>
+    </message>
+    <message>
+        <source>PDF files (*.pdf)</source>
+        <translation>Arquivos PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Cannot export the report</source>
+        <translation>Não foi possível exportar o relatório</translation>
+    </message>
+    <message>
+        <source>Report written to %1</source>
+        <translation>Relatório gravado em %1</translation>
+    </message>
+    <message>
+        <source>Export plot</source>
+        <translation>Exportar gráfico</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF (*.pdf)</source>
+        <translation>Imagem PNG (*.png);;Desenho SVG (*.svg);;PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Cannot export the plot</source>
+        <translation>Não foi possível exportar o gráfico</translation>
+    </message>
+    <message>
+        <source>Plot written to %1</source>
+        <translation>Gráfico gravado em %1</translation>
+    </message>
+    <message>
+        <source>Export data</source>
+        <translation>Exportar dados</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Arquivos CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Cannot export the data</source>
+        <translation>Não foi possível exportar os dados</translation>
+    </message>
+    <message>
+        <source>Data written to %1</source>
+        <translation>Dados gravados em %1</translation>
+    </message>
+    <message>
+        <source>Import measured response</source>
+        <translation>Importar resposta medida</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv *.txt);;All files (*)</source>
+        <translation>Arquivos CSV (*.csv *.txt);;Todos os arquivos (*)</translation>
+    </message>
+    <message>
+        <source>Cannot import the measurement</source>
+        <translation>Não foi possível importar a medição</translation>
+    </message>
+    <message>
+        <source>About Rehab Control Workbench</source>
+        <translation>Sobre o Rehab Control Workbench</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Rehab Control Workbench %1&lt;/b&gt;&lt;p&gt;Design, simulation and configuration of the digital PID of a neuromuscular electrical stimulator (EENM).&lt;/p&gt;&lt;p&gt;GPL-3.0-or-later. Plots by QCustomPlot.&lt;/p&gt;</source>
+        <translation>&lt;b&gt;Rehab Control Workbench %1&lt;/b&gt;&lt;p&gt;Projeto, simulação e configuração do PID digital de um estimulador elétrico neuromuscular (EENM).&lt;/p&gt;&lt;p&gt;GPL-3.0-ou-posterior. Gráficos por QCustomPlot.&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
-    <name>rehab::widgets::PageFlow</name>
+    <name>rehab::widgets::PatientPanel</name>
     <message>
-        <source>Page %1</source>
-        <translation type="unfinished"></translation>
+        <source>Patient</source>
+        <translation>Paciente</translation>
+    </message>
+    <message>
+        <source>Custom</source>
+        <translation>Personalizado</translation>
+    </message>
+    <message>
+        <source>Muscle parameters measured by Law &amp; Shields (2006), thesis table 4.1.</source>
+        <translation>Parâmetros musculares medidos por Law &amp; Shields (2006), tabela 4.1 da dissertação.</translation>
+    </message>
+    <message>
+        <source>&amp;Preset:</source>
+        <translation>&amp;Predefinição:</translation>
+    </message>
+    <message>
+        <source>Patient's name</source>
+        <translation>Nome do paciente</translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation>&amp;Nome:</translation>
+    </message>
+    <message>
+        <source>Record number</source>
+        <translation>Número do prontuário</translation>
+    </message>
+    <message>
+        <source>&amp;ID:</source>
+        <translation>&amp;ID:</translation>
+    </message>
+    <message>
+        <source> N·s</source>
+        <translation> N·s</translation>
+    </message>
+    <message>
+        <source>Static gain β of the muscle: force per unit of stimulus, 0.001 to %1 N·s.</source>
+        <translation>Ganho estático β do músculo: força por unidade de estímulo, de 0,001 a %1 N·s.</translation>
+    </message>
+    <message>
+        <source>Static gain &amp;β:</source>
+        <translation>Ganho estático &amp;β:</translation>
+    </message>
+    <message>
+        <source>Damping ratio ξ of the muscle response, 0.001 to %1 (below 1: oscillatory).</source>
+        <translation>Coeficiente de amortecimento ξ da resposta muscular, de 0,001 a %1 (abaixo de 1: oscilatória).</translation>
+    </message>
+    <message>
+        <source>Damping &amp;ξ:</source>
+        <translation>Amortecimento &amp;ξ:</translation>
+    </message>
+    <message>
+        <source> rad/s</source>
+        <translation> rad/s</translation>
+    </message>
+    <message>
+        <source>Natural frequency ωn of the muscle, 0.001 to %1 rad/s.</source>
+        <translation>Frequência natural ωn do músculo, de 0,001 a %1 rad/s.</translation>
+    </message>
+    <message>
+        <source>Natural frequency ω&amp;n:</source>
+        <translation>Frequência natural ω&amp;n:</translation>
+    </message>
+    <message>
+        <source>The muscle force model G(s) = β ωn² / (s² + 2 ξ ωn s + ωn²) (thesis eq. 1.1).</source>
+        <translation>O modelo de força muscular G(s) = β ωn² / (s² + 2 ξ ωn s + ωn²) (eq. 1.1 da dissertação).</translation>
+    </message>
+    <message>
+        <source>Model:</source>
+        <translation>Modelo:</translation>
+    </message>
+    <message>
+        <source>Notes (session, electrode placement, ...)</source>
+        <translation>Observações (sessão, posição dos eletrodos, ...)</translation>
+    </message>
+    <message>
+        <source>N&amp;otes:</source>
+        <translation>&amp;Observações:</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::ResponsePlot</name>
+    <message>
+        <source>Drag to pan, wheel to zoom, double-click to reset the view.</source>
+        <translation>Arraste para mover, use a roda para zoom, clique duplo para restaurar a vista.</translation>
+    </message>
+    <message>
+        <source>Rehab Control Workbench plot</source>
+        <translation>Gráfico do Rehab Control Workbench</translation>
+    </message>
+    <message>
+        <source>Unknown image type "%1": use a file name ending in .png, .svg or .pdf.</source>
+        <translation>Tipo de imagem desconhecido "%1": use um nome de arquivo terminado em .png, .svg ou .pdf.</translation>
+    </message>
+    <message>
+        <source>Could not write the plot to %1; check that the folder exists and is writable.</source>
+        <translation>Não foi possível gravar o gráfico em %1; verifique se a pasta existe e permite gravação.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::ResultsPanel</name>
+    <message>
+        <source>PID gains (as sent to the stimulator)</source>
+        <translation>Ganhos do PID (como enviados ao estimulador)</translation>
+    </message>
+    <message>
+        <source>Kp</source>
+        <translation>Kp</translation>
+    </message>
+    <message>
+        <source>Proportional gain</source>
+        <translation>Ganho proporcional</translation>
+    </message>
+    <message>
+        <source>Ki</source>
+        <translation>Ki</translation>
+    </message>
+    <message>
+        <source>Integral gain [1/s]</source>
+        <translation>Ganho integral [1/s]</translation>
+    </message>
+    <message>
+        <source>Kd</source>
+        <translation>Kd</translation>
+    </message>
+    <message>
+        <source>Derivative gain [s]</source>
+        <translation>Ganho derivativo [s]</translation>
+    </message>
+    <message>
+        <source>Ti</source>
+        <translation>Ti</translation>
+    </message>
+    <message>
+        <source>Integral time Ti = Kp/Ki [s]</source>
+        <translation>Tempo integral Ti = Kp/Ki [s]</translation>
+    </message>
+    <message>
+        <source>Td</source>
+        <translation>Td</translation>
+    </message>
+    <message>
+        <source>Derivative time Td = Kd/Kp [s]</source>
+        <translation>Tempo derivativo Td = Kd/Kp [s]</translation>
+    </message>
+    <message>
+        <source>Ts</source>
+        <translation>Ts</translation>
+    </message>
+    <message>
+        <source>Sampling time as sent to the stimulator [s]</source>
+        <translation>Tempo de amostragem como enviado ao estimulador [s]</translation>
+    </message>
+    <message>
+        <source>Copy all</source>
+        <translation>Copiar tudo</translation>
+    </message>
+    <message>
+        <source>Copy Kp, Ki, Kd, Ti, Td and Ts to the clipboard (Ctrl+Shift+C).</source>
+        <translation>Copia Kp, Ki, Kd, Ti, Td e Ts para a área de transferência (Ctrl+Shift+C).</translation>
+    </message>
+    <message>
+        <source>Simulated step response</source>
+        <translation>Resposta ao degrau simulada</translation>
+    </message>
+    <message>
+        <source>Digital implementation</source>
+        <translation>Implementação digital</translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation>Avisos</translation>
+    </message>
+    <message>
+        <source>Copy</source>
+        <translation>Copiar</translation>
+    </message>
+    <message>
+        <source>Copy %1 to the clipboard</source>
+        <translation>Copia %1 para a área de transferência</translation>
+    </message>
+    <message>
+        <source>No design:</source>
+        <translation>Sem projeto:</translation>
+    </message>
+    <message>
+        <source>Not simulated:</source>
+        <translation>Não simulado:</translation>
+    </message>
+    <message>
+        <source>The PID gains were computed. The simulated settling time is %1 s for the %2 % criterion.</source>
+        <translation>Os ganhos do PID foram calculados. O tempo de estabelecimento simulado é de %1 s para o critério de %2 %.</translation>
+    </message>
+    <message>
+        <source>The PID gains were computed, but the simulated response does not settle within %1 s.</source>
+        <translation>Os ganhos do PID foram calculados, mas a resposta simulada não se estabelece em %1 s.</translation>
+    </message>
+    <message>
+        <source>Rise time (%1-%2 %)</source>
+        <translation>Tempo de subida (%1-%2 %)</translation>
+    </message>
+    <message>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <source>Settling time (±%1 %)</source>
+        <translation>Tempo de estabelecimento (±%1 %)</translation>
+    </message>
+    <message>
+        <source>not settled</source>
+        <translation>não estabelecido</translation>
+    </message>
+    <message>
+        <source>Overshoot</source>
+        <translation>Sobressinal</translation>
+    </message>
+    <message>
+        <source>%</source>
+        <translation>%</translation>
+    </message>
+    <message>
+        <source>Peak</source>
+        <translation>Pico</translation>
+    </message>
+    <message>
+        <source>%1 at %2</source>
+        <translation>%1 em %2</translation>
+    </message>
+    <message>
+        <source>V</source>
+        <translation>V</translation>
+    </message>
+    <message>
+        <source>Final value</source>
+        <translation>Valor final</translation>
+    </message>
+    <message>
+        <source>Steady-state error</source>
+        <translation>Erro em regime permanente</translation>
+    </message>
+    <message>
+        <source>Force signal range</source>
+        <translation>Faixa do sinal de força</translation>
+    </message>
+    <message>
+        <source>%1 to %2</source>
+        <translation>%1 a %2</translation>
+    </message>
+    <message>
+        <source>Controller output range</source>
+        <translation>Faixa da saída do controlador</translation>
+    </message>
+    <message>
+        <source>A/D bits needed</source>
+        <translation>Bits necessários no A/D</translation>
+    </message>
+    <message>
+        <source>%1 (exactly %2)</source>
+        <translation>%1 (exatamente %2)</translation>
+    </message>
+    <message>
+        <source>log2(range / precision), thesis eq. 2.7</source>
+        <translation>log2(faixa / precisão), eq. 2.7 da dissertação</translation>
+    </message>
+    <message>
+        <source>D/A bits needed</source>
+        <translation>Bits necessários no D/A</translation>
+    </message>
+    <message>
+        <source>log2(range × static gain / precision), thesis eq. 2.8</source>
+        <translation>log2(faixa × ganho estático / precisão), eq. 2.8 da dissertação</translation>
+    </message>
+    <message>
+        <source>Word length</source>
+        <translation>Comprimento de palavra</translation>
+    </message>
+    <message>
+        <source>%1 bits (%2 = 2^%3)</source>
+        <translation>%1 bits (%2 = 2^%3)</translation>
+    </message>
+    <message>
+        <source>The smallest of Kp, Ki, Kd and Ki·Ts needs ceil(−log2) mantissa bits plus a sign bit.</source>
+        <translation>O menor de Kp, Ki, Kd e Ki·Ts precisa de ceil(−log2) bits de mantissa mais um bit de sinal.</translation>
+    </message>
+    <message>
+        <source>Timer 0 increments N</source>
+        <translation>Incrementos N do Timer 0</translation>
+    </message>
+    <message>
+        <source>N = Ts × f / 4, loaded as 65536 − N</source>
+        <translation>N = Ts × f / 4, carregado como 65536 − N</translation>
+    </message>
+    <message>
+        <source>Prescaler / T0CON code</source>
+        <translation>Prescaler / código T0CON</translation>
+    </message>
+    <message>
+        <source>1:%1 / %2</source>
+        <translation>1:%1 / %2</translation>
+    </message>
+    <message>
+        <source>The firmware writes T0CON = 0x80 + code.</source>
+        <translation>O firmware escreve T0CON = 0x80 + código.</translation>
+    </message>
+    <message>
+        <source>Real sampling period</source>
+        <translation>Período de amostragem real</translation>
+    </message>
+    <message>
+        <source>Timer 0</source>
+        <translation>Timer 0</translation>
+    </message>
+    <message>
+        <source>No warnings: the design can be sent to the stimulator.</source>
+        <translation>Nenhum aviso: o projeto pode ser enviado ao estimulador.</translation>
     </message>
 </context>
 <context>
     <name>rehab::widgets::SpecPanel</name>
     <message>
         <source> bits</source>
-        <translation type="unfinished"></translation>
+        <translation> bits</translation>
+    </message>
+    <message>
+        <source>Specifications of the digital PID</source>
+        <translation>Especificações do controlador digital PID</translation>
+    </message>
+    <message>
+        <source> MHz</source>
+        <translation> MHz</translation>
+    </message>
+    <message>
+        <source>Clock of the microcontroller, 0.001 to 1000 MHz (the PIC18F4520 board: 40 MHz).</source>
+        <translation>Frequência do microcontrolador, de 0,001 a 1000 MHz (a placa do PIC18F4520: 40 MHz).</translation>
+    </message>
+    <message>
+        <source>&amp;Clock:</source>
+        <translation>&amp;Frequência:</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Sampling time Ts of the controller, up to 10 s (thesis: 0.001 s).</source>
+        <translation>Tempo de amostragem Ts do controlador, até 10 s (dissertação: 0,001 s).</translation>
+    </message>
+    <message>
+        <source>Sampling &amp;time Ts:</source>
+        <translation>&amp;Tempo de amostragem Ts:</translation>
+    </message>
+    <message>
+        <source>Settling time the design aims at (thesis: 3 or 4 s).</source>
+        <translation>Tempo de estabelecimento que o projeto busca (dissertação: 3 ou 4 s).</translation>
+    </message>
+    <message>
+        <source>Desired &amp;settling time:</source>
+        <translation>Tempo de e&amp;stabelecimento desejado:</translation>
+    </message>
+    <message>
+        <source>z-plane: the EENM-PID program's design, the PID's zeros cancel the muscle's poles. Analog: the closed loop's poles are placed at (s + αω)(s² + 2ξωs + ω²).</source>
+        <translation>Plano z: o projeto do programa EENM-PID, os zeros do PID cancelam os polos do músculo. Analógico: os polos da malha fechada são alocados em (s + αω)(s² + 2ξωs + ω²).</translation>
+    </message>
+    <message>
+        <source>&amp;Method:</source>
+        <translation>&amp;Método:</translation>
+    </message>
+    <message>
+        <source>z-plane: damping factor ψ of the EENM-PID program (1 in the thesis), 0.01 to 10.</source>
+        <translation>Plano z: fator de amortecimento ψ do programa EENM-PID (1 na dissertação), de 0,01 a 10.</translation>
+    </message>
+    <message>
+        <source>ψ (z-plane):</source>
+        <translation>ψ (plano z):</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source>Analog: overshoot allowed, 0 to 99 %; gives the damping ξ of the closed loop.</source>
+        <translation>Analógico: sobressinal permitido, de 0 a 99 %; define o amortecimento ξ da malha fechada.</translation>
+    </message>
+    <message>
+        <source>Overshoot (analog):</source>
+        <translation>Sobressinal (analógico):</translation>
+    </message>
+    <message>
+        <source>Analog: weight α of the third pole (s + αω), 0.01 to 1000.</source>
+        <translation>Analógico: peso α do terceiro polo (s + αω), de 0,01 a 1000.</translation>
+    </message>
+    <message>
+        <source>α (analog):</source>
+        <translation>α (analógico):</translation>
+    </message>
+    <message>
+        <source>Output precision wanted, as a percentage of the setpoint; sizes the converters (thesis: 1 %).</source>
+        <translation>Precisão desejada na saída, em porcentagem da referência; dimensiona os conversores (dissertação: 1 %).</translation>
+    </message>
+    <message>
+        <source>&amp;Precision:</source>
+        <translation>P&amp;recisão:</translation>
+    </message>
+    <message>
+        <source>Simulation</source>
+        <translation>Simulação</translation>
+    </message>
+    <message>
+        <source>Ideal (as the design assumes)</source>
+        <translation>Ideal (como o projeto supõe)</translation>
+    </message>
+    <message>
+        <source>Firmware (PIC18F4520 as programmed)</source>
+        <translation>Firmware (PIC18F4520 como programado)</translation>
+    </message>
+    <message>
+        <source>Custom</source>
+        <translation>Personalizado</translation>
+    </message>
+    <message>
+        <source>Ideal: no converters, double precision, derivative on the error. Firmware: the 10-bit converters, 32-bit float, derivative on the measurement, the gains as the firmware reads them and the timer's real period.</source>
+        <translation>Ideal: sem conversores, precisão dupla, derivada sobre o erro. Firmware: os conversores de 10 bits, float de 32 bits, derivada sobre a medição, os ganhos como o firmware os lê e o período real do timer.</translation>
+    </message>
+    <message>
+        <source>Pr&amp;eset:</source>
+        <translation>Pr&amp;edefinição:</translation>
+    </message>
+    <message>
+        <source>Simulated time, 0.01 to 1000 s.</source>
+        <translation>Tempo simulado, de 0,01 a 1000 s.</translation>
+    </message>
+    <message>
+        <source>&amp;Duration:</source>
+        <translation>&amp;Duração:</translation>
+    </message>
+    <message>
+        <source> V</source>
+        <translation> V</translation>
+    </message>
+    <message>
+        <source>Step of the reference, in volts of the force signal (1 V in the thesis).</source>
+        <translation>Degrau da referência, em volts do sinal de força (1 V na dissertação).</translation>
+    </message>
+    <message>
+        <source>Set&amp;point:</source>
+        <translation>Re&amp;ferência:</translation>
+    </message>
+    <message>
+        <source>The z-plane design assumes the derivative on the error; the firmware takes it on the measurement, which avoids the kick at the step.</source>
+        <translation>O projeto no plano z supõe a derivada sobre o erro; o firmware a calcula sobre a medição, o que evita o pico no degrau.</translation>
+    </message>
+    <message>
+        <source>Deri&amp;vative:</source>
+        <translation>Deri&amp;vada:</translation>
+    </message>
+    <message>
+        <source>Number format of the controller's computations.</source>
+        <translation>Formato numérico dos cálculos do controlador.</translation>
+    </message>
+    <message>
+        <source>&amp;Arithmetic:</source>
+        <translation>&amp;Aritmética:</translation>
+    </message>
+    <message>
+        <source>Gains as the firmware reads them (5 digits)</source>
+        <translation>Ganhos como o firmware os lê (5 dígitos)</translation>
+    </message>
+    <message>
+        <source>Round Ts and the gains to the 11 characters sent to the stimulator.</source>
+        <translation>Arredonda Ts e os ganhos para os 11 caracteres enviados ao estimulador.</translation>
+    </message>
+    <message>
+        <source>Sample at the timer's real period</source>
+        <translation>Amostrar no período real do timer</translation>
+    </message>
+    <message>
+        <source>Run the muscle at the period Timer 0 really produces, which may differ from Ts.</source>
+        <translation>Simula o músculo no período que o Timer 0 realmente produz, que pode diferir de Ts.</translation>
+    </message>
+    <message>
+        <source>A/D</source>
+        <translation>A/D</translation>
+    </message>
+    <message>
+        <source>Simulate the A/D converter that reads the force sensor.</source>
+        <translation>Simula o conversor A/D que lê o sensor de força.</translation>
+    </message>
+    <message>
+        <source>A/D resolution, 1 to 24 bits (PIC18F4520: 10).</source>
+        <translation>Resolução do A/D, de 1 a 24 bits (PIC18F4520: 10).</translation>
+    </message>
+    <message>
+        <source>Lowest voltage the A/D reads.</source>
+        <translation>Menor tensão que o A/D lê.</translation>
+    </message>
+    <message>
+        <source>Highest voltage the A/D reads.</source>
+        <translation>Maior tensão que o A/D lê.</translation>
+    </message>
+    <message>
+        <source>D/A</source>
+        <translation>D/A</translation>
+    </message>
+    <message>
+        <source>Simulate the D/A converter that drives the stimulator.</source>
+        <translation>Simula o conversor D/A que aciona o estimulador.</translation>
+    </message>
+    <message>
+        <source>D/A resolution, 1 to 24 bits (the board: 10).</source>
+        <translation>Resolução do D/A, de 1 a 24 bits (a placa: 10).</translation>
+    </message>
+    <message>
+        <source>Lowest voltage of the D/A output.</source>
+        <translation>Menor tensão da saída do D/A.</translation>
+    </message>
+    <message>
+        <source>Highest voltage of the D/A output.</source>
+        <translation>Maior tensão da saída do D/A.</translation>
+    </message>
+    <message>
+        <source>Converters:</source>
+        <translation>Conversores:</translation>
+    </message>
+    <message>
+        <source>What the D/A does with a value beyond its range. The firmware does not clamp: the code wraps around and the output jumps.</source>
+        <translation>O que o D/A faz com um valor fora da sua faixa. O firmware não limita: o código dá a volta e a saída salta.</translation>
+    </message>
+    <message>
+        <source>D/A out of range:</source>
+        <translation>D/A fora da faixa:</translation>
+    </message>
+    <message>
+        <source>Settling band for the settling time, 0.1 to 20 % of the final value (2 % by default; the thesis quotes 1 %).</source>
+        <translation>Faixa de estabelecimento para o tempo de estabelecimento, de 0,1 a 20 % do valor final (2 % por padrão; a dissertação usa 1 %).</translation>
+    </message>
+    <message>
+        <source>Settling &amp;band:</source>
+        <translation>&amp;Faixa de estabelecimento:</translation>
     </message>
 </context>
 </TS>

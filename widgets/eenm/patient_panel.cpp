@@ -83,13 +83,8 @@ PatientPanel::PatientPanel(QWidget *parent)
         connect(s, &QDoubleSpinBox::valueChanged, this, [this] {
             if (m_loading)
                 return;
-            // a hand-edited value is no longer the preset
-            const QString key = m_preset->currentData().toString();
-            if (!key.isEmpty()) {
-                const auto p = eenm::presetPatient(key);
-                if (p && (p->beta != m_beta->value() || p->xi != m_xi->value() || p->wnRadS != m_wn->value()))
-                    m_preset->setCurrentIndex(0);
-            }
+            // the combo names the preset these values are, or "Custom"
+            m_preset->setCurrentIndex(presetIndexOf(m_beta->value(), m_xi->value(), m_wn->value()));
             updateFormula();
             emit changed();
         });
@@ -123,15 +118,19 @@ void PatientPanel::setPatient(const eenm::Patient &p)
     m_beta->setValue(p.beta);
     m_xi->setValue(p.xi);
     m_wn->setValue(p.wnRadS);
-    int presetIndex = 0;
-    for (int i = 1; i < m_preset->count(); ++i) {
-        const auto preset = eenm::presetPatient(m_preset->itemData(i).toString());
-        if (preset && preset->beta == p.beta && preset->xi == p.xi && preset->wnRadS == p.wnRadS)
-            presetIndex = i;
-    }
-    m_preset->setCurrentIndex(presetIndex);
+    m_preset->setCurrentIndex(presetIndexOf(p.beta, p.xi, p.wnRadS));
     m_loading = false;
     updateFormula();
+}
+
+int PatientPanel::presetIndexOf(double beta, double xi, double wnRadS) const
+{
+    for (int i = 1; i < m_preset->count(); ++i) {
+        const auto preset = eenm::presetPatient(m_preset->itemData(i).toString());
+        if (preset && preset->beta == beta && preset->xi == xi && preset->wnRadS == wnRadS)
+            return i;
+    }
+    return 0;
 }
 
 void PatientPanel::applyPreset(int index)

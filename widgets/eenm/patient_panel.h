@@ -28,6 +28,7 @@ signals:
 private:
     void applyPreset(int index);
     void updateFormula();
+    int presetIndexOf(double beta, double xi, double wnRadS) const;
 
     QComboBox *m_preset = nullptr;
     QLineEdit *m_name = nullptr;

@@ -26,7 +26,7 @@ using namespace rehab::eenm;
 namespace {
 QString tr(const char *text)
 {
-    return QCoreApplication::translate("rehab::widgets::report", text);
+    return QCoreApplication::translate("rehab::widgets", text);
 }
 
 constexpr int Dpi = 96; // one painter unit is one CSS pixel: the plots draw at their on-screen scale
@@ -148,7 +148,8 @@ private:
         const QRectF r(0, m_area.bottom() + 8, width(), 18);
         m_p.drawLine(QPointF(0, r.top() - 2), QPointF(width(), r.top() - 2));
         m_p.drawText(r, Qt::AlignLeft | Qt::AlignVCenter, m_footer);
-        m_p.drawText(r, Qt::AlignRight | Qt::AlignVCenter, tr("Page %1").arg(m_page));
+        m_p.drawText(r, Qt::AlignRight | Qt::AlignVCenter,
+                   QCoreApplication::translate("rehab::widgets", "Page %1").arg(m_page));
     }
 
     QPdfWriter &m_writer;

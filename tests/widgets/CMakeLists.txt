@@ -1,0 +1,12 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Widget tests (offscreen): the EENM-PID tab, the main window, the plot, the report, the translations.
+rehab_add_test(tst_response_plot LIBS rehab_widgets LABELS widgets)
+rehab_add_test(tst_eenm_tab LIBS rehab_widgets LABELS widgets)
+rehab_add_test(tst_main_window LIBS rehab_widgets LABELS widgets)
+rehab_add_test(tst_eenm_report LIBS rehab_widgets LABELS widgets)
+rehab_add_test(tst_translations LIBS rehab_widgets LABELS widgets)
+target_compile_definitions(tst_translations PRIVATE
+  REHAB_LUPDATE="$<TARGET_FILE:Qt6::lupdate>"
+  REHAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(tst_eenm_report PRIVATE REHAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(tst_eenm_report rehabctl)

@@ -1,0 +1,311 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The EENM-PID tab driven like a user: typing, clicking, files, comparisons; numbers and plotted data checked.
+#include "widget_test_util.h"
+
+#include "core/eenm/firmware_format.h"
+#include "core/io/csv.h"
+#include "core/io/patient_file.h"
+#include "widgets/eenm/eenm_tab.h"
+#include "widgets/eenm/results_panel.h"
+#include "widgets/plot/response_plot.h"
+
+#include <QCheckBox>
+#include <QClipboard>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QLabel>
+#include <QLineEdit>
+#include <QToolButton>
+#include <QListWidget>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+
+using namespace rehab;
+using rehab::widgets::EenmTab;
+
+class TestEenmTab : public QObject {
+    Q_OBJECT
+
+private:
+    template <typename T>
+    T *child(QWidget *w, const char *name)
+    {
+        T *c = w->findChild<T *>(QLatin1String(name));
+        if (!c)
+            qFatal("no child %s", name);
+        return c;
+    }
+    QString field(EenmTab &tab, const char *name) { return child<QLineEdit>(&tab, name)->text(); }
+    static double parse(const QString &s) { return s.toDouble(); }
+
+private slots:
+    void initTestCase() { test::isolateSettings(); }
+
+    void startsWithTheAverageDesigned()
+    {
+        EenmTab tab;
+        // the average patient of the EENM-PID program, z-plane, Ts = 1 ms, te = 4 s
+        eenm::StudySpec spec;
+        spec.patient = *eenm::presetPatient(QStringLiteral("avg"));
+        const eenm::StudyResult expected = eenm::runStudy(spec);
+        QVERIFY(expected.ok());
+        QCOMPARE(field(tab, "kpEdit"), *eenm::formatFirmwareFloat(expected.design.design->gains.kp));
+        QCOMPARE(field(tab, "kiEdit"), *eenm::formatFirmwareFloat(expected.design.design->gains.ki));
+        QCOMPARE(field(tab, "kdEdit"), *eenm::formatFirmwareFloat(expected.design.design->gains.kd));
+        QCOMPARE(field(tab, "kpEdit").size(), eenm::FirmwareFloatWidth);
+        QCOMPARE(field(tab, "tsFirmwareEdit"), QStringLiteral("1.0000e-003"));
+        QVERIFY(!tab.isModified());
+    }
+
+    void typingPatient4GivesTheThesisGains()
+    {
+        EenmTab tab;
+        tab.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&tab));
+        test::typeInto(child<QDoubleSpinBox>(&tab, "betaSpin"), QStringLiteral("32.1"));
+        test::typeInto(child<QDoubleSpinBox>(&tab, "xiSpin"), QStringLiteral("0.65"));
+        test::typeInto(child<QDoubleSpinBox>(&tab, "wnSpin"), QStringLiteral("14.5"));
+        QVERIFY(tab.designPending()); // debounced, not yet run
+        QTRY_VERIFY(!tab.designPending());
+        QVERIFY(tab.isModified());
+        // thesis figure 4.4: Kp 3.1727e-3, Ki 3.5786e-2, Kd 1.6861e-4, Ti 8.8657e-2, Td 5.3145e-2 (rlocfind's K)
+        QVERIFY(std::abs(parse(field(tab, "kpEdit")) / 3.1727e-3 - 1.0) < 2e-4);
+        QVERIFY(std::abs(parse(field(tab, "kiEdit")) / 3.5786e-2 - 1.0) < 2e-4);
+        QVERIFY(std::abs(parse(field(tab, "kdEdit")) / 1.6861e-4 - 1.0) < 2e-4);
+        QVERIFY(std::abs(parse(field(tab, "tiEdit")) / 8.8657e-2 - 1.0) < 2e-4);
+        QVERIFY(std::abs(parse(field(tab, "tdEdit")) / 5.3145e-2 - 1.0) < 2e-4);
+        // the preset combo recognises patient 4
+        QCOMPARE(child<QComboBox>(&tab, "presetCombo")->currentData().toString(), QStringLiteral("p4"));
+
+        // 1 % band as the thesis: settling time about 4.0 s
+        test::typeInto(child<QDoubleSpinBox>(&tab, "settlingBandSpin"), QStringLiteral("1"));
+        QTest::mouseClick(child<QPushButton>(&tab, "designButton"), Qt::LeftButton);
+        QVERIFY(!tab.designPending());
+        QVERIFY(tab.result().metrics.settled);
+        QVERIFY(std::abs(tab.result().metrics.settlingTimeS - 4.0) < 0.1);
+        QVERIFY(child<QLabel>(&tab, "summaryLabel")->text().contains(QStringLiteral("1 %")));
+    }
+
+    void plotsShowTheSimulatedTrace()
+    {
+        EenmTab tab;
+        const widgets::ResponsePlot *force = tab.forcePlot();
+        const auto &trace = tab.result().loop->trace;
+        bool foundY = false, foundSetpoint = false, foundBand = false;
+        for (const widgets::PlotSeriesData &s : force->series()) {
+            if (s.name.startsWith(QStringLiteral("y(t)"))) {
+                foundY = true;
+                QCOMPARE(s.y.size(), trace.y.size());
+                QCOMPARE(s.y.back(), trace.y.back());
+                QCOMPARE(s.x[1000], trace.t[1000]);
+            }
+            if (s.name == QStringLiteral("Setpoint")) {
+                foundSetpoint = true;
+                QCOMPARE(s.y.front(), 1.0);
+            }
+            if (s.name.startsWith(QStringLiteral("Settling band")) && s.inLegend) {
+                foundBand = true;
+                QVERIFY(std::abs(s.y.front() - tab.result().metrics.finalValue * 1.02) < 1e-3);
+            }
+        }
+        QVERIFY(foundY && foundSetpoint && foundBand);
+        // markers at the metrics the core computed
+        QCOMPARE(force->markers().size(), std::size_t(2)); // rise and settling; no overshoot for the average patient
+        QCOMPARE(force->markers()[1].x, tab.result().metrics.settlingTimeS);
+        // the controller plot has u(t) and the D/A range lines
+        bool foundU = false;
+        int levels = 0;
+        for (const widgets::PlotSeriesData &s : tab.controlPlot()->series()) {
+            if (s.name.startsWith(QStringLiteral("u(t)"))) {
+                foundU = true;
+                QCOMPARE(s.y[10], trace.u[10]);
+            }
+            if (s.name.startsWith(QStringLiteral("D/A")))
+                ++levels;
+        }
+        QVERIFY(foundU);
+        QCOMPARE(levels, 2);
+        QVERIFY(tab.forcePlot()->xMax() >= 9.99);
+    }
+
+    void firmwarePresetWarnsAboutWrapAround()
+    {
+        EenmTab tab;
+        auto *sim = child<QComboBox>(&tab, "simPresetCombo");
+        sim->setCurrentIndex(1);
+        emit sim->activated(1);
+        QCOMPARE(child<QComboBox>(&tab, "derivativeCombo")->currentIndex(), 1); // the firmware's: on the measurement
+        // with the derivative on the error, a short settling time kicks u beyond the D/A's 0.1 V at the step
+        child<QComboBox>(&tab, "derivativeCombo")->setCurrentIndex(0);
+        QCOMPARE(sim->currentIndex(), 2); // no longer the preset: "Custom"
+        test::typeInto(child<QDoubleSpinBox>(&tab, "settlingSpin"), QStringLiteral("0.3"));
+        tab.designNow();
+        QVERIFY(child<QCheckBox>(&tab, "dacEnabledCheck")->isChecked());
+        auto *list = child<QListWidget>(&tab, "warningsList");
+        bool wrap = false;
+        for (int i = 0; i < list->count(); ++i)
+            wrap |= list->item(i)->data(Qt::UserRole).toString() == QLatin1String("dac-wrap");
+        QVERIFY2(wrap, "expected the D/A wrap-around warning");
+        bool advice = false;
+        for (int i = 0; i < list->count(); ++i)
+            advice |= list->item(i)->text().contains(QStringLiteral("jump from one extreme")) &&
+                      list->item(i)->text().contains(QStringLiteral("Widen the D/A range"));
+        QVERIFY2(advice, "the headline and the core's advice are shown together");
+    }
+
+    void analogMethodEnablesItsParameters()
+    {
+        EenmTab tab;
+        auto *method = child<QComboBox>(&tab, "methodCombo");
+        QVERIFY(!child<QDoubleSpinBox>(&tab, "alphaSpin")->isEnabled());
+        method->setCurrentIndex(1);
+        QVERIFY(child<QDoubleSpinBox>(&tab, "alphaSpin")->isEnabled());
+        QVERIFY(!child<QDoubleSpinBox>(&tab, "psiSpin")->isEnabled());
+        tab.designNow();
+        QCOMPARE(tab.studySpec().design.method, eenm::DesignMethod::AnalogPolePlacement);
+        QVERIFY(tab.result().design.design.has_value());
+    }
+
+    void copyAllPutsTheGainsOnTheClipboard()
+    {
+        EenmTab tab;
+        QTest::mouseClick(child<QToolButton>(&tab, "copyAllButton"), Qt::LeftButton);
+        const QString text = QGuiApplication::clipboard()->text();
+        QVERIFY(text.contains(QStringLiteral("Kp = ") + field(tab, "kpEdit")));
+        QVERIFY(text.contains(QStringLiteral("Td = ") + field(tab, "tdEdit")));
+        QTest::mouseClick(child<QToolButton>(&tab, "kiCopyButton"), Qt::LeftButton);
+        QCOMPARE(QGuiApplication::clipboard()->text(), field(tab, "kiEdit"));
+    }
+
+    void saveAndOpenRoundTrip()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("maria.json"));
+        EenmTab tab;
+        child<QLineEdit>(&tab, "nameEdit")->clear();
+        QTest::keyClicks(child<QLineEdit>(&tab, "nameEdit"), QStringLiteral("Maria Souza"));
+        child<QLineEdit>(&tab, "idEdit")->clear();
+        QTest::keyClicks(child<QLineEdit>(&tab, "idEdit"), QStringLiteral("HC-0042"));
+        child<QDoubleSpinBox>(&tab, "betaSpin")->setValue(27.0);
+        child<QDoubleSpinBox>(&tab, "xiSpin")->setValue(0.63);
+        child<QDoubleSpinBox>(&tab, "wnSpin")->setValue(15.8);
+        QVERIFY(tab.isModified());
+        QCOMPARE(tab.savePatient(path), std::nullopt);
+        QVERIFY(!tab.isModified());
+        QCOMPARE(tab.patientPath(), path);
+
+        EenmTab other;
+        QCOMPARE(other.openPatient(path), std::nullopt);
+        const eenm::Patient p = other.studySpec().patient;
+        QCOMPARE(p.name, QStringLiteral("Maria Souza"));
+        QCOMPARE(p.id, QStringLiteral("HC-0042"));
+        QCOMPARE(p.beta, 27.0);
+        QCOMPARE(p.xi, 0.63);
+        QCOMPARE(p.wnRadS, 15.8);
+        QVERIFY(!other.isModified());
+        tab.designNow();
+        QCOMPARE(field(other, "kpEdit"), field(tab, "kpEdit"));
+    }
+
+    void badFilesAreRefused_data()
+    {
+        QTest::addColumn<QByteArray>("content");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("newer") << QByteArray(R"({"format":"rehab-workbench/patient","version":99,"patient":{}})")
+                               << QStringLiteral("newer version");
+        QTest::newRow("not json") << QByteArray("beta=30") << QStringLiteral("malformed");
+        QTest::newRow("other format") << QByteArray(R"({"format":"something","version":1})")
+                                      << QStringLiteral("not a patient file");
+    }
+
+    void badFilesAreRefused()
+    {
+        QFETCH(QByteArray, content);
+        QFETCH(QString, expected);
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("bad.json"));
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(content);
+        f.close();
+        EenmTab tab;
+        const QString kpBefore = field(tab, "kpEdit");
+        const auto error = tab.openPatient(path);
+        QVERIFY(error.has_value());
+        QVERIFY2(error->contains(expected), qPrintable(*error));
+        QVERIFY(tab.patientPath().isEmpty()); // nothing was replaced
+        QCOMPARE(field(tab, "kpEdit"), kpBefore);
+    }
+
+    void measuredCsvIsOverlaid()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("measured.csv"));
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("t,y\n0,0\n0.5,0.4\n1.0,0.7\n2.0,0.95\n");
+        f.close();
+        EenmTab tab;
+        QCOMPARE(tab.importMeasured(path), std::nullopt);
+        bool found = false;
+        for (const auto &s : tab.forcePlot()->series())
+            if (s.name.contains(QStringLiteral("measured.csv"))) {
+                found = true;
+                QCOMPARE(s.y, (std::vector<double>{0.0, 0.4, 0.7, 0.95}));
+            }
+        QVERIFY(found);
+        QVERIFY(tab.importMeasured(dir.filePath(QStringLiteral("missing.csv"))).has_value());
+    }
+
+    void comparisonsUpToFour()
+    {
+        EenmTab tab;
+        auto *compare = child<QPushButton>(&tab, "compareButton");
+        const std::size_t base = tab.forcePlot()->series().size();
+        for (int i = 0; i < widgets::MaxComparisons; ++i) {
+            child<QDoubleSpinBox>(&tab, "settlingSpin")->setValue(2.0 + i);
+            tab.designNow();
+            QVERIFY(compare->isEnabled());
+            QTest::mouseClick(compare, Qt::LeftButton);
+        }
+        QCOMPARE(tab.comparisonCount(), 4);
+        QVERIFY(!compare->isEnabled());
+        QVERIFY(!tab.addComparison());
+        QCOMPARE(tab.forcePlot()->series().size(), base + 4);
+        QTest::mouseClick(child<QPushButton>(&tab, "clearCompareButton"), Qt::LeftButton);
+        QCOMPARE(tab.comparisonCount(), 0);
+        QCOMPARE(tab.forcePlot()->series().size(), base);
+    }
+
+    void exportedCsvHoldsTheTrace()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("trace.csv"));
+        EenmTab tab;
+        QCOMPARE(tab.exportTraceCsv(path), std::nullopt);
+        const auto csv = io::readCsvFile(path, 6);
+        QVERIFY(csv.table.has_value());
+        QCOMPARE(csv.table->header.at(2), QStringLiteral("y"));
+        QCOMPARE(csv.table->rowCount(), tab.result().loop->trace.t.size());
+        QCOMPARE(csv.table->columns[2].back(), tab.result().loop->trace.y.back());
+    }
+
+    void invalidSpecificationIsExplained()
+    {
+        EenmTab tab;
+        // a settling time shorter than a few samples cannot be designed
+        child<QDoubleSpinBox>(&tab, "tsSpin")->setValue(0.5);
+        child<QDoubleSpinBox>(&tab, "settlingSpin")->setValue(0.5);
+        tab.designNow();
+        QVERIFY(!tab.result().ok());
+        QVERIFY(child<QLabel>(&tab, "summaryLabel")->text().contains(QStringLiteral("settling time")));
+        QVERIFY(field(tab, "kpEdit").isEmpty());
+    }
+};
+
+QTEST_MAIN(TestEenmTab)
+#include "tst_eenm_tab.moc"

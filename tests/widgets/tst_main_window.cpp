@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The main window: EENM-PID first, the unsaved-changes prompt, settings, recent files, the language switch.
+#include "widget_test_util.h"
+
+#include "core/io/patient_file.h"
+#include "widgets/eenm/eenm_tab.h"
+#include "widgets/main_window.h"
+#include "widgets/translations.h"
+
+#include <QAction>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace rehab;
+using rehab::widgets::MainWindow;
+
+class TestMainWindow : public QObject {
+    Q_OBJECT
+
+    void edit(MainWindow &w)
+    {
+        auto *name = w.findChild<QLineEdit *>(QStringLiteral("nameEdit"));
+        QVERIFY(name);
+        QTest::keyClicks(name, QStringLiteral(" Joao"));
+        QVERIFY(w.eenmTab()->isModified());
+    }
+
+private slots:
+    void initTestCase() { test::isolateSettings(); }
+    void init()
+    {
+        QSettings().clear();
+        widgets::installTranslations(QStringLiteral("en"));
+    }
+
+    void eenmTabComesFirst()
+    {
+        MainWindow w;
+        QCOMPARE(w.tabs()->tabText(0), QStringLiteral("EENM-PID"));
+        QCOMPARE(w.tabs()->widget(0), w.eenmTab());
+        QVERIFY(w.findChild<QAction *>(QStringLiteral("actionDesign"))->shortcut() == QKeySequence(Qt::Key_F5));
+        QVERIFY(!w.findChild<QAction *>(QStringLiteral("actionExportReport"))->toolTip().isEmpty());
+    }
+
+    void cancelInThePromptKeepsTheWindow()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        edit(w);
+        QString seen;
+        test::answerNextMessageBox(QMessageBox::Cancel, &seen);
+        QVERIFY(!w.close());
+        QCOMPARE(seen, QStringLiteral("unsavedChangesBox"));
+        QVERIFY(w.isVisible());
+        QVERIFY(w.eenmTab()->isModified());
+
+        test::answerNextMessageBox(QMessageBox::Discard, &seen);
+        QVERIFY(w.close());
+        QVERIFY(!w.isVisible());
+    }
+
+    void noPromptWithoutChanges()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.close()); // a prompt would block here with nobody to answer it
+    }
+
+    void saveInThePromptWritesTheFile()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("joao.json"));
+        MainWindow w;
+        QVERIFY(w.savePatientTo(path)); // gives the tab a path, so Save does not ask for one
+        edit(w);
+        test::answerNextMessageBox(QMessageBox::Save);
+        QVERIFY(w.maybeSave());
+        QVERIFY(!w.eenmTab()->isModified());
+        const auto reread = io::readPatientFile(path);
+        QVERIFY(reread.patient.has_value());
+        QVERIFY(reread.patient->name.endsWith(QStringLiteral(" Joao")));
+    }
+
+    void recentFilesAndTitle()
+    {
+        QTemporaryDir dir;
+        const QString a = dir.filePath(QStringLiteral("a.json")), b = dir.filePath(QStringLiteral("b.json"));
+        MainWindow w;
+        QVERIFY(w.windowTitle().contains(QStringLiteral("Untitled")));
+        QVERIFY(w.savePatientTo(a));
+        QVERIFY(w.savePatientTo(b));
+        QVERIFY(w.openPatientFile(a));
+        QCOMPARE(w.recentFiles().size(), 2);
+        QCOMPARE(w.recentFiles().first(), QFileInfo(a).absoluteFilePath());
+        QVERIFY(w.windowTitle().contains(QStringLiteral("a.json")));
+        auto *recent = w.findChild<QMenu *>(QStringLiteral("recentMenu"));
+        QCOMPARE(recent->actions().size(), 2);
+    }
+
+    void windowStateIsRemembered()
+    {
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            w.resize(1500, 820);
+            QVERIFY(w.close());
+        }
+        MainWindow again;
+        QCOMPARE(again.size(), QSize(1500, 820));
+    }
+
+    void languageSwitchKeepsTheStudy()
+    {
+        MainWindow w;
+        w.eenmTab()->findChild<QDoubleSpinBox *>(QStringLiteral("betaSpin"))->setValue(27.0);
+        w.eenmTab()->designNow();
+        const QString kp = w.findChild<QLineEdit *>(QStringLiteral("kpEdit"))->text();
+        auto *pt = w.findChild<QAction *>(QStringLiteral("actionLanguage_pt_BR"));
+        QVERIFY(pt);
+        pt->trigger();
+        QCOMPARE(widgets::currentLanguage(), QStringLiteral("pt_BR"));
+        QCOMPARE(w.eenmTab()->studySpec().patient.beta, 27.0);
+        QCOMPARE(w.findChild<QLineEdit *>(QStringLiteral("kpEdit"))->text(), kp);
+        QCOMPARE(w.menuBar()->actions().first()->text(), QStringLiteral("&Arquivo"));
+        QCOMPARE(w.findChild<QPushButton *>(QStringLiteral("designButton"))->text(), QStringLiteral("&Projetar e simular"));
+        QCOMPARE(QSettings().value(QStringLiteral("language")).toString(), QStringLiteral("pt_BR"));
+        w.findChild<QAction *>(QStringLiteral("actionLanguage_en"))->trigger();
+        QCOMPARE(w.menuBar()->actions().first()->text(), QStringLiteral("&File"));
+    }
+};
+
+QTEST_MAIN(TestMainWindow)
+#include "tst_main_window.moc"
