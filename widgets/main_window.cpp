@@ -17,6 +17,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -45,8 +46,10 @@ MainWindow::MainWindow(QWidget *parent)
     QSettings settings;
     restoreGeometry(settings.value(QLatin1String(GeometryKey)).toByteArray());
     restoreState(settings.value(QLatin1String(StateKey)).toByteArray());
-    if (!settings.contains(QLatin1String(GeometryKey)))
-        resize(1400, 860);
+    if (!settings.contains(QLatin1String(GeometryKey))) {
+        const QRect avail = screen()->availableGeometry();
+        resize(qMin(1440, avail.width()), qMin(880, avail.height()));
+    }
 }
 
 MainWindow::~MainWindow() = default;
@@ -64,6 +67,9 @@ void MainWindow::buildUi()
     delete m_designStatus;
     m_designStatus = new QLabel(this);
     m_designStatus->setObjectName(QStringLiteral("designStatusLabel"));
+    // a fixed width: a changing text must not relayout the whole window on every design
+    m_designStatus->setFixedWidth(m_designStatus->fontMetrics().horizontalAdvance(QString(44, QLatin1Char('m'))) / 2);
+    m_designStatus->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
     statusBar()->addPermanentWidget(m_designStatus);
     connect(m_eenm, &EenmTab::designed, this, [this](double ms) {
         const auto &r = m_eenm->result();

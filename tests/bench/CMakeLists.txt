@@ -1,1 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
+# bench_workbench: edit -> redraw, start -> shown window, report (run: cmake --build build --target benchmarks)
+if(TARGET rehab_widgets)
+  add_executable(bench_workbench EXCLUDE_FROM_ALL bench_workbench.cpp)
+  target_link_libraries(bench_workbench PRIVATE rehab_widgets Qt6::Test rehab_build_flags)
+  if(NOT TARGET benchmarks)
+    add_custom_target(benchmarks)
+  endif()
+  add_dependencies(benchmarks bench_workbench)
+endif()

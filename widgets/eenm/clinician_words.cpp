@@ -5,6 +5,7 @@
 #include "core/eenm/firmware_format.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 
 #include <cmath>
 
@@ -88,7 +89,7 @@ QString numberText(double v, const QString &unit, int significant)
 {
     if (!std::isfinite(v))
         return QStringLiteral("—");
-    QString s = QString::number(v, 'g', significant);
+    QString s = QLocale().toString(v, 'g', significant);
     if (!unit.isEmpty())
         s += QLatin1Char(' ') + unit;
     return s;

@@ -44,7 +44,7 @@ EenmTab::EenmTab(QWidget *parent)
     leftScroll->setWidget(left);
     leftScroll->setWidgetResizable(true);
     leftScroll->setFrameShape(QFrame::NoFrame);
-    leftScroll->setMinimumWidth(left->sizeHint().width() + 24);
+    leftScroll->setMinimumWidth(400);
 
     auto *design = new QPushButton(tr("&Design && simulate"), this);
     design->setObjectName(QStringLiteral("designButton"));
@@ -89,7 +89,7 @@ EenmTab::EenmTab(QWidget *parent)
     rightScroll->setWidget(m_results);
     rightScroll->setWidgetResizable(true);
     rightScroll->setFrameShape(QFrame::NoFrame);
-    rightScroll->setMinimumWidth(330);
+    rightScroll->setMinimumWidth(350);
 
     auto *split = new QSplitter(Qt::Horizontal, this);
     split->setObjectName(QStringLiteral("eenmSplitter"));

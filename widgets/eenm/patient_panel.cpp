@@ -34,6 +34,7 @@ PatientPanel::PatientPanel(QWidget *parent)
     setObjectName(QStringLiteral("patientPanel"));
     auto *form = new QFormLayout(this);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
 
     m_preset = new QComboBox(this);
     m_preset->setObjectName(QStringLiteral("presetCombo"));

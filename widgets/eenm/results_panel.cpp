@@ -11,6 +11,7 @@
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QLabel>
+#include <QLocale>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QStyle>
@@ -53,20 +54,23 @@ ResultsPanel::ResultsPanel(QWidget *parent)
 
     auto *metricsBox = new QGroupBox(tr("Simulated step response"), this);
     auto *mv = new QVBoxLayout(metricsBox);
-    m_metrics = new QLabel(metricsBox);
-    m_metrics->setObjectName(QStringLiteral("metricsLabel"));
-    m_metrics->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    m_metrics->setWordWrap(true);
-    mv->addWidget(m_metrics);
+    m_metrics.layout = new QGridLayout;
+    mv->addLayout(m_metrics.layout);
+    m_definitions = new QLabel(metricsBox);
+    m_definitions->setObjectName(QStringLiteral("definitionsLabel"));
+    m_definitions->setTextFormat(Qt::PlainText);
+    m_definitions->setWordWrap(true);
+    m_definitions->setStyleSheet(QStringLiteral("color: #555555"));
+    QFont small = m_definitions->font();
+    small.setPointSizeF(small.pointSizeF() * 0.85);
+    m_definitions->setFont(small);
+    mv->addWidget(m_definitions);
     layout->addWidget(metricsBox);
 
     auto *sizingBox = new QGroupBox(tr("Digital implementation"), this);
     auto *sv = new QVBoxLayout(sizingBox);
-    m_sizing = new QLabel(sizingBox);
-    m_sizing->setObjectName(QStringLiteral("sizingLabel"));
-    m_sizing->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    m_sizing->setWordWrap(true);
-    sv->addWidget(m_sizing);
+    m_sizing.layout = new QGridLayout;
+    sv->addLayout(m_sizing.layout);
     layout->addWidget(sizingBox);
 
     auto *warnBox = new QGroupBox(tr("Warnings"), this);
@@ -78,6 +82,38 @@ ResultsPanel::ResultsPanel(QWidget *parent)
     m_warnings->setTextElideMode(Qt::ElideNone);
     wv->addWidget(m_warnings);
     layout->addWidget(warnBox, 1);
+}
+
+void ResultsPanel::setRows(Grid &grid, const QList<Row> &rows)
+{
+    while (grid.names.size() < rows.size()) {
+        const int r = int(grid.names.size());
+        auto *name = new QLabel(this);
+        name->setTextFormat(Qt::PlainText);
+        name->setWordWrap(true);
+        auto *value = new QLabel(this);
+        value->setTextFormat(Qt::PlainText);
+        value->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        value->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        QFont bold = value->font();
+        bold.setBold(true);
+        value->setFont(bold);
+        grid.layout->addWidget(name, r, 0);
+        grid.layout->addWidget(value, r, 1);
+        grid.names.append(name);
+        grid.values.append(value);
+    }
+    for (int i = 0; i < grid.names.size(); ++i) {
+        const bool used = i < rows.size();
+        grid.names[i]->setVisible(used);
+        grid.values[i]->setVisible(used);
+        if (!used)
+            continue;
+        grid.names[i]->setText(rows[i].name);
+        grid.names[i]->setToolTip(rows[i].tip);
+        grid.values[i]->setText(rows[i].value);
+        grid.values[i]->setToolTip(rows[i].tip);
+    }
 }
 
 QLineEdit *ResultsPanel::gainField(const char *name, const QString &label, const QString &tip, int row, QGridLayout *g)
@@ -122,8 +158,9 @@ void ResultsPanel::showResult(const StudySpec &spec, const StudyResult &r)
     if (!haveDesign) {
         for (QLineEdit *e : {m_kp, m_ki, m_kd, m_ti, m_td, m_tsField})
             e->clear();
-        m_metrics->clear();
-        m_sizing->clear();
+        setRows(m_metrics, {});
+        setRows(m_sizing, {});
+        m_definitions->clear();
         m_summary->setText(QStringLiteral("<span style='color:#b00020'><b>%1</b></span> %2")
                                .arg(tr("No design:").toHtmlEscaped(), r.error.toHtmlEscaped()));
         return;
@@ -144,8 +181,8 @@ void ResultsPanel::showResult(const StudySpec &spec, const StudyResult &r)
     } else if (m.settled) {
         m_summary->setText(tr("The PID gains were computed. The simulated settling time is %1 s for the %2 % "
                               "criterion.")
-                               .arg(QString::number(m.settlingTimeS, 'f', 3))
-                               .arg(bandPct));
+                               .arg(QLocale().toString(m.settlingTimeS, 'f', 3))
+                               .arg(numberText(bandPct)));
     } else {
         m_summary->setText(tr("The PID gains were computed, but the simulated response does not settle within "
                               "%1 s.")
@@ -153,56 +190,48 @@ void ResultsPanel::showResult(const StudySpec &spec, const StudyResult &r)
     }
 
     const QStringList defs = metricDefinitions(spec.simulation.metrics);
-    auto row = [](const QString &name, const QString &value, const QString &tip) {
-        return QStringLiteral("<tr><td title=\"%3\">%1</td><td align=right>&nbsp;&nbsp;<b>%2</b></td></tr>")
-            .arg(name.toHtmlEscaped(), value.toHtmlEscaped(), tip.toHtmlEscaped());
-    };
-    QString html = QStringLiteral("<table>");
-    html += row(tr("Rise time (%1-%2 %)").arg(spec.simulation.metrics.riseLow * 100).arg(spec.simulation.metrics.riseHigh * 100),
-                numberText(m.riseTimeS, tr("s"), 4), defs[1]);
-    html += row(tr("Settling time (±%1 %)").arg(bandPct), m.settled ? numberText(m.settlingTimeS, tr("s"), 4) : tr("not settled"),
-                defs[2]);
-    html += row(tr("Overshoot"), numberText(m.overshootPct, tr("%"), 3), defs[3]);
-    html += row(tr("Peak"), tr("%1 at %2").arg(numberText(m.peak, tr("V"), 4), numberText(m.peakTimeS, tr("s"), 4)),
-                QString());
-    html += row(tr("Final value"), numberText(m.finalValue, tr("V"), 5), defs[0]);
-    html += row(tr("Steady-state error"), numberText(m.steadyStateError, tr("V"), 3), defs[4]);
-    html += row(tr("Force signal range"),
-                tr("%1 to %2").arg(numberText(r.yRange.min, QString(), 4), numberText(r.yRange.max, tr("V"), 4)),
-                QString());
-    html += row(tr("Controller output range"),
-                tr("%1 to %2").arg(numberText(r.uRange.min, QString(), 4), numberText(r.uRange.max, tr("V"), 4)),
-                QString());
-    html += QStringLiteral("</table><p style='color:#555555'><small>%1</small></p>")
-                .arg(defs.join(QStringLiteral("<br>")).toHtmlEscaped().replace(QStringLiteral("&lt;br&gt;"),
-                                                                             QStringLiteral("<br>")));
-    m_metrics->setText(html);
+    const control::StepMetricsSpec &ms = spec.simulation.metrics;
+    setRows(m_metrics,
+            {
+                {tr("Rise time (%1-%2 %)").arg(ms.riseLow * 100).arg(ms.riseHigh * 100), numberText(m.riseTimeS, tr("s"), 4),
+                 defs[1]},
+                {tr("Settling time (±%1 %)").arg(numberText(bandPct)),
+                 m.settled ? numberText(m.settlingTimeS, tr("s"), 4) : tr("not settled"), defs[2]},
+                {tr("Overshoot"), numberText(m.overshootPct, tr("%"), 3), defs[3]},
+                {tr("Peak"), tr("%1 at %2").arg(numberText(m.peak, tr("V"), 4), numberText(m.peakTimeS, tr("s"), 4)), {}},
+                {tr("Final value"), numberText(m.finalValue, tr("V"), 5), defs[0]},
+                {tr("Steady-state error"), numberText(m.steadyStateError, tr("V"), 3), defs[4]},
+                {tr("Force signal range"),
+                 tr("%1 to %2").arg(numberText(r.yRange.min, QString(), 4), numberText(r.yRange.max, tr("V"), 4)), {}},
+                {tr("Controller output range"),
+                 tr("%1 to %2").arg(numberText(r.uRange.min, QString(), 4), numberText(r.uRange.max, tr("V"), 4)), {}},
+            });
+    m_definitions->setText(defs.join(QLatin1Char('\n')));
 
-    QString sz = QStringLiteral("<table>");
-    sz += row(tr("A/D bits needed"),
-              tr("%1 (exactly %2)").arg(r.adcSizing.bits).arg(r.adcSizing.exactBits, 0, 'f', 2),
-              tr("log2(range / precision), thesis eq. 2.7"));
-    sz += row(tr("D/A bits needed"),
-              tr("%1 (exactly %2)").arg(r.dacSizing.bits).arg(r.dacSizing.exactBits, 0, 'f', 2),
-              tr("log2(range × static gain / precision), thesis eq. 2.8"));
-    sz += row(tr("Word length"),
-              tr("%1 bits (%2 = 2^%3)")
-                  .arg(r.wordLength.totalBits)
-                  .arg(r.wordLength.smallestName)
-                  .arg(r.wordLength.exponent, 0, 'f', 2),
-              tr("The smallest of Kp, Ki, Kd and Ki·Ts needs ceil(−log2) mantissa bits plus a sign bit."));
+    QList<Row> sizing = {
+        {tr("A/D bits needed"), tr("%1 (exactly %2)").arg(r.adcSizing.bits).arg(numberText(r.adcSizing.exactBits, {}, 3)),
+         tr("log2(range / precision), thesis eq. 2.7")},
+        {tr("D/A bits needed"), tr("%1 (exactly %2)").arg(r.dacSizing.bits).arg(numberText(r.dacSizing.exactBits, {}, 3)),
+         tr("log2(range × static gain / precision), thesis eq. 2.8")},
+        {tr("Word length"),
+         tr("%1 bits (%2 = 2^%3)")
+             .arg(r.wordLength.totalBits)
+             .arg(r.wordLength.smallestName)
+             .arg(numberText(r.wordLength.exponent, {}, 4)),
+         tr("The smallest of Kp, Ki, Kd and Ki·Ts needs ceil(−log2) mantissa bits plus a sign bit.")},
+    };
     if (r.timer.config) {
         const PicTimerConfig &t = *r.timer.config;
-        sz += row(tr("Timer 0 increments N"), formatFirmwareIncrements(t.increments).value_or(QString::number(t.increments)),
-                  tr("N = Ts × f / 4, loaded as 65536 − N"));
-        sz += row(tr("Prescaler / T0CON code"),
-                  tr("1:%1 / %2").arg(t.prescaler).arg(t.t0conCode), tr("The firmware writes T0CON = 0x80 + code."));
-        sz += row(tr("Real sampling period"), numberText(t.actualTsS, tr("s"), 6), QString());
+        sizing.append({tr("Timer 0 increments N"),
+                       formatFirmwareIncrements(t.increments).value_or(QString::number(t.increments)),
+                       tr("N = Ts × f / 4, loaded as 65536 − N")});
+        sizing.append({tr("Prescaler / T0CON code"), tr("1:%1 / %2").arg(t.prescaler).arg(t.t0conCode),
+                       tr("The firmware writes T0CON = 0x80 + code.")});
+        sizing.append({tr("Real sampling period"), numberText(t.actualTsS, tr("s"), 6), {}});
     } else {
-        sz += row(tr("Timer 0"), r.timer.error, QString());
+        sizing.append({tr("Timer 0"), r.timer.error, {}});
     }
-    sz += QStringLiteral("</table>");
-    m_sizing->setText(sz);
+    setRows(m_sizing, sizing);
 
     for (const Diagnostic &diag : r.warnings) {
         const ClinicianWarning w = clinicianWarning(diag);

@@ -7,6 +7,7 @@
 #include <QWidget>
 
 class QGridLayout;
+class QGroupBox;
 class QLabel;
 class QLineEdit;
 class QListWidget;
@@ -36,8 +37,22 @@ private:
     QLineEdit *m_ti = nullptr;
     QLineEdit *m_td = nullptr;
     QLineEdit *m_tsField = nullptr;
-    QLabel *m_metrics = nullptr;
-    QLabel *m_sizing = nullptr;
+    struct Row {
+        QString name;
+        QString value;
+        QString tip;
+    };
+    /// Plain labels in a grid, reused between designs: rich-text tables re-laid out on every edit were slow.
+    struct Grid {
+        QGridLayout *layout = nullptr;
+        QList<QLabel *> names;
+        QList<QLabel *> values;
+    };
+    void setRows(Grid &grid, const QList<Row> &rows);
+
+    Grid m_metrics;
+    Grid m_sizing;
+    QLabel *m_definitions = nullptr;
     QListWidget *m_warnings = nullptr;
 };
 

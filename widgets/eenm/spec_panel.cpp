@@ -50,6 +50,7 @@ SpecPanel::SpecPanel(QWidget *parent)
     setObjectName(QStringLiteral("specPanel"));
     auto *form = new QFormLayout(this);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
 
     m_clock = dspin(this, "clockSpin", 0.001, 1000.0, 3, 1.0, tr(" MHz"),
                     tr("Clock of the microcontroller, 0.001 to 1000 MHz (the PIC18F4520 board: 40 MHz)."));

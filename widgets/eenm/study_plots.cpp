@@ -2,6 +2,7 @@
 // Fills the force and controller-output plots from a study, for the EENM-PID tab and the report alike.
 #include "widgets/eenm/study_plots.h"
 
+#include "widgets/eenm/clinician_words.h"
 #include "widgets/plot/response_plot.h"
 
 #include <QCoreApplication>
@@ -47,7 +48,7 @@ QString studyLabel(const eenm::StudySpec &spec)
 {
     const QString who = spec.patient.name.isEmpty() ? tr("Patient") : spec.patient.name;
     const QString method = spec.design.method == eenm::DesignMethod::ZPlane ? tr("z-plane") : tr("analog");
-    return tr("%1 · %2, te = %3 s").arg(who, method).arg(spec.design.settlingTimeS);
+    return tr("%1 · %2, te = %3 s").arg(who, method, numberText(spec.design.settlingTimeS));
 }
 
 void fillForcePlot(ResponsePlot &plot, const eenm::StudySpec &spec, const eenm::StudyResult &r,
@@ -62,7 +63,7 @@ void fillForcePlot(ResponsePlot &plot, const eenm::StudySpec &spec, const eenm::
         if (std::isfinite(m.finalValue)) {
             const double y0 = tr_.y.empty() ? 0.0 : tr_.y.front();
             const double half = spec.simulation.metrics.settlingBand * std::abs(m.finalValue - y0);
-            plot.addBand(tr("Settling band ±%1 %").arg(spec.simulation.metrics.settlingBand * 100.0),
+            plot.addBand(tr("Settling band ±%1 %").arg(numberText(spec.simulation.metrics.settlingBand * 100.0)),
                          m.finalValue - half, m.finalValue + half, 0.0, tEnd, QColor(0x2c, 0xa0, 0x2c));
         }
         plot.addLevel(tr("Setpoint"), spec.simulation.setpoint, 0.0, tEnd, QColor(0x55, 0x55, 0x55));
@@ -79,13 +80,13 @@ void fillForcePlot(ResponsePlot &plot, const eenm::StudySpec &spec, const eenm::
             const double y0 = tr_.y.empty() ? 0.0 : tr_.y.front();
             const double level = y0 + spec.simulation.metrics.riseHigh * (m.finalValue - y0);
             const double when = firstCrossing(tr_.t, tr_.y, level, m.finalValue >= y0);
-            markers.push_back({tr("Rise time %1 s").arg(m.riseTimeS, 0, 'g', 4), when, level});
+            markers.push_back({tr("Rise time %1 s").arg(numberText(m.riseTimeS, QString(), 4)), when, level});
         }
         if (m.settled)
-            markers.push_back({tr("Settling time %1 s").arg(m.settlingTimeS, 0, 'g', 4), m.settlingTimeS,
+            markers.push_back({tr("Settling time %1 s").arg(numberText(m.settlingTimeS, QString(), 4)), m.settlingTimeS,
                                valueAt(tr_.t, tr_.y, m.settlingTimeS)});
         if (std::isfinite(m.peak) && m.overshootPct > 0.0)
-            markers.push_back({tr("Peak %1 V (%2 % overshoot)").arg(m.peak, 0, 'g', 4).arg(m.overshootPct, 0, 'g', 3),
+            markers.push_back({tr("Peak %1 V (%2 % overshoot)").arg(numberText(m.peak, QString(), 4), numberText(m.overshootPct, QString(), 3)),
                                m.peakTimeS, m.peak});
         plot.setMarkers(markers);
     } else if (measured) {
@@ -104,7 +105,7 @@ void fillControlPlot(ResponsePlot &plot, const eenm::StudySpec &spec, const eenm
         const control::LoopTrace &t = r.loop->trace;
         const control::ConverterSpec &dac = spec.simulation.dac;
         const QColor limit(0xc0, 0x20, 0x20);
-        plot.addLevel(tr("D/A range %1 .. %2 V").arg(dac.lowV).arg(dac.highV), dac.highV, 0.0, tEnd, limit);
+        plot.addLevel(tr("D/A range %1 .. %2 V").arg(numberText(dac.lowV), numberText(dac.highV)), dac.highV, 0.0, tEnd, limit);
         plot.addLevel(tr("D/A lower limit"), dac.lowV, 0.0, tEnd, limit);
         for (std::size_t i = 0; i < comparisons.size(); ++i)
             if (!comparisons[i].u.empty())

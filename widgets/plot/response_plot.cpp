@@ -30,11 +30,12 @@ Qt::PenStyle penStyle(ResponsePlot::Style s)
     return Qt::SolidLine;
 }
 
-/// Keeps at most about 4000 points per series for drawing; the full data stays in PlotSeriesData.
+/// Keeps about 2000 points per series for drawing (min and max of 1000 buckets, more than a plot has pixels);
+/// the full data stays in PlotSeriesData.
 void decimate(const std::vector<double> &x, const std::vector<double> &y, QVector<double> &dx, QVector<double> &dy)
 {
     const std::size_t n = std::min(x.size(), y.size());
-    const std::size_t step = n > 4000 ? n / 2000 : 1;
+    const std::size_t step = n > 2400 ? n / 1000 : 1;
     if (step == 1) {
         dx = QVector<double>(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n));
         dy = QVector<double>(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(n));
@@ -76,6 +77,7 @@ ResponsePlot::ResponsePlot(QWidget *parent)
     layout->addWidget(m_plot);
     m_plot->setObjectName(QStringLiteral("customPlot"));
     m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    m_plot->setPlottingHints(QCP::phFastPolylines | QCP::phCacheLabels);
     m_plot->legend->setVisible(true);
     QFont legendFont = font();
     legendFont.setPointSizeF(legendFont.pointSizeF() * 0.85);
@@ -205,7 +207,7 @@ void ResponsePlot::resetView()
     const double pad = 0.06 * (y1 - y0);
     m_plot->xAxis->setRange(x0, x1);
     m_plot->yAxis->setRange(y0 - pad, y1 + pad);
-    m_plot->replot();
+    m_plot->replot(QCustomPlot::rpQueuedReplot); // drawn once, with the rest of the window
 }
 
 double ResponsePlot::xMin() const { return m_plot->xAxis->range().lower; }
