@@ -8,6 +8,7 @@
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QPlainTextEdit>
 
 namespace rehab::widgets {
@@ -154,9 +155,10 @@ void PatientPanel::applyPreset(int index)
 void PatientPanel::updateFormula()
 {
     const double b = m_beta->value(), xi = m_xi->value(), wn = m_wn->value();
-    const QString num = QString::number(b * wn * wn, 'g', 5);
-    const QString s1 = QString::number(2.0 * xi * wn, 'g', 5);
-    const QString s0 = QString::number(wn * wn, 'g', 5);
+    const QLocale locale;
+    const QString num = locale.toString(b * wn * wn, 'g', 5);
+    const QString s1 = locale.toString(2.0 * xi * wn, 'g', 5);
+    const QString s0 = locale.toString(wn * wn, 'g', 5);
     m_formula->setText(QStringLiteral("<table cellspacing=0 cellpadding=0><tr><td rowspan=2 valign=middle>"
                                       "<i>G</i>(<i>s</i>) =&nbsp;</td>"
                                       "<td align=center style='border-bottom:1px solid palette(text)'>%1</td></tr>"
