@@ -15,6 +15,13 @@ namespace {
 std::unique_ptr<QTranslator> g_project;
 std::unique_ptr<QTranslator> g_qt;
 QString g_current = QStringLiteral("en");
+
+/// Numbers read like "6324.5" or "6324,5": no thousands separator in engineering values.
+void setDefaultLocale(QLocale locale)
+{
+    locale.setNumberOptions(QLocale::OmitGroupSeparator);
+    QLocale::setDefault(locale);
+}
 } // namespace
 
 QStringList availableLanguages()
@@ -41,7 +48,7 @@ bool installTranslations(const QString &code)
         }
     }
     g_current = QStringLiteral("en");
-    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+    setDefaultLocale(QLocale(QLocale::English, QLocale::UnitedStates));
     if (code == QLatin1String("en"))
         return true;
     auto project = std::make_unique<QTranslator>();
@@ -54,7 +61,7 @@ bool installTranslations(const QString &code)
         QCoreApplication::installTranslator(qt.get());
         g_qt = std::move(qt);
     }
-    QLocale::setDefault(QLocale(code));
+    setDefaultLocale(QLocale(code));
     g_current = code;
     return true;
 }

@@ -8,6 +8,9 @@
 #include "widgets/translations.h"
 
 #include <QAction>
+#include <QComboBox>
+#include <QDir>
+#include <QListWidget>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QMenuBar>
@@ -135,6 +138,44 @@ private slots:
         QCOMPARE(QSettings().value(QStringLiteral("language")).toString(), QStringLiteral("pt_BR"));
         w.findChild<QAction *>(QStringLiteral("actionLanguage_en"))->trigger();
         QCOMPARE(w.menuBar()->actions().first()->text(), QStringLiteral("&File"));
+    }
+
+    void grabbedWindowShowsTheDesign_data()
+    {
+        QTest::addColumn<QString>("language");
+        QTest::newRow("en") << QStringLiteral("en");
+        QTest::newRow("pt_BR") << QStringLiteral("pt_BR");
+    }
+
+    /// Renders the window offscreen (the firmware preset with the derivative on the error and te = 0.5 s, which
+    /// wraps the D/A); saved as PNG when REHAB_SCREENSHOT_DIR is set, for people to look at.
+    void grabbedWindowShowsTheDesign()
+    {
+        QFETCH(QString, language);
+        QVERIFY(widgets::installTranslations(language));
+        MainWindow w;
+        w.resize(1440, 880);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto *sim = w.findChild<QComboBox *>(QStringLiteral("simPresetCombo"));
+        sim->setCurrentIndex(1);
+        emit sim->activated(1);
+        w.findChild<QComboBox *>(QStringLiteral("derivativeCombo"))->setCurrentIndex(0);
+        w.findChild<QDoubleSpinBox *>(QStringLiteral("settlingSpin"))->setValue(0.5);
+        w.eenmTab()->designNow();
+        QCoreApplication::processEvents();
+        const QImage img = w.grab().toImage();
+        QVERIFY(img.width() >= 1440);
+        // a real picture: many colours (plots, icons, text), not a blank or single-colour frame
+        QSet<QRgb> colours;
+        for (int y = 0; y < img.height(); y += 3)
+            for (int x = 0; x < img.width(); x += 3)
+                colours.insert(img.pixel(x, y));
+        QVERIFY2(colours.size() > 100, qPrintable(QString::number(colours.size())));
+        QVERIFY(w.findChild<QListWidget *>(QStringLiteral("warningsList"))->count() >= 1);
+        const QString dir = qEnvironmentVariable("REHAB_SCREENSHOT_DIR");
+        if (!dir.isEmpty())
+            QVERIFY(img.save(QDir(dir).filePath(QStringLiteral("workbench_%1.png").arg(language))));
     }
 };
 

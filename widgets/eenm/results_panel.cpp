@@ -36,6 +36,17 @@ ResultsPanel::ResultsPanel(QWidget *parent)
     m_summary->setWordWrap(true);
     layout->addWidget(m_summary);
 
+    auto *warnBox = new QGroupBox(tr("Warnings"), this);
+    auto *wv = new QVBoxLayout(warnBox);
+    m_warnings = new QListWidget(warnBox);
+    m_warnings->setObjectName(QStringLiteral("warningsList"));
+    m_warnings->setWordWrap(true);
+    m_warnings->setMinimumHeight(60);
+    m_warnings->setMaximumHeight(190);
+    m_warnings->setTextElideMode(Qt::ElideNone);
+    wv->addWidget(m_warnings);
+    layout->addWidget(warnBox);
+
     auto *gainsBox = new QGroupBox(tr("PID gains (as sent to the stimulator)"), this);
     auto *g = new QGridLayout(gainsBox);
     m_kp = gainField("kpEdit", tr("Kp"), tr("Proportional gain"), 0, g);
@@ -72,16 +83,9 @@ ResultsPanel::ResultsPanel(QWidget *parent)
     m_sizing.layout = new QGridLayout;
     sv->addLayout(m_sizing.layout);
     layout->addWidget(sizingBox);
+    layout->addStretch(1);
 
-    auto *warnBox = new QGroupBox(tr("Warnings"), this);
-    auto *wv = new QVBoxLayout(warnBox);
-    m_warnings = new QListWidget(warnBox);
-    m_warnings->setObjectName(QStringLiteral("warningsList"));
-    m_warnings->setWordWrap(true);
-    m_warnings->setMinimumHeight(90);
-    m_warnings->setTextElideMode(Qt::ElideNone);
-    wv->addWidget(m_warnings);
-    layout->addWidget(warnBox, 1);
+
 }
 
 void ResultsPanel::setRows(Grid &grid, const QList<Row> &rows)

@@ -100,6 +100,7 @@ void fillControlPlot(ResponsePlot &plot, const eenm::StudySpec &spec, const eenm
 {
     plot.clear();
     plot.setAxisLabels(tr("Time [s]"), tr("Controller output u [V]"));
+    plot.setLegendCorner(Qt::AlignRight | Qt::AlignTop);
     const double tEnd = spec.simulation.durationS;
     if (r.loop) {
         const control::LoopTrace &t = r.loop->trace;

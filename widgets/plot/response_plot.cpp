@@ -97,6 +97,11 @@ void ResponsePlot::setAxisLabels(const QString &x, const QString &y)
     m_plot->yAxis->setLabel(y);
 }
 
+void ResponsePlot::setLegendCorner(Qt::Alignment corner)
+{
+    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, corner);
+}
+
 void ResponsePlot::clear()
 {
     m_plot->clearGraphs();

@@ -38,6 +38,8 @@ public:
     ~ResponsePlot() override;
 
     void setAxisLabels(const QString &x, const QString &y);
+    /// Corner of the legend inside the plot, e.g. Qt::AlignRight | Qt::AlignTop.
+    void setLegendCorner(Qt::Alignment corner);
     void clear();
     void addSeries(const QString &name, const std::vector<double> &x, const std::vector<double> &y,
                    const QColor &color, Style style = Style::Line, double widthPx = 1.8);

@@ -172,8 +172,7 @@ QString converterText(const control::ConverterSpec &c)
         return tr("not simulated (ideal)");
     return tr("%1 bits over %2 .. %3 V, code offset %4, out of range: %5")
         .arg(c.bits)
-        .arg(c.lowV)
-        .arg(c.highV)
+        .arg(numberText(c.lowV), numberText(c.highV))
         .arg(c.codeOffset)
         .arg(overflowLabel(c.overflow));
 }
@@ -225,7 +224,7 @@ std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &
 
         flow.heading(tr("Specifications and method"));
         QList<QPair<QString, QString>> specRows = {
-            {tr("Microcontroller clock"), tr("%1 MHz").arg(spec.clockMHz)},
+            {tr("Microcontroller clock"), tr("%1 MHz").arg(num(spec.clockMHz))},
             {tr("Sampling time Ts"), tr("%1 s").arg(num(spec.design.samplingTimeS, 6))},
             {tr("Desired settling time"), tr("%1 s").arg(num(spec.design.settlingTimeS))},
             {tr("Design method"), methodLabel(spec.design.method)},
@@ -237,7 +236,7 @@ std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &
                                                          .arg(num(spec.design.overshootPct))
                                                          .arg(num(spec.design.alpha))});
         const SimulationOptions &o = spec.simulation;
-        specRows.append({tr("Precision for sizing"), tr("%1 % of the setpoint").arg(spec.precisionFraction * 100.0)});
+        specRows.append({tr("Precision for sizing"), tr("%1 % of the setpoint").arg(num(spec.precisionFraction * 100.0))});
         specRows.append({tr("Simulation"), tr("%1 s, step of %2 V").arg(num(o.durationS)).arg(num(o.setpoint))});
         specRows.append({tr("Derivative"), derivativeLabel(o.derivative)});
         specRows.append({tr("Arithmetic"), arithmeticLabel(o.arithmetic)});
@@ -245,7 +244,7 @@ std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &
         specRows.append({tr("D/A converter"), converterText(o.dac)});
         specRows.append({tr("Gains as the firmware reads them"), o.gainsAsFirmwareReadsThem ? tr("yes") : tr("no")});
         specRows.append({tr("Sampling at the timer's real period"), o.samplePeriodFromTimer ? tr("yes") : tr("no")});
-        specRows.append({tr("Settling band"), tr("±%1 %").arg(o.metrics.settlingBand * 100.0)});
+        specRows.append({tr("Settling band"), tr("±%1 %").arg(num(o.metrics.settlingBand * 100.0))});
         flow.table(specRows);
 
         flow.heading(tr("PID gains"));
@@ -272,7 +271,7 @@ std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &
             flow.table({
                 {tr("Rise time (%1-%2 %)").arg(o.metrics.riseLow * 100).arg(o.metrics.riseHigh * 100),
                  numberText(m.riseTimeS, tr("s"), 4)},
-                {tr("Settling time (±%1 %)").arg(band), m.settled ? numberText(m.settlingTimeS, tr("s"), 4) : tr("not settled")},
+                {tr("Settling time (±%1 %)").arg(num(band)), m.settled ? numberText(m.settlingTimeS, tr("s"), 4) : tr("not settled")},
                 {tr("Overshoot"), numberText(m.overshootPct, tr("%"), 3)},
                 {tr("Peak"), tr("%1 at %2").arg(numberText(m.peak, tr("V"), 4), numberText(m.peakTimeS, tr("s"), 4))},
                 {tr("Final value"), numberText(m.finalValue, tr("V"), 5)},
@@ -280,6 +279,7 @@ std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &
                 {tr("Force signal range"), tr("%1 to %2 V").arg(num(r.yRange.min, 4), num(r.yRange.max, 4))},
                 {tr("Controller output range"), tr("%1 to %2 V").arg(num(r.uRange.min, 4), num(r.uRange.max, 4))},
             });
+            flow.ensure(110); // the definitions stay together
             flow.paragraph(tr("Definitions"), QColor(0x40, 0x40, 0x40));
             for (const QString &def : metricDefinitions(o.metrics))
                 flow.paragraph(QStringLiteral("• ") + def, QColor(0x40, 0x40, 0x40), true);
@@ -289,15 +289,15 @@ std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &
         QList<QPair<QString, QString>> implRows = {
             {tr("A/D bits needed"), tr("%1 (log2(range / precision) = %2, thesis eq. 2.7)")
                                         .arg(r.adcSizing.bits)
-                                        .arg(r.adcSizing.exactBits, 0, 'f', 2)},
+                                        .arg(num(r.adcSizing.exactBits, 3))},
             {tr("D/A bits needed"), tr("%1 (log2(range × static gain / precision) = %2, thesis eq. 2.8)")
                                         .arg(r.dacSizing.bits)
-                                        .arg(r.dacSizing.exactBits, 0, 'f', 2)},
+                                        .arg(num(r.dacSizing.exactBits, 3))},
             {tr("Word length"), tr("%1 bits: the smallest value %2 = %3 = 2^%4 needs %5 mantissa bits plus a sign bit")
                                     .arg(r.wordLength.totalBits)
                                     .arg(r.wordLength.smallestName)
                                     .arg(num(r.wordLength.smallestValue))
-                                    .arg(r.wordLength.exponent, 0, 'f', 2)
+                                    .arg(num(r.wordLength.exponent, 4))
                                     .arg(r.wordLength.mantissaBits)},
             {tr("Fits 32-bit float"), r.wordLength.fitsFloat32 ? tr("yes") : tr("no")},
         };
