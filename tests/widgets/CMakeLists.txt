@@ -9,4 +9,4 @@ target_compile_definitions(tst_translations PRIVATE
   REHAB_LUPDATE="$<TARGET_FILE:Qt6::lupdate>"
   REHAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(tst_eenm_report PRIVATE REHAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(tst_eenm_report rehabctl)
+add_dependencies(tst_eenm_report rehabctl rehab-workbench)

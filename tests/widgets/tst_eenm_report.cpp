@@ -167,6 +167,25 @@ private slots:
         QCOMPARE(bad.exitCode(), 2);
         QVERIFY(QString::fromUtf8(bad.readAllStandardError()).contains(QStringLiteral("--out")));
     }
+
+    void workbenchWithoutDisplayWritesTheAverageReport()
+    {
+        QTemporaryDir dir;
+        QProcess proc;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        for (const char *v : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"})
+            env.remove(QLatin1String(v));
+        proc.setProcessEnvironment(env);
+        proc.setWorkingDirectory(dir.path());
+        proc.start(QStringLiteral(REHAB_BIN_DIR "/rehab-workbench"), {QStringLiteral("--lang"), QStringLiteral("en")});
+        QVERIFY(proc.waitForFinished(60000));
+        QCOMPARE(proc.exitCode(), 0);
+        const QString pdf = dir.filePath(QStringLiteral("eenm-report-average-patient.pdf"));
+        QVERIFY(QString::fromUtf8(proc.readAllStandardOutput()).contains(pdf));
+        const QString text = pdfText(pdf);
+        QVERIFY(text.contains(QStringLiteral("Average patient (EENM-PID program)")));
+        QVERIFY(text.contains(QStringLiteral("3.5716e-003"))); // Kp of the average patient, te = 4 s
+    }
 };
 
 QTEST_MAIN(TestEenmReport)
