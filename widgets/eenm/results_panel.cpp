@@ -41,8 +41,6 @@ ResultsPanel::ResultsPanel(QWidget *parent)
     m_warnings = new QListWidget(warnBox);
     m_warnings->setObjectName(QStringLiteral("warningsList"));
     m_warnings->setWordWrap(true);
-    m_warnings->setMinimumHeight(60);
-    m_warnings->setMaximumHeight(190);
     m_warnings->setTextElideMode(Qt::ElideNone);
     wv->addWidget(m_warnings);
     layout->addWidget(warnBox);
@@ -251,6 +249,11 @@ void ResultsPanel::showResult(const StudySpec &spec, const StudyResult &r)
         auto *item = new QListWidgetItem(tr("No warnings: the design can be sent to the stimulator."), m_warnings);
         item->setIcon(style()->standardIcon(QStyle::SP_DialogApplyButton));
     }
+    // as tall as its items (a short list leaves room for the gains), scrolling beyond that
+    int h = 2 * m_warnings->frameWidth() + 4;
+    for (int i = 0; i < m_warnings->count(); ++i)
+        h += m_warnings->sizeHintForRow(i);
+    m_warnings->setFixedHeight(qBound(40, h, 240));
 }
 
 } // namespace rehab::widgets
