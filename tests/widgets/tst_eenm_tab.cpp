@@ -17,7 +17,6 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QToolButton>
-#include <QListWidget>
 #include <QPushButton>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -58,6 +57,7 @@ private slots:
         QCOMPARE(field(tab, "kdEdit"), *eenm::formatFirmwareFloat(expected.design.design->gains.kd));
         QCOMPARE(field(tab, "kpEdit").size(), eenm::FirmwareFloatWidth);
         QCOMPARE(field(tab, "tsFirmwareEdit"), QStringLiteral("1.0000e-003"));
+        QCOMPARE(tab.resultsPanel()->warningCodes(), QStringList{QStringLiteral("none")});
         QVERIFY(!tab.isModified());
     }
 
@@ -145,15 +145,12 @@ private slots:
         test::typeInto(child<QDoubleSpinBox>(&tab, "settlingSpin"), QStringLiteral("0.3"));
         tab.designNow();
         QVERIFY(child<QCheckBox>(&tab, "dacEnabledCheck")->isChecked());
-        auto *list = child<QListWidget>(&tab, "warningsList");
-        bool wrap = false;
-        for (int i = 0; i < list->count(); ++i)
-            wrap |= list->item(i)->data(Qt::UserRole).toString() == QLatin1String("dac-wrap");
-        QVERIFY2(wrap, "expected the D/A wrap-around warning");
+        const QStringList codes = tab.resultsPanel()->warningCodes();
+        QVERIFY2(codes.contains(QStringLiteral("dac-wrap")), qPrintable(codes.join(QLatin1Char(','))));
         bool advice = false;
-        for (int i = 0; i < list->count(); ++i)
-            advice |= list->item(i)->text().contains(QStringLiteral("jump from one extreme")) &&
-                      list->item(i)->text().contains(QStringLiteral("Widen the D/A range"));
+        for (const QString &text : tab.resultsPanel()->warningTexts())
+            advice |= text.contains(QStringLiteral("jump from one extreme")) &&
+                      text.contains(QStringLiteral("Widen the D/A range"));
         QVERIFY2(advice, "the headline and the core's advice are shown together");
     }
 

@@ -10,7 +10,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDir>
-#include <QListWidget>
+#include "widgets/eenm/results_panel.h"
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QMenuBar>
@@ -163,7 +163,7 @@ private slots:
         w.findChild<QComboBox *>(QStringLiteral("derivativeCombo"))->setCurrentIndex(0);
         w.findChild<QDoubleSpinBox *>(QStringLiteral("settlingSpin"))->setValue(0.5);
         w.eenmTab()->designNow();
-        QCoreApplication::processEvents();
+        QTest::qWait(100); // layouts settle (word-wrapped labels take a second pass)
         const QImage img = w.grab().toImage();
         QVERIFY(img.width() >= 1440);
         // a real picture: many colours (plots, icons, text), not a blank or single-colour frame
@@ -172,7 +172,7 @@ private slots:
             for (int x = 0; x < img.width(); x += 3)
                 colours.insert(img.pixel(x, y));
         QVERIFY2(colours.size() > 100, qPrintable(QString::number(colours.size())));
-        QVERIFY(w.findChild<QListWidget *>(QStringLiteral("warningsList"))->count() >= 1);
+        QVERIFY(w.eenmTab()->resultsPanel()->warningCodes().contains(QStringLiteral("dac-wrap")));
         const QString dir = qEnvironmentVariable("REHAB_SCREENSHOT_DIR");
         if (!dir.isEmpty())
             QVERIFY(img.save(QDir(dir).filePath(QStringLiteral("workbench_%1.png").arg(language))));

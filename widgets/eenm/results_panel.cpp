@@ -13,7 +13,8 @@
 #include <QLabel>
 #include <QLocale>
 #include <QLineEdit>
-#include <QListWidget>
+#include <QTextDocumentFragment>
+#include <QHBoxLayout>
 #include <QStyle>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -38,10 +39,10 @@ ResultsPanel::ResultsPanel(QWidget *parent)
 
     auto *warnBox = new QGroupBox(tr("Warnings"), this);
     auto *wv = new QVBoxLayout(warnBox);
-    m_warnings = new QListWidget(warnBox);
+    m_warnings = new QWidget(warnBox);
     m_warnings->setObjectName(QStringLiteral("warningsList"));
-    m_warnings->setWordWrap(true);
-    m_warnings->setTextElideMode(Qt::ElideNone);
+    auto *rows = new QVBoxLayout(m_warnings);
+    rows->setContentsMargins(0, 0, 0, 0);
     wv->addWidget(m_warnings);
     layout->addWidget(warnBox);
 
@@ -138,6 +139,48 @@ QLineEdit *ResultsPanel::gainField(const char *name, const QString &label, const
     return e;
 }
 
+void ResultsPanel::addWarningRow(const QString &code, const QString &headline, const QString &detail,
+                                 QStyle::StandardPixmap icon, const QColor &color)
+{
+    auto *row = new QWidget(m_warnings);
+    row->setProperty("code", code);
+    row->setObjectName(QStringLiteral("warning_") + code);
+    auto *h = new QHBoxLayout(row);
+    h->setContentsMargins(0, 2, 0, 2);
+    auto *iconLabel = new QLabel(row);
+    const int px = style()->pixelMetric(QStyle::PM_SmallIconSize) * 3 / 2;
+    iconLabel->setPixmap(style()->standardIcon(icon).pixmap(px, px));
+    iconLabel->setAlignment(Qt::AlignTop);
+    auto *text = new QLabel(row);
+    text->setObjectName(QStringLiteral("warningText"));
+    text->setTextFormat(Qt::RichText);
+    text->setWordWrap(true);
+    text->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    QString html = QStringLiteral("<b style='color:%1'>%2</b>").arg(color.name(), headline.toHtmlEscaped());
+    if (!detail.isEmpty())
+        html += QStringLiteral("<br><span style='color:%1'>%2</span>").arg(color.name(), detail.toHtmlEscaped());
+    text->setText(html);
+    h->addWidget(iconLabel);
+    h->addWidget(text, 1);
+    m_warnings->layout()->addWidget(row);
+}
+
+QStringList ResultsPanel::warningCodes() const
+{
+    QStringList codes;
+    for (const QWidget *row : m_warnings->findChildren<QWidget *>(QString(), Qt::FindDirectChildrenOnly))
+        codes << row->property("code").toString();
+    return codes;
+}
+
+QStringList ResultsPanel::warningTexts() const
+{
+    QStringList texts;
+    for (const QLabel *l : m_warnings->findChildren<QLabel *>(QStringLiteral("warningText")))
+        texts << QTextDocumentFragment::fromHtml(l->text()).toPlainText();
+    return texts;
+}
+
 QString ResultsPanel::gainsText() const
 {
     QStringList lines;
@@ -155,7 +198,8 @@ void ResultsPanel::copyAllGains()
 
 void ResultsPanel::showResult(const StudySpec &spec, const StudyResult &r)
 {
-    m_warnings->clear();
+    for (QWidget *row : m_warnings->findChildren<QWidget *>(QString(), Qt::FindDirectChildrenOnly))
+        delete row;
     const bool haveDesign = r.design.design.has_value();
     if (!haveDesign) {
         for (QLineEdit *e : {m_kp, m_ki, m_kd, m_ti, m_td, m_tsField})
@@ -237,23 +281,17 @@ void ResultsPanel::showResult(const StudySpec &spec, const StudyResult &r)
 
     for (const Diagnostic &diag : r.warnings) {
         const ClinicianWarning w = clinicianWarning(diag);
-        auto *item = new QListWidgetItem(QStringLiteral("%1\n%2").arg(w.headline, w.detail), m_warnings);
-        item->setData(Qt::UserRole, diag.code);
-        item->setIcon(style()->standardIcon(w.severity == Severity::Danger    ? QStyle::SP_MessageBoxCritical
-                                            : w.severity == Severity::Warning ? QStyle::SP_MessageBoxWarning
-                                                                              : QStyle::SP_MessageBoxInformation));
-        if (w.severity == Severity::Danger)
-            item->setForeground(QColor(0xb0, 0x00, 0x20));
+        addWarningRow(diag.code, w.headline, w.detail,
+                      w.severity == Severity::Danger    ? QStyle::SP_MessageBoxCritical
+                      : w.severity == Severity::Warning ? QStyle::SP_MessageBoxWarning
+                                                        : QStyle::SP_MessageBoxInformation,
+                      w.severity == Severity::Danger    ? QColor(0xb0, 0x00, 0x20)
+                      : w.severity == Severity::Warning ? QColor(0x80, 0x50, 0x00)
+                                                        : QColor(0x30, 0x30, 0x30));
     }
-    if (r.warnings.empty()) {
-        auto *item = new QListWidgetItem(tr("No warnings: the design can be sent to the stimulator."), m_warnings);
-        item->setIcon(style()->standardIcon(QStyle::SP_DialogApplyButton));
-    }
-    // as tall as its items (a short list leaves room for the gains), scrolling beyond that
-    int h = 2 * m_warnings->frameWidth() + 4;
-    for (int i = 0; i < m_warnings->count(); ++i)
-        h += m_warnings->sizeHintForRow(i);
-    m_warnings->setFixedHeight(qBound(40, h, 240));
+    if (r.warnings.empty())
+        addWarningRow(QStringLiteral("none"), tr("No warnings: the design can be sent to the stimulator."), QString(),
+                      QStyle::SP_DialogApplyButton, QColor(0x20, 0x60, 0x20));
 }
 
 } // namespace rehab::widgets

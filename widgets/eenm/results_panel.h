@@ -4,13 +4,13 @@
 
 #include "core/eenm/eenm_study.h"
 
+#include <QStyle>
 #include <QWidget>
 
 class QGridLayout;
 class QGroupBox;
 class QLabel;
 class QLineEdit;
-class QListWidget;
 class QToolButton;
 
 namespace rehab::widgets {
@@ -23,9 +23,12 @@ public:
     void showResult(const eenm::StudySpec &spec, const eenm::StudyResult &r);
     /// "Kp = 3.1727e-003" lines for the clipboard.
     QString gainsText() const;
+    QStringList warningCodes() const; ///< the diagnostics' codes as shown, "none" when there is nothing to say
+    QStringList warningTexts() const; ///< headline and advice of each, as plain text
 
 public slots:
     void copyAllGains();
+
 
 private:
     QLineEdit *gainField(const char *name, const QString &label, const QString &tip, int row, QGridLayout *g);
@@ -49,11 +52,13 @@ private:
         QList<QLabel *> values;
     };
     void setRows(Grid &grid, const QList<Row> &rows);
+    void addWarningRow(const QString &code, const QString &headline, const QString &detail, QStyle::StandardPixmap icon,
+                       const QColor &color);
 
     Grid m_metrics;
     Grid m_sizing;
     QLabel *m_definitions = nullptr;
-    QListWidget *m_warnings = nullptr;
+    QWidget *m_warnings = nullptr;
 };
 
 } // namespace rehab::widgets
