@@ -165,6 +165,13 @@ void ResultsPanel::addWarningRow(const QString &code, const QString &headline, c
     m_warnings->layout()->addWidget(row);
 }
 
+void ResultsPanel::clearWarnings()
+{
+    for (QWidget *row : m_warnings->findChildren<QWidget *>(QString(), Qt::FindDirectChildrenOnly))
+        delete row;
+    m_warningSignature = QStringList{QStringLiteral("-")};
+}
+
 QStringList ResultsPanel::warningCodes() const
 {
     QStringList codes;
@@ -198,10 +205,9 @@ void ResultsPanel::copyAllGains()
 
 void ResultsPanel::showResult(const StudySpec &spec, const StudyResult &r)
 {
-    for (QWidget *row : m_warnings->findChildren<QWidget *>(QString(), Qt::FindDirectChildrenOnly))
-        delete row;
     const bool haveDesign = r.design.design.has_value();
     if (!haveDesign) {
+        clearWarnings();
         for (QLineEdit *e : {m_kp, m_ki, m_kd, m_ti, m_td, m_tsField})
             e->clear();
         setRows(m_metrics, {});
@@ -279,6 +285,14 @@ void ResultsPanel::showResult(const StudySpec &spec, const StudyResult &r)
     }
     setRows(m_sizing, sizing);
 
+    // rebuilt only when they change: most edits keep the same (or no) warnings
+    QStringList signature;
+    for (const Diagnostic &diag : r.warnings)
+        signature << diag.code << diag.message;
+    if (signature == m_warningSignature && !m_warnings->findChildren<QWidget *>().isEmpty())
+        return;
+    clearWarnings();
+    m_warningSignature = signature;
     for (const Diagnostic &diag : r.warnings) {
         const ClinicianWarning w = clinicianWarning(diag);
         addWarningRow(diag.code, w.headline, w.detail,

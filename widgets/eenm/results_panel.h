@@ -52,6 +52,7 @@ private:
         QList<QLabel *> values;
     };
     void setRows(Grid &grid, const QList<Row> &rows);
+    void clearWarnings();
     void addWarningRow(const QString &code, const QString &headline, const QString &detail, QStyle::StandardPixmap icon,
                        const QColor &color);
 
@@ -59,6 +60,7 @@ private:
     Grid m_sizing;
     QLabel *m_definitions = nullptr;
     QWidget *m_warnings = nullptr;
+    QStringList m_warningSignature;
 };
 
 } // namespace rehab::widgets
