@@ -43,7 +43,7 @@
 <context>
     <name>rehab::eenm</name>
     <message>
-        <source>DANGER: the controller asked for %1 V, outside the D/A range, and the firmware's code wrapped around (first at t = %2 s, %3 samples in all): the stimulator output jumps to the opposite end. Widen the D/A range, lower the gains, use the derivative on the measurement, or ask for a longer settling time.</source>
+        <source>DANGER: the controller asked for %1 V, outside the D/A range, and the firmware&apos;s code wrapped around (first at t = %2 s, %3 samples in all): the stimulator output jumps to the opposite end. Widen the D/A range, lower the gains, use the derivative on the measurement, or ask for a longer settling time.</source>
         <translation>PERIGO: o controlador pediu %1 V, fora da faixa do D/A, e o código do firmware deu a volta (primeiro em t = %2 s, %3 amostras ao todo): a saída do estimulador salta para o extremo oposto. Amplie a faixa do D/A, reduza os ganhos, use a derivada sobre a medição ou peça um tempo de estabelecimento maior.</translation>
     </message>
     <message>
@@ -166,8 +166,8 @@
 <context>
     <name>rehab::io</name>
     <message>
-        <source>Line %1 of the CSV has a cell that is not a finite number: "%2".</source>
-        <translation>A linha %1 do CSV tem uma célula que não é um número finito: "%2".</translation>
+        <source>Line %1 of the CSV has a cell that is not a finite number: &quot;%2&quot;.</source>
+        <translation>A linha %1 do CSV tem uma célula que não é um número finito: &quot;%2&quot;.</translation>
     </message>
     <message>
         <source>The CSV has %1 columns; at least %2 are needed.</source>
@@ -202,8 +202,8 @@
         <translation>Este não é um arquivo de paciente: o JSON está malformado (%1 no byte %2).</translation>
     </message>
     <message>
-        <source>This is not a patient file of Rehab Control Workbench (no "format": "%1").</source>
-        <translation>Este não é um arquivo de paciente do Rehab Control Workbench (sem "format": "%1").</translation>
+        <source>This is not a patient file of Rehab Control Workbench (no &quot;format&quot;: &quot;%1&quot;).</source>
+        <translation>Este não é um arquivo de paciente do Rehab Control Workbench (sem &quot;format&quot;: &quot;%1&quot;).</translation>
     </message>
     <message>
         <source>This patient file was written by a newer version of Rehab Control Workbench (file format %1; this version reads up to %2). Update the program to open it.</source>
@@ -214,8 +214,8 @@
         <translation>Este arquivo de paciente não tem uma versão de formato válida.</translation>
     </message>
     <message>
-        <source>The patient file has no number for "%1".</source>
-        <translation>O arquivo de paciente não tem um número para "%1".</translation>
+        <source>The patient file has no number for &quot;%1&quot;.</source>
+        <translation>O arquivo de paciente não tem um número para &quot;%1&quot;.</translation>
     </message>
     <message>
         <source>The patient file holds invalid parameters: %1</source>
@@ -249,7 +249,7 @@
         <translation>O microcontrolador não consegue amostrar exatamente no período pedido.</translation>
     </message>
     <message>
-        <source>The microcontroller's timer cannot produce this sampling period.</source>
+        <source>The microcontroller&apos;s timer cannot produce this sampling period.</source>
         <translation>O timer do microcontrolador não consegue produzir este período de amostragem.</translation>
     </message>
     <message>
@@ -265,7 +265,7 @@
         <translation>O conversor é grosseiro demais para a precisão pedida.</translation>
     </message>
     <message>
-        <source>A gain is too small for the microcontroller's number format.</source>
+        <source>A gain is too small for the microcontroller&apos;s number format.</source>
         <translation>Um ganho é pequeno demais para o formato numérico do microcontrolador.</translation>
     </message>
     <message>
@@ -573,7 +573,7 @@
         <translation>não</translation>
     </message>
     <message>
-        <source>Sampling at the timer's real period</source>
+        <source>Sampling at the timer&apos;s real period</source>
         <translation>Amostragem no período real do timer</translation>
     </message>
     <message>
@@ -625,7 +625,7 @@
         <translation>Ts</translation>
     </message>
     <message>
-        <source>The first column is the 11-character form the stimulator's firmware receives; the value in parentheses is the full-precision result.</source>
+        <source>The first column is the 11-character form the stimulator&apos;s firmware receives; the value in parentheses is the full-precision result.</source>
         <translation>A primeira coluna é a forma de 11 caracteres que o firmware do estimulador recebe; o valor entre parênteses é o resultado com precisão completa.</translation>
     </message>
     <message>
@@ -765,7 +765,7 @@
         <translation>Figura 1. Sinal de força y(t) da malha digital simulada, com a referência, a faixa de estabelecimento e os marcadores de tempo de subida, tempo de estabelecimento e pico.</translation>
     </message>
     <message>
-        <source>Figure 2. Controller output u(t) with the D/A converter's range.</source>
+        <source>Figure 2. Controller output u(t) with the D/A converter&apos;s range.</source>
         <translation>Figura 2. Saída do controlador u(t) com a faixa do conversor D/A.</translation>
     </message>
     <message>
@@ -951,7 +951,7 @@
         <translation>Exportar &amp;relatório (PDF)…</translation>
     </message>
     <message>
-        <source>Write the PDF report for the patient's record.</source>
+        <source>Write the PDF report for the patient&apos;s record.</source>
         <translation>Gera o relatório em PDF para o prontuário do paciente.</translation>
     </message>
     <message>
@@ -983,7 +983,7 @@
         <translation>Ctrl+Shift+C</translation>
     </message>
     <message>
-        <source>Copy Kp, Ki, Kd, Ti, Td and Ts in the firmware's format.</source>
+        <source>Copy Kp, Ki, Kd, Ti, Td and Ts in the firmware&apos;s format.</source>
         <translation>Copia Kp, Ki, Kd, Ti, Td e Ts no formato do firmware.</translation>
     </message>
     <message>
@@ -1170,7 +1170,7 @@
         <translation>&amp;Predefinição:</translation>
     </message>
     <message>
-        <source>Patient's name</source>
+        <source>Patient&apos;s name</source>
         <translation>Nome do paciente</translation>
     </message>
     <message>
@@ -1245,8 +1245,8 @@
         <translation>Gráfico do Rehab Control Workbench</translation>
     </message>
     <message>
-        <source>Unknown image type "%1": use a file name ending in .png, .svg or .pdf.</source>
-        <translation>Tipo de imagem desconhecido "%1": use um nome de arquivo terminado em .png, .svg ou .pdf.</translation>
+        <source>Unknown image type &quot;%1&quot;: use a file name ending in .png, .svg or .pdf.</source>
+        <translation>Tipo de imagem desconhecido &quot;%1&quot;: use um nome de arquivo terminado em .png, .svg ou .pdf.</translation>
     </message>
     <message>
         <source>Could not write the plot to %1; check that the folder exists and is writable.</source>
@@ -1515,7 +1515,7 @@
         <translation>Tempo de e&amp;stabelecimento desejado:</translation>
     </message>
     <message>
-        <source>z-plane: the EENM-PID program's design, the PID's zeros cancel the muscle's poles. Analog: the closed loop's poles are placed at (s + αω)(s² + 2ξωs + ω²).</source>
+        <source>z-plane: the EENM-PID program&apos;s design, the PID&apos;s zeros cancel the muscle&apos;s poles. Analog: the closed loop&apos;s poles are placed at (s + αω)(s² + 2ξωs + ω²).</source>
         <translation>Plano z: o projeto do programa EENM-PID, os zeros do PID cancelam os polos do músculo. Analógico: os polos da malha fechada são alocados em (s + αω)(s² + 2ξωs + ω²).</translation>
     </message>
     <message>
@@ -1575,7 +1575,7 @@
         <translation>Personalizado</translation>
     </message>
     <message>
-        <source>Ideal: no converters, double precision, derivative on the error. Firmware: the 10-bit converters, 32-bit float, derivative on the measurement, the gains as the firmware reads them and the timer's real period.</source>
+        <source>Ideal: no converters, double precision, derivative on the error. Firmware: the 10-bit converters, 32-bit float, derivative on the measurement, the gains as the firmware reads them and the timer&apos;s real period.</source>
         <translation>Ideal: sem conversores, precisão dupla, derivada sobre o erro. Firmware: os conversores de 10 bits, float de 32 bits, derivada sobre a medição, os ganhos como o firmware os lê e o período real do timer.</translation>
     </message>
     <message>
@@ -1611,7 +1611,7 @@
         <translation>Deri&amp;vada:</translation>
     </message>
     <message>
-        <source>Number format of the controller's computations.</source>
+        <source>Number format of the controller&apos;s computations.</source>
         <translation>Formato numérico dos cálculos do controlador.</translation>
     </message>
     <message>
@@ -1627,7 +1627,7 @@
         <translation>Arredonda Ts e os ganhos para os 11 caracteres enviados ao estimulador.</translation>
     </message>
     <message>
-        <source>Sample at the timer's real period</source>
+        <source>Sample at the timer&apos;s real period</source>
         <translation>Amostrar no período real do timer</translation>
     </message>
     <message>

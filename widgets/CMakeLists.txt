@@ -31,4 +31,4 @@ qt_add_translations(rehab_widgets
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/rehab_pt_BR.ts
   SOURCES ${REHAB_TR_SOURCES}
   RESOURCE_PREFIX /i18n
-  LUPDATE_OPTIONS -no-obsolete -locations none -I ${PROJECT_SOURCE_DIR})
+  LUPDATE_OPTIONS -no-obsolete -locations none)
