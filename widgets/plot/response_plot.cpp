@@ -251,22 +251,13 @@ std::optional<QString> ResponsePlot::exportTo(const QString &path, int widthPx, 
 std::optional<QString> ResponsePlot::exportCsv(const QString &path) const
 {
     QStringList header;
-    std::vector<std::vector<double>> cols;
-    std::size_t rows = 0;
-    for (const PlotSeriesData &s : m_series)
-        rows = std::max(rows, s.x.size());
+    std::vector<const std::vector<double> *> columns;
     for (const PlotSeriesData &s : m_series) {
         header << s.name + QStringLiteral(" x") << s.name + QStringLiteral(" y");
-        std::vector<double> x = s.x, y = s.y;
-        x.resize(rows, std::numeric_limits<double>::quiet_NaN());
-        y.resize(rows, std::numeric_limits<double>::quiet_NaN());
-        cols.push_back(std::move(x));
-        cols.push_back(std::move(y));
+        columns.push_back(&s.x);
+        columns.push_back(&s.y);
     }
-    std::vector<const std::vector<double> *> ptrs;
-    for (const auto &c : cols)
-        ptrs.push_back(&c);
-    return io::writeCsvFile(path, header, ptrs);
+    return io::writeCsvFile(path, header, columns); // shorter series end in empty cells
 }
 
 void ResponsePlot::renderTo(QPainter *painter, double x, double y, int w, int h)

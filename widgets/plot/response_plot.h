@@ -62,7 +62,7 @@ public:
 
     /// By the file's extension: .png (raster, 2x), .svg or .pdf (vector). Returns the error, if any.
     std::optional<QString> exportTo(const QString &path, int widthPx = 900, int heightPx = 450);
-    /// Every series as columns "name x" and "name y" (shorter series padded with empty cells). Atomic.
+    /// Every series as columns "name x" and "name y" (shorter series end in empty cells). Atomic.
     std::optional<QString> exportCsv(const QString &path) const;
     /// Draws the plot as vector graphics into painter at (x, y) with size w x h in the painter's units.
     void renderTo(QPainter *painter, double x, double y, int w, int h);
