@@ -86,6 +86,8 @@ void MainWindow::buildUi()
 
 void MainWindow::buildMenus()
 {
+    for (QAction *a : menuBar()->actions())
+        delete a->menu(); // the menus of the previous language
     menuBar()->clear();
     QMenu *file = menuBar()->addMenu(tr("&File"));
     auto add = [this](QMenu *menu, const QString &text, QKeySequence key, const QString &tip, auto slot,

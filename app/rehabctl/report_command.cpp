@@ -30,6 +30,10 @@ int runReportCommand(const QStringList &args)
     p.addOption({QStringLiteral("lang"), QStringLiteral("Language of the report: en or pt_BR (default: the system's)."),
                  QStringLiteral("code")});
     parseOrThrow(p, args);
+    if (p.isSet(QStringLiteral("help"))) {
+        std::fputs(qPrintable(p.helpText()), stdout);
+        return ExitOk;
+    }
     if (!p.isSet(QStringLiteral("out")))
         throw UsageError(QStringLiteral("report: give the PDF to write with --out FILE.pdf"));
     const QString out = p.value(QStringLiteral("out"));
