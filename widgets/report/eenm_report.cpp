@@ -324,15 +324,16 @@ std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &
 
         if (r.loop) {
             ResponsePlot force, control;
-            force.resize(int(flow.width()), 330);
-            control.resize(int(flow.width()), 240);
+            force.resize(int(flow.width()), 300);
+            control.resize(int(flow.width()), 210);
             fillForcePlot(force, spec, r);
             fillControlPlot(control, spec, r);
+            flow.ensure(300 + 210 + 110); // both figures on one page
             flow.heading(tr("Plots"));
             flow.plot(force, tr("Figure 1. Force signal y(t) of the simulated digital loop, with the setpoint, the "
                                 "settling band and the rise-time, settling-time and peak markers."),
-                      330);
-            flow.plot(control, tr("Figure 2. Controller output u(t) with the D/A converter's range."), 240);
+                      300);
+            flow.plot(control, tr("Figure 2. Controller output u(t) with the D/A converter's range."), 210);
         }
 
         flow.heading(tr("Configuration"));
