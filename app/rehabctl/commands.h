@@ -12,5 +12,7 @@ int runFatigueCommand(const QStringList &args);    ///< eenm fatigue
 int runIdentifyCommand(const QStringList &args);   ///< eenm identify
 int runDeviceCommand(const QStringList &args);
 int runDevsimCommand(const QStringList &args);
+int runReportCommand(const QStringList &args); ///< needs a QApplication: rehabctl's main calls runReportMain
+int runReportMain(int argc, char **argv);      ///< creates the (offscreen when headless) QApplication, runs report
 
 } // namespace rehab::cli

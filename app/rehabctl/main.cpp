@@ -6,6 +6,7 @@
 #include <QCoreApplication>
 
 #include <cstdio>
+#include <cstring>
 
 namespace {
 struct CommandGroup {
@@ -18,6 +19,9 @@ constexpr CommandGroup Groups[] = {
     {"eenm", "design | simulate: the stimulator's PID", rehab::cli::runEenmCommand},
     {"device", "push | read: configure the PIC18F4520 stimulator, verified", rehab::cli::runDeviceCommand},
     {"devsim", "pic18f4520: the virtual stimulator on a pseudo-terminal", rehab::cli::runDevsimCommand},
+#ifdef REHAB_CLI_WITH_GUI
+    {"report", "the EENM-PID PDF report (--out FILE.pdf, --lang en|pt_BR)", rehab::cli::runReportCommand},
+#endif
 };
 
 void printUsage()
@@ -30,6 +34,10 @@ void printUsage()
 
 int main(int argc, char **argv)
 {
+#ifdef REHAB_CLI_WITH_GUI
+    if (argc > 1 && std::strcmp(argv[1], "report") == 0)
+        return rehab::cli::runReportMain(argc, argv); // a QApplication instead of the QCoreApplication below
+#endif
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("rehabctl"));
     QCoreApplication::setApplicationVersion(QStringLiteral(REHAB_VERSION));

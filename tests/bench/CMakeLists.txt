@@ -12,3 +12,7 @@ function(rehab_add_benchmark name)
 endfunction()
 
 rehab_add_benchmark(bench_loop_simulator)
+
+if(TARGET rehab_widgets)
+  rehab_add_benchmark(bench_workbench LIBS rehab_widgets Qt6::Test) # edit -> redraw, start -> shown window, report
+endif()
