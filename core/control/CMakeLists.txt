@@ -8,4 +8,7 @@ target_sources(rehab_core PRIVATE
   quantizer.cpp
   loop_simulator.cpp
   step_metrics.cpp
+  routh.cpp
+  jury.cpp
+  stability_region.cpp
 )
