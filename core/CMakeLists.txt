@@ -10,3 +10,4 @@ target_link_libraries(rehab_core
 add_subdirectory(control)
 add_subdirectory(eenm)
 add_subdirectory(io)
+add_subdirectory(wheelchair)

@@ -2,3 +2,4 @@
 add_subdirectory(control)
 add_subdirectory(eenm)
 add_subdirectory(io)
+add_subdirectory(wheelchair)

@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# core/wheelchair: the sip-and-puff wheelchair: kinematics, motors, identification, the decoder, the drive simulation.
+target_sources(rehab_core PRIVATE
+  kinematics.cpp
+  motor_model.cpp
+  drive_command.cpp
+  identification.cpp
+  sip_puff_decoder.cpp
+  drive_simulator.cpp
+)

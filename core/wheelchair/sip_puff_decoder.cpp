@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The sip-and-puff decoder: hysteresis thresholds and duration windows turn a flow recording into drive commands.
+#include "core/wheelchair/sip_puff_decoder.h"
+
+#include <QCoreApplication>
+
+#include <cmath>
+
+namespace rehab::wheelchair {
+
+namespace {
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("rehab::wheelchair", text);
+}
+
+bool finitePositive(double v)
+{
+    return v > 0.0 && std::isfinite(v);
+}
+
+/// Time at which the segment (t0, x0) -> (t1, x1) crosses level (linear interpolation).
+double crossing(double t0, double x0, double t1, double x1, double level)
+{
+    if (x1 == x0)
+        return t1;
+    const double f = std::clamp((level - x0) / (x1 - x0), 0.0, 1.0);
+    return t0 + f * (t1 - t0);
+}
+} // namespace
+
+QString pulseKindKey(PulseKind k)
+{
+    return k == PulseKind::Puff ? QStringLiteral("puff") : QStringLiteral("sip");
+}
+
+std::optional<QString> validateSipPuffParams(const SipPuffParams &p)
+{
+    if (!finitePositive(p.fullScale))
+        return tr("The full scale of the flow sensor must be positive.");
+    if (!(p.threshold > 0.0 && p.threshold < 1.0))
+        return tr("The threshold must be a fraction of the full scale between 0 and 1 (default 0.2).");
+    if (!(p.hysteresis >= 0.0 && p.hysteresis < p.threshold))
+        return tr("The hysteresis must be at least 0 and below the threshold (default 0.05).");
+    if (!finitePositive(p.toleranceS))
+        return tr("The window tolerance must be positive (default 0.2 s).");
+    if (!finitePositive(p.shortS) || !(p.mediumS > p.shortS) || !(p.longS > p.mediumS) || !std::isfinite(p.longS))
+        return tr("The pulse windows must increase: short < medium < long (default 0.5, 1.0, 1.5 s).");
+    if (p.shortS - p.toleranceS <= 0.0 || p.shortS + p.toleranceS >= p.mediumS - p.toleranceS
+        || p.mediumS + p.toleranceS >= p.longS - p.toleranceS)
+        return tr("With a tolerance of %1 s the windows %2, %3 and %4 s overlap or start at 0: use a smaller tolerance "
+                  "or spread the windows.")
+            .arg(p.toleranceS)
+            .arg(p.shortS)
+            .arg(p.mediumS)
+            .arg(p.longS);
+    if (!(p.minGapS >= 0.0) || !(p.minGapS < p.shortS - p.toleranceS))
+        return tr("The minimum gap must be at least 0 and shorter than the shortest pulse.");
+    if (!(p.baselineTimeConstantS >= 0.0) || !std::isfinite(p.baselineTimeConstantS))
+        return tr("The baseline time constant must be at least 0 s (0 turns drift tracking off).");
+    return std::nullopt;
+}
+
+std::vector<TimedCommand> DecodeResult::timedCommands() const
+{
+    std::vector<TimedCommand> out;
+    for (const DecodedCommand &c : commands)
+        out.push_back({c.tS, c.command});
+    return out;
+}
+
+DecodeResult decodeSipPuff(const std::vector<double> &t, const std::vector<double> &flow, const SipPuffParams &p)
+{
+    DecodeResult r;
+    if (auto e = validateSipPuffParams(p)) {
+        r.error = *e;
+        return r;
+    }
+    if (t.size() != flow.size()) {
+        r.error = tr("The time and flow columns have different lengths.");
+        return r;
+    }
+    if (t.size() < 2) {
+        r.error = tr("The flow recording has fewer than two samples.");
+        return r;
+    }
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        if (!std::isfinite(t[i]) || !std::isfinite(flow[i])) {
+            r.error = tr("Row %1 of the flow recording is not a finite number.").arg(i + 1);
+            return r;
+        }
+        if (i > 0 && !(t[i] > t[i - 1])) {
+            r.error = tr("The time column must increase on every row (row %1 does not).").arg(i + 1);
+            return r;
+        }
+    }
+    const double on = p.threshold * p.fullScale;
+    const double off = (p.threshold - p.hysteresis) * p.fullScale;
+    enum class State { Idle, Active, Releasing } state = State::Idle;
+    PulseKind kind = PulseKind::Puff;
+    double start = 0.0, end = 0.0;
+    double baseline = std::abs(flow.front()) < off ? flow.front() : 0.0;
+
+    auto classify = [&](double decidedAt) {
+        const double d = end - start;
+        const std::pair<double, DriveCommand> windows[3] = {
+            {p.shortS, DriveCommand::Stop},
+            {p.mediumS, kind == PulseKind::Puff ? DriveCommand::Forward : DriveCommand::Left},
+            {p.longS, kind == PulseKind::Puff ? DriveCommand::Backward : DriveCommand::Right}};
+        for (const auto &[centre, cmd] : windows)
+            if (std::abs(d - centre) <= p.toleranceS) {
+                r.commands.push_back({decidedAt, cmd, kind, start, d});
+                return;
+            }
+        RejectedPulse rej{start, d, kind, {}, {}};
+        if (d < p.shortS - p.toleranceS) {
+            rej.code = QStringLiteral("too-short");
+            rej.reason = tr("%1 of %2 s is shorter than the shortest window (%3 s): noise or a glitch.")
+                             .arg(pulseKindKey(kind))
+                             .arg(d, 0, 'f', 3)
+                             .arg(p.shortS - p.toleranceS);
+        } else if (d > p.longS + p.toleranceS) {
+            rej.code = QStringLiteral("too-long");
+            rej.reason = tr("%1 of %2 s is longer than the longest window (%3 s).")
+                             .arg(pulseKindKey(kind))
+                             .arg(d, 0, 'f', 3)
+                             .arg(p.longS + p.toleranceS);
+        } else {
+            rej.code = QStringLiteral("between-windows");
+            rej.reason = tr("%1 of %2 s falls between two windows.").arg(pulseKindKey(kind)).arg(d, 0, 'f', 3);
+        }
+        r.rejected.push_back(rej);
+    };
+
+    double prevT = t.front();
+    double prevX = flow.front() - baseline;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        const double x = flow[i] - baseline;
+        const double signedX = kind == PulseKind::Puff ? x : -x;
+        const double prevSigned = kind == PulseKind::Puff ? prevX : -prevX;
+        switch (state) {
+        case State::Idle:
+            if (x > on || x < -on) {
+                kind = x > on ? PulseKind::Puff : PulseKind::Sip;
+                start = i == 0 ? t[i] : crossing(prevT, std::abs(prevX), t[i], std::abs(x), on);
+                state = State::Active;
+            } else if (p.baselineTimeConstantS > 0.0 && std::abs(x) < off && i > 0) {
+                const double alpha = std::min(1.0, (t[i] - prevT) / p.baselineTimeConstantS);
+                baseline += alpha * (flow[i] - baseline);
+            }
+            break;
+        case State::Active:
+            if (signedX < off) {
+                end = crossing(prevT, prevSigned, t[i], signedX, off);
+                state = State::Releasing;
+                if (p.minGapS == 0.0) {
+                    classify(t[i]);
+                    state = State::Idle;
+                }
+            }
+            break;
+        case State::Releasing:
+            if (signedX > on) {
+                state = State::Active; // a short dip inside the same pulse
+            } else if (-signedX > on || t[i] - end >= p.minGapS) {
+                classify(t[i]);
+                state = State::Idle;
+                if (-signedX > on) { // the opposite pulse starts right away
+                    kind = kind == PulseKind::Puff ? PulseKind::Sip : PulseKind::Puff;
+                    start = crossing(prevT, -prevSigned, t[i], -signedX, on);
+                    state = State::Active;
+                }
+            }
+            break;
+        }
+        prevT = t[i];
+        prevX = x;
+    }
+    if (state == State::Releasing) {
+        classify(t.back());
+    } else if (state == State::Active) {
+        r.rejected.push_back({start, t.back() - start, kind, QStringLiteral("unfinished"),
+                              tr("%1 still going when the recording ended at %2 s.").arg(pulseKindKey(kind)).arg(t.back())});
+    }
+    return r;
+}
+
+} // namespace rehab::wheelchair

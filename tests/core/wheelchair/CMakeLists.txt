@@ -1,0 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+rehab_add_test(tst_kinematics LABELS wheelchair)
+rehab_add_test(tst_identification LABELS wheelchair)
+rehab_add_test(tst_sip_puff_decoder LABELS wheelchair)
+rehab_add_test(tst_drive_simulator LABELS wheelchair)
