@@ -5,5 +5,6 @@ add_executable(rehabctl
   cli_common.cpp
   study_options.cpp
   eenm_command.cpp
+  wheelchair_command.cpp
 )
 target_link_libraries(rehabctl PRIVATE rehab_core rehab_build_flags)

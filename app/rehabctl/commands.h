@@ -7,5 +7,6 @@
 namespace rehab::cli {
 
 int runEenmCommand(const QStringList &args);
+int runWheelchairCommand(const QStringList &args);
 
 } // namespace rehab::cli

@@ -16,6 +16,7 @@ struct CommandGroup {
 
 constexpr CommandGroup Groups[] = {
     {"eenm", "design | simulate: the stimulator's PID", rehab::cli::runEenmCommand},
+    {"wheelchair", "stability | region | identify | decode | simulate: the chair", rehab::cli::runWheelchairCommand},
 };
 
 void printUsage()
