@@ -1,0 +1,234 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// End-to-end tests of `rehabctl wheelchair`: runs the built binary, checks its JSON, CSV output and bad-input handling.
+#include "core/io/csv.h"
+#include "core/wheelchair/motor_model.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+#include <random>
+
+namespace {
+struct Run {
+    int exitCode = -1;
+    QByteArray out;
+    QByteArray err;
+};
+
+Run rehabctl(const QStringList &args)
+{
+    QProcess p;
+    p.start(QStringLiteral(REHAB_BIN_DIR "/rehabctl"), QStringList{QStringLiteral("wheelchair")} + args);
+    Run r;
+    if (!p.waitForFinished(60000)) {
+        p.kill();
+        p.waitForFinished();
+        return r;
+    }
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+QJsonObject json(const Run &r)
+{
+    return QJsonDocument::fromJson(r.out).object();
+}
+
+void writeText(const QString &path, const QString &text)
+{
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    f.write(text.toUtf8());
+}
+} // namespace
+
+class TstRehabctlWheelchair : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir;
+
+private slots:
+    void stabilityTextbook()
+    {
+        const Run r = rehabctl({QStringLiteral("stability"), QStringLiteral("--num"), QStringLiteral("1"), QStringLiteral("--den"),
+                                QStringLiteral("1 3 3 1"), QStringLiteral("--controller"), QStringLiteral("p"), QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonArray iv = json(r).value(QStringLiteral("kpIntervals")).toArray();
+        QCOMPARE(iv.size(), 1);
+        QCOMPARE(iv[0].toArray()[0].toDouble(), -1.0);
+        QVERIFY(std::abs(iv[0].toArray()[1].toDouble() - 8.0) < 1e-12);
+    }
+
+    void stabilityUnboundedIsNull()
+    {
+        const Run r = rehabctl({QStringLiteral("stability"), QStringLiteral("--num"), QStringLiteral("318.7"), QStringLiteral("--den"),
+                                QStringLiteral("1 10.09"), QStringLiteral("--controller"), QStringLiteral("pi"), QStringLiteral("--ki"),
+                                QStringLiteral("2"), QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonArray iv = json(r).value(QStringLiteral("kpIntervals")).toArray();
+        QCOMPARE(iv.size(), 1);
+        QVERIFY(std::abs(iv[0].toArray()[0].toDouble() + 10.09 / 318.7) < 1e-12);
+        QVERIFY(iv[0].toArray()[1].isNull());
+        // The digital loop at 10 ms is bounded.
+        const Run d = rehabctl({QStringLiteral("stability"), QStringLiteral("--num"), QStringLiteral("318.7"), QStringLiteral("--den"),
+                                QStringLiteral("1 10.09"), QStringLiteral("--controller"), QStringLiteral("pi"), QStringLiteral("--ki"),
+                                QStringLiteral("2"), QStringLiteral("--ts"), QStringLiteral("0.01"), QStringLiteral("--json")});
+        QCOMPARE(d.exitCode, 0);
+        const QJsonArray div = json(d).value(QStringLiteral("kpIntervals")).toArray();
+        QCOMPARE(div.size(), 1);
+        QVERIFY(div[0].toArray()[1].isDouble());
+        QCOMPARE(json(d).value(QStringLiteral("loop")).toString(), QStringLiteral("digital"));
+    }
+
+    void region()
+    {
+        const QString csv = dir.filePath(QStringLiteral("region.csv"));
+        const Run r = rehabctl({QStringLiteral("region"), QStringLiteral("--num"), QStringLiteral("318.7"), QStringLiteral("--den"),
+                                QStringLiteral("1 10.09"), QStringLiteral("--controller"), QStringLiteral("pid"), QStringLiteral("--ki"),
+                                QStringLiteral("1:50:20"), QStringLiteral("--kd"), QStringLiteral("0:0.001:3"), QStringLiteral("--ts"),
+                                QStringLiteral("0.001"), QStringLiteral("--csv"), csv});
+        QCOMPARE(r.exitCode, 0);
+        QFile f(csv);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QStringList lines = QString::fromUtf8(f.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        QCOMPARE(lines.first(), QStringLiteral("ki,kd,intervals,kp_lo,kp_hi"));
+        QVERIFY(lines.size() >= 61);
+    }
+
+    void identify()
+    {
+        // A noisy 7 V step through the paper's left motor.
+        const auto m = rehab::wheelchair::paperLeftMotor();
+        rehab::wheelchair::MotorStepper s(m, 1e-3);
+        std::mt19937 rng(5);
+        std::normal_distribution<double> noise(0.0, 3.0);
+        QString text = QStringLiteral("time,voltage,speed\n");
+        for (int k = 0; k <= 2000; ++k) {
+            const double t = k * 1e-3, u = t >= 0.1 ? 7.0 : 0.0;
+            text += QStringLiteral("%1,%2,%3\n").arg(t, 0, 'g', 10).arg(u).arg(s.speed() + noise(rng), 0, 'g', 10);
+            s.step(u);
+        }
+        const QString path = dir.filePath(QStringLiteral("step.csv"));
+        writeText(path, text);
+        const Run r = rehabctl({QStringLiteral("identify"), QStringLiteral("--csv"), path, QStringLiteral("--cutoff-hz"),
+                                QStringLiteral("50"), QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject o = json(r);
+        QVERIFY(std::abs(o.value(QStringLiteral("K")).toDouble() / m.gainRadSPerV - 1.0) < 0.02);
+        QVERIFY(std::abs(o.value(QStringLiteral("T")).toDouble() / m.timeConstantS - 1.0) < 0.02);
+        QVERIFY(o.value(QStringLiteral("nrmse")).toDouble() > 0.0 && o.value(QStringLiteral("nrmse")).toDouble() < 5.0);
+    }
+
+    void decodeAndSimulateFlow()
+    {
+        QString text = QStringLiteral("t,flow\n");
+        for (int k = 0; k <= 800; ++k) {
+            const double t = k * 0.01;
+            double f = 0.0;
+            if (t >= 1.0 && t < 2.0)
+                f = 0.7; // puff 1 s: forward
+            if (t >= 4.0 && t < 4.15)
+                f = -0.7; // sip 0.15 s: too short
+            if (t >= 5.0 && t < 5.5)
+                f = 0.7; // puff 0.5 s: stop
+            text += QStringLiteral("%1,%2\n").arg(t).arg(f);
+        }
+        const QString path = dir.filePath(QStringLiteral("flow.csv"));
+        writeText(path, text);
+        const Run r = rehabctl({QStringLiteral("decode"), QStringLiteral("--csv"), path, QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonArray cmds = json(r).value(QStringLiteral("commands")).toArray();
+        QCOMPARE(cmds.size(), 2);
+        QCOMPARE(cmds[0].toObject().value(QStringLiteral("command")).toString(), QStringLiteral("forward"));
+        QVERIFY(cmds[0].toObject().value(QStringLiteral("t")).toDouble() > 2.0);
+        QCOMPARE(cmds[1].toObject().value(QStringLiteral("command")).toString(), QStringLiteral("stop"));
+        const QJsonArray rej = json(r).value(QStringLiteral("rejected")).toArray();
+        QCOMPARE(rej.size(), 1);
+        QCOMPARE(rej[0].toObject().value(QStringLiteral("code")).toString(), QStringLiteral("too-short"));
+
+        const QString traj = dir.filePath(QStringLiteral("traj.csv"));
+        const Run s = rehabctl({QStringLiteral("simulate"), QStringLiteral("--flow"), path, QStringLiteral("--csv"), traj,
+                                QStringLiteral("--json")});
+        QCOMPARE(s.exitCode, 0);
+        const double x = json(s).value(QStringLiteral("finalPose")).toObject().value(QStringLiteral("x")).toDouble();
+        QVERIFY(x > 1.0 && x < 2.5);
+        const rehab::io::CsvReadResult t = rehab::io::readCsvFile(traj, 14);
+        QVERIFY2(t.table, qPrintable(t.error));
+        QCOMPARE(t.table->header.first(), QStringLiteral("t"));
+    }
+
+    void simulateCommands()
+    {
+        const QString traj = dir.filePath(QStringLiteral("cmd.csv"));
+        const Run r = rehabctl({QStringLiteral("simulate"), QStringLiteral("--commands"), QStringLiteral("forward@0,left@3,stop@5"),
+                                QStringLiteral("--duration"), QStringLiteral("8"), QStringLiteral("--csv"), traj, QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject o = json(r);
+        QCOMPARE(o.value(QStringLiteral("commands")).toArray().size(), 3);
+        const double heading = o.value(QStringLiteral("finalPose")).toObject().value(QStringLiteral("heading")).toDouble();
+        QVERIFY(heading > 0.8 && heading < 1.05);
+        QVERIFY(QFile::exists(traj));
+    }
+
+    void badInput_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::newRow("no command") << QStringList{};
+        QTest::newRow("unknown command") << QStringList{QStringLiteral("fly")};
+        QTest::newRow("bad coefficient") << QStringList{QStringLiteral("stability"), QStringLiteral("--num"), QStringLiteral("1 x"),
+                                                        QStringLiteral("--den"), QStringLiteral("1 1"), QStringLiteral("--controller"),
+                                                        QStringLiteral("p")};
+        QTest::newRow("missing den") << QStringList{QStringLiteral("stability"), QStringLiteral("--num"), QStringLiteral("1"),
+                                                    QStringLiteral("--controller"), QStringLiteral("p")};
+        QTest::newRow("improper plant") << QStringList{QStringLiteral("stability"), QStringLiteral("--num"), QStringLiteral("1 0 0"),
+                                                       QStringLiteral("--den"), QStringLiteral("1 1"), QStringLiteral("--controller"),
+                                                       QStringLiteral("p")};
+        QTest::newRow("bad controller") << QStringList{QStringLiteral("stability"), QStringLiteral("--num"), QStringLiteral("1"),
+                                                       QStringLiteral("--den"), QStringLiteral("1 1"), QStringLiteral("--controller"),
+                                                       QStringLiteral("pd")};
+        QTest::newRow("negative ts") << QStringList{QStringLiteral("stability"), QStringLiteral("--num"), QStringLiteral("1"),
+                                                    QStringLiteral("--den"), QStringLiteral("1 1"), QStringLiteral("--controller"),
+                                                    QStringLiteral("p"), QStringLiteral("--ts"), QStringLiteral("-1")};
+        QTest::newRow("bad grid") << QStringList{QStringLiteral("region"), QStringLiteral("--num"), QStringLiteral("1"),
+                                                 QStringLiteral("--den"), QStringLiteral("1 1"), QStringLiteral("--controller"),
+                                                 QStringLiteral("pi"), QStringLiteral("--ki"), QStringLiteral("5:1:10"),
+                                                 QStringLiteral("--csv"), QStringLiteral("/tmp/x.csv")};
+        QTest::newRow("missing file") << QStringList{QStringLiteral("identify"), QStringLiteral("--csv"), QStringLiteral("/nonexistent/step.csv")};
+        QTest::newRow("bad windows") << QStringList{QStringLiteral("decode"), QStringLiteral("--csv"), QStringLiteral("/nonexistent.csv"),
+                                                    QStringLiteral("--tolerance"), QStringLiteral("0.4")};
+        QTest::newRow("bad command list") << QStringList{QStringLiteral("simulate"), QStringLiteral("--commands"), QStringLiteral("jump@1")};
+        QTest::newRow("both sources") << QStringList{QStringLiteral("simulate"), QStringLiteral("--commands"), QStringLiteral("stop@0"),
+                                                     QStringLiteral("--flow"), QStringLiteral("f.csv")};
+        QTest::newRow("unknown option") << QStringList{QStringLiteral("decode"), QStringLiteral("--frobnicate")};
+    }
+    void badInput()
+    {
+        QFETCH(QStringList, args);
+        const Run r = rehabctl(args);
+        QCOMPARE(r.exitCode, 2);
+        const QString err = QString::fromUtf8(r.err).trimmed();
+        QVERIFY2(!err.isEmpty() && !err.contains(QLatin1Char('\n')), qPrintable(err));
+        QVERIFY(r.out.isEmpty());
+    }
+
+    void identifyRefusesConstantInput()
+    {
+        QString text = QStringLiteral("t,u,y\n");
+        for (int k = 0; k < 100; ++k)
+            text += QStringLiteral("%1,7,%2\n").arg(k * 1e-3).arg(k);
+        const QString path = dir.filePath(QStringLiteral("flat.csv"));
+        writeText(path, text);
+        const Run r = rehabctl({QStringLiteral("identify"), QStringLiteral("--csv"), path, QStringLiteral("--json")});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY(QString::fromUtf8(r.err).contains(QStringLiteral("no step")));
+    }
+};
+
+QTEST_GUILESS_MAIN(TstRehabctlWheelchair)
+#include "tst_rehabctl_wheelchair.moc"
