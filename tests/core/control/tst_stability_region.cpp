@@ -3,6 +3,7 @@
 #include "core/control/discretize.h"
 #include "core/control/jury.h"
 #include "core/control/stability_region.h"
+#include "core/io/csv.h"
 
 #include <QtTest>
 
@@ -40,6 +41,43 @@ private slots:
         QCOMPARE(r.kp.intervals[0].hi, Inf);
         QVERIFY(stableKpSet(g, {ControllerKind::PI, -1.0, 0.0, 0.0}).kp.empty());
         QVERIFY(stableKpSet(g, {ControllerKind::PI, 0.0, 0.0, 0.0}).kp.empty()); // a pole stays at s = 0
+    }
+
+    void referenceIntervalsFromScipy()
+    {
+        // tests/data/control/kp_intervals_reference.csv, made by make_kp_intervals.py (NumPy/SciPy brute force).
+        const auto csv = rehab::io::readCsvFile(QStringLiteral(REHAB_TEST_DATA_DIR "/control/kp_intervals_reference.csv"), 17);
+        QVERIFY2(csv.table, qPrintable(csv.error));
+        const auto &c = csv.table->columns;
+        std::size_t row = 0;
+        int cases = 0;
+        while (row < csv.table->rowCount()) {
+            const double ts = c[0][row];
+            const auto kind = static_cast<ControllerKind>(static_cast<int>(c[1][row]));
+            const LoopFamilySpec spec{kind, c[2][row], c[3][row], ts};
+            const auto plant = TransferFunction::continuous(Polynomial::fromDescending({c[4][row], c[5][row], c[6][row]}),
+                                                            Polynomial::fromDescending({c[7][row], c[8][row], c[9][row], c[10][row], c[11][row]}));
+            const std::size_t count = static_cast<std::size_t>(c[12][row]);
+            const KpSetResult r = stableKpSet(plant, spec);
+            QVERIFY2(r.error.isEmpty(), qPrintable(r.error));
+            QCOMPARE(r.kp.intervals.size(), count);
+            for (std::size_t i = 0; i < std::max<std::size_t>(count, 1); ++i, ++row) {
+                if (count == 0)
+                    continue;
+                const GainInterval &iv = r.kp.intervals[i];
+                const double lo = c[15][row] != 0.0 ? -Inf : c[13][row];
+                const double hi = c[16][row] != 0.0 ? Inf : c[14][row];
+                for (const auto &[mine, ref] : {std::pair{iv.lo, lo}, std::pair{iv.hi, hi}}) {
+                    if (std::isinf(ref))
+                        QCOMPARE(mine, ref);
+                    else
+                        QVERIFY2(std::abs(mine - ref) <= 1e-8 * std::max(1.0, std::abs(ref)),
+                                 qPrintable(QStringLiteral("case %1: %2 vs reference %3").arg(cases).arg(mine, 0, 'g', 17).arg(ref, 0, 'g', 17)));
+                }
+            }
+            ++cases;
+        }
+        QCOMPARE(cases, 10);
     }
 
     void continuousPidThirdOrder()
