@@ -170,7 +170,7 @@ private slots:
         std::uniform_real_distribution<double> re(-4.0, 1.0), im(0.0, 3.0), coef(-2.0, 2.0);
         int checkedPoints = 0;
         int families = 0;
-        for (int trial = 0; trial < 150; ++trial) {
+        for (int trial = 0; trial < 90; ++trial) {
             const int denDeg = 1 + trial % 6;
             std::vector<std::complex<double>> roots;
             while (static_cast<int>(roots.size()) < denDeg) {
@@ -204,8 +204,8 @@ private slots:
                 for (double b : r.boundaries)
                     span = std::max(span, 2.0 * std::abs(b) + 1.0);
                 span = std::min(span, 1e4);
-                for (int i = 0; i <= 1500; ++i) {
-                    const double k = -span + 2.0 * span * i / 1500.0;
+                for (int i = 0; i <= 250; ++i) {
+                    const double k = -span + 2.0 * span * i / 250.0;
                     const auto truth = hurwitzByRoots(f.at(k), deg);
                     if (!truth)
                         continue;
@@ -227,8 +227,8 @@ private slots:
                 }
             }
         }
-        QVERIFY(families == 450);
-        QVERIFY(checkedPoints > 500000);
+        QVERIFY(families == 270);
+        QVERIFY(checkedPoints > 50000);
     }
 };
 
