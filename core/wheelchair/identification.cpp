@@ -98,9 +98,7 @@ IdentificationResult identifyFirstOrder(const std::vector<double> &t, const std:
             return r;
         }
     }
-    std::vector<double> sorted = dts;
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
-    const double ts = sorted[sorted.size() / 2];
+    const double ts = (t.back() - t.front()) / static_cast<double>(n - 1); // the mean period
     for (std::size_t i = 0; i < dts.size(); ++i)
         if (std::abs(dts[i] - ts) > 0.02 * ts) {
             r.error = tr("The samples are not equally spaced (row %1: %2 s instead of %3 s): resample the record at a "
