@@ -185,6 +185,18 @@ int runStability(const QStringList &args)
         for (double v : r.analysis.boundaries)
             b.append(v);
         o.insert(QStringLiteral("candidateBoundaries"), b);
+        // The Routh first column as rational functions of Kp (in s, or in w for the digital loop).
+        QJsonArray column;
+        const auto &dets = r.analysis.hurwitzDeterminants;
+        if (!dets.empty()) {
+            column.append(QJsonObject{{QStringLiteral("numerator"), descendingJson(r.analysis.leadingCoefficient)},
+                                      {QStringLiteral("denominator"), QJsonArray{1.0}}});
+            for (std::size_t i = 1; i < dets.size(); ++i)
+                column.append(QJsonObject{{QStringLiteral("numerator"), descendingJson(dets[i])},
+                                          {QStringLiteral("denominator"), descendingJson(dets[i - 1])}});
+        }
+        o.insert(QStringLiteral("routhFirstColumn"), column);
+        o.insert(QStringLiteral("routhVariable"), r.characteristic.discrete ? QStringLiteral("w = (z - 1)/(z + 1)") : QStringLiteral("s"));
         printJson(o);
     } else {
         printLine(QStringLiteral("%1 loop, %2 controller%3: stable Kp %4")
