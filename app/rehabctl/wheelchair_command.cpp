@@ -197,6 +197,7 @@ int runStability(const QStringList &args)
         }
         o.insert(QStringLiteral("routhFirstColumn"), column);
         o.insert(QStringLiteral("routhVariable"), r.characteristic.discrete ? QStringLiteral("w = (z - 1)/(z + 1)") : QStringLiteral("s"));
+        o.insert(QStringLiteral("warnings"), r.warning.isEmpty() ? QJsonArray{} : QJsonArray{r.warning});
         printJson(o);
     } else {
         printLine(QStringLiteral("%1 loop, %2 controller%3: stable Kp %4")
@@ -208,6 +209,8 @@ int runStability(const QStringList &args)
                                                            .arg(spec.ki)
                                                            .arg(kind == ControllerKind::PID ? QStringLiteral(", Kd = %1").arg(spec.kd) : QString()),
                            intervalsText(r.kp)));
+        if (!r.warning.isEmpty())
+            printLine(QStringLiteral("Warning: %1").arg(r.warning));
     }
     return ExitOk;
 }

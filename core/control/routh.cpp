@@ -5,6 +5,7 @@
 #include <QCoreApplication>
 
 #include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -173,6 +174,38 @@ double polishRoot(const AffineFamily &f, int n, int order, const Polynomial &del
     return bestK;
 }
 
+/// The real k with Delta_order(k) = 0 as generalized eigenvalues of the pencil (H_a, -H_b): the Hurwitz
+/// matrix is linear in the coefficients, so H(k) = H_a + k H_b, and QZ finds the k without forming
+/// the polynomial (no dependence on a scale of k).
+void addPencilRoots(const AffineFamily &f, int n, int order, std::vector<double> &ks)
+{
+    if (order <= 0)
+        return;
+    auto matrix = [&](const Polynomial &p) {
+        Eigen::MatrixXd m(order, order);
+        for (int i = 0; i < order; ++i)
+            for (int j = 0; j < order; ++j)
+                m(i, j) = p.coefficient(n - 2 * (j + 1) + (i + 1));
+        return m;
+    };
+    const Eigen::MatrixXd ha = matrix(f.a);
+    const Eigen::MatrixXd hb = matrix(f.b);
+    if (hb.isZero(0.0))
+        return;
+    Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> qz(ha, -hb, false);
+    if (qz.info() != Eigen::Success)
+        return;
+    const auto alphas = qz.alphas();
+    const auto betas = qz.betas();
+    for (Eigen::Index i = 0; i < alphas.size(); ++i) {
+        if (betas(i) == 0.0)
+            continue;
+        const std::complex<double> k = alphas(i) / betas(i);
+        if (std::isfinite(k.real()) && std::abs(k.imag()) <= RootImagTol * std::max(1.0, std::abs(k.real())))
+            ks.push_back(k.real());
+    }
+}
+
 void addRealRoots(const Polynomial &xPoly, double sigma, std::vector<double> &xs)
 {
     if (xPoly.degree() < 1)
@@ -277,8 +310,8 @@ bool isHurwitz(const Polynomial &p)
     const double biggest = maxAbs(d);
     for (double &v : d) {
         v *= sign / biggest;
-        if (!(v > 1e-14))
-            return false; // a missing or negative coefficient
+        if (!(v > 0.0))
+            return false; // a missing or negative coefficient (cancellation noise is removed by the callers)
     }
     const std::size_t width = static_cast<std::size_t>(n / 2 + 1);
     std::vector<double> r0(width, 0.0), r1(width, 0.0);
@@ -301,15 +334,41 @@ double hurwitzDeterminant(const Polynomial &p, int order)
     return static_cast<double>(hurwitzMinor(p.descending(), order));
 }
 
-StableGainResult stableGainSet(const AffineFamily &f)
+StableGainResult stableGainSet(const AffineFamily &original)
 {
     StableGainResult r;
-    const int n = f.degree();
+    const int n = original.degree();
     if (n < 0) {
         r.error = tr("The characteristic polynomial is zero for every gain: check the numerator and denominator.");
         return r;
     }
-    r.leadingCoefficient = Polynomial::fromAscending({f.a.coefficient(n), f.b.coefficient(n)});
+    r.leadingCoefficient = Polynomial::fromAscending({original.a.coefficient(n), original.b.coefficient(n)});
+    // Stability does not change under s -> c s (c > 0), the boundaries in k neither; choose c so that the
+    // constant and leading coefficients have equal weight (roots clustered near 0 or far out, as the
+    // bilinear image of a fast-sampled loop, otherwise leave coefficients spread over many decades).
+    double c = 1.0;
+    {
+        const double am = maxAbs(original.a.ascending()), bm = maxAbs(original.b.ascending());
+        const double kScale = (am > 0.0 && bm > 0.0) ? am / bm : 1.0;
+        const double m0 = std::abs(original.a.coefficient(0)) + kScale * std::abs(original.b.coefficient(0));
+        const double mn = std::abs(original.a.coefficient(n)) + kScale * std::abs(original.b.coefficient(n));
+        if (n > 0 && m0 > 0.0 && mn > 0.0 && std::isfinite(m0 / mn))
+            c = std::pow(m0 / mn, 1.0 / n);
+        if (!(c > 0.0) || !std::isfinite(c))
+            c = 1.0;
+    }
+    AffineFamily f = original;
+    if (c != 1.0) {
+        std::vector<double> a = original.a.ascending(), b = original.b.ascending();
+        double ci = 1.0;
+        for (int i = 0; i <= n; ++i, ci *= c) {
+            if (i < static_cast<int>(a.size()))
+                a[static_cast<std::size_t>(i)] *= ci;
+            if (i < static_cast<int>(b.size()))
+                b[static_cast<std::size_t>(i)] *= ci;
+        }
+        f = {Polynomial::fromAscending(a), Polynomial::fromAscending(b)};
+    }
     const double aMax = maxAbs(f.a.ascending());
     const double bMax = maxAbs(f.b.ascending());
     const double sigma = (aMax > 0.0 && bMax > 0.0) ? aMax / bMax : 1.0;
@@ -326,9 +385,11 @@ StableGainResult stableGainSet(const AffineFamily &f)
     for (int order = 1; order <= n; ++order) {
         Polynomial xPoly;
         const Polynomial delta = interpolateMinor(f, n, order, sigma, &xPoly);
-        r.hurwitzDeterminants.push_back(delta);
+        // Delta_i is homogeneous: under s -> c s it is multiplied by c^(i n - i (i + 1) / 2).
+        r.hurwitzDeterminants.push_back(delta * std::pow(c, -(order * n - order * (order + 1) / 2.0)));
         std::vector<double> roots;
         addRealRoots(xPoly, sigma, roots);
+        addPencilRoots(f, n, order, roots);
         for (double k : roots)
             cand.push_back(polishRoot(f, n, order, delta, k));
         // A multiple root (roots touching the axis) is found poorly by Newton on Delta itself; the

@@ -22,6 +22,30 @@ QString tr(const char *text)
 
 const Polynomial S = Polynomial::fromAscending({0.0, 1.0});
 
+/// bilinearToW with the w^n coefficient, (-1)^n p(-1), set to zero when it is rounding noise of its
+/// terms (p has a root at z = -1).
+Polynomial bilinearClean(const Polynomial &p, int n)
+{
+    std::vector<double> value(static_cast<std::size_t>(n) + 1, 0.0), size(static_cast<std::size_t>(n) + 1, 0.0);
+    for (int i = 0; i <= p.degree() && i <= n; ++i) {
+        const double ci = p.coefficient(i);
+        if (ci == 0.0)
+            continue;
+        std::vector<double> monomial(static_cast<std::size_t>(i) + 1, 0.0);
+        monomial[static_cast<std::size_t>(i)] = 1.0;
+        const Polynomial q = bilinearToW(Polynomial::fromAscending(std::move(monomial)), n); // (1 + w)^i (1 - w)^(n - i)
+        for (int j = 0; j <= q.degree(); ++j) {
+            value[static_cast<std::size_t>(j)] += ci * q.coefficient(j);
+            size[static_cast<std::size_t>(j)] += std::abs(ci * q.coefficient(j));
+        }
+    }
+    // Only the top coefficient is tested: the low ones (p(1) and its neighbours) are legitimately far
+    // below their terms when the loop is sampled fast (every root near z = 1).
+    if (std::abs(value.back()) <= 1e-13 * size.back())
+        value.back() = 0.0;
+    return Polynomial::fromAscending(value);
+}
+
 /// Runs body(i) for i in [0, count) over up to `threads` threads.
 template <typename Body>
 void parallelFor(std::size_t count, unsigned threads, Body body)
@@ -110,10 +134,10 @@ KpFamily kpFamily(const PreparedPlant &plant, const LoopFamilySpec &spec)
             f.family = {dz, nz};
             return f;
         }
+        // digitalPid = (N0(z) + Kp (z^2 - z)) / (z^2 - z): the Kp part is exactly Kp (z^2 - z).
         const double kd = spec.controller == ControllerKind::PID ? spec.kd : 0.0;
         const TransferFunction c0 = eenm::digitalPid({0.0, spec.ki, kd}, spec.samplingTimeS);
-        const TransferFunction c1 = eenm::digitalPid({1.0, spec.ki, kd}, spec.samplingTimeS);
-        f.family = {c0.den * dz + c0.num * nz, (c1.num - c0.num) * nz};
+        f.family = {c0.den * dz + c0.num * nz, Polynomial::fromDescending({1.0, -1.0, 0.0}) * nz};
         return f;
     }
     const Polynomial &n = plant.continuous.num;
@@ -159,13 +183,61 @@ KpSetResult stableKpSet(const PreparedPlant &plant, const LoopFamilySpec &spec)
         r.error = tr("The characteristic polynomial is zero for every gain: check the numerator and denominator.");
         return r;
     }
-    const AffineFamily w{bilinearToW(r.characteristic.family.a, n).chopped(1e-13),
-                         bilinearToW(r.characteristic.family.b, n).chopped(1e-13)};
+    // The w-domain family is assembled from the images of the factors, so that the exact zeros at
+    // z = 1 of the controller's (z - 1) factors stay exact (mapping the product would leave rounding
+    // noise where a root sits on the unit circle for every Kp).
+    AffineFamily w;
+    {
+        const Polynomial &nz = plant.discrete->num;
+        const Polynomial &dz = plant.discrete->den;
+        const int np = dz.degree();
+        const Polynomial nzW = bilinearClean(nz, np), dzW = bilinearClean(dz, np);
+        if (spec.controller == ControllerKind::P) {
+            w = {dzW, nzW};
+        } else {
+            const double kd = spec.controller == ControllerKind::PID ? spec.kd : 0.0;
+            const TransferFunction c0 = eenm::digitalPid({0.0, spec.ki, kd}, spec.samplingTimeS);
+            const Polynomial zzW = bilinearClean(Polynomial::fromDescending({1.0, -1.0, 0.0}), 2);
+            w = {zzW * dzW + bilinearClean(c0.num, 2) * nzW, zzW * nzW};
+        }
+    }
     if (w.degree() < n)
         return r; // a root at z = -1 for every Kp: never stable
     r.analysis = stableGainSet(w);
     r.error = r.analysis.error;
     r.kp = r.analysis.stable;
+    // Cross-check by the z-domain roots between the boundaries (at most 16 points).
+    const std::vector<double> &b = r.analysis.boundaries;
+    std::vector<double> probes;
+    if (b.empty()) {
+        probes = {0.0};
+    } else {
+        probes.push_back(b.front() - std::max(1.0, std::abs(b.front())));
+        for (std::size_t i = 1; i < b.size(); ++i)
+            probes.push_back(0.5 * (b[i - 1] + b[i]));
+        probes.push_back(b.back() + std::max(1.0, std::abs(b.back())));
+    }
+    const std::size_t stride = std::max<std::size_t>(1, (probes.size() + 15) / 16);
+    for (std::size_t i = 0; i < probes.size(); i += stride) {
+        const double kp = probes[i];
+        const Polynomial pz = r.characteristic.family.at(kp);
+        if (pz.degree() < n)
+            continue;
+        bool stable = true, ambiguous = false;
+        for (const auto &z : pz.roots()) {
+            const double m = std::abs(z);
+            ambiguous = ambiguous || std::abs(m - 1.0) < 1e-6;
+            stable = stable && m < 1.0;
+        }
+        if (!ambiguous && stable != r.kp.contains(kp)) {
+            r.warning = tr("At Ts = %1 s this loop's characteristic polynomial is too ill-conditioned (all its roots "
+                           "crowd near z = 1): the exact Kp set and the roots disagree at Kp = %2. Use a longer Ts "
+                           "or a lower-order plant model.")
+                            .arg(spec.samplingTimeS)
+                            .arg(kp);
+            break;
+        }
+    }
     return r;
 }
 

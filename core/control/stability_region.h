@@ -50,6 +50,12 @@ struct KpSetResult {
     KpFamily characteristic;
     StableGainResult analysis; ///< in s, or in w = (z - 1)/(z + 1) for the digital loop
     QString error;
+    /// Digital loops sampled very fast with a high-order plant put every root near z = 1, and the
+    /// z-domain coefficients (from which the w-domain ones are formed) lose the digits that decide
+    /// stability. Every digital answer is therefore cross-checked by the roots of the z-domain
+    /// polynomial at the test points between its boundaries; this is set (the set is still
+    /// returned) when they disagree.
+    QString warning;
 };
 
 /// The exact set of stabilizing Kp. Digital loops go through the bilinear map z = (1 + w)/(1 - w)

@@ -212,6 +212,20 @@ private slots:
         QCOMPARE(sweepStabilityRegion(leftMotor(), s).rows.size(), std::size_t(4));
     }
 
+    void illConditionedDigitalLoopWarns()
+    {
+        // A 6th-order plant under PID at Ts = 5 ms: every root near z = 1, the z coefficients lose the
+        // digits that decide stability. The answer must then carry a warning (the roots disagree).
+        const auto g = TransferFunction::continuous(
+            Polynomial::fromDescending({1, 2, 3}),
+            Polynomial::fromRoots({{-1, 0}, {-2, 1}, {-2, -1}, {-5, 0}, {-8, 3}, {-8, -3}}));
+        const KpSetResult bad = stableKpSet(g, {ControllerKind::PID, 2.0, 0.01, 0.005});
+        QVERIFY(!bad.warning.isEmpty());
+        // Well-conditioned cases carry none.
+        QVERIFY(stableKpSet(g, {ControllerKind::PID, 2.0, 0.01, 0.05}).warning.isEmpty());
+        QVERIFY(stableKpSet(leftMotor(), {ControllerKind::PID, 5.0, 0.0005, 1e-3}).warning.isEmpty());
+    }
+
     void badPlantsAreRefused()
     {
         QVERIFY(!stableKpSet(TransferFunction::continuous(Polynomial::fromDescending({1, 0, 0}), Polynomial::fromDescending({1, 1})),
