@@ -154,6 +154,51 @@ private slots:
         QVERIFY(checked > 20000);
     }
 
+    void digitalHigherOrderAgainstRoots()
+    {
+        // Plants of order 4 to 6 (PID: z-degree up to 8) at moderate sampling: exact set vs. roots, unless
+        // the result carries the ill-conditioning warning.
+        std::mt19937 rng(2024);
+        std::uniform_real_distribution<double> pole(0.5, 12.0), u(-1.0, 1.0);
+        int checked = 0, warned = 0;
+        for (int trial = 0; trial < 24; ++trial) {
+            const int order = 4 + trial % 3;
+            std::vector<std::complex<double>> roots;
+            for (int i = 0; i < order; ++i)
+                roots.emplace_back(-pole(rng), 0.0);
+            const auto g = TransferFunction::continuous(Polynomial::fromDescending({1.0, 2.0 + u(rng)}) * (20.0 * (1.5 + u(rng))),
+                                                        Polynomial::fromRoots(roots));
+            const double ts = trial % 2 ? 0.02 : 0.05;
+            const PreparedPlant p = preparePlant(g, ts);
+            const LoopFamilySpec spec{trial % 4 == 0 ? ControllerKind::PI : ControllerKind::PID, 1.0 + u(rng), 0.01 * (1.0 + u(rng)), ts};
+            const KpSetResult r = stableKpSet(p, spec);
+            QVERIFY(r.error.isEmpty());
+            if (!r.warning.isEmpty()) {
+                ++warned;
+                continue;
+            }
+            double span = 5.0;
+            for (const auto &iv : r.kp.intervals)
+                for (double e : {iv.lo, iv.hi})
+                    if (std::isfinite(e))
+                        span = std::max(span, 1.5 * std::abs(e));
+            for (int i = 0; i <= 300; ++i) {
+                const double kp = -span + 2.0 * span * i / 300.0;
+                bool nearEnd = false;
+                for (const auto &iv : r.kp.intervals)
+                    nearEnd = nearEnd || std::abs(kp - iv.lo) < 1e-6 * span || std::abs(kp - iv.hi) < 1e-6 * span;
+                if (nearEnd)
+                    continue;
+                QVERIFY2(r.kp.contains(kp) == loopStableByRoots(p, spec, kp),
+                         qPrintable(QStringLiteral("trial %1 kp %2").arg(trial).arg(kp)));
+                ++checked;
+            }
+        }
+        qInfo("%d of 24 loops warned as ill-conditioned, %d points checked", warned, checked);
+        QVERIFY(warned <= 4);
+        QVERIFY(checked > 5000);
+    }
+
     void digitalRegionIsSmallerForTheMotor()
     {
         // PI on the paper's left motor at Ts = 10 ms: the continuous Kp set is unbounded, the digital one is not.
