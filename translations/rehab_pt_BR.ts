@@ -51,6 +51,82 @@
         <source>A setpoint or plant-gain profile holds a value that is not a finite number.</source>
         <translation>Um perfil de referência ou de ganho da planta contém um valor que não é um número finito.</translation>
     </message>
+    <message>
+        <source>The characteristic polynomial is zero for every gain: check the numerator and denominator.</source>
+        <translation>O polinômio característico é zero para qualquer ganho: verifique o numerador e o denominador.</translation>
+    </message>
+    <message>
+        <source>The plant's denominator is zero: give its coefficients in descending powers of s.</source>
+        <translation>O denominador da planta é zero: informe seus coeficientes em potências decrescentes de s.</translation>
+    </message>
+    <message>
+        <source>The plant's numerator is zero: there is no loop to analyse.</source>
+        <translation>O numerador da planta é zero: não há malha a analisar.</translation>
+    </message>
+    <message>
+        <source>The plant is improper (numerator degree %1 above denominator degree %2): it cannot be realized.</source>
+        <translation>A planta é imprópria (grau do numerador %1 acima do grau do denominador %2): ela não pode ser realizada.</translation>
+    </message>
+    <message>
+        <source>The sampling time must be positive (or 0 for the continuous loop).</source>
+        <translation>O tempo de amostragem deve ser positivo (ou 0 para a malha contínua).</translation>
+    </message>
+    <message>
+        <source>The plant could not be discretized at Ts = %1 s.</source>
+        <translation>Não foi possível discretizar a planta com Ts = %1 s.</translation>
+    </message>
+    <message>
+        <source>The plant was prepared for another sampling time.</source>
+        <translation>A planta foi preparada para outro tempo de amostragem.</translation>
+    </message>
+    <message>
+        <source>Ki and Kd must be finite numbers.</source>
+        <translation>Ki e Kd devem ser números finitos.</translation>
+    </message>
+    <message>
+        <source>At Ts = %1 s this loop's characteristic polynomial is too ill-conditioned (all its roots crowd near z = 1): the exact Kp set and the roots disagree at Kp = %2. Use a longer Ts or a lower-order plant model.</source>
+        <translation>Com Ts = %1 s o polinômio característico desta malha é mal condicionado demais (todas as raízes se acumulam perto de z = 1): o conjunto exato de Kp e as raízes discordam em Kp = %2. Use um Ts maior ou um modelo de planta de ordem menor.</translation>
+    </message>
+    <message>
+        <source>The plant gain must be a non-zero number.</source>
+        <translation>O ganho da planta deve ser um número diferente de zero.</translation>
+    </message>
+    <message>
+        <source>The plant time constant must be positive.</source>
+        <translation>A constante de tempo da planta deve ser positiva.</translation>
+    </message>
+    <message>
+        <source>Pole placement needs a PI or PID controller (a P controller leaves a steady-state error).</source>
+        <translation>A alocação de polos precisa de um controlador PI ou PID (um controlador P deixa erro de regime).</translation>
+    </message>
+    <message>
+        <source>The damping must be positive (0.7 to 1 is usual).</source>
+        <translation>O amortecimento deve ser positivo (0,7 a 1 é o usual).</translation>
+    </message>
+    <message>
+        <source>Give a positive settling time or target bandwidth.</source>
+        <translation>Informe um tempo de estabelecimento ou uma banda passante alvo positivos.</translation>
+    </message>
+    <message>
+        <source>The sampling time of the digital loop must be positive.</source>
+        <translation>O tempo de amostragem da malha digital deve ser positivo.</translation>
+    </message>
+    <message>
+        <source>Kd = %1 makes 1 + K Kd / T non-positive: the loop cannot be placed; use a smaller |Kd|.</source>
+        <translation>Kd = %1 torna 1 + K Kd / T não positivo: os polos da malha não podem ser alocados; use um |Kd| menor.</translation>
+    </message>
+    <message>
+        <source>Kp came out negative (%1): the target is slower than the motor itself.</source>
+        <translation>Kp saiu negativo (%1): o alvo é mais lento que o próprio motor.</translation>
+    </message>
+    <message>
+        <source>wn Ts = %1 is large: the digital loop at Ts = %2 s will differ from the continuous design.</source>
+        <translation>wn Ts = %1 é grande: a malha digital com Ts = %2 s será diferente do projeto contínuo.</translation>
+    </message>
+    <message>
+        <source>The designed gains are not stable in the digital loop at Ts = %1 s: choose a slower target.</source>
+        <translation>Os ganhos projetados não são estáveis na malha digital com Ts = %1 s: escolha um alvo mais lento.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::device</name>
@@ -597,6 +673,205 @@
     <message>
         <source>%1 is too large to be a patient file.</source>
         <translation>%1 é grande demais para ser um arquivo de paciente.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::wheelchair</name>
+    <message>
+        <source>The command list is empty; write it as forward@0,left@3,stop@5.</source>
+        <translation>A lista de comandos está vazia; escreva-a como forward@0,left@3,stop@5.</translation>
+    </message>
+    <message>
+        <source>"%1" is not COMMAND@SECONDS with COMMAND one of stop, forward, backward, left, right and SECONDS &gt;= 0.</source>
+        <translation>"%1" não é COMANDO@SEGUNDOS, com COMANDO um de stop, forward, backward, left, right e SEGUNDOS &gt;= 0.</translation>
+    </message>
+    <message>
+        <source>The command times must not decrease ("%1" comes after %2 s).</source>
+        <translation>Os tempos dos comandos não podem diminuir ("%1" vem depois de %2 s).</translation>
+    </message>
+    <message>
+        <source>The control period must be between 0 and 0.1 s (the paper's DSP runs at 1 ms).</source>
+        <translation>O período de controle deve estar entre 0 e 0,1 s (o DSP do artigo roda a 1 ms).</translation>
+    </message>
+    <message>
+        <source>The simulated duration must be between 0 and 3600 s.</source>
+        <translation>A duração simulada deve estar entre 0 e 3600 s.</translation>
+    </message>
+    <message>
+        <source>The simulation would take more than 20 million steps: shorten it or use a longer period.</source>
+        <translation>A simulação levaria mais de 20 milhões de passos: encurte-a ou use um período maior.</translation>
+    </message>
+    <message>
+        <source>The trace spacing must be at least 0 s.</source>
+        <translation>O espaçamento do registro deve ser de pelo menos 0 s.</translation>
+    </message>
+    <message>
+        <source>The cruise speed, reverse speed and turn rate must be at least 0.</source>
+        <translation>A velocidade de cruzeiro, a velocidade de ré e a taxa de giro devem ser pelo menos 0.</translation>
+    </message>
+    <message>
+        <source>The speed-loop gains must be finite numbers.</source>
+        <translation>Os ganhos da malha de velocidade devem ser números finitos.</translation>
+    </message>
+    <message>
+        <source>The simulation diverged at t = %1 s: the speed-loop gains are unstable.</source>
+        <translation>A simulação divergiu em t = %1 s: os ganhos da malha de velocidade são instáveis.</translation>
+    </message>
+    <message>
+        <source>The time, voltage and speed columns have different lengths.</source>
+        <translation>As colunas de tempo, tensão e velocidade têm comprimentos diferentes.</translation>
+    </message>
+    <message>
+        <source>The record is too short (%1 samples): record at least %2 samples covering the step and the settled speed.</source>
+        <translation>O registro é curto demais (%1 amostras): registre pelo menos %2 amostras cobrindo o degrau e a velocidade estabilizada.</translation>
+    </message>
+    <message>
+        <source>Row %1 has a value that is not a finite number.</source>
+        <translation>A linha %1 tem um valor que não é um número finito.</translation>
+    </message>
+    <message>
+        <source>The time column must increase on every row (row %1 does not).</source>
+        <translation>A coluna de tempo deve crescer em todas as linhas (a linha %1 não cresce).</translation>
+    </message>
+    <message>
+        <source>The samples are not equally spaced (row %1: %2 s instead of %3 s): resample the record at a constant rate first.</source>
+        <translation>As amostras não são igualmente espaçadas (linha %1: %2 s em vez de %3 s): primeiro reamostre o registro a uma taxa constante.</translation>
+    </message>
+    <message>
+        <source>The filter cut-off must be a positive frequency in Hz (or 0 for no filter).</source>
+        <translation>A frequência de corte do filtro deve ser uma frequência positiva em Hz (ou 0 para não filtrar).</translation>
+    </message>
+    <message>
+        <source>The filter cut-off %1 Hz is not below half the sampling rate (%2 Hz): lower it, or use 0 to skip the filter.</source>
+        <translation>A frequência de corte de %1 Hz não está abaixo da metade da taxa de amostragem (%2 Hz): diminua-a, ou use 0 para não filtrar.</translation>
+    </message>
+    <message>
+        <source>The input voltage is constant: the record has no step to identify from.</source>
+        <translation>A tensão de entrada é constante: o registro não tem degrau a partir do qual identificar.</translation>
+    </message>
+    <message>
+        <source>The step comes too close to the end of the record (%1 samples after it): record the response until the speed settles.</source>
+        <translation>O degrau está perto demais do fim do registro (%1 amostras depois dele): registre a resposta até a velocidade estabilizar.</translation>
+    </message>
+    <message>
+        <source>The measured speed is constant: the motor did not respond (check the wiring and the column order: time, voltage, speed).</source>
+        <translation>A velocidade medida é constante: o motor não respondeu (verifique a ligação e a ordem das colunas: tempo, tensão, velocidade).</translation>
+    </message>
+    <message>
+        <source>The response does not look like a stable first-order step (ARX pole a = %1): check that the record is a single voltage step with the speed settling afterwards.</source>
+        <translation>A resposta não parece um degrau estável de primeira ordem (polo ARX a = %1): verifique se o registro é um único degrau de tensão com a velocidade estabilizando depois.</translation>
+    </message>
+    <message>
+        <source>The record ends %1 s after the step, less than 3 time constants (T = %2 s): the gain is extrapolated; record longer.</source>
+        <translation>O registro termina %1 s após o degrau, menos de 3 constantes de tempo (T = %2 s): o ganho é extrapolado; registre por mais tempo.</translation>
+    </message>
+    <message>
+        <source>The time constant (%1 s) is close to the sampling period (%2 s): sample faster.</source>
+        <translation>A constante de tempo (%1 s) está próxima do período de amostragem (%2 s): amostre mais rápido.</translation>
+    </message>
+    <message>
+        <source>The motor's bandwidth is close to the filter cut-off (%1 Hz): raise the cut-off.</source>
+        <translation>A banda passante do motor está próxima da frequência de corte do filtro (%1 Hz): aumente a frequência de corte.</translation>
+    </message>
+    <message>
+        <source>The fit is poor (NRMSE %1 %): the motor may not be first order, or the record is noisy.</source>
+        <translation>O ajuste é ruim (NRMSE %1 %): o motor pode não ser de primeira ordem, ou o registro tem muito ruído.</translation>
+    </message>
+    <message>
+        <source>The CSV needs three columns: time [s], input voltage [V], wheel speed.</source>
+        <translation>O CSV precisa de três colunas: tempo [s], tensão de entrada [V], velocidade da roda.</translation>
+    </message>
+    <message>
+        <source>The wheel radius must be positive (in metres, e.g. 0.17).</source>
+        <translation>O raio da roda deve ser positivo (em metros, por exemplo 0,17).</translation>
+    </message>
+    <message>
+        <source>The distance between the wheels must be positive (in metres, e.g. 0.56).</source>
+        <translation>A distância entre as rodas deve ser positiva (em metros, por exemplo 0,56).</translation>
+    </message>
+    <message>
+        <source>The gear ratio must be positive (motor turns per wheel turn).</source>
+        <translation>A relação de redução deve ser positiva (voltas do motor por volta da roda).</translation>
+    </message>
+    <message>
+        <source>A motor time constant must be positive (in seconds).</source>
+        <translation>A constante de tempo de um motor deve ser positiva (em segundos).</translation>
+    </message>
+    <message>
+        <source>A motor gain must be positive (rad/s per volt).</source>
+        <translation>O ganho de um motor deve ser positivo (rad/s por volt).</translation>
+    </message>
+    <message>
+        <source>The PWM voltage limit must be positive.</source>
+        <translation>O limite de tensão do PWM deve ser positivo.</translation>
+    </message>
+    <message>
+        <source>The speed and turn-rate limits must be positive.</source>
+        <translation>Os limites de velocidade e de taxa de giro devem ser positivos.</translation>
+    </message>
+    <message>
+        <source>The acceleration limits must be positive.</source>
+        <translation>Os limites de aceleração devem ser positivos.</translation>
+    </message>
+    <message>
+        <source>The full scale of the flow sensor must be positive.</source>
+        <translation>O fundo de escala do sensor de fluxo deve ser positivo.</translation>
+    </message>
+    <message>
+        <source>The threshold must be a fraction of the full scale between 0 and 1 (default 0.2).</source>
+        <translation>O limiar deve ser uma fração do fundo de escala entre 0 e 1 (padrão 0,2).</translation>
+    </message>
+    <message>
+        <source>The hysteresis must be at least 0 and below the threshold (default 0.05).</source>
+        <translation>A histerese deve ser pelo menos 0 e abaixo do limiar (padrão 0,05).</translation>
+    </message>
+    <message>
+        <source>The window tolerance must be positive (default 0.2 s).</source>
+        <translation>A tolerância das janelas deve ser positiva (padrão 0,2 s).</translation>
+    </message>
+    <message>
+        <source>The pulse windows must increase: short &lt; medium &lt; long (default 0.5, 1.0, 1.5 s).</source>
+        <translation>As janelas de pulso devem crescer: curta &lt; média &lt; longa (padrão 0,5; 1,0; 1,5 s).</translation>
+    </message>
+    <message>
+        <source>With a tolerance of %1 s the windows %2, %3 and %4 s overlap or start at 0: use a smaller tolerance or spread the windows.</source>
+        <translation>Com uma tolerância de %1 s as janelas de %2, %3 e %4 s se sobrepõem ou começam em 0: use uma tolerância menor ou afaste as janelas.</translation>
+    </message>
+    <message>
+        <source>The minimum gap must be at least 0 and shorter than the shortest pulse.</source>
+        <translation>O intervalo mínimo deve ser pelo menos 0 e menor que o pulso mais curto.</translation>
+    </message>
+    <message>
+        <source>The baseline time constant must be at least 0 s (0 turns drift tracking off).</source>
+        <translation>A constante de tempo da linha de base deve ser de pelo menos 0 s (0 desliga o acompanhamento da deriva).</translation>
+    </message>
+    <message>
+        <source>The time and flow columns have different lengths.</source>
+        <translation>As colunas de tempo e de fluxo têm comprimentos diferentes.</translation>
+    </message>
+    <message>
+        <source>The flow recording has fewer than two samples.</source>
+        <translation>O registro de fluxo tem menos de duas amostras.</translation>
+    </message>
+    <message>
+        <source>Row %1 of the flow recording is not a finite number.</source>
+        <translation>A linha %1 do registro de fluxo não é um número finito.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 s is shorter than the shortest window (%3 s): noise or a glitch.</source>
+        <translation>%1 de %2 s é mais curto que a janela mais curta (%3 s): ruído ou falha.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 s is longer than the longest window (%3 s).</source>
+        <translation>%1 de %2 s é mais longo que a janela mais longa (%3 s).</translation>
+    </message>
+    <message>
+        <source>%1 of %2 s falls between two windows.</source>
+        <translation>%1 de %2 s cai entre duas janelas.</translation>
+    </message>
+    <message>
+        <source>%1 still going when the recording ended at %2 s.</source>
+        <translation>%1 ainda em curso quando o registro terminou em %2 s.</translation>
     </message>
 </context>
 <context>

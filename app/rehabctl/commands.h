@@ -14,5 +14,6 @@ int runDeviceCommand(const QStringList &args);
 int runDevsimCommand(const QStringList &args);
 int runReportCommand(const QStringList &args); ///< needs a QApplication: rehabctl's main calls runReportMain
 int runReportMain(int argc, char **argv);      ///< creates the (offscreen when headless) QApplication, runs report
+int runWheelchairCommand(const QStringList &args);
 
 } // namespace rehab::cli

@@ -3,7 +3,7 @@
 #include "cli_common.h"
 #include "commands.h"
 
-#include "core/eenm/identification.h"
+#include "core/eenm/patient_identification.h"
 #include "core/io/csv.h"
 #include "core/io/patient_file.h"
 

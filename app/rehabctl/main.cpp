@@ -22,6 +22,7 @@ constexpr CommandGroup Groups[] = {
 #ifdef REHAB_CLI_WITH_GUI
     {"report", "the EENM-PID PDF report (--out FILE.pdf, --lang en|pt_BR)", rehab::cli::runReportCommand},
 #endif
+    {"wheelchair", "stability | region | identify | decode | simulate: the chair", rehab::cli::runWheelchairCommand},
 };
 
 void printUsage()

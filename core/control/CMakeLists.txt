@@ -7,4 +7,7 @@ target_sources(rehab_core PRIVATE
   discretize.cpp
   loop_simulator.cpp
   step_metrics.cpp
+  routh.cpp
+  jury.cpp
+  stability_region.cpp
 )

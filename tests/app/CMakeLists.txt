@@ -2,3 +2,5 @@
 # Tests of the executables' contracts (run build/bin/... with QProcess).
 rehab_add_test(tst_rehabctl_eenm)
 add_dependencies(tst_rehabctl_eenm rehabctl)
+rehab_add_test(tst_rehabctl_wheelchair LABELS app wheelchair)
+add_dependencies(tst_rehabctl_wheelchair rehabctl)

@@ -16,3 +16,4 @@ rehab_add_benchmark(bench_loop_simulator)
 if(TARGET rehab_widgets)
   rehab_add_benchmark(bench_workbench LIBS rehab_widgets Qt6::Test) # edit -> redraw, start -> shown window, report
 endif()
+rehab_add_benchmark(bench_stability_region) # 400 x 400 PID region map

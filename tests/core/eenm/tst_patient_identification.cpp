@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Patient identification recovers known parameters from noisy simulated recordings, and refuses bad ones.
-#include "core/eenm/identification.h"
+#include "core/eenm/patient_identification.h"
 
 #include <QtTest>
 
@@ -101,4 +101,4 @@ void TestIdentification::refusals()
 }
 
 QTEST_GUILESS_MAIN(TestIdentification)
-#include "tst_identification.moc"
+#include "tst_patient_identification.moc"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Patient identification: beta, xi and wn of the 2nd-order muscle model from a recorded stimulation step.
-#include "core/eenm/identification.h"
+#include "core/eenm/patient_identification.h"
 
 #include "core/control/discretize.h"
 
