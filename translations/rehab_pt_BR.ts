@@ -607,6 +607,10 @@
         <source>The stimulus reaches its limit (or the D/A range) at t = %1 s: from then on the controller cannot compensate further fatigue.</source>
         <translation>O estímulo atinge seu limite (ou a faixa do D/A) em t = %1 s: a partir daí o controlador não consegue compensar mais fadiga.</translation>
     </message>
+    <message>
+        <source>This simulation does not model the D/A, but the controller asks for %1 V at t = %2 s, beyond the D/A range %3 .. %4 V: on the stimulator that output would wrap around. Simulate with the firmware preset to see what the device would do, and soften the design or widen the D/A range.</source>
+        <translation>Esta simulação não modela o D/A, mas o controlador pede %1 V em t = %2 s, além da faixa do D/A de %3 .. %4 V: no estimulador essa saída daria a volta. Simule com a predefinição do firmware para ver o que o dispositivo faria, e suavize o projeto ou amplie a faixa do D/A.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::io</name>

@@ -74,6 +74,36 @@ void addEventWarnings(const LoopResult &loop, std::vector<Diagnostic> &out)
                        tr("The simulated loop is unstable: its output grew without bound. Do not use these "
                           "gains.")});
 }
+/// With the D/A not modelled but the law as the firmware runs it (derivative on the measurement), a command
+/// beyond the D/A range would wrap on the stimulator: say so. (With the derivative on the error the kick at the
+/// step is the design's idealisation, which the firmware does not have.)
+void addUnmodelledDacWarning(const SimulationOptions &o, const LoopTrace &t, std::vector<Diagnostic> &out)
+{
+    const ConverterSpec &dac = o.dac;
+    if (dac.enabled || t.u.empty() || o.derivative != DerivativeOn::Measurement)
+        return;
+    const double top = dac.lowV + static_cast<double>(dac.codeCount() - 1) * dac.lsbV();
+    std::size_t worst = 0;
+    double excess = 0.0;
+    for (std::size_t k = 0; k < t.u.size(); ++k) {
+        const double beyond = std::max(t.u[k] - top, dac.lowV - t.u[k]);
+        if (beyond > excess) {
+            excess = beyond;
+            worst = k;
+        }
+    }
+    if (excess <= 0.0)
+        return;
+    out.push_back({QStringLiteral("u-beyond-dac-range"),
+                   tr("This simulation does not model the D/A, but the controller asks for %1 V at t = %2 s, beyond "
+                      "the D/A range %3 .. %4 V: on the stimulator that output would wrap around. Simulate with the "
+                      "firmware preset to see what the device would do, and soften the design or widen the D/A "
+                      "range.")
+                       .arg(t.u[worst], 0, 'g', 4)
+                       .arg(t.t[worst], 0, 'g', 4)
+                       .arg(dac.lowV)
+                       .arg(dac.highV)});
+}
 } // namespace
 
 ConverterSpec firmwareAdc()
@@ -216,6 +246,7 @@ StudyResult runStudy(const StudySpec &spec)
     r.uRange = rangeOf(t.u);
     r.uAppliedRange = rangeOf(t.uApplied);
     addEventWarnings(*r.loop, r.warnings);
+    addUnmodelledDacWarning(spec.simulation, t, r.warnings);
     if (!r.loop->diverged && !r.metrics.settled)
         r.warnings.push_back({QStringLiteral("not-settled"),
                               tr("The response has not settled within the %1 s simulated; simulate longer or check "

@@ -20,6 +20,7 @@ private slots:
     void timerMismatchIsWarned();
     void negativeAnalogGainsAreReported();
     void badInputIsAnError();
+    void unmodelledDacRangeIsWarned();
 };
 
 static StudySpec specFor(const char *preset, double te)
@@ -161,6 +162,25 @@ void TestEenmStudy::badInputIsAnError()
     const StudyResult r = runStudy(s);
     QVERIFY(!r.ok());
     QVERIFY(r.error.contains(QLatin1String("wn")));
+}
+
+void TestEenmStudy::unmodelledDacRangeIsWarned()
+{
+    // A 0.05 s design asks for 0.26 V at the step; the D/A is not modelled but its range is known.
+    StudySpec s = specFor("avg", 0.05);
+    s.simulation.derivative = DerivativeOn::Measurement;
+    s.simulation.durationS = 1.0;
+    StudyResult r = runStudy(s);
+    QVERIFY(r.ok());
+    QVERIFY(!r.warnings.empty());
+    QCOMPARE(r.warnings.back().code, QStringLiteral("u-beyond-dac-range"));
+    // The design's own idealisation (derivative on the error) is not warned about, nor a gentle design.
+    s.simulation.derivative = DerivativeOn::Error;
+    for (const auto &w : runStudy(s).warnings)
+        QVERIFY(w.code != QLatin1String("u-beyond-dac-range"));
+    s = specFor("avg", 4.0);
+    s.simulation.derivative = DerivativeOn::Measurement;
+    QVERIFY(runStudy(s).warnings.empty());
 }
 
 QTEST_GUILESS_MAIN(TestEenmStudy)
