@@ -1491,6 +1491,14 @@
         <source>There is no simulated response to export; fix the design first.</source>
         <translation>Não há resposta simulada para exportar; corrija o projeto primeiro.</translation>
     </message>
+    <message>
+        <source>Plots</source>
+        <translation>Gráficos</translation>
+    </message>
+    <message>
+        <source>Stimulator</source>
+        <translation>Estimulador</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets::MainWindow</name>
@@ -1876,6 +1884,273 @@
     <message>
         <source>N&amp;otes:</source>
         <translation>&amp;Observações:</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::Pic18Panel</name>
+    <message>
+        <source>sampling time</source>
+        <translation>período de amostragem</translation>
+    </message>
+    <message>
+        <source>proportional gain</source>
+        <translation>ganho proporcional</translation>
+    </message>
+    <message>
+        <source>integral gain</source>
+        <translation>ganho integral</translation>
+    </message>
+    <message>
+        <source>derivative gain</source>
+        <translation>ganho derivativo</translation>
+    </message>
+    <message>
+        <source>target force (setpoint)</source>
+        <translation>força desejada (referência)</translation>
+    </message>
+    <message>
+        <source>timer count</source>
+        <translation>contagem do temporizador</translation>
+    </message>
+    <message>
+        <source>timer setting</source>
+        <translation>ajuste do temporizador</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>There is no design to send: %1</source>
+        <translation>Não há projeto para enviar: %1</translation>
+    </message>
+    <message>
+        <source>The sampling time cannot be set on the board's timer: %1</source>
+        <translation>O período de amostragem não pode ser ajustado no temporizador da placa: %1</translation>
+    </message>
+    <message>
+        <source>The serial port of the stimulator, or the virtual stimulator to try everything without hardware.</source>
+        <translation>A porta serial do estimulador, ou o estimulador virtual para experimentar tudo sem hardware.</translation>
+    </message>
+    <message>
+        <source>Re&amp;fresh</source>
+        <translation>A&amp;tualizar</translation>
+    </message>
+    <message>
+        <source>Look again for serial ports (after plugging the cable in).</source>
+        <translation>Procurar de novo as portas seriais (depois de conectar o cabo).</translation>
+    </message>
+    <message>
+        <source>&amp;Push configuration...</source>
+        <translation>&amp;Enviar configuração...</translation>
+    </message>
+    <message>
+        <source>Send this design's values to the stimulator, then check the board's readout.</source>
+        <translation>Envia os valores deste projeto ao estimulador e depois confere a leitura da placa.</translation>
+    </message>
+    <message>
+        <source>R&amp;ead configuration</source>
+        <translation>&amp;Ler configuração</translation>
+    </message>
+    <message>
+        <source>Show what the board holds: it prints its configuration when it starts (reset it with SW1 at normal).</source>
+        <translation>Mostra o que a placa guarda: ela imprime sua configuração ao iniciar (reinicie-a com SW1 em normal).</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Cancelar</translation>
+    </message>
+    <message>
+        <source>Stop now. This is safe at any moment; the result then says what the board holds.</source>
+        <translation>Para agora. É seguro a qualquer momento; o resultado diz então o que a placa guarda.</translation>
+    </message>
+    <message>
+        <source>%v of %m characters</source>
+        <translation>%v de %m caracteres</translation>
+    </message>
+    <message>
+        <source>Nothing sent yet.</source>
+        <translation>Nada enviado ainda.</translation>
+    </message>
+    <message>
+        <source>Stimulator:</source>
+        <translation>Estimulador:</translation>
+    </message>
+    <message>
+        <source>Steps</source>
+        <translation>Passos</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>Resultado</translation>
+    </message>
+    <message>
+        <source>What was exchanged (blue: sent by this computer; black: the board's texts and echoes)</source>
+        <translation>O que foi trocado (azul: enviado por este computador; preto: textos e ecos da placa)</translation>
+    </message>
+    <message>
+        <source>Virtual stimulator (no hardware needed)</source>
+        <translation>Estimulador virtual (sem hardware)</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;The virtual stimulator is a PIC18F4520 board simulated inside this program, with the thesis's firmware. It lets you try the whole procedure without hardware. The program sets its switch SW1 and resets it for you.&lt;/p&gt;&lt;p&gt;1. Press &lt;b&gt;Push configuration&lt;/b&gt; and check the values.&lt;br&gt;2. Wait for the result (about 10 s).&lt;/p&gt;&lt;p&gt;Its memory is kept in %1.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;O estimulador virtual é uma placa PIC18F4520 simulada dentro deste programa, com o firmware da dissertação. Ele permite experimentar todo o procedimento sem hardware. O programa ajusta a chave SW1 e reinicia a placa por você.&lt;/p&gt;&lt;p&gt;1. Pressione &lt;b&gt;Enviar configuração&lt;/b&gt; e confira os valores.&lt;br&gt;2. Aguarde o resultado (cerca de 10 s).&lt;/p&gt;&lt;p&gt;A memória dele fica em %1.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;1. Connect the stimulator's serial cable and switch the board on.&lt;br&gt;2. Set switch &lt;b&gt;SW1&lt;/b&gt; to &lt;b&gt;config&lt;/b&gt;.&lt;br&gt;3. Press &lt;b&gt;Push configuration&lt;/b&gt;, check the values, then press the board's &lt;b&gt;reset&lt;/b&gt; button within %1 s.&lt;br&gt;4. Wait for the result (about 10 s). Do not touch the board meanwhile.&lt;br&gt;5. Set SW1 back to &lt;b&gt;normal&lt;/b&gt; and reset the board to stimulate with the new values.&lt;/p&gt;&lt;p&gt;To see what a board holds: set SW1 to normal, press &lt;b&gt;Read configuration&lt;/b&gt; and reset the board.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;1. Conecte o cabo serial do estimulador e ligue a placa.&lt;br&gt;2. Coloque a chave &lt;b&gt;SW1&lt;/b&gt; em &lt;b&gt;config&lt;/b&gt;.&lt;br&gt;3. Pressione &lt;b&gt;Enviar configuração&lt;/b&gt;, confira os valores e então pressione o botão de &lt;b&gt;reset&lt;/b&gt; da placa em até %1 s.&lt;br&gt;4. Aguarde o resultado (cerca de 10 s). Não mexa na placa enquanto isso.&lt;br&gt;5. Volte SW1 para &lt;b&gt;normal&lt;/b&gt; e reinicie a placa para estimular com os novos valores.&lt;/p&gt;&lt;p&gt;Para ver o que uma placa guarda: coloque SW1 em normal, pressione &lt;b&gt;Ler configuração&lt;/b&gt; e reinicie a placa.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>The virtual stimulator cannot start.</source>
+        <translation>O estimulador virtual não pode iniciar.</translation>
+    </message>
+    <message>
+        <source>No temporary folder for its port: %1</source>
+        <translation>Não há pasta temporária para a porta dele: %1</translation>
+    </message>
+    <message>
+        <source>Virtual stimulator: SW1 set to config, board reset (%1).</source>
+        <translation>Estimulador virtual: SW1 em config, placa reiniciada (%1).</translation>
+    </message>
+    <message>
+        <source>Virtual stimulator: SW1 set to normal, board reset (%1).</source>
+        <translation>Estimulador virtual: SW1 em normal, placa reiniciada (%1).</translation>
+    </message>
+    <message>
+        <source>there is no design in this tab.</source>
+        <translation>não há projeto nesta aba.</translation>
+    </message>
+    <message>
+        <source>This design cannot be sent to the stimulator.</source>
+        <translation>Este projeto não pode ser enviado ao estimulador.</translation>
+    </message>
+    <message>
+        <source>Nothing was sent. Change the design until the gains can be sent, then push again.</source>
+        <translation>Nada foi enviado. Altere o projeto até que os ganhos possam ser enviados e envie de novo.</translation>
+    </message>
+    <message>
+        <source>the virtual stimulator</source>
+        <translation>o estimulador virtual</translation>
+    </message>
+    <message>
+        <source>Push the configuration?</source>
+        <translation>Enviar a configuração?</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Send these values to %1?&lt;/p&gt;%2&lt;p&gt;The board's previous configuration is overwritten.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Enviar estes valores para %1?&lt;/p&gt;%2&lt;p&gt;A configuração anterior da placa será substituída.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Send</source>
+        <translation>Enviar</translation>
+    </message>
+    <message>
+        <source>Push cancelled: nothing was sent.</source>
+        <translation>Envio cancelado: nada foi enviado.</translation>
+    </message>
+    <message>
+        <source>Waiting for the virtual stimulator's prompt...</source>
+        <translation>Aguardando o pedido do estimulador virtual...</translation>
+    </message>
+    <message>
+        <source>Waiting for the board's prompt: set SW1 to config and reset the board now.</source>
+        <translation>Aguardando o pedido da placa: coloque SW1 em config e reinicie a placa agora.</translation>
+    </message>
+    <message>
+        <source>Waiting for the virtual stimulator's readout...</source>
+        <translation>Aguardando a leitura do estimulador virtual...</translation>
+    </message>
+    <message>
+        <source>Waiting for the board's readout: set SW1 to normal and reset the board now.</source>
+        <translation>Aguardando a leitura da placa: coloque SW1 em normal e reinicie a placa agora.</translation>
+    </message>
+    <message>
+        <source>All %1 characters were echoed; checking the board's readout...</source>
+        <translation>Os %1 caracteres foram ecoados; conferindo a leitura da placa...</translation>
+    </message>
+    <message>
+        <source>Sending %1: character %2 of %3.</source>
+        <translation>Enviando %1: caractere %2 de %3.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 characters confirmed by their echo, in %3 s.</source>
+        <translation>%1 de %2 caracteres confirmados pelo eco, em %3 s.</translation>
+    </message>
+    <message>
+        <source>%1: sent %2, the board holds %3.</source>
+        <translation>%1: enviado %2, a placa guarda %3.</translation>
+    </message>
+    <message>
+        <source>%1: sent %2, not stored; the board uses its default %3.</source>
+        <translation>%1: enviado %2, não gravado; a placa usa seu padrão %3.</translation>
+    </message>
+    <message>
+        <source>%1: not confirmed.</source>
+        <translation>%1: não confirmado.</translation>
+    </message>
+    <message>
+        <source>Verified: the stimulator holds exactly the values of this design.</source>
+        <translation>Verificado: o estimulador guarda exatamente os valores deste projeto.</translation>
+    </message>
+    <message>
+        <source>NOT verified: the stimulator does not hold this design. Do not use it on a patient.</source>
+        <translation>NÃO verificado: o estimulador não guarda este projeto. Não o use em um paciente.</translation>
+    </message>
+    <message>
+        <source>NOT verified: the push broke off; the stimulator holds a partial configuration. Do not use it on a patient.</source>
+        <translation>NÃO verificado: o envio foi interrompido; o estimulador guarda uma configuração parcial. Não o use em um paciente.</translation>
+    </message>
+    <message>
+        <source>NOT verified: nothing was stored.</source>
+        <translation>NÃO verificado: nada foi gravado.</translation>
+    </message>
+    <message>
+        <source>Cancelled: the stimulator holds a partial configuration. Do not use it on a patient.</source>
+        <translation>Cancelado: o estimulador guarda uma configuração parcial. Não o use em um paciente.</translation>
+    </message>
+    <message>
+        <source>Cancelled: nothing was stored.</source>
+        <translation>Cancelado: nada foi gravado.</translation>
+    </message>
+    <message>
+        <source>The audit log could not be written: %1</source>
+        <translation>O registro de auditoria não pôde ser gravado: %1</translation>
+    </message>
+    <message>
+        <source>Configuration verified.</source>
+        <translation>Configuração verificada.</translation>
+    </message>
+    <message>
+        <source>Configuration NOT verified.</source>
+        <translation>Configuração NÃO verificada.</translation>
+    </message>
+    <message>
+        <source>The board's configuration could not be read.</source>
+        <translation>A configuração da placa não pôde ser lida.</translation>
+    </message>
+    <message>
+        <source>%1 = %2</source>
+        <translation>%1 = %2</translation>
+    </message>
+    <message>
+        <source>%1 = %2 (not stored: the firmware's default)</source>
+        <translation>%1 = %2 (não gravado: padrão do firmware)</translation>
+    </message>
+    <message>
+        <source>%1: this design has %2, the board %3.</source>
+        <translation>%1: este projeto tem %2, a placa %3.</translation>
+    </message>
+    <message>
+        <source>The board holds exactly the values of this design.</source>
+        <translation>A placa guarda exatamente os valores deste projeto.</translation>
+    </message>
+    <message>
+        <source>The board does NOT hold the values of this design.</source>
+        <translation>A placa NÃO guarda os valores deste projeto.</translation>
+    </message>
+    <message>
+        <source>The board holds:</source>
+        <translation>A placa guarda:</translation>
     </message>
 </context>
 <context>

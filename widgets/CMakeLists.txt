@@ -8,6 +8,7 @@ add_library(rehab_widgets STATIC
   eenm/eenm_tab.cpp
   eenm/clinician_words.cpp
   eenm/study_plots.cpp
+  device/pic18_panel.cpp
   report/eenm_report.cpp
   main_window.cpp
   translations.cpp

@@ -4,6 +4,7 @@
 
 #include "core/io/csv.h"
 #include "core/io/patient_file.h"
+#include "widgets/device/pic18_panel.h"
 #include "widgets/eenm/patient_panel.h"
 #include "widgets/eenm/results_panel.h"
 #include "widgets/eenm/spec_panel.h"
@@ -16,6 +17,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QVBoxLayout>
 
 namespace rehab::widgets {
@@ -83,7 +85,18 @@ EenmTab::EenmTab(QWidget *parent)
     auto *cv = new QVBoxLayout(center);
     cv->setContentsMargins(0, 0, 0, 0);
     cv->addLayout(buttons);
-    cv->addWidget(plots, 1);
+    auto *views = new QTabWidget(this); // the plots, and the stimulator this design is sent to
+    views->setObjectName(QStringLiteral("eenmViews"));
+    views->addTab(plots, tr("Plots"));
+    auto *device = new Pic18Panel(this);
+    device->setRequestSource([this] {
+        if (designPending())
+            designNow();
+        return pic18RequestForStudy(m_lastSpec, m_result);
+    });
+    connect(device, &Pic18Panel::statusMessage, this, &EenmTab::statusMessage);
+    views->addTab(device, tr("Stimulator"));
+    cv->addWidget(views, 1);
 
     auto *rightScroll = new QScrollArea(this);
     rightScroll->setWidget(m_results);

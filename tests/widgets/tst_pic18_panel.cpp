@@ -1,0 +1,290 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The device panel driven like a user against the in-process virtual PIC18F4520: push, verify, faults, cancel, read.
+#include "widget_test_util.h"
+
+#include "core/device/audit_log.h"
+#include "widgets/device/pic18_panel.h"
+#include "widgets/eenm/eenm_tab.h"
+#include "widgets/translations.h"
+
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace rehab;
+using namespace rehab::device;
+using rehab::widgets::EenmTab;
+using rehab::widgets::Pic18Panel;
+using rehab::widgets::Pic18PushRequest;
+
+namespace {
+constexpr double FastScale = 0.1;   ///< the virtual board 10 times faster than the real one
+constexpr int FastPushMs = 15000;   ///< a fast push takes about 1 s; generous for ASan on a shared machine
+constexpr int RealTimePushMs = 30000;
+
+Pic18Config designConfig() // patient 4, te = 4 s (as `rehabctl eenm design --preset p4` gives it)
+{
+    Pic18Values v;
+    v.kp = 3.1725e-3;
+    v.ki = 3.5784e-2;
+    v.kd = 1.6860e-4;
+    return *makePic18Config(v).config;
+}
+
+/// Each sent character followed by its echo, as the console shows a confirmed field.
+QString echoed(const QByteArray &field)
+{
+    QString s;
+    for (char c : field)
+        s += QLatin1Char(c) + QString(QLatin1Char(c));
+    return s;
+}
+} // namespace
+
+class TestPic18Panel : public QObject {
+    Q_OBJECT
+    QTemporaryDir m_dir;
+    int m_n = 0;
+
+    template <typename T>
+    static T *child(QWidget *w, const char *name)
+    {
+        T *c = w->findChild<T *>(QLatin1String(name));
+        if (!c)
+            qFatal("no child %s", name);
+        return c;
+    }
+    /// A panel on the virtual board, on its own EEPROM file, sending `config`.
+    void setUp(Pic18Panel &panel, const Pic18ConfigResult &config, double scale = FastScale, Pic18DeviceFault fault = {})
+    {
+        Pic18Panel::VirtualOptions o;
+        o.timeScale = scale;
+        o.fault = fault;
+        o.powerUpDelayMs = 50;
+        o.eepromPath = m_dir.filePath(QStringLiteral("board%1.eeprom").arg(++m_n));
+        panel.setVirtualOptions(o);
+        panel.setRequestSource([config] { return Pic18PushRequest{config, QStringLiteral("p4")}; });
+        QVERIFY(panel.selectPort(Pic18Panel::virtualPortId()));
+    }
+    static QString result(Pic18Panel &panel) { return child<QLabel>(&panel, "resultLabel")->text(); }
+    static QString console(Pic18Panel &panel) { return child<QPlainTextEdit>(&panel, "deviceConsole")->toPlainText(); }
+    static int progress(Pic18Panel &panel) { return child<QProgressBar>(&panel, "pushProgress")->value(); }
+    static void clickPushAndConfirm(Pic18Panel &panel, QString *dialogName)
+    {
+        test::answerNextMessageBox(QMessageBox::Yes, dialogName);
+        QTest::mouseClick(child<QPushButton>(&panel, "pushButton"), Qt::LeftButton);
+    }
+
+private slots:
+    void initTestCase()
+    {
+        test::isolateSettings();
+        QVERIFY(m_dir.isValid());
+    }
+
+    void portListHasTheVirtualStimulator()
+    {
+        Pic18Panel panel;
+        auto *ports = child<QComboBox>(&panel, "portCombo");
+        QCOMPARE(ports->itemData(0).toString(), Pic18Panel::virtualPortId());
+        QVERIFY(ports->itemText(0).contains(QLatin1String("Virtual stimulator")));
+        QVERIFY(panel.selectPort(Pic18Panel::virtualPortId()));
+        QVERIFY(child<QLabel>(&panel, "stepsLabel")->text().contains(QLatin1String("sets its switch SW1")));
+        QVERIFY(!panel.selectPort(QStringLiteral("/dev/no-such-port")));
+        QVERIFY(!child<QPushButton>(&panel, "cancelButton")->isEnabled());
+    }
+
+    void refusesADesignThatCannotBeSent()
+    {
+        Pic18Panel panel;
+        Pic18Values v;
+        v.kp = -3.1725e-3; // a negative gain has no 11-character form the firmware reads
+        const Pic18ConfigResult refused = makePic18Config(v);
+        QVERIFY(!refused.config);
+        setUp(panel, refused);
+        bool asked = false;
+        panel.setConfirmation([&](const QString &, const QString &) { return asked = true; });
+        QTest::mouseClick(child<QPushButton>(&panel, "pushButton"), Qt::LeftButton);
+        QVERIFY(!asked);
+        QVERIFY(!panel.busy());
+        QVERIFY2(result(panel).contains(QLatin1String("cannot be sent")), qPrintable(result(panel)));
+        QVERIFY(result(panel).contains(refused.error.toHtmlEscaped()));
+        QVERIFY(console(panel).isEmpty());
+    }
+
+    void declinedConfirmationSendsNothing()
+    {
+        Pic18Panel panel;
+        setUp(panel, makePic18Config(Pic18Values{}));
+        QString text;
+        panel.setConfirmation([&](const QString &, const QString &t) {
+            text = t;
+            return false;
+        });
+        QTest::mouseClick(child<QPushButton>(&panel, "pushButton"), Qt::LeftButton);
+        QVERIFY(!panel.busy());
+        QVERIFY(console(panel).isEmpty());
+        // The exact strings the firmware gets.
+        for (const char *s : {"1.0000e-003", "0.0000e+000", "1.0000e+000", "10000", "08", "T0CON", "Kd"})
+            QVERIFY2(text.contains(QLatin1String(s)), s);
+    }
+
+    void pushVerifiedOnTheVirtualStimulator()
+    {
+        Pic18Panel panel;
+        setUp(panel, makePic18Config({3e-3, 3.1725e-3, 3.5784e-2, 1.686e-4, 1.0, 30000, QStringLiteral("08")}));
+        QSignalSpy finished(&panel, &Pic18Panel::pushFinished);
+        QString dialog;
+        clickPushAndConfirm(panel, &dialog);
+        QCOMPARE(dialog, QStringLiteral("pic18ConfirmDialog"));
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, FastPushMs);
+        const auto r = finished.at(0).at(0).value<Pic18PushResult>();
+        QVERIFY2(r.verified(), qPrintable(r.message));
+        QVERIFY2(result(panel).contains(QLatin1String("Verified")), qPrintable(result(panel)));
+        QVERIFY(result(panel).contains(QLatin1String("#1b7a1b")));
+        QCOMPARE(progress(panel), 62);
+        const QString c = console(panel);
+        QVERIFY2(c.contains(QStringLiteral("Iniciando configuração")), qPrintable(c)); // Latin-1 decoded
+        QVERIFY2(c.contains(echoed("3.1725e-003")), qPrintable(c));
+        QVERIFY(c.contains(echoed("30000")));
+        QVERIFY(c.contains(QLatin1String("Final da leitura")));
+        QVERIFY(child<QPushButton>(&panel, "pushButton")->isEnabled());
+        QVERIFY(!child<QPushButton>(&panel, "cancelButton")->isEnabled());
+        // The board's memory holds it: the EEPROM file in the folder the panel was given.
+        QVERIFY(Pic18VirtualDevice::readEepromFile(panel.virtualEepromPath()).contains("P3.1725e-003"));
+        // And the audit log has the push.
+        QFile log(defaultAuditLogPath());
+        QVERIFY(log.open(QIODevice::ReadOnly));
+        QVERIFY(log.readAll().contains("3.1725e-003"));
+
+        // Read configuration: the next boot shows the same values as the design.
+        QSignalSpy read(&panel, &Pic18Panel::readFinished);
+        QTest::mouseClick(child<QPushButton>(&panel, "readButton"), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(read.count(), 1, FastPushMs);
+        QVERIFY2(result(panel).contains(QLatin1String("holds exactly the values of this design")), qPrintable(result(panel)));
+        QVERIFY(result(panel).contains(QLatin1String("Kp (proportional gain) = 3.1725e-003")));
+    }
+
+    void faultGivesNotVerifiedAndPartialConfiguration_data()
+    {
+        QTest::addColumn<QString>("fault");
+        QTest::addColumn<QString>("firstBadField");
+        QTest::newRow("corrupt in Kp") << QStringLiteral("corrupt:14") << QStringLiteral("Kp (proportional gain)");
+        QTest::newRow("drop in Ki") << QStringLiteral("drop:25") << QStringLiteral("Ki (integral gain)");
+        QTest::newRow("stops in Y") << QStringLiteral("stop:50") << QStringLiteral("Y (target force (setpoint))");
+    }
+    void faultGivesNotVerifiedAndPartialConfiguration()
+    {
+        QFETCH(QString, fault);
+        QFETCH(QString, firstBadField);
+        Pic18Panel panel;
+        setUp(panel, makePic18Config({1e-3, 3.1725e-3, 3.5784e-2, 1.686e-4, 1.0, 10000, QStringLiteral("08")}), FastScale,
+              *parsePic18DeviceFault(fault));
+        QSignalSpy finished(&panel, &Pic18Panel::pushFinished);
+        clickPushAndConfirm(panel, nullptr);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, FastPushMs);
+        const QString text = result(panel);
+        QVERIFY2(text.contains(QLatin1String("NOT verified")), qPrintable(text));
+        QVERIFY(text.contains(QLatin1String("partial configuration")));
+        QVERIFY(text.contains(QLatin1String("#b00020")));
+        QVERIFY2(text.contains(firstBadField.toHtmlEscaped() + QLatin1String(": not confirmed")), qPrintable(text));
+        QVERIFY(!text.contains(QLatin1String("TS (sampling time): not confirmed")));
+        QVERIFY(progress(panel) < 62);
+        QVERIFY(progress(panel) > 10);
+        QVERIFY(child<QPushButton>(&panel, "pushButton")->isEnabled());
+    }
+
+    void cancelSaysWhatTheBoardHolds()
+    {
+        Pic18Panel panel;
+        setUp(panel, makePic18Config(Pic18Values{}));
+        QSignalSpy finished(&panel, &Pic18Panel::pushFinished);
+        auto *bar = child<QProgressBar>(&panel, "pushProgress");
+        auto *cancel = child<QPushButton>(&panel, "cancelButton");
+        connect(bar, &QProgressBar::valueChanged, this, [cancel](int v) {
+            if (v == 15 && cancel->isEnabled())
+                cancel->click();
+        });
+        clickPushAndConfirm(panel, nullptr);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, FastPushMs);
+        QCOMPARE(finished.at(0).at(0).value<Pic18PushResult>().outcome, Pic18PushResult::Outcome::Cancelled);
+        QVERIFY2(result(panel).contains(QLatin1String("Cancelled: the stimulator holds a partial configuration")),
+                 qPrintable(result(panel)));
+        QVERIFY(result(panel).contains(QLatin1String("Stored as sent: TS.")));
+        QCOMPARE(progress(panel), 15);
+    }
+
+    void realTimePushTakesAsLongAsTheFirmware()
+    {
+        Pic18Panel panel;
+        setUp(panel, makePic18Config({1e-3, 3.1725e-3, 3.5784e-2, 1.686e-4, 1.0, 10000, QStringLiteral("08")}), 1.0);
+        QSignalSpy finished(&panel, &Pic18Panel::pushFinished);
+        QElapsedTimer clock;
+        clock.start();
+        clickPushAndConfirm(panel, nullptr);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, RealTimePushMs);
+        const qint64 ms = clock.elapsed();
+        const auto r = finished.at(0).at(0).value<Pic18PushResult>();
+        QVERIFY2(r.verified(), qPrintable(r.message));
+        qInfo("real-time push in the panel: %lld ms from the click to the verified result (first character to last echo "
+              "%lld ms; 62 x 40 ms = 2480 ms)",
+              ms, r.timing.lastEchoMs - r.timing.firstCharMs);
+        QVERIFY(r.timing.lastEchoMs - r.timing.firstCharMs >= 61 * 40);
+        QVERIFY(child<QLabel>(&panel, "fieldLabel")->text().contains(QLatin1String("62 of 62")));
+    }
+
+    void tabSendsItsOwnDesign()
+    {
+        EenmTab tab;
+        auto *views = child<QTabWidget>(&tab, "eenmViews");
+        QCOMPARE(views->count(), 2);
+        auto *panel = child<Pic18Panel>(&tab, "pic18Panel");
+        QCOMPARE(views->indexOf(panel), 1);
+        const Pic18PushRequest r = widgets::pic18RequestForStudy(tab.studySpec(), tab.result());
+        QVERIFY2(r.config.config, qPrintable(r.config.error));
+        const Pic18Config &c = *r.config.config;
+        QCOMPARE(c[Pic18Field::Ts], QByteArray("1.0000e-003"));
+        QCOMPARE(c[Pic18Field::N], QByteArray("10000"));
+        QCOMPARE(c[Pic18Field::T0con], QByteArray("08"));
+        QString shown;
+        panel->setConfirmation([&](const QString &, const QString &t) {
+            shown = t;
+            return false;
+        });
+        QTest::mouseClick(child<QPushButton>(panel, "pushButton"), Qt::LeftButton);
+        QVERIFY(shown.contains(QString::fromLatin1(c[Pic18Field::Kp])));
+
+        // Optional screenshots for a person to look at (REHAB_SCREENSHOT_DIR), in English and pt_BR.
+        const QString dir = qEnvironmentVariable("REHAB_SCREENSHOT_DIR");
+        for (const QString &lang : {QStringLiteral("en"), QStringLiteral("pt_BR")}) {
+            QVERIFY(widgets::installTranslations(lang));
+            EenmTab t;
+            t.resize(1500, 900);
+            auto *p = child<Pic18Panel>(&t, "pic18Panel");
+            setUp(*p, r.config);
+            child<QTabWidget>(&t, "eenmViews")->setCurrentIndex(1);
+            QSignalSpy finished(p, &Pic18Panel::pushFinished);
+            p->setConfirmation([](const QString &, const QString &) { return true; });
+            QTest::mouseClick(child<QPushButton>(p, "pushButton"), Qt::LeftButton);
+            QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, FastPushMs);
+            const QImage image = t.grab().toImage();
+            QCOMPARE(image.size(), QSize(1500, 900));
+            if (lang == QLatin1String("pt_BR"))
+                QVERIFY2(result(*p).contains(QLatin1String("Verificad")), qPrintable(result(*p)));
+            if (!dir.isEmpty())
+                QVERIFY(image.save(QStringLiteral("%1/panel-%2.png").arg(dir, lang)));
+        }
+        QVERIFY(widgets::installTranslations(QStringLiteral("en")));
+    }
+};
+
+QTEST_MAIN(TestPic18Panel)
+#include "tst_pic18_panel.moc"
