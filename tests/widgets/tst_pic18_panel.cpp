@@ -10,8 +10,10 @@
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QGuiApplication>
 #include <QLabel>
 #include <QPlainTextEdit>
+#include <QProcess>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -30,21 +32,14 @@ constexpr double FastScale = 0.1;   ///< the virtual board 10 times faster than 
 constexpr int FastPushMs = 15000;   ///< a fast push takes about 1 s; generous for ASan on a shared machine
 constexpr int RealTimePushMs = 30000;
 
-Pic18Config designConfig() // patient 4, te = 4 s (as `rehabctl eenm design --preset p4` gives it)
-{
-    Pic18Values v;
-    v.kp = 3.1725e-3;
-    v.ki = 3.5784e-2;
-    v.kd = 1.6860e-4;
-    return *makePic18Config(v).config;
-}
-
 /// Each sent character followed by its echo, as the console shows a confirmed field.
 QString echoed(const QByteArray &field)
 {
     QString s;
-    for (char c : field)
-        s += QLatin1Char(c) + QString(QLatin1Char(c));
+    for (char c : field) {
+        s += QLatin1Char(c);
+        s += QLatin1Char(c);
+    }
     return s;
 }
 } // namespace
@@ -133,8 +128,12 @@ private slots:
         QVERIFY(!panel.busy());
         QVERIFY(console(panel).isEmpty());
         // The exact strings the firmware gets.
-        for (const char *s : {"1.0000e-003", "0.0000e+000", "1.0000e+000", "10000", "08", "T0CON", "Kd"})
-            QVERIFY2(text.contains(QLatin1String(s)), s);
+        const Pic18Config sent = *makePic18Config(Pic18Values{}).config;
+        for (Pic18Field f : Pic18Fields) {
+            QVERIFY2(text.contains(QString::fromLatin1(sent[f])), sent[f].constData());
+            QVERIFY(text.contains(fieldName(f)));
+        }
+        QVERIFY(text.contains(QLatin1String("1.0000e-003")));
     }
 
     void pushVerifiedOnTheVirtualStimulator()
@@ -273,8 +272,19 @@ private slots:
             child<QTabWidget>(&t, "eenmViews")->setCurrentIndex(1);
             QSignalSpy finished(p, &Pic18Panel::pushFinished);
             p->setConfirmation([](const QString &, const QString &) { return true; });
-            QTest::mouseClick(child<QPushButton>(p, "pushButton"), Qt::LeftButton);
-            QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, FastPushMs);
+            child<QPushButton>(p, "pushButton")->click();
+            if (!dir.isEmpty()) {
+                t.show();
+                QVERIFY(QTest::qWaitForWindowExposed(&t));
+            }
+            QTRY_VERIFY2_WITH_TIMEOUT(finished.count() == 1, qPrintable(result(*p)), FastPushMs);
+            if (!dir.isEmpty() && QGuiApplication::platformName() == QLatin1String("xcb")) { // under xvfb-run
+                QTest::qWait(300);
+                QCOMPARE(QProcess::execute(QStringLiteral("import"),
+                                           {QStringLiteral("-window"), QStringLiteral("root"),
+                                            QStringLiteral("%1/screen-%2.png").arg(dir, lang)}),
+                         0);
+            }
             const QImage image = t.grab().toImage();
             QCOMPARE(image.size(), QSize(1500, 900));
             if (lang == QLatin1String("pt_BR"))

@@ -538,7 +538,8 @@ void Pic18Panel::onReadFinished(const Pic18ReadResult &r)
         for (Pic18Field f : Pic18Fields)
             lines << (readout[f].stored ? tr("%1 = %2").arg(fieldLabel(f), printableValue(readout[f].value))
                                         : tr("%1 = %2 (not stored: the firmware's default)")
-                                              .arg(fieldLabel(f), printableValue(effective[f])));
+                                              .arg(fieldLabel(f), printableValue(effective[f])))
+                         .toHtmlEscaped();
         const QString held = lines.join(QStringLiteral("<br>"));
         if (m_haveDesign) {
             const VerificationResult v = verifyReadout(m_design, readout);
