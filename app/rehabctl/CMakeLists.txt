@@ -10,6 +10,7 @@ add_executable(rehabctl
   device_command.cpp
   devsim_command.cpp
   wheelchair_command.cpp
+  wheelchair_device_command.cpp
 )
 target_link_libraries(rehabctl PRIVATE rehab_core rehab_build_flags)
 if(TARGET rehab_widgets)

@@ -3,6 +3,7 @@
 #include "cli_common.h"
 #include "commands.h"
 #include "study_options.h"
+#include "wheelchair_device_command.h"
 
 #include "core/device/audit_log.h"
 #include "core/device/pic18_session.h"
@@ -287,7 +288,25 @@ int runRead(const QStringList &args)
 int runDeviceCommand(const QStringList &args)
 {
     const QString sub = args.size() > 1 ? args[1] : QString();
-    const QStringList rest = QStringList{QStringLiteral("rehabctl device ") + sub} + args.mid(2);
+    QStringList rest = QStringList{QStringLiteral("rehabctl device ") + sub} + args.mid(2);
+    // --device NAME (default pic18f4520): the wheelchair DSP has its own protocol.
+    for (qsizetype i = 1; i < rest.size(); ++i) {
+        const bool inl = rest[i].startsWith(QLatin1String("--device="));
+        if (rest[i] != QLatin1String("--device") && !inl)
+            continue;
+        const QString name = inl ? rest[i].mid(9) : (i + 1 < rest.size() ? rest[i + 1] : QString());
+        if (name == QLatin1String("wheelchair")) {
+            if (sub == QLatin1String("push"))
+                return runWheelchairDevicePush(rest);
+            if (sub == QLatin1String("read"))
+                return runWheelchairDeviceRead(rest);
+            break;
+        }
+        if (name != QLatin1String("pic18f4520"))
+            throw UsageError(QStringLiteral("--device: unknown device \"%1\"; use pic18f4520 or wheelchair").arg(name));
+        rest.remove(i, inl ? 1 : 2);
+        break;
+    }
     if (sub == QLatin1String("push"))
         return runPush(rest);
     if (sub == QLatin1String("read"))

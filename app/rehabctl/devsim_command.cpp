@@ -2,6 +2,7 @@
 // `rehabctl devsim pic18f4520`: the virtual stimulator on a pseudo-terminal, until interrupted.
 #include "cli_common.h"
 #include "commands.h"
+#include "wheelchair_device_command.h"
 
 #include "core/device/virtual/pic18_device.h"
 #include "core/eenm/patient.h"
@@ -140,7 +141,9 @@ int runDevsimCommand(const QStringList &args)
     const QStringList rest = QStringList{QStringLiteral("rehabctl devsim ") + sub} + args.mid(2);
     if (sub == QLatin1String("pic18f4520"))
         return runPic18(rest);
-    throw UsageError(QStringLiteral("devsim: unknown device \"%1\"; use pic18f4520").arg(sub));
+    if (sub == QLatin1String("wheelchair"))
+        return runWheelchairDevsim(rest);
+    throw UsageError(QStringLiteral("devsim: unknown device \"%1\"; use pic18f4520 or wheelchair").arg(sub));
 }
 
 } // namespace rehab::cli

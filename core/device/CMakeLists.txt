@@ -8,6 +8,10 @@ target_sources(rehab_core PRIVATE
   pic18_session.cpp
   audit_log.cpp
   virtual/pic18_device.cpp
+  crc16.cpp
+  dsp_protocol.cpp
+  dsp_session.cpp
+  virtual/wheelchair_device.cpp
 )
 # serial_link.h exposes QSerialPort's enums in SerialSettings.
 target_link_libraries(rehab_core PUBLIC Qt6::SerialPort)

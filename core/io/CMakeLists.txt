@@ -4,4 +4,5 @@ target_sources(rehab_core PRIVATE
   patient_file.cpp
   csv.cpp
   study_json.cpp
+  chair_file.cpp
 )

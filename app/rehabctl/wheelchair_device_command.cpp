@@ -1,0 +1,249 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `rehabctl devsim wheelchair`, `rehabctl device push|read --device wheelchair`: the virtual chair and the DSP protocol.
+#include "wheelchair_device_command.h"
+
+#include "cli_common.h"
+
+#include "core/device/dsp_session.h"
+#include "core/device/virtual/wheelchair_device.h"
+#include "core/io/chair_file.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QJsonArray>
+#include <QJsonObject>
+#include <QTimer>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <mutex>
+
+namespace rehab::cli {
+
+using namespace rehab::device;
+using namespace rehab::device::dsp;
+
+namespace {
+std::atomic<bool> g_stop{false};
+
+extern "C" void onStopSignal(int)
+{
+    g_stop = true;
+}
+
+QCommandLineOption opt(const char *name, const char *help, const char *valueName = nullptr)
+{
+    QCommandLineOption o{QString::fromLatin1(name), QString::fromLatin1(help)};
+    if (valueName)
+        o.setValueName(QLatin1String(valueName));
+    return o;
+}
+
+QCommandLineOption deviceOption()
+{
+    return opt("device", "The device: wheelchair here (pic18f4520 is the default of the command).", "name");
+}
+
+QString hex8(std::uint32_t v)
+{
+    return QStringLiteral("%1").arg(v, 8, 16, QLatin1Char('0'));
+}
+
+QString portOrThrow(const QCommandLineParser &p)
+{
+    const QString port = p.value(QStringLiteral("port"));
+    if (port.isEmpty())
+        throw UsageError(QStringLiteral("--port is required: the chair's serial port (e.g. /dev/ttyUSB0) or the link of "
+                                        "`rehabctl devsim wheelchair`"));
+    return port;
+}
+
+QJsonObject identityJson(const IdentityInfo &i)
+{
+    return QJsonObject{{QStringLiteral("protocol"), QStringLiteral("%1.%2").arg(i.protocolMajor).arg(i.protocolMinor)},
+                       {QStringLiteral("firmware"), QStringLiteral("%1.%2.%3").arg(i.firmwareMajor).arg(i.firmwareMinor).arg(i.firmwarePatch)},
+                       {QStringLiteral("serial"), QString::fromLatin1(i.serial)},
+                       {QStringLiteral("capabilities"), double(i.capabilities)},
+                       {QStringLiteral("parameterCount"), i.paramCount}};
+}
+} // namespace
+
+int runWheelchairDevsim(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral("Run a virtual wheelchair DSP (docs/dsp-protocol.md) on a pseudo-terminal."));
+    p.addOptions({
+        opt("link", "Path of the link to the pseudo-terminal, to give as --port to the client.", "path"),
+        opt("flash", "File holding the DSP's parameter flash (written only by COMMIT).", "file"),
+        opt("flow-script", "Flow sensor script: lines \"time_s flow\" or \"time_s command\".", "file"),
+        opt("fault", "Inject a fault at received frame N (from 0): drop:N, corrupt:N, stop:N, disconnect:N.", "kind:N"),
+        opt("serial", "Serial number the chair reports (default VWC-0001).", "text"),
+        opt("run-for", "Exit after this many seconds (default: until interrupted).", "seconds"),
+    });
+    parseOrThrow(p, args);
+    WheelchairDeviceParams params;
+    params.linkPath = p.value(QStringLiteral("link"));
+    if (params.linkPath.isEmpty())
+        throw UsageError(QStringLiteral("--link PATH is required"));
+    params.flashPath = p.value(QStringLiteral("flash"));
+    if (p.isSet(QStringLiteral("flow-script"))) {
+        params.flowScript = readFlowScriptFile(p.value(QStringLiteral("flow-script")));
+        if (!params.flowScript.error.isEmpty())
+            throw UsageError(QStringLiteral("--flow-script: %1").arg(params.flowScript.error));
+    }
+    if (p.isSet(QStringLiteral("fault"))) {
+        QString error;
+        const auto fault = parseWheelchairDeviceFault(p.value(QStringLiteral("fault")), &error);
+        if (!fault)
+            throw UsageError(QStringLiteral("--fault: %1").arg(error));
+        params.fault = *fault;
+    }
+    if (p.isSet(QStringLiteral("serial")))
+        params.serial = p.value(QStringLiteral("serial")).toLatin1().left(16);
+    const double runFor = doubleOption(p, QStringLiteral("run-for"), 0.0);
+    static std::mutex outMutex;
+    params.log = [](const QString &s) {
+        std::lock_guard lock(outMutex);
+        std::fprintf(stdout, "[chair] %s\n", qPrintable(s));
+        std::fflush(stdout);
+    };
+    WheelchairVirtualDevice device;
+    if (auto e = device.start(params)) {
+        std::fprintf(stderr, "rehabctl: %s\n", qPrintable(*e));
+        return ExitFailure;
+    }
+    std::fprintf(stdout, "Virtual wheelchair DSP on %s (%s), flash %s, protocol %d.%d, 115200 8N1.\n", qPrintable(params.linkPath),
+                 qPrintable(device.slaveName()), params.flashPath.isEmpty() ? "(none)" : qPrintable(params.flashPath), ProtocolMajor,
+                 ProtocolMinor);
+    std::fflush(stdout);
+    std::signal(SIGINT, onStopSignal);
+    std::signal(SIGTERM, onStopSignal);
+    QElapsedTimer clock;
+    clock.start();
+    QTimer poll;
+    QObject::connect(&poll, &QTimer::timeout, [&] {
+        if (g_stop || !device.status().running || (runFor > 0.0 && clock.elapsed() >= runFor * 1000.0))
+            QCoreApplication::quit();
+    });
+    poll.start(20);
+    QCoreApplication::exec();
+    const WheelchairDeviceStatus st = device.status();
+    device.stop();
+    std::fprintf(stdout, "Virtual wheelchair off (%d frames, %d bad, %d commits, %d telemetry samples, %d commands decoded).\n",
+                 st.framesReceived, st.badFrames, st.commits, st.telemetrySent, st.commandsDecoded);
+    return ExitOk;
+}
+
+int runWheelchairDevicePush(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral("Push a chair configuration to the wheelchair DSP, read each value back, commit and "
+                                               "verify the parameter-set hash."));
+    p.addOptions({deviceOption(), opt("port", "Serial port of the chair, or the link of a virtual chair.", "path"),
+                  opt("config", "Chair configuration file (rehab-workbench/chair JSON).", "file"), opt("json", "Print JSON instead of text.")});
+    parseOrThrow(p, args);
+    const QString port = portOrThrow(p);
+    if (p.value(QStringLiteral("config")).isEmpty())
+        throw UsageError(QStringLiteral("--config FILE is required: a chair configuration (rehab-workbench/chair JSON)"));
+    const io::ChairFileResult file = io::readChairFile(p.value(QStringLiteral("config")));
+    if (!file.config)
+        throw UsageError(file.error);
+    const bool json = p.isSet(QStringLiteral("json"));
+    QElapsedTimer clock;
+    clock.start();
+    DspSession session;
+    QJsonObject out{{QStringLiteral("port"), port}, {QStringLiteral("config"), p.value(QStringLiteral("config"))}};
+    if (auto e = session.open(port)) {
+        out.insert(QStringLiteral("verified"), false);
+        out.insert(QStringLiteral("error"), *e);
+        json ? printJson(out) : printLine(*e);
+        return ExitFailure;
+    }
+    if (!json)
+        printLine(QStringLiteral("Chair %1, firmware %2.%3.%4, protocol %5.%6; writing %7 parameters.")
+                      .arg(QString::fromLatin1(session.identity().serial))
+                      .arg(session.identity().firmwareMajor)
+                      .arg(session.identity().firmwareMinor)
+                      .arg(session.identity().firmwarePatch)
+                      .arg(session.identity().protocolMajor)
+                      .arg(session.identity().protocolMinor)
+                      .arg(paramTable().size()));
+    const DspPushResult r = session.push(file.config->values);
+    const qint64 ms = clock.elapsed();
+    out.insert(QStringLiteral("identity"), identityJson(session.identity()));
+    out.insert(QStringLiteral("verified"), r.verified);
+    out.insert(QStringLiteral("committed"), r.committed);
+    out.insert(QStringLiteral("expectedHash"), hex8(r.expectedHash));
+    out.insert(QStringLiteral("flashHash"), hex8(r.flashHash));
+    out.insert(QStringLiteral("retries"), r.retries);
+    out.insert(QStringLiteral("elapsedMs"), double(ms));
+    QJsonArray checks;
+    for (const DspParamCheck &c : r.checks)
+        checks.append(QJsonObject{{QStringLiteral("key"), c.key}, {QStringLiteral("sent"), c.sent}, {QStringLiteral("held"), c.held},
+                                  {QStringLiteral("status"), c.status}, {QStringLiteral("ok"), c.ok}});
+    out.insert(QStringLiteral("checks"), checks);
+    if (!r.error.isEmpty())
+        out.insert(QStringLiteral("error"), r.error);
+    if (json) {
+        printJson(out);
+    } else if (r.verified) {
+        printLine(QStringLiteral("Verified: %1 parameters read back, committed, flash hash %2 matches (%3 s, %4 retries).")
+                      .arg(r.checks.size())
+                      .arg(hex8(r.flashHash))
+                      .arg(ms / 1000.0, 0, 'f', 2)
+                      .arg(r.retries));
+    } else {
+        printLine(r.error);
+    }
+    return r.verified ? ExitOk : ExitFailure;
+}
+
+int runWheelchairDeviceRead(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral("Read the wheelchair DSP's identity, parameters and hashes."));
+    p.addOptions({deviceOption(), opt("port", "Serial port of the chair, or the link of a virtual chair.", "path"),
+                  opt("json", "Print JSON instead of text.")});
+    parseOrThrow(p, args);
+    const QString port = portOrThrow(p);
+    const bool json = p.isSet(QStringLiteral("json"));
+    DspSession session;
+    QJsonObject out{{QStringLiteral("port"), port}};
+    QString error;
+    std::optional<ParamValues> values;
+    std::optional<DspSession::HashInfo> h;
+    if (auto e = session.open(port))
+        error = *e;
+    else if (!(values = session.readAll(&error)))
+        ;
+    else
+        h = session.hashes(&error);
+    out.insert(QStringLiteral("ok"), bool(h));
+    if (!h) {
+        out.insert(QStringLiteral("error"), error);
+        json ? printJson(out) : printLine(error);
+        return ExitFailure;
+    }
+    out.insert(QStringLiteral("identity"), identityJson(session.identity()));
+    QJsonObject params;
+    const auto &table = paramTable();
+    for (std::size_t i = 0; i < table.size(); ++i)
+        params.insert(QLatin1String(table[i].key), (*values)[i]);
+    out.insert(QStringLiteral("parameters"), params);
+    out.insert(QStringLiteral("ramHash"), hex8(h->ram));
+    out.insert(QStringLiteral("flashHash"), hex8(h->flash));
+    out.insert(QStringLiteral("uncommitted"), h->dirty);
+    if (json) {
+        printJson(out);
+    } else {
+        printLine(QStringLiteral("Chair %1, firmware %2").arg(QString::fromLatin1(session.identity().serial),
+                                                              out[QStringLiteral("identity")].toObject()[QStringLiteral("firmware")].toString()));
+        for (std::size_t i = 0; i < table.size(); ++i)
+            printLine(QStringLiteral("%1 = %2 %3").arg(QLatin1String(table[i].key)).arg((*values)[i], 0, 'g', 9).arg(QLatin1String(table[i].unit)));
+        printLine(QStringLiteral("RAM hash %1, flash hash %2%3").arg(hex8(h->ram), hex8(h->flash), h->dirty ? QStringLiteral(" (uncommitted changes)") : QString()));
+    }
+    return ExitOk;
+}
+
+} // namespace rehab::cli

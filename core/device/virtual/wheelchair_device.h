@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The virtual wheelchair DSP: docs/dsp-protocol.md on a pseudo-terminal, with motors, encoders, sip-and-puff and a flash file.
+#pragma once
+
+#include "core/device/dsp_protocol.h"
+
+#include <QString>
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <thread>
+#include <vector>
+
+namespace rehab::device {
+
+/// A fault injected at the N-th good frame the chair receives (0-based), once per power-up.
+struct WheelchairDeviceFault {
+    enum class Kind {
+        None,
+        DropByte,      ///< the frame's last byte is lost on the line: the frame is incomplete, never applied
+        CorruptByte,   ///< one byte of the frame arrives with its lowest bit flipped: bad CRC, NACK, never applied
+        StopAnswering, ///< the DSP hangs before handling the frame: no answer, no telemetry, from then on
+        Disconnect,    ///< the link disappears before the frame is handled (cable pulled)
+    };
+    Kind kind = Kind::None;
+    int atFrame = 0;
+};
+
+/// "drop:N", "corrupt:N", "stop:N", "disconnect:N".
+std::optional<WheelchairDeviceFault> parseWheelchairDeviceFault(const QString &text, QString *error = nullptr);
+
+/// One point of the flow script: a flow value, or a drive command that the script turns into a pulse.
+struct FlowScriptPoint {
+    double tS = 0.0;
+    std::optional<double> flow;   ///< raw sensor units
+    std::optional<int> command;   ///< 0 stop .. 4 right: a pulse of the command's window, 0.6 of the full scale
+};
+struct FlowScript {
+    std::vector<FlowScriptPoint> points;
+    QString error;
+};
+/// Lines "t flow" or "t command" (forward, stop, ...); '#' starts a comment; times non-decreasing.
+FlowScript parseFlowScript(const QString &text);
+FlowScript readFlowScriptFile(const QString &path);
+
+struct WheelchairDeviceParams {
+    QString linkPath;        ///< symlink to the pseudo-terminal's slave; an existing symlink is replaced
+    QString flashPath;       ///< the parameter flash; only COMMIT writes it (empty: no flash, COMMIT fails)
+    FlowScript flowScript;   ///< the flow sensor's signal over time since power-up (empty: 0)
+    WheelchairDeviceFault fault;
+    QByteArray serial = "VWC-0001";
+    std::function<void(const QString &)> log; ///< any thread
+};
+
+struct WheelchairDeviceStatus {
+    bool running = false;
+    int framesReceived = 0;  ///< good frames
+    int badFrames = 0;       ///< answered with NACK (CRC, length)
+    int nacksSent = 0;
+    int commits = 0;
+    int telemetrySent = 0;
+    int commandsDecoded = 0;
+    std::uint32_t ramHash = 0;
+    std::uint32_t flashHash = 0;
+};
+
+class WheelchairVirtualDevice {
+public:
+    WheelchairVirtualDevice();
+    ~WheelchairVirtualDevice();
+    WheelchairVirtualDevice(const WheelchairVirtualDevice &) = delete;
+    WheelchairVirtualDevice &operator=(const WheelchairVirtualDevice &) = delete;
+
+    std::optional<QString> start(const WheelchairDeviceParams &params);
+    void stop();
+    WheelchairDeviceStatus status() const;
+    QString slaveName() const { return m_slaveName; }
+
+    /// The values in a flash file, or nullopt (and why) when it is missing or damaged.
+    static std::optional<dsp::ParamValues> readFlashFile(const QString &path, QString *error = nullptr);
+    static std::optional<QString> writeFlashFile(const QString &path, const dsp::ParamValues &values);
+
+    struct Shared;
+
+private:
+    std::shared_ptr<Shared> m_shared;
+    std::thread m_thread;
+    QString m_slaveName;
+    QString m_linkPath;
+};
+
+} // namespace rehab::device

@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// End to end through the command line: `rehabctl devsim wheelchair`, `rehabctl device push|read --device wheelchair`.
+#include "core/device/dsp_protocol.h"
+#include "core/io/chair_file.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace rehab::device::dsp;
+
+namespace {
+const QString Rehabctl = QStringLiteral(REHAB_BIN_DIR "/rehabctl");
+
+struct Run {
+    int exitCode = -1;
+    QByteArray out, err;
+    QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
+};
+
+Run run(const QStringList &args, int timeoutMs = 20000)
+{
+    QProcess p;
+    p.start(Rehabctl, args);
+    Run r;
+    if (!p.waitForFinished(timeoutMs)) {
+        p.kill();
+        p.waitForFinished();
+    }
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+struct Devsim {
+    QProcess p;
+    bool start(const QStringList &args, const QString &link)
+    {
+        QFile::remove(link);
+        p.start(Rehabctl, QStringList{QStringLiteral("devsim"), QStringLiteral("wheelchair"), QStringLiteral("--link"), link} + args);
+        if (!p.waitForStarted(5000))
+            return false;
+        for (int i = 0; i < 150 && !QFileInfo(link).isSymLink(); ++i)
+            QTest::qWait(20);
+        return QFileInfo(link).isSymLink();
+    }
+    bool stop()
+    {
+        p.terminate();
+        return p.waitForFinished(5000) && p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0;
+    }
+    ~Devsim()
+    {
+        if (p.state() != QProcess::NotRunning) {
+            p.kill();
+            p.waitForFinished();
+        }
+    }
+};
+} // namespace
+
+class TstWheelchairCli : public QObject {
+    Q_OBJECT
+    QTemporaryDir m_dir;
+
+private slots:
+    void pushCommitRestartRead()
+    {
+        const QString link = m_dir.filePath(QStringLiteral("chair"));
+        const QString flash = m_dir.filePath(QStringLiteral("flash.bin"));
+        const QString config = m_dir.filePath(QStringLiteral("chair.json"));
+        rehab::io::ChairConfig c;
+        c.name = QStringLiteral("CLI chair");
+        c.values[0] = double(0.19f);  // wheel radius
+        c.values[2] = double(25.0f);  // gear ratio
+        c.values[3] = double(0.125f); // left Kp
+        QVERIFY(!rehab::io::writeChairFile(config, c));
+        {
+            Devsim sim;
+            QVERIFY(sim.start({QStringLiteral("--flash"), flash}, link));
+            const Run push = run({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--port"), link,
+                                  QStringLiteral("--device"), QStringLiteral("wheelchair"), QStringLiteral("--config"), config,
+                                  QStringLiteral("--json")});
+            QVERIFY2(push.exitCode == 0, push.out.constData());
+            QVERIFY(push.json().value(QStringLiteral("verified")).toBool());
+            qInfo("rehabctl device push: %g ms", push.json().value(QStringLiteral("elapsedMs")).toDouble());
+            QVERIFY(sim.stop());
+        }
+        Devsim again;
+        QVERIFY(again.start({QStringLiteral("--flash"), flash}, link));
+        const Run read = run({QStringLiteral("device"), QStringLiteral("read"), QStringLiteral("--port"), link, QStringLiteral("--device"),
+                              QStringLiteral("wheelchair"), QStringLiteral("--json")});
+        QVERIFY2(read.exitCode == 0, read.out.constData());
+        const QJsonObject o = read.json();
+        const QJsonObject params = o.value(QStringLiteral("parameters")).toObject();
+        for (std::size_t i = 0; i < paramTable().size(); ++i)
+            QCOMPARE(params.value(QLatin1String(paramTable()[i].key)).toDouble(), c.values[i]);
+        QCOMPARE(o.value(QStringLiteral("flashHash")).toString(),
+                 QStringLiteral("%1").arg(paramSetHash(c.values), 8, 16, QLatin1Char('0')));
+        QVERIFY(!o.value(QStringLiteral("uncommitted")).toBool());
+    }
+
+    void faultGivesAClearErrorAndExit1()
+    {
+        const QString link = m_dir.filePath(QStringLiteral("chair2"));
+        const QString flash = m_dir.filePath(QStringLiteral("flash2.bin"));
+        const QString config = m_dir.filePath(QStringLiteral("chair2.json"));
+        QVERIFY(!rehab::io::writeChairFile(config, rehab::io::ChairConfig{}));
+        Devsim sim;
+        QVERIFY(sim.start({QStringLiteral("--flash"), flash, QStringLiteral("--fault"), QStringLiteral("stop:3")}, link));
+        const Run push = run({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--port"), link, QStringLiteral("--device"),
+                              QStringLiteral("wheelchair"), QStringLiteral("--config"), config});
+        QCOMPARE(push.exitCode, 1);
+        QVERIFY2(push.out.contains("no answer") && push.out.contains("Nothing was committed"), push.out.constData());
+        QVERIFY(!QFile::exists(flash));
+    }
+
+    void usageErrors()
+    {
+        QCOMPARE(run({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--device"), QStringLiteral("toaster")}).exitCode, 2);
+        QCOMPARE(run({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--device"), QStringLiteral("wheelchair"),
+                      QStringLiteral("--port"), QStringLiteral("/nonexistent")})
+                     .exitCode,
+                 2); // no --config
+        const QString newer = m_dir.filePath(QStringLiteral("newer.json"));
+        QFile f(newer);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"format":"rehab-workbench/chair","version":7,"parameters":{}})");
+        f.close();
+        const Run r = run({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--device"), QStringLiteral("wheelchair"),
+                           QStringLiteral("--port"), QStringLiteral("/nonexistent"), QStringLiteral("--config"), newer});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY(r.err.contains("version 7"));
+        QCOMPARE(run({QStringLiteral("devsim"), QStringLiteral("wheelchair"), QStringLiteral("--link"), m_dir.filePath(QStringLiteral("x")),
+                      QStringLiteral("--fault"), QStringLiteral("boom")})
+                     .exitCode,
+                 2);
+    }
+};
+
+QTEST_GUILESS_MAIN(TstWheelchairCli)
+#include "tst_wheelchair_cli.moc"
