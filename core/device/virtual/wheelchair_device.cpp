@@ -520,8 +520,9 @@ private:
             const std::vector<double> t(m_flowT.begin(), m_flowT.end()), f(m_flow.begin(), m_flow.end());
             const auto r = wheelchair::decodeSipPuff(t, f, sipPuffParams(m_ram));
             for (const auto &c : r.commands) {
-                if (c.tS > m_lastCommandS + 1e-9 && c.startS > m_flowT.front() + 0.1) {
-                    m_lastCommandS = c.tS;
+                // Each decode sees the whole history again: a pulse is new when it starts after the last one ended.
+                if (c.startS > m_lastPulseEndS + FlowSampleS * 1.5 && c.startS > m_flowT.front() + 0.1) {
+                    m_lastPulseEndS = c.startS + c.durationS;
                     m_command = int(c.command);
                     ++m_commandCount;
                     m_s.update([](WheelchairDeviceStatus &st) { ++st.commandsDecoded; });
@@ -603,7 +604,7 @@ private:
     std::deque<double> m_flowT, m_flow;
     double m_nextFlowS = 0.0;
     double m_nextDecodeS = 0.0;
-    double m_lastCommandS = -1.0;
+    double m_lastPulseEndS = -1.0;
     int m_command = 0;
     int m_commandCount = 0;
 };
