@@ -210,6 +210,26 @@
         <source>fault "%1" is not drop:N, corrupt:N, stop:N or disconnect:N with N the configuration character (0 .. 61)</source>
         <translation>a falha "%1" não é drop:N, corrupt:N, stop:N ou disconnect:N, com N o caractere da configuração (0 .. 61)</translation>
     </message>
+    <message>
+        <source>"%1" is not a fault; use drop:N, corrupt:N, stop:N or disconnect:N (N counts received frames from 0)</source>
+        <translation>"%1" não é uma falha; use drop:N, corrupt:N, stop:N ou disconnect:N (N conta os quadros recebidos a partir de 0)</translation>
+    </message>
+    <message>
+        <source>Line %1 of the flow script: write "time_s flow" or "time_s command" (e.g. "1.5 0.4" or "2 forward").</source>
+        <translation>Linha %1 do roteiro de fluxo: escreva "tempo_s fluxo" ou "tempo_s comando" (por exemplo "1.5 0.4" ou "2 forward").</translation>
+    </message>
+    <message>
+        <source>Line %1 of the flow script: the times must not decrease.</source>
+        <translation>Linha %1 do roteiro de fluxo: os tempos não podem diminuir.</translation>
+    </message>
+    <message>
+        <source>Line %1 of the flow script: "%2" is neither a number nor a command (stop, forward, backward, left, right).</source>
+        <translation>Linha %1 do roteiro de fluxo: "%2" não é um número nem um comando (stop, forward, backward, left, right).</translation>
+    </message>
+    <message>
+        <source>Cannot read the flow script %1: %2.</source>
+        <translation>Não foi possível ler o roteiro de fluxo %1: %2.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::device::AuditLog</name>
@@ -220,6 +240,113 @@
     <message>
         <source>Cannot write the audit log %1: %2.</source>
         <translation>Não foi possível gravar o registro de auditoria %1: %2.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::device::DspSession</name>
+    <message>
+        <source>Cannot open %1: %2. Check the port name and that no other program uses it.</source>
+        <translation>Não foi possível abrir %1: %2. Verifique o nome da porta e se nenhum outro programa a está usando.</translation>
+    </message>
+    <message>
+        <source>No identity from the chair on %1: %2</source>
+        <translation>Nenhuma identificação da cadeira em %1: %2</translation>
+    </message>
+    <message>
+        <source>The chair's IDENTITY answer is malformed (%1 bytes); is this a wheelchair DSP?</source>
+        <translation>A resposta IDENTITY da cadeira está malformada (%1 bytes); isto é um DSP de cadeira de rodas?</translation>
+    </message>
+    <message>
+        <source>The chair speaks protocol %1.%2; this workbench speaks %3.%4. Update the firmware or the workbench.</source>
+        <translation>A cadeira fala o protocolo %1.%2; esta bancada fala %3.%4. Atualize o firmware ou a bancada.</translation>
+    </message>
+    <message>
+        <source>The chair has %1 parameters; this workbench knows %2. Update the firmware or the workbench.</source>
+        <translation>A cadeira tem %1 parâmetros; esta bancada conhece %2. Atualize o firmware ou a bancada.</translation>
+    </message>
+    <message>
+        <source>the port is not open</source>
+        <translation>a porta não está aberta</translation>
+    </message>
+    <message>
+        <source>no answer</source>
+        <translation>sem resposta</translation>
+    </message>
+    <message>
+        <source>writing to the port failed: %1</source>
+        <translation>a escrita na porta falhou: %1</translation>
+    </message>
+    <message>
+        <source>the link failed: %1</source>
+        <translation>o enlace falhou: %1</translation>
+    </message>
+    <message>
+        <source>the port closed</source>
+        <translation>a porta foi fechada</translation>
+    </message>
+    <message>
+        <source>the chair reported a damaged frame (%1)</source>
+        <translation>a cadeira relatou um quadro danificado (%1)</translation>
+    </message>
+    <message>
+        <source>the chair refused the request: %1</source>
+        <translation>a cadeira recusou o pedido: %1</translation>
+    </message>
+    <message>
+        <source>no answer within %1 ms</source>
+        <translation>sem resposta em %1 ms</translation>
+    </message>
+    <message>
+        <source>%1 after %2 tries; check the cable and that the chair is powered, then try again.</source>
+        <translation>%1 após %2 tentativas; verifique o cabo e se a cadeira está ligada, e tente de novo.</translation>
+    </message>
+    <message>
+        <source>the chair's answer for parameter %1 is malformed</source>
+        <translation>a resposta da cadeira para o parâmetro %1 está malformada</translation>
+    </message>
+    <message>
+        <source>there is no parameter %1</source>
+        <translation>não existe o parâmetro %1</translation>
+    </message>
+    <message>
+        <source>Reading %1: %2</source>
+        <translation>Lendo %1: %2</translation>
+    </message>
+    <message>
+        <source>the COMMITTED answer is malformed</source>
+        <translation>a resposta COMMITTED está malformada</translation>
+    </message>
+    <message>
+        <source>the HASH answer is malformed</source>
+        <translation>a resposta HASH está malformada</translation>
+    </message>
+    <message>
+        <source>The configuration has %1 values; the chair has %2 parameters.</source>
+        <translation>A configuração tem %1 valores; a cadeira tem %2 parâmetros.</translation>
+    </message>
+    <message>
+        <source>Writing %1 failed: %2 Nothing was committed: the chair's flash still holds its previous set.</source>
+        <translation>A escrita de %1 falhou: %2 Nada foi gravado: a flash da cadeira ainda guarda o conjunto anterior.</translation>
+    </message>
+    <message>
+        <source>%1: sent %2, the chair holds %3 (%4)</source>
+        <translation>%1: enviado %2, a cadeira guarda %3 (%4)</translation>
+    </message>
+    <message>
+        <source>The chair did not take every value, so nothing was committed: %1. Fix the configuration and push again.</source>
+        <translation>A cadeira não aceitou todos os valores, então nada foi gravado: %1. Corrija a configuração e envie de novo.</translation>
+    </message>
+    <message>
+        <source>Commit failed: %1 The values are in the chair's RAM only and are lost at power-off.</source>
+        <translation>A gravação falhou: %1 Os valores estão só na RAM da cadeira e se perdem ao desligar.</translation>
+    </message>
+    <message>
+        <source>Committed, but the re-read failed: %1 Read the chair again to verify.</source>
+        <translation>Gravado, mas a releitura falhou: %1 Leia a cadeira de novo para verificar.</translation>
+    </message>
+    <message>
+        <source>Committed, but the chair's set does not match what was sent: expected hash %1, flash %2, RAM %3. Push again.</source>
+        <translation>Gravado, mas o conjunto da cadeira não confere com o enviado: hash esperado %1, flash %2, RAM %3. Envie de novo.</translation>
     </message>
 </context>
 <context>
@@ -407,6 +534,104 @@
     <message>
         <source>%1 stopped working (%2); if the adapter was unplugged, plug it in again</source>
         <translation>%1 parou de funcionar (%2); se o adaptador foi desconectado, conecte-o novamente</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::device::WheelchairVirtualDevice</name>
+    <message>
+        <source>no flash file yet</source>
+        <translation>ainda não há arquivo de flash</translation>
+    </message>
+    <message>
+        <source>the flash file is not a format-%1 image of %2 parameters</source>
+        <translation>o arquivo de flash não é uma imagem no formato %1 de %2 parâmetros</translation>
+    </message>
+    <message>
+        <source>the flash file's CRC-32 does not match</source>
+        <translation>o CRC-32 do arquivo de flash não confere</translation>
+    </message>
+    <message>
+        <source>the flash file's entry %1 is not parameter %2</source>
+        <translation>a entrada %1 do arquivo de flash não é o parâmetro %2</translation>
+    </message>
+    <message>
+        <source>Cannot write the flash file %1: %2.</source>
+        <translation>Não foi possível gravar o arquivo de flash %1: %2.</translation>
+    </message>
+    <message>
+        <source>Give the path where the virtual chair's link is created.</source>
+        <translation>Informe o caminho onde o enlace da cadeira virtual é criado.</translation>
+    </message>
+    <message>
+        <source>Cannot create a pseudo-terminal: %1.</source>
+        <translation>Não foi possível criar um pseudoterminal: %1.</translation>
+    </message>
+    <message>
+        <source>%1 exists and is not a link; choose another path for the virtual chair.</source>
+        <translation>%1 existe e não é um enlace; escolha outro caminho para a cadeira virtual.</translation>
+    </message>
+    <message>
+        <source>Cannot create the link %1: %2.</source>
+        <translation>Não foi possível criar o link %1: %2.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::device::dsp</name>
+    <message>
+        <source>the frame's CRC did not match (the line corrupted it)</source>
+        <translation>o CRC do quadro não conferiu (a linha o corrompeu)</translation>
+    </message>
+    <message>
+        <source>the frame's length byte is above the largest payload</source>
+        <translation>o byte de comprimento do quadro excede a maior carga útil</translation>
+    </message>
+    <message>
+        <source>the device does not know the message type</source>
+        <translation>o dispositivo não conhece o tipo de mensagem</translation>
+    </message>
+    <message>
+        <source>the payload's size does not fit the message type</source>
+        <translation>o tamanho da carga útil não corresponde ao tipo de mensagem</translation>
+    </message>
+    <message>
+        <source>the device has no parameter with that id</source>
+        <translation>o dispositivo não tem parâmetro com esse id</translation>
+    </message>
+    <message>
+        <source>writing the flash failed; the previous set is still in flash</source>
+        <translation>a gravação da flash falhou; o conjunto anterior continua na flash</translation>
+    </message>
+    <message>
+        <source>the device speaks another major protocol version</source>
+        <translation>o dispositivo fala outra versão principal do protocolo</translation>
+    </message>
+    <message>
+        <source>unknown error code %1</source>
+        <translation>código de erro desconhecido %1</translation>
+    </message>
+    <message>
+        <source>stored as sent</source>
+        <translation>guardado como enviado</translation>
+    </message>
+    <message>
+        <source>outside the range: the device holds the nearest limit</source>
+        <translation>fora da faixa: o dispositivo guarda o limite mais próximo</translation>
+    </message>
+    <message>
+        <source>refused: not a finite number</source>
+        <translation>recusado: não é um número finito</translation>
+    </message>
+    <message>
+        <source>refused: inconsistent with the other sip-and-puff parameters</source>
+        <translation>recusado: inconsistente com os outros parâmetros de sopro e sucção</translation>
+    </message>
+    <message>
+        <source>rounded to an integer</source>
+        <translation>arredondado para um inteiro</translation>
+    </message>
+    <message>
+        <source>unknown status %1</source>
+        <translation>estado desconhecido %1</translation>
     </message>
 </context>
 <context>
@@ -673,6 +898,46 @@
     <message>
         <source>%1 is too large to be a patient file.</source>
         <translation>%1 é grande demais para ser um arquivo de paciente.</translation>
+    </message>
+    <message>
+        <source>Not a chair file: the JSON is invalid (%1).</source>
+        <translation>Não é um arquivo de cadeira: o JSON é inválido (%1).</translation>
+    </message>
+    <message>
+        <source>Not a chair file: "format" must be "%1".</source>
+        <translation>Não é um arquivo de cadeira: "format" deve ser "%1".</translation>
+    </message>
+    <message>
+        <source>The chair file has no valid "version".</source>
+        <translation>O arquivo de cadeira não tem "version" válida.</translation>
+    </message>
+    <message>
+        <source>The chair file is version %1; this workbench reads up to version %2. Update the workbench.</source>
+        <translation>O arquivo de cadeira é da versão %1; esta bancada lê até a versão %2. Atualize a bancada.</translation>
+    </message>
+    <message>
+        <source>The chair file has an unknown parameter "%1".</source>
+        <translation>O arquivo de cadeira tem um parâmetro desconhecido "%1".</translation>
+    </message>
+    <message>
+        <source>The chair file's parameter "%1" is not a number.</source>
+        <translation>O parâmetro "%1" do arquivo de cadeira não é um número.</translation>
+    </message>
+    <message>
+        <source>The chair file's %1 = %2 is outside %3 .. %4 %5.</source>
+        <translation>No arquivo de cadeira, %1 = %2 está fora de %3 .. %4 %5.</translation>
+    </message>
+    <message>
+        <source>The chair file's sip-and-puff parameters are inconsistent: %1</source>
+        <translation>Os parâmetros de sopro e sucção do arquivo de cadeira são inconsistentes: %1</translation>
+    </message>
+    <message>
+        <source>Cannot read the chair file %1: %2.</source>
+        <translation>Não foi possível ler o arquivo de cadeira %1: %2.</translation>
+    </message>
+    <message>
+        <source>Cannot write the chair file %1: %2.</source>
+        <translation>Não foi possível gravar o arquivo de cadeira %1: %2.</translation>
     </message>
 </context>
 <context>
