@@ -5,6 +5,7 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QFileInfo>
 #include <QTimer>
 
 namespace rehab::device {
@@ -38,10 +39,12 @@ std::optional<QString> DspSession::open(const QString &portName)
     close();
     m_linkError.clear();
     SerialSettings s;
-    s.portName = portName;
+    // QSerialPort reads a bare name as /dev/NAME; a relative path that exists here (a virtual chair's link) is meant.
+    const QFileInfo local(portName);
+    s.portName = local.isRelative() && local.exists() ? local.absoluteFilePath() : portName;
     s.baudRate = BaudRate;
     if (!m_link.open(s))
-        return tr("Cannot open %1: %2. Check the port name and that no other program uses it.").arg(portName, m_link.lastError());
+        return m_link.lastError();
     const Reply r = transact(MsgType::Hello, QByteArray{1, char(ProtocolMajor)} + char(ProtocolMinor), MsgType::Identity);
     if (!r.frame) {
         close();
