@@ -42,6 +42,18 @@ private slots:
         // docs/dsp-protocol.md, "Example frames": HELLO 1.0 with sequence 1, and READ of parameter 1 with sequence 2.
         QCOMPARE(encodeFrame(Frame{0x01, 0x01, QByteArray::fromHex("0100")}).toHex(' '), QByteArray("a5 02 01 01 01 00 27 3a"));
         QCOMPARE(encodeFrame(Frame{0x02, 0x02, QByteArray::fromHex("01")}).toHex(' '), QByteArray("a5 01 02 02 01 ea 57"));
+        QCOMPARE(encodeFrame(Frame{0x03, 3, QByteArray(1, '\x03') + encodeValue(ParamType::F32, 25.0)}).toHex(' '),
+                 QByteArray("a5 05 03 03 03 00 00 c8 41 46 28"));
+        QCOMPARE(encodeFrame(Frame{0x82, 3, encodeValueReply({3, 0, ParamType::F32, 25.0})}).toHex(' '),
+                 QByteArray("a5 07 82 03 03 00 01 00 00 c8 41 f9 a8"));
+        QCOMPARE(encodeFrame(Frame{0x03, 4, QByteArray(1, '\x01') + encodeValue(ParamType::F32, 0.9)}).toHex(' '),
+                 QByteArray("a5 05 03 04 01 66 66 66 3f 3c 42"));
+        QCOMPARE(encodeFrame(Frame{0x82, 4, encodeValueReply({1, 1, ParamType::F32, 0.5})}).toHex(' '),
+                 QByteArray("a5 07 82 04 01 01 01 00 00 00 3f 1b 57"));
+        QCOMPARE(encodeFrame(Frame{0x04, 5, {}}).toHex(' '), QByteArray("a5 00 04 05 50 fd"));
+        QCOMPARE(encodeFrame(Frame{0x7F, 5, QByteArray::fromHex("0301")}).toHex(' '), QByteArray("a5 02 7f 05 03 01 6d 96"));
+        QCOMPARE(encodeFrame(Frame{0x06, 6, QByteArray::fromHex("01")}).toHex(' '), QByteArray("a5 01 06 06 01 fa 53"));
+        QCOMPARE(encodeFrame(Frame{0x80, 6, QByteArray::fromHex("06")}).toHex(' '), QByteArray("a5 01 80 06 06 03 4e"));
     }
     void byteByByte()
     {
