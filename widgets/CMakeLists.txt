@@ -8,6 +8,10 @@ add_library(rehab_widgets STATIC
   eenm/eenm_tab.cpp
   eenm/clinician_words.cpp
   eenm/study_plots.cpp
+  eenm/output_limit_editor.cpp
+  eenm/robustness_plots.cpp
+  eenm/robustness_view.cpp
+  eenm/identify_dialog.cpp
   report/eenm_report.cpp
   main_window.cpp
   translations.cpp

@@ -119,6 +119,9 @@ void MainWindow::buildMenus()
     add(file, tr("&Import measured response (CSV)…"), QKeySequence(tr("Ctrl+I")),
         tr("Overlay a measured force recording (columns t and y) on the plot."), [this] { importMeasured(); },
         "actionImport");
+    add(file, tr("I&dentify from recording…"), QKeySequence(),
+        tr("Fit the patient's β, ξ and ωn to a recorded stimulation step (CSV: time, stimulus, force)."),
+        [this] { m_eenm->identifyInteractive(); }, "actionIdentify");
     add(file, tr("Export &data (CSV)…"), QKeySequence(tr("Ctrl+E")),
         tr("Save the simulated t, r, y, u, u applied and e as CSV."), [this] { exportCsv(); }, "actionExportCsv");
     add(file, tr("Export &plot…"), QKeySequence(tr("Ctrl+Shift+E")), tr("Save the force plot as PNG, SVG or PDF."),

@@ -10,3 +10,4 @@ target_compile_definitions(tst_translations PRIVATE
   REHAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(tst_eenm_report PRIVATE REHAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tst_eenm_report rehabctl rehab-workbench)
+rehab_add_test(tst_robustness_view LIBS rehab_widgets LABELS widgets)

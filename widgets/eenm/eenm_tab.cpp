@@ -4,18 +4,23 @@
 
 #include "core/io/csv.h"
 #include "core/io/patient_file.h"
+#include "widgets/eenm/identify_dialog.h"
 #include "widgets/eenm/patient_panel.h"
 #include "widgets/eenm/results_panel.h"
+#include "widgets/eenm/robustness_view.h"
 #include "widgets/eenm/spec_panel.h"
 #include "widgets/plot/response_plot.h"
 #include "widgets/report/eenm_report.h"
 
 #include <QElapsedTimer>
+#include <QFileDialog>
 #include <QFileInfo>
+#include <QMessageBox>
 #include <QHBoxLayout>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QVBoxLayout>
 
 namespace rehab::widgets {
@@ -84,6 +89,18 @@ EenmTab::EenmTab(QWidget *parent)
     cv->setContentsMargins(0, 0, 0, 0);
     cv->addLayout(buttons);
     cv->addWidget(plots, 1);
+    auto *views = new QTabWidget(this);
+    views->setObjectName(QStringLiteral("eenmViews"));
+    views->addTab(center, tr("Step response"));
+    m_robustness = new RobustnessView(this);
+    m_fatigue = new FatigueView(this);
+    views->addTab(m_robustness, tr("Robustness"));
+    views->addTab(m_fatigue, tr("Fatigue"));
+    m_robustness->setSpecProvider([this] { return studySpec(); });
+    m_fatigue->setSpecProvider([this] { return studySpec(); });
+    connect(m_robustness, &RobustnessView::statusMessage, this, &EenmTab::statusMessage);
+    connect(m_fatigue, &FatigueView::statusMessage, this, &EenmTab::statusMessage);
+    connect(m_patient, &PatientPanel::identifyRequested, this, &EenmTab::identifyInteractive);
 
     auto *rightScroll = new QScrollArea(this);
     rightScroll->setWidget(m_results);
@@ -94,7 +111,7 @@ EenmTab::EenmTab(QWidget *parent)
     auto *split = new QSplitter(Qt::Horizontal, this);
     split->setObjectName(QStringLiteral("eenmSplitter"));
     split->addWidget(leftScroll);
-    split->addWidget(center);
+    split->addWidget(views);
     split->addWidget(rightScroll);
     split->setStretchFactor(0, 0);
     split->setStretchFactor(1, 1);
@@ -150,6 +167,8 @@ void EenmTab::designNow()
     m_lastSpec = studySpec();
     m_result = runStudy(m_lastSpec);
     m_results->showResult(m_lastSpec, m_result);
+    m_robustness->nominalChanged(m_lastSpec);
+    m_fatigue->nominalChanged(m_lastSpec);
     redraw();
     const double ms = double(clock.nsecsElapsed()) / 1e6;
     emit designed(ms);
@@ -271,7 +290,39 @@ std::optional<QString> EenmTab::exportReport(const QString &path)
 {
     if (m_debounce.isActive())
         designNow();
-    return writeEenmReport(path, m_lastSpec, m_result);
+    ReportOptions options;
+    options.robustness = m_robustness->currentRun();
+    options.fatigue = m_fatigue->currentRun();
+    return writeEenmReport(path, m_lastSpec, m_result, options);
+}
+
+std::optional<QString> EenmTab::identifyFromRecording(const QString &path,
+                                                      const std::function<bool(IdentifyDialog &)> &confirm)
+{
+    IdentifyDialog dialog(m_patient->patient(), this);
+    if (auto e = dialog.load(path))
+        return e;
+    const bool apply = confirm ? confirm(dialog) : dialog.exec() == QDialog::Accepted;
+    const auto p = dialog.patientToApply();
+    if (!apply || !p)
+        return std::nullopt;
+    m_patient->setPatient(*p);
+    setModified(true);
+    designNow();
+    emit statusMessage(tr("Patient parameters identified from %1 (NRMSE %2 %).")
+                           .arg(QFileInfo(path).fileName())
+                           .arg(dialog.identification().nrmsePct, 0, 'f', 2));
+    return std::nullopt;
+}
+
+void EenmTab::identifyInteractive()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Identify from recording"), QString(),
+                                                      tr("CSV files: time, stimulus, force (*.csv *.txt);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    if (auto e = identifyFromRecording(path))
+        QMessageBox::warning(this, tr("Cannot identify the patient"), *e);
 }
 
 } // namespace rehab::widgets

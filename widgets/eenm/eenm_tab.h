@@ -6,6 +6,7 @@
 #include "widgets/eenm/study_plots.h"
 
 #include <QTimer>
+#include <functional>
 #include <QWidget>
 
 #include <optional>
@@ -18,6 +19,9 @@ class PatientPanel;
 class SpecPanel;
 class ResultsPanel;
 class ResponsePlot;
+class RobustnessView;
+class FatigueView;
+class IdentifyDialog;
 
 class EenmTab : public QWidget {
     Q_OBJECT
@@ -52,11 +56,18 @@ public:
     ResponsePlot *controlPlot() const { return m_controlPlot; }
     ResultsPanel *resultsPanel() const { return m_results; }
     bool designPending() const { return m_debounce.isActive(); }
+    RobustnessView *robustnessView() const { return m_robustness; }
+    FatigueView *fatigueView() const { return m_fatigue; }
+    /// Fits the patient to a recording (time, stimulus, force) and applies beta, xi, wn only if confirm says so
+    /// (by default the dialog's answer). Returns the error, if any.
+    std::optional<QString> identifyFromRecording(const QString &path,
+                                                 const std::function<bool(IdentifyDialog &)> &confirm = {});
 
 public slots:
     void designNow();
     void resetZoom();
     void copyGains();
+    void identifyInteractive(); ///< asks for the CSV, then identifyFromRecording
 
 signals:
     void modifiedChanged(bool modified);
@@ -74,6 +85,8 @@ private:
     ResponsePlot *m_forcePlot = nullptr;
     ResponsePlot *m_controlPlot = nullptr;
     QPushButton *m_compareButton = nullptr;
+    RobustnessView *m_robustness = nullptr;
+    FatigueView *m_fatigue = nullptr;
     QTimer m_debounce;
     eenm::StudySpec m_lastSpec;
     eenm::StudyResult m_result;

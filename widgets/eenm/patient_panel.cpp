@@ -10,6 +10,7 @@
 #include <QLineEdit>
 #include <QLocale>
 #include <QPlainTextEdit>
+#include <QPushButton>
 
 namespace rehab::widgets {
 
@@ -77,6 +78,11 @@ PatientPanel::PatientPanel(QWidget *parent)
     m_notes->setPlaceholderText(tr("Notes (session, electrode placement, ...)"));
     m_notes->setMaximumHeight(70);
     form->addRow(tr("N&otes:"), m_notes);
+    auto *identify = new QPushButton(tr("I&dentify from recording…"), this);
+    identify->setObjectName(QStringLiteral("identifyButton"));
+    identify->setToolTip(tr("Fit β, ξ and ωn to a recorded force response to a stimulation step (CSV: time, stimulus, force)."));
+    connect(identify, &QPushButton::clicked, this, &PatientPanel::identifyRequested);
+    form->addRow(identify);
 
     setPatient(*eenm::presetPatient(QStringLiteral("avg")));
 

@@ -24,6 +24,7 @@ public:
 
 signals:
     void changed();
+    void identifyRequested();
 
 private:
     void applyPreset(int index);

@@ -3,6 +3,7 @@
 #include "widgets/eenm/spec_panel.h"
 
 #include "widgets/eenm/clinician_words.h"
+#include "widgets/eenm/output_limit_editor.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -152,6 +153,8 @@ SpecPanel::SpecPanel(QWidget *parent)
     m_dacOverflow->setToolTip(tr("What the D/A does with a value beyond its range. The firmware does not clamp: "
                                  "the code wraps around and the output jumps."));
     form->addRow(tr("D/A out of range:"), m_dacOverflow);
+    m_limits = new OutputLimitEditor(this);
+    form->addRow(m_limits);
     m_band = dspin(this, "settlingBandSpin", 0.1, 20.0, 2, 0.5, tr(" %"),
                    tr("Settling band for the settling time, 0.1 to 20 % of the final value (2 % by default; "
                       "the thesis quotes 1 %)."));
@@ -187,6 +190,7 @@ SpecPanel::SpecPanel(QWidget *parent)
     for (QCheckBox *c : {m_firmwareGains, m_timerPeriod, m_adcOn, m_dacOn})
         connect(c, &QCheckBox::toggled, this, simEdited);
     connect(m_method, &QComboBox::currentIndexChanged, this, emitChanged);
+    connect(m_limits, &OutputLimitEditor::changed, this, simEdited);
     connect(m_simPreset, &QComboBox::activated, this, &SpecPanel::applySimulationPreset);
 }
 
@@ -226,6 +230,7 @@ StudySpec SpecPanel::spec() const
     o.dac = converter(m_dacBase, m_dacOn->isChecked(), m_dacBits->value(), m_dacLow->value(), m_dacHigh->value());
     o.dac.overflow = m_dacOverflow->currentIndex() == 0 ? Overflow::Wrap : Overflow::Clamp;
     o.metrics.settlingBand = m_band->value() / 100.0;
+    m_limits->apply(o);
     return s;
 }
 
@@ -249,6 +254,7 @@ void SpecPanel::setSimulation(const SimulationOptions &o)
     m_dacHigh->setValue(o.dac.highV);
     m_dacOverflow->setCurrentIndex(o.dac.overflow == Overflow::Wrap ? 0 : 1);
     m_band->setValue(o.metrics.settlingBand * 100.0);
+    m_limits->setOptions(o);
 }
 
 void SpecPanel::setSpec(const StudySpec &s)
@@ -270,7 +276,8 @@ void SpecPanel::setSpec(const StudySpec &s)
                o.dac.enabled == p.dac.enabled && o.gainsAsFirmwareReadsThem == p.gainsAsFirmwareReadsThem &&
                o.samplePeriodFromTimer == p.samplePeriodFromTimer && o.adc.bits == p.adc.bits &&
                o.dac.bits == p.dac.bits && o.adc.lowV == p.adc.lowV && o.adc.highV == p.adc.highV &&
-               o.dac.lowV == p.dac.lowV && o.dac.highV == p.dac.highV && o.dac.overflow == p.dac.overflow;
+               o.dac.lowV == p.dac.lowV && o.dac.highV == p.dac.highV && o.dac.overflow == p.dac.overflow &&
+               OutputLimitEditor::sameLimits(o, p);
     };
     m_simPreset->setCurrentIndex(same(idealSimulation()) ? 0 : same(firmwareSimulation()) ? 1 : 2);
     m_loading = false;
@@ -286,6 +293,9 @@ void SpecPanel::applySimulationPreset(int index)
     o.durationS = m_duration->value();
     o.setpoint = m_setpoint->value();
     o.metrics.settlingBand = m_band->value() / 100.0;
+    SimulationOptions current;
+    m_limits->apply(current);
+    o.outputLimitV = current.outputLimitV; // the clinician's limit is not part of a preset
     m_loading = true;
     setSimulation(o);
     m_loading = false;

@@ -14,6 +14,8 @@ class QSpinBox;
 
 namespace rehab::widgets {
 
+class OutputLimitEditor;
+
 class SpecPanel : public QGroupBox {
     Q_OBJECT
 public:
@@ -58,6 +60,7 @@ private:
     QDoubleSpinBox *m_dacHigh = nullptr;
     QComboBox *m_dacOverflow = nullptr;
     QDoubleSpinBox *m_band = nullptr;
+    OutputLimitEditor *m_limits = nullptr;
     control::ConverterSpec m_adcBase;
     control::ConverterSpec m_dacBase;
     bool m_loading = false;

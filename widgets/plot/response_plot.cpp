@@ -156,6 +156,30 @@ void ResponsePlot::addBand(const QString &name, double yLow, double yHigh, doubl
     m_series.push_back({name, {xFrom, xTo}, {yHigh, yHigh}, true});
 }
 
+void ResponsePlot::addEnvelope(const QString &name, const std::vector<double> &x, const std::vector<double> &yLow,
+                               const std::vector<double> &yHigh, const QColor &color)
+{
+    QColor edge = color;
+    edge.setAlpha(170);
+    QCPGraph *low = m_plot->addGraph();
+    QVector<double> dx, dy;
+    decimate(x, yLow, dx, dy);
+    low->setData(dx, dy, true);
+    low->setPen(QPen(edge, 0.8));
+    low->removeFromLegend();
+    QCPGraph *high = m_plot->addGraph();
+    high->setName(name);
+    decimate(x, yHigh, dx, dy);
+    high->setData(dx, dy, true);
+    high->setPen(QPen(edge, 0.8));
+    QColor fill = color;
+    fill.setAlpha(60);
+    high->setBrush(fill);
+    high->setChannelFillGraph(low);
+    m_series.push_back({name + QStringLiteral(" (low)"), x, yLow, false});
+    m_series.push_back({name, x, yHigh, true});
+}
+
 void ResponsePlot::setMarkers(const std::vector<PlotMarker> &markers)
 {
     m_markers = markers;

@@ -48,6 +48,9 @@ public:
                   Style style = Style::Dashed);
     /// A shaded horizontal band (the settling band).
     void addBand(const QString &name, double yLow, double yHigh, double xFrom, double xTo, const QColor &color);
+    /// A shaded band between two curves over the same x (the min/max envelope of a family of responses).
+    void addEnvelope(const QString &name, const std::vector<double> &x, const std::vector<double> &yLow,
+                     const std::vector<double> &yHigh, const QColor &color);
     void setMarkers(const std::vector<PlotMarker> &markers);
     /// Redraws after the add* calls and fits the view to the data.
     void finish();

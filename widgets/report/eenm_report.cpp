@@ -5,6 +5,7 @@
 #include "core/eenm/firmware_format.h"
 #include "core/io/study_json.h"
 #include "widgets/eenm/clinician_words.h"
+#include "widgets/eenm/robustness_plots.h"
 #include "widgets/eenm/study_plots.h"
 #include "widgets/plot/response_plot.h"
 
@@ -176,6 +177,78 @@ QString converterText(const control::ConverterSpec &c)
         .arg(c.codeOffset)
         .arg(overflowLabel(c.overflow));
 }
+
+QList<QPair<QString, QString>> outputLimitRows(const SimulationOptions &o)
+{
+    QString mode;
+    if (o.limitOutsideController)
+        mode = tr("none, as the firmware: the limit acts after the D/A and the integral winds up");
+    else if (o.antiWindup == control::AntiWindup::ConditionalIntegration)
+        mode = tr("conditional integration");
+    else if (o.antiWindup == control::AntiWindup::BackCalculation)
+        mode = tr("back-calculation");
+    else
+        mode = tr("none");
+    return {{tr("Clinical output limit"), o.outputLimitV ? tr("%1 V").arg(num(*o.outputLimitV)) : tr("none (the D/A range)")},
+            {tr("Anti-windup"), mode}};
+}
+
+void verdictParagraphs(PageFlow &flow, const std::vector<Diagnostic> &verdict)
+{
+    for (const Diagnostic &d : orderedVerdict(verdict))
+        flow.paragraph(d.message, isDanger(d) ? QColor(0xc0, 0x20, 0x20) : QColor(0x20, 0x20, 0x20));
+}
+
+void robustnessSection(PageFlow &flow, const RobustnessRun &run)
+{
+    const RobustnessResult &r = run.result;
+    flow.heading(tr("Robustness"));
+    flow.paragraph(tr("The design above, kept fixed, simulated on a family of patients around this one: how it "
+                      "behaves on the patient you will really have."));
+    QList<QPair<QString, QString>> rows = {
+        {tr("Family"), familyDescription(run)},
+        {tr("Ranges"), tr("β %1 .. %2 N·s, ξ %3 .. %4, ωn %5 .. %6 rad/s")
+                           .arg(num(run.spec.beta.lo, 4), num(run.spec.beta.hi, 4), num(run.spec.xi.lo, 4),
+                                num(run.spec.xi.hi, 4), num(run.spec.wn.lo, 4), num(run.spec.wn.hi, 4))},
+        {tr("Share meeting the specification"), tr("%1 %").arg(r.shareMeetingSpec * 100.0, 0, 'f', 1)},
+        {tr("Unstable or never settling"), QString::number(r.unstable)},
+        {tr("D/A wrap-around"), QString::number(r.dacWrapPlants)},
+        {tr("Settling time [s]"), distributionText(r.settlingTimeS)},
+        {tr("Overshoot [%]"), distributionText(r.overshootPct, 3)},
+        {tr("Steady-state error"), distributionText(r.steadyStateError, 3)},
+        {tr("Peak output [V]"), distributionText(r.peakOutputV, 4)},
+    };
+    if (r.worst) {
+        const FamilyMember &w = r.members[*r.worst];
+        rows.append({tr("Worst patient"), tr("%1: settling %2 s, overshoot %3 %")
+                                              .arg(w.patient.name, num(w.outcome.metrics.settlingTimeS, 4),
+                                                   num(w.outcome.metrics.overshootPct, 3))});
+    }
+    flow.table(rows);
+    ResponsePlot envelope;
+    envelope.resize(int(flow.width()), 280);
+    fillEnvelopePlot(envelope, run);
+    flow.plot(envelope, tr("Figure 3. Envelope (min .. max) of the force y(t) over the family, with the nominal "
+                           "patient, the worst patient and a few others."),
+              280);
+    verdictParagraphs(flow, r.verdict);
+}
+
+void fatigueSection(PageFlow &flow, const FatigueRun &run)
+{
+    flow.heading(tr("Fatigue"));
+    flow.table({{tr("Profile"), run.spec.profile == FatigueProfile::Linear ? tr("linear") : tr("exponential")},
+                {tr("β falls to"), tr("%1 % over %2 s").arg(num(run.spec.finalFraction * 100.0)).arg(num(run.spec.overTimeS))},
+                {tr("Session"), tr("%1 s").arg(num(run.spec.durationS))},
+                {tr("Worst tracking error"), tr("%1 at %2 s")
+                                                 .arg(num(run.result.worstTrackingError, 3),
+                                                      num(run.result.worstTrackingTimeS, 4))}});
+    ResponsePlot force;
+    force.resize(int(flow.width()), 220);
+    fillFatigueForcePlot(force, run);
+    flow.plot(force, tr("Figure 4. Force and setpoint while the muscle tires."), 220);
+    verdictParagraphs(flow, run.result.verdict);
+}
 } // namespace
 
 std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &spec, const StudyResult &r,
@@ -245,6 +318,7 @@ std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &
         specRows.append({tr("Gains as the firmware reads them"), o.gainsAsFirmwareReadsThem ? tr("yes") : tr("no")});
         specRows.append({tr("Sampling at the timer's real period"), o.samplePeriodFromTimer ? tr("yes") : tr("no")});
         specRows.append({tr("Settling band"), tr("±%1 %").arg(num(o.metrics.settlingBand * 100.0))});
+        specRows.append(outputLimitRows(o));
         flow.table(specRows);
 
         flow.heading(tr("PID gains"));
@@ -335,6 +409,11 @@ std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &
                       300);
             flow.plot(control, tr("Figure 2. Controller output u(t) with the D/A converter's range."), 210);
         }
+
+        if (options.robustness)
+            robustnessSection(flow, *options.robustness);
+        if (options.fatigue)
+            fatigueSection(flow, *options.fatigue);
 
         flow.heading(tr("Configuration"));
         flow.table({{tr("Software version"), version},

@@ -11,9 +11,14 @@
 
 namespace rehab::widgets {
 
+struct RobustnessRun;
+struct FatigueRun;
+
 struct ReportOptions {
     QDateTime generatedAt = QDateTime::currentDateTime();
     QString softwareVersion; ///< empty: this build's REHAB_VERSION
+    const RobustnessRun *robustness = nullptr; ///< a "Robustness" section when given
+    const FatigueRun *fatigue = nullptr;       ///< a "Fatigue" section when given
 };
 
 /// Writes the report for a study already run (spec and its result). Needs a QApplication (the plots are

@@ -1,0 +1,360 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Robustness and Fatigue views, the output limit, identification from a recording and the report's sections.
+#include "widget_test_util.h"
+
+#include "core/eenm/patient_identification.h"
+#include "core/eenm/robustness.h"
+#include "core/io/csv.h"
+#include "widgets/eenm/eenm_tab.h"
+#include "widgets/eenm/identify_dialog.h"
+#include "widgets/eenm/output_limit_editor.h"
+#include "widgets/eenm/robustness_view.h"
+#include "widgets/plot/response_plot.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProcess>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTemporaryDir>
+#include <QTextBrowser>
+#include <QtTest>
+
+#include <cmath>
+#include <random>
+
+using namespace rehab;
+using namespace rehab::widgets;
+
+namespace {
+template <typename T>
+T *child(QWidget *w, const char *name)
+{
+    T *c = w->findChild<T *>(QLatin1String(name));
+    if (!c)
+        qFatal("no child %s", name);
+    return c;
+}
+
+const PlotSeriesData *seriesNamed(const ResponsePlot &plot, const QString &prefix)
+{
+    for (const PlotSeriesData &s : plot.series())
+        if (s.name.startsWith(prefix))
+            return &s;
+    return nullptr;
+}
+
+QString pdfText(const QString &pdf)
+{
+    QProcess p;
+    p.start(QStringLiteral("pdftotext"), {pdf, QStringLiteral("-")});
+    if (!p.waitForFinished(60000))
+        qFatal("pdftotext did not finish");
+    return QString::fromUtf8(p.readAllStandardOutput()).simplified();
+}
+
+/// A recorded stimulation step of a known patient with 1 % noise (time, stimulus, force).
+QString writeRecording(const QString &dir, const eenm::Patient &p)
+{
+    const double dt = 0.005;
+    std::vector<double> t, u;
+    for (int k = 0; k < 800; ++k) {
+        t.push_back(k * dt);
+        u.push_back(k < 20 ? 0.0 : 1.0);
+    }
+    std::vector<double> f = eenm::simulatePatientResponse(p, u, dt);
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> noise(0.0, 0.01 * p.beta);
+    for (double &v : f)
+        v += noise(rng);
+    const QString path = dir + QStringLiteral("/recording.csv");
+    if (auto e = io::writeCsvFile(path, {QStringLiteral("time"), QStringLiteral("stimulus"), QStringLiteral("force")},
+                                  {&t, &u, &f}))
+        qFatal("cannot write %s", qPrintable(*e));
+    return path;
+}
+} // namespace
+
+class TestRobustnessView : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { test::isolateSettings(); }
+
+    void outputLimitFeedsTheSimulation()
+    {
+        EenmTab tab;
+        auto *limitOn = child<QCheckBox>(&tab, "outputLimitCheck");
+        auto *limit = child<QDoubleSpinBox>(&tab, "outputLimitSpin");
+        auto *mode = child<QComboBox>(&tab, "antiWindupCombo");
+        QVERIFY(!tab.studySpec().simulation.outputLimitV.has_value());
+        QVERIFY(!limit->isEnabled());
+        limitOn->setChecked(true);
+        QVERIFY(limit->isEnabled());
+        limit->setValue(0.05);
+        mode->setCurrentIndex(OutputLimitEditor::BackCalculation);
+        eenm::SimulationOptions o = tab.studySpec().simulation;
+        QVERIFY(o.outputLimitV.has_value());
+        QCOMPARE(*o.outputLimitV, 0.05);
+        QCOMPARE(o.antiWindup, control::AntiWindup::BackCalculation);
+        QVERIFY(!o.limitOutsideController);
+        mode->setCurrentIndex(OutputLimitEditor::ConditionalIntegration);
+        QCOMPARE(tab.studySpec().simulation.antiWindup, control::AntiWindup::ConditionalIntegration);
+
+        // the firmware preset: no anti-windup, the limit after the D/A, said in words; the clinician's limit stays
+        auto *preset = child<QComboBox>(&tab, "simPresetCombo");
+        preset->setCurrentIndex(1);
+        emit preset->activated(1);
+        o = tab.studySpec().simulation;
+        QCOMPARE(mode->currentIndex(), int(OutputLimitEditor::LimitAfterDac));
+        QVERIFY(o.limitOutsideController);
+        QCOMPARE(o.antiWindup, control::AntiWindup::None);
+        QVERIFY(o.outputLimitV.has_value());
+        auto *note = child<QLabel>(&tab, "antiWindupNote");
+        QVERIFY(note->text().contains(QStringLiteral("no anti-windup")));
+        // and the study sees the same options
+        tab.designNow();
+        QVERIFY(tab.result().ok());
+    }
+
+    void robustnessRunMatchesTheCore()
+    {
+        EenmTab tab;
+        auto *view = tab.robustnessView();
+        child<QDoubleSpinBox>(view, "robustnessBetaSpin")->setValue(30.0);
+        child<QDoubleSpinBox>(view, "robustnessXiSpin")->setValue(15.0);
+        child<QDoubleSpinBox>(view, "robustnessWnSpin")->setValue(25.0);
+        child<QComboBox>(view, "robustnessSamplingCombo")->setCurrentIndex(0);
+        child<QSpinBox>(view, "robustnessSamplesSpin")->setValue(120);
+        child<QSpinBox>(view, "robustnessSeedSpin")->setValue(42);
+        QSignalSpy done(view, &RobustnessView::finished);
+        QTest::mouseClick(child<QPushButton>(view, "robustnessRunButton"), Qt::LeftButton);
+        QVERIFY(done.wait(30000) || done.count() == 1);
+        QVERIFY(!view->isRunning());
+        const RobustnessRun *run = view->currentRun();
+        QVERIFY(run);
+
+        eenm::RobustnessSpec spec = eenm::robustnessAroundNominal(tab.studySpec(), 30.0, 15.0, 25.0);
+        spec.samples = 120;
+        spec.seed = 42;
+        const eenm::RobustnessResult direct = eenm::runRobustness(spec);
+        QVERIFY(direct.ok());
+        const eenm::RobustnessResult &shown = run->result;
+        QCOMPARE(shown.members.size(), std::size_t(120));
+        QCOMPARE(shown.shareMeetingSpec, direct.shareMeetingSpec);
+        QCOMPARE(shown.unstable, direct.unstable);
+        QCOMPARE(shown.settlingTimeS.median, direct.settlingTimeS.median);
+        QCOMPARE(shown.overshootPct.max, direct.overshootPct.max);
+
+        const QString summary = child<QLabel>(view, "robustnessSummary")->text();
+        QVERIFY2(summary.contains(QString::number(direct.shareMeetingSpec * 100.0, 'f', 1) + QStringLiteral(" %")),
+                 qPrintable(summary));
+        QVERIFY(summary.contains(QStringLiteral("120 patients")));
+        QVERIFY(summary.contains(QStringLiteral("seed 42")));
+        const QString verdict = child<QTextBrowser>(view, "robustnessVerdict")->toPlainText();
+        QVERIFY(!direct.verdict.empty());
+        QVERIFY(verdict.contains(direct.verdict.back().message.left(30)));
+
+        // the plotted envelope is the core's envelope
+        const PlotSeriesData *high = seriesNamed(*view->envelopePlot(), QStringLiteral("Envelope of 120 patients"));
+        QVERIFY(high);
+        QCOMPARE(high->y, direct.envelope.yMax);
+        QCOMPARE(high->x, direct.envelope.t);
+        const PlotSeriesData *low = seriesNamed(*view->envelopePlot(), QStringLiteral("Envelope of 120 patients (min .. max) (low)"));
+        QVERIFY(low);
+        QCOMPARE(low->y, direct.envelope.yMin);
+        // individual responses lie inside the band
+        QVERIFY(run->examples.size() >= 3);
+        const OverlayTrace &nominal = run->examples.front();
+        QCOMPARE(nominal.y.size(), direct.envelope.yMax.size());
+        for (std::size_t k = 0; k < nominal.y.size(); k += 50) {
+            QVERIFY(nominal.y[k] <= direct.envelope.yMax[k] + 1e-9);
+            QVERIFY(nominal.y[k] >= direct.envelope.yMin[k] - 1e-9);
+        }
+        // the scatter has one point per patient with finite metrics
+        std::size_t points = 0;
+        for (const PlotSeriesData &s : view->scatterPlot()->series())
+            if (s.name.startsWith(QStringLiteral("Meets")) || s.name.startsWith(QStringLiteral("Does not")))
+                points += s.x.size();
+        std::size_t finite = 0;
+        for (const auto &m : direct.members)
+            finite += std::isfinite(m.outcome.metrics.settlingTimeS) && std::isfinite(m.outcome.metrics.overshootPct);
+        QCOMPARE(points, finite);
+
+        // a change of the patient makes the run out of date
+        tab.setStudySpec([&] {
+            eenm::StudySpec s = tab.studySpec();
+            s.patient.beta *= 1.5;
+            return s;
+        }());
+        QVERIFY(!view->currentRun());
+        QVERIFY(view->lastRun());
+    }
+
+    void gridAndDangerFirst()
+    {
+        EenmTab tab;
+        auto *view = tab.robustnessView();
+        view->setRanges(60.0, 60.0, 60.0);
+        view->setGrid(3);
+        QSignalSpy done(view, &RobustnessView::finished);
+        QTest::mouseClick(child<QPushButton>(view, "robustnessRunButton"), Qt::LeftButton);
+        QVERIFY(done.wait(30000) || done.count() == 1);
+        QVERIFY(view->currentRun());
+        QCOMPARE(view->currentRun()->result.members.size(), std::size_t(27));
+        // DANGER lines come first and in red
+        std::vector<eenm::Diagnostic> v = {{QStringLiteral("family-share"), QStringLiteral("share")},
+                                           {QStringLiteral("family-unstable"), QStringLiteral("DANGER: unstable")}};
+        const auto ordered = orderedVerdict(v);
+        QCOMPARE(ordered.front().code, QStringLiteral("family-unstable"));
+        const QString html = verdictHtml(v);
+        QVERIFY(html.indexOf(QStringLiteral("DANGER")) < html.indexOf(QStringLiteral("share")));
+        QVERIFY(html.contains(QStringLiteral("#c02020")));
+    }
+
+    void fatigueRunMatchesTheCore()
+    {
+        EenmTab tab;
+        auto *view = tab.fatigueView();
+        child<QComboBox>(view, "fatigueProfileCombo")->setCurrentIndex(1); // linear
+        child<QDoubleSpinBox>(view, "fatigueFinalSpin")->setValue(50.0);
+        child<QDoubleSpinBox>(view, "fatigueTimeSpin")->setValue(20.0);
+        child<QDoubleSpinBox>(view, "fatigueDurationSpin")->setValue(30.0);
+        child<QLineEdit>(view, "fatigueStepsEdit")->setText(QStringLiteral("15:0.8"));
+        QSignalSpy done(view, &FatigueView::finished);
+        QTest::mouseClick(child<QPushButton>(view, "fatigueRunButton"), Qt::LeftButton);
+        QVERIFY(done.wait(30000) || done.count() == 1);
+        const FatigueRun *run = view->currentRun();
+        QVERIFY(run);
+
+        eenm::FatigueSpec f;
+        f.nominal = tab.studySpec();
+        f.profile = eenm::FatigueProfile::Linear;
+        f.finalFraction = 0.5;
+        f.overTimeS = 20.0;
+        f.durationS = 30.0;
+        f.setpointSteps = {{15.0, 0.8}};
+        const eenm::FatigueResult direct = eenm::runFatigue(f);
+        QVERIFY(direct.ok());
+        QCOMPARE(run->result.worstTrackingError, direct.worstTrackingError);
+        QCOMPARE(run->result.holdsForce, direct.holdsForce);
+        const PlotSeriesData *y = seriesNamed(*view->forcePlot(), QStringLiteral("Force y(t)"));
+        QVERIFY(y);
+        QCOMPARE(y->y, direct.loop.trace.y);
+        const PlotSeriesData *r = seriesNamed(*view->forcePlot(), QStringLiteral("Setpoint r(t)"));
+        QVERIFY(r);
+        QCOMPARE(r->y.back(), 0.8);
+        const PlotSeriesData *beta = seriesNamed(*view->betaPlot(), QStringLiteral("Muscle gain fraction"));
+        QVERIFY(beta);
+        QCOMPARE(beta->y.back(), 0.5);
+        QVERIFY(seriesNamed(*view->stimulusPlot(), QStringLiteral("u(t)")));
+        QVERIFY(!child<QTextBrowser>(view, "fatigueVerdict")->toPlainText().isEmpty());
+
+        // a step that cannot be read is refused in words, nothing runs
+        child<QLineEdit>(view, "fatigueStepsEdit")->setText(QStringLiteral("15-0.8"));
+        QTest::mouseClick(child<QPushButton>(view, "fatigueRunButton"), Qt::LeftButton);
+        QVERIFY(!view->isRunning());
+        QVERIFY(child<QLabel>(view, "fatigueStatus")->text().contains(QStringLiteral("15-0.8")));
+    }
+
+    void identificationAppliesOnlyOnConfirmation()
+    {
+        QTemporaryDir dir;
+        EenmTab tab;
+        eenm::StudySpec s = tab.studySpec();
+        s.patient.name = QStringLiteral("Rita");
+        s.patient.id = QStringLiteral("ID-9");
+        s.patient.notes = QStringLiteral("left quadriceps");
+        tab.setStudySpec(s);
+        const eenm::Patient before = tab.studySpec().patient;
+        eenm::Patient truth = before;
+        truth.beta = 2.4;
+        truth.xi = 0.7;
+        truth.wnRadS = 9.0;
+        const QString path = writeRecording(dir.path(), truth);
+
+        // declined: nothing changes
+        bool shown = false;
+        QVERIFY(!tab.identifyFromRecording(path, [&](IdentifyDialog &d) {
+            shown = true;
+            const PlotSeriesData *fit = seriesNamed(*d.plot(), QStringLiteral("Fitted model"));
+            const PlotSeriesData *data = seriesNamed(*d.plot(), QStringLiteral("Recorded force"));
+            if (!fit || !data || fit->y != d.identification().model || data->y != d.recording().force)
+                qFatal("the dialog does not show the data and the fit");
+            if (!d.applyButton()->isEnabled())
+                qFatal("apply disabled on a good fit");
+            if (!child<QLabel>(&d, "identifySummary")->text().contains(QStringLiteral("NRMSE")))
+                qFatal("no NRMSE shown");
+            return false;
+        }));
+        QVERIFY(shown);
+        QCOMPARE(tab.studySpec().patient.beta, before.beta);
+        QCOMPARE(tab.studySpec().patient.wnRadS, before.wnRadS);
+
+        // confirmed: beta, xi, wn fitted within 2 %, identity kept
+        QVERIFY(!tab.identifyFromRecording(path, [](IdentifyDialog &) { return true; }));
+        const eenm::Patient after = tab.studySpec().patient;
+        QVERIFY2(std::abs(after.beta / truth.beta - 1.0) < 0.02, qPrintable(QString::number(after.beta)));
+        QVERIFY2(std::abs(after.xi / truth.xi - 1.0) < 0.02, qPrintable(QString::number(after.xi)));
+        QVERIFY2(std::abs(after.wnRadS / truth.wnRadS - 1.0) < 0.02, qPrintable(QString::number(after.wnRadS)));
+        QCOMPARE(after.name, QStringLiteral("Rita"));
+        QCOMPARE(after.id, QStringLiteral("ID-9"));
+        QCOMPARE(after.notes, QStringLiteral("left quadriceps"));
+        QVERIFY(tab.isModified());
+
+        // a file that cannot be read: an error, the patient stays
+        QFile bad(dir.filePath(QStringLiteral("bad.csv")));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write("time,stimulus,force\n0,0,0\n");
+        bad.close();
+        bool asked = false;
+        const auto e = tab.identifyFromRecording(bad.fileName(), [&](IdentifyDialog &) { return asked = true; });
+        QVERIFY(e.has_value());
+        QVERIFY(!asked);
+        QCOMPARE(tab.studySpec().patient.beta, after.beta);
+    }
+
+    void reportHasTheRobustnessSection()
+    {
+        QTemporaryDir dir;
+        EenmTab tab;
+        const QString plain = dir.filePath(QStringLiteral("plain.pdf"));
+        QVERIFY(!tab.exportReport(plain));
+        QString text = pdfText(plain);
+        QVERIFY(text.contains(QStringLiteral("Anti-windup")));
+        QVERIFY(text.contains(QStringLiteral("Clinical output limit")));
+        QVERIFY(!text.contains(QStringLiteral("Share meeting the specification")));
+
+        auto *view = tab.robustnessView();
+        view->setMonteCarlo(80, 3);
+        QSignalSpy done(view, &RobustnessView::finished);
+        view->run();
+        QVERIFY(done.wait(30000) || done.count() == 1);
+        QSignalSpy doneF(tab.fatigueView(), &FatigueView::finished);
+        child<QDoubleSpinBox>(tab.fatigueView(), "fatigueDurationSpin")->setValue(20.0);
+        tab.fatigueView()->run();
+        QVERIFY(doneF.wait(30000) || doneF.count() == 1);
+        const QString pdf = dir.filePath(QStringLiteral("robust.pdf"));
+        QVERIFY(!tab.exportReport(pdf));
+        text = pdfText(pdf);
+        QVERIFY(text.contains(QStringLiteral("Robustness")));
+        QVERIFY(text.contains(QStringLiteral("Share meeting the specification")));
+        const double share = view->currentRun()->result.shareMeetingSpec * 100.0;
+        QVERIFY2(text.contains(QString::number(share, 'f', 1) + QStringLiteral(" %")), qPrintable(text.right(2000)));
+        QVERIFY(text.contains(QStringLiteral("Monte Carlo, 80 patients, seed 3")));
+        QVERIFY(text.contains(QStringLiteral("Figure 3.")));
+        QVERIFY(text.contains(QStringLiteral("Worst tracking error")));
+        // the envelope is vector graphics: the PDF holds no image for it (pdfimages lists none)
+        QProcess p;
+        p.start(QStringLiteral("pdfimages"), {QStringLiteral("-list"), pdf});
+        QVERIFY(p.waitForFinished(60000));
+        const QStringList lines = QString::fromUtf8(p.readAllStandardOutput()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), 2); // the header lines only
+    }
+};
+
+QTEST_MAIN(TestRobustnessView)
+#include "tst_robustness_view.moc"

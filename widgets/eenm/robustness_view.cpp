@@ -1,0 +1,468 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Robustness and Fatigue views of the EENM-PID tab: one design over a family of patients, a tiring muscle.
+#include "widgets/eenm/robustness_view.h"
+
+#include "core/io/study_json.h"
+#include "widgets/eenm/clinician_words.h"
+#include "widgets/plot/response_plot.h"
+
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QTextBrowser>
+#include <QThread>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rehab::widgets {
+
+using namespace rehab::eenm;
+
+namespace {
+/// Runs fn off the GUI thread and hands its result to done on the GUI thread; the thread deletes itself.
+template <typename T>
+void startWorker(QObject *context, std::function<T()> fn, std::function<void(T)> done)
+{
+    auto result = std::make_shared<T>();
+    QThread *thread = QThread::create([fn = std::move(fn), result] { *result = fn(); });
+    QObject::connect(thread, &QThread::finished, context, [thread, result, done = std::move(done)] {
+        thread->deleteLater();
+        done(std::move(*result));
+    });
+    QObject::connect(context, &QObject::destroyed, thread, [thread] {
+        thread->wait();
+        delete thread;
+    });
+    thread->start();
+}
+
+QDoubleSpinBox *percentSpin(QWidget *parent, const char *name, const QString &tip)
+{
+    auto *s = new QDoubleSpinBox(parent);
+    s->setObjectName(QLatin1String(name));
+    s->setRange(0.0, 95.0);
+    s->setDecimals(1);
+    s->setSingleStep(5.0);
+    s->setValue(20.0);
+    s->setPrefix(QStringLiteral("± "));
+    s->setSuffix(QStringLiteral(" %"));
+    s->setToolTip(tip);
+    return s;
+}
+
+QTextBrowser *verdictBox(QWidget *parent, const char *name)
+{
+    auto *b = new QTextBrowser(parent);
+    b->setObjectName(QLatin1String(name));
+    b->setMinimumHeight(90);
+    b->setOpenLinks(false);
+    return b;
+}
+} // namespace
+
+QString nominalKey(const StudySpec &spec)
+{
+    const SimulationOptions &o = spec.simulation;
+    return io::studySpecSha256(spec) + QStringLiteral("|%1|%2|%3")
+                                           .arg(o.outputLimitV ? *o.outputLimitV : -1.0, 0, 'g', 17)
+                                           .arg(int(o.antiWindup))
+                                           .arg(o.limitOutsideController ? 1 : 0);
+}
+
+std::optional<std::vector<std::pair<double, double>>> parseSetpointSteps(const QString &text, QString *error)
+{
+    std::vector<std::pair<double, double>> steps;
+    const QStringList items = text.split(QRegularExpression(QStringLiteral("[,;]")), Qt::SkipEmptyParts);
+    for (const QString &raw : items) {
+        const QString item = raw.trimmed();
+        if (item.isEmpty())
+            continue;
+        const QStringList parts = item.split(QLatin1Char(':'));
+        bool okT = false, okV = false;
+        const double t = parts.size() == 2 ? parts[0].trimmed().toDouble(&okT) : 0.0;
+        const double v = parts.size() == 2 ? parts[1].trimmed().toDouble(&okV) : 0.0;
+        if (!okT || !okV || !(t >= 0.0) || !std::isfinite(v)) {
+            if (error)
+                *error = QCoreApplication::translate("rehab::widgets",
+                                                     "Cannot read the setpoint step \"%1\": write time:value, e.g. "
+                                                     "30:0.8, 60:0.5 (seconds and volts).")
+                             .arg(item);
+            return std::nullopt;
+        }
+        steps.emplace_back(t, v);
+    }
+    std::sort(steps.begin(), steps.end());
+    return steps;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+
+RobustnessView::RobustnessView(QWidget *parent)
+    : QWidget(parent)
+{
+    setObjectName(QStringLiteral("robustnessView"));
+    auto *family = new QGroupBox(tr("Family of patients"), this);
+    auto *form = new QFormLayout(family);
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
+    m_beta = percentSpin(this, "robustnessBetaSpin", tr("Uncertainty of the static gain β, around the patient's value."));
+    m_xi = percentSpin(this, "robustnessXiSpin", tr("Uncertainty of the damping ξ, around the patient's value."));
+    m_wn = percentSpin(this, "robustnessWnSpin",
+                       tr("Uncertainty of the natural frequency ωn, around the patient's value."));
+    form->addRow(tr("β range:"), m_beta);
+    form->addRow(tr("ξ range:"), m_xi);
+    form->addRow(tr("ωn range:"), m_wn);
+    m_sampling = new QComboBox(this);
+    m_sampling->setObjectName(QStringLiteral("robustnessSamplingCombo"));
+    m_sampling->addItem(tr("Monte Carlo"));
+    m_sampling->addItem(tr("Grid"));
+    m_sampling->setToolTip(tr("Monte Carlo draws patients at random in the ranges (the same seed gives the same "
+                              "patients); the grid takes every combination of evenly spaced values."));
+    form->addRow(tr("Sampling:"), m_sampling);
+    m_samples = new QSpinBox(this);
+    m_samples->setObjectName(QStringLiteral("robustnessSamplesSpin"));
+    m_samples->setRange(1, 20000);
+    m_samples->setValue(200);
+    m_samples->setToolTip(tr("How many patients to draw (200 take about a tenth of a second)."));
+    form->addRow(tr("Patients:"), m_samples);
+    m_seed = new QSpinBox(this);
+    m_seed->setObjectName(QStringLiteral("robustnessSeedSpin"));
+    m_seed->setRange(0, 2147483647);
+    m_seed->setValue(1);
+    m_seed->setToolTip(tr("The random seed: the same seed gives the same family."));
+    form->addRow(tr("Seed:"), m_seed);
+    m_grid = new QSpinBox(this);
+    m_grid->setObjectName(QStringLiteral("robustnessGridSpin"));
+    m_grid->setRange(1, 21);
+    m_grid->setValue(5);
+    m_grid->setToolTip(tr("Values per parameter; the grid has this number cubed patients."));
+    form->addRow(tr("Grid points:"), m_grid);
+    m_runButton = new QPushButton(tr("&Run robustness"), this);
+    m_runButton->setObjectName(QStringLiteral("robustnessRunButton"));
+    m_runButton->setToolTip(tr("Simulate the current design on every patient of the family."));
+    form->addRow(m_runButton);
+    m_status = new QLabel(this);
+    m_status->setObjectName(QStringLiteral("robustnessStatus"));
+    m_status->setWordWrap(true);
+    form->addRow(m_status);
+
+    m_summary = new QLabel(this);
+    m_summary->setObjectName(QStringLiteral("robustnessSummary"));
+    m_summary->setWordWrap(true);
+    m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_summary->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    m_verdict = verdictBox(this, "robustnessVerdict");
+
+    auto *left = new QWidget(this);
+    auto *lv = new QVBoxLayout(left);
+    lv->setContentsMargins(0, 0, 0, 0);
+    lv->addWidget(family);
+    lv->addWidget(m_summary);
+    lv->addStretch(1);
+    left->setMinimumWidth(260);
+    left->setMaximumWidth(380);
+
+    m_envelope = new ResponsePlot(this);
+    m_envelope->setObjectName(QStringLiteral("robustnessEnvelopePlot"));
+    m_scatter = new ResponsePlot(this);
+    m_scatter->setObjectName(QStringLiteral("robustnessScatterPlot"));
+    auto *bottom = new QSplitter(Qt::Horizontal, this);
+    bottom->addWidget(m_scatter);
+    bottom->addWidget(m_verdict);
+    bottom->setStretchFactor(0, 1);
+    bottom->setStretchFactor(1, 1);
+    auto *plots = new QSplitter(Qt::Vertical, this);
+    plots->addWidget(m_envelope);
+    plots->addWidget(bottom);
+    plots->setStretchFactor(0, 3);
+    plots->setStretchFactor(1, 2);
+
+    auto *layout = new QHBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(left);
+    layout->addWidget(plots, 1);
+
+    connect(m_runButton, &QPushButton::clicked, this, &RobustnessView::run);
+    connect(m_sampling, &QComboBox::currentIndexChanged, this, &RobustnessView::updateSampling);
+    updateSampling();
+    m_status->setText(tr("Set the ranges and press Run."));
+    fillEnvelopePlot(*m_envelope, RobustnessRun{});
+    fillMetricsScatter(*m_scatter, RobustnessRun{});
+}
+
+RobustnessView::~RobustnessView() = default;
+
+void RobustnessView::updateSampling()
+{
+    const bool grid = m_sampling->currentIndex() == 1;
+    m_samples->setEnabled(!grid);
+    m_seed->setEnabled(!grid);
+    m_grid->setEnabled(grid);
+}
+
+void RobustnessView::setRanges(double betaPct, double xiPct, double wnPct)
+{
+    m_beta->setValue(betaPct);
+    m_xi->setValue(xiPct);
+    m_wn->setValue(wnPct);
+}
+
+void RobustnessView::setMonteCarlo(int samples, std::uint64_t seed)
+{
+    m_sampling->setCurrentIndex(0);
+    m_samples->setValue(samples);
+    m_seed->setValue(int(seed));
+}
+
+void RobustnessView::setGrid(int points)
+{
+    m_sampling->setCurrentIndex(1);
+    m_grid->setValue(points);
+}
+
+RobustnessSpec RobustnessView::robustnessSpec() const
+{
+    const StudySpec nominal = m_provider ? m_provider() : StudySpec{};
+    RobustnessSpec s = robustnessAroundNominal(nominal, m_beta->value(), m_xi->value(), m_wn->value());
+    s.sampling = m_sampling->currentIndex() == 1 ? FamilySampling::Grid : FamilySampling::MonteCarlo;
+    s.samples = m_samples->value();
+    s.seed = std::uint64_t(m_seed->value());
+    s.gridPoints = m_grid->value();
+    return s;
+}
+
+void RobustnessView::nominalChanged(const StudySpec &spec)
+{
+    m_nominalKey = nominalKey(spec);
+    const bool wasCurrent = m_current;
+    m_current = m_run && nominalKey(m_run->spec.nominal) == m_nominalKey;
+    if (m_run && wasCurrent && !m_current && !m_running)
+        m_status->setText(tr("The patient or the design changed since this run: press Run again. The report leaves "
+                             "an out-of-date run out."));
+}
+
+void RobustnessView::run()
+{
+    if (m_running)
+        return;
+    const RobustnessSpec spec = robustnessSpec();
+    const double b = m_beta->value(), x = m_xi->value(), w = m_wn->value();
+    m_running = true;
+    m_runButton->setEnabled(false);
+    m_status->setText(tr("Simulating the family…"));
+    startWorker<RobustnessRun>(
+        this, [spec, b, x, w] { return computeRobustnessRun(spec, b, x, w); },
+        [this](RobustnessRun r) { show(std::move(r)); });
+}
+
+void RobustnessView::show(RobustnessRun run)
+{
+    m_running = false;
+    m_runButton->setEnabled(true);
+    const RobustnessResult &r = run.result;
+    if (!r.ok()) {
+        m_status->setText(QStringLiteral("<span style=\"color:#c02020\">%1</span>").arg(r.error.toHtmlEscaped()));
+        m_run.reset();
+        m_summary->clear();
+        m_verdict->clear();
+        fillEnvelopePlot(*m_envelope, RobustnessRun{});
+        fillMetricsScatter(*m_scatter, RobustnessRun{});
+        emit finished();
+        return;
+    }
+    m_run = std::move(run);
+    m_current = m_nominalKey.isEmpty() || nominalKey(m_run->spec.nominal) == m_nominalKey;
+    m_status->setText(tr("%1 patients simulated in %2 ms.").arg(r.members.size()).arg(m_run->elapsedMs, 0, 'f', 0));
+    QString s = QStringLiteral("<b>%1</b><br>").arg(familyDescription(*m_run).toHtmlEscaped());
+    s += tr("Meeting the specification: <b>%1 %</b>").arg(r.shareMeetingSpec * 100.0, 0, 'f', 1) + QStringLiteral("<br>");
+    s += tr("Unstable or never settling: %1").arg(r.unstable) + QStringLiteral("<br>");
+    s += tr("D/A wrap-around: %1").arg(r.dacWrapPlants) + QStringLiteral("<br>");
+    s += tr("Gains: Kp = %1, Ki = %2, Kd = %3")
+             .arg(numberText(r.gains.kp), numberText(r.gains.ki), numberText(r.gains.kd)) +
+         QStringLiteral("<br><br>");
+    s += QStringLiteral("<b>%1</b> %2<br>").arg(tr("Settling time [s]:"), distributionText(r.settlingTimeS));
+    s += QStringLiteral("<b>%1</b> %2<br>").arg(tr("Overshoot [%]:"), distributionText(r.overshootPct, 3));
+    s += QStringLiteral("<b>%1</b> %2<br>").arg(tr("Steady-state error:"), distributionText(r.steadyStateError, 3));
+    s += QStringLiteral("<b>%1</b> %2").arg(tr("Peak output [V]:"), distributionText(r.peakOutputV, 4));
+    if (r.worst) {
+        const FamilyMember &w = r.members[*r.worst];
+        s += QStringLiteral("<br><br>") +
+             tr("Worst patient: %1 (settling %2 s, overshoot %3 %)")
+                 .arg(w.patient.name.toHtmlEscaped(), numberText(w.outcome.metrics.settlingTimeS, QString(), 4),
+                      numberText(w.outcome.metrics.overshootPct, QString(), 3));
+    }
+    m_summary->setText(s);
+    m_verdict->setHtml(verdictHtml(r.verdict));
+    fillEnvelopePlot(*m_envelope, *m_run);
+    fillMetricsScatter(*m_scatter, *m_run);
+    emit statusMessage(tr("Robustness: %1 % of %2 patients meet the specification.")
+                           .arg(r.shareMeetingSpec * 100.0, 0, 'f', 1)
+                           .arg(r.members.size()));
+    emit finished();
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+
+FatigueView::FatigueView(QWidget *parent)
+    : QWidget(parent)
+{
+    setObjectName(QStringLiteral("fatigueView"));
+    auto *box = new QGroupBox(tr("Fatigue scenario"), this);
+    auto *form = new QFormLayout(box);
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
+    m_profile = new QComboBox(this);
+    m_profile->setObjectName(QStringLiteral("fatigueProfileCombo"));
+    m_profile->addItem(tr("Exponential"));
+    m_profile->addItem(tr("Linear"));
+    m_profile->setToolTip(tr("How the muscle's gain β falls over the session."));
+    form->addRow(tr("Profile:"), m_profile);
+    m_final = new QDoubleSpinBox(this);
+    m_final->setObjectName(QStringLiteral("fatigueFinalSpin"));
+    m_final->setRange(1.0, 100.0);
+    m_final->setDecimals(1);
+    m_final->setValue(60.0);
+    m_final->setSuffix(QStringLiteral(" %"));
+    m_final->setToolTip(tr("β falls to this share of its value at the start."));
+    form->addRow(tr("Final β:"), m_final);
+    m_time = new QDoubleSpinBox(this);
+    m_time->setObjectName(QStringLiteral("fatigueTimeSpin"));
+    m_time->setRange(0.1, 100000.0);
+    m_time->setDecimals(1);
+    m_time->setValue(60.0);
+    m_time->setSuffix(tr(" s"));
+    m_time->setToolTip(tr("Linear: the time at which β reaches its final value. Exponential: the time constant."));
+    form->addRow(tr("Fatigue time:"), m_time);
+    m_duration = new QDoubleSpinBox(this);
+    m_duration->setObjectName(QStringLiteral("fatigueDurationSpin"));
+    m_duration->setRange(0.5, 3600.0);
+    m_duration->setDecimals(1);
+    m_duration->setValue(120.0);
+    m_duration->setSuffix(tr(" s"));
+    m_duration->setToolTip(tr("How long the simulated session lasts."));
+    form->addRow(tr("Session:"), m_duration);
+    m_steps = new QLineEdit(this);
+    m_steps->setObjectName(QStringLiteral("fatigueStepsEdit"));
+    m_steps->setPlaceholderText(tr("e.g. 40:0.8, 80:1"));
+    m_steps->setToolTip(tr("Optional setpoint changes as time:value pairs (seconds, volts); empty: hold the "
+                           "setpoint of the specifications."));
+    form->addRow(tr("Setpoint steps:"), m_steps);
+    m_runButton = new QPushButton(tr("Run &fatigue"), this);
+    m_runButton->setObjectName(QStringLiteral("fatigueRunButton"));
+    m_runButton->setToolTip(tr("Simulate the current design while the muscle tires."));
+    form->addRow(m_runButton);
+    m_status = new QLabel(this);
+    m_status->setObjectName(QStringLiteral("fatigueStatus"));
+    m_status->setWordWrap(true);
+    form->addRow(m_status);
+    m_verdict = verdictBox(this, "fatigueVerdict");
+
+    auto *left = new QWidget(this);
+    auto *lv = new QVBoxLayout(left);
+    lv->setContentsMargins(0, 0, 0, 0);
+    lv->addWidget(box);
+    lv->addWidget(m_verdict, 1);
+    left->setMinimumWidth(260);
+    left->setMaximumWidth(380);
+
+    m_force = new ResponsePlot(this);
+    m_force->setObjectName(QStringLiteral("fatigueForcePlot"));
+    m_stimulus = new ResponsePlot(this);
+    m_stimulus->setObjectName(QStringLiteral("fatigueStimulusPlot"));
+    m_beta = new ResponsePlot(this);
+    m_beta->setObjectName(QStringLiteral("fatigueBetaPlot"));
+    auto *plots = new QSplitter(Qt::Vertical, this);
+    plots->addWidget(m_force);
+    plots->addWidget(m_stimulus);
+    plots->addWidget(m_beta);
+    plots->setStretchFactor(0, 3);
+    plots->setStretchFactor(1, 2);
+    plots->setStretchFactor(2, 1);
+
+    auto *layout = new QHBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(left);
+    layout->addWidget(plots, 1);
+    connect(m_runButton, &QPushButton::clicked, this, &FatigueView::run);
+    m_status->setText(tr("Set the scenario and press Run."));
+    const FatigueRun empty;
+    fillFatigueForcePlot(*m_force, empty);
+    fillFatigueStimulusPlot(*m_stimulus, empty);
+    fillFatigueBetaPlot(*m_beta, empty);
+}
+
+void FatigueView::nominalChanged(const StudySpec &spec)
+{
+    m_nominalKey = nominalKey(spec);
+    const bool wasCurrent = m_current;
+    m_current = m_run && nominalKey(m_run->spec.nominal) == m_nominalKey;
+    if (m_run && wasCurrent && !m_current && !m_running)
+        m_status->setText(tr("The patient or the design changed since this run: press Run again. The report leaves "
+                             "an out-of-date run out."));
+}
+
+std::optional<FatigueSpec> FatigueView::fatigueSpec(QString *error) const
+{
+    FatigueSpec f;
+    f.nominal = m_provider ? m_provider() : StudySpec{};
+    f.profile = m_profile->currentIndex() == 1 ? FatigueProfile::Linear : FatigueProfile::Exponential;
+    f.finalFraction = m_final->value() / 100.0;
+    f.overTimeS = m_time->value();
+    f.durationS = m_duration->value();
+    const auto steps = parseSetpointSteps(m_steps->text(), error);
+    if (!steps)
+        return std::nullopt;
+    f.setpointSteps = *steps;
+    return f;
+}
+
+void FatigueView::run()
+{
+    if (m_running)
+        return;
+    QString error;
+    const auto spec = fatigueSpec(&error);
+    if (!spec) {
+        m_status->setText(QStringLiteral("<span style=\"color:#c02020\">%1</span>").arg(error.toHtmlEscaped()));
+        return;
+    }
+    m_running = true;
+    m_runButton->setEnabled(false);
+    m_status->setText(tr("Simulating the session…"));
+    const FatigueSpec s = *spec;
+    startWorker<FatigueRun>(this, [s] { return computeFatigueRun(s); }, [this](FatigueRun r) { show(std::move(r)); });
+}
+
+void FatigueView::show(FatigueRun run)
+{
+    m_running = false;
+    m_runButton->setEnabled(true);
+    if (!run.result.ok()) {
+        m_status->setText(QStringLiteral("<span style=\"color:#c02020\">%1</span>").arg(run.result.error.toHtmlEscaped()));
+        m_run.reset();
+        m_verdict->clear();
+        emit finished();
+        return;
+    }
+    m_run = std::move(run);
+    m_current = m_nominalKey.isEmpty() || nominalKey(m_run->spec.nominal) == m_nominalKey;
+    m_status->setText(tr("Session of %1 s simulated in %2 ms.")
+                          .arg(numberText(m_run->spec.durationS))
+                          .arg(m_run->elapsedMs, 0, 'f', 0));
+    m_verdict->setHtml(verdictHtml(m_run->result.verdict));
+    fillFatigueForcePlot(*m_force, *m_run);
+    fillFatigueStimulusPlot(*m_stimulus, *m_run);
+    fillFatigueBetaPlot(*m_beta, *m_run);
+    emit finished();
+}
+
+} // namespace rehab::widgets

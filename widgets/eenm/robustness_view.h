@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Robustness and Fatigue views of the EENM-PID tab: one design over a family of patients, a tiring muscle.
+#pragma once
+
+#include "widgets/eenm/robustness_plots.h"
+
+#include <QWidget>
+
+#include <functional>
+#include <memory>
+#include <optional>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QSpinBox;
+class QTextBrowser;
+class QThread;
+
+namespace rehab::widgets {
+
+class ResponsePlot;
+
+class RobustnessView : public QWidget {
+    Q_OBJECT
+public:
+    explicit RobustnessView(QWidget *parent = nullptr);
+    ~RobustnessView() override;
+
+    /// The study the design is made on (patient and specifications as the tab shows them).
+    void setSpecProvider(std::function<eenm::StudySpec()> provider) { m_provider = std::move(provider); }
+    /// Tells the view the nominal study changed: an earlier run is then marked out of date.
+    void nominalChanged(const eenm::StudySpec &spec);
+
+    eenm::RobustnessSpec robustnessSpec() const; ///< the family as the controls give it, around the provider's study
+    void setRanges(double betaPct, double xiPct, double wnPct);
+    void setMonteCarlo(int samples, std::uint64_t seed);
+    void setGrid(int points);
+
+    bool isRunning() const { return m_running; }
+    /// The last finished run, when it was made on the current nominal study.
+    const RobustnessRun *currentRun() const { return m_run && m_current ? &*m_run : nullptr; }
+    const RobustnessRun *lastRun() const { return m_run ? &*m_run : nullptr; }
+    ResponsePlot *envelopePlot() const { return m_envelope; }
+    ResponsePlot *scatterPlot() const { return m_scatter; }
+
+public slots:
+    void run();
+
+signals:
+    void finished();
+    void statusMessage(const QString &message);
+
+private:
+    void show(RobustnessRun run);
+    void updateSampling();
+
+    std::function<eenm::StudySpec()> m_provider;
+    QDoubleSpinBox *m_beta = nullptr;
+    QDoubleSpinBox *m_xi = nullptr;
+    QDoubleSpinBox *m_wn = nullptr;
+    QComboBox *m_sampling = nullptr;
+    QSpinBox *m_samples = nullptr;
+    QSpinBox *m_seed = nullptr;
+    QSpinBox *m_grid = nullptr;
+    QPushButton *m_runButton = nullptr;
+    QLabel *m_status = nullptr;
+    QLabel *m_summary = nullptr;
+    QTextBrowser *m_verdict = nullptr;
+    ResponsePlot *m_envelope = nullptr;
+    ResponsePlot *m_scatter = nullptr;
+    std::optional<RobustnessRun> m_run;
+    QString m_nominalKey;
+    bool m_current = false;
+    bool m_running = false;
+};
+
+class FatigueView : public QWidget {
+    Q_OBJECT
+public:
+    explicit FatigueView(QWidget *parent = nullptr);
+
+    void setSpecProvider(std::function<eenm::StudySpec()> provider) { m_provider = std::move(provider); }
+    void nominalChanged(const eenm::StudySpec &spec);
+
+    /// The scenario as the controls give it; the error when the setpoint steps cannot be read.
+    std::optional<eenm::FatigueSpec> fatigueSpec(QString *error = nullptr) const;
+    bool isRunning() const { return m_running; }
+    const FatigueRun *currentRun() const { return m_run && m_current ? &*m_run : nullptr; }
+    const FatigueRun *lastRun() const { return m_run ? &*m_run : nullptr; }
+    ResponsePlot *forcePlot() const { return m_force; }
+    ResponsePlot *stimulusPlot() const { return m_stimulus; }
+    ResponsePlot *betaPlot() const { return m_beta; }
+
+public slots:
+    void run();
+
+signals:
+    void finished();
+    void statusMessage(const QString &message);
+
+private:
+    void show(FatigueRun run);
+
+    std::function<eenm::StudySpec()> m_provider;
+    QComboBox *m_profile = nullptr;
+    QDoubleSpinBox *m_final = nullptr;
+    QDoubleSpinBox *m_time = nullptr;
+    QDoubleSpinBox *m_duration = nullptr;
+    QLineEdit *m_steps = nullptr;
+    QPushButton *m_runButton = nullptr;
+    QLabel *m_status = nullptr;
+    QTextBrowser *m_verdict = nullptr;
+    ResponsePlot *m_force = nullptr;
+    ResponsePlot *m_stimulus = nullptr;
+    ResponsePlot *m_beta = nullptr;
+    std::optional<FatigueRun> m_run;
+    QString m_nominalKey;
+    bool m_current = false;
+    bool m_running = false;
+};
+
+/// A key that changes whenever anything the design or the simulation depends on changes.
+QString nominalKey(const eenm::StudySpec &spec);
+/// Reads "t:value, t:value" (seconds, volts); the error names the bad item.
+std::optional<std::vector<std::pair<double, double>>> parseSetpointSteps(const QString &text, QString *error);
+
+} // namespace rehab::widgets
