@@ -1436,6 +1436,238 @@
         <source>Could not finish the PDF for %1.</source>
         <translation>Não foi possível concluir o PDF para %1.</translation>
     </message>
+    <message>
+        <source>Nominal patient</source>
+        <translation>Paciente nominal</translation>
+    </message>
+    <message>
+        <source>Worst: %1</source>
+        <translation>Pior: %1</translation>
+    </message>
+    <message>
+        <source>β ±%1 %, ξ ±%2 %, ωn ±%3 %</source>
+        <translation>β ±%1 %, ξ ±%2 %, ωn ±%3 %</translation>
+    </message>
+    <message>
+        <source>grid of %1 points per parameter, %2 patients</source>
+        <translation>grade de %1 pontos por parâmetro, %2 pacientes</translation>
+    </message>
+    <message>
+        <source>Monte Carlo, %1 patients, seed %2</source>
+        <translation>Monte Carlo, %1 pacientes, semente %2</translation>
+    </message>
+    <message>
+        <source>%1 · %2</source>
+        <translation>%1 · %2</translation>
+    </message>
+    <message>
+        <source>(no finite value)</source>
+        <translation>(nenhum valor finito)</translation>
+    </message>
+    <message>
+        <source>min %1 · p5 %2 · median %3 · p95 %4 · max %5</source>
+        <translation>mín %1 · p5 %2 · mediana %3 · p95 %4 · máx %5</translation>
+    </message>
+    <message>
+        <source>Envelope of %1 patients (min .. max)</source>
+        <translation>Envoltória de %1 pacientes (mín .. máx)</translation>
+    </message>
+    <message>
+        <source>Settling time [s]</source>
+        <translation>Tempo de acomodação [s]</translation>
+    </message>
+    <message>
+        <source>Overshoot [%]</source>
+        <translation>Sobressinal [%]</translation>
+    </message>
+    <message>
+        <source>Meets the specification (%1)</source>
+        <translation>Atende à especificação (%1)</translation>
+    </message>
+    <message>
+        <source>Does not meet it (%1)</source>
+        <translation>Não atende (%1)</translation>
+    </message>
+    <message>
+        <source>Overshoot limit %1 %</source>
+        <translation>Limite de sobressinal %1 %</translation>
+    </message>
+    <message>
+        <source>Settling-time limit %1 s</source>
+        <translation>Limite do tempo de acomodação %1 s</translation>
+    </message>
+    <message>
+        <source>Setpoint r(t)</source>
+        <translation>Referência r(t)</translation>
+    </message>
+    <message>
+        <source>Force y(t)</source>
+        <translation>Força y(t)</translation>
+    </message>
+    <message>
+        <source>Worst error %1 at %2 s</source>
+        <translation>Pior erro %1 em %2 s</translation>
+    </message>
+    <message>
+        <source>Stimulus u [V]</source>
+        <translation>Estímulo u [V]</translation>
+    </message>
+    <message>
+        <source>Output limit %1 V</source>
+        <translation>Limite de saída %1 V</translation>
+    </message>
+    <message>
+        <source>D/A upper limit %1 V</source>
+        <translation>Limite superior do D/A %1 V</translation>
+    </message>
+    <message>
+        <source>Stimulus applied</source>
+        <translation>Estímulo aplicado</translation>
+    </message>
+    <message>
+        <source>Limit reached at %1 s</source>
+        <translation>Limite atingido em %1 s</translation>
+    </message>
+    <message>
+        <source>β / β at start</source>
+        <translation>β / β no início</translation>
+    </message>
+    <message>
+        <source>Muscle gain fraction</source>
+        <translation>Fração do ganho muscular</translation>
+    </message>
+    <message>
+        <source>Final fraction %1</source>
+        <translation>Fração final %1</translation>
+    </message>
+    <message>
+        <source>Cannot read the setpoint step "%1": write time:value, e.g. 30:0.8, 60:0.5 (seconds and volts).</source>
+        <translation>Não foi possível ler o degrau de referência "%1": escreva tempo:valor, por exemplo 30:0.8, 60:0.5 (segundos e volts).</translation>
+    </message>
+    <message>
+        <source>none, as the firmware: the limit acts after the D/A and the integral winds up</source>
+        <translation>nenhum, como o firmware: o limite atua depois do D/A e a integral acumula (windup)</translation>
+    </message>
+    <message>
+        <source>conditional integration</source>
+        <translation>integração condicional</translation>
+    </message>
+    <message>
+        <source>back-calculation</source>
+        <translation>retrocálculo (back-calculation)</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>nenhum</translation>
+    </message>
+    <message>
+        <source>Clinical output limit</source>
+        <translation>Limite clínico de saída</translation>
+    </message>
+    <message>
+        <source>%1 V</source>
+        <translation>%1 V</translation>
+    </message>
+    <message>
+        <source>none (the D/A range)</source>
+        <translation>nenhum (a faixa do D/A)</translation>
+    </message>
+    <message>
+        <source>Anti-windup</source>
+        <translation>Anti-windup</translation>
+    </message>
+    <message>
+        <source>Robustness</source>
+        <translation>Robustez</translation>
+    </message>
+    <message>
+        <source>The design above, kept fixed, simulated on a family of patients around this one: how it behaves on the patient you will really have.</source>
+        <translation>O projeto acima, mantido fixo, simulado em uma família de pacientes em torno deste: como ele se comporta no paciente que você terá de fato.</translation>
+    </message>
+    <message>
+        <source>Family</source>
+        <translation>Família</translation>
+    </message>
+    <message>
+        <source>Ranges</source>
+        <translation>Faixas</translation>
+    </message>
+    <message>
+        <source>β %1 .. %2 N·s, ξ %3 .. %4, ωn %5 .. %6 rad/s</source>
+        <translation>β %1 .. %2 N·s, ξ %3 .. %4, ωn %5 .. %6 rad/s</translation>
+    </message>
+    <message>
+        <source>Share meeting the specification</source>
+        <translation>Parcela que atende à especificação</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>Unstable or never settling</source>
+        <translation>Instáveis ou que nunca se acomodam</translation>
+    </message>
+    <message>
+        <source>D/A wrap-around</source>
+        <translation>Estouro circular do D/A</translation>
+    </message>
+    <message>
+        <source>Peak output [V]</source>
+        <translation>Saída de pico [V]</translation>
+    </message>
+    <message>
+        <source>Worst patient</source>
+        <translation>Pior paciente</translation>
+    </message>
+    <message>
+        <source>%1: settling %2 s, overshoot %3 %</source>
+        <translation>%1: acomodação %2 s, sobressinal %3 %</translation>
+    </message>
+    <message>
+        <source>Figure 3. Envelope (min .. max) of the force y(t) over the family, with the nominal patient, the worst patient and a few others.</source>
+        <translation>Figura 3. Envoltória (mín .. máx) da força y(t) sobre a família, com o paciente nominal, o pior paciente e alguns outros.</translation>
+    </message>
+    <message>
+        <source>Fatigue</source>
+        <translation>Fadiga</translation>
+    </message>
+    <message>
+        <source>Profile</source>
+        <translation>Perfil</translation>
+    </message>
+    <message>
+        <source>linear</source>
+        <translation>linear</translation>
+    </message>
+    <message>
+        <source>exponential</source>
+        <translation>exponencial</translation>
+    </message>
+    <message>
+        <source>β falls to</source>
+        <translation>β cai para</translation>
+    </message>
+    <message>
+        <source>%1 % over %2 s</source>
+        <translation>%1 % em %2 s</translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation>Sessão</translation>
+    </message>
+    <message>
+        <source>Worst tracking error</source>
+        <translation>Pior erro de seguimento</translation>
+    </message>
+    <message>
+        <source>%1 at %2 s</source>
+        <translation>%1 em %2 s</translation>
+    </message>
+    <message>
+        <source>Figure 4. Force and setpoint while the muscle tires.</source>
+        <translation>Figura 4. Força e referência enquanto o músculo fadiga.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets::EenmTab</name>
@@ -1490,6 +1722,192 @@
     <message>
         <source>There is no simulated response to export; fix the design first.</source>
         <translation>Não há resposta simulada para exportar; corrija o projeto primeiro.</translation>
+    </message>
+    <message>
+        <source>Step response</source>
+        <translation>Resposta ao degrau</translation>
+    </message>
+    <message>
+        <source>Robustness</source>
+        <translation>Robustez</translation>
+    </message>
+    <message>
+        <source>Fatigue</source>
+        <translation>Fadiga</translation>
+    </message>
+    <message>
+        <source>Patient parameters identified from %1 (NRMSE %2 %).</source>
+        <translation>Parâmetros do paciente identificados a partir de %1 (NRMSE %2 %).</translation>
+    </message>
+    <message>
+        <source>Identify from recording</source>
+        <translation>Identificar a partir de um registro</translation>
+    </message>
+    <message>
+        <source>CSV files: time, stimulus, force (*.csv *.txt);;All files (*)</source>
+        <translation>Arquivos CSV: tempo, estímulo, força (*.csv *.txt);;Todos os arquivos (*)</translation>
+    </message>
+    <message>
+        <source>Cannot identify the patient</source>
+        <translation>Não foi possível identificar o paciente</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::FatigueView</name>
+    <message>
+        <source>Fatigue scenario</source>
+        <translation>Cenário de fadiga</translation>
+    </message>
+    <message>
+        <source>Exponential</source>
+        <translation>Exponencial</translation>
+    </message>
+    <message>
+        <source>Linear</source>
+        <translation>Linear</translation>
+    </message>
+    <message>
+        <source>How the muscle's gain β falls over the session.</source>
+        <translation>Como o ganho β do músculo cai ao longo da sessão.</translation>
+    </message>
+    <message>
+        <source>Profile:</source>
+        <translation>Perfil:</translation>
+    </message>
+    <message>
+        <source>β falls to this share of its value at the start.</source>
+        <translation>β cai para esta parcela do seu valor inicial.</translation>
+    </message>
+    <message>
+        <source>Final β:</source>
+        <translation>β final:</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Linear: the time at which β reaches its final value. Exponential: the time constant.</source>
+        <translation>Linear: o instante em que β atinge o valor final. Exponencial: a constante de tempo.</translation>
+    </message>
+    <message>
+        <source>Fatigue time:</source>
+        <translation>Tempo de fadiga:</translation>
+    </message>
+    <message>
+        <source>How long the simulated session lasts.</source>
+        <translation>Quanto dura a sessão simulada.</translation>
+    </message>
+    <message>
+        <source>Session:</source>
+        <translation>Sessão:</translation>
+    </message>
+    <message>
+        <source>e.g. 40:0.8, 80:1</source>
+        <translation>p. ex. 40:0.8, 80:1</translation>
+    </message>
+    <message>
+        <source>Optional setpoint changes as time:value pairs (seconds, volts); empty: hold the setpoint of the specifications.</source>
+        <translation>Mudanças opcionais da referência como pares tempo:valor (segundos, volts); vazio: mantém a referência das especificações.</translation>
+    </message>
+    <message>
+        <source>Setpoint steps:</source>
+        <translation>Degraus de referência:</translation>
+    </message>
+    <message>
+        <source>Run &amp;fatigue</source>
+        <translation>Simular &amp;fadiga</translation>
+    </message>
+    <message>
+        <source>Simulate the current design while the muscle tires.</source>
+        <translation>Simula o projeto atual enquanto o músculo fadiga.</translation>
+    </message>
+    <message>
+        <source>Set the scenario and press Run.</source>
+        <translation>Defina o cenário e clique em Simular.</translation>
+    </message>
+    <message>
+        <source>The patient or the design changed since this run: press Run again. The report leaves an out-of-date run out.</source>
+        <translation>O paciente ou o projeto mudou desde esta simulação: simule de novo. O relatório omite uma simulação desatualizada.</translation>
+    </message>
+    <message>
+        <source>Simulating the session…</source>
+        <translation>Simulando a sessão…</translation>
+    </message>
+    <message>
+        <source>Session of %1 s simulated in %2 ms.</source>
+        <translation>Sessão de %1 s simulada em %2 ms.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::IdentifyDialog</name>
+    <message>
+        <source>Identify the patient from a recording</source>
+        <translation>Identificar o paciente a partir de um registro</translation>
+    </message>
+    <message>
+        <source>&amp;Apply to the patient</source>
+        <translation>&amp;Aplicar ao paciente</translation>
+    </message>
+    <message>
+        <source>Replace β, ξ and ωn of the patient with the fitted values; the name, ID and notes stay.</source>
+        <translation>Substitui β, ξ e ωn do paciente pelos valores ajustados; nome, ID e observações permanecem.</translation>
+    </message>
+    <message>
+        <source>&amp;Keep the patient as is</source>
+        <translation>&amp;Manter o paciente como está</translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation>Tempo [s]</translation>
+    </message>
+    <message>
+        <source>Force / stimulus</source>
+        <translation>Força / estímulo</translation>
+    </message>
+    <message>
+        <source>Stimulus</source>
+        <translation>Estímulo</translation>
+    </message>
+    <message>
+        <source>Recorded force: %1</source>
+        <translation>Força registrada: %1</translation>
+    </message>
+    <message>
+        <source>Residual</source>
+        <translation>Resíduo</translation>
+    </message>
+    <message>
+        <source>This recording cannot support a fit: %1</source>
+        <translation>Este registro não permite um ajuste: %1</translation>
+    </message>
+    <message>
+        <source>The recording %1 cannot support a fit: %2</source>
+        <translation>O registro %1 não permite um ajuste: %2</translation>
+    </message>
+    <message>
+        <source>Fitted model (NRMSE %1 %)</source>
+        <translation>Modelo ajustado (NRMSE %1 %)</translation>
+    </message>
+    <message>
+        <source>Residual force − model</source>
+        <translation>Resíduo força − modelo</translation>
+    </message>
+    <message>
+        <source>good fit</source>
+        <translation>bom ajuste</translation>
+    </message>
+    <message>
+        <source>usable fit, check the plot</source>
+        <translation>ajuste utilizável, confira o gráfico</translation>
+    </message>
+    <message>
+        <source>poor fit: the model does not explain this recording</source>
+        <translation>ajuste ruim: o modelo não explica este registro</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;, %2 samples.&lt;br&gt;Fitted: β = &lt;b&gt;%3&lt;/b&gt; N·s, ξ = &lt;b&gt;%4&lt;/b&gt;, ωn = &lt;b&gt;%5&lt;/b&gt; rad/s (now β = %6, ξ = %7, ωn = %8).&lt;br&gt;NRMSE = &lt;b&gt;%9 %&lt;/b&gt; (%10), %11 iterations.</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;, %2 amostras.&lt;br&gt;Ajustado: β = &lt;b&gt;%3&lt;/b&gt; N·s, ξ = &lt;b&gt;%4&lt;/b&gt;, ωn = &lt;b&gt;%5&lt;/b&gt; rad/s (atual β = %6, ξ = %7, ωn = %8).&lt;br&gt;NRMSE = &lt;b&gt;%9 %&lt;/b&gt; (%10), %11 iterações.</translation>
     </message>
 </context>
 <context>
@@ -1794,6 +2212,65 @@
         <source>&lt;b&gt;Rehab Control Workbench %1&lt;/b&gt;&lt;p&gt;Design, simulation and configuration of the digital PID of a neuromuscular electrical stimulator (EENM).&lt;/p&gt;&lt;p&gt;GPL-3.0-or-later. Plots by QCustomPlot.&lt;/p&gt;</source>
         <translation>&lt;b&gt;Rehab Control Workbench %1&lt;/b&gt;&lt;p&gt;Projeto, simulação e configuração do PID digital de um estimulador elétrico neuromuscular (EENM).&lt;/p&gt;&lt;p&gt;GPL-3.0-ou-posterior. Gráficos por QCustomPlot.&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>I&amp;dentify from recording…</source>
+        <translation>I&amp;dentificar a partir de um registro…</translation>
+    </message>
+    <message>
+        <source>Fit the patient's β, ξ and ωn to a recorded stimulation step (CSV: time, stimulus, force).</source>
+        <translation>Ajusta β, ξ e ωn do paciente a um degrau de estimulação registrado (CSV: tempo, estímulo, força).</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::OutputLimitEditor</name>
+    <message>
+        <source>Limit</source>
+        <translation>Limitar</translation>
+    </message>
+    <message>
+        <source>Limit the stimulus to the largest value the clinician allows. It must lie inside the D/A converter's range.</source>
+        <translation>Limita o estímulo ao maior valor que o clínico permite. Deve estar dentro da faixa do conversor D/A.</translation>
+    </message>
+    <message>
+        <source> V</source>
+        <translation> V</translation>
+    </message>
+    <message>
+        <source>Clinical output &amp;limit:</source>
+        <translation>&amp;Limite clínico de saída:</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>Nenhum</translation>
+    </message>
+    <message>
+        <source>Conditional integration</source>
+        <translation>Integração condicional</translation>
+    </message>
+    <message>
+        <source>Back-calculation</source>
+        <translation>Retrocálculo (back-calculation)</translation>
+    </message>
+    <message>
+        <source>None, limit after the D/A (firmware)</source>
+        <translation>Nenhum, limite depois do D/A (firmware)</translation>
+    </message>
+    <message>
+        <source>How the integral stops winding up while the output is limited. The firmware has no anti-windup: its limit acts on the stimulator after the D/A, and the integrator winds up.</source>
+        <translation>Como a integral deixa de acumular enquanto a saída está limitada. O firmware não tem anti-windup: seu limite atua no estimulador depois do D/A, e o integrador acumula.</translation>
+    </message>
+    <message>
+        <source>Anti-&amp;windup:</source>
+        <translation>Anti-&amp;windup:</translation>
+    </message>
+    <message>
+        <source>As the firmware: no anti-windup. The limit clips the stimulus after the D/A, the controller does not know it, and the integral winds up while the output is limited.</source>
+        <translation>Como o firmware: sem anti-windup. O limite corta o estímulo depois do D/A, o controlador não sabe disso, e a integral acumula enquanto a saída está limitada.</translation>
+    </message>
+    <message>
+        <source>No anti-windup: the integral keeps growing while the output is limited.</source>
+        <translation>Sem anti-windup: a integral continua crescendo enquanto a saída está limitada.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets::PatientPanel</name>
@@ -1876,6 +2353,14 @@
     <message>
         <source>N&amp;otes:</source>
         <translation>&amp;Observações:</translation>
+    </message>
+    <message>
+        <source>I&amp;dentify from recording…</source>
+        <translation>I&amp;dentificar a partir de um registro…</translation>
+    </message>
+    <message>
+        <source>Fit β, ξ and ωn to a recorded force response to a stimulation step (CSV: time, stimulus, force).</source>
+        <translation>Ajusta β, ξ e ωn a uma resposta de força registrada a um degrau de estimulação (CSV: tempo, estímulo, força).</translation>
     </message>
 </context>
 <context>
@@ -2114,6 +2599,141 @@
     <message>
         <source>No warnings: the design can be sent to the stimulator.</source>
         <translation>Nenhum aviso: o projeto pode ser enviado ao estimulador.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::RobustnessView</name>
+    <message>
+        <source>Family of patients</source>
+        <translation>Família de pacientes</translation>
+    </message>
+    <message>
+        <source>Uncertainty of the static gain β, around the patient's value.</source>
+        <translation>Incerteza do ganho estático β, em torno do valor do paciente.</translation>
+    </message>
+    <message>
+        <source>Uncertainty of the damping ξ, around the patient's value.</source>
+        <translation>Incerteza do amortecimento ξ, em torno do valor do paciente.</translation>
+    </message>
+    <message>
+        <source>Uncertainty of the natural frequency ωn, around the patient's value.</source>
+        <translation>Incerteza da frequência natural ωn, em torno do valor do paciente.</translation>
+    </message>
+    <message>
+        <source>β range:</source>
+        <translation>Faixa de β:</translation>
+    </message>
+    <message>
+        <source>ξ range:</source>
+        <translation>Faixa de ξ:</translation>
+    </message>
+    <message>
+        <source>ωn range:</source>
+        <translation>Faixa de ωn:</translation>
+    </message>
+    <message>
+        <source>Monte Carlo</source>
+        <translation>Monte Carlo</translation>
+    </message>
+    <message>
+        <source>Grid</source>
+        <translation>Grade</translation>
+    </message>
+    <message>
+        <source>Monte Carlo draws patients at random in the ranges (the same seed gives the same patients); the grid takes every combination of evenly spaced values.</source>
+        <translation>Monte Carlo sorteia pacientes nas faixas (a mesma semente dá os mesmos pacientes); a grade toma todas as combinações de valores igualmente espaçados.</translation>
+    </message>
+    <message>
+        <source>Sampling:</source>
+        <translation>Amostragem:</translation>
+    </message>
+    <message>
+        <source>How many patients to draw (200 take about a tenth of a second).</source>
+        <translation>Quantos pacientes sortear (200 levam cerca de um décimo de segundo).</translation>
+    </message>
+    <message>
+        <source>Patients:</source>
+        <translation>Pacientes:</translation>
+    </message>
+    <message>
+        <source>The random seed: the same seed gives the same family.</source>
+        <translation>A semente aleatória: a mesma semente dá a mesma família.</translation>
+    </message>
+    <message>
+        <source>Seed:</source>
+        <translation>Semente:</translation>
+    </message>
+    <message>
+        <source>Values per parameter; the grid has this number cubed patients.</source>
+        <translation>Valores por parâmetro; a grade tem este número ao cubo de pacientes.</translation>
+    </message>
+    <message>
+        <source>Grid points:</source>
+        <translation>Pontos da grade:</translation>
+    </message>
+    <message>
+        <source>&amp;Run robustness</source>
+        <translation>&amp;Simular robustez</translation>
+    </message>
+    <message>
+        <source>Simulate the current design on every patient of the family.</source>
+        <translation>Simula o projeto atual em cada paciente da família.</translation>
+    </message>
+    <message>
+        <source>Set the ranges and press Run.</source>
+        <translation>Defina as faixas e clique em Simular.</translation>
+    </message>
+    <message>
+        <source>The patient or the design changed since this run: press Run again. The report leaves an out-of-date run out.</source>
+        <translation>O paciente ou o projeto mudou desde esta simulação: simule de novo. O relatório omite uma simulação desatualizada.</translation>
+    </message>
+    <message>
+        <source>Simulating the family…</source>
+        <translation>Simulando a família…</translation>
+    </message>
+    <message>
+        <source>%1 patients simulated in %2 ms.</source>
+        <translation>%1 pacientes simulados em %2 ms.</translation>
+    </message>
+    <message>
+        <source>Meeting the specification: &lt;b&gt;%1 %&lt;/b&gt;</source>
+        <translation>Atendem à especificação: &lt;b&gt;%1 %&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Unstable or never settling: %1</source>
+        <translation>Instáveis ou sem acomodação: %1</translation>
+    </message>
+    <message>
+        <source>D/A wrap-around: %1</source>
+        <translation>Estouro circular do D/A: %1</translation>
+    </message>
+    <message>
+        <source>Gains: Kp = %1, Ki = %2, Kd = %3</source>
+        <translation>Ganhos: Kp = %1, Ki = %2, Kd = %3</translation>
+    </message>
+    <message>
+        <source>Settling time [s]:</source>
+        <translation>Tempo de acomodação [s]:</translation>
+    </message>
+    <message>
+        <source>Overshoot [%]:</source>
+        <translation>Sobressinal [%]:</translation>
+    </message>
+    <message>
+        <source>Steady-state error:</source>
+        <translation>Erro em regime permanente:</translation>
+    </message>
+    <message>
+        <source>Peak output [V]:</source>
+        <translation>Saída de pico [V]:</translation>
+    </message>
+    <message>
+        <source>Worst patient: %1 (settling %2 s, overshoot %3 %)</source>
+        <translation>Pior paciente: %1 (acomodação %2 s, sobressinal %3 %)</translation>
+    </message>
+    <message>
+        <source>Robustness: %1 % of %2 patients meet the specification.</source>
+        <translation>Robustez: %1 % de %2 pacientes atendem à especificação.</translation>
     </message>
 </context>
 <context>

@@ -10,6 +10,7 @@
 #include "widgets/eenm/output_limit_editor.h"
 #include "widgets/eenm/robustness_view.h"
 #include "widgets/plot/response_plot.h"
+#include "widgets/translations.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -18,7 +19,9 @@
 #include <QLineEdit>
 #include <QProcess>
 #include <QPushButton>
+#include <QSet>
 #include <QSpinBox>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTextBrowser>
 #include <QtTest>
@@ -159,13 +162,18 @@ private slots:
         QVERIFY(verdict.contains(direct.verdict.back().message.left(30)));
 
         // the plotted envelope is the core's envelope
-        const PlotSeriesData *high = seriesNamed(*view->envelopePlot(), QStringLiteral("Envelope of 120 patients"));
-        QVERIFY(high);
-        QCOMPARE(high->y, direct.envelope.yMax);
-        QCOMPARE(high->x, direct.envelope.t);
-        const PlotSeriesData *low = seriesNamed(*view->envelopePlot(), QStringLiteral("Envelope of 120 patients (min .. max) (low)"));
-        QVERIFY(low);
-        QCOMPARE(low->y, direct.envelope.yMin);
+        const PlotSeriesData *high = nullptr, *low = nullptr;
+        for (const PlotSeriesData &s : view->envelopePlot()->series()) {
+            if (s.name == QStringLiteral("Envelope of 120 patients (min .. max)"))
+                high = &s;
+            if (s.name == QStringLiteral("Envelope of 120 patients (min .. max) (low)"))
+                low = &s;
+        }
+        QVERIFY(high && low);
+        QVERIFY(!direct.envelope.t.empty());
+        QVERIFY(high->y == direct.envelope.yMax);
+        QVERIFY(high->x == direct.envelope.t);
+        QVERIFY(low->y == direct.envelope.yMin);
         // individual responses lie inside the band
         QVERIFY(run->examples.size() >= 3);
         const OverlayTrace &nominal = run->examples.front();
@@ -243,7 +251,7 @@ private slots:
         QCOMPARE(run->result.holdsForce, direct.holdsForce);
         const PlotSeriesData *y = seriesNamed(*view->forcePlot(), QStringLiteral("Force y(t)"));
         QVERIFY(y);
-        QCOMPARE(y->y, direct.loop.trace.y);
+        QVERIFY(y->y == direct.loop.trace.y);
         const PlotSeriesData *r = seriesNamed(*view->forcePlot(), QStringLiteral("Setpoint r(t)"));
         QVERIFY(r);
         QCOMPARE(r->y.back(), 0.8);
@@ -315,6 +323,86 @@ private slots:
         QVERIFY(e.has_value());
         QVERIFY(!asked);
         QCOMPARE(tab.studySpec().patient.beta, after.beta);
+    }
+
+    /// Grabs the views in English and Portuguese; REHAB_GRAB_DIR keeps the PNGs (and a screenshot of the
+    /// whole screen when REHAB_GRAB_SCREEN is set, under Xvfb) for a person to look at.
+    void viewsRenderInBothLanguages_data()
+    {
+        QTest::addColumn<QString>("language");
+        QTest::newRow("en") << QStringLiteral("en");
+        QTest::newRow("pt_BR") << QStringLiteral("pt_BR");
+    }
+
+    void viewsRenderInBothLanguages()
+    {
+        QFETCH(QString, language);
+        QVERIFY(installTranslations(language));
+        const QString dir = qEnvironmentVariable("REHAB_GRAB_DIR");
+        {
+            EenmTab tab;
+            tab.resize(1500, 900);
+            auto *views = child<QTabWidget>(&tab, "eenmViews");
+            QCOMPARE(views->count(), 3);
+            if (language == QStringLiteral("pt_BR"))
+                QCOMPARE(views->tabText(1), QStringLiteral("Robustez"));
+            tab.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&tab) || QGuiApplication::platformName() == QStringLiteral("offscreen"));
+            auto *limitOn = child<QCheckBox>(&tab, "outputLimitCheck");
+            limitOn->setChecked(true);
+            child<QComboBox>(&tab, "antiWindupCombo")->setCurrentIndex(OutputLimitEditor::NoAntiWindup);
+            tab.designNow();
+            auto *rv = tab.robustnessView();
+            rv->setRanges(40.0, 40.0, 40.0);
+            QSignalSpy done(rv, &RobustnessView::finished);
+            rv->run();
+            QVERIFY(done.wait(30000) || done.count() == 1);
+            auto *fv = tab.fatigueView();
+            child<QLineEdit>(fv, "fatigueStepsEdit")->setText(QStringLiteral("60:0.7"));
+            QSignalSpy doneF(fv, &FatigueView::finished);
+            fv->run();
+            QVERIFY(doneF.wait(30000) || doneF.count() == 1);
+            const char *names[] = {"step", "robustness", "fatigue"};
+            for (int i = 0; i < 3; ++i) {
+                views->setCurrentIndex(i);
+                QTest::qWait(50);
+                const QImage img = tab.grab().toImage();
+                QVERIFY(!img.isNull());
+                // something is drawn: more than a handful of colours
+                QSet<QRgb> colours;
+                for (int y = 0; y < img.height(); y += 7)
+                    for (int x = 0; x < img.width(); x += 7)
+                        colours.insert(img.pixel(x, y));
+                QVERIFY(colours.size() > 20);
+                if (!dir.isEmpty()) {
+                    img.save(QStringLiteral("%1/%2_%3.png").arg(dir, QLatin1String(names[i]), language));
+                    if (qEnvironmentVariableIsSet("REHAB_GRAB_SCREEN"))
+                        QProcess::execute(QStringLiteral("import"),
+                                          {QStringLiteral("-window"), QStringLiteral("root"),
+                                           QStringLiteral("%1/screen_%2_%3.png").arg(dir, QLatin1String(names[i]), language)});
+                }
+            }
+        }
+        QTemporaryDir tmp;
+        eenm::Patient truth = *eenm::presetPatient(QStringLiteral("avg"));
+        truth.beta *= 1.3;
+        const QString path = writeRecording(tmp.path(), truth);
+        EenmTab tab;
+        QVERIFY(!tab.identifyFromRecording(path, [&](IdentifyDialog &d) {
+            d.show();
+            if (!QTest::qWaitForWindowExposed(&d))
+                QTest::qWait(50);
+            QTest::qWait(50);
+            const QImage img = d.grab().toImage();
+            if (!dir.isEmpty()) {
+                img.save(QStringLiteral("%1/identify_%2.png").arg(dir, language));
+                if (qEnvironmentVariableIsSet("REHAB_GRAB_SCREEN"))
+                    QProcess::execute(QStringLiteral("import"), {QStringLiteral("-window"), QStringLiteral("root"),
+                                                                 QStringLiteral("%1/screen_identify_%2.png").arg(dir, language)});
+            }
+            return img.isNull();
+        }));
+        QVERIFY(installTranslations(QStringLiteral("en")));
     }
 
     void reportHasTheRobustnessSection()

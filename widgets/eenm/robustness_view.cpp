@@ -262,16 +262,15 @@ void RobustnessView::run()
     m_status->setText(tr("Simulating the family…"));
     startWorker<RobustnessRun>(
         this, [spec, b, x, w] { return computeRobustnessRun(spec, b, x, w); },
-        [this](RobustnessRun r) { show(std::move(r)); });
+        [this](RobustnessRun r) { showRun(std::move(r)); });
 }
 
-void RobustnessView::show(RobustnessRun run)
+void RobustnessView::showRun(RobustnessRun run)
 {
     m_running = false;
     m_runButton->setEnabled(true);
-    const RobustnessResult &r = run.result;
-    if (!r.ok()) {
-        m_status->setText(QStringLiteral("<span style=\"color:#c02020\">%1</span>").arg(r.error.toHtmlEscaped()));
+    if (!run.result.ok()) {
+        m_status->setText(QStringLiteral("<span style=\"color:#c02020\">%1</span>").arg(run.result.error.toHtmlEscaped()));
         m_run.reset();
         m_summary->clear();
         m_verdict->clear();
@@ -281,6 +280,7 @@ void RobustnessView::show(RobustnessRun run)
         return;
     }
     m_run = std::move(run);
+    const RobustnessResult &r = m_run->result;
     m_current = m_nominalKey.isEmpty() || nominalKey(m_run->spec.nominal) == m_nominalKey;
     m_status->setText(tr("%1 patients simulated in %2 ms.").arg(r.members.size()).arg(m_run->elapsedMs, 0, 'f', 0));
     QString s = QStringLiteral("<b>%1</b><br>").arg(familyDescription(*m_run).toHtmlEscaped());
@@ -439,10 +439,10 @@ void FatigueView::run()
     m_runButton->setEnabled(false);
     m_status->setText(tr("Simulating the session…"));
     const FatigueSpec s = *spec;
-    startWorker<FatigueRun>(this, [s] { return computeFatigueRun(s); }, [this](FatigueRun r) { show(std::move(r)); });
+    startWorker<FatigueRun>(this, [s] { return computeFatigueRun(s); }, [this](FatigueRun r) { showRun(std::move(r)); });
 }
 
-void FatigueView::show(FatigueRun run)
+void FatigueView::showRun(FatigueRun run)
 {
     m_running = false;
     m_runButton->setEnabled(true);

@@ -54,7 +54,7 @@ signals:
     void statusMessage(const QString &message);
 
 private:
-    void show(RobustnessRun run);
+    void showRun(RobustnessRun run);
     void updateSampling();
 
     std::function<eenm::StudySpec()> m_provider;
@@ -102,7 +102,7 @@ signals:
     void statusMessage(const QString &message);
 
 private:
-    void show(FatigueRun run);
+    void showRun(FatigueRun run);
 
     std::function<eenm::StudySpec()> m_provider;
     QComboBox *m_profile = nullptr;
