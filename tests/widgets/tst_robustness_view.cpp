@@ -56,7 +56,11 @@ QString pdfText(const QString &pdf)
     p.start(QStringLiteral("pdftotext"), {pdf, QStringLiteral("-")});
     if (!p.waitForFinished(60000))
         qFatal("pdftotext did not finish");
-    return QString::fromUtf8(p.readAllStandardOutput()).simplified();
+    // one line of words, without the typographic ligatures (ﬁ, ﬂ) the PDF fonts use
+    return QString::fromUtf8(p.readAllStandardOutput())
+        .replace(QChar(0xFB01), QStringLiteral("fi"))
+        .replace(QChar(0xFB02), QStringLiteral("fl"))
+        .simplified();
 }
 
 /// A recorded stimulation step of a known patient with 1 % noise (time, stimulus, force).
@@ -427,6 +431,8 @@ private slots:
         QVERIFY(doneF.wait(30000) || doneF.count() == 1);
         const QString pdf = dir.filePath(QStringLiteral("robust.pdf"));
         QVERIFY(!tab.exportReport(pdf));
+        if (qEnvironmentVariableIsSet("REHAB_GRAB_DIR"))
+            QFile::copy(pdf, qEnvironmentVariable("REHAB_GRAB_DIR") + QStringLiteral("/report.pdf"));
         text = pdfText(pdf);
         QVERIFY(text.contains(QStringLiteral("Robustness")));
         QVERIFY(text.contains(QStringLiteral("Share meeting the specification")));
