@@ -15,6 +15,7 @@
 #include <QElapsedTimer>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QLocale>
 #include <QMessageBox>
 #include <QHBoxLayout>
 #include <QPushButton>
@@ -311,7 +312,7 @@ std::optional<QString> EenmTab::identifyFromRecording(const QString &path,
     designNow();
     emit statusMessage(tr("Patient parameters identified from %1 (NRMSE %2 %).")
                            .arg(QFileInfo(path).fileName())
-                           .arg(dialog.identification().nrmsePct, 0, 'f', 2));
+                           .arg(QLocale().toString(dialog.identification().nrmsePct, 'f', 2)));
     return std::nullopt;
 }
 

@@ -9,6 +9,7 @@
 #include <QDialogButtonBox>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLocale>
 #include <QPushButton>
 #include <QSplitter>
 #include <QVBoxLayout>
@@ -78,7 +79,7 @@ std::optional<QString> IdentifyDialog::load(const QString &path)
         return tr("The recording %1 cannot support a fit: %2").arg(file, m_result.error);
     }
     const Patient &f = *m_result.patient;
-    m_plot->addSeries(tr("Fitted model (NRMSE %1 %)").arg(m_result.nrmsePct, 0, 'f', 2), m_recording.timeS, m_result.model,
+    m_plot->addSeries(tr("Fitted model (NRMSE %1 %)").arg(QLocale().toString(m_result.nrmsePct, 'f', 2)), m_recording.timeS, m_result.model,
                       QColor(0x1f, 0x5f, 0xa8), ResponsePlot::Style::Line, 2.0);
     m_plot->finish();
     m_residualPlot->addSeries(tr("Residual force − model"), m_recording.timeS, m_result.residuals,
@@ -93,7 +94,7 @@ std::optional<QString> IdentifyDialog::load(const QString &path)
                            .arg(m_recording.timeS.size())
                            .arg(numberText(f.beta), numberText(f.xi), numberText(f.wnRadS), numberText(m_current.beta),
                                 numberText(m_current.xi), numberText(m_current.wnRadS))
-                           .arg(m_result.nrmsePct, 0, 'f', 2)
+                           .arg(QLocale().toString(m_result.nrmsePct, 'f', 2))
                            .arg(quality)
                            .arg(m_result.iterations));
     m_apply->setEnabled(true);

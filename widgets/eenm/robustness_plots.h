@@ -28,7 +28,7 @@ struct FatigueRun {
     double elapsedMs = 0.0;
 };
 
-constexpr int RobustnessExampleCount = 5;
+constexpr int RobustnessExampleCount = 4;
 
 /// Runs the family (pure, thread-safe: no widgets) and simulates up to RobustnessExampleCount members.
 RobustnessRun computeRobustnessRun(const eenm::RobustnessSpec &spec, double betaPct, double xiPct, double wnPct);

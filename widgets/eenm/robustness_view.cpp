@@ -13,6 +13,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -167,25 +168,31 @@ RobustnessView::RobustnessView(QWidget *parent)
     auto *lv = new QVBoxLayout(left);
     lv->setContentsMargins(0, 0, 0, 0);
     lv->addWidget(family);
-    lv->addWidget(m_summary);
     lv->addStretch(1);
-    left->setMinimumWidth(260);
-    left->setMaximumWidth(380);
+    left->setMaximumWidth(270);
 
     m_envelope = new ResponsePlot(this);
     m_envelope->setObjectName(QStringLiteral("robustnessEnvelopePlot"));
+    m_envelope->setLegendCorner(Qt::AlignRight | Qt::AlignBottom);
     m_scatter = new ResponsePlot(this);
     m_scatter->setObjectName(QStringLiteral("robustnessScatterPlot"));
+    // the verdict first (DANGER lines on top), then the numbers
+    auto *text = new QWidget(this);
+    auto *tv = new QVBoxLayout(text);
+    tv->setContentsMargins(0, 0, 0, 0);
+    tv->addWidget(m_verdict, 2);
+    tv->addWidget(m_summary, 3);
+    m_verdict->setMinimumHeight(70);
     auto *bottom = new QSplitter(Qt::Horizontal, this);
     bottom->addWidget(m_scatter);
-    bottom->addWidget(m_verdict);
+    bottom->addWidget(text);
     bottom->setStretchFactor(0, 1);
     bottom->setStretchFactor(1, 1);
     auto *plots = new QSplitter(Qt::Vertical, this);
     plots->addWidget(m_envelope);
     plots->addWidget(bottom);
-    plots->setStretchFactor(0, 3);
-    plots->setStretchFactor(1, 2);
+    plots->setStretchFactor(0, 1);
+    plots->setStretchFactor(1, 1);
 
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -282,9 +289,9 @@ void RobustnessView::showRun(RobustnessRun run)
     m_run = std::move(run);
     const RobustnessResult &r = m_run->result;
     m_current = m_nominalKey.isEmpty() || nominalKey(m_run->spec.nominal) == m_nominalKey;
-    m_status->setText(tr("%1 patients simulated in %2 ms.").arg(r.members.size()).arg(m_run->elapsedMs, 0, 'f', 0));
+    m_status->setText(tr("%1 patients simulated in %2 ms.").arg(r.members.size()).arg(QLocale().toString(m_run->elapsedMs, 'f', 0)));
     QString s = QStringLiteral("<b>%1</b><br>").arg(familyDescription(*m_run).toHtmlEscaped());
-    s += tr("Meeting the specification: <b>%1 %</b>").arg(r.shareMeetingSpec * 100.0, 0, 'f', 1) + QStringLiteral("<br>");
+    s += tr("Meeting the specification: <b>%1 %</b>").arg(QLocale().toString(r.shareMeetingSpec * 100.0, 'f', 1)) + QStringLiteral("<br>");
     s += tr("Unstable or never settling: %1").arg(r.unstable) + QStringLiteral("<br>");
     s += tr("D/A wrap-around: %1").arg(r.dacWrapPlants) + QStringLiteral("<br>");
     s += tr("Gains: Kp = %1, Ki = %2, Kd = %3")
@@ -306,7 +313,7 @@ void RobustnessView::showRun(RobustnessRun run)
     fillEnvelopePlot(*m_envelope, *m_run);
     fillMetricsScatter(*m_scatter, *m_run);
     emit statusMessage(tr("Robustness: %1 % of %2 patients meet the specification.")
-                           .arg(r.shareMeetingSpec * 100.0, 0, 'f', 1)
+                           .arg(QLocale().toString(r.shareMeetingSpec * 100.0, 'f', 1))
                            .arg(r.members.size()));
     emit finished();
 }
@@ -371,8 +378,7 @@ FatigueView::FatigueView(QWidget *parent)
     lv->setContentsMargins(0, 0, 0, 0);
     lv->addWidget(box);
     lv->addWidget(m_verdict, 1);
-    left->setMinimumWidth(260);
-    left->setMaximumWidth(380);
+    left->setMaximumWidth(270);
 
     m_force = new ResponsePlot(this);
     m_force->setObjectName(QStringLiteral("fatigueForcePlot"));
@@ -457,7 +463,7 @@ void FatigueView::showRun(FatigueRun run)
     m_current = m_nominalKey.isEmpty() || nominalKey(m_run->spec.nominal) == m_nominalKey;
     m_status->setText(tr("Session of %1 s simulated in %2 ms.")
                           .arg(numberText(m_run->spec.durationS))
-                          .arg(m_run->elapsedMs, 0, 'f', 0));
+                          .arg(QLocale().toString(m_run->elapsedMs, 'f', 0)));
     m_verdict->setHtml(verdictHtml(m_run->result.verdict));
     fillFatigueForcePlot(*m_force, *m_run);
     fillFatigueStimulusPlot(*m_stimulus, *m_run);

@@ -210,7 +210,7 @@ void robustnessSection(PageFlow &flow, const RobustnessRun &run)
         {tr("Ranges"), tr("β %1 .. %2 N·s, ξ %3 .. %4, ωn %5 .. %6 rad/s")
                            .arg(num(run.spec.beta.lo, 4), num(run.spec.beta.hi, 4), num(run.spec.xi.lo, 4),
                                 num(run.spec.xi.hi, 4), num(run.spec.wn.lo, 4), num(run.spec.wn.hi, 4))},
-        {tr("Share meeting the specification"), tr("%1 %").arg(r.shareMeetingSpec * 100.0, 0, 'f', 1)},
+        {tr("Share meeting the specification"), tr("%1 %").arg(QLocale().toString(r.shareMeetingSpec * 100.0, 'f', 1))},
         {tr("Unstable or never settling"), QString::number(r.unstable)},
         {tr("D/A wrap-around"), QString::number(r.dacWrapPlants)},
         {tr("Settling time [s]"), distributionText(r.settlingTimeS)},
