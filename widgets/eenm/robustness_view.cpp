@@ -18,6 +18,7 @@
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSpinBox>
+#include <QSizePolicy>
 #include <QSplitter>
 #include <QTextBrowser>
 #include <QThread>
@@ -176,23 +177,24 @@ RobustnessView::RobustnessView(QWidget *parent)
     m_envelope->setLegendCorner(Qt::AlignRight | Qt::AlignBottom);
     m_scatter = new ResponsePlot(this);
     m_scatter->setObjectName(QStringLiteral("robustnessScatterPlot"));
-    // the verdict first (DANGER lines on top), then the numbers
+    // the plots side by side on top; below, the verdict (DANGER lines first) beside the numbers
     auto *text = new QWidget(this);
-    auto *tv = new QVBoxLayout(text);
+    auto *tv = new QHBoxLayout(text);
     tv->setContentsMargins(0, 0, 0, 0);
-    tv->addWidget(m_verdict, 2);
-    tv->addWidget(m_summary, 3);
+    tv->addWidget(m_verdict, 1);
+    tv->addWidget(m_summary, 1);
+    m_summary->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     m_verdict->setMinimumHeight(70);
-    auto *bottom = new QSplitter(Qt::Horizontal, this);
-    bottom->addWidget(m_scatter);
-    bottom->addWidget(text);
-    bottom->setStretchFactor(0, 1);
-    bottom->setStretchFactor(1, 1);
+    auto *top = new QSplitter(Qt::Horizontal, this);
+    top->addWidget(m_envelope);
+    top->addWidget(m_scatter);
+    top->setStretchFactor(0, 3);
+    top->setStretchFactor(1, 2);
     auto *plots = new QSplitter(Qt::Vertical, this);
-    plots->addWidget(m_envelope);
-    plots->addWidget(bottom);
-    plots->setStretchFactor(0, 1);
-    plots->setStretchFactor(1, 1);
+    plots->addWidget(top);
+    plots->addWidget(text);
+    plots->setStretchFactor(0, 3);
+    plots->setStretchFactor(1, 2);
 
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
