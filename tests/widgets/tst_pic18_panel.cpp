@@ -244,9 +244,9 @@ private slots:
     {
         EenmTab tab;
         auto *views = child<QTabWidget>(&tab, "eenmViews");
-        QCOMPARE(views->count(), 2);
+        QCOMPARE(views->count(), 4); // step response, robustness, fatigue, stimulator
         auto *panel = child<Pic18Panel>(&tab, "pic18Panel");
-        QCOMPARE(views->indexOf(panel), 1);
+        QCOMPARE(views->indexOf(panel), 3);
         const Pic18PushRequest r = widgets::pic18RequestForStudy(tab.studySpec(), tab.result());
         QVERIFY2(r.config.config, qPrintable(r.config.error));
         const Pic18Config &c = *r.config.config;
@@ -269,7 +269,8 @@ private slots:
             t.resize(1500, 900);
             auto *p = child<Pic18Panel>(&t, "pic18Panel");
             setUp(*p, r.config);
-            child<QTabWidget>(&t, "eenmViews")->setCurrentIndex(1);
+            auto *tabs = child<QTabWidget>(&t, "eenmViews");
+            tabs->setCurrentIndex(tabs->indexOf(p));
             QSignalSpy finished(p, &Pic18Panel::pushFinished);
             p->setConfirmation([](const QString &, const QString &) { return true; });
             child<QPushButton>(p, "pushButton")->click();
