@@ -2,6 +2,7 @@
 // The seven configuration fields of the PIC18F4520 firmware (appendix F): widths, markers, defaults, formatting.
 #include "core/device/pic18_config.h"
 
+#include "core/i18n.h"
 #include "core/eenm/firmware_format.h"
 
 #include <QCoreApplication>
@@ -15,7 +16,7 @@ namespace rehab::device {
 namespace {
 QString tr(const char *s)
 {
-    return QCoreApplication::translate("rehab::device::Pic18Config", s);
+    return rehab::translateIn({"rehab::device::Pic18Config", "rehab::device"}, s);
 }
 
 bool isFloatChar(char c)

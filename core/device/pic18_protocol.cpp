@@ -2,6 +2,7 @@
 // The PIC18F4520 configuration dialogue as a state machine that needs no port: bytes and time in, bytes out.
 #include "core/device/pic18_protocol.h"
 
+#include "core/i18n.h"
 #include <QCoreApplication>
 #include <QStringList>
 
@@ -10,7 +11,7 @@ namespace rehab::device {
 namespace {
 QString tr(const char *s)
 {
-    return QCoreApplication::translate("rehab::device::Pic18Protocol", s);
+    return rehab::translateIn({"rehab::device::Pic18PushEngine", "rehab::device::Pic18ReadEngine", "rehab::device"}, s);
 }
 
 constexpr QByteArrayView PromptAnchor{"Digite 'C'"};

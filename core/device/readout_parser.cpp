@@ -2,6 +2,7 @@
 // The PIC18F4520's boot readout, parsed by the order of its headers (Latin-1 tolerant), and push verification.
 #include "core/device/readout_parser.h"
 
+#include "core/i18n.h"
 #include <QCoreApplication>
 
 namespace rehab::device {
@@ -9,7 +10,7 @@ namespace rehab::device {
 namespace {
 QString tr(const char *s)
 {
-    return QCoreApplication::translate("rehab::device::Readout", s);
+    return rehab::translateIn({"rehab::device::Pic18Readout", "rehab::device"}, s);
 }
 
 constexpr QByteArrayView HeaderAnchor{"Iniciando leitura do par"};

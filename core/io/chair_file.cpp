@@ -2,6 +2,7 @@
 // Chair configuration files: the DSP's parameter set as versioned JSON, written atomically, newer versions refused.
 #include "core/io/chair_file.h"
 
+#include "core/i18n.h"
 #include <QCoreApplication>
 #include <QFile>
 #include <QJsonDocument>
@@ -17,7 +18,7 @@ using namespace rehab::device::dsp;
 namespace {
 QString tr(const char *s)
 {
-    return QCoreApplication::translate("rehab::io::ChairFile", s);
+    return rehab::translateIn({"rehab::io::ChairFile", "rehab::io"}, s);
 }
 } // namespace
 

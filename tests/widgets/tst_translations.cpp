@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Fails when a user-visible source string has no finished pt_BR translation, and checks the compiled-in one loads.
+#include "core/device/pic18_config.h"
+#include "core/eenm/pid_design.h"
 #include "widgets/translations.h"
 
 #include <QDir>
@@ -83,6 +85,22 @@ private slots:
         QVERIFY(rehab::widgets::installTranslations(QStringLiteral("en")));
         QCOMPARE(QCoreApplication::translate("rehab::widgets::MainWindow", "&File"), QStringLiteral("&File"));
         QVERIFY(!rehab::widgets::installTranslations(QStringLiteral("xx_YY")));
+    }
+
+    void coreMessagesComeOutTranslated()
+    {
+        // Core files call a file-local tr(); lupdate files those strings under the class or namespace around
+        // each call, and the lookup must find them there.
+        QVERIFY(rehab::widgets::installTranslations(QStringLiteral("pt_BR")));
+        rehab::device::Pic18Values v;
+        v.kp = -1e-3;
+        const QString device = rehab::device::makePic18Config(v).error;
+        rehab::eenm::DesignSpec spec;
+        spec.samplingTimeS = 0.0;
+        const QString design = rehab::eenm::designPid(rehab::eenm::Patient{}, spec).error;
+        QVERIFY(rehab::widgets::installTranslations(QStringLiteral("en")));
+        QVERIFY2(device.contains(QStringLiteral("Nada foi enviado")), qPrintable(device));
+        QVERIFY2(design.contains(QStringLiteral("amostragem")) || design.contains(QStringLiteral("Ts deve")), qPrintable(design));
     }
 
     void languageResolution()
