@@ -99,6 +99,11 @@ QJsonObject studySpecToJson(const StudySpec &s)
                     {QStringLiteral("settlingBand"), o.metrics.settlingBand},
                     {QStringLiteral("gainsAsFirmwareReadsThem"), o.gainsAsFirmwareReadsThem},
                     {QStringLiteral("samplePeriodFromTimer"), o.samplePeriodFromTimer}};
+    sim.insert(QStringLiteral("outputLimitV"), o.outputLimitV ? QJsonValue(*o.outputLimitV) : QJsonValue(QJsonValue::Null));
+    sim.insert(QStringLiteral("antiWindup"), o.antiWindup == AntiWindup::None                     ? QStringLiteral("none")
+                                             : o.antiWindup == AntiWindup::ConditionalIntegration ? QStringLiteral("conditional")
+                                                                                                  : QStringLiteral("back-calculation"));
+    sim.insert(QStringLiteral("limitOutsideController"), o.limitOutsideController);
     if (o.gainsOverride)
         sim.insert(QStringLiteral("gainsOverride"), QJsonObject{{QStringLiteral("Kp"), o.gainsOverride->kp},
                                                                 {QStringLiteral("Ki"), o.gainsOverride->ki},

@@ -75,11 +75,7 @@ QTextBrowser *verdictBox(QWidget *parent, const char *name)
 
 QString nominalKey(const StudySpec &spec)
 {
-    const SimulationOptions &o = spec.simulation;
-    return io::studySpecSha256(spec) + QStringLiteral("|%1|%2|%3")
-                                           .arg(o.outputLimitV ? *o.outputLimitV : -1.0, 0, 'g', 17)
-                                           .arg(int(o.antiWindup))
-                                           .arg(o.limitOutsideController ? 1 : 0);
+    return io::studySpecSha256(spec); // covers the output limit and anti-windup too
 }
 
 std::optional<std::vector<std::pair<double, double>>> parseSetpointSteps(const QString &text, QString *error)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The whole study: the thesis's settling times, the firmware preset, warnings a clinician must see.
 #include "core/eenm/eenm_study.h"
+#include "core/io/study_json.h"
 
 #include <QtTest>
 
@@ -21,6 +22,7 @@ private slots:
     void negativeAnalogGainsAreReported();
     void badInputIsAnError();
     void unmodelledDacRangeIsWarned();
+    void configurationDigestCoversEveryInput();
 };
 
 static StudySpec specFor(const char *preset, double te)
@@ -181,6 +183,22 @@ void TestEenmStudy::unmodelledDacRangeIsWarned()
     s = specFor("avg", 4.0);
     s.simulation.derivative = DerivativeOn::Measurement;
     QVERIFY(runStudy(s).warnings.empty());
+}
+
+void TestEenmStudy::configurationDigestCoversEveryInput()
+{
+    StudySpec s = specFor("avg", 4.0);
+    const QString base = rehab::io::studySpecSha256(s);
+    QCOMPARE(base.size(), 64);
+    QCOMPARE(rehab::io::studySpecSha256(s), base);
+    s.simulation.outputLimitV = 0.05;
+    const QString limited = rehab::io::studySpecSha256(s);
+    QVERIFY(limited != base);
+    s.simulation.antiWindup = AntiWindup::BackCalculation;
+    QVERIFY(rehab::io::studySpecSha256(s) != limited);
+    s = specFor("avg", 4.0);
+    s.patient.beta += 1e-9;
+    QVERIFY(rehab::io::studySpecSha256(s) != base);
 }
 
 QTEST_GUILESS_MAIN(TestEenmStudy)
