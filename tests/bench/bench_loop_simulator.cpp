@@ -75,18 +75,21 @@ int main(int argc, char **argv)
         p.wnRadS *= spread(rng);
         plants.push_back(c2dZoh(*realize(plantTransferFunction(p)), 1e-3));
     }
-    LoopConfig batchCfg = firmware;
-    batchCfg.durationS = 10.0;
-    auto t0 = Clock::now();
-    simulateBatch(plants, batchCfg, {}, 1);
-    const double oneThread = secondsSince(t0);
-    t0 = Clock::now();
-    simulateBatch(plants, batchCfg, {}, 0);
-    const double allThreads = secondsSince(t0);
     const double steps = 10000.0 * 10001.0;
-    std::printf("batch 10000 x 10 s at 1 ms (with metrics): 1 thread %.2f s (%.1f M steps/s), all threads %.2f s "
-                "(%.1f M steps/s), speed-up %.2f\n",
-                oneThread, steps / oneThread / 1e6, allThreads, steps / allThreads / 1e6, oneThread / allThreads);
+    for (const auto &[name, base] : {std::pair{"firmware", firmware}, std::pair{"ideal", ideal}}) {
+        LoopConfig batchCfg = base;
+        batchCfg.durationS = 10.0;
+        auto t0 = Clock::now();
+        simulateBatch(plants, batchCfg, {}, 1);
+        const double oneThread = secondsSince(t0);
+        t0 = Clock::now();
+        simulateBatch(plants, batchCfg, {}, 0);
+        const double allThreads = secondsSince(t0);
+        std::printf("batch 10000 x 10 s at 1 ms, %s loop (with metrics): 1 thread %.2f s (%.1f M steps/s), all "
+                    "threads %.2f s (%.1f M steps/s), speed-up %.2f\n",
+                    name, oneThread, steps / oneThread / 1e6, allThreads, steps / allThreads / 1e6,
+                    oneThread / allThreads);
+    }
 
     // SciPy's dlsim on the same ideal closed loop (tests/bench/make_scipy_baseline.py), timed now, on this machine.
     const QString script = QStringLiteral(REHAB_SOURCE_DIR "/tests/bench/make_scipy_baseline.py");
