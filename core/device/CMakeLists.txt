@@ -7,6 +7,7 @@ target_sources(rehab_core PRIVATE
   serial_link.cpp
   pic18_session.cpp
   audit_log.cpp
+  virtual/pty_link.cpp
   virtual/pic18_device.cpp
   crc16.cpp
   dsp_protocol.cpp

@@ -2,6 +2,8 @@
 // The virtual PIC18F4520 stimulator: the appendix-F firmware on a pseudo-terminal, with UART, EEPROM file and plant.
 #include "core/device/virtual/pic18_device.h"
 
+#include "core/device/virtual/pty_link.h"
+
 #include "core/control/step_metrics.h"
 #include "core/eenm/eenm_study.h"
 #include "core/io/csv.h"
@@ -535,40 +537,21 @@ std::optional<QString> Pic18VirtualDevice::start(const Pic18DeviceParams &params
             return tr("Cannot open the EEPROM file %1.").arg(params.eepromPath);
     }
 
-    // The pseudo-terminal, raw from the start so that the line discipline neither echoes nor translates.
-    termios raw{};
-    cfmakeraw(&raw);
-    cfsetispeed(&raw, B9600);
-    cfsetospeed(&raw, B9600);
-    int master = -1, slave = -1;
-    char name[256] = {};
-    if (::openpty(&master, &slave, name, &raw, nullptr) != 0) {
+    const PtyLink pty = openPtyLink(params.linkPath, B9600);
+    if (pty.failure != PtyLink::Failure::None) {
         if (shared->eepromFd >= 0)
             ::close(shared->eepromFd);
-        return tr("Cannot create a pseudo-terminal: %1.").arg(QString::fromLocal8Bit(std::strerror(errno)));
+        switch (pty.failure) {
+        case PtyLink::Failure::PathIsNotALink:
+            return tr("%1 exists and is not a link; choose another path for the virtual board.").arg(params.linkPath);
+        case PtyLink::Failure::CreateLink:
+            return tr("Cannot create the link %1: %2.").arg(params.linkPath, pty.systemError);
+        default:
+            return tr("Cannot create a pseudo-terminal: %1.").arg(pty.systemError);
+        }
     }
-    ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
-    ::fcntl(master, F_SETFD, FD_CLOEXEC);
-    ::close(slave); // the master now sees POLLHUP until a client opens the link
-    shared->masterFd = master;
-
-    const QByteArray link = QFile::encodeName(params.linkPath);
-    const QFileInfo existing(params.linkPath);
-    if (existing.isSymLink())
-        ::unlink(link.constData());
-    else if (existing.exists()) {
-        ::close(master);
-        if (shared->eepromFd >= 0)
-            ::close(shared->eepromFd);
-        return tr("%1 exists and is not a link; choose another path for the virtual board.").arg(params.linkPath);
-    }
-    if (::symlink(name, link.constData()) != 0) {
-        ::close(master);
-        if (shared->eepromFd >= 0)
-            ::close(shared->eepromFd);
-        return tr("Cannot create the link %1: %2.").arg(params.linkPath, QString::fromLocal8Bit(std::strerror(errno)));
-    }
-    m_slaveName = QString::fromLocal8Bit(name);
+    shared->masterFd = pty.masterFd;
+    m_slaveName = pty.slaveName;
     m_linkPath = params.linkPath;
     m_shared = shared;
     shared->status.running = true;
@@ -600,9 +583,7 @@ void Pic18VirtualDevice::stop()
     if (m_shared->eepromFd >= 0)
         ::close(m_shared->eepromFd);
     m_shared->eepromFd = -1;
-    const QFileInfo link(m_linkPath);
-    if (link.isSymLink() && link.symLinkTarget() == m_slaveName)
-        ::unlink(QFile::encodeName(m_linkPath).constData());
+    removePtyLink(m_linkPath, m_slaveName);
     m_shared.reset();
 }
 

@@ -2,6 +2,8 @@
 // The virtual wheelchair DSP: protocol, parameters in RAM and flash, PID speed loops on the motor models, sip-and-puff.
 #include "core/device/virtual/wheelchair_device.h"
 
+#include "core/device/virtual/pty_link.h"
+
 #include "core/device/crc16.h"
 #include "core/wheelchair/drive_command.h"
 #include "core/wheelchair/kinematics.h"
@@ -627,31 +629,18 @@ std::optional<QString> WheelchairVirtualDevice::start(const WheelchairDevicePara
         return params.flowScript.error;
     auto shared = std::make_shared<Shared>();
     shared->params = params;
-    termios raw{};
-    cfmakeraw(&raw);
-    cfsetispeed(&raw, B115200);
-    cfsetospeed(&raw, B115200);
-    int master = -1, slave = -1;
-    char name[256] = {};
-    if (::openpty(&master, &slave, name, &raw, nullptr) != 0)
-        return tr("Cannot create a pseudo-terminal: %1.").arg(QString::fromLocal8Bit(std::strerror(errno)));
-    ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
-    ::fcntl(master, F_SETFD, FD_CLOEXEC);
-    ::close(slave);
-    shared->masterFd = master;
-    const QByteArray link = QFile::encodeName(params.linkPath);
-    const QFileInfo existing(params.linkPath);
-    if (existing.isSymLink()) {
-        ::unlink(link.constData());
-    } else if (existing.exists()) {
-        ::close(master);
+    const PtyLink pty = openPtyLink(params.linkPath, B115200);
+    switch (pty.failure) {
+    case PtyLink::Failure::None: break;
+    case PtyLink::Failure::PathIsNotALink:
         return tr("%1 exists and is not a link; choose another path for the virtual chair.").arg(params.linkPath);
+    case PtyLink::Failure::CreateLink:
+        return tr("Cannot create the link %1: %2.").arg(params.linkPath, pty.systemError);
+    case PtyLink::Failure::CreatePty:
+        return tr("Cannot create a pseudo-terminal: %1.").arg(pty.systemError);
     }
-    if (::symlink(name, link.constData()) != 0) {
-        ::close(master);
-        return tr("Cannot create the link %1: %2.").arg(params.linkPath, QString::fromLocal8Bit(std::strerror(errno)));
-    }
-    m_slaveName = QString::fromLocal8Bit(name);
+    shared->masterFd = pty.masterFd;
+    m_slaveName = pty.slaveName;
     m_linkPath = params.linkPath;
     m_shared = shared;
     shared->status.running = true;
@@ -683,9 +672,7 @@ void WheelchairVirtualDevice::stop()
     if (m_shared->masterFd >= 0)
         ::close(m_shared->masterFd);
     m_shared->masterFd = -1;
-    const QFileInfo link(m_linkPath);
-    if (link.isSymLink() && link.symLinkTarget() == m_slaveName)
-        ::unlink(QFile::encodeName(m_linkPath).constData());
+    removePtyLink(m_linkPath, m_slaveName);
     m_shared.reset();
 }
 
