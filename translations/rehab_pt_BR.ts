@@ -939,6 +939,14 @@
         <source>Cannot write the chair file %1: %2.</source>
         <translation>Não foi possível gravar o arquivo de cadeira %1: %2.</translation>
     </message>
+    <message>
+        <source>The chair file's motor "%1" needs a positive gain (rad/s per V) and time constant (s).</source>
+        <translation>O motor "%1" do arquivo da cadeira precisa de ganho (rad/s por V) e constante de tempo (s) positivos.</translation>
+    </message>
+    <message>
+        <source>The chair file's controller of motor "%1" must be "p", "pi" or "pid".</source>
+        <translation>O controlador do motor "%1" do arquivo da cadeira deve ser "p", "pi" ou "pid".</translation>
+    </message>
 </context>
 <context>
     <name>rehab::wheelchair</name>
@@ -1137,6 +1145,18 @@
     <message>
         <source>%1 still going when the recording ended at %2 s.</source>
         <translation>%1 ainda em curso quando o registro terminou em %2 s.</translation>
+    </message>
+    <message>
+        <source>The speed loop's sampling period must be between 0 and 0.1 s.</source>
+        <translation>O período de amostragem da malha de velocidade deve estar entre 0 e 0,1 s.</translation>
+    </message>
+    <message>
+        <source>The motor model needs a positive gain and time constant.</source>
+        <translation>O modelo do motor precisa de ganho e constante de tempo positivos.</translation>
+    </message>
+    <message>
+        <source>The step needs a finite size, a positive PWM limit and at most 2 million samples.</source>
+        <translation>O degrau precisa de amplitude finita, limite de PWM positivo e no máximo 2 milhões de amostras.</translation>
     </message>
 </context>
 <context>
@@ -2488,6 +2508,14 @@
     <message>
         <source>Fit the patient's β, ξ and ωn to a recorded stimulation step (CSV: time, stimulus, force).</source>
         <translation>Ajusta β, ξ e ωn do paciente a um degrau de estimulação registrado (CSV: tempo, estímulo, força).</translation>
+    </message>
+    <message>
+        <source>Wheelchair</source>
+        <translation>Cadeira de rodas</translation>
+    </message>
+    <message>
+        <source>Tune the speed loops, the sip-and-puff decoder and the DSP of the wheelchair.</source>
+        <translation>Ajuste as malhas de velocidade, o decodificador sopro-e-sucção e o DSP da cadeira de rodas.</translation>
     </message>
 </context>
 <context>

@@ -5,6 +5,8 @@
 #include "widgets/eenm/eenm_tab.h"
 #include "widgets/plot/response_plot.h"
 #include "widgets/translations.h"
+#include "widgets/wheelchair/chair_document.h"
+#include "widgets/wheelchair/wheelchair_tab.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -62,6 +64,9 @@ void MainWindow::buildUi()
     m_eenm = new EenmTab(m_tabs);
     m_tabs->addTab(m_eenm, tr("EENM-PID"));
     m_tabs->setTabToolTip(0, tr("Design the digital PID of the neuromuscular electrical stimulator."));
+    m_wheelchair = new WheelchairTab(m_tabs);
+    m_tabs->addTab(m_wheelchair, tr("Wheelchair"));
+    m_tabs->setTabToolTip(1, tr("Tune the speed loops, the sip-and-puff decoder and the DSP of the wheelchair."));
     setCentralWidget(m_tabs);
 
     delete m_designStatus;
@@ -76,6 +81,7 @@ void MainWindow::buildUi()
         m_designStatus->setText(r.ok() ? tr("Designed and simulated in %1 ms").arg(ms, 0, 'f', 1)
                                        : tr("Cannot design: see the results"));
     });
+    connect(m_wheelchair, &WheelchairTab::statusMessage, this, [this](const QString &m) { statusBar()->showMessage(m, StatusTimeoutMs); });
     connect(m_eenm, &EenmTab::statusMessage, this, [this](const QString &m) { statusBar()->showMessage(m, StatusTimeoutMs); });
     connect(m_eenm, &EenmTab::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_eenm, &EenmTab::patientPathChanged, this, &MainWindow::updateTitle);
@@ -345,9 +351,15 @@ void MainWindow::switchLanguage(const QString &code)
     const auto spec = m_eenm->studySpec();
     const QString path = m_eenm->patientPath();
     const bool modified = m_eenm->isModified();
+    const wheelchair::ChairSetup chair = m_wheelchair->document()->setup();
+    const QString chairPath = m_wheelchair->document()->path();
+    const bool chairModified = m_wheelchair->document()->isModified();
     QWidget *old = m_tabs;
     buildUi();
     delete old;
+    m_wheelchair->document()->setSetup(chair);
+    m_wheelchair->document()->setPath(chairPath);
+    m_wheelchair->document()->setModified(chairModified);
     m_eenm->setStudySpec(spec);
     m_eenm->adoptPath(path);
     m_eenm->setModified(modified);

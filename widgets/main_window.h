@@ -13,6 +13,7 @@ class QTabWidget;
 namespace rehab::widgets {
 
 class EenmTab;
+class WheelchairTab;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -23,6 +24,7 @@ public:
     ~MainWindow() override;
 
     EenmTab *eenmTab() const { return m_eenm; }
+    WheelchairTab *wheelchairTab() const { return m_wheelchair; }
     QTabWidget *tabs() const { return m_tabs; }
     QStringList recentFiles() const;
 
@@ -55,6 +57,7 @@ private:
 
     QTabWidget *m_tabs = nullptr;
     EenmTab *m_eenm = nullptr;
+    WheelchairTab *m_wheelchair = nullptr;
     QMenu *m_recentMenu = nullptr;
     QLabel *m_designStatus = nullptr;
 };

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/device/dsp_protocol.h"
+#include "core/wheelchair/chair_setup.h"
 
 #include <QByteArray>
 #include <QString>
@@ -12,15 +13,26 @@
 
 namespace rehab::io {
 
-constexpr int ChairFileVersion = 1;
+constexpr int ChairFileVersion = 2;
 inline constexpr const char *ChairFileFormat = "rehab-workbench/chair";
 
-/// {"format": "rehab-workbench/chair", "version": 1, "name": "...", "parameters": {"wheel_radius_m": 0.17, ...}}.
-/// Parameters are keyed as in docs/dsp-protocol.md; a missing one takes the protocol's default.
+/// {"format": "rehab-workbench/chair", "version": 2, "name": "...", "parameters": {"wheel_radius_m": 0.17, ...},
+///  "motors": {"left": {"gain_rad_s_per_v": 31.59, "time_constant_s": 0.0991, "controller": "pi"}, "right": {...}}}.
+/// Parameters are keyed as in docs/dsp-protocol.md; a missing one takes the protocol's default. The motors are
+/// the workbench's models (the DSP does not hold them); version 1 files have none and get the paper's motors.
 struct ChairConfig {
     QString name;
     device::dsp::ParamValues values = device::dsp::defaultParamValues();
+    wheelchair::MotorModel leftMotor = wheelchair::paperLeftMotor();
+    wheelchair::MotorModel rightMotor = wheelchair::paperRightMotor();
+    control::ControllerKind leftController = control::ControllerKind::PI;
+    control::ControllerKind rightController = control::ControllerKind::PI;
 };
+
+/// The setup as the file and the DSP hold it (each value rounded as the device stores it).
+ChairConfig chairConfigOf(const wheelchair::ChairSetup &s);
+/// The setup a configuration describes.
+wheelchair::ChairSetup chairSetupOf(const ChairConfig &c);
 
 struct ChairFileResult {
     std::optional<ChairConfig> config;

@@ -7,4 +7,6 @@ target_sources(rehab_core PRIVATE
   motor_identification.cpp
   sip_puff_decoder.cpp
   drive_simulator.cpp
+  motor_loop.cpp
+  chair_setup.cpp
 )

@@ -3,6 +3,7 @@
 #include "core/wheelchair/drive_simulator.h"
 
 #include "core/control/stability_region.h"
+#include "core/wheelchair/motor_loop.h"
 
 #include <QCoreApplication>
 
@@ -22,35 +23,6 @@ double rampTowards(double current, double target, double maxStep)
     return current + std::clamp(target - current, -maxStep, maxStep);
 }
 
-struct SpeedLoop {
-    control::PidGains g;
-    double ts = 1e-3;
-    double limit = 24.0;
-    double integral = 0.0;
-    double previousY = 0.0;
-    bool started = false;
-
-    /// Returns the applied voltage and whether it was clamped.
-    std::pair<double, bool> update(double ref, double y)
-    {
-        if (!started) {
-            previousY = y;
-            started = true;
-        }
-        const double e = ref - y;
-        const double p = g.kp * e;
-        const double d = g.kd / ts * (previousY - y);
-        previousY = y;
-        const double candidate = integral + g.ki * ts * e;
-        const double uFree = p + candidate + d;
-        const bool saturated = std::abs(uFree) > limit;
-        // Conditional integration: do not integrate further into the limit.
-        if (!(saturated && ((uFree > 0.0 && e > 0.0) || (uFree < 0.0 && e < 0.0))))
-            integral = candidate;
-        const double u = p + integral + d;
-        return {std::clamp(u, -limit, limit), std::abs(u) > limit};
-    }
-};
 } // namespace
 
 control::PidGains defaultSpeedGains(const MotorModel &m, double ts, double settlingTimeS)

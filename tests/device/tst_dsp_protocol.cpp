@@ -245,10 +245,10 @@ private slots:
         QCOMPARE(r.config->values, c.values);
         QCOMPARE(r.config->name, c.name);
         QVERIFY(r.defaulted.isEmpty());
-        QByteArray newer = rehab::io::chairToJson(c).replace("\"version\": 1", "\"version\": 2");
+        QByteArray newer = rehab::io::chairToJson(c).replace("\"version\": 2", "\"version\": 3");
         const auto rn = rehab::io::chairFromJson(newer);
         QVERIFY(!rn.config);
-        QVERIFY(rn.error.contains(QLatin1String("version 2")));
+        QVERIFY(rn.error.contains(QLatin1String("version 3")));
         const auto ru = rehab::io::chairFromJson(R"({"format":"rehab-workbench/chair","version":1,"parameters":{"warp":1}})");
         QVERIFY(!ru.config);
         QVERIFY(ru.error.contains(QLatin1String("warp")));

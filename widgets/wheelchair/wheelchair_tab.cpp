@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The wheelchair tab: the chair's parameters beside its views (speed loops, motion, sip-and-puff, device).
+#include "widgets/wheelchair/wheelchair_tab.h"
+
+#include "widgets/wheelchair/chair_document.h"
+
+#include <QHBoxLayout>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+namespace rehab::widgets {
+
+WheelchairTab::WheelchairTab(QWidget *parent)
+    : QWidget(parent)
+{
+    setObjectName(QStringLiteral("wheelchairTab"));
+    m_document = new ChairDocument(this);
+
+    auto *side = new QWidget;
+    m_sideColumn = new QVBoxLayout(side);
+    m_sideColumn->setContentsMargins(0, 0, 0, 0);
+    // The chair's parameter panels are added to m_sideColumn here.
+    m_sideColumn->addStretch(1);
+    auto *scroll = new QScrollArea;
+    scroll->setObjectName(QStringLiteral("chairParametersScroll"));
+    scroll->setWidget(side);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+
+    m_views = new QTabWidget;
+    m_views->setObjectName(QStringLiteral("wheelchairViews"));
+    // The views are added to m_views here, in this order: speed loops, motion, sip-and-puff, device.
+
+    auto *split = new QSplitter(Qt::Horizontal);
+    split->addWidget(scroll);
+    split->addWidget(m_views);
+    split->setStretchFactor(0, 0);
+    split->setStretchFactor(1, 1);
+    split->setSizes({360, 1080});
+    auto *layout = new QHBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(split);
+}
+
+} // namespace rehab::widgets
