@@ -9,4 +9,5 @@ target_sources(rehab_core PRIVATE
   drive_simulator.cpp
   motor_loop.cpp
   chair_setup.cpp
+  motion_response.cpp
 )
