@@ -947,6 +947,10 @@
         <source>The chair file's controller of motor "%1" must be "p", "pi" or "pid".</source>
         <translation>O controlador do motor "%1" do arquivo da cadeira deve ser "p", "pi" ou "pid".</translation>
     </message>
+    <message>
+        <source>The chair file's "turn_while_moving" must be true or false.</source>
+        <translation>O "turn_while_moving" do arquivo da cadeira deve ser true ou false.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::wheelchair</name>
@@ -1955,6 +1959,285 @@
     </message>
 </context>
 <context>
+    <name>rehab::widgets::ChairPanel</name>
+    <message>
+        <source>%1 (%2 to %3 %4).</source>
+        <translation>%1 (%2 a %3 %4).</translation>
+    </message>
+    <message>
+        <source>Chair</source>
+        <translation>Cadeira</translation>
+    </message>
+    <message>
+        <source>Chair's name or serial number</source>
+        <translation>Nome ou número de série da cadeira</translation>
+    </message>
+    <message>
+        <source>The name stored in the chair file.</source>
+        <translation>O nome gravado no arquivo da cadeira.</translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation>&amp;Nome:</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source>R: radius of the drive wheels</source>
+        <translation>R: raio das rodas de tração</translation>
+    </message>
+    <message>
+        <source>m</source>
+        <translation>m</translation>
+    </message>
+    <message>
+        <source>Wheel radius &amp;R:</source>
+        <translation>Raio da roda &amp;R:</translation>
+    </message>
+    <message>
+        <source>D: distance between the drive wheels (track width)</source>
+        <translation>D: distância entre as rodas de tração (bitola)</translation>
+    </message>
+    <message>
+        <source>Track width &amp;D:</source>
+        <translation>Bitola &amp;D:</translation>
+    </message>
+    <message>
+        <source> : 1</source>
+        <translation> : 1</translation>
+    </message>
+    <message>
+        <source>m: motor (encoder) turns per wheel turn; the motor models are of the motor shaft speed</source>
+        <translation>m: voltas do motor (encoder) por volta da roda; os modelos dos motores são da velocidade do eixo do motor</translation>
+    </message>
+    <message>
+        <source>&amp;Gear ratio m:</source>
+        <translation>Relação de &amp;redução m:</translation>
+    </message>
+    <message>
+        <source> V</source>
+        <translation> V</translation>
+    </message>
+    <message>
+        <source>Largest armature voltage the H-bridges apply (duty 1), usually the battery voltage</source>
+        <translation>Maior tensão de armadura que as pontes H aplicam (ciclo de trabalho 1), normalmente a tensão da bateria</translation>
+    </message>
+    <message>
+        <source>V</source>
+        <translation>V</translation>
+    </message>
+    <message>
+        <source>&amp;PWM limit:</source>
+        <translation>Limite de &amp;PWM:</translation>
+    </message>
+    <message>
+        <source> m/s</source>
+        <translation> m/s</translation>
+    </message>
+    <message>
+        <source>Limit on the linear speed V</source>
+        <translation>Limite da velocidade linear V</translation>
+    </message>
+    <message>
+        <source>m/s</source>
+        <translation>m/s</translation>
+    </message>
+    <message>
+        <source>Max &amp;speed:</source>
+        <translation>Velocidade &amp;máxima:</translation>
+    </message>
+    <message>
+        <source> rad/s</source>
+        <translation> rad/s</translation>
+    </message>
+    <message>
+        <source>Limit on the angular speed W</source>
+        <translation>Limite da velocidade angular W</translation>
+    </message>
+    <message>
+        <source>rad/s</source>
+        <translation>rad/s</translation>
+    </message>
+    <message>
+        <source>Max &amp;turn rate:</source>
+        <translation>Velocidade de &amp;giro máxima:</translation>
+    </message>
+    <message>
+        <source> m/s²</source>
+        <translation> m/s²</translation>
+    </message>
+    <message>
+        <source>Ramp on the reference of V: how fast the chair may speed up or slow down</source>
+        <translation>Rampa na referência de V: quão rápido a cadeira pode acelerar ou frear</translation>
+    </message>
+    <message>
+        <source>m/s²</source>
+        <translation>m/s²</translation>
+    </message>
+    <message>
+        <source>Max &amp;acceleration:</source>
+        <translation>&amp;Aceleração máxima:</translation>
+    </message>
+    <message>
+        <source> rad/s²</source>
+        <translation> rad/s²</translation>
+    </message>
+    <message>
+        <source>Ramp on the reference of W: how fast a turn may start or stop</source>
+        <translation>Rampa na referência de W: quão rápido um giro pode começar ou parar</translation>
+    </message>
+    <message>
+        <source>rad/s²</source>
+        <translation>rad/s²</translation>
+    </message>
+    <message>
+        <source>Max angular acc&amp;eleration:</source>
+        <translation>Aceleração angu&amp;lar máxima:</translation>
+    </message>
+    <message>
+        <source>Motors</source>
+        <translation>Motores</translation>
+    </message>
+    <message>
+        <source>Each motor as H(s) = K m / (T s + 1): armature voltage [V] to shaft speed [rad/s] (paper eq. 7).</source>
+        <translation>Cada motor como H(s) = K m / (T s + 1): da tensão de armadura [V] à velocidade do eixo [rad/s] (eq. 7 do artigo).</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Left motor&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Motor esquerdo&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Right motor&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Motor direito&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source> rad/s/V</source>
+        <translation> rad/s/V</translation>
+    </message>
+    <message>
+        <source>K m: steady speed of the left motor per volt</source>
+        <translation>K m: velocidade em regime do motor esquerdo por volt</translation>
+    </message>
+    <message>
+        <source>K m: steady speed of the right motor per volt</source>
+        <translation>K m: velocidade em regime do motor direito por volt</translation>
+    </message>
+    <message>
+        <source>rad/s per V</source>
+        <translation>rad/s por V</translation>
+    </message>
+    <message>
+        <source>Gain K m:</source>
+        <translation>Ganho K m:</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>T: time constant of the left motor (63 % of a step's final speed)</source>
+        <translation>T: constante de tempo do motor esquerdo (63 % da velocidade final de um degrau)</translation>
+    </message>
+    <message>
+        <source>T: time constant of the right motor (63 % of a step's final speed)</source>
+        <translation>T: constante de tempo do motor direito (63 % da velocidade final de um degrau)</translation>
+    </message>
+    <message>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <source>Time constant T:</source>
+        <translation>Constante de tempo T:</translation>
+    </message>
+    <message>
+        <source>The model in the paper's pole form b / (s + p), with b = K m / T and p = 1 / T (the paper's left motor: 318.7 / (s + 10.09)).</source>
+        <translation>O modelo na forma de polo do artigo b / (s + p), com b = K m / T e p = 1 / T (o motor esquerdo do artigo: 318,7 / (s + 10,09)).</translation>
+    </message>
+    <message>
+        <source>H(s) =</source>
+        <translation>H(s) =</translation>
+    </message>
+    <message>
+        <source>Identify from CSV…</source>
+        <translation>Identificar a partir de CSV…</translation>
+    </message>
+    <message>
+        <source>Fit the left motor's K m and T to a recorded voltage step (CSV: time [s], voltage [V], speed [rad/s]).</source>
+        <translation>Ajusta K m e T do motor esquerdo a um degrau de tensão gravado (CSV: tempo [s], tensão [V], velocidade [rad/s]).</translation>
+    </message>
+    <message>
+        <source>Fit the right motor's K m and T to a recorded voltage step (CSV: time [s], voltage [V], speed [rad/s]).</source>
+        <translation>Ajusta K m e T do motor direito a um degrau de tensão gravado (CSV: tempo [s], tensão [V], velocidade [rad/s]).</translation>
+    </message>
+    <message>
+        <source>Commands</source>
+        <translation>Comandos</translation>
+    </message>
+    <message>
+        <source>&amp;Cruise speed:</source>
+        <translation>Velocidade de &amp;cruzeiro:</translation>
+    </message>
+    <message>
+        <source>Re&amp;verse speed:</source>
+        <translation>&amp;Velocidade de ré:</translation>
+    </message>
+    <message>
+        <source>T&amp;urn rate:</source>
+        <translation>Velocidade de gir&amp;o:</translation>
+    </message>
+    <message>
+        <source>Turn &amp;while moving</source>
+        <translation>Girar em &amp;movimento</translation>
+    </message>
+    <message>
+        <source>Off: "left" and "right" turn on the spot (V = 0), the safer choice for a sip-and-puff user. On: they keep the current V and the chair curves.</source>
+        <translation>Desligado: "esquerda" e "direita" giram no lugar (V = 0), a escolha mais segura para um usuário de sopro e sucção. Ligado: mantêm o V atual e a cadeira faz uma curva.</translation>
+    </message>
+    <message>
+        <source>Cannot simulate or send these values: %1</source>
+        <translation>Não é possível simular nem enviar estes valores: %1</translation>
+    </message>
+    <message>
+        <source>Left motor identified from %1: %2 (fit %3 %).</source>
+        <translation>Motor esquerdo identificado a partir de %1: %2 (ajuste %3 %).</translation>
+    </message>
+    <message>
+        <source>Right motor identified from %1: %2 (fit %3 %).</source>
+        <translation>Motor direito identificado a partir de %1: %2 (ajuste %3 %).</translation>
+    </message>
+    <message>
+        <source>Identify the left motor</source>
+        <translation>Identificar o motor esquerdo</translation>
+    </message>
+    <message>
+        <source>Identify the right motor</source>
+        <translation>Identificar o motor direito</translation>
+    </message>
+    <message>
+        <source>CSV files: time, voltage, speed (*.csv *.txt);;All files (*)</source>
+        <translation>Arquivos CSV: tempo, tensão, velocidade (*.csv *.txt);;Todos os arquivos (*)</translation>
+    </message>
+    <message>
+        <source>Cannot identify the motor</source>
+        <translation>Não foi possível identificar o motor</translation>
+    </message>
+    <message>
+        <source>Speed V after "forward"</source>
+        <translation>Velocidade V depois de "frente"</translation>
+    </message>
+    <message>
+        <source>Speed |V| after "backward"</source>
+        <translation>Velocidade |V| depois de "ré"</translation>
+    </message>
+    <message>
+        <source>Turn rate |W| after "left" or "right"</source>
+        <translation>Velocidade de giro |W| depois de "esquerda" ou "direita"</translation>
+    </message>
+</context>
+<context>
     <name>rehab::widgets::EenmTab</name>
     <message>
         <source>&amp;Design &amp;&amp; simulate</source>
@@ -2516,6 +2799,177 @@
     <message>
         <source>Tune the speed loops, the sip-and-puff decoder and the DSP of the wheelchair.</source>
         <translation>Ajuste as malhas de velocidade, o decodificador sopro-e-sucção e o DSP da cadeira de rodas.</translation>
+    </message>
+    <message>
+        <source>Chair files (*.chair.json *.json);;All files (*)</source>
+        <translation>Arquivos de cadeira (*.chair.json *.json);;Todos os arquivos (*)</translation>
+    </message>
+    <message>
+        <source>New &amp;chair</source>
+        <translation>Nova cad&amp;eira</translation>
+    </message>
+    <message>
+        <source>Start a new chair with the paper's motors and the default limits.</source>
+        <translation>Começa uma nova cadeira com os motores do artigo e os limites padrão.</translation>
+    </message>
+    <message>
+        <source>Open c&amp;hair…</source>
+        <translation>A&amp;brir cadeira…</translation>
+    </message>
+    <message>
+        <source>Open a chair configuration file.</source>
+        <translation>Abre um arquivo de configuração da cadeira.</translation>
+    </message>
+    <message>
+        <source>Open recent c&amp;hair</source>
+        <translation>Abrir cadeira recen&amp;te</translation>
+    </message>
+    <message>
+        <source>Save cha&amp;ir</source>
+        <translation>Sal&amp;var cadeira</translation>
+    </message>
+    <message>
+        <source>Save the chair to its file.</source>
+        <translation>Salva a cadeira no seu arquivo.</translation>
+    </message>
+    <message>
+        <source>Save chair as…</source>
+        <translation>Salvar cadeira como…</translation>
+    </message>
+    <message>
+        <source>Save the chair to a new file.</source>
+        <translation>Salva a cadeira em um novo arquivo.</translation>
+    </message>
+    <message>
+        <source>Untitled chair</source>
+        <translation>Cadeira sem título</translation>
+    </message>
+    <message>
+        <source>Cannot open the chair file</source>
+        <translation>Não foi possível abrir o arquivo da cadeira</translation>
+    </message>
+    <message>
+        <source>Opened the chair %1</source>
+        <translation>Cadeira %1 aberta</translation>
+    </message>
+    <message>
+        <source>Cannot save the chair file</source>
+        <translation>Não foi possível salvar o arquivo da cadeira</translation>
+    </message>
+    <message>
+        <source>Saved the chair %1</source>
+        <translation>Cadeira %1 salva</translation>
+    </message>
+    <message>
+        <source>Open chair</source>
+        <translation>Abrir cadeira</translation>
+    </message>
+    <message>
+        <source>Save chair</source>
+        <translation>Salvar cadeira</translation>
+    </message>
+    <message>
+        <source>Unsaved chair</source>
+        <translation>Cadeira não salva</translation>
+    </message>
+    <message>
+        <source>The chair has changes that are not saved. Save them before going on?</source>
+        <translation>A cadeira tem alterações que não foram salvas. Salvá-las antes de continuar?</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::MotorIdentifyDialog</name>
+    <message>
+        <source>Identify the left motor from a recording</source>
+        <translation>Identificar o motor esquerdo a partir de uma gravação</translation>
+    </message>
+    <message>
+        <source>Identify the right motor from a recording</source>
+        <translation>Identificar o motor direito a partir de uma gravação</translation>
+    </message>
+    <message>
+        <source>&amp;Apply to the left motor</source>
+        <translation>&amp;Aplicar ao motor esquerdo</translation>
+    </message>
+    <message>
+        <source>&amp;Apply to the right motor</source>
+        <translation>&amp;Aplicar ao motor direito</translation>
+    </message>
+    <message>
+        <source>Replace the motor's gain K m and time constant T with the fitted values; the speed-loop gains stay as they are.</source>
+        <translation>Substitui o ganho K m e a constante de tempo T do motor pelos valores ajustados; os ganhos da malha de velocidade ficam como estão.</translation>
+    </message>
+    <message>
+        <source>&amp;Keep the motor as is</source>
+        <translation>&amp;Manter o motor como está</translation>
+    </message>
+    <message>
+        <source>Cannot read the recording %1: %2</source>
+        <translation>Não foi possível ler a gravação %1: %2</translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation>Tempo [s]</translation>
+    </message>
+    <message>
+        <source>Speed [rad/s]</source>
+        <translation>Velocidade [rad/s]</translation>
+    </message>
+    <message>
+        <source>Recorded speed: %1</source>
+        <translation>Velocidade gravada: %1</translation>
+    </message>
+    <message>
+        <source>Voltage [V]</source>
+        <translation>Tensão [V]</translation>
+    </message>
+    <message>
+        <source>Recorded voltage</source>
+        <translation>Tensão gravada</translation>
+    </message>
+    <message>
+        <source>Residual [rad/s]</source>
+        <translation>Resíduo [rad/s]</translation>
+    </message>
+    <message>
+        <source>%1 samples.</source>
+        <translation>%1 amostras.</translation>
+    </message>
+    <message>
+        <source>This recording cannot support a fit: %1</source>
+        <translation>Este registro não permite um ajuste: %1</translation>
+    </message>
+    <message>
+        <source>The recording %1 cannot support a fit: %2</source>
+        <translation>O registro %1 não permite um ajuste: %2</translation>
+    </message>
+    <message>
+        <source>Filtered (%1 Hz low-pass)</source>
+        <translation>Filtrada (passa-baixas de %1 Hz)</translation>
+    </message>
+    <message>
+        <source>Fitted model (fit %1 %)</source>
+        <translation>Modelo ajustado (ajuste %1 %)</translation>
+    </message>
+    <message>
+        <source>Residual: filtered speed − model</source>
+        <translation>Resíduo: velocidade filtrada − modelo</translation>
+    </message>
+    <message>
+        <source>good fit</source>
+        <translation>bom ajuste</translation>
+    </message>
+    <message>
+        <source>usable fit, check the plot</source>
+        <translation>ajuste utilizável, confira o gráfico</translation>
+    </message>
+    <message>
+        <source>poor fit: the model does not explain this recording</source>
+        <translation>ajuste ruim: o modelo não explica este registro</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;, %2 samples at %3 ms; a %4 V step at %5 s.&lt;br&gt;Fitted: K m = &lt;b&gt;%6&lt;/b&gt; rad/s per V, T = &lt;b&gt;%7&lt;/b&gt; s, H(s) = &lt;b&gt;%8&lt;/b&gt; (now K m = %9 rad/s per V, T = %10 s, %11).&lt;br&gt;NRMSE = &lt;b&gt;%12 %&lt;/b&gt;, fit = &lt;b&gt;%13 %&lt;/b&gt; (%14). Plain least squares (ARX) before refinement: K m = %15 rad/s per V, T = %16 s.</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;, %2 amostras a cada %3 ms; um degrau de %4 V em %5 s.&lt;br&gt;Ajustado: K m = &lt;b&gt;%6&lt;/b&gt; rad/s por V, T = &lt;b&gt;%7&lt;/b&gt; s, H(s) = &lt;b&gt;%8&lt;/b&gt; (atual: K m = %9 rad/s por V, T = %10 s, %11).&lt;br&gt;NRMSE = &lt;b&gt;%12 %&lt;/b&gt;, ajuste = &lt;b&gt;%13 %&lt;/b&gt; (%14). Mínimos quadrados simples (ARX) antes do refinamento: K m = %15 rad/s por V, T = %16 s.</translation>
     </message>
 </context>
 <context>

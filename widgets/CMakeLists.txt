@@ -16,6 +16,8 @@ add_library(rehab_widgets STATIC
   report/eenm_report.cpp
   wheelchair/chair_document.cpp
   wheelchair/wheelchair_tab.cpp
+  wheelchair/chair_panel.cpp
+  wheelchair/motor_identify_dialog.cpp
   main_window.cpp
   translations.cpp
 )

@@ -16,6 +16,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
@@ -32,10 +33,16 @@ constexpr const char *GeometryKey = "mainWindow/geometry";
 constexpr const char *StateKey = "mainWindow/state";
 constexpr const char *LanguageKey = "language";
 constexpr int StatusTimeoutMs = 5000;
+constexpr const char *RecentChairKey = "recentChairFiles";
 
 QString patientFilter()
 {
     return QCoreApplication::translate("rehab::widgets::MainWindow", "Patient files (*.json);;All files (*)");
+}
+
+QString chairFilter()
+{
+    return QCoreApplication::translate("rehab::widgets::MainWindow", "Chair files (*.chair.json *.json);;All files (*)");
 }
 } // namespace
 
@@ -85,6 +92,9 @@ void MainWindow::buildUi()
     connect(m_eenm, &EenmTab::statusMessage, this, [this](const QString &m) { statusBar()->showMessage(m, StatusTimeoutMs); });
     connect(m_eenm, &EenmTab::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_eenm, &EenmTab::patientPathChanged, this, &MainWindow::updateTitle);
+    connect(m_tabs, &QTabWidget::currentChanged, this, &MainWindow::updateTitle);
+    connect(m_wheelchair->document(), &ChairDocument::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(m_wheelchair->document(), &ChairDocument::pathChanged, this, &MainWindow::updateTitle);
     m_eenm->designNow();
     buildMenus();
     updateTitle();
@@ -121,6 +131,18 @@ void MainWindow::buildMenus()
         "actionSave");
     add(file, tr("Save patient &as…"), QKeySequence::SaveAs, tr("Save the patient to a new file."),
         [this] { saveAs(); }, "actionSaveAs");
+    file->addSeparator();
+    add(file, tr("New &chair"), QKeySequence(), tr("Start a new chair with the paper's motors and the default limits."),
+        [this] { newChair(); }, "actionNewChair");
+    add(file, tr("Open c&hair…"), QKeySequence(), tr("Open a chair configuration file."), [this] { openChair(); },
+        "actionOpenChair");
+    m_recentChairMenu = file->addMenu(tr("Open recent c&hair"));
+    m_recentChairMenu->setObjectName(QStringLiteral("recentChairMenu"));
+    rebuildRecentChairMenu();
+    add(file, tr("Save cha&ir"), QKeySequence(), tr("Save the chair to its file."), [this] { saveChair(); },
+        "actionSaveChair");
+    add(file, tr("Save chair as…"), QKeySequence(), tr("Save the chair to a new file."), [this] { saveChairAs(); },
+        "actionSaveChairAs");
     file->addSeparator();
     add(file, tr("&Import measured response (CSV)…"), QKeySequence(tr("Ctrl+I")),
         tr("Overlay a measured force recording (columns t and y) on the plot."), [this] { importMeasured(); },
@@ -213,6 +235,12 @@ void MainWindow::updateTitle()
     const QString name = path.isEmpty() ? tr("Untitled patient") : QFileInfo(path).fileName();
     setWindowTitle(tr("%1[*] — Rehab Control Workbench").arg(name));
     setWindowModified(m_eenm->isModified());
+    if (m_tabs->currentWidget() == m_wheelchair) {
+        const QString chairPath = m_wheelchair->document()->path();
+        const QString chairName = chairPath.isEmpty() ? tr("Untitled chair") : QFileInfo(chairPath).fileName();
+        setWindowTitle(tr("%1[*] — Rehab Control Workbench").arg(chairName));
+        setWindowModified(m_wheelchair->document()->isModified());
+    }
 }
 
 void MainWindow::showError(const QString &title, const QString &message)
@@ -273,6 +301,8 @@ void MainWindow::open()
 
 bool MainWindow::maybeSave()
 {
+    if (!maybeSaveChair())
+        return false;
     if (!m_eenm->isModified())
         return true;
     QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
@@ -283,6 +313,111 @@ bool MainWindow::maybeSave()
     const int answer = box.exec();
     if (answer == QMessageBox::Save)
         return save();
+    return answer == QMessageBox::Discard;
+}
+
+QStringList MainWindow::recentChairFiles() const
+{
+    return QSettings().value(QLatin1String(RecentChairKey)).toStringList();
+}
+
+void MainWindow::rebuildRecentChairMenu()
+{
+    m_recentChairMenu->clear();
+    const QStringList files = recentChairFiles();
+    for (const QString &f : files) {
+        QAction *a = m_recentChairMenu->addAction(QFileInfo(f).fileName());
+        a->setToolTip(f);
+        a->setStatusTip(f);
+        connect(a, &QAction::triggered, this, [this, f] {
+            if (maybeSaveChair())
+                openChairFile(f);
+        });
+    }
+    m_recentChairMenu->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::addRecentChairFile(const QString &path)
+{
+    QStringList files = recentChairFiles();
+    const QString abs = QFileInfo(path).absoluteFilePath();
+    files.removeAll(abs);
+    files.prepend(abs);
+    while (files.size() > MaxRecentFiles)
+        files.removeLast();
+    QSettings().setValue(QLatin1String(RecentChairKey), files);
+    rebuildRecentChairMenu();
+}
+
+bool MainWindow::openChairFile(const QString &path)
+{
+    if (auto e = m_wheelchair->document()->open(path)) {
+        showError(tr("Cannot open the chair file"), *e);
+        return false;
+    }
+    addRecentChairFile(path);
+    m_tabs->setCurrentWidget(m_wheelchair);
+    statusBar()->showMessage(tr("Opened the chair %1").arg(QDir::toNativeSeparators(path)), StatusTimeoutMs);
+    return true;
+}
+
+bool MainWindow::saveChairTo(const QString &path)
+{
+    if (auto e = m_wheelchair->document()->save(path)) {
+        showError(tr("Cannot save the chair file"), *e);
+        return false;
+    }
+    addRecentChairFile(path);
+    statusBar()->showMessage(tr("Saved the chair %1").arg(QDir::toNativeSeparators(path)), StatusTimeoutMs);
+    return true;
+}
+
+void MainWindow::newChair()
+{
+    if (!maybeSaveChair())
+        return;
+    m_wheelchair->document()->newChair();
+    m_tabs->setCurrentWidget(m_wheelchair);
+}
+
+void MainWindow::openChair()
+{
+    if (!maybeSaveChair())
+        return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open chair"), QString(), chairFilter());
+    if (!path.isEmpty())
+        openChairFile(path);
+}
+
+bool MainWindow::saveChair()
+{
+    if (m_wheelchair->document()->path().isEmpty())
+        return saveChairAs();
+    return saveChairTo(m_wheelchair->document()->path());
+}
+
+bool MainWindow::saveChairAs()
+{
+    QString path = QFileDialog::getSaveFileName(this, tr("Save chair"), m_wheelchair->document()->path(), chairFilter());
+    if (path.isEmpty())
+        return false;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".chair.json");
+    return saveChairTo(path);
+}
+
+bool MainWindow::maybeSaveChair()
+{
+    if (!m_wheelchair->document()->isModified())
+        return true;
+    QMessageBox box(QMessageBox::Warning, tr("Unsaved chair"),
+                    tr("The chair has changes that are not saved. Save them before going on?"),
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+    box.setObjectName(QStringLiteral("unsavedChairBox"));
+    box.setDefaultButton(QMessageBox::Save);
+    const int answer = box.exec();
+    if (answer == QMessageBox::Save)
+        return saveChair();
     return answer == QMessageBox::Discard;
 }
 
@@ -346,6 +481,7 @@ void MainWindow::switchLanguage(const QString &code)
     if (code == currentLanguage())
         return;
     installTranslations(code);
+    setLocale(QLocale()); // the spin boxes of the rebuilt widgets inherit the window's locale, not the default
     QSettings().setValue(QLatin1String(LanguageKey), code);
     // Rebuild the widgets in the new language, keeping the study, the file and the modified flag.
     const auto spec = m_eenm->studySpec();
@@ -354,12 +490,14 @@ void MainWindow::switchLanguage(const QString &code)
     const wheelchair::ChairSetup chair = m_wheelchair->document()->setup();
     const QString chairPath = m_wheelchair->document()->path();
     const bool chairModified = m_wheelchair->document()->isModified();
+    const int currentTab = m_tabs->currentIndex();
     QWidget *old = m_tabs;
     buildUi();
     delete old;
     m_wheelchair->document()->setSetup(chair);
     m_wheelchair->document()->setPath(chairPath);
     m_wheelchair->document()->setModified(chairModified);
+    m_tabs->setCurrentIndex(currentTab);
     m_eenm->setStudySpec(spec);
     m_eenm->adoptPath(path);
     m_eenm->setModified(modified);

@@ -35,6 +35,12 @@ public:
     bool maybeSave();
     /// Switches the UI language, keeping the study; "en" or "pt_BR".
     void switchLanguage(const QString &code);
+    /// The chair of the Wheelchair tab, like the patient: errors in a message box and the status bar.
+    bool openChairFile(const QString &path);
+    bool saveChairTo(const QString &path);
+    /// Asks what to do with an unsaved chair only; true when it is fine to go on.
+    bool maybeSaveChair();
+    QStringList recentChairFiles() const;
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -54,11 +60,18 @@ private:
     void exportCsv();
     void importMeasured();
     void about();
+    void newChair();
+    void openChair();
+    bool saveChair();
+    bool saveChairAs();
+    void rebuildRecentChairMenu();
+    void addRecentChairFile(const QString &path);
 
     QTabWidget *m_tabs = nullptr;
     EenmTab *m_eenm = nullptr;
     WheelchairTab *m_wheelchair = nullptr;
     QMenu *m_recentMenu = nullptr;
+    QMenu *m_recentChairMenu = nullptr;
     QLabel *m_designStatus = nullptr;
 };
 

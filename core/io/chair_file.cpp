@@ -40,6 +40,7 @@ QByteArray chairToJson(const ChairConfig &c)
                   {QStringLiteral("parameters"), params},
                   {QStringLiteral("motors"), QJsonObject{{QStringLiteral("left"), motor(c.leftMotor, c.leftController)},
                                                          {QStringLiteral("right"), motor(c.rightMotor, c.rightController)}}}};
+    o.insert(QStringLiteral("commands"), QJsonObject{{QStringLiteral("turn_while_moving"), c.turnWhileMoving}});
     return QJsonDocument(o).toJson(QJsonDocument::Indented);
 }
 
@@ -121,6 +122,12 @@ ChairFileResult chairFromJson(const QByteArray &json)
         (left ? c.leftMotor : c.rightMotor) = {gain, tau};
         (left ? c.leftController : c.rightController) = *kind;
     }
+    const QJsonValue turn = o.value(QStringLiteral("commands")).toObject().value(QStringLiteral("turn_while_moving"));
+    if (!turn.isUndefined() && !turn.isBool()) {
+        r.error = tr("The chair file's \"turn_while_moving\" must be true or false.");
+        return r;
+    }
+    c.turnWhileMoving = turn.toBool(false);
     r.config = c;
     return r;
 }
@@ -141,6 +148,7 @@ ChairConfig chairConfigOf(const wheelchair::ChairSetup &s)
     c.rightMotor = s.chair.right;
     c.leftController = s.leftLoop.controller;
     c.rightController = s.rightLoop.controller;
+    c.turnWhileMoving = s.speeds.turnWhileMoving;
     ParamValues &v = c.values;
     const control::PidGains l = s.leftLoop.effectiveGains();
     const control::PidGains rg = s.rightLoop.effectiveGains();
@@ -198,6 +206,7 @@ wheelchair::ChairSetup chairSetupOf(const ChairConfig &c)
     s.speeds.cruiseSpeedMS = paramValue(v, "cruise_speed_m_s");
     s.speeds.reverseSpeedMS = paramValue(v, "reverse_speed_m_s");
     s.speeds.turnRateRadS = paramValue(v, "turn_rate_rad_s");
+    s.speeds.turnWhileMoving = c.turnWhileMoving;
     s.sipPuff = sipPuffParams(v);
     return s;
 }

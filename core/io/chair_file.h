@@ -27,6 +27,9 @@ struct ChairConfig {
     wheelchair::MotorModel rightMotor = wheelchair::paperRightMotor();
     control::ControllerKind leftController = control::ControllerKind::PI;
     control::ControllerKind rightController = control::ControllerKind::PI;
+    /// The workbench's command behaviour (CommandSpeeds::turnWhileMoving; the protocol has no parameter for it),
+    /// under "commands": {"turn_while_moving": false}; absent in older files: false.
+    bool turnWhileMoving = false;
 };
 
 /// The setup as the file and the DSP hold it (each value rounded as the device stores it).

@@ -19,6 +19,9 @@ struct MotorModel {
 
     /// From the pole form b / (s + p) of the paper's identified models: K m = b/p, T = 1/p.
     static MotorModel fromPoleForm(double numerator, double pole) { return {numerator / pole, 1.0 / pole}; }
+    /// The pole form b / (s + p) again: b = K m / T [rad/s per V per s], p = 1 / T [1/s].
+    double poleFormNumerator() const { return gainRadSPerV / timeConstantS; }
+    double poleRadS() const { return 1.0 / timeConstantS; }
     control::TransferFunction transferFunction() const;
 };
 

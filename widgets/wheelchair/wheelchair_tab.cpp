@@ -3,6 +3,7 @@
 #include "widgets/wheelchair/wheelchair_tab.h"
 
 #include "widgets/wheelchair/chair_document.h"
+#include "widgets/wheelchair/chair_panel.h"
 
 #include <QHBoxLayout>
 #include <QScrollArea>
@@ -22,6 +23,9 @@ WheelchairTab::WheelchairTab(QWidget *parent)
     m_sideColumn = new QVBoxLayout(side);
     m_sideColumn->setContentsMargins(0, 0, 0, 0);
     // The chair's parameter panels are added to m_sideColumn here.
+    auto *chairPanel = new ChairPanel(m_document, side);
+    m_sideColumn->addWidget(chairPanel);
+    connect(chairPanel, &ChairPanel::statusMessage, this, &WheelchairTab::statusMessage);
     m_sideColumn->addStretch(1);
     auto *scroll = new QScrollArea;
     scroll->setObjectName(QStringLiteral("chairParametersScroll"));

@@ -96,6 +96,7 @@ private slots:
         s.rightLoop.gains = {0.2, 3.0, 0.001};
         s.sipPuff.threshold = 0.3;
         s.speeds.cruiseSpeedMS = 0.8;
+        s.speeds.turnWhileMoving = true;
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("c.json"));
         QVERIFY(!io::writeChairFile(path, io::chairConfigOf(s)));
@@ -110,10 +111,13 @@ private slots:
         QCOMPARE(back.sipPuff.threshold, double(0.3f));
         QCOMPARE(back.speeds.cruiseSpeedMS, double(0.8f));
         QCOMPARE(back.chair.gearRatio, 32.0);
+        QVERIFY(back.speeds.turnWhileMoving);
         // Version 1 (no motors): the paper's motors.
         const auto v1 = io::chairFromJson(R"({"format":"rehab-workbench/chair","version":1,"parameters":{"gear_ratio":20}})");
         QVERIFY(v1.config);
         QCOMPARE(io::chairSetupOf(*v1.config).chair.right.gainRadSPerV, paperRightMotor().gainRadSPerV);
+        QVERIFY(!io::chairSetupOf(*v1.config).speeds.turnWhileMoving);
+        QVERIFY(!io::chairFromJson(R"({"format":"rehab-workbench/chair","version":2,"commands":{"turn_while_moving":1}})").config);
         const auto bad = io::chairFromJson(
             R"({"format":"rehab-workbench/chair","version":2,"motors":{"left":{"gain_rad_s_per_v":-3,"time_constant_s":0.1}}})");
         QVERIFY(!bad.config);
