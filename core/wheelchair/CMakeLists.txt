@@ -10,4 +10,5 @@ target_sources(rehab_core PRIVATE
   motor_loop.cpp
   chair_setup.cpp
   motion_response.cpp
+  motion_recording.cpp
 )
