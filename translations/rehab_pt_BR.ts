@@ -1158,6 +1158,70 @@
         <source>The step needs a finite size, a positive PWM limit and at most 2 million samples.</source>
         <translation>O degrau precisa de amplitude finita, limite de PWM positivo e no máximo 2 milhões de amostras.</translation>
     </message>
+    <message>
+        <source>Name the columns in the first line: t [s] and v [m/s], w [rad/s] or the wheel speeds wl, wr [rad/s], e.g. "t,v,w" or "t,wl,wr".</source>
+        <translation>Dê nome às colunas na primeira linha: t [s] e v [m/s], w [rad/s] ou as velocidades das rodas wl, wr [rad/s], por exemplo "t,v,w" ou "t,wl,wr".</translation>
+    </message>
+    <message>
+        <source>The recording has no header row. %1</source>
+        <translation>A gravação não tem linha de cabeçalho. %1</translation>
+    </message>
+    <message>
+        <source>The recording has two columns for "%1" (columns %2 and %3); keep one.</source>
+        <translation>A gravação tem duas colunas para "%1" (colunas %2 e %3); mantenha uma.</translation>
+    </message>
+    <message>
+        <source>The recording has no time column. %1</source>
+        <translation>A gravação não tem coluna de tempo. %1</translation>
+    </message>
+    <message>
+        <source>The recording gives only one wheel speed (%1); give both wl and wr, or v and w.</source>
+        <translation>A gravação traz a velocidade de uma roda só (%1); dê wl e wr, ou v e w.</translation>
+    </message>
+    <message>
+        <source>The recording has a time column but no speed. %1</source>
+        <translation>A gravação tem coluna de tempo, mas nenhuma velocidade. %1</translation>
+    </message>
+    <message>
+        <source>The recording has %1 samples; at least %2 are needed.</source>
+        <translation>A gravação tem %1 amostras; são necessárias pelo menos %2.</translation>
+    </message>
+    <message>
+        <source>The time does not increase at data row %1 (t = %2 s after %3 s): the rows must be in time order, without repeated times.</source>
+        <translation>O tempo não aumenta na linha de dados %1 (t = %2 s depois de %3 s): as linhas devem estar em ordem de tempo, sem tempos repetidos.</translation>
+    </message>
+    <message>
+        <source>The wheel speeds need the chair's wheel radius and track width; set them first.</source>
+        <translation>As velocidades das rodas precisam do raio das rodas e da distância entre elas; defina-os primeiro.</translation>
+    </message>
+    <message>
+        <source>The chair does not move in this recording (|V| and |W| stay below %1). Record a forward, backward, left or right command from rest.</source>
+        <translation>A cadeira não se move nesta gravação (|V| e |W| ficam abaixo de %1). Grave um comando para frente, para trás, à esquerda ou à direita a partir do repouso.</translation>
+    </message>
+    <message>
+        <source>There is no simulated response to compare with; fix the chair's parameters first.</source>
+        <translation>Não há resposta simulada para comparar; corrija primeiro os parâmetros da cadeira.</translation>
+    </message>
+    <message>
+        <source>The recording is empty.</source>
+        <translation>A gravação está vazia.</translation>
+    </message>
+    <message>
+        <source>The recording (%1 .. %2 s) and the simulation (%3 .. %4 s) share %5 samples; at least %6 are needed: lengthen the simulated duration, or check that t is in seconds from the command.</source>
+        <translation>A gravação (%1 .. %2 s) e a simulação (%3 .. %4 s) têm %5 amostras em comum; são necessárias pelo menos %6: aumente a duração simulada ou verifique se t está em segundos a partir do comando.</translation>
+    </message>
+    <message>
+        <source>There is no simulated response to export; fix the chair's parameters first.</source>
+        <translation>Não há resposta simulada para exportar; corrija primeiro os parâmetros da cadeira.</translation>
+    </message>
+    <message>
+        <source>The linear and angular responses were simulated over different times; simulate them again.</source>
+        <translation>As respostas linear e angular foram simuladas em tempos diferentes; simule-as de novo.</translation>
+    </message>
+    <message>
+        <source>Choose a moving command (forward, backward, left or right) for the motion response.</source>
+        <translation>Escolha um comando de movimento (para frente, para trás, à esquerda ou à direita) para a resposta de movimento.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets</name>
@@ -2519,6 +2583,381 @@
     </message>
 </context>
 <context>
+    <name>rehab::widgets::MotionView</name>
+    <message>
+        <source>Forward</source>
+        <translation>Para frente</translation>
+    </message>
+    <message>
+        <source>Backward</source>
+        <translation>Para trás</translation>
+    </message>
+    <message>
+        <source>The linear command of the left plot: forward at the cruise speed or backward at the reverse speed, from rest at t = 0.</source>
+        <translation>O comando linear do gráfico da esquerda: para frente na velocidade de cruzeiro ou para trás na velocidade de ré, a partir do repouso em t = 0.</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>Esquerda</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>Direita</translation>
+    </message>
+    <message>
+        <source>The turn of the right plot, on the spot at the turn rate, from rest at t = 0. W &gt; 0 turns right (the paper's eq. 4), so a left turn has W &lt; 0.</source>
+        <translation>A curva do gráfico da direita, no próprio lugar, na velocidade de giro, a partir do repouso em t = 0. W &gt; 0 vira à direita (eq. 4 do artigo), então uma curva à esquerda tem W &lt; 0.</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>How long each response is simulated.</source>
+        <translation>Por quanto tempo cada resposta é simulada.</translation>
+    </message>
+    <message>
+        <source>&amp;Wheel speeds</source>
+        <translation>&amp;Velocidades das rodas</translation>
+    </message>
+    <message>
+        <source>Also plot the left and right wheel speeds [rad/s at the wheel] under each response.</source>
+        <translation>Mostrar também as velocidades das rodas esquerda e direita [rad/s na roda] abaixo de cada resposta.</translation>
+    </message>
+    <message>
+        <source>&amp;Import measured…</source>
+        <translation>&amp;Importar medição…</translation>
+    </message>
+    <message>
+        <source>Overlay a recorded run (CSV with a header row: t [s] and v [m/s], w [rad/s] or the wheel speeds wl, wr [rad/s]) on the plot of its motion and compare it with the simulation.</source>
+        <translation>Sobrepor um percurso gravado (CSV com linha de cabeçalho: t [s] e v [m/s], w [rad/s] ou as velocidades das rodas wl, wr [rad/s]) ao gráfico do seu movimento e compará-lo com a simulação.</translation>
+    </message>
+    <message>
+        <source>&amp;Clear measured</source>
+        <translation>&amp;Limpar medição</translation>
+    </message>
+    <message>
+        <source>Remove the imported recording from the plots.</source>
+        <translation>Remover dos gráficos a gravação importada.</translation>
+    </message>
+    <message>
+        <source>E&amp;xport CSV…</source>
+        <translation>E&amp;xportar CSV…</translation>
+    </message>
+    <message>
+        <source>Save both simulated responses (references, V, W, wheel speeds, voltages) as CSV.</source>
+        <translation>Salvar as duas respostas simuladas (referências, V, W, velocidades das rodas, tensões) em CSV.</translation>
+    </message>
+    <message>
+        <source>&amp;Linear:</source>
+        <translation>&amp;Linear:</translation>
+    </message>
+    <message>
+        <source>&amp;Turn:</source>
+        <translation>&amp;Curva:</translation>
+    </message>
+    <message>
+        <source>&amp;Duration:</source>
+        <translation>&amp;Duração:</translation>
+    </message>
+    <message>
+        <source>Each response starts from rest at t = 0 and runs through the chair's two speed loops. Sign convention: V &gt; 0 drives forward; W &gt; 0 turns right (the paper's eq. 4).</source>
+        <translation>Cada resposta parte do repouso em t = 0 e passa pelas duas malhas de velocidade da cadeira. Convenção de sinais: V &gt; 0 anda para frente; W &gt; 0 vira à direita (eq. 4 do artigo).</translation>
+    </message>
+    <message>
+        <source>W &gt; 0 turns right (the paper's eq. 4).</source>
+        <translation>W &gt; 0 vira à direita (eq. 4 do artigo).</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Linear motion&lt;/b&gt; V(t) (the paper's figure 12)</source>
+        <translation>&lt;b&gt;Movimento linear&lt;/b&gt; V(t) (figura 12 do artigo)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Angular motion&lt;/b&gt; W(t) (the paper's figure 13)</source>
+        <translation>&lt;b&gt;Movimento angular&lt;/b&gt; W(t) (figura 13 do artigo)</translation>
+    </message>
+    <message>
+        <source>Command</source>
+        <translation>Comando</translation>
+    </message>
+    <message>
+        <source>Rise time (10–90 %)</source>
+        <translation>Tempo de subida (10–90 %)</translation>
+    </message>
+    <message>
+        <source>Settling time (±2 %)</source>
+        <translation>Tempo de acomodação (±2 %)</translation>
+    </message>
+    <message>
+        <source>Overshoot</source>
+        <translation>Sobressinal</translation>
+    </message>
+    <message>
+        <source>Final error (target − final)</source>
+        <translation>Erro final (alvo − final)</translation>
+    </message>
+    <message>
+        <source>Cross-motion peak</source>
+        <translation>Pico do movimento cruzado</translation>
+    </message>
+    <message>
+        <source>Time at the PWM limit (left, right)</source>
+        <translation>Tempo no limite do PWM (esquerda, direita)</translation>
+    </message>
+    <message>
+        <source>Metrics of V against its target for the linear command and of W against its target for the turn. The cross-motion peak is the largest |W| while driving straight and the largest |V| while turning: both should stay near 0.</source>
+        <translation>Métricas de V em relação ao seu alvo no comando linear e de W em relação ao seu alvo na curva. O pico do movimento cruzado é o maior |W| andando em linha reta e o maior |V| durante a curva: ambos devem ficar perto de 0.</translation>
+    </message>
+    <message>
+        <source>Measured against simulated</source>
+        <translation>Medido versus simulado</translation>
+    </message>
+    <message>
+        <source>No recording imported. Use “Import measured…” (e.g. resources/examples/chair_forward_measured.csv).</source>
+        <translation>Nenhuma gravação importada. Use “Importar medição…” (por exemplo resources/examples/chair_forward_measured.csv).</translation>
+    </message>
+    <message>
+        <source>RMS error</source>
+        <translation>Erro RMS</translation>
+    </message>
+    <message>
+        <source>NRMSE</source>
+        <translation>NRMSE</translation>
+    </message>
+    <message>
+        <source>Largest deviation</source>
+        <translation>Maior desvio</translation>
+    </message>
+    <message>
+        <source>V [m/s]</source>
+        <translation>V [m/s]</translation>
+    </message>
+    <message>
+        <source>W [rad/s]</source>
+        <translation>W [rad/s]</translation>
+    </message>
+    <message>
+        <source>Over the span both cover, with the simulation interpolated at the measured times. NRMSE = 100 ‖measured − simulated‖ / ‖measured − its mean‖; it is not given for the motion that should stay at 0.</source>
+        <translation>No intervalo coberto pelas duas, com a simulação interpolada nos instantes medidos. NRMSE = 100 ‖medido − simulado‖ / ‖medido − sua média‖; não é dado para o movimento que deveria ficar em 0.</translation>
+    </message>
+    <message>
+        <source>Measured: %1</source>
+        <translation>Medido: %1</translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation>Tempo [s]</translation>
+    </message>
+    <message>
+        <source>Angular speed W [rad/s] (&gt; 0: right)</source>
+        <translation>Velocidade angular W [rad/s] (&gt; 0: direita)</translation>
+    </message>
+    <message>
+        <source>Linear speed V [m/s]</source>
+        <translation>Velocidade linear V [m/s]</translation>
+    </message>
+    <message>
+        <source>Target W = %1 rad/s</source>
+        <translation>Alvo W = %1 rad/s</translation>
+    </message>
+    <message>
+        <source>Target V = %1 m/s</source>
+        <translation>Alvo V = %1 m/s</translation>
+    </message>
+    <message>
+        <source>W reference (ramped)</source>
+        <translation>Referência de W (em rampa)</translation>
+    </message>
+    <message>
+        <source>V reference (ramped)</source>
+        <translation>Referência de V (em rampa)</translation>
+    </message>
+    <message>
+        <source>W(t) simulated</source>
+        <translation>W(t) simulado</translation>
+    </message>
+    <message>
+        <source>V(t) simulated</source>
+        <translation>V(t) simulado</translation>
+    </message>
+    <message>
+        <source>Settled %1 s</source>
+        <translation>Acomodado em %1 s</translation>
+    </message>
+    <message>
+        <source>Peak (%1 % overshoot)</source>
+        <translation>Pico (%1 % de sobressinal)</translation>
+    </message>
+    <message>
+        <source>Wheel speed [rad/s]</source>
+        <translation>Velocidade da roda [rad/s]</translation>
+    </message>
+    <message>
+        <source>Left, measured</source>
+        <translation>Esquerda, medida</translation>
+    </message>
+    <message>
+        <source>Right, measured</source>
+        <translation>Direita, medida</translation>
+    </message>
+    <message>
+        <source>Left wheel</source>
+        <translation>Roda esquerda</translation>
+    </message>
+    <message>
+        <source>Right wheel</source>
+        <translation>Roda direita</translation>
+    </message>
+    <message>
+        <source>forward</source>
+        <translation>para frente</translation>
+    </message>
+    <message>
+        <source>backward</source>
+        <translation>para trás</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>à esquerda</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>à direita</translation>
+    </message>
+    <message>
+        <source>stop</source>
+        <translation>parar</translation>
+    </message>
+    <message>
+        <source>Linear motion: %1</source>
+        <translation>Movimento linear: %1</translation>
+    </message>
+    <message>
+        <source>Angular motion: %1</source>
+        <translation>Movimento angular: %1</translation>
+    </message>
+    <message>
+        <source>m/s</source>
+        <translation>m/s</translation>
+    </message>
+    <message>
+        <source>rad/s</source>
+        <translation>rad/s</translation>
+    </message>
+    <message>
+        <source>target %1</source>
+        <translation>alvo %1</translation>
+    </message>
+    <message>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <source>not settled within %1 s</source>
+        <translation>não acomodou em %1 s</translation>
+    </message>
+    <message>
+        <source>%</source>
+        <translation>%</translation>
+    </message>
+    <message>
+        <source>max |W| %1</source>
+        <translation>máx. |W| %1</translation>
+    </message>
+    <message>
+        <source>max |V| %1</source>
+        <translation>máx. |V| %1</translation>
+    </message>
+    <message>
+        <source>%1, %2</source>
+        <translation>%1, %2</translation>
+    </message>
+    <message>
+        <source>%1 cannot be used with this chair: %2</source>
+        <translation>%1 não pode ser usado com esta cadeira: %2</translation>
+    </message>
+    <message>
+        <source>angular</source>
+        <translation>angular</translation>
+    </message>
+    <message>
+        <source>linear</source>
+        <translation>linear</translation>
+    </message>
+    <message>
+        <source>V and W from the wheel speeds (forward kinematics with this chair's R and D).</source>
+        <translation>V e W calculados das velocidades das rodas (cinemática direta com R e D desta cadeira).</translation>
+    </message>
+    <message>
+        <source>The plot shows another command than the recording: choose “%1” to compare like with like.</source>
+        <translation>O gráfico mostra um comando diferente do da gravação: escolha “%1” para comparar os mesmos movimentos.</translation>
+    </message>
+    <message>
+        <source>Compared over %1 .. %2 s.</source>
+        <translation>Comparado de %1 a %2 s.</translation>
+    </message>
+    <message>
+        <source>not in the recording</source>
+        <translation>não está na gravação</translation>
+    </message>
+    <message>
+        <source>— (should stay at 0)</source>
+        <translation>— (deveria ficar em 0)</translation>
+    </message>
+    <message>
+        <source>%1 at %2 s</source>
+        <translation>%1 em %2 s</translation>
+    </message>
+    <message>
+        <source>%1 cannot be read: %2</source>
+        <translation>%1 não pode ser lido: %2</translation>
+    </message>
+    <message>
+        <source>%1 is not a usable motion recording: %2</source>
+        <translation>%1 não é uma gravação de movimento utilizável: %2</translation>
+    </message>
+    <message>
+        <source>Imported %1 samples from %2.</source>
+        <translation>%1 amostras importadas de %2.</translation>
+    </message>
+    <message>
+        <source>Import a measured motion</source>
+        <translation>Importar um movimento medido</translation>
+    </message>
+    <message>
+        <source>Motion recordings: t and v, w or wl, wr (*.csv *.txt);;All files (*)</source>
+        <translation>Gravações de movimento: t e v, w ou wl, wr (*.csv *.txt);;Todos os arquivos (*)</translation>
+    </message>
+    <message>
+        <source>Cannot import the recording</source>
+        <translation>Não foi possível importar a gravação</translation>
+    </message>
+    <message>
+        <source>Export the simulated motion</source>
+        <translation>Exportar o movimento simulado</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Arquivos CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Cannot export</source>
+        <translation>Não foi possível exportar</translation>
+    </message>
+    <message>
+        <source>Simulated motion responses saved to %1.</source>
+        <translation>Respostas de movimento simuladas salvas em %1.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;: %2 samples, %3 .. %4 s, the answer to “%5”; drawn on the %6 motion plot.</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;: %2 amostras, %3 .. %4 s, a resposta a “%5”; desenhada no gráfico do movimento %6.</translation>
+    </message>
+    <message>
+        <source>Imported %1 samples from %2: NRMSE %3 % against the simulated “%4”.</source>
+        <translation>%1 amostras importadas de %2: NRMSE %3 % em relação a “%4” simulado.</translation>
+    </message>
+</context>
+<context>
     <name>rehab::widgets::OutputLimitEditor</name>
     <message>
         <source>Limit</source>
@@ -3521,6 +3960,13 @@
     <message>
         <source>Settling &amp;band:</source>
         <translation>&amp;Faixa de estabelecimento:</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::WheelchairTab</name>
+    <message>
+        <source>Motion</source>
+        <translation>Movimento</translation>
     </message>
 </context>
 </TS>

@@ -16,6 +16,7 @@ add_library(rehab_widgets STATIC
   report/eenm_report.cpp
   wheelchair/chair_document.cpp
   wheelchair/wheelchair_tab.cpp
+  wheelchair/motion_view.cpp
   main_window.cpp
   translations.cpp
 )
