@@ -1222,6 +1222,10 @@
         <source>Choose a moving command (forward, backward, left or right) for the motion response.</source>
         <translation>Escolha um comando de movimento (para frente, para trás, à esquerda ou à direita) para a resposta de movimento.</translation>
     </message>
+    <message>
+        <source>The header names %1 columns but the data rows have %2; give every column a name.</source>
+        <translation>O cabeçalho nomeia %1 colunas, mas as linhas de dados têm %2; dê nome a todas as colunas.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets</name>

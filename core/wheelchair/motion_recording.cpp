@@ -127,6 +127,12 @@ MotionRecordingResult motionRecordingFromTable(const io::CsvTable &table, const 
         r.error = tr("The recording has no header row. %1").arg(formats);
         return r;
     }
+    if (std::size_t(table.header.size()) != table.columns.size()) {
+        r.error = tr("The header names %1 columns but the data rows have %2; give every column a name.")
+                      .arg(table.header.size())
+                      .arg(table.columns.size());
+        return r;
+    }
     int tCol = -1, vCol = -1, wCol = -1, wlCol = -1, wrCol = -1;
     MotionRecording rec;
     for (int c = 0; c < table.header.size(); ++c) {

@@ -48,9 +48,10 @@ class TestMotionRecording : public QObject {
 private slots:
     void bodySpeedsAsGiven()
     {
-        const auto r = fromText(QStringLiteral("Time [s],V (m/s),w,battery\n")
-                                + table(QString(), 20, 0.05, [](double t) { return 0.5 * t; }, [](double) { return 0.01; })
-                                      .mid(1));
+        QString text = QStringLiteral("Time [s],V (m/s),w,battery\n");
+        for (int i = 0; i < 20; ++i)
+            text += QStringLiteral("%1,%2,0.01,24.1\n").arg(0.05 * i).arg(0.025 * i);
+        const auto r = fromText(text);
         QVERIFY2(r.recording, qPrintable(r.error));
         const MotionRecording &m = *r.recording;
         QCOMPARE(m.t.size(), std::size_t(20));
@@ -111,7 +112,8 @@ private slots:
         QTest::addColumn<QString>("says");
         const QString rows = table(QString(), 12, 0.1, [](double t) { return t; }, [](double) { return 0.0; }).mid(1);
         QTest::newRow("no header") << rows << "no header row";
-        QTest::newRow("no time column") << QStringLiteral("v,w\n") + rows << "no time column";
+        QTest::newRow("no time column") << QStringLiteral("v,w,x\n") + rows << "no time column";
+        QTest::newRow("header wider than the data") << QStringLiteral("t,v,w,wl\n") + rows << "header names 4 columns";
         QTest::newRow("no speed") << QStringLiteral("t,x,y\n") + rows << "no speed";
         QTest::newRow("duplicate") << QStringLiteral("t,v,V [m/s]\n") + rows << "two columns";
         QTest::newRow("too few samples") << QStringLiteral("t,v,w\n0,0,0\n0.1,0.1,0\n0.2,0.2,0\n") << "3 samples";
