@@ -18,6 +18,7 @@ add_library(rehab_widgets STATIC
   wheelchair/wheelchair_tab.cpp
   wheelchair/chair_panel.cpp
   wheelchair/motor_identify_dialog.cpp
+  wheelchair/motion_view.cpp
   main_window.cpp
   translations.cpp
 )
