@@ -6,3 +6,4 @@ target_sources(rehab_core PRIVATE
   study_json.cpp
   chair_file.cpp
 )
+target_sources(rehab_core PRIVATE flow_recording.cpp)

@@ -10,3 +10,4 @@ target_sources(rehab_core PRIVATE
   motor_loop.cpp
   chair_setup.cpp
 )
+target_sources(rehab_core PRIVATE flow_synthesis.cpp)
