@@ -947,6 +947,22 @@
         <source>The chair file's controller of motor "%1" must be "p", "pi" or "pid".</source>
         <translation>O controlador do motor "%1" do arquivo da cadeira deve ser "p", "pi" ou "pid".</translation>
     </message>
+    <message>
+        <source>The flow recording needs a "t_s" and a "flow" column (found: %1).</source>
+        <translation>O registro de fluxo precisa de uma coluna "t_s" e de uma coluna "flow" (encontradas: %1).</translation>
+    </message>
+    <message>
+        <source>The flow recording has fewer than two samples.</source>
+        <translation>O registro de fluxo tem menos de duas amostras.</translation>
+    </message>
+    <message>
+        <source>The time column of the flow recording must increase on every row (data row %1 does not).</source>
+        <translation>A coluna de tempo do registro de fluxo deve crescer a cada linha (a linha de dados %1 não cresce).</translation>
+    </message>
+    <message>
+        <source>The time and flow columns have different lengths.</source>
+        <translation>As colunas de tempo e de fluxo têm comprimentos diferentes.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::wheelchair</name>
@@ -1157,6 +1173,34 @@
     <message>
         <source>The step needs a finite size, a positive PWM limit and at most 2 million samples.</source>
         <translation>O degrau precisa de amplitude finita, limite de PWM positivo e no máximo 2 milhões de amostras.</translation>
+    </message>
+    <message>
+        <source>The flow sampling rate must be between 1 and 10000 Hz (the sensor's ADC: 100 Hz).</source>
+        <translation>A taxa de amostragem do fluxo deve estar entre 1 e 10000 Hz (o ADC do sensor: 100 Hz).</translation>
+    </message>
+    <message>
+        <source>The pulse height (%1 of the full scale) must be above the threshold (%2) and at most 1, or the decoder never sees the pulses.</source>
+        <translation>A altura do pulso (%1 do fundo de escala) deve ficar acima do limiar (%2) e ser no máximo 1; senão o decodificador nunca vê os pulsos.</translation>
+    </message>
+    <message>
+        <source>The rise and fall time of a pulse must be at least 0 and under half the short window.</source>
+        <translation>O tempo de subida e de descida de um pulso deve ser pelo menos 0 e menor que metade da janela curta.</translation>
+    </message>
+    <message>
+        <source>The noise must be at least 0 and below the full scale.</source>
+        <translation>O ruído deve ser pelo menos 0 e menor que o fundo de escala.</translation>
+    </message>
+    <message>
+        <source>The time recorded after the last pulse must be between 0 and %1 s.</source>
+        <translation>O tempo registrado após o último pulso deve ficar entre 0 e %1 s.</translation>
+    </message>
+    <message>
+        <source>%1 at %2 s comes too soon: the pulse before it and the decoder's gap end at %3 s.</source>
+        <translation>%1 em %2 s vem cedo demais: o pulso anterior e o intervalo do decodificador só terminam em %3 s.</translation>
+    </message>
+    <message>
+        <source>The recording would last %1 s; keep it under %2 s.</source>
+        <translation>O registro duraria %1 s; mantenha-o abaixo de %2 s.</translation>
     </message>
 </context>
 <context>
@@ -2126,6 +2170,29 @@
     <message>
         <source>Session of %1 s simulated in %2 ms.</source>
         <translation>Sessão de %1 s simulada em %2 ms.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::FloorPlanView</name>
+    <message>
+        <source>The floor seen from above: x forward, y to the chair's left, heading counterclockwise. A positive W turns the chair to the right.</source>
+        <translation>O piso visto de cima: x para a frente, y para a esquerda da cadeira, orientação no sentido anti-horário. Um W positivo gira a cadeira para a direita.</translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <source>x forward, y left, heading counterclockwise; grid 1 m</source>
+        <translation>x para a frente, y para a esquerda, orientação anti-horária; grade de 1 m</translation>
+    </message>
+    <message>
+        <source>start</source>
+        <translation>início</translation>
+    </message>
+    <message>
+        <source>end</source>
+        <translation>fim</translation>
     </message>
 </context>
 <context>
@@ -3301,6 +3368,357 @@
     </message>
 </context>
 <context>
+    <name>rehab::widgets::SipPuffView</name>
+    <message>
+        <source>Time (s)</source>
+        <translation>Tempo (s)</translation>
+    </message>
+    <message>
+        <source>Flow (sensor units)</source>
+        <translation>Fluxo (unidades do sensor)</translation>
+    </message>
+    <message>
+        <source>Shaded: where each pulse must end to count as stop, forward/left or backward/right (green: the window it matched). Red and violet bands: from the release level (threshold − hysteresis) up to the threshold; dotted: the sensor's full scale.</source>
+        <translation>Sombreado: onde cada pulso deve terminar para contar como parar, frente/esquerda ou ré/direita (verde: a janela em que se encaixou). Faixas vermelha e violeta: do nível de liberação (limiar − histerese) até o limiar; pontilhado: o fundo de escala do sensor.</translation>
+    </message>
+    <message>
+        <source>Start (s)</source>
+        <translation>Início (s)</translation>
+    </message>
+    <message>
+        <source>Length (s)</source>
+        <translation>Duração (s)</translation>
+    </message>
+    <message>
+        <source>Breath</source>
+        <translation>Sopro/sucção</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>Resultado</translation>
+    </message>
+    <message>
+        <source>Reason</source>
+        <translation>Motivo</translation>
+    </message>
+    <message>
+        <source>Decoder</source>
+        <translation>Decodificador</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>The flow sensor's reading at full puff, in its own units (1 for a normalised signal).</source>
+        <translation>A leitura do sensor de fluxo no sopro máximo, nas unidades dele (1 para um sinal normalizado).</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source>A pulse starts when the flow passes this level (puff above +, sip below −).</source>
+        <translation>Um pulso começa quando o fluxo passa deste nível (sopro acima de +, sucção abaixo de −).</translation>
+    </message>
+    <message>
+        <source>A pulse ends when the flow falls this far below the threshold: a wavering breath near the threshold is not cut into pieces.</source>
+        <translation>Um pulso termina quando o fluxo cai este tanto abaixo do limiar: um sopro hesitante perto do limiar não é cortado em pedaços.</translation>
+    </message>
+    <message>
+        <source>A puff or a sip this long is stop.</source>
+        <translation>Um sopro ou uma sucção com esta duração é parar.</translation>
+    </message>
+    <message>
+        <source>A puff this long is forward, a sip this long is left.</source>
+        <translation>Um sopro com esta duração é frente; uma sucção com esta duração é esquerda.</translation>
+    </message>
+    <message>
+        <source>A puff this long is backward, a sip this long is right.</source>
+        <translation>Um sopro com esta duração é ré; uma sucção com esta duração é direita.</translation>
+    </message>
+    <message>
+        <source>How far a pulse may be shorter or longer than a window and still count.</source>
+        <translation>Quanto um pulso pode ser mais curto ou mais longo que uma janela e ainda contar.</translation>
+    </message>
+    <message>
+        <source>Dips shorter than this belong to the pulse; the command is known this long after it ends.</source>
+        <translation>Quedas mais curtas que isto pertencem ao pulso; o comando é reconhecido este tempo após o fim do pulso.</translation>
+    </message>
+    <message>
+        <source>How slowly the rest level follows sensor drift between pulses (0: no drift tracking).</source>
+        <translation>Com que lentidão o nível de repouso acompanha a deriva do sensor entre pulsos (0: sem acompanhamento da deriva).</translation>
+    </message>
+    <message>
+        <source>Full scale:</source>
+        <translation>Fundo de escala:</translation>
+    </message>
+    <message>
+        <source>Threshold (% of full scale):</source>
+        <translation>Limiar (% do fundo de escala):</translation>
+    </message>
+    <message>
+        <source>Hysteresis (% of full scale):</source>
+        <translation>Histerese (% do fundo de escala):</translation>
+    </message>
+    <message>
+        <source>Short window (stop):</source>
+        <translation>Janela curta (parar):</translation>
+    </message>
+    <message>
+        <source>Medium window (forward, left):</source>
+        <translation>Janela média (frente, esquerda):</translation>
+    </message>
+    <message>
+        <source>Long window (backward, right):</source>
+        <translation>Janela longa (ré, direita):</translation>
+    </message>
+    <message>
+        <source>Tolerance (±):</source>
+        <translation>Tolerância (±):</translation>
+    </message>
+    <message>
+        <source>Minimum gap:</source>
+        <translation>Intervalo mínimo:</translation>
+    </message>
+    <message>
+        <source>Baseline time constant:</source>
+        <translation>Constante de tempo da linha de base:</translation>
+    </message>
+    <message>
+        <source>Flow</source>
+        <translation>Fluxo</translation>
+    </message>
+    <message>
+        <source>Command sequence:</source>
+        <translation>Sequência de comandos:</translation>
+    </message>
+    <message>
+        <source>COMMAND@SECONDS, separated by commas: stop, forward, backward, left, right. Each command becomes the pulse a user makes for it (a puff for stop, forward and backward, a sip for left and right, as long as its window), starting at its time.</source>
+        <translation>COMANDO@SEGUNDOS, separados por vírgulas: stop, forward, backward, left, right (parar, frente, ré, esquerda, direita). Cada comando vira o pulso que o usuário faz para ele (sopro para parar, frente e ré; sucção para esquerda e direita; com a duração da sua janela), começando no seu instante.</translation>
+    </message>
+    <message>
+        <source>How hard the synthesized user puffs and sips, also in the live drive.</source>
+        <translation>Com que força o usuário sintetizado sopra e suga, também na condução ao vivo.</translation>
+    </message>
+    <message>
+        <source>Standard deviation of the sensor noise added to the sequence (the same noise every time).</source>
+        <translation>Desvio padrão do ruído do sensor somado à sequência (o mesmo ruído toda vez).</translation>
+    </message>
+    <message>
+        <source>Pulse height (% of full scale):</source>
+        <translation>Altura do pulso (% do fundo de escala):</translation>
+    </message>
+    <message>
+        <source>Noise (% of full scale):</source>
+        <translation>Ruído (% do fundo de escala):</translation>
+    </message>
+    <message>
+        <source>&amp;Load recording…</source>
+        <translation>&amp;Carregar registro…</translation>
+    </message>
+    <message>
+        <source>A CSV file with a time column (t_s, in seconds) and a flow column (flow, in sensor units).</source>
+        <translation>Um arquivo CSV com uma coluna de tempo (t_s, em segundos) e uma coluna de fluxo (flow, em unidades do sensor).</translation>
+    </message>
+    <message>
+        <source>Load a flow recording</source>
+        <translation>Carregar um registro de fluxo</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv *.txt);;All files (*)</source>
+        <translation>Arquivos CSV (*.csv *.txt);;Todos os arquivos (*)</translation>
+    </message>
+    <message>
+        <source>Load recording</source>
+        <translation>Carregar registro</translation>
+    </message>
+    <message>
+        <source>&amp;Save recording…</source>
+        <translation>&amp;Salvar registro…</translation>
+    </message>
+    <message>
+        <source>Save the flow shown on the timeline (t_s, flow) as CSV.</source>
+        <translation>Salvar o fluxo mostrado na linha do tempo (t_s, flow) em CSV.</translation>
+    </message>
+    <message>
+        <source>Save the flow recording</source>
+        <translation>Salvar o registro de fluxo</translation>
+    </message>
+    <message>
+        <source>flow.csv</source>
+        <translation>fluxo.csv</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Arquivos CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Save recording</source>
+        <translation>Salvar registro</translation>
+    </message>
+    <message>
+        <source>L&amp;ive keyboard drive</source>
+        <translation>Condução ao v&amp;ivo pelo teclado</translation>
+    </message>
+    <message>
+        <source>Record the flow from the keyboard in real time, decoded as it goes.</source>
+        <translation>Registrar o fluxo pelo teclado em tempo real, decodificado à medida que chega.</translation>
+    </message>
+    <message>
+        <source>Hold ↑ or P to puff, ↓ or S to sip</source>
+        <translation>Segure ↑ ou P para soprar, ↓ ou S para sugar</translation>
+    </message>
+    <message>
+        <source>&amp;Play</source>
+        <translation>&amp;Reproduzir</translation>
+    </message>
+    <message>
+        <source>The time on the floor plan.</source>
+        <translation>O instante mostrado na planta.</translation>
+    </message>
+    <message>
+        <source>1×</source>
+        <translation>1×</translation>
+    </message>
+    <message>
+        <source>2×</source>
+        <translation>2×</translation>
+    </message>
+    <message>
+        <source>4×</source>
+        <translation>4×</translation>
+    </message>
+    <message>
+        <source>Playback speed</source>
+        <translation>Velocidade de reprodução</translation>
+    </message>
+    <message>
+        <source>stop</source>
+        <translation>parar</translation>
+    </message>
+    <message>
+        <source>forward</source>
+        <translation>frente</translation>
+    </message>
+    <message>
+        <source>backward</source>
+        <translation>ré</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>esquerda</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>direita</translation>
+    </message>
+    <message>
+        <source>Not applied: %1</source>
+        <translation>Não aplicado: %1</translation>
+    </message>
+    <message>
+        <source>Source: the command sequence</source>
+        <translation>Fonte: a sequência de comandos</translation>
+    </message>
+    <message>
+        <source>Source: the recording %1</source>
+        <translation>Fonte: o registro %1</translation>
+    </message>
+    <message>
+        <source>No trajectory: %1</source>
+        <translation>Sem trajetória: %1</translation>
+    </message>
+    <message>
+        <source>Full scale (±)</source>
+        <translation>Fundo de escala (±)</translation>
+    </message>
+    <message>
+        <source>Full scale (sip)</source>
+        <translation>Fundo de escala (sucção)</translation>
+    </message>
+    <message>
+        <source>Sip: release level to threshold</source>
+        <translation>Sucção: do nível de liberação ao limiar</translation>
+    </message>
+    <message>
+        <source>✗ rejected</source>
+        <translation>✗ rejeitado</translation>
+    </message>
+    <message>
+        <source>Rejected pulses (end)</source>
+        <translation>Pulsos rejeitados (fim)</translation>
+    </message>
+    <message>
+        <source>known at %1 s</source>
+        <translation>reconhecido em %1 s</translation>
+    </message>
+    <message>
+        <source>rejected</source>
+        <translation>rejeitado</translation>
+    </message>
+    <message>
+        <source>puff</source>
+        <translation>sopro</translation>
+    </message>
+    <message>
+        <source>sip</source>
+        <translation>sucção</translation>
+    </message>
+    <message>
+        <source>Commands decoded: %1; pulses rejected: %2</source>
+        <translation>Comandos decodificados: %1; pulsos rejeitados: %2</translation>
+    </message>
+    <message>
+        <source>The chair ends at x = %1 m, y = %2 m, heading %3°, after %4 m of path.</source>
+        <translation>A cadeira termina em x = %1 m, y = %2 m, orientação %3°, após %4 m de percurso.</translation>
+    </message>
+    <message>
+        <source>No trajectory.</source>
+        <translation>Sem trajetória.</translation>
+    </message>
+    <message>
+        <source>none yet</source>
+        <translation>nenhum ainda</translation>
+    </message>
+    <message>
+        <source>t = %1 s   V = %2 m/s   W = %3 rad/s   command: %4</source>
+        <translation>t = %1 s   V = %2 m/s   W = %3 rad/s   comando: %4</translation>
+    </message>
+    <message>
+        <source>&amp;Pause</source>
+        <translation>&amp;Pausar</translation>
+    </message>
+    <message>
+        <source>There is no flow to save yet: enter a sequence, load a recording or drive live.</source>
+        <translation>Ainda não há fluxo para salvar: digite uma sequência, carregue um registro ou conduza ao vivo.</translation>
+    </message>
+    <message>
+        <source>of the live drive</source>
+        <translation>da condução ao vivo</translation>
+    </message>
+    <message>
+        <source>Source: live keyboard drive, %1 s recorded</source>
+        <translation>Fonte: condução ao vivo pelo teclado, %1 s registrados</translation>
+    </message>
+    <message>
+        <source>Puffing…</source>
+        <translation>Soprando…</translation>
+    </message>
+    <message>
+        <source>Sipping…</source>
+        <translation>Sugando…</translation>
+    </message>
+    <message>
+        <source>Release level to threshold</source>
+        <translation>Liberação até o limiar</translation>
+    </message>
+    <message>
+        <source>Decoded (when known)</source>
+        <translation>Decodificado (quando reconhecido)</translation>
+    </message>
+</context>
+<context>
     <name>rehab::widgets::SpecPanel</name>
     <message>
         <source> bits</source>
@@ -3521,6 +3939,13 @@
     <message>
         <source>Settling &amp;band:</source>
         <translation>&amp;Faixa de estabelecimento:</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::WheelchairTab</name>
+    <message>
+        <source>Sip-and-puff</source>
+        <translation>Sopro e sucção</translation>
     </message>
 </context>
 </TS>

@@ -16,6 +16,8 @@ add_library(rehab_widgets STATIC
   report/eenm_report.cpp
   wheelchair/chair_document.cpp
   wheelchair/wheelchair_tab.cpp
+  wheelchair/floor_plan_view.cpp
+  wheelchair/sip_puff_view.cpp
   main_window.cpp
   translations.cpp
 )

@@ -203,6 +203,38 @@ void ResponsePlot::setMarkers(const std::vector<PlotMarker> &markers)
     }
 }
 
+void ResponsePlot::addShade(double xFrom, double xTo, double yLow, double yHigh, const QColor &color)
+{
+    auto *rect = new QCPItemRect(m_plot);
+    rect->topLeft->setCoords(xFrom, std::max(yLow, yHigh));
+    rect->bottomRight->setCoords(xTo, std::min(yLow, yHigh));
+    rect->setPen(Qt::NoPen);
+    rect->setBrush(color);
+    rect->setLayer(QStringLiteral("background"));
+}
+
+void ResponsePlot::addText(const QString &text, double x, double y, const QColor &color)
+{
+    auto *item = new QCPItemText(m_plot);
+    item->position->setCoords(x, y);
+    item->setPositionAlignment(Qt::AlignCenter);
+    item->setText(text);
+    item->setColor(color);
+    QFont f = font();
+    f.setBold(true);
+    item->setFont(f);
+}
+
+void ResponsePlot::hideFromLegend(const QString &name)
+{
+    for (int i = 0; i < m_plot->graphCount(); ++i)
+        if (m_plot->graph(i)->name() == name)
+            m_plot->graph(i)->removeFromLegend();
+    for (PlotSeriesData &s : m_series)
+        if (s.name == name)
+            s.inLegend = false;
+}
+
 void ResponsePlot::finish()
 {
     resetView();

@@ -52,6 +52,12 @@ public:
     void addEnvelope(const QString &name, const std::vector<double> &x, const std::vector<double> &yLow,
                      const std::vector<double> &yHigh, const QColor &color);
     void setMarkers(const std::vector<PlotMarker> &markers);
+    /// A shaded rectangle, not in the legend (a time window).
+    void addShade(double xFrom, double xTo, double yLow, double yHigh, const QColor &color);
+    /// A text centred at (x, y) in plot coordinates, not in the legend.
+    void addText(const QString &text, double x, double y, const QColor &color);
+    /// Takes the series of that name out of the legend (a second line of a pair, say).
+    void hideFromLegend(const QString &name);
     /// Redraws after the add* calls and fits the view to the data.
     void finish();
     void resetView();

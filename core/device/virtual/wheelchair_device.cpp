@@ -6,6 +6,7 @@
 
 #include "core/device/crc16.h"
 #include "core/wheelchair/drive_command.h"
+#include "core/wheelchair/flow_synthesis.h"
 #include "core/wheelchair/kinematics.h"
 #include "core/wheelchair/motor_model.h"
 #include "core/wheelchair/sip_puff_decoder.h"
@@ -50,6 +51,7 @@ constexpr double FlowSampleS = 0.01;       ///< the flow sensor's ADC rate (100 
 constexpr double DecodeEveryS = 0.05;
 constexpr double DecodeHistoryS = 12.0;
 constexpr double PulseAmplitude = 0.6;     ///< scripted commands: pulse height, fraction of the full scale
+constexpr double PulseEdgeS = wheelchair::FlowSynthesisParams{}.edgeS;
 } // namespace
 
 std::optional<WheelchairDeviceFault> parseWheelchairDeviceFault(const QString &text, QString *error)
@@ -458,14 +460,13 @@ private:
         const auto &pts = m_s.params.flowScript.points;
         double value = 0.0;
         const FlowScriptPoint *prev = nullptr;
-        const double fs = param("sp_full_scale");
+        const wheelchair::SipPuffParams decoder = sipPuffParams(m_ram);
         for (const FlowScriptPoint &p : pts) {
             if (p.command) {
-                // A pulse: puff (+) for stop/forward/backward, sip (-) for left/right; the window's duration.
-                static const char *window[] = {"sp_short_ms", "sp_medium_ms", "sp_long_ms", "sp_medium_ms", "sp_long_ms"};
-                const double dur = param(window[*p.command]) / 1000.0;
-                if (t >= p.tS && t < p.tS + dur)
-                    return (*p.command >= 3 ? -1.0 : 1.0) * PulseAmplitude * fs;
+                // The pulse a user makes for the command, as the sip-and-puff view synthesizes it.
+                const auto pulse = wheelchair::commandPulse(wheelchair::DriveCommand(*p.command), p.tS, decoder, PulseAmplitude);
+                if (t >= pulse.startS && t < pulse.startS + pulse.durationS + PulseEdgeS)
+                    return wheelchair::flowPulseAt(pulse, PulseEdgeS, t);
                 continue;
             }
             if (p.tS > t) {
