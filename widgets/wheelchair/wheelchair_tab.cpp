@@ -34,7 +34,7 @@ WheelchairTab::WheelchairTab(QWidget *parent)
     m_views = new QTabWidget;
     m_views->setObjectName(QStringLiteral("wheelchairViews"));
     // The views are added to m_views here, in this order: speed loops, motion, sip-and-puff, device.
-    m_views->addTab(new SipPuffView(m_document), tr("Sip-and-puff"));
+    m_views->addTab(new SipPuffView(m_document, m_views), tr("Sip-and-puff"));
 
     auto *split = new QSplitter(Qt::Horizontal);
     split->addWidget(scroll);
