@@ -19,6 +19,8 @@ add_library(rehab_widgets STATIC
   wheelchair/chair_panel.cpp
   wheelchair/motor_identify_dialog.cpp
   wheelchair/motion_view.cpp
+  wheelchair/floor_plan_view.cpp
+  wheelchair/sip_puff_view.cpp
   main_window.cpp
   translations.cpp
 )

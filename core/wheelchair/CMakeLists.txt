@@ -12,3 +12,4 @@ target_sources(rehab_core PRIVATE
   motion_response.cpp
   motion_recording.cpp
 )
+target_sources(rehab_core PRIVATE flow_synthesis.cpp)

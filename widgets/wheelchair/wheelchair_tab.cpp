@@ -5,6 +5,7 @@
 #include "widgets/wheelchair/chair_document.h"
 #include "widgets/wheelchair/chair_panel.h"
 #include "widgets/wheelchair/motion_view.h"
+#include "widgets/wheelchair/sip_puff_view.h"
 
 #include <QHBoxLayout>
 #include <QScrollArea>
@@ -41,6 +42,7 @@ WheelchairTab::WheelchairTab(QWidget *parent)
     auto *motion = new MotionView(m_document, this);
     connect(motion, &MotionView::statusMessage, this, &WheelchairTab::statusMessage);
     m_views->addTab(motion, tr("Motion"));
+    m_views->addTab(new SipPuffView(m_document, m_views), tr("Sip-and-puff"));
 
     auto *split = new QSplitter(Qt::Horizontal);
     split->addWidget(scroll);
