@@ -1955,6 +1955,581 @@
     </message>
 </context>
 <context>
+    <name>rehab::widgets::DspPanel</name>
+    <message>
+        <source>drive wheel radius</source>
+        <translation>raio da roda motriz</translation>
+    </message>
+    <message>
+        <source>distance between the drive wheels</source>
+        <translation>distância entre as rodas motrizes</translation>
+    </message>
+    <message>
+        <source>gear ratio (motor turns per wheel turn)</source>
+        <translation>relação de redução (voltas do motor por volta da roda)</translation>
+    </message>
+    <message>
+        <source>left speed loop Kp</source>
+        <translation>Kp da malha de velocidade esquerda</translation>
+    </message>
+    <message>
+        <source>left speed loop Ki</source>
+        <translation>Ki da malha de velocidade esquerda</translation>
+    </message>
+    <message>
+        <source>left speed loop Kd</source>
+        <translation>Kd da malha de velocidade esquerda</translation>
+    </message>
+    <message>
+        <source>left speed loop sampling time</source>
+        <translation>período de amostragem da malha de velocidade esquerda</translation>
+    </message>
+    <message>
+        <source>right speed loop Kp</source>
+        <translation>Kp da malha de velocidade direita</translation>
+    </message>
+    <message>
+        <source>right speed loop Ki</source>
+        <translation>Ki da malha de velocidade direita</translation>
+    </message>
+    <message>
+        <source>right speed loop Kd</source>
+        <translation>Kd da malha de velocidade direita</translation>
+    </message>
+    <message>
+        <source>right speed loop sampling time</source>
+        <translation>período de amostragem da malha de velocidade direita</translation>
+    </message>
+    <message>
+        <source>top speed</source>
+        <translation>velocidade máxima</translation>
+    </message>
+    <message>
+        <source>top turn rate</source>
+        <translation>velocidade de giro máxima</translation>
+    </message>
+    <message>
+        <source>acceleration limit</source>
+        <translation>limite de aceleração</translation>
+    </message>
+    <message>
+        <source>angular acceleration limit</source>
+        <translation>limite de aceleração angular</translation>
+    </message>
+    <message>
+        <source>largest motor voltage</source>
+        <translation>maior tensão no motor</translation>
+    </message>
+    <message>
+        <source>speed after "forward"</source>
+        <translation>velocidade após "frente"</translation>
+    </message>
+    <message>
+        <source>speed after "backward"</source>
+        <translation>velocidade após "ré"</translation>
+    </message>
+    <message>
+        <source>turn rate after "left" or "right"</source>
+        <translation>velocidade de giro após "esquerda" ou "direita"</translation>
+    </message>
+    <message>
+        <source>flow sensor full scale</source>
+        <translation>fundo de escala do sensor de fluxo</translation>
+    </message>
+    <message>
+        <source>sip-and-puff threshold</source>
+        <translation>limiar de sopro e sucção</translation>
+    </message>
+    <message>
+        <source>sip-and-puff hysteresis</source>
+        <translation>histerese de sopro e sucção</translation>
+    </message>
+    <message>
+        <source>short pulse (stop)</source>
+        <translation>pulso curto (parar)</translation>
+    </message>
+    <message>
+        <source>medium pulse (forward, left)</source>
+        <translation>pulso médio (frente, esquerda)</translation>
+    </message>
+    <message>
+        <source>long pulse (backward, right)</source>
+        <translation>pulso longo (ré, direita)</translation>
+    </message>
+    <message>
+        <source>pulse duration tolerance</source>
+        <translation>tolerância da duração do pulso</translation>
+    </message>
+    <message>
+        <source>dips shorter than this belong to the pulse</source>
+        <translation>quedas mais curtas que isto fazem parte do pulso</translation>
+    </message>
+    <message>
+        <source>sensor units</source>
+        <translation>unidades do sensor</translation>
+    </message>
+    <message>
+        <source>of full scale</source>
+        <translation>do fundo de escala</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Parar</translation>
+    </message>
+    <message>
+        <source>Forward</source>
+        <translation>Frente</translation>
+    </message>
+    <message>
+        <source>Backward</source>
+        <translation>Ré</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>Esquerda</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>Direita</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1 (%2, %3)</source>
+        <translation>%1 (%2, %3)</translation>
+    </message>
+    <message>
+        <source>The serial port of the chair's DSP, or the virtual wheelchair to try everything without hardware.</source>
+        <translation>A porta serial do DSP da cadeira, ou a cadeira de rodas virtual para experimentar tudo sem hardware.</translation>
+    </message>
+    <message>
+        <source>Re&amp;fresh</source>
+        <translation>A&amp;tualizar</translation>
+    </message>
+    <message>
+        <source>Look again for serial ports (after plugging the cable in).</source>
+        <translation>Procurar de novo as portas seriais (depois de conectar o cabo).</translation>
+    </message>
+    <message>
+        <source>&amp;Connect</source>
+        <translation>&amp;Conectar</translation>
+    </message>
+    <message>
+        <source>&amp;Disconnect</source>
+        <translation>&amp;Desconectar</translation>
+    </message>
+    <message>
+        <source>Chair</source>
+        <translation>Cadeira</translation>
+    </message>
+    <message>
+        <source>&amp;Push to chair...</source>
+        <translation>&amp;Enviar à cadeira...</translation>
+    </message>
+    <message>
+        <source>Write the workbench's %1 parameters to the chair, check each value it answers, commit them to its flash and compare the hashes.</source>
+        <translation>Grava os %1 parâmetros da bancada na cadeira, confere cada valor que ela responde, grava-os na sua flash e compara os hashes.</translation>
+    </message>
+    <message>
+        <source>&amp;Read from chair</source>
+        <translation>&amp;Ler da cadeira</translation>
+    </message>
+    <message>
+        <source>Read every parameter the chair holds and show it next to the workbench's values.</source>
+        <translation>Lê todos os parâmetros que a cadeira guarda e os mostra ao lado dos valores da bancada.</translation>
+    </message>
+    <message>
+        <source>&amp;Use the chair's values</source>
+        <translation>&amp;Usar os valores da cadeira</translation>
+    </message>
+    <message>
+        <source>Replace the workbench's parameters by the values read from the chair.</source>
+        <translation>Substitui os parâmetros da bancada pelos valores lidos da cadeira.</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Parâmetro</translation>
+    </message>
+    <message>
+        <source>Sent</source>
+        <translation>Enviado</translation>
+    </message>
+    <message>
+        <source>Held</source>
+        <translation>Guardado</translation>
+    </message>
+    <message>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <source>Workbench</source>
+        <translation>Bancada</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Parâmetros</translation>
+    </message>
+    <message>
+        <source>Start &amp;telemetry</source>
+        <translation>&amp;Iniciar telemetria</translation>
+    </message>
+    <message>
+        <source>The chair sends its wheel speeds, references, PWM duty and flow sensor %1 times a second.</source>
+        <translation>A cadeira envia as velocidades das rodas, as referências, o ciclo de trabalho do PWM e o sensor de fluxo %1 vezes por segundo.</translation>
+    </message>
+    <message>
+        <source>chair time (s)</source>
+        <translation>tempo da cadeira (s)</translation>
+    </message>
+    <message>
+        <source>left wheel (rad/s)</source>
+        <translation>roda esquerda (rad/s)</translation>
+    </message>
+    <message>
+        <source>reference</source>
+        <translation>referência</translation>
+    </message>
+    <message>
+        <source>measured</source>
+        <translation>medida</translation>
+    </message>
+    <message>
+        <source>right wheel (rad/s)</source>
+        <translation>roda direita (rad/s)</translation>
+    </message>
+    <message>
+        <source>PWM duty</source>
+        <translation>ciclo de trabalho do PWM</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>esquerda</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>direita</translation>
+    </message>
+    <message>
+        <source>flow (sensor units)</source>
+        <translation>fluxo (unidades do sensor)</translation>
+    </message>
+    <message>
+        <source>flow</source>
+        <translation>fluxo</translation>
+    </message>
+    <message>
+        <source>decoded command</source>
+        <translation>comando decodificado</translation>
+    </message>
+    <message>
+        <source>command</source>
+        <translation>comando</translation>
+    </message>
+    <message>
+        <source>&amp;Hold to puff</source>
+        <translation>Segure para s&amp;oprar</translation>
+    </message>
+    <message>
+        <source>Blows into the virtual chair's flow sensor while held: 0.5 s stop, 1 s forward, 1.5 s backward.</source>
+        <translation>Sopra no sensor de fluxo da cadeira virtual enquanto segurado: 0,5 s parar, 1 s frente, 1,5 s ré.</translation>
+    </message>
+    <message>
+        <source>Hold to &amp;sip</source>
+        <translation>Segure para su&amp;gar</translation>
+    </message>
+    <message>
+        <source>Sucks on the virtual chair's flow sensor while held: 0.5 s stop, 1 s left, 1.5 s right.</source>
+        <translation>Suga o sensor de fluxo da cadeira virtual enquanto segurado: 0,5 s parar, 1 s esquerda, 1,5 s direita.</translation>
+    </message>
+    <message>
+        <source>Virtual chair's flow sensor</source>
+        <translation>Sensor de fluxo da cadeira virtual</translation>
+    </message>
+    <message>
+        <source>Exact pulse:</source>
+        <translation>Pulso exato:</translation>
+    </message>
+    <message>
+        <source>Sends the pulse of this command, of exactly its window's duration.</source>
+        <translation>Envia o pulso deste comando, com exatamente a duração da sua janela.</translation>
+    </message>
+    <message>
+        <source>Live telemetry (last %1 s)</source>
+        <translation>Telemetria ao vivo (últimos %1 s)</translation>
+    </message>
+    <message>
+        <source>Frames exchanged (hex)</source>
+        <translation>Quadros trocados (hex)</translation>
+    </message>
+    <message>
+        <source>Not connected.</source>
+        <translation>Não conectado.</translation>
+    </message>
+    <message>
+        <source>Virtual wheelchair (no hardware needed)</source>
+        <translation>Cadeira de rodas virtual (sem hardware)</translation>
+    </message>
+    <message>
+        <source>The virtual wheelchair cannot start.</source>
+        <translation>A cadeira de rodas virtual não consegue iniciar.</translation>
+    </message>
+    <message>
+        <source>No temporary folder for its port: %1</source>
+        <translation>Não há pasta temporária para a porta dele: %1</translation>
+    </message>
+    <message>
+        <source>Stop &amp;telemetry</source>
+        <translation>&amp;Parar telemetria</translation>
+    </message>
+    <message>
+        <source>the virtual wheelchair</source>
+        <translation>a cadeira de rodas virtual</translation>
+    </message>
+    <message>
+        <source>Connecting to %1...</source>
+        <translation>Conectando a %1...</translation>
+    </message>
+    <message>
+        <source>Not connected to %1.</source>
+        <translation>Não conectado a %1.</translation>
+    </message>
+    <message>
+        <source>Connected to %1.</source>
+        <translation>Conectado a %1.</translation>
+    </message>
+    <message>
+        <source>Push the workbench's parameters, read what the chair holds, or start the telemetry.</source>
+        <translation>Envie os parâmetros da bancada, leia o que a cadeira guarda ou inicie a telemetria.</translation>
+    </message>
+    <message>
+        <source>Connected to the chair %1.</source>
+        <translation>Conectado à cadeira %1.</translation>
+    </message>
+    <message>
+        <source>Disconnected.</source>
+        <translation>Desconectado.</translation>
+    </message>
+    <message>
+        <source>Check the cable and that the chair is powered, then press Connect again.</source>
+        <translation>Verifique o cabo e se a cadeira está ligada, depois pressione Conectar de novo.</translation>
+    </message>
+    <message>
+        <source>The telemetry stopped: the link to the chair was lost.</source>
+        <translation>A telemetria parou: a conexão com a cadeira foi perdida.</translation>
+    </message>
+    <message>
+        <source>The link to the chair was lost.</source>
+        <translation>A conexão com a cadeira foi perdida.</translation>
+    </message>
+    <message>
+        <source>telemetry</source>
+        <translation>telemetria</translation>
+    </message>
+    <message>
+        <source>flash</source>
+        <translation>flash</translation>
+    </message>
+    <message>
+        <source>sip-and-puff</source>
+        <translation>sopro e sucção</translation>
+    </message>
+    <message>
+        <source>Serial number:</source>
+        <translation>Número de série:</translation>
+    </message>
+    <message>
+        <source>Firmware:</source>
+        <translation>Firmware:</translation>
+    </message>
+    <message>
+        <source>Protocol:</source>
+        <translation>Protocolo:</translation>
+    </message>
+    <message>
+        <source>%1.%2 (this workbench: %3.%4)</source>
+        <translation>%1.%2 (esta bancada: %3.%4)</translation>
+    </message>
+    <message>
+        <source>Capabilities:</source>
+        <translation>Recursos:</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>nenhum</translation>
+    </message>
+    <message>
+        <source>Parameters:</source>
+        <translation>Parâmetros:</translation>
+    </message>
+    <message>
+        <source>These parameters cannot be pushed.</source>
+        <translation>Estes parâmetros não podem ser enviados.</translation>
+    </message>
+    <message>
+        <source>%1 Nothing was sent.</source>
+        <translation>%1 Nada foi enviado.</translation>
+    </message>
+    <message>
+        <source>Push to the chair?</source>
+        <translation>Enviar à cadeira?</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Write these %1 values to %2, check each answer and commit them to its flash?&lt;/p&gt;%3&lt;p&gt;The chair's previous parameters are overwritten.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Gravar estes %1 valores em %2, conferir cada resposta e gravá-los na sua flash?&lt;/p&gt;%3&lt;p&gt;Os parâmetros anteriores da cadeira são sobrescritos.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Write and commit</source>
+        <translation>Gravar e confirmar</translation>
+    </message>
+    <message>
+        <source>Push cancelled: nothing was sent.</source>
+        <translation>Envio cancelado: nada foi enviado.</translation>
+    </message>
+    <message>
+        <source>Writing %1 parameters and reading each one back...</source>
+        <translation>Gravando %1 parâmetros e lendo cada um de volta...</translation>
+    </message>
+    <message>
+        <source>Chair parameters verified.</source>
+        <translation>Parâmetros da cadeira verificados.</translation>
+    </message>
+    <message>
+        <source>Chair parameters NOT verified.</source>
+        <translation>Parâmetros da cadeira NÃO verificados.</translation>
+    </message>
+    <message>
+        <source>ok</source>
+        <translation>ok</translation>
+    </message>
+    <message>
+        <source>Committed to flash. Expected hash %1, flash hash %2%3; %4 retries.</source>
+        <translation>Gravado na flash. Hash esperado %1, hash da flash %2%3; %4 retentativas.</translation>
+    </message>
+    <message>
+        <source> (equal)</source>
+        <translation> (iguais)</translation>
+    </message>
+    <message>
+        <source> (DIFFERENT)</source>
+        <translation> (DIFERENTES)</translation>
+    </message>
+    <message>
+        <source>Not committed: the chair's flash still holds its previous set. Expected hash %1; %2 retries.</source>
+        <translation>Não gravado: a flash da cadeira ainda guarda o conjunto anterior. Hash esperado %1; %2 retentativas.</translation>
+    </message>
+    <message>
+        <source>Verified: the chair holds exactly the workbench's %1 parameters, in RAM and in flash.</source>
+        <translation>Verificado: a cadeira guarda exatamente os %1 parâmetros da bancada, na RAM e na flash.</translation>
+    </message>
+    <message>
+        <source>NOT verified: do not drive the chair with these settings.</source>
+        <translation>NÃO verificado: não conduza a cadeira com estes ajustes.</translation>
+    </message>
+    <message>
+        <source>Reading %1 parameters...</source>
+        <translation>Lendo %1 parâmetros...</translation>
+    </message>
+    <message>
+        <source>The chair's parameters could not be read.</source>
+        <translation>Não foi possível ler os parâmetros da cadeira.</translation>
+    </message>
+    <message>
+        <source>RAM hash %1, flash hash %2: the chair has changes that are not committed (lost at power-off).</source>
+        <translation>Hash da RAM %1, hash da flash %2: a cadeira tem alterações não gravadas (perdidas ao desligar).</translation>
+    </message>
+    <message>
+        <source>RAM hash %1 equals the flash hash: what the chair holds is committed.</source>
+        <translation>O hash da RAM %1 é igual ao da flash: o que a cadeira guarda está gravado.</translation>
+    </message>
+    <message>
+        <source>The chair holds exactly the workbench's parameters.</source>
+        <translation>A cadeira guarda exatamente os parâmetros da bancada.</translation>
+    </message>
+    <message>
+        <source>Parameters that differ from the chair: %1 (highlighted).</source>
+        <translation>Parâmetros diferentes dos da cadeira: %1 (destacados).</translation>
+    </message>
+    <message>
+        <source>Push to the chair to send the workbench's values, or use the chair's values here.</source>
+        <translation>Envie à cadeira para gravar os valores da bancada, ou use aqui os valores da cadeira.</translation>
+    </message>
+    <message>
+        <source>The workbench now has the values read from the chair.</source>
+        <translation>A bancada agora tem os valores lidos da cadeira.</translation>
+    </message>
+    <message>
+        <source>The telemetry could not be started: %1</source>
+        <translation>Não foi possível iniciar a telemetria: %1</translation>
+    </message>
+    <message>
+        <source>The telemetry could not be stopped: %1</source>
+        <translation>Não foi possível parar a telemetria: %1</translation>
+    </message>
+    <message>
+        <source>%1 samples/s (stated %2)</source>
+        <translation>%1 amostras/s (nominal %2)</translation>
+    </message>
+    <message>
+        <source>received %1, gaps %2, dropped %3</source>
+        <translation>recebidas %1, lacunas %2, perdidas %3</translation>
+    </message>
+    <message>
+        <source>last command: %1 (%2 decoded)</source>
+        <translation>último comando: %1 (%2 decodificados)</translation>
+    </message>
+    <message>
+        <source>last command: none</source>
+        <translation>último comando: nenhum</translation>
+    </message>
+    <message>
+        <source>No telemetry for %1 s: the chair stopped sending. Check the cable and the chair's power; stop and start the telemetry, or connect again.</source>
+        <translation>Sem telemetria há %1 s: a cadeira parou de enviar. Verifique o cabo e a alimentação da cadeira; pare e inicie a telemetria, ou conecte de novo.</translation>
+    </message>
+    <message>
+        <source>No telemetry has arrived: the chair does not send it. Check the cable and the chair's power.</source>
+        <translation>Nenhuma telemetria chegou: a cadeira não a envia. Verifique o cabo e a alimentação da cadeira.</translation>
+    </message>
+    <message>
+        <source>The chair restarted while sending (its counter went back); restarts: %1.</source>
+        <translation>A cadeira reiniciou durante o envio (seu contador voltou); reinícios: %1.</translation>
+    </message>
+    <message>
+        <source>puffing %1 s</source>
+        <translation>soprando %1 s</translation>
+    </message>
+    <message>
+        <source>sipping %1 s</source>
+        <translation>sugando %1 s</translation>
+    </message>
+    <message>
+        <source>puffing...</source>
+        <translation>soprando...</translation>
+    </message>
+    <message>
+        <source>sipping...</source>
+        <translation>sugando...</translation>
+    </message>
+    <message>
+        <source>puffed for %1 s</source>
+        <translation>soprou por %1 s</translation>
+    </message>
+    <message>
+        <source>sipped for %1 s</source>
+        <translation>sugou por %1 s</translation>
+    </message>
+    <message>
+        <source>&lt;- damaged frame: %1</source>
+        <translation>&lt;- quadro danificado: %1</translation>
+    </message>
+    <message>
+        <source>&lt;- TELEMETRY_DATA frames: %1</source>
+        <translation>&lt;- quadros TELEMETRY_DATA: %1</translation>
+    </message>
+</context>
+<context>
     <name>rehab::widgets::EenmTab</name>
     <message>
         <source>&amp;Design &amp;&amp; simulate</source>
@@ -3521,6 +4096,13 @@
     <message>
         <source>Settling &amp;band:</source>
         <translation>&amp;Faixa de estabelecimento:</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::WheelchairTab</name>
+    <message>
+        <source>Device</source>
+        <translation>Dispositivo</translation>
     </message>
 </context>
 </TS>

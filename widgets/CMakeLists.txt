@@ -18,6 +18,8 @@ add_library(rehab_widgets STATIC
   wheelchair/wheelchair_tab.cpp
   main_window.cpp
   translations.cpp
+  plot/strip_chart.cpp
+  device/dsp_panel.cpp
 )
 target_link_libraries(rehab_widgets
   PUBLIC rehab_core Qt6::Widgets Qt6::PrintSupport Qt6::Svg QCustomPlotQt6::QCustomPlotQt6

@@ -12,12 +12,18 @@
 #include <QElapsedTimer>
 #include <QJsonArray>
 #include <QJsonObject>
+#include <QSocketNotifier>
 #include <QTimer>
 
 #include <atomic>
 #include <csignal>
+#include <memory>
+#include <optional>
 #include <cstdio>
 #include <mutex>
+
+#include <termios.h>
+#include <unistd.h>
 
 namespace rehab::cli {
 
@@ -26,11 +32,111 @@ using namespace rehab::device::dsp;
 
 namespace {
 std::atomic<bool> g_stop{false};
+termios g_savedTerminal{};
+std::atomic<bool> g_terminalRaw{false};
 
 extern "C" void onStopSignal(int)
 {
+    // tcsetattr is async-signal-safe: the terminal is whole again even if the process dies before the loop ends.
+    if (g_terminalRaw.exchange(false))
+        ::tcsetattr(STDIN_FILENO, TCSANOW, &g_savedTerminal);
     g_stop = true;
 }
+
+/// Keys one by one without echo (signals still work: Ctrl-C stops); the terminal as it was on destruction.
+class RawTerminal {
+public:
+    RawTerminal()
+    {
+        if (::tcgetattr(STDIN_FILENO, &g_savedTerminal) != 0)
+            return;
+        termios raw = g_savedTerminal;
+        raw.c_lflag &= ~tcflag_t(ICANON | ECHO);
+        raw.c_cc[VMIN] = 0;
+        raw.c_cc[VTIME] = 0;
+        g_terminalRaw = ::tcsetattr(STDIN_FILENO, TCSANOW, &raw) == 0;
+    }
+    ~RawTerminal()
+    {
+        if (g_terminalRaw.exchange(false))
+            ::tcsetattr(STDIN_FILENO, TCSANOW, &g_savedTerminal);
+    }
+    RawTerminal(const RawTerminal &) = delete;
+    RawTerminal &operator=(const RawTerminal &) = delete;
+};
+
+/// The keyboard as the flow sensor: p/s hold a puff/sip until pressed again, f/b/l/r/x send a command's exact pulse.
+class KeyFlow {
+public:
+    explicit KeyFlow(WheelchairVirtualDevice &device)
+        : m_device(device)
+    {
+    }
+    static const char *help()
+    {
+        return "Keys: p puff on/off, s sip on/off (a terminal cannot see a key's release: press again to let go), "
+               "f forward, b backward, l left, r right, x stop (the exact pulse), q or Ctrl-C quit.";
+    }
+    /// False when the key asks to quit.
+    bool key(char c)
+    {
+        using wheelchair::DriveCommand;
+        switch (c) {
+        case 'p': toggle(+1); return true;
+        case 's': toggle(-1); return true;
+        case 'f': pulse(DriveCommand::Forward); return true;
+        case 'b': pulse(DriveCommand::Backward); return true;
+        case 'l': pulse(DriveCommand::Left); return true;
+        case 'r': pulse(DriveCommand::Right); return true;
+        case 'x': pulse(DriveCommand::Stop); return true;
+        case 'q': return false;
+        default: return true;
+        }
+    }
+    /// Rewrites the status line with the running duration of a held puff or sip.
+    void tick()
+    {
+        if (m_held != 0)
+            print("\r\033[K%s held %.2f s", m_held > 0 ? "puff" : "sip", m_clock.elapsed() / 1000.0);
+    }
+
+private:
+    void toggle(int sign)
+    {
+        if (m_held != 0) {
+            const int was = m_held;
+            release();
+            if (was == sign)
+                return;
+        }
+        m_held = sign;
+        m_device.setLiveFlow(sign * m_device.status().pulseFlow);
+        m_clock.start();
+        tick();
+    }
+    void release()
+    {
+        m_device.setLiveFlow(std::nullopt);
+        print("\r\033[K%s released after %.2f s\n", m_held > 0 ? "puff" : "sip", m_clock.elapsed() / 1000.0);
+        m_held = 0;
+    }
+    void pulse(wheelchair::DriveCommand c)
+    {
+        if (m_held != 0)
+            release();
+        m_device.sendPulse(c);
+        print("\r\033[Kpulse: %s\n", qPrintable(wheelchair::driveCommandKey(c)));
+    }
+    template <class... A> static void print(const char *format, A... args)
+    {
+        std::fprintf(stdout, format, args...);
+        std::fflush(stdout);
+    }
+
+    WheelchairVirtualDevice &m_device;
+    int m_held = 0; ///< +1 puff, -1 sip
+    QElapsedTimer m_clock;
+};
 
 QCommandLineOption opt(const char *name, const char *help, const char *valueName = nullptr)
 {
@@ -80,8 +186,15 @@ int runWheelchairDevsim(const QStringList &args)
         opt("fault", "Inject a fault at received frame N (from 0): drop:N, corrupt:N, stop:N, disconnect:N.", "kind:N"),
         opt("serial", "Serial number the chair reports (default VWC-0001).", "text"),
         opt("run-for", "Exit after this many seconds (default: until interrupted).", "seconds"),
+        opt("keys", "Drive the flow sensor from the keyboard (needs a terminal on standard input): p puff and s sip "
+                    "on/off, f/b/l/r/x the exact pulse of forward/backward/left/right/stop; it overrides the flow script "
+                    "while a key holds it."),
     });
     parseOrThrow(p, args);
+    const bool keys = p.isSet(QStringLiteral("keys"));
+    if (keys && !::isatty(STDIN_FILENO))
+        throw UsageError(QStringLiteral("--keys needs a terminal on standard input (run it in a terminal, not through a pipe "
+                                        "or a script); to drive the sensor without one, use --flow-script FILE"));
     WheelchairDeviceParams params;
     params.linkPath = p.value(QStringLiteral("link"));
     if (params.linkPath.isEmpty())
@@ -103,9 +216,9 @@ int runWheelchairDevsim(const QStringList &args)
         params.serial = p.value(QStringLiteral("serial")).toLatin1().left(16);
     const double runFor = doubleOption(p, QStringLiteral("run-for"), 0.0);
     static std::mutex outMutex;
-    params.log = [](const QString &s) {
+    params.log = [keys](const QString &s) {
         std::lock_guard lock(outMutex);
-        std::fprintf(stdout, "[chair] %s\n", qPrintable(s));
+        std::fprintf(stdout, "%s[chair] %s\n", keys ? "\r\033[K" : "", qPrintable(s));
         std::fflush(stdout);
     };
     WheelchairVirtualDevice device;
@@ -117,17 +230,44 @@ int runWheelchairDevsim(const QStringList &args)
                  qPrintable(device.slaveName()), params.flashPath.isEmpty() ? "(none)" : qPrintable(params.flashPath), ProtocolMajor,
                  ProtocolMinor);
     std::fflush(stdout);
+    std::optional<RawTerminal> raw;
+    KeyFlow keyFlow(device);
+    std::unique_ptr<QSocketNotifier> keyNotifier;
+    if (keys) {
+        raw.emplace();
+        std::fprintf(stdout, "%s\n", KeyFlow::help());
+        std::fflush(stdout);
+        keyNotifier = std::make_unique<QSocketNotifier>(STDIN_FILENO, QSocketNotifier::Read);
+        QObject::connect(keyNotifier.get(), &QSocketNotifier::activated, [&] {
+            char buf[64];
+            const ssize_t n = ::read(STDIN_FILENO, buf, sizeof buf);
+            if (n <= 0) { // the terminal went away
+                keyNotifier->setEnabled(false);
+                return;
+            }
+            for (ssize_t i = 0; i < n; ++i)
+                if (!keyFlow.key(buf[i]))
+                    g_stop = true;
+        });
+    }
     std::signal(SIGINT, onStopSignal);
     std::signal(SIGTERM, onStopSignal);
     QElapsedTimer clock;
     clock.start();
     QTimer poll;
+    int ticks = 0;
     QObject::connect(&poll, &QTimer::timeout, [&] {
         if (g_stop || !device.status().running || (runFor > 0.0 && clock.elapsed() >= runFor * 1000.0))
             QCoreApplication::quit();
+        if (keys && ++ticks % 5 == 0)
+            keyFlow.tick();
     });
     poll.start(20);
     QCoreApplication::exec();
+    keyNotifier.reset();
+    raw.reset();
+    if (keys)
+        std::fprintf(stdout, "\n");
     const WheelchairDeviceStatus st = device.status();
     device.stop();
     std::fprintf(stdout, "Virtual wheelchair off (%d frames, %d bad, %d commits, %d telemetry samples, %d commands decoded).\n",

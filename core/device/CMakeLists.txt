@@ -13,6 +13,7 @@ target_sources(rehab_core PRIVATE
   dsp_protocol.cpp
   dsp_session.cpp
   virtual/wheelchair_device.cpp
+  dsp_monitor.cpp
 )
 # serial_link.h exposes QSerialPort's enums in SerialSettings.
 target_link_libraries(rehab_core PUBLIC Qt6::SerialPort)

@@ -31,7 +31,10 @@ DspSession::DspSession(QObject *parent)
     : QObject(parent)
 {
     connect(&m_link, &SerialLink::bytesReceived, this, &DspSession::onBytes);
-    connect(&m_link, &SerialLink::errorOccurred, this, [this](const QString &m) { m_linkError = m; });
+    connect(&m_link, &SerialLink::errorOccurred, this, [this](const QString &m) {
+        m_linkError = m;
+        emit linkFailed(m);
+    });
 }
 
 std::optional<QString> DspSession::open(const QString &portName)

@@ -70,6 +70,8 @@ public:
 signals:
     void telemetryReceived(const rehab::device::dsp::TelemetrySample &sample);
     void exchanged(const QByteArray &bytes, bool outgoing);
+    /// The link reported an error (cannot open, cable pulled, device gone); at most once per connection.
+    void linkFailed(const QString &message);
 
 private:
     struct Reply {

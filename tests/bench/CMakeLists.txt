@@ -17,3 +17,6 @@ if(TARGET rehab_widgets)
   rehab_add_benchmark(bench_workbench LIBS rehab_widgets Qt6::Test) # edit -> redraw, start -> shown window, report
 endif()
 rehab_add_benchmark(bench_stability_region) # 400 x 400 PID region map
+if(TARGET rehab_widgets)
+  rehab_add_benchmark(bench_telemetry LIBS rehab_widgets Qt6::Test) # 50 Hz telemetry in the Device view for 10 minutes
+endif()

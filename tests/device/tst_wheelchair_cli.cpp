@@ -141,6 +141,16 @@ private slots:
                      .exitCode,
                  2);
     }
+
+    void keysNeedATerminal()
+    {
+        // QProcess gives the command a pipe on stdin, never a terminal.
+        const QString link = m_dir.filePath(QStringLiteral("chair-keys"));
+        const Run r = run({QStringLiteral("devsim"), QStringLiteral("wheelchair"), QStringLiteral("--link"), link, QStringLiteral("--keys")});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("--keys needs a terminal on standard input") && r.err.contains("--flow-script"), r.err.constData());
+        QVERIFY(!QFileInfo(link).isSymLink()); // refused before the chair started
+    }
 };
 
 QTEST_GUILESS_MAIN(TstWheelchairCli)

@@ -275,6 +275,38 @@ private slots:
         QVERIFY(std::abs(last.wheelRightRadS - last.refRightRadS) < 0.3f * last.refRightRadS);
     }
 
+    void liveFlowAndPulsesAreDecoded()
+    {
+        WheelchairDeviceParams p;
+        p.linkPath = link();
+        p.flowScript = parseFlowScript(QStringLiteral("0 0\n")); // the live flow overrides the script
+        WheelchairVirtualDevice dev;
+        QVERIFY(!dev.start(p));
+        const double height = dev.status().pulseFlow;
+        QVERIFY(height > 0.0);
+        DspSession s;
+        QVERIFY(!s.open(link()));
+        std::vector<TelemetrySample> got;
+        connect(&s, &DspSession::telemetryReceived, this, [&](const TelemetrySample &t) { got.push_back(t); });
+        QVERIFY(!s.setTelemetry(true));
+        s.pump(300);
+        // A held puff of about the medium window (1 s): forward.
+        dev.setLiveFlow(height);
+        s.pump(1000);
+        QVERIFY(!got.empty());
+        QCOMPARE(double(got.back().flow), double(float(height))); // the sensor reads the live value, not the script
+        dev.setLiveFlow(std::nullopt);
+        QTRY_COMPARE_WITH_TIMEOUT(int(got.back().commandCount), 1, 2000);
+        QCOMPARE(int(got.back().command), int(rehab::wheelchair::DriveCommand::Forward));
+        QCOMPARE(double(got.back().flow), 0.0);
+        // The exact pulse of "left" (a sip of the medium window).
+        dev.sendPulse(rehab::wheelchair::DriveCommand::Left);
+        QTRY_COMPARE_WITH_TIMEOUT(int(got.back().commandCount), 2, 3000);
+        QCOMPARE(int(got.back().command), int(rehab::wheelchair::DriveCommand::Left));
+        QCOMPARE(dev.status().commandsDecoded, 2);
+        QVERIFY(!s.setTelemetry(false));
+    }
+
     void flowScriptErrors()
     {
         QVERIFY(!parseFlowScript(QStringLiteral("1 0.5\n0.5 0.1\n")).error.isEmpty());

@@ -3,6 +3,7 @@
 #include "widgets/wheelchair/wheelchair_tab.h"
 
 #include "widgets/wheelchair/chair_document.h"
+#include "widgets/device/dsp_panel.h"
 
 #include <QHBoxLayout>
 #include <QScrollArea>
@@ -33,6 +34,9 @@ WheelchairTab::WheelchairTab(QWidget *parent)
     m_views = new QTabWidget;
     m_views->setObjectName(QStringLiteral("wheelchairViews"));
     // The views are added to m_views here, in this order: speed loops, motion, sip-and-puff, device.
+    auto *device = new DspPanel(m_document);
+    connect(device, &DspPanel::statusMessage, this, &WheelchairTab::statusMessage);
+    m_views->addTab(device, tr("Device"));
 
     auto *split = new QSplitter(Qt::Horizontal);
     split->addWidget(scroll);

@@ -184,6 +184,8 @@ struct WheelchairVirtualDevice::Shared {
     std::atomic<bool> stop{false};
     mutable std::mutex mutex;
     WheelchairDeviceStatus status;
+    std::optional<double> liveFlow;   ///< under mutex
+    std::optional<int> pendingPulse;  ///< under mutex: a command whose pulse starts at the next flow sample
     template <class F> void update(F f)
     {
         std::lock_guard lock(mutex);
@@ -443,9 +445,11 @@ private:
     void publish()
     {
         const std::uint32_t ram = paramSetHash(m_ram);
+        const double pulse = PulseAmplitude * param("sp_full_scale");
         m_s.update([&](WheelchairDeviceStatus &st) {
             st.ramHash = ram;
             st.flashHash = m_flashHash;
+            st.pulseFlow = pulse;
         });
     }
 
@@ -453,19 +457,43 @@ private:
 
     double param(const char *key) const { return paramValue(m_ram, key); }
 
+    /// The scripted pulse height for a command (0 stop .. 4 right) and its duration.
+    double pulseHeight(int command) const { return (command >= 3 ? -1.0 : 1.0) * PulseAmplitude * param("sp_full_scale"); }
+    double pulseDurationS(int command) const
+    {
+        static const char *window[] = {"sp_short_ms", "sp_medium_ms", "sp_long_ms", "sp_medium_ms", "sp_long_ms"};
+        return param(window[command]) / 1000.0;
+    }
+
+    /// The sensor at time t: an injected pulse, else the live flow, else the script.
+    double sensorAt(double t)
+    {
+        std::optional<double> live;
+        {
+            std::lock_guard lock(m_s.mutex);
+            if (m_s.pendingPulse) {
+                m_pulseCommand = *m_s.pendingPulse;
+                m_pulseEndS = t + pulseDurationS(m_pulseCommand);
+                m_s.pendingPulse.reset();
+            }
+            live = m_s.liveFlow;
+        }
+        if (m_pulseCommand >= 0 && t < m_pulseEndS - 1e-9)
+            return pulseHeight(m_pulseCommand);
+        m_pulseCommand = -1;
+        return live ? *live : flowAt(t);
+    }
+
     double flowAt(double t) const
     {
         const auto &pts = m_s.params.flowScript.points;
         double value = 0.0;
         const FlowScriptPoint *prev = nullptr;
-        const double fs = param("sp_full_scale");
         for (const FlowScriptPoint &p : pts) {
             if (p.command) {
                 // A pulse: puff (+) for stop/forward/backward, sip (-) for left/right; the window's duration.
-                static const char *window[] = {"sp_short_ms", "sp_medium_ms", "sp_long_ms", "sp_medium_ms", "sp_long_ms"};
-                const double dur = param(window[*p.command]) / 1000.0;
-                if (t >= p.tS && t < p.tS + dur)
-                    return (*p.command >= 3 ? -1.0 : 1.0) * PulseAmplitude * fs;
+                if (t >= p.tS && t < p.tS + pulseDurationS(*p.command))
+                    return pulseHeight(*p.command);
                 continue;
             }
             if (p.tS > t) {
@@ -510,7 +538,7 @@ private:
         // The flow sensor and the decoder.
         while (m_nextFlowS <= now) {
             m_flowT.push_back(m_nextFlowS);
-            m_flow.push_back(flowAt(m_nextFlowS));
+            m_flow.push_back(sensorAt(m_nextFlowS));
             m_nextFlowS += FlowSampleS;
             while (!m_flowT.empty() && m_flowT.front() < m_nextFlowS - DecodeHistoryS) {
                 m_flowT.pop_front();
@@ -607,6 +635,8 @@ private:
     double m_nextFlowS = 0.0;
     double m_nextDecodeS = 0.0;
     double m_lastPulseEndS = -1.0;
+    int m_pulseCommand = -1;   ///< an injected pulse (sendPulse) in progress, or -1
+    double m_pulseEndS = 0.0;
     int m_command = 0;
     int m_commandCount = 0;
 };
@@ -674,6 +704,22 @@ void WheelchairVirtualDevice::stop()
     m_shared->masterFd = -1;
     removePtyLink(m_linkPath, m_slaveName);
     m_shared.reset();
+}
+
+void WheelchairVirtualDevice::setLiveFlow(std::optional<double> rawFlow)
+{
+    if (!m_shared)
+        return;
+    std::lock_guard lock(m_shared->mutex);
+    m_shared->liveFlow = rawFlow;
+}
+
+void WheelchairVirtualDevice::sendPulse(wheelchair::DriveCommand command)
+{
+    if (!m_shared)
+        return;
+    std::lock_guard lock(m_shared->mutex);
+    m_shared->pendingPulse = int(command);
 }
 
 WheelchairDeviceStatus WheelchairVirtualDevice::status() const

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/device/dsp_protocol.h"
+#include "core/wheelchair/drive_command.h"
 
 #include <QString>
 
@@ -64,6 +65,7 @@ struct WheelchairDeviceStatus {
     int commandsDecoded = 0;
     std::uint32_t ramHash = 0;
     std::uint32_t flashHash = 0;
+    double pulseFlow = 0.0;  ///< the height of a scripted pulse in raw units (a fraction of the sp_full_scale in RAM)
 };
 
 class WheelchairVirtualDevice {
@@ -76,6 +78,14 @@ public:
     std::optional<QString> start(const WheelchairDeviceParams &params);
     void stop();
     WheelchairDeviceStatus status() const;
+
+    /// Drives the flow sensor live (keys, a GUI button), from any thread: while set, this raw value replaces the
+    /// script. nullopt gives the sensor back to the script.
+    void setLiveFlow(std::optional<double> rawFlow);
+    /// One pulse of exactly the command's window centre at the scripted pulse height (puff for stop, forward and
+    /// backward; sip for left and right), starting at the sensor's next sample; it overrides the live flow and the
+    /// script while it lasts. Any thread.
+    void sendPulse(wheelchair::DriveCommand command);
     QString slaveName() const { return m_slaveName; }
 
     /// The values in a flash file, or nullopt (and why) when it is missing or damaged.

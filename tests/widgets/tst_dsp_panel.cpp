@@ -1,0 +1,324 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The wheelchair's Device view driven like a user against the in-process virtual chair over a pseudo-terminal.
+#include "widget_test_util.h"
+
+#include "core/io/chair_file.h"
+#include "widgets/device/dsp_panel.h"
+#include "widgets/plot/strip_chart.h"
+#include "widgets/translations.h"
+#include "widgets/wheelchair/chair_document.h"
+#include "widgets/wheelchair/wheelchair_tab.h"
+
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QToolButton>
+#include <QtTest>
+
+using namespace rehab;
+using namespace rehab::device;
+using namespace rehab::device::dsp;
+using rehab::widgets::ChairDocument;
+using rehab::widgets::DspPanel;
+using rehab::widgets::StripChart;
+
+namespace {
+constexpr int OpMs = 10000; ///< a push takes well under a second; generous for ASan on a shared machine
+
+/// Clicks `button` of the next modal message box and keeps its name and text.
+void answerNextBox(QMessageBox::StandardButton button, QString *name, QString *text, int triesLeft = 300)
+{
+    QTimer::singleShot(10, qApp, [=] {
+        auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+        if (!box) {
+            if (triesLeft > 0)
+                answerNextBox(button, name, text, triesLeft - 1);
+            return;
+        }
+        *name = box->objectName();
+        *text = box->text();
+        box->button(button)->click();
+    });
+}
+} // namespace
+
+class TestDspPanel : public QObject {
+    Q_OBJECT
+    QTemporaryDir m_dir;
+    int m_n = 0;
+
+    template <typename T>
+    static T *child(QWidget *w, const char *name)
+    {
+        T *c = w->findChild<T *>(QLatin1String(name));
+        if (!c)
+            qFatal("no child %s", name);
+        return c;
+    }
+    static QString text(QWidget *w, const char *label) { return child<QLabel>(w, label)->text(); }
+    static void click(QWidget *w, const char *button) { QTest::mouseClick(child<QPushButton>(w, button), Qt::LeftButton); }
+
+    /// The panel on the virtual chair with its own flash file, connected.
+    void connectVirtual(DspPanel &panel, WheelchairDeviceFault fault = {})
+    {
+        DspPanel::VirtualOptions o;
+        o.flashPath = m_dir.filePath(QStringLiteral("chair%1.flash").arg(++m_n));
+        o.fault = fault;
+        panel.setVirtualOptions(o);
+        panel.resize(1400, 900);
+        panel.show();
+        QVERIFY(panel.selectPort(DspPanel::virtualPortId()));
+        click(&panel, "connectButton");
+        QVERIFY2(panel.isConnected(), qPrintable(text(&panel, "resultLabel")));
+    }
+
+    static void pushConfirmed(DspPanel &panel, QString *dialogText = nullptr)
+    {
+        QString name, body;
+        answerNextBox(QMessageBox::Yes, &name, &body);
+        click(&panel, "pushButton");
+        QTRY_VERIFY_WITH_TIMEOUT(panel.lastPush().has_value(), OpMs);
+        QCOMPARE(name, QStringLiteral("dspConfirmDialog"));
+        if (dialogText)
+            *dialogText = body;
+    }
+
+private slots:
+    void initTestCase()
+    {
+        test::isolateSettings();
+        QVERIFY(m_dir.isValid());
+    }
+
+    void connectShowsIdentity()
+    {
+        ChairDocument doc;
+        DspPanel panel(&doc);
+        QVERIFY(!child<QPushButton>(&panel, "pushButton")->isEnabled()); // nothing to push to yet
+        connectVirtual(panel);
+        const QString id = text(&panel, "identityLabel");
+        QVERIFY2(id.contains(QLatin1String("VWC-0001")), qPrintable(id));
+        QVERIFY(id.contains(QStringLiteral("%1.%2").arg(ProtocolMajor).arg(ProtocolMinor)));
+        QVERIFY(id.contains(QString::number(paramTable().size())));
+        QVERIFY(id.contains(QLatin1String("telemetry")) && id.contains(QLatin1String("flash")));
+        QVERIFY(child<QPushButton>(&panel, "pushButton")->isEnabled());
+        QVERIFY(!child<QPushButton>(&panel, "connectButton")->isEnabled());
+        QVERIFY(panel.virtualChair());
+        // The console shows the handshake's frames.
+        QVERIFY(child<QPlainTextEdit>(&panel, "deviceConsole")->isHidden());
+        QTest::mouseClick(child<QToolButton>(&panel, "consoleToggle"), Qt::LeftButton);
+        QVERIFY(child<QPlainTextEdit>(&panel, "deviceConsole")->isVisible());
+        const QString console = child<QPlainTextEdit>(&panel, "deviceConsole")->toPlainText();
+        QVERIFY2(console.contains(QLatin1String("-> HELLO")) && console.contains(QLatin1String("<- IDENTITY")), qPrintable(console));
+        click(&panel, "disconnectButton");
+        QVERIFY(!panel.isConnected());
+        QVERIFY(!panel.virtualChair());
+    }
+
+    void pushIsVerified()
+    {
+        ChairDocument doc;
+        wheelchair::ChairSetup s = doc.setup();
+        s.leftLoop.gains.kp *= 1.2;
+        s.chair.maxSpeedMS = 1.1;
+        doc.setSetup(s);
+        DspPanel panel(&doc);
+        connectVirtual(panel);
+        QString dialog;
+        pushConfirmed(panel, &dialog);
+        for (const ParamSpec &p : paramTable())
+            QVERIFY2(dialog.contains(QLatin1String(p.key)), p.key);
+        QVERIFY(dialog.contains(QLatin1String("V/(rad/s)")) && dialog.contains(QLatin1String("m/s^2")));
+        const DspPushResult r = *panel.lastPush();
+        QVERIFY2(r.verified, qPrintable(r.error));
+        const ParamValues expected = io::chairConfigOf(doc.setup()).values;
+        QCOMPARE(r.expectedHash, paramSetHash(expected));
+        QCOMPARE(r.flashHash, r.expectedHash);
+        const QString result = text(&panel, "resultLabel");
+        QVERIFY2(result.contains(QLatin1String("Verified")) && result.contains(QLatin1String("#1b7a1b")), qPrintable(result));
+        auto *table = child<QTableWidget>(&panel, "pushResultsTable");
+        QCOMPARE(table->rowCount(), int(paramTable().size()));
+        for (int row = 0; row < table->rowCount(); ++row)
+            QCOMPARE(table->item(row, 3)->text(), QStringLiteral("ok"));
+        const QString hashes = text(&panel, "hashLabel");
+        QVERIFY2(hashes.contains(QStringLiteral("%1").arg(r.expectedHash, 8, 16, QLatin1Char('0'))) && hashes.contains(QLatin1String("(equal)")),
+                 qPrintable(hashes));
+        const auto flash = WheelchairVirtualDevice::readFlashFile(panel.virtualFlashPath());
+        QVERIFY(flash);
+        QCOMPARE(*flash, expected);
+    }
+
+    void cancelledPushSendsNothing()
+    {
+        ChairDocument doc;
+        DspPanel panel(&doc);
+        connectVirtual(panel);
+        const int framesBefore = panel.virtualChair()->status().framesReceived;
+        QString name, body;
+        answerNextBox(QMessageBox::Cancel, &name, &body);
+        click(&panel, "pushButton");
+        QTRY_COMPARE(name, QStringLiteral("dspConfirmDialog"));
+        QVERIFY(!panel.lastPush());
+        QCOMPARE(panel.virtualChair()->status().framesReceived, framesBefore);
+        QVERIFY(!QFile::exists(panel.virtualFlashPath()));
+    }
+
+    void readComparesAndUsesTheChairsValues()
+    {
+        ChairDocument doc;
+        DspPanel panel(&doc);
+        connectVirtual(panel);
+        pushConfirmed(panel);
+        QVERIFY(panel.lastPush()->verified);
+        click(&panel, "readButton");
+        auto *table = child<QTableWidget>(&panel, "compareTable");
+        QTRY_COMPARE(table->rowCount(), int(paramTable().size()));
+        QVERIFY2(text(&panel, "resultLabel").contains(QLatin1String("exactly")), qPrintable(text(&panel, "resultLabel")));
+        QVERIFY(text(&panel, "hashLabel").contains(QLatin1String("committed")));
+        auto *use = child<QPushButton>(&panel, "useChairValuesButton");
+        QVERIFY(!use->isEnabled());
+        // The document changes: the difference shows, highlighted, and nothing is applied without asking.
+        const wheelchair::ChairSetup original = doc.setup();
+        wheelchair::ChairSetup changed = original;
+        changed.chair.geometry.wheelRadiusM = 0.2;
+        doc.setSetup(changed);
+        click(&panel, "readButton");
+        QTRY_VERIFY(text(&panel, "resultLabel").contains(QLatin1String("differ from the chair: 1 ")));
+        QVERIFY(text(&panel, "resultLabel").contains(QLatin1String("#b00020")));
+        QCOMPARE(table->item(0, 1)->text(), QLocale().toString(double(0.2f), 'g', 7));
+        QCOMPARE(table->item(0, 1)->background().color(), QColor(255, 224, 224));
+        QCOMPARE(table->item(1, 1)->background().style(), Qt::NoBrush);
+        QCOMPARE(doc.setup().chair.geometry.wheelRadiusM, 0.2);
+        QVERIFY(use->isEnabled() && use->isVisible());
+        click(&panel, "useChairValuesButton");
+        QCOMPARE(io::chairConfigOf(doc.setup()).values, io::chairConfigOf(original).values);
+        QTRY_VERIFY(text(&panel, "resultLabel").contains(QLatin1String("exactly")));
+    }
+
+    void telemetryPlotsAndTheFlowSensor()
+    {
+        ChairDocument doc;
+        DspPanel panel(&doc);
+        connectVirtual(panel);
+        auto *left = child<StripChart>(&panel, "leftWheelPlot");
+        QCOMPARE(left->pointCount(1), 0);
+        int redraws = 0;
+        connect(&panel, &DspPanel::telemetryRedrawn, this, [&](double) { ++redraws; });
+        click(&panel, "telemetryButton");
+        QVERIFY(panel.telemetryOn());
+        QTRY_VERIFY_WITH_TIMEOUT(left->pointCount(1) > 10, 3000);
+        const int first = left->pointCount(1);
+        QTRY_VERIFY_WITH_TIMEOUT(left->pointCount(1) > first + 10, 3000);
+        QCOMPARE(child<StripChart>(&panel, "flowPlot")->pointCount(0), child<StripChart>(&panel, "flowPlot")->pointCount(1));
+        QVERIFY(child<StripChart>(&panel, "dutyPlot")->pointCount(0) > 0);
+        // A held puff of 1 s is "forward"; the exact pulse of "left" follows.
+        auto *puff = child<QPushButton>(&panel, "puffButton");
+        QVERIFY(puff->isVisible());
+        QTest::mousePress(puff, Qt::LeftButton);
+        QTest::qWait(1000);
+        QTest::mouseRelease(puff, Qt::LeftButton);
+        QVERIFY(text(&panel, "flowHeldLabel").contains(QLatin1String("puffed for")));
+        QTRY_VERIFY_WITH_TIMEOUT(text(&panel, "lastCommandLabel").contains(QLatin1String("Forward")), 3000);
+        click(&panel, "pulseLeftButton");
+        QTRY_VERIFY_WITH_TIMEOUT(text(&panel, "lastCommandLabel").contains(QLatin1String("Left")), 3000);
+        const TelemetryStats s = panel.recorder().stats(1e9);
+        QCOMPARE(int(s.commandCount), 2);
+        QCOMPARE(int(s.gaps), 0);
+        QVERIFY2(text(&panel, "telemetryRateLabel").contains(QLatin1String("samples/s")), qPrintable(text(&panel, "telemetryRateLabel")));
+        QVERIFY(text(&panel, "telemetryCountersLabel").contains(QLatin1String("gaps 0")));
+        // Redrawn by the timer at about 25 frames a second, not once per sample.
+        QVERIFY2(redraws < s.received, qPrintable(QStringLiteral("%1 redraws, %2 samples").arg(redraws).arg(s.received)));
+        QVERIFY(redraws > 10);
+        click(&panel, "telemetryButton");
+        QVERIFY(!panel.telemetryOn());
+        QVERIFY(child<QPlainTextEdit>(&panel, "deviceConsole")->toPlainText().contains(QLatin1String("TELEMETRY_DATA frames")));
+    }
+
+    void linkLostDuringPushIsRed()
+    {
+        ChairDocument doc;
+        DspPanel panel(&doc);
+        connectVirtual(panel, *parseWheelchairDeviceFault(QStringLiteral("disconnect:3")));
+        pushConfirmed(panel);
+        QVERIFY(!panel.lastPush()->verified);
+        const QString result = text(&panel, "resultLabel");
+        QVERIFY2(result.contains(QLatin1String("NOT verified")) && result.contains(QLatin1String("#b00020"))
+                     && result.contains(QLatin1String("Nothing was committed")),
+                 qPrintable(result));
+        QTRY_VERIFY(!panel.isConnected());
+        QVERIFY(text(&panel, "resultLabel").contains(QLatin1String("Connect again")));
+        QVERIFY(child<QPushButton>(&panel, "connectButton")->isEnabled());
+        QVERIFY(!QFile::exists(panel.virtualFlashPath()));
+    }
+
+    void chairThatStopsAnsweringIsRed()
+    {
+        ChairDocument doc;
+        DspPanel panel(&doc);
+        connectVirtual(panel, *parseWheelchairDeviceFault(QStringLiteral("stop:2"))); // HELLO 0, TELEMETRY 1
+        click(&panel, "telemetryButton");
+        QTRY_VERIFY_WITH_TIMEOUT(panel.recorder().size() > 5, 3000);
+        click(&panel, "readButton"); // frame 2: the chair hangs
+        const QString result = text(&panel, "resultLabel");
+        QVERIFY2(result.contains(QLatin1String("could not be read")) && result.contains(QLatin1String("no answer"))
+                     && result.contains(QLatin1String("#b00020")),
+                 qPrintable(result));
+        QTRY_VERIFY_WITH_TIMEOUT(text(&panel, "telemetryStatusLabel").contains(QLatin1String("No telemetry for")), 3000);
+    }
+
+    void isTheDeviceViewOfTheWheelchairTab()
+    {
+        widgets::WheelchairTab tab;
+        auto *views = tab.findChild<QTabWidget *>(QStringLiteral("wheelchairViews"));
+        QVERIFY(views);
+        const int i = views->count() - 1;
+        QCOMPARE(views->tabText(i), QStringLiteral("Device"));
+        QCOMPARE(views->widget(i)->objectName(), QStringLiteral("dspPanel"));
+    }
+
+    void screenshotsInBothLanguages()
+    {
+        // Connected, after a push, with telemetry; saved for a person to look at when REHAB_SCREENSHOT_DIR is set.
+        const QString dir = qEnvironmentVariable("REHAB_SCREENSHOT_DIR");
+        for (const QString &lang : {QStringLiteral("en"), QStringLiteral("pt_BR")}) {
+            QVERIFY(widgets::installTranslations(lang));
+            widgets::WheelchairTab tab;
+            tab.resize(1600, 1000);
+            auto *panel = child<DspPanel>(&tab, "dspPanel");
+            auto *views = child<QTabWidget>(&tab, "wheelchairViews");
+            views->setCurrentWidget(panel);
+            tab.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&tab));
+            DspPanel::VirtualOptions o;
+            o.flashPath = m_dir.filePath(QStringLiteral("shot-%1.flash").arg(lang));
+            panel->setVirtualOptions(o);
+            QVERIFY(panel->selectPort(DspPanel::virtualPortId()));
+            click(panel, "connectButton");
+            QVERIFY(panel->isConnected());
+            panel->setConfirmation([](const QString &, const QString &) { return true; });
+            click(panel, "pushButton");
+            QVERIFY(panel->lastPush() && panel->lastPush()->verified);
+            click(panel, "telemetryButton");
+            QTest::qWait(300);
+            panel->virtualChair()->sendPulse(wheelchair::DriveCommand::Forward);
+            QTest::qWait(2200);
+            panel->virtualChair()->sendPulse(wheelchair::DriveCommand::Left);
+            QTest::qWait(1800);
+            QTRY_VERIFY(child<StripChart>(panel, "flowPlot")->pointCount(0) > 100);
+            const QImage image = tab.grab().toImage();
+            QCOMPARE(image.size(), QSize(1600, 1000));
+            if (lang == QLatin1String("pt_BR"))
+                QVERIFY2(text(panel, "resultLabel").contains(QLatin1String("Verificado")), qPrintable(text(panel, "resultLabel")));
+            if (!dir.isEmpty())
+                QVERIFY(image.save(QStringLiteral("%1/dsp-panel-%2.png").arg(dir, lang)));
+            click(panel, "disconnectButton");
+        }
+        QVERIFY(widgets::installTranslations(QStringLiteral("en")));
+    }
+};
+
+QTEST_MAIN(TestDspPanel)
+#include "tst_dsp_panel.moc"

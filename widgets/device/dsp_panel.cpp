@@ -1,0 +1,917 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The wheelchair's Device view: connect to the DSP (or the virtual chair), push with read-back, read, live telemetry.
+#include "widgets/device/dsp_panel.h"
+
+#include "core/io/chair_file.h"
+#include "widgets/plot/strip_chart.h"
+#include "widgets/wheelchair/chair_document.h"
+
+#include <QComboBox>
+#include <QDir>
+#include <QFileInfo>
+#include <QFontDatabase>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLocale>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QScrollBar>
+#include <QSerialPortInfo>
+#include <QStackedWidget>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace rehab::widgets {
+
+using namespace rehab::device;
+using namespace rehab::device::dsp;
+
+namespace {
+constexpr int ConsoleMaxBlocks = 3000;
+const char *const GoodColor = "#1b7a1b";
+const char *const BadColor = "#b00020";
+const QColor DiffBackground(255, 224, 224);
+
+QString colored(const char *color, const QString &text, bool bold = false)
+{
+    return QStringLiteral("<span style='color:%1'>%2%3%4</span>")
+        .arg(QLatin1String(color), bold ? QStringLiteral("<b>") : QString(), text.toHtmlEscaped(),
+             bold ? QStringLiteral("</b>") : QString());
+}
+
+QString hex8(std::uint32_t v)
+{
+    return QStringLiteral("%1").arg(v, 8, 16, QLatin1Char('0'));
+}
+
+/// The parameter in words a clinician or an engineer reads.
+QString paramWords(const ParamSpec &p)
+{
+    const QByteArray k(p.key);
+    if (k == "wheel_radius_m") return DspPanel::tr("drive wheel radius");
+    if (k == "track_width_m") return DspPanel::tr("distance between the drive wheels");
+    if (k == "gear_ratio") return DspPanel::tr("gear ratio (motor turns per wheel turn)");
+    if (k == "left_kp") return DspPanel::tr("left speed loop Kp");
+    if (k == "left_ki") return DspPanel::tr("left speed loop Ki");
+    if (k == "left_kd") return DspPanel::tr("left speed loop Kd");
+    if (k == "left_ts_s") return DspPanel::tr("left speed loop sampling time");
+    if (k == "right_kp") return DspPanel::tr("right speed loop Kp");
+    if (k == "right_ki") return DspPanel::tr("right speed loop Ki");
+    if (k == "right_kd") return DspPanel::tr("right speed loop Kd");
+    if (k == "right_ts_s") return DspPanel::tr("right speed loop sampling time");
+    if (k == "max_speed_m_s") return DspPanel::tr("top speed");
+    if (k == "max_turn_rate_rad_s") return DspPanel::tr("top turn rate");
+    if (k == "max_accel_m_s2") return DspPanel::tr("acceleration limit");
+    if (k == "max_ang_accel_rad_s2") return DspPanel::tr("angular acceleration limit");
+    if (k == "pwm_limit_v") return DspPanel::tr("largest motor voltage");
+    if (k == "cruise_speed_m_s") return DspPanel::tr("speed after \"forward\"");
+    if (k == "reverse_speed_m_s") return DspPanel::tr("speed after \"backward\"");
+    if (k == "turn_rate_rad_s") return DspPanel::tr("turn rate after \"left\" or \"right\"");
+    if (k == "sp_full_scale") return DspPanel::tr("flow sensor full scale");
+    if (k == "sp_threshold") return DspPanel::tr("sip-and-puff threshold");
+    if (k == "sp_hysteresis") return DspPanel::tr("sip-and-puff hysteresis");
+    if (k == "sp_short_ms") return DspPanel::tr("short pulse (stop)");
+    if (k == "sp_medium_ms") return DspPanel::tr("medium pulse (forward, left)");
+    if (k == "sp_long_ms") return DspPanel::tr("long pulse (backward, right)");
+    if (k == "sp_tolerance_ms") return DspPanel::tr("pulse duration tolerance");
+    if (k == "sp_min_gap_ms") return DspPanel::tr("dips shorter than this belong to the pulse");
+    return QString::fromLatin1(p.key);
+}
+
+QString unitWords(const ParamSpec &p)
+{
+    const QByteArray u(p.unit);
+    if (u == "sensor units") return DspPanel::tr("sensor units");
+    if (u == "fraction") return DspPanel::tr("of full scale");
+    if (u == "-") return QString();
+    return QString::fromLatin1(p.unit);
+}
+
+QString commandWords(std::uint8_t command)
+{
+    switch (command) {
+    case 0: return DspPanel::tr("Stop");
+    case 1: return DspPanel::tr("Forward");
+    case 2: return DspPanel::tr("Backward");
+    case 3: return DspPanel::tr("Left");
+    case 4: return DspPanel::tr("Right");
+    }
+    return QStringLiteral("?");
+}
+
+QString number(double v)
+{
+    return QLocale().toString(v, 'g', 7);
+}
+
+QTableWidgetItem *item(const QString &text, Qt::Alignment align = Qt::AlignLeft | Qt::AlignVCenter)
+{
+    auto *i = new QTableWidgetItem(text);
+    i->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+    i->setTextAlignment(align);
+    return i;
+}
+
+QTableWidget *paramTableWidget(const QStringList &headers, QWidget *parent)
+{
+    auto *t = new QTableWidget(0, int(headers.size()), parent);
+    t->setHorizontalHeaderLabels(headers);
+    t->verticalHeader()->setVisible(false);
+    t->verticalHeader()->setDefaultSectionSize(t->fontMetrics().height() + 6);
+    t->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+    for (int c = 1; c < headers.size(); ++c)
+        t->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+    t->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    t->setSelectionMode(QAbstractItemView::NoSelection);
+    t->setWordWrap(false);
+    return t;
+}
+
+/// "left speed loop Kp (left_kp, V/(rad/s))": the words, the protocol's key and the unit.
+QString paramLabel(const ParamSpec &p)
+{
+    const QString unit = unitWords(p);
+    return unit.isEmpty() ? DspPanel::tr("%1 (%2)").arg(paramWords(p), QString::fromLatin1(p.key))
+                          : DspPanel::tr("%1 (%2, %3)").arg(paramWords(p), QString::fromLatin1(p.key), unit);
+}
+
+/// The first cell of a table row: the words and the unit, the key in the tooltip.
+QTableWidgetItem *paramItem(const ParamSpec &p)
+{
+    const QString unit = unitWords(p);
+    auto *i = item(unit.isEmpty() ? paramWords(p) : DspPanel::tr("%1 (%2)").arg(paramWords(p), unit));
+    i->setToolTip(paramLabel(p));
+    return i;
+}
+} // namespace
+
+DspPanel::DspPanel(ChairDocument *document, QWidget *parent)
+    : QWidget(parent)
+    , m_document(document)
+{
+    setObjectName(QStringLiteral("dspPanel"));
+
+    // --- the chair: port, connect, identity ---------------------------------------------------------
+    m_ports = new QComboBox(this);
+    m_ports->setObjectName(QStringLiteral("portCombo"));
+    m_ports->setMinimumContentsLength(20);
+    m_ports->setToolTip(tr("The serial port of the chair's DSP, or the virtual wheelchair to try everything without "
+                           "hardware."));
+    m_refresh = new QPushButton(tr("Re&fresh"), this);
+    m_refresh->setObjectName(QStringLiteral("refreshPortsButton"));
+    m_refresh->setToolTip(tr("Look again for serial ports (after plugging the cable in)."));
+    connect(m_refresh, &QPushButton::clicked, this, &DspPanel::refreshPorts);
+    m_connect = new QPushButton(tr("&Connect"), this);
+    m_connect->setObjectName(QStringLiteral("connectButton"));
+    connect(m_connect, &QPushButton::clicked, this, &DspPanel::connectChair);
+    m_disconnect = new QPushButton(tr("&Disconnect"), this);
+    m_disconnect->setObjectName(QStringLiteral("disconnectButton"));
+    connect(m_disconnect, &QPushButton::clicked, this, &DspPanel::disconnectChair);
+    m_identity = new QLabel(this);
+    m_identity->setObjectName(QStringLiteral("identityLabel"));
+    m_identity->setWordWrap(true);
+    m_identity->setTextFormat(Qt::RichText);
+    m_identity->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+    auto *chairBox = new QGroupBox(tr("Chair"), this);
+    auto *cg = new QGridLayout(chairBox);
+    cg->addWidget(m_ports, 0, 0, 1, 2);
+    cg->addWidget(m_refresh, 0, 2);
+    cg->addWidget(m_connect, 1, 0);
+    cg->addWidget(m_disconnect, 1, 1);
+    cg->addWidget(m_identity, 2, 0, 1, 3);
+    cg->setColumnStretch(0, 1);
+    cg->setColumnStretch(1, 1);
+
+    // --- parameters: push, read, results ----------------------------------------------------------------
+    m_push = new QPushButton(tr("&Push to chair..."), this);
+    m_push->setObjectName(QStringLiteral("pushButton"));
+    m_push->setToolTip(tr("Write the workbench's %1 parameters to the chair, check each value it answers, commit them "
+                          "to its flash and compare the hashes.")
+                           .arg(paramTable().size()));
+    connect(m_push, &QPushButton::clicked, this, &DspPanel::push);
+    m_read = new QPushButton(tr("&Read from chair"), this);
+    m_read->setObjectName(QStringLiteral("readButton"));
+    m_read->setToolTip(tr("Read every parameter the chair holds and show it next to the workbench's values."));
+    connect(m_read, &QPushButton::clicked, this, &DspPanel::readFromChair);
+    m_useChair = new QPushButton(tr("&Use the chair's values"), this);
+    m_useChair->setObjectName(QStringLiteral("useChairValuesButton"));
+    m_useChair->setToolTip(tr("Replace the workbench's parameters by the values read from the chair."));
+    connect(m_useChair, &QPushButton::clicked, this, &DspPanel::useChairValues);
+
+    m_result = new QLabel(this);
+    m_result->setObjectName(QStringLiteral("resultLabel"));
+    m_result->setWordWrap(true);
+    m_result->setTextFormat(Qt::RichText);
+    m_result->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_hashes = new QLabel(this);
+    m_hashes->setObjectName(QStringLiteral("hashLabel"));
+    m_hashes->setWordWrap(true);
+    m_hashes->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+    m_pushTable = paramTableWidget({tr("Parameter"), tr("Sent"), tr("Held"), tr("OK")}, this);
+    m_pushTable->setObjectName(QStringLiteral("pushResultsTable"));
+    m_compareTable = paramTableWidget({tr("Parameter"), tr("Workbench"), tr("Chair")}, this);
+    m_compareTable->setObjectName(QStringLiteral("compareTable"));
+    m_tables = new QStackedWidget(this);
+    m_tables->addWidget(m_pushTable);
+    m_tables->addWidget(m_compareTable);
+
+    auto *paramBox = new QGroupBox(tr("Parameters"), this);
+    auto *pv = new QVBoxLayout(paramBox);
+    auto *pb = new QHBoxLayout;
+    pb->addWidget(m_push);
+    pb->addWidget(m_read);
+    pv->addLayout(pb);
+    pv->addWidget(m_result);
+    pv->addWidget(m_hashes);
+    pv->addWidget(m_tables, 1);
+    pv->addWidget(m_useChair);
+
+    // --- live telemetry -----------------------------------------------------------------------------------
+    m_telemetry = new QPushButton(tr("Start &telemetry"), this);
+    m_telemetry->setObjectName(QStringLiteral("telemetryButton"));
+    m_telemetry->setCheckable(true);
+    m_telemetry->setToolTip(tr("The chair sends its wheel speeds, references, PWM duty and flow sensor %1 times a "
+                               "second.")
+                                .arg(1000 / TelemetryPeriodMs));
+    connect(m_telemetry, &QPushButton::toggled, this, &DspPanel::setTelemetry);
+    m_rate = new QLabel(this);
+    m_rate->setObjectName(QStringLiteral("telemetryRateLabel"));
+    m_counters = new QLabel(this);
+    m_counters->setObjectName(QStringLiteral("telemetryCountersLabel"));
+    m_lastCommand = new QLabel(this);
+    m_lastCommand->setObjectName(QStringLiteral("lastCommandLabel"));
+    m_telemetryStatus = new QLabel(this);
+    m_telemetryStatus->setObjectName(QStringLiteral("telemetryStatusLabel"));
+    m_telemetryStatus->setWordWrap(true);
+    m_telemetryStatus->setTextFormat(Qt::RichText);
+
+    const QString timeLabel = tr("chair time (s)");
+    m_leftPlot = new StripChart(this);
+    m_leftPlot->setObjectName(QStringLiteral("leftWheelPlot"));
+    m_leftPlot->setAxisLabels(timeLabel, tr("left wheel (rad/s)"));
+    m_leftPlot->addSeries(tr("reference"), QColor(120, 120, 120), StripChart::Style::Dashed);
+    m_leftPlot->addSeries(tr("measured"), QColor(0x15, 0x5d, 0xc0));
+    m_rightPlot = new StripChart(this);
+    m_rightPlot->setObjectName(QStringLiteral("rightWheelPlot"));
+    m_rightPlot->setAxisLabels(timeLabel, tr("right wheel (rad/s)"));
+    m_rightPlot->addSeries(tr("reference"), QColor(120, 120, 120), StripChart::Style::Dashed);
+    m_rightPlot->addSeries(tr("measured"), QColor(0xc0, 0x5a, 0x15));
+    m_dutyPlot = new StripChart(this);
+    m_dutyPlot->setObjectName(QStringLiteral("dutyPlot"));
+    m_dutyPlot->setAxisLabels(timeLabel, tr("PWM duty"));
+    m_dutyPlot->addSeries(tr("left"), QColor(0x15, 0x5d, 0xc0));
+    m_dutyPlot->addSeries(tr("right"), QColor(0xc0, 0x5a, 0x15));
+    m_dutyPlot->setMinimumYRange(-0.2, 0.2);
+    m_flowPlot = new StripChart(this);
+    m_flowPlot->setObjectName(QStringLiteral("flowPlot"));
+    m_flowPlot->setAxisLabels(timeLabel, tr("flow (sensor units)"));
+    m_flowPlot->addSeries(tr("flow"), QColor(0x2a, 0x8a, 0x2a));
+    m_flowPlot->addSeries(tr("decoded command"), QColor(0x80, 0x30, 0xa0), StripChart::Style::Steps, true);
+    m_flowPlot->setRightAxis(tr("command"), {{0, commandWords(0)}, {1, commandWords(1)}, {2, commandWords(2)}, {3, commandWords(3)},
+                                             {4, commandWords(4)}},
+                             -0.3, 5.9); // room above "right" for the legend
+    for (StripChart *p : {m_leftPlot, m_rightPlot})
+        p->setMinimumYRange(-0.5, 0.5);
+
+    // The virtual chair's flow sensor from the GUI.
+    m_puff = new QPushButton(tr("&Hold to puff"), this);
+    m_puff->setObjectName(QStringLiteral("puffButton"));
+    m_puff->setToolTip(tr("Blows into the virtual chair's flow sensor while held: 0.5 s stop, 1 s forward, 1.5 s "
+                          "backward."));
+    connect(m_puff, &QPushButton::pressed, this, [this] { holdFlow(+1); });
+    connect(m_puff, &QPushButton::released, this, &DspPanel::releaseFlow);
+    m_sip = new QPushButton(tr("Hold to &sip"), this);
+    m_sip->setObjectName(QStringLiteral("sipButton"));
+    m_sip->setToolTip(tr("Sucks on the virtual chair's flow sensor while held: 0.5 s stop, 1 s left, 1.5 s right."));
+    connect(m_sip, &QPushButton::pressed, this, [this] { holdFlow(-1); });
+    connect(m_sip, &QPushButton::released, this, &DspPanel::releaseFlow);
+    m_flowHeld = new QLabel(this);
+    m_flowHeld->setObjectName(QStringLiteral("flowHeldLabel"));
+    m_flowBox = new QGroupBox(tr("Virtual chair's flow sensor"), this);
+    auto *fl = new QHBoxLayout(m_flowBox);
+    fl->addWidget(m_puff);
+    fl->addWidget(m_sip);
+    fl->addWidget(m_flowHeld, 1);
+    fl->addWidget(new QLabel(tr("Exact pulse:"), this));
+    const std::pair<wheelchair::DriveCommand, const char *> pulses[] = {
+        {wheelchair::DriveCommand::Forward, "pulseForwardButton"}, {wheelchair::DriveCommand::Backward, "pulseBackwardButton"},
+        {wheelchair::DriveCommand::Left, "pulseLeftButton"},       {wheelchair::DriveCommand::Right, "pulseRightButton"},
+        {wheelchair::DriveCommand::Stop, "pulseStopButton"}};
+    for (const auto &[command, name] : pulses) {
+        auto *b = new QPushButton(commandWords(std::uint8_t(command)), this);
+        b->setObjectName(QLatin1String(name));
+        b->setToolTip(tr("Sends the pulse of this command, of exactly its window's duration."));
+        connect(b, &QPushButton::clicked, this, [this, c = command] {
+            if (m_chair)
+                m_chair->sendPulse(c);
+        });
+        fl->addWidget(b);
+    }
+
+    auto *telemetryBox = new QGroupBox(tr("Live telemetry (last %1 s)").arg(int(PlotWindowS)), this);
+    auto *tv = new QVBoxLayout(telemetryBox);
+    auto *th = new QHBoxLayout;
+    th->addWidget(m_telemetry);
+    th->addSpacing(12);
+    th->addWidget(m_rate);
+    th->addSpacing(12);
+    th->addWidget(m_counters);
+    th->addSpacing(12);
+    th->addWidget(m_lastCommand);
+    th->addStretch(1);
+    tv->addLayout(th);
+    tv->addWidget(m_telemetryStatus);
+    auto *plots = new QGridLayout;
+    plots->addWidget(m_leftPlot, 0, 0);
+    plots->addWidget(m_rightPlot, 0, 1);
+    plots->addWidget(m_dutyPlot, 1, 0);
+    plots->addWidget(m_flowPlot, 1, 1);
+    tv->addLayout(plots, 1);
+    tv->addWidget(m_flowBox);
+
+    // --- console ---------------------------------------------------------------------------------------------
+    m_consoleToggle = new QToolButton(this);
+    m_consoleToggle->setObjectName(QStringLiteral("consoleToggle"));
+    m_consoleToggle->setText(tr("Frames exchanged (hex)"));
+    m_consoleToggle->setCheckable(true);
+    m_consoleToggle->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    m_consoleToggle->setArrowType(Qt::RightArrow);
+    m_consoleToggle->setAutoRaise(true);
+    m_console = new QPlainTextEdit(this);
+    m_console->setObjectName(QStringLiteral("deviceConsole"));
+    m_console->setReadOnly(true);
+    m_console->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+    m_console->setMaximumBlockCount(ConsoleMaxBlocks);
+    m_console->setLineWrapMode(QPlainTextEdit::NoWrap);
+    m_console->setMinimumHeight(140);
+    m_console->setVisible(false);
+    connect(m_consoleToggle, &QToolButton::toggled, this, [this](bool on) {
+        m_console->setVisible(on);
+        m_consoleToggle->setArrowType(on ? Qt::DownArrow : Qt::RightArrow);
+    });
+
+    auto *left = new QVBoxLayout;
+    left->addWidget(chairBox);
+    left->addWidget(paramBox, 1);
+    auto *leftWidget = new QWidget(this);
+    leftWidget->setLayout(left);
+    left->setContentsMargins(0, 0, 0, 0);
+    leftWidget->setMinimumWidth(380);
+    leftWidget->setMaximumWidth(460);
+    auto *top = new QHBoxLayout;
+    top->addWidget(leftWidget);
+    top->addWidget(telemetryBox, 1);
+    auto *layout = new QVBoxLayout(this);
+    layout->addLayout(top, 1);
+    layout->addWidget(m_consoleToggle);
+    layout->addWidget(m_console);
+
+    connect(&m_session, &DspSession::telemetryReceived, this, &DspPanel::addTelemetrySample);
+    connect(&m_session, &DspSession::exchanged, this, &DspPanel::onExchanged);
+    connect(&m_session, &DspSession::linkFailed, this, [this] {
+        // Handled once the link's error handler has returned; an operation under way reports it itself first.
+        m_linkFailed = true;
+        QTimer::singleShot(0, this, &DspPanel::onLinkLost);
+    });
+    m_redrawTimer.setInterval(RedrawIntervalMs);
+    connect(&m_redrawTimer, &QTimer::timeout, this, &DspPanel::redrawTelemetry);
+    if (m_document)
+        connect(m_document, &ChairDocument::setupChanged, this, [this] {
+            if (m_deviceValues && m_tables->currentWidget() == m_compareTable)
+                showComparison();
+        });
+
+    m_result->setText(tr("Not connected."));
+    refreshPorts();
+    updateState();
+}
+
+DspPanel::~DspPanel()
+{
+    m_redrawTimer.stop();
+    m_session.disconnect(this);
+    m_session.close();
+    stopVirtualChair();
+}
+
+QString DspPanel::virtualFlashPath() const
+{
+    if (!m_virtual.flashPath.isEmpty())
+        return m_virtual.flashPath;
+    return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath(QStringLiteral("virtual-wheelchair.flash"));
+}
+
+void DspPanel::refreshPorts()
+{
+    const QString current = m_ports->currentData().toString();
+    const QSignalBlocker block(m_ports);
+    m_ports->clear();
+    m_ports->addItem(tr("Virtual wheelchair (no hardware needed)"), virtualPortId());
+    const QList<QSerialPortInfo> infos = QSerialPortInfo::availablePorts();
+    for (const QSerialPortInfo &info : infos) {
+        const QString what = info.description().isEmpty() ? info.manufacturer() : info.description();
+        m_ports->addItem(what.isEmpty() ? info.systemLocation() : tr("%1 (%2)").arg(info.systemLocation(), what), info.systemLocation());
+    }
+    const int keep = m_ports->findData(current);
+    m_ports->setCurrentIndex(keep >= 0 ? keep : (infos.isEmpty() ? 0 : 1));
+}
+
+bool DspPanel::selectPort(const QString &id)
+{
+    const int i = m_ports->findData(id);
+    if (i < 0)
+        return false;
+    m_ports->setCurrentIndex(i);
+    return true;
+}
+
+bool DspPanel::virtualSelected() const
+{
+    return m_ports->currentData().toString() == virtualPortId();
+}
+
+QString DspPanel::startVirtualChair()
+{
+    stopVirtualChair();
+    if (!m_linkDir || !m_linkDir->isValid())
+        m_linkDir = std::make_unique<QTemporaryDir>();
+    if (!m_linkDir->isValid()) {
+        showResult(false, tr("The virtual wheelchair cannot start."), tr("No temporary folder for its port: %1").arg(m_linkDir->errorString()));
+        return {};
+    }
+    const QString flash = virtualFlashPath();
+    QDir().mkpath(QFileInfo(flash).absolutePath());
+    WheelchairDeviceParams p;
+    p.linkPath = m_linkDir->filePath(QStringLiteral("wheelchair"));
+    p.flashPath = flash;
+    p.fault = m_virtual.fault;
+    p.flowScript = m_virtual.flowScript;
+    p.serial = m_virtual.serial;
+    m_chair = std::make_unique<WheelchairVirtualDevice>();
+    if (auto e = m_chair->start(p)) {
+        m_chair.reset();
+        showResult(false, tr("The virtual wheelchair cannot start."), *e);
+        return {};
+    }
+    return p.linkPath;
+}
+
+void DspPanel::stopVirtualChair()
+{
+    if (m_chair) {
+        m_chair->stop();
+        m_chair.reset();
+    }
+    m_heldFlow = 0;
+}
+
+void DspPanel::setBusy(bool busy)
+{
+    m_busy = busy;
+    updateState();
+}
+
+void DspPanel::updateState()
+{
+    const bool open = m_session.isOpen();
+    m_ports->setEnabled(!open && !m_busy);
+    m_refresh->setEnabled(!open && !m_busy);
+    m_connect->setEnabled(!open && !m_busy);
+    m_disconnect->setEnabled(open && !m_busy);
+    m_push->setEnabled(open && !m_busy);
+    m_read->setEnabled(open && !m_busy);
+    m_telemetry->setEnabled(open && !m_busy);
+    m_useChair->setVisible(m_tables->currentWidget() == m_compareTable && m_deviceValues);
+    m_flowBox->setVisible(m_chair != nullptr);
+    if (!open) {
+        const QSignalBlocker block(m_telemetry);
+        m_telemetry->setChecked(false);
+    }
+    m_telemetry->setText(m_telemetry->isChecked() ? tr("Stop &telemetry") : tr("Start &telemetry"));
+}
+
+void DspPanel::connectChair()
+{
+    if (m_busy || m_session.isOpen())
+        return;
+    m_console->clear();
+    m_consoleDecoder = FrameDecoder{};
+    m_unshownTelemetryFrames = 0;
+    m_deviceValues.reset();
+    m_lastPush.reset();
+    m_pushTable->setRowCount(0);
+    m_compareTable->setRowCount(0);
+    m_hashes->clear();
+    m_telemetryStatus->clear();
+    m_identity->clear();
+    QString port = m_ports->currentData().toString();
+    m_connectedVirtual = virtualSelected();
+    m_portLabel = m_connectedVirtual ? tr("the virtual wheelchair") : port;
+    if (m_connectedVirtual) {
+        port = startVirtualChair();
+        if (port.isEmpty())
+            return;
+    }
+    setBusy(true);
+    m_result->setText(tr("Connecting to %1...").arg(m_portLabel).toHtmlEscaped());
+    const auto e = m_session.open(port);
+    setBusy(false);
+    m_linkFailed = false;
+    m_connected = !e;
+    if (e) {
+        stopVirtualChair();
+        showResult(false, tr("Not connected to %1.").arg(m_portLabel), *e);
+        updateState();
+        return;
+    }
+    showIdentity();
+    showResult(true, tr("Connected to %1.").arg(m_portLabel),
+               tr("Push the workbench's parameters, read what the chair holds, or start the telemetry."));
+    updateState();
+    emit statusMessage(tr("Connected to the chair %1.").arg(QString::fromLatin1(m_session.identity().serial)));
+}
+
+void DspPanel::disconnectChair()
+{
+    if (m_busy)
+        return;
+    if (m_telemetryOn && m_session.isOpen())
+        m_session.setTelemetry(false);
+    m_telemetryOn = false;
+    m_redrawTimer.stop();
+    flushTelemetryCount();
+    m_connected = false;
+    m_session.close();
+    stopVirtualChair();
+    m_identity->clear();
+    showResult(true, tr("Disconnected."), QString());
+    updateState();
+}
+
+void DspPanel::onLinkLost()
+{
+    if (m_busy || !m_linkFailed || !m_connected)
+        return;
+    const bool busyWithTelemetry = m_telemetryOn;
+    m_connected = false;
+    m_telemetryOn = false;
+    m_redrawTimer.stop();
+    redrawTelemetry();
+    flushTelemetryCount();
+    m_session.close();
+    stopVirtualChair();
+    m_identity->clear();
+    const QString what = tr("Check the cable and that the chair is powered, then press Connect again.");
+    if (busyWithTelemetry)
+        m_telemetryStatus->setText(colored(BadColor, tr("The telemetry stopped: the link to the chair was lost.")));
+    if (m_result->text().contains(QLatin1String(BadColor)))
+        m_result->setText(m_result->text() + QStringLiteral("<br>") + colored(BadColor, tr("The link to the chair was lost.") + QLatin1Char(' ') + what, true));
+    else
+        showResult(false, tr("The link to the chair was lost."), what);
+    updateState();
+}
+
+void DspPanel::showIdentity()
+{
+    const IdentityInfo &i = m_session.identity();
+    QStringList caps;
+    if (i.capabilities & CapTelemetry)
+        caps << tr("telemetry");
+    if (i.capabilities & CapFlash)
+        caps << tr("flash");
+    if (i.capabilities & CapSipPuff)
+        caps << tr("sip-and-puff");
+    const QString rows = QStringLiteral("<table cellspacing='2'>"
+                                        "<tr><td>%1</td><td><b>%2</b></td></tr><tr><td>%3</td><td><b>%4</b></td></tr>"
+                                        "<tr><td>%5</td><td><b>%6</b></td></tr><tr><td>%7</td><td><b>%8</b></td></tr>"
+                                        "<tr><td>%9</td><td><b>%10</b></td></tr></table>")
+                             .arg(tr("Serial number:").toHtmlEscaped(), QString::fromLatin1(i.serial).toHtmlEscaped(),
+                                  tr("Firmware:").toHtmlEscaped(),
+                                  QStringLiteral("%1.%2.%3").arg(i.firmwareMajor).arg(i.firmwareMinor).arg(i.firmwarePatch),
+                                  tr("Protocol:").toHtmlEscaped(),
+                                  tr("%1.%2 (this workbench: %3.%4)").arg(i.protocolMajor).arg(i.protocolMinor).arg(ProtocolMajor).arg(ProtocolMinor).toHtmlEscaped(),
+                                  tr("Capabilities:").toHtmlEscaped(),
+                                  (caps.isEmpty() ? tr("none") : caps.join(QStringLiteral(", "))).toHtmlEscaped(),
+                                  tr("Parameters:").toHtmlEscaped(), QString::number(i.paramCount));
+    m_identity->setText(rows);
+}
+
+void DspPanel::showResult(bool good, const QString &headline, const QString &detail)
+{
+    QString html = colored(good ? GoodColor : BadColor, headline, true);
+    if (!detail.isEmpty())
+        html += QStringLiteral("<br><span style='color:#444444'>%1</span>").arg(detail.toHtmlEscaped());
+    m_result->setText(html);
+}
+
+QString DspPanel::confirmationText(const ParamValues &values) const
+{
+    QString rows;
+    const auto &table = paramTable();
+    for (std::size_t i = 0; i < table.size(); ++i)
+        rows += QStringLiteral("<tr><td>%1</td><td align='right' style='font-family:monospace'>&nbsp;%2</td><td>&nbsp;%3</td></tr>")
+                    .arg(paramLabel(table[i]).toHtmlEscaped(), number(values[i]).toHtmlEscaped(), unitWords(table[i]).toHtmlEscaped());
+    return QStringLiteral("<table cellspacing='1'>%1</table>").arg(rows);
+}
+
+void DspPanel::push()
+{
+    if (m_busy || !m_session.isOpen() || !m_document)
+        return;
+    if (const auto invalid = wheelchair::validateChairSetup(m_document->setup())) {
+        showResult(false, tr("These parameters cannot be pushed."), tr("%1 Nothing was sent.").arg(*invalid));
+        return;
+    }
+    const io::ChairConfig config = io::chairConfigOf(m_document->setup());
+    const QString title = tr("Push to the chair?");
+    const QString text = tr("<p>Write these %1 values to %2, check each answer and commit them to its flash?</p>%3"
+                            "<p>The chair's previous parameters are overwritten.</p>")
+                             .arg(paramTable().size())
+                             .arg(m_portLabel.toHtmlEscaped(), confirmationText(config.values));
+    bool ok = false;
+    if (m_confirm) {
+        ok = m_confirm(title, text);
+    } else {
+        QMessageBox box(QMessageBox::Question, title, text, QMessageBox::Yes | QMessageBox::Cancel, this);
+        box.setObjectName(QStringLiteral("dspConfirmDialog"));
+        box.setTextFormat(Qt::RichText);
+        box.button(QMessageBox::Yes)->setText(tr("Write and commit"));
+        box.setDefaultButton(QMessageBox::Cancel);
+        ok = box.exec() == QMessageBox::Yes;
+    }
+    if (!ok) {
+        emit statusMessage(tr("Push cancelled: nothing was sent."));
+        return;
+    }
+    setBusy(true);
+    m_result->setText(tr("Writing %1 parameters and reading each one back...").arg(paramTable().size()).toHtmlEscaped());
+    const DspPushResult r = m_session.push(config.values);
+    setBusy(false);
+    m_lastPush = r;
+    showPushResult(r);
+    if (r.verified) {
+        m_deviceValues = ParamValues{};
+        for (const DspParamCheck &c : r.checks)
+            m_deviceValues->push_back(c.held);
+    }
+    emit statusMessage(r.verified ? tr("Chair parameters verified.") : tr("Chair parameters NOT verified."));
+    onLinkLost();
+    updateState();
+}
+
+void DspPanel::showPushResult(const DspPushResult &r)
+{
+    m_tables->setCurrentWidget(m_pushTable);
+    m_pushTable->setRowCount(int(r.checks.size()));
+    for (int row = 0; row < int(r.checks.size()); ++row) {
+        const DspParamCheck &c = r.checks[std::size_t(row)];
+        const ParamSpec *spec = findParam(c.id);
+        m_pushTable->setItem(row, 0, spec ? paramItem(*spec) : item(c.key));
+        m_pushTable->setItem(row, 1, item(number(c.sent), Qt::AlignRight | Qt::AlignVCenter));
+        m_pushTable->setItem(row, 2, item(number(c.held), Qt::AlignRight | Qt::AlignVCenter));
+        m_pushTable->setItem(row, 3, item(c.ok ? tr("ok") : writeStatusText(c.status), Qt::AlignCenter));
+        if (!c.ok)
+            for (int col = 0; col < 4; ++col)
+                m_pushTable->item(row, col)->setBackground(DiffBackground);
+    }
+    m_hashes->setText(r.committed ? tr("Committed to flash. Expected hash %1, flash hash %2%3; %4 retries.")
+                                        .arg(hex8(r.expectedHash), hex8(r.flashHash),
+                                             r.flashHash == r.expectedHash ? tr(" (equal)") : tr(" (DIFFERENT)"))
+                                        .arg(r.retries)
+                                  : tr("Not committed: the chair's flash still holds its previous set. Expected hash %1; %2 "
+                                       "retries.")
+                                        .arg(hex8(r.expectedHash))
+                                        .arg(r.retries));
+    if (r.verified)
+        showResult(true, tr("Verified: the chair holds exactly the workbench's %1 parameters, in RAM and in flash.").arg(r.checks.size()),
+                   QString());
+    else
+        showResult(false, tr("NOT verified: do not drive the chair with these settings."), r.error);
+    updateState();
+}
+
+void DspPanel::readFromChair()
+{
+    if (m_busy || !m_session.isOpen())
+        return;
+    setBusy(true);
+    m_result->setText(tr("Reading %1 parameters...").arg(paramTable().size()).toHtmlEscaped());
+    QString error;
+    const auto values = m_session.readAll(&error);
+    std::optional<DspSession::HashInfo> h;
+    if (values)
+        h = m_session.hashes(&error);
+    setBusy(false);
+    if (!values || !h) {
+        showResult(false, tr("The chair's parameters could not be read."), error);
+        onLinkLost();
+        updateState();
+        return;
+    }
+    m_deviceValues = *values;
+    const DspSession::HashInfo held = *h;
+    m_hashes->setText(held.dirty ? tr("RAM hash %1, flash hash %2: the chair has changes that are not committed (lost at "
+                                      "power-off).")
+                                       .arg(hex8(held.ram), hex8(held.flash))
+                                 : tr("RAM hash %1 equals the flash hash: what the chair holds is committed.").arg(hex8(held.ram)));
+    m_tables->setCurrentWidget(m_compareTable);
+    showComparison();
+}
+
+void DspPanel::showComparison()
+{
+    if (!m_deviceValues || !m_document)
+        return;
+    const ParamComparison c = compareParamSets(io::chairConfigOf(m_document->setup()).values, *m_deviceValues);
+    m_compareTable->setRowCount(int(c.rows.size()));
+    for (int row = 0; row < int(c.rows.size()); ++row) {
+        const ParamComparisonRow &r = c.rows[std::size_t(row)];
+        m_compareTable->setItem(row, 0, paramItem(*r.spec));
+        m_compareTable->setItem(row, 1, item(number(r.document), Qt::AlignRight | Qt::AlignVCenter));
+        m_compareTable->setItem(row, 2, item(number(r.device), Qt::AlignRight | Qt::AlignVCenter));
+        if (r.differs)
+            for (int col = 0; col < 3; ++col) {
+                m_compareTable->item(row, col)->setBackground(DiffBackground);
+                QFont f = m_compareTable->font();
+                f.setBold(true);
+                m_compareTable->item(row, col)->setFont(f);
+            }
+    }
+    if (c.differences == 0)
+        showResult(true, tr("The chair holds exactly the workbench's parameters."), QString());
+    else
+        showResult(false, tr("Parameters that differ from the chair: %1 (highlighted).").arg(c.differences),
+                   tr("Push to the chair to send the workbench's values, or use the chair's values here."));
+    m_useChair->setEnabled(c.differences > 0);
+    updateState();
+}
+
+void DspPanel::useChairValues()
+{
+    if (!m_deviceValues || !m_document)
+        return;
+    const wheelchair::ChairSetup before = m_document->setup();
+    io::ChairConfig config = io::chairConfigOf(before);
+    config.values = *m_deviceValues;
+    wheelchair::ChairSetup after = io::chairSetupOf(config);
+    after.speeds.turnWhileMoving = before.speeds.turnWhileMoving; // not a DSP parameter
+    m_document->setSetup(after);
+    emit statusMessage(tr("The workbench now has the values read from the chair."));
+}
+
+void DspPanel::setTelemetry(bool on)
+{
+    if (!m_session.isOpen() || m_busy || on == m_telemetryOn) {
+        updateState();
+        return;
+    }
+    setBusy(true);
+    const auto e = m_session.setTelemetry(on);
+    setBusy(false);
+    if (e) {
+        m_telemetryStatus->setText(colored(BadColor, on ? tr("The telemetry could not be started: %1").arg(*e)
+                                                        : tr("The telemetry could not be stopped: %1").arg(*e)));
+        const QSignalBlocker block(m_telemetry);
+        m_telemetry->setChecked(m_telemetryOn);
+        onLinkLost();
+        updateState();
+        return;
+    }
+    m_telemetryOn = on;
+    {
+        const QSignalBlocker block(m_telemetry);
+        m_telemetry->setChecked(on);
+    }
+    if (on) {
+        m_recorder.reset();
+        m_hostClock.start();
+        m_telemetryStatus->clear();
+        m_redrawTimer.start();
+    } else {
+        m_redrawTimer.stop();
+        redrawTelemetry();
+        flushTelemetryCount();
+    }
+    updateState();
+}
+
+void DspPanel::addTelemetrySample(const TelemetrySample &sample)
+{
+    if (!m_hostClock.isValid())
+        m_hostClock.start();
+    m_recorder.add(sample, m_hostClock.nsecsElapsed() / 1e9);
+}
+
+void DspPanel::redrawTelemetry()
+{
+    QElapsedTimer cost;
+    cost.start();
+    const double now = m_hostClock.isValid() ? m_hostClock.nsecsElapsed() / 1e9 : 0.0;
+    const TelemetryStats s = m_recorder.stats(now);
+    const QLocale l;
+    m_rate->setText(tr("%1 samples/s (stated %2)").arg(l.toString(s.rateHz, 'f', 1)).arg(1000 / TelemetryPeriodMs));
+    m_counters->setText(tr("received %1, gaps %2, dropped %3").arg(l.toString(s.received), l.toString(s.gaps), l.toString(s.dropped)));
+    m_lastCommand->setText(s.lastCommand ? tr("last command: %1 (%2 decoded)").arg(commandWords(*s.lastCommand)).arg(s.commandCount)
+                                         : tr("last command: none"));
+    if (m_telemetryOn && s.received > 0 && s.silentS > TelemetrySilenceS)
+        m_telemetryStatus->setText(colored(BadColor, tr("No telemetry for %1 s: the chair stopped sending. Check the cable and "
+                                                        "the chair's power; stop and start the telemetry, or connect again.")
+                                                         .arg(l.toString(s.silentS, 'f', 1))));
+    else if (m_telemetryOn && s.received == 0 && now > TelemetrySilenceS)
+        m_telemetryStatus->setText(colored(BadColor, tr("No telemetry has arrived: the chair does not send it. Check the "
+                                                        "cable and the chair's power.")));
+    else if (s.restarts > 0)
+        m_telemetryStatus->setText(colored(BadColor, tr("The chair restarted while sending (its counter went back); restarts: %1.")
+                                                         .arg(s.restarts)));
+    else
+        m_telemetryStatus->clear();
+    if (m_heldFlow != 0)
+        m_flowHeld->setText((m_heldFlow > 0 ? tr("puffing %1 s") : tr("sipping %1 s")).arg(l.toString(m_flowClock.elapsed() / 1000.0, 'f', 1)));
+
+    if (!isVisible()) { // another view is shown: the buffer keeps filling, the plots wait
+        emit telemetryRedrawn(cost.nsecsElapsed() / 1e6);
+        return;
+    }
+    m_recorder.window(PlotWindowS, m_columns);
+    const double end = m_columns.size() ? m_columns.tS.back() : PlotWindowS;
+    m_leftPlot->setSeriesData(0, m_columns.tS, m_columns.refLeftRadS);
+    m_leftPlot->setSeriesData(1, m_columns.tS, m_columns.wheelLeftRadS);
+    m_rightPlot->setSeriesData(0, m_columns.tS, m_columns.refRightRadS);
+    m_rightPlot->setSeriesData(1, m_columns.tS, m_columns.wheelRightRadS);
+    m_dutyPlot->setSeriesData(0, m_columns.tS, m_columns.dutyLeft);
+    m_dutyPlot->setSeriesData(1, m_columns.tS, m_columns.dutyRight);
+    m_flowPlot->setSeriesData(0, m_columns.tS, m_columns.flow);
+    m_flowPlot->setSeriesData(1, m_columns.tS, m_columns.command);
+    for (StripChart *p : {m_leftPlot, m_rightPlot, m_dutyPlot, m_flowPlot})
+        p->redraw(std::max(end, PlotWindowS), PlotWindowS);
+    emit telemetryRedrawn(cost.nsecsElapsed() / 1e6);
+}
+
+void DspPanel::holdFlow(int sign)
+{
+    if (!m_chair)
+        return;
+    m_heldFlow = sign;
+    m_flowClock.start();
+    m_chair->setLiveFlow(sign * m_chair->status().pulseFlow);
+    m_flowHeld->setText(sign > 0 ? tr("puffing...") : tr("sipping..."));
+}
+
+void DspPanel::releaseFlow()
+{
+    if (!m_chair || m_heldFlow == 0)
+        return;
+    m_chair->setLiveFlow(std::nullopt);
+    const QString held = QLocale().toString(m_flowClock.elapsed() / 1000.0, 'f', 2);
+    m_flowHeld->setText(m_heldFlow > 0 ? tr("puffed for %1 s").arg(held) : tr("sipped for %1 s").arg(held));
+    m_heldFlow = 0;
+}
+
+void DspPanel::onExchanged(const QByteArray &bytes, bool outgoing)
+{
+    if (outgoing) {
+        flushTelemetryCount();
+        const auto events = FrameDecoder{}.feed(bytes);
+        for (const auto &ev : events)
+            if (ev.frame)
+                consoleLine(QStringLiteral("-> ") + frameConsoleLine(*ev.frame), true);
+        return;
+    }
+    for (const auto &ev : m_consoleDecoder.feed(bytes)) {
+        if (ev.error) {
+            flushTelemetryCount();
+            consoleLine(tr("<- damaged frame: %1").arg(nackCodeText(std::uint8_t(ev.error->code))), false);
+        } else if (ev.frame->type == std::uint8_t(MsgType::TelemetryData)) {
+            ++m_unshownTelemetryFrames; // 50 a second: counted, not printed one by one
+        } else {
+            flushTelemetryCount();
+            consoleLine(QStringLiteral("<- ") + frameConsoleLine(*ev.frame), false);
+        }
+    }
+}
+
+void DspPanel::flushTelemetryCount()
+{
+    if (m_unshownTelemetryFrames == 0)
+        return;
+    consoleLine(tr("<- TELEMETRY_DATA frames: %1").arg(m_unshownTelemetryFrames), false);
+    m_unshownTelemetryFrames = 0;
+}
+
+void DspPanel::consoleLine(const QString &text, bool outgoing)
+{
+    m_console->appendHtml(QStringLiteral("<span style='color:%1'>%2</span>")
+                              .arg(outgoing ? QStringLiteral("#155dc0") : QStringLiteral("#202020"), text.toHtmlEscaped()));
+}
+
+} // namespace rehab::widgets
