@@ -24,6 +24,8 @@
 #include <numbers>
 #include <vector>
 
+#include <sys/resource.h>
+
 using namespace rehab;
 using namespace rehab::device;
 
@@ -47,6 +49,20 @@ double rssMiB()
         if (line.startsWith("VmRSS:"))
             return line.mid(6).trimmed().split(' ').first().toDouble() / 1024.0;
     return 0.0;
+}
+
+/// CPU seconds the calling thread has used (the GUI thread here; the virtual chair runs on its own thread).
+double threadCpuS()
+{
+    rusage u{};
+    getrusage(RUSAGE_THREAD, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
+}
+
+QByteArray loadAverage()
+{
+    QFile f(QStringLiteral("/proc/loadavg"));
+    return f.open(QIODevice::ReadOnly) ? f.readAll().split(' ').first() : QByteArray("?");
 }
 
 void costLine(const char *what, const std::vector<double> &ms)
@@ -160,6 +176,7 @@ int live(double seconds, const QString &flashDir)
     const int sentBefore = panel->virtualChair()->status().telemetrySent;
     const double rss0 = rssMiB();
     panel->setTelemetry(true);
+    const double cpu0 = threadCpuS();
     QElapsedTimer clock;
     clock.start();
     lagClock.start();
@@ -177,6 +194,7 @@ int live(double seconds, const QString &flashDir)
     QTimer::singleShot(int(seconds * 1000), &loop, &QEventLoop::quit);
     loop.exec();
     const double elapsedS = clock.elapsed() / 1000.0;
+    const double cpuS = threadCpuS() - cpu0;
     lagTimer.stop();
     const TelemetryStats s = panel->recorder().stats(1e300);
     const int sent = panel->virtualChair()->status().telemetrySent - sentBefore;
@@ -193,6 +211,8 @@ int live(double seconds, const QString &flashDir)
     costLine("redraw (data + replot to buffer)", redrawMs);
     std::printf("redraws %zu = %.1f per second\n", redrawMs.size(), double(redrawMs.size()) / elapsedS);
     costLine("event-loop lag (10 ms timer, late by)", lagMs);
+    std::printf("GUI thread CPU %.1f s in %.0f s = %.1f %% of one core (machine load average at the end: %s)\n", cpuS, elapsedS,
+                100.0 * cpuS / elapsedS, loadAverage().constData());
     std::printf("RSS %.1f MiB at the start of the telemetry, %.1f MiB at the end (%+.1f MiB)\n", rss0, rss1, rss1 - rss0);
     const bool keptUp = s.received >= sent - 2 && s.dropped == 0;
     std::printf("%s\n", keptUp ? "KEPT UP: every sample the chair sent was received and plotted, none dropped"

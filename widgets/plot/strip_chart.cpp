@@ -58,6 +58,8 @@ int StripChart::addSeries(const QString &name, const QColor &color, Style style,
     g->setPen(QPen(color, style == Style::Dashed ? 1.2 : 1.6, style == Style::Dashed ? Qt::DashLine : Qt::SolidLine));
     if (style == Style::Steps)
         g->setLineStyle(QCPGraph::lsStepLeft);
+    g->setAntialiased(false); // a 1000-point line 25 times a second: several times cheaper without, and as readable
+    g->setAdaptiveSampling(true);
     m_graphs.push_back(g);
     m_onRight.push_back(rightAxis);
     return int(m_graphs.size()) - 1;
