@@ -94,6 +94,7 @@ int accelerated()
     QObject::connect(panel, &widgets::DspPanel::telemetryRedrawn, [&](double ms) { redrawMs.push_back(ms); });
     const double rss0 = rssMiB();
     double addNs = 0.0;
+    const double cpu0 = threadCpuS();
     QElapsedTimer total;
     total.start();
     for (int i = 0; i < Samples; ++i) {
@@ -123,6 +124,7 @@ int accelerated()
         }
     }
     const double totalS = double(total.nsecsElapsed()) / 1e9;
+    const double cpuS = threadCpuS() - cpu0;
     auto *plot = panel->findChild<widgets::StripChart *>(QStringLiteral("leftWheelPlot"));
     std::printf("\n== accelerated: %d samples (10 min at 50 Hz), a redraw every %d samples, window %dx%d\n", Samples,
                 SamplesPerRedraw, tab.width(), tab.height());
@@ -131,9 +133,12 @@ int accelerated()
     costLine("per redraw with the paint", paintedMs);
     std::printf("total %.2f s; plot holds %d points (20 s); ring %zu of %zu; RSS %.1f -> %.1f MiB\n", totalS, plot->pointCount(1),
                 panel->recorder().size(), panel->recorder().capacity(), rss0, rssMiB());
+    std::printf("GUI thread CPU %.2f s: %.2f ms per redraw with its paint and %d samples (wall-clock figures above include "
+                "waiting for a core; machine load average %s)\n",
+                cpuS, 1000.0 * cpuS / double(paintedMs.size()), SamplesPerRedraw, loadAverage().constData());
     const double fps = 1000.0 / widgets::DspPanel::RedrawIntervalMs;
-    std::printf("at 50 Hz and %.0f redraws/s the GUI thread would spend %.1f %% of its time on telemetry (median redraw with paint)\n",
-                fps, 100.0 * (fps * percentile(paintedMs, 0.5) / 1000.0 + 50.0 * addNs / Samples / 1e9));
+    std::printf("at 50 Hz and %.0f redraws/s the GUI thread would spend %.1f %% of a core on telemetry (by CPU time)\n", fps,
+                100.0 * (fps * cpuS / double(paintedMs.size()) + 50.0 * addNs / Samples / 1e9));
     return 0;
 }
 

@@ -184,6 +184,7 @@ private slots:
         const wheelchair::ChairSetup original = doc.setup();
         wheelchair::ChairSetup changed = original;
         changed.chair.geometry.wheelRadiusM = 0.2;
+        changed.sipPuff.baselineTimeConstantS = 7.0; // the workbench's own, not the chair's
         doc.setSetup(changed);
         click(&panel, "readButton");
         QTRY_VERIFY(text(&panel, "resultLabel").contains(QLatin1String("differ from the chair: 1 ")));
@@ -195,6 +196,8 @@ private slots:
         QVERIFY(use->isEnabled() && use->isVisible());
         click(&panel, "useChairValuesButton");
         QCOMPARE(io::chairConfigOf(doc.setup()).values, io::chairConfigOf(original).values);
+        QCOMPARE(doc.setup().chair.geometry.wheelRadiusM, double(float(original.chair.geometry.wheelRadiusM)));
+        QCOMPARE(doc.setup().sipPuff.baselineTimeConstantS, 7.0);
         QTRY_VERIFY(text(&panel, "resultLabel").contains(QLatin1String("exactly")));
     }
 
@@ -302,11 +305,11 @@ private slots:
             click(panel, "pushButton");
             QVERIFY(panel->lastPush() && panel->lastPush()->verified);
             click(panel, "telemetryButton");
-            QTest::qWait(300);
+            QTest::qWait(200);
             panel->virtualChair()->sendPulse(wheelchair::DriveCommand::Forward);
-            QTest::qWait(2200);
+            QTest::qWait(1500);
             panel->virtualChair()->sendPulse(wheelchair::DriveCommand::Left);
-            QTest::qWait(1800);
+            QTest::qWait(1300);
             QTRY_VERIFY(child<StripChart>(panel, "flowPlot")->pointCount(0) > 100);
             const QImage image = tab.grab().toImage();
             QCOMPARE(image.size(), QSize(1600, 1000));

@@ -764,7 +764,9 @@ void DspPanel::useChairValues()
     io::ChairConfig config = io::chairConfigOf(before);
     config.values = *m_deviceValues;
     wheelchair::ChairSetup after = io::chairSetupOf(config);
-    after.speeds.turnWhileMoving = before.speeds.turnWhileMoving; // not a DSP parameter
+    // Not DSP parameters: the workbench's own stay.
+    after.speeds.turnWhileMoving = before.speeds.turnWhileMoving;
+    after.sipPuff.baselineTimeConstantS = before.sipPuff.baselineTimeConstantS;
     m_document->setSetup(after);
     emit statusMessage(tr("The workbench now has the values read from the chair."));
 }
