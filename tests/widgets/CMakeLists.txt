@@ -17,3 +17,4 @@ target_compile_definitions(tst_chair_panel PRIVATE REHAB_SOURCE_DIR="${PROJECT_S
 rehab_add_test(tst_chair_files LIBS rehab_widgets LABELS widgets)
 rehab_add_test(tst_motion_view LIBS rehab_widgets LABELS widgets)
 rehab_add_test(tst_sip_puff_view LIBS rehab_widgets LABELS widgets)
+rehab_add_test(tst_dsp_panel LIBS rehab_widgets LABELS widgets device TIMEOUT 60)

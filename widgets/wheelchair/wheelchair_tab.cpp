@@ -6,6 +6,7 @@
 #include "widgets/wheelchair/chair_panel.h"
 #include "widgets/wheelchair/motion_view.h"
 #include "widgets/wheelchair/sip_puff_view.h"
+#include "widgets/device/dsp_panel.h"
 
 #include <QHBoxLayout>
 #include <QScrollArea>
@@ -43,6 +44,9 @@ WheelchairTab::WheelchairTab(QWidget *parent)
     connect(motion, &MotionView::statusMessage, this, &WheelchairTab::statusMessage);
     m_views->addTab(motion, tr("Motion"));
     m_views->addTab(new SipPuffView(m_document, m_views), tr("Sip-and-puff"));
+    auto *device = new DspPanel(m_document);
+    connect(device, &DspPanel::statusMessage, this, &WheelchairTab::statusMessage);
+    m_views->addTab(device, tr("Device"));
 
     auto *split = new QSplitter(Qt::Horizontal);
     split->addWidget(scroll);
