@@ -459,30 +459,22 @@ private:
 
     double param(const char *key) const { return paramValue(m_ram, key); }
 
-    /// The scripted pulse height for a command (0 stop .. 4 right) and its duration.
-    double pulseHeight(int command) const { return (command >= 3 ? -1.0 : 1.0) * PulseAmplitude * param("sp_full_scale"); }
-    double pulseDurationS(int command) const
-    {
-        static const char *window[] = {"sp_short_ms", "sp_medium_ms", "sp_long_ms", "sp_medium_ms", "sp_long_ms"};
-        return param(window[command]) / 1000.0;
-    }
-
-    /// The sensor at time t: an injected pulse, else the live flow, else the script.
+    /// The sensor at time t: an injected pulse (sendPulse), else the live flow, else the script.
     double sensorAt(double t)
     {
         std::optional<double> live;
         {
             std::lock_guard lock(m_s.mutex);
             if (m_s.pendingPulse) {
-                m_pulseCommand = *m_s.pendingPulse;
-                m_pulseEndS = t + pulseDurationS(m_pulseCommand);
+                m_pulse = wheelchair::commandPulse(wheelchair::DriveCommand(*m_s.pendingPulse), t, sipPuffParams(m_ram),
+                                                   PulseAmplitude);
                 m_s.pendingPulse.reset();
             }
             live = m_s.liveFlow;
         }
-        if (m_pulseCommand >= 0 && t < m_pulseEndS - 1e-9)
-            return pulseHeight(m_pulseCommand);
-        m_pulseCommand = -1;
+        if (m_pulse && t < m_pulse->startS + m_pulse->durationS + PulseEdgeS)
+            return wheelchair::flowPulseAt(*m_pulse, PulseEdgeS, t);
+        m_pulse.reset();
         return live ? *live : flowAt(t);
     }
 
@@ -498,11 +490,6 @@ private:
                 const auto pulse = wheelchair::commandPulse(wheelchair::DriveCommand(*p.command), p.tS, decoder, PulseAmplitude);
                 if (t >= pulse.startS && t < pulse.startS + pulse.durationS + PulseEdgeS)
                     return wheelchair::flowPulseAt(pulse, PulseEdgeS, t);
-        for (const FlowScriptPoint &p : pts) {
-            if (p.command) {
-                // A pulse: puff (+) for stop/forward/backward, sip (-) for left/right; the window's duration.
-                if (t >= p.tS && t < p.tS + pulseDurationS(*p.command))
-                    return pulseHeight(*p.command);
                 continue;
             }
             if (p.tS > t) {
@@ -644,8 +631,7 @@ private:
     double m_nextFlowS = 0.0;
     double m_nextDecodeS = 0.0;
     double m_lastPulseEndS = -1.0;
-    int m_pulseCommand = -1;   ///< an injected pulse (sendPulse) in progress, or -1
-    double m_pulseEndS = 0.0;
+    std::optional<wheelchair::FlowPulse> m_pulse; ///< an injected pulse (sendPulse) in progress
     int m_command = 0;
     int m_commandCount = 0;
 };
