@@ -1158,6 +1158,10 @@
         <source>The step needs a finite size, a positive PWM limit and at most 2 million samples.</source>
         <translation>O degrau precisa de amplitude finita, limite de PWM positivo e no máximo 2 milhões de amostras.</translation>
     </message>
+    <message>
+        <source>Choose a moving command (forward, backward, left or right) for the motion response.</source>
+        <translation>Escolha um comando de movimento (frente, ré, esquerda ou direita) para a resposta de movimento.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets</name>
@@ -1332,10 +1336,6 @@
     <message>
         <source>u(t): PID output</source>
         <translation>u(t): saída do PID</translation>
-    </message>
-    <message>
-        <source>Page %1</source>
-        <translation>Página %1</translation>
     </message>
     <message>
         <source>not simulated (ideal)</source>
@@ -1953,6 +1953,602 @@
         <source>Figure 4. Force and setpoint while the muscle tires.</source>
         <translation>Figura 4. Força e referência enquanto o músculo fadiga.</translation>
     </message>
+    <message>
+        <source>Left speed loop</source>
+        <translation>Malha de velocidade esquerda</translation>
+    </message>
+    <message>
+        <source>Right speed loop</source>
+        <translation>Malha de velocidade direita</translation>
+    </message>
+    <message>
+        <source>Left motor</source>
+        <translation>Motor esquerdo</translation>
+    </message>
+    <message>
+        <source>Right motor</source>
+        <translation>Motor direito</translation>
+    </message>
+    <message>
+        <source>P (proportional)</source>
+        <translation>P (proporcional)</translation>
+    </message>
+    <message>
+        <source>PI (proportional-integral)</source>
+        <translation>PI (proporcional-integral)</translation>
+    </message>
+    <message>
+        <source>PID (proportional-integral-derivative)</source>
+        <translation>PID (proporcional-integral-derivativo)</translation>
+    </message>
+    <message>
+        <source>stop</source>
+        <translation>parar</translation>
+    </message>
+    <message>
+        <source>forward</source>
+        <translation>frente</translation>
+    </message>
+    <message>
+        <source>backward</source>
+        <translation>ré</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>esquerda</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>direita</translation>
+    </message>
+    <message>
+        <source>none: no Kp makes this loop stable</source>
+        <translation>nenhum: nenhum Kp torna esta malha estável</translation>
+    </message>
+    <message>
+        <source>every Kp</source>
+        <translation>todo Kp</translation>
+    </message>
+    <message>
+        <source> or </source>
+        <translation> ou </translation>
+    </message>
+    <message>
+        <source>sensor units</source>
+        <translation>unidades do sensor</translation>
+    </message>
+    <message>
+        <source>fraction of full scale</source>
+        <translation>fração do fundo de escala</translation>
+    </message>
+    <message>
+        <source>Kp [V/(rad/s)]</source>
+        <translation>Kp [V/(rad/s)]</translation>
+    </message>
+    <message>
+        <source>Ki [V/rad]</source>
+        <translation>Ki [V/rad]</translation>
+    </message>
+    <message>
+        <source>continuous loop stable</source>
+        <translation>malha contínua estável</translation>
+    </message>
+    <message>
+        <source>digital loop stable at Ts = %1 ms</source>
+        <translation>malha digital estável com Ts = %1 ms</translation>
+    </message>
+    <message>
+        <source>current gains (dashed: their Ki)</source>
+        <translation>ganhos atuais (tracejado: o seu Ki)</translation>
+    </message>
+    <message>
+        <source>Peak %1 %2 (%3 % overshoot)</source>
+        <translation>Pico %1 %2 (sobressinal de %3 %)</translation>
+    </message>
+    <message>
+        <source>not settled within %1 s</source>
+        <translation>não acomodou em %1 s</translation>
+    </message>
+    <message>
+        <source>Cannot write the chair report: %1</source>
+        <translation>Não é possível gerar o relatório da cadeira: %1</translation>
+    </message>
+    <message>
+        <source>Rehab Control Workbench %1 · %2 · %3 · parameter set %4</source>
+        <translation>Rehab Control Workbench %1 · %2 · %3 · conjunto de parâmetros %4</translation>
+    </message>
+    <message>
+        <source>Wheelchair report: %1</source>
+        <translation>Relatório da cadeira de rodas: %1</translation>
+    </message>
+    <message>
+        <source>Wheelchair report</source>
+        <translation>Relatório da cadeira de rodas</translation>
+    </message>
+    <message>
+        <source>%1 · speed loops, sip-and-puff decoder and DSP parameter set · %2 · Rehab Control Workbench %3</source>
+        <translation>%1 · malhas de velocidade, decodificador de sopro e sucção e conjunto de parâmetros do DSP · %2 · Rehab Control Workbench %3</translation>
+    </message>
+    <message>
+        <source>Chair file</source>
+        <translation>Arquivo da cadeira</translation>
+    </message>
+    <message>
+        <source>DSP parameter-set hash (CRC-32)</source>
+        <translation>Hash do conjunto de parâmetros do DSP (CRC-32)</translation>
+    </message>
+    <message>
+        <source>The CRC-32 is the protocol's hash of the DSP parameter set (what the device reports after a push); the SHA-256 covers the chair file as the workbench writes it, the motor models and controller kinds included.</source>
+        <translation>O CRC-32 é o hash do protocolo para o conjunto de parâmetros do DSP (o que o dispositivo informa após um envio); o SHA-256 cobre o arquivo da cadeira como a bancada o grava, incluindo os modelos dos motores e os tipos de controlador.</translation>
+    </message>
+    <message>
+        <source>The whole digital region</source>
+        <translation>Toda a região digital</translation>
+    </message>
+    <message>
+        <source>Around the current gains</source>
+        <translation>Em torno dos ganhos atuais</translation>
+    </message>
+    <message>
+        <source>Figure %1. %2</source>
+        <translation>Figura %1. %2</translation>
+    </message>
+    <message>
+        <source>The chair</source>
+        <translation>A cadeira</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>Grandeza</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Valor</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Unidade</translation>
+    </message>
+    <message>
+        <source>Drive wheel radius R</source>
+        <translation>Raio da roda motriz R</translation>
+    </message>
+    <message>
+        <source>m</source>
+        <translation>m</translation>
+    </message>
+    <message>
+        <source>Distance between the drive wheels D</source>
+        <translation>Distância entre as rodas motrizes D</translation>
+    </message>
+    <message>
+        <source>Gear ratio m (motor turns per wheel turn)</source>
+        <translation>Relação de redução m (voltas do motor por volta da roda)</translation>
+    </message>
+    <message>
+        <source>PWM limit (largest armature voltage, ±)</source>
+        <translation>Limite do PWM (maior tensão de armadura, ±)</translation>
+    </message>
+    <message>
+        <source>Maximum linear speed V</source>
+        <translation>Velocidade linear máxima V</translation>
+    </message>
+    <message>
+        <source>m/s</source>
+        <translation>m/s</translation>
+    </message>
+    <message>
+        <source>Maximum angular speed W</source>
+        <translation>Velocidade angular máxima W</translation>
+    </message>
+    <message>
+        <source>rad/s</source>
+        <translation>rad/s</translation>
+    </message>
+    <message>
+        <source>Acceleration ramp on the V reference</source>
+        <translation>Rampa de aceleração na referência de V</translation>
+    </message>
+    <message>
+        <source>m/s²</source>
+        <translation>m/s²</translation>
+    </message>
+    <message>
+        <source>Acceleration ramp on the W reference</source>
+        <translation>Rampa de aceleração na referência de W</translation>
+    </message>
+    <message>
+        <source>rad/s²</source>
+        <translation>rad/s²</translation>
+    </message>
+    <message>
+        <source>Command speeds: what each decoded command asks for.</source>
+        <translation>Velocidades dos comandos: o que cada comando decodificado pede.</translation>
+    </message>
+    <message>
+        <source>Cruise speed (after “forward”)</source>
+        <translation>Velocidade de cruzeiro (após “frente”)</translation>
+    </message>
+    <message>
+        <source>Reverse speed (after “backward”)</source>
+        <translation>Velocidade de ré (após “ré”)</translation>
+    </message>
+    <message>
+        <source>Turn rate (after “left” or “right”)</source>
+        <translation>Taxa de giro (após “esquerda” ou “direita”)</translation>
+    </message>
+    <message>
+        <source>Turning keeps the linear speed</source>
+        <translation>O giro mantém a velocidade linear</translation>
+    </message>
+    <message>
+        <source>no (turns on the spot)</source>
+        <translation>não (gira no lugar)</translation>
+    </message>
+    <message>
+        <source>Cruise speed at the motor shaft (the speed-loop step below)</source>
+        <translation>Velocidade de cruzeiro no eixo do motor (o degrau das malhas de velocidade abaixo)</translation>
+    </message>
+    <message>
+        <source>Motor models</source>
+        <translation>Modelos dos motores</translation>
+    </message>
+    <message>
+        <source>H(s) = ω(s) / V(s) = K m / (T s + 1) = b / (s + p), with b = K m / T and p = 1 / T: armature voltage [V] to the motor-shaft speed the encoder measures [rad/s].</source>
+        <translation>H(s) = ω(s) / V(s) = K m / (T s + 1) = b / (s + p), com b = K m / T e p = 1 / T: da tensão de armadura [V] à velocidade do eixo do motor que o encoder mede [rad/s].</translation>
+    </message>
+    <message>
+        <source>Gain K m [rad/s per V]</source>
+        <translation>Ganho K m [rad/s por V]</translation>
+    </message>
+    <message>
+        <source>Time constant T [s]</source>
+        <translation>Constante de tempo T [s]</translation>
+    </message>
+    <message>
+        <source>Pole form b / (s + p)</source>
+        <translation>Forma de polo b / (s + p)</translation>
+    </message>
+    <message>
+        <source>The paper's identified model (reference)</source>
+        <translation>Modelo identificado no artigo (referência)</translation>
+    </message>
+    <message>
+        <source>The paper's K m [rad/s per V], T [s]</source>
+        <translation>K m [rad/s por V] e T [s] do artigo</translation>
+    </message>
+    <message>
+        <source>The paper identified its motors from a 7 V step sampled at 1 ms, filtered at 50 Hz, with an ARMAX fit.</source>
+        <translation>O artigo identificou os motores a partir de um degrau de 7 V amostrado a 1 ms, filtrado em 50 Hz, com ajuste ARMAX.</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>Controlador</translation>
+    </message>
+    <message>
+        <source>V/(rad/s)</source>
+        <translation>V/(rad/s)</translation>
+    </message>
+    <message>
+        <source>V/rad</source>
+        <translation>V/rad</translation>
+    </message>
+    <message>
+        <source>Kd (on the measurement)</source>
+        <translation>Kd (sobre a medição)</translation>
+    </message>
+    <message>
+        <source>V·s/rad</source>
+        <translation>V·s/rad</translation>
+    </message>
+    <message>
+        <source>Sampling period Ts</source>
+        <translation>Período de amostragem Ts</translation>
+    </message>
+    <message>
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+    <message>
+        <source>Stable Kp, continuous loop</source>
+        <translation>Kp estável, malha contínua</translation>
+    </message>
+    <message>
+        <source>Stable Kp, digital loop at Ts</source>
+        <translation>Kp estável, malha digital com Ts</translation>
+    </message>
+    <message>
+        <source>The stable Kp sets are exact (Routh on the characteristic polynomial; the digital loop through w = (z − 1)/(z + 1) with the motor discretized by ZOH) at this loop's Ki and Kd.</source>
+        <translation>Os conjuntos de Kp estável são exatos (Routh sobre o polinômio característico; a malha digital por w = (z − 1)/(z + 1) com o motor discretizado por ZOH) com o Ki e o Kd desta malha.</translation>
+    </message>
+    <message>
+        <source>The digital loop is stable: Kp is %1 from the nearest stability boundary (%2 % of Kp).</source>
+        <translation>A malha digital é estável: Kp está a %1 da fronteira de estabilidade mais próxima (%2 % de Kp).</translation>
+    </message>
+    <message>
+        <source>The digital loop is stable.</source>
+        <translation>A malha digital é estável.</translation>
+    </message>
+    <message>
+        <source>The digital loop is UNSTABLE with Kp = %1: choose Kp within the digital set above.</source>
+        <translation>A malha digital é INSTÁVEL com Kp = %1: escolha Kp dentro do conjunto digital acima.</translation>
+    </message>
+    <message>
+        <source>The (Kp, Ki) stability region is drawn for PI and PID loops; this loop is P, its stable Kp set is given above.</source>
+        <translation>A região de estabilidade (Kp, Ki) é desenhada para malhas PI e PID; esta malha é P, e o seu conjunto de Kp estável está acima.</translation>
+    </message>
+    <message>
+        <source>No stability region: %1</source>
+        <translation>Sem região de estabilidade: %1</translation>
+    </message>
+    <message>
+        <source>%1: stability regions in the (Kp, Ki) plane at Kd = %2 of the continuous loop and of the digital loop at Ts = %3 ms, on the left the whole digital region, on the right around the current gains; each drawn from the exact Kp sets of its Ki rows.</source>
+        <translation>%1: regiões de estabilidade no plano (Kp, Ki) com Kd = %2 da malha contínua e da malha digital com Ts = %3 ms, à esquerda toda a região digital, à direita em torno dos ganhos atuais; cada uma desenhada a partir dos conjuntos exatos de Kp das suas linhas de Ki.</translation>
+    </message>
+    <message>
+        <source>Left motor step response</source>
+        <translation>Resposta ao degrau do motor esquerdo</translation>
+    </message>
+    <message>
+        <source>Right motor step response</source>
+        <translation>Resposta ao degrau do motor direito</translation>
+    </message>
+    <message>
+        <source>Speed reference step of %1 rad/s at the motor shaft (the cruise speed) from rest, PWM limit ±%2 V, simulated sample by sample at Ts.</source>
+        <translation>Degrau de referência de velocidade de %1 rad/s no eixo do motor (a velocidade de cruzeiro) a partir do repouso, limite do PWM ±%2 V, simulado amostra a amostra com Ts.</translation>
+    </message>
+    <message>
+        <source>Shaft speed ω [rad/s]</source>
+        <translation>Velocidade do eixo ω [rad/s]</translation>
+    </message>
+    <message>
+        <source>Reference %1 rad/s</source>
+        <translation>Referência %1 rad/s</translation>
+    </message>
+    <message>
+        <source>ω(t): %1</source>
+        <translation>ω(t): %1</translation>
+    </message>
+    <message>
+        <source>PWM limit ±%1 V</source>
+        <translation>Limite do PWM ±%1 V</translation>
+    </message>
+    <message>
+        <source>PWM lower limit</source>
+        <translation>Limite inferior do PWM</translation>
+    </message>
+    <message>
+        <source>v(t): speed-loop output</source>
+        <translation>v(t): saída da malha de velocidade</translation>
+    </message>
+    <message>
+        <source>%1: shaft speed after the step, with the reference, the settling band and the rise-time, settling-time and peak markers.</source>
+        <translation>%1: velocidade do eixo após o degrau, com a referência, a faixa de acomodação e as marcas de tempo de subida, tempo de acomodação e pico.</translation>
+    </message>
+    <message>
+        <source>%1: armature voltage the speed loop applies, with the PWM limits.</source>
+        <translation>%1: tensão de armadura que a malha de velocidade aplica, com os limites do PWM.</translation>
+    </message>
+    <message>
+        <source>Armature voltage range</source>
+        <translation>Faixa da tensão de armadura</translation>
+    </message>
+    <message>
+        <source>Time at the PWM limit</source>
+        <translation>Tempo no limite do PWM</translation>
+    </message>
+    <message>
+        <source>The response grows without bound: these gains make the loop unstable.</source>
+        <translation>A resposta cresce sem limite: estes ganhos tornam a malha instável.</translation>
+    </message>
+    <message>
+        <source>Angular response to “%1”</source>
+        <translation>Resposta angular a “%1”</translation>
+    </message>
+    <message>
+        <source>Linear response to “%1”</source>
+        <translation>Resposta linear a “%1”</translation>
+    </message>
+    <message>
+        <source>Target W</source>
+        <translation>W pedido</translation>
+    </message>
+    <message>
+        <source>Target V</source>
+        <translation>V pedido</translation>
+    </message>
+    <message>
+        <source>Largest |V| during the turn</source>
+        <translation>Maior |V| durante o giro</translation>
+    </message>
+    <message>
+        <source>Largest |W| while driving straight</source>
+        <translation>Maior |W| andando em linha reta</translation>
+    </message>
+    <message>
+        <source>Time at the PWM limit, left / right</source>
+        <translation>Tempo no limite do PWM, esquerdo / direito</translation>
+    </message>
+    <message>
+        <source>Angular speed W [rad/s]</source>
+        <translation>Velocidade angular W [rad/s]</translation>
+    </message>
+    <message>
+        <source>Linear speed V [m/s]</source>
+        <translation>Velocidade linear V [m/s]</translation>
+    </message>
+    <message>
+        <source>W reference (after the ramp)</source>
+        <translation>Referência de W (após a rampa)</translation>
+    </message>
+    <message>
+        <source>V reference (after the ramp)</source>
+        <translation>Referência de V (após a rampa)</translation>
+    </message>
+    <message>
+        <source>W(t) of the simulated chair</source>
+        <translation>W(t) da cadeira simulada</translation>
+    </message>
+    <message>
+        <source>V(t) of the simulated chair</source>
+        <translation>V(t) da cadeira simulada</translation>
+    </message>
+    <message>
+        <source>Angular speed W(t) after “%1” from rest (W &gt; 0 turns right), both speed loops and motors simulated.</source>
+        <translation>Velocidade angular W(t) após “%1” a partir do repouso (W &gt; 0 gira à direita), com as duas malhas de velocidade e os motores simulados.</translation>
+    </message>
+    <message>
+        <source>Linear speed V(t) after “%1” from rest, both speed loops and motors simulated.</source>
+        <translation>Velocidade linear V(t) após “%1” a partir do repouso, com as duas malhas de velocidade e os motores simulados.</translation>
+    </message>
+    <message>
+        <source>Sip-and-puff decoder</source>
+        <translation>Decodificador de sopro e sucção</translation>
+    </message>
+    <message>
+        <source>Flow sensor full scale</source>
+        <translation>Fundo de escala do sensor de fluxo</translation>
+    </message>
+    <message>
+        <source>%1 sensor units</source>
+        <translation>%1 unidades do sensor</translation>
+    </message>
+    <message>
+        <source>Pulse threshold</source>
+        <translation>Limiar do pulso</translation>
+    </message>
+    <message>
+        <source>%1 % of full scale (%2 sensor units)</source>
+        <translation>%1 % do fundo de escala (%2 unidades do sensor)</translation>
+    </message>
+    <message>
+        <source>Hysteresis</source>
+        <translation>Histerese</translation>
+    </message>
+    <message>
+        <source>%1 % of full scale: a pulse ends below %2 % (%3 sensor units)</source>
+        <translation>%1 % do fundo de escala: um pulso termina abaixo de %2 % (%3 unidades do sensor)</translation>
+    </message>
+    <message>
+        <source>Shortest gap that ends a pulse</source>
+        <translation>Menor intervalo que encerra um pulso</translation>
+    </message>
+    <message>
+        <source>%1 s (shorter dips belong to the pulse)</source>
+        <translation>%1 s (quedas mais curtas pertencem ao pulso)</translation>
+    </message>
+    <message>
+        <source>Window tolerance</source>
+        <translation>Tolerância das janelas</translation>
+    </message>
+    <message>
+        <source>± %1 s around each window centre</source>
+        <translation>± %1 s em torno do centro de cada janela</translation>
+    </message>
+    <message>
+        <source>Baseline drift tracking</source>
+        <translation>Acompanhamento da deriva da linha de base</translation>
+    </message>
+    <message>
+        <source>time constant %1 s while the flow is idle</source>
+        <translation>constante de tempo de %1 s enquanto o fluxo está parado</translation>
+    </message>
+    <message>
+        <source>off (the baseline stays 0)</source>
+        <translation>desligado (a linha de base fica em 0)</translation>
+    </message>
+    <message>
+        <source>%1 to %2 s</source>
+        <translation>%1 a %2 s</translation>
+    </message>
+    <message>
+        <source>Pulse</source>
+        <translation>Pulso</translation>
+    </message>
+    <message>
+        <source>Duration window</source>
+        <translation>Janela de duração</translation>
+    </message>
+    <message>
+        <source>Puff (positive flow)</source>
+        <translation>Sopro (fluxo positivo)</translation>
+    </message>
+    <message>
+        <source>Sip (negative flow)</source>
+        <translation>Sucção (fluxo negativo)</translation>
+    </message>
+    <message>
+        <source>short, %1 s</source>
+        <translation>curto, %1 s</translation>
+    </message>
+    <message>
+        <source>medium, %1 s</source>
+        <translation>médio, %1 s</translation>
+    </message>
+    <message>
+        <source>long, %1 s</source>
+        <translation>longo, %1 s</translation>
+    </message>
+    <message>
+        <source>A pulse's duration is measured between the threshold crossing and the fall below the hysteresis level; a pulse that falls in no window (too short, between windows, too long) is ignored.</source>
+        <translation>A duração de um pulso é medida entre a passagem pelo limiar e a queda abaixo do nível de histerese; um pulso que não cai em nenhuma janela (curto demais, entre janelas, longo demais) é ignorado.</translation>
+    </message>
+    <message>
+        <source>DSP parameter set</source>
+        <translation>Conjunto de parâmetros do DSP</translation>
+    </message>
+    <message>
+        <source>The values as the workbench pushes them and the DSP holds them (float32 rounding), keyed as in docs/dsp-protocol.md. After a push the device reports the CRC-32 of its set: it must be %1.</source>
+        <translation>Os valores como a bancada os envia e o DSP os guarda (arredondamento float32), com as chaves de docs/dsp-protocol.md. Após um envio o dispositivo informa o CRC-32 do seu conjunto: deve ser %1.</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>Id</translation>
+    </message>
+    <message>
+        <source>Key</source>
+        <translation>Chave</translation>
+    </message>
+    <message>
+        <source>Parameter-set hash (CRC-32)</source>
+        <translation>Hash do conjunto de parâmetros (CRC-32)</translation>
+    </message>
+    <message>
+        <source>Sign convention and definitions</source>
+        <translation>Convenção de sinais e definições</translation>
+    </message>
+    <message>
+        <source>Wheel speeds ωl, ωr [rad/s] are positive when the wheel rolls the chair forward.</source>
+        <translation>As velocidades das rodas ωl, ωr [rad/s] são positivas quando a roda leva a cadeira para a frente.</translation>
+    </message>
+    <message>
+        <source>V = R/2 (ωl + ωr): linear speed [m/s], positive forward.</source>
+        <translation>V = R/2 (ωl + ωr): velocidade linear [m/s], positiva para a frente.</translation>
+    </message>
+    <message>
+        <source>W = R/D (ωl − ωr): angular speed [rad/s], positive when the left wheel is faster, that is a turn to the right (clockwise seen from above); “left” sets W = −turn rate, “right” W = +turn rate.</source>
+        <translation>W = R/D (ωl − ωr): velocidade angular [rad/s], positiva quando a roda esquerda é mais rápida, ou seja, um giro à direita (sentido horário visto de cima); “esquerda” faz W = −taxa de giro, “direita” W = +taxa de giro.</translation>
+    </message>
+    <message>
+        <source>ωl = V/R + D W/(2R), ωr = V/R − D W/(2R): the exact inverse of the two lines above (the paper's eq. 5 as printed swaps the sign of W).</source>
+        <translation>ωl = V/R + D W/(2R), ωr = V/R − D W/(2R): a inversa exata das duas linhas acima (a eq. 5 do artigo, como impressa, troca o sinal de W).</translation>
+    </message>
+    <message>
+        <source>The motor models and the speed loops work on the motor-shaft speed, m times the wheel speed.</source>
+        <translation>Os modelos dos motores e as malhas de velocidade trabalham sobre a velocidade do eixo do motor, m vezes a velocidade da roda.</translation>
+    </message>
+    <message>
+        <source>Metrics</source>
+        <translation>Métricas</translation>
+    </message>
+    <message>
+        <source>Voltage [V]</source>
+        <translation>Tensão [V]</translation>
+    </message>
+    <message>
+        <source>Page %1</source>
+        <translation>Página %1</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets::EenmTab</name>
@@ -2516,6 +3112,26 @@
     <message>
         <source>Tune the speed loops, the sip-and-puff decoder and the DSP of the wheelchair.</source>
         <translation>Ajuste as malhas de velocidade, o decodificador sopro-e-sucção e o DSP da cadeira de rodas.</translation>
+    </message>
+    <message>
+        <source>Export &amp;chair report (PDF)…</source>
+        <translation>Exportar relatório da &amp;cadeira (PDF)…</translation>
+    </message>
+    <message>
+        <source>Write the PDF report of the wheelchair tab's chair: motors, speed loops, decoder and DSP parameter set.</source>
+        <translation>Gerar o relatório em PDF da cadeira da aba Cadeira de rodas: motores, malhas de velocidade, decodificador e conjunto de parâmetros do DSP.</translation>
+    </message>
+    <message>
+        <source>Export chair report</source>
+        <translation>Exportar relatório da cadeira</translation>
+    </message>
+    <message>
+        <source>Cannot export the chair report</source>
+        <translation>Não é possível exportar o relatório da cadeira</translation>
+    </message>
+    <message>
+        <source>Chair report written to %1</source>
+        <translation>Relatório da cadeira gravado em %1</translation>
     </message>
 </context>
 <context>

@@ -14,6 +14,8 @@ add_library(rehab_widgets STATIC
   eenm/robustness_view.cpp
   eenm/identify_dialog.cpp
   report/eenm_report.cpp
+  report/report_layout.cpp
+  report/chair_report.cpp
   wheelchair/chair_document.cpp
   wheelchair/wheelchair_tab.cpp
   main_window.cpp

@@ -4,6 +4,7 @@
 
 #include "widgets/eenm/eenm_tab.h"
 #include "widgets/plot/response_plot.h"
+#include "widgets/report/chair_report.h"
 #include "widgets/translations.h"
 #include "widgets/wheelchair/chair_document.h"
 #include "widgets/wheelchair/wheelchair_tab.h"
@@ -134,6 +135,9 @@ void MainWindow::buildMenus()
         [this] { exportPlot(); }, "actionExportPlot");
     add(file, tr("Export &report (PDF)…"), QKeySequence::Print,
         tr("Write the PDF report for the patient's record."), [this] { exportReport(); }, "actionExportReport");
+    add(file, tr("Export &chair report (PDF)…"), QKeySequence(),
+        tr("Write the PDF report of the wheelchair tab's chair: motors, speed loops, decoder and DSP parameter set."),
+        [this] { exportChairReport(); }, "actionExportChairReport");
     file->addSeparator();
     add(file, tr("&Quit"), QKeySequence::Quit, tr("Close the workbench."), [this] { close(); }, "actionQuit");
 
@@ -297,6 +301,21 @@ void MainWindow::exportReport()
         showError(tr("Cannot export the report"), *e);
     else
         statusBar()->showMessage(tr("Report written to %1").arg(QDir::toNativeSeparators(path)), StatusTimeoutMs);
+}
+
+void MainWindow::exportChairReport()
+{
+    QString path = QFileDialog::getSaveFileName(this, tr("Export chair report"), QString(), tr("PDF files (*.pdf)"));
+    if (path.isEmpty())
+        return;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".pdf");
+    ChairReportOptions options;
+    options.chairFilePath = m_wheelchair->document()->path();
+    if (auto e = writeChairReport(path, m_wheelchair->document()->setup(), options))
+        showError(tr("Cannot export the chair report"), *e);
+    else
+        statusBar()->showMessage(tr("Chair report written to %1").arg(QDir::toNativeSeparators(path)), StatusTimeoutMs);
 }
 
 void MainWindow::exportPlot()

@@ -50,6 +50,7 @@ private:
     bool saveAs();
     void open();
     void exportReport();
+    void exportChairReport();
     void exportPlot();
     void exportCsv();
     void importMeasured();

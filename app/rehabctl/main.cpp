@@ -20,7 +20,7 @@ constexpr CommandGroup Groups[] = {
     {"device", "push | read: configure the PIC18F4520 stimulator, verified", rehab::cli::runDeviceCommand},
     {"devsim", "pic18f4520: the virtual stimulator on a pseudo-terminal", rehab::cli::runDevsimCommand},
 #ifdef REHAB_CLI_WITH_GUI
-    {"report", "the EENM-PID PDF report (--out FILE.pdf, --lang en|pt_BR)", rehab::cli::runReportCommand},
+    {"report", "the EENM-PID PDF report, or the chair's with --chair FILE.json (--out FILE.pdf, --lang en|pt_BR)", rehab::cli::runReportCommand},
 #endif
     {"wheelchair", "stability | region | identify | decode | simulate: the chair", rehab::cli::runWheelchairCommand},
 };

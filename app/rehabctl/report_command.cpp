@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `rehabctl report`: the EENM-PID study's PDF report, rendered offscreen (no display needed).
+// `rehabctl report`: the EENM-PID study's or the wheelchair's PDF report, rendered offscreen (no display needed).
 #include "cli_common.h"
 #include "commands.h"
 #include "study_options.h"
 
+#include "core/io/chair_file.h"
+#include "widgets/report/chair_report.h"
 #include "widgets/report/eenm_report.h"
 #include "widgets/translations.h"
 
@@ -17,15 +19,46 @@
 
 namespace rehab::cli {
 
+namespace {
+int writeChairReportFromFile(const QCommandLineParser &p, const QString &out)
+{
+    const QString path = p.value(QStringLiteral("chair"));
+    if (path.trimmed().isEmpty())
+        throw UsageError(QStringLiteral("--chair needs a chair file: --chair FILE.json"));
+    QStringList eenmOptions = p.optionNames();
+    for (const char *own : {"chair", "out", "lang"})
+        eenmOptions.removeAll(QLatin1String(own));
+    if (!eenmOptions.isEmpty())
+        throw UsageError(QStringLiteral("--%1 does not apply to the chair report; give --chair FILE.json, --out and --lang only")
+                             .arg(eenmOptions.first()));
+    const io::ChairFileResult file = io::readChairFile(path);
+    if (!file.config)
+        throw UsageError(QStringLiteral("--chair: %1").arg(file.error));
+    widgets::ChairReportOptions options;
+    options.chairFilePath = QFileInfo(path).absoluteFilePath();
+    if (auto e = widgets::writeChairReport(out, io::chairSetupOf(*file.config), options)) {
+        std::fprintf(stderr, "rehabctl: %s\n", qPrintable(*e));
+        return ExitFailure;
+    }
+    printLine(QStringLiteral("report written to %1").arg(QDir::toNativeSeparators(QFileInfo(out).absoluteFilePath())));
+    return ExitOk;
+}
+} // namespace
+
 int runReportCommand(const QStringList &args)
 {
     if (!qobject_cast<QApplication *>(QCoreApplication::instance()))
         throw UsageError(QStringLiteral("report needs the GUI libraries; run it through rehabctl's main"));
     QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral("Write the EENM-PID report (PDF, A4) for a patient and a design."));
+    p.setApplicationDescription(QStringLiteral("Write the EENM-PID report (PDF, A4) for a patient and a design, or with "
+                                               "--chair the wheelchair report of a chair file."));
     p.addHelpOption();
     addDesignOptions(p);
     addSimulationOptions(p);
+    p.addOption({QStringLiteral("chair"),
+                 QStringLiteral("Write the wheelchair report of this chair file (rehab-workbench/chair JSON) instead; "
+                                "the patient, design and simulation options do not apply."),
+                 QStringLiteral("file.json")});
     p.addOption({QStringLiteral("out"), QStringLiteral("The PDF file to write."), QStringLiteral("file.pdf")});
     p.addOption({QStringLiteral("lang"), QStringLiteral("Language of the report: en or pt_BR (default: the system's)."),
                  QStringLiteral("code")});
@@ -40,6 +73,8 @@ int runReportCommand(const QStringList &args)
     const auto lang = optionalChoice(p, QStringLiteral("lang"), widgets::availableLanguages());
     widgets::installTranslations(widgets::resolveLanguage(lang.value_or(QString())));
 
+    if (p.isSet(QStringLiteral("chair")))
+        return writeChairReportFromFile(p, out);
     const eenm::StudySpec spec = studySpecFromOptions(p, true);
     const eenm::StudyResult result = runStudyOrThrow(spec);
     if (auto e = widgets::writeEenmReport(out, spec, result)) {

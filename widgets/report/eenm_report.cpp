@@ -8,15 +8,10 @@
 #include "widgets/eenm/robustness_plots.h"
 #include "widgets/eenm/study_plots.h"
 #include "widgets/plot/response_plot.h"
+#include "widgets/report/report_layout.h"
 
 #include <QCoreApplication>
-#include <QFileInfo>
 #include <QLocale>
-#include <QPageLayout>
-#include <QPageSize>
-#include <QPainter>
-#include <QPdfWriter>
-#include <QSaveFile>
 
 #include <cmath>
 
@@ -29,138 +24,6 @@ QString tr(const char *text)
 {
     return QCoreApplication::translate("rehab::widgets", text);
 }
-
-constexpr int Dpi = 96; // one painter unit is one CSS pixel: the plots draw at their on-screen scale
-
-/// A top-to-bottom flow of blocks on A4 pages, with a footer on each page.
-class PageFlow {
-public:
-    PageFlow(QPdfWriter &writer, QPainter &painter, QString footer)
-        : m_writer(writer)
-        , m_p(painter)
-        , m_footer(std::move(footer))
-    {
-        const QRect page = writer.pageLayout().paintRectPixels(Dpi);
-        m_area = QRectF(0, 0, page.width(), page.height() - 28);
-        m_y = m_area.top();
-        m_body = QFont(QStringLiteral("DejaVu Sans"));
-        m_body.setPointSizeF(9.5);
-    }
-
-    double width() const { return m_area.width(); }
-    QFont body() const { return m_body; }
-
-    void ensure(double h)
-    {
-        if (m_y + h > m_area.bottom())
-            newPage();
-    }
-
-    void newPage()
-    {
-        drawFooter();
-        m_writer.newPage();
-        ++m_page;
-        m_y = m_area.top();
-    }
-
-    void finish() { drawFooter(); }
-
-    void title(const QString &text, const QString &sub)
-    {
-        QFont f = m_body;
-        f.setPointSizeF(18);
-        f.setBold(true);
-        m_p.setFont(f);
-        m_p.setPen(QColor(0x1f, 0x3f, 0x6f));
-        const QRectF r = m_p.boundingRect(QRectF(0, m_y, width(), 200), Qt::TextWordWrap, text);
-        m_p.drawText(r, Qt::TextWordWrap, text);
-        m_y = r.bottom() + 2;
-        paragraph(sub, QColor(0x55, 0x55, 0x55));
-        m_p.setPen(QPen(QColor(0x1f, 0x3f, 0x6f), 1.5));
-        m_p.drawLine(QPointF(0, m_y), QPointF(width(), m_y));
-        m_y += 8;
-    }
-
-    void heading(const QString &text)
-    {
-        QFont f = m_body;
-        f.setPointSizeF(12.5);
-        f.setBold(true);
-        m_p.setFont(f);
-        const double h = QFontMetricsF(f, &m_writer).height();
-        ensure(h + 60); // never a heading alone at the bottom
-        m_y += 6;
-        m_p.setPen(QColor(0x1f, 0x3f, 0x6f));
-        m_p.drawText(QRectF(0, m_y, width(), h), Qt::AlignLeft | Qt::AlignVCenter, text);
-        m_y += h + 4;
-    }
-
-    void paragraph(const QString &text, const QColor &color = QColor(0x20, 0x20, 0x20), bool small = false)
-    {
-        QFont f = m_body;
-        if (small)
-            f.setPointSizeF(8.5);
-        m_p.setFont(f);
-        const QRectF r = m_p.boundingRect(QRectF(0, 0, width(), 10000), Qt::TextWordWrap, text);
-        ensure(r.height());
-        m_p.setPen(color);
-        m_p.drawText(QRectF(0, m_y, width(), r.height()), Qt::TextWordWrap, text);
-        m_y += r.height() + 4;
-    }
-
-    void table(const QList<QPair<QString, QString>> &rows, const QColor &valueColor = QColor(0x10, 0x10, 0x10))
-    {
-        m_p.setFont(m_body);
-        const double keyW = width() * 0.38, pad = 3;
-        bool shade = false;
-        for (const auto &[key, value] : rows) {
-            const QRectF kr = m_p.boundingRect(QRectF(0, 0, keyW - 2 * pad, 10000), Qt::TextWordWrap, key);
-            const QRectF vr = m_p.boundingRect(QRectF(0, 0, width() - keyW - 2 * pad, 10000), Qt::TextWordWrap, value);
-            const double h = std::max(kr.height(), vr.height()) + 2 * pad;
-            ensure(h);
-            if (shade)
-                m_p.fillRect(QRectF(0, m_y, width(), h), QColor(0xf0, 0xf3, 0xf8));
-            shade = !shade;
-            m_p.setPen(QColor(0x40, 0x40, 0x40));
-            m_p.drawText(QRectF(pad, m_y + pad, keyW - 2 * pad, h), Qt::TextWordWrap, key);
-            m_p.setPen(valueColor);
-            m_p.drawText(QRectF(keyW + pad, m_y + pad, width() - keyW - 2 * pad, h), Qt::TextWordWrap, value);
-            m_y += h;
-        }
-        m_y += 6;
-    }
-
-    void plot(ResponsePlot &plot, const QString &caption, int h)
-    {
-        ensure(h + 24);
-        plot.renderTo(&m_p, 0, m_y, int(width()), h);
-        m_y += h + 2;
-        paragraph(caption, QColor(0x55, 0x55, 0x55), true);
-    }
-
-private:
-    void drawFooter()
-    {
-        QFont f = m_body;
-        f.setPointSizeF(7.5);
-        m_p.setFont(f);
-        m_p.setPen(QColor(0x70, 0x70, 0x70));
-        const QRectF r(0, m_area.bottom() + 8, width(), 18);
-        m_p.drawLine(QPointF(0, r.top() - 2), QPointF(width(), r.top() - 2));
-        m_p.drawText(r, Qt::AlignLeft | Qt::AlignVCenter, m_footer);
-        m_p.drawText(r, Qt::AlignRight | Qt::AlignVCenter,
-                   QCoreApplication::translate("rehab::widgets", "Page %1").arg(m_page));
-    }
-
-    QPdfWriter &m_writer;
-    QPainter &m_p;
-    QString m_footer;
-    QRectF m_area;
-    QFont m_body;
-    double m_y = 0.0;
-    int m_page = 1;
-};
 
 QString num(double v, int significant = 5)
 {
@@ -254,27 +117,12 @@ void fatigueSection(PageFlow &flow, const FatigueRun &run)
 std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &spec, const StudyResult &r,
                                        const ReportOptions &options)
 {
-    QSaveFile file(pdfPath);
-    if (!file.open(QIODevice::WriteOnly))
-        return tr("Cannot write the report to %1: %2. Choose another folder.").arg(pdfPath, file.errorString());
-
     const QString version = options.softwareVersion.isEmpty() ? QStringLiteral(REHAB_VERSION) : options.softwareVersion;
     const QString sha = io::studySpecSha256(spec);
     const QString when = QLocale().toString(options.generatedAt, QLocale::LongFormat);
     const QString who = spec.patient.name.isEmpty() ? tr("(no name)") : spec.patient.name;
-    {
-        QPdfWriter writer(&file);
-        writer.setResolution(Dpi);
-        writer.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait, QMarginsF(16, 14, 16, 12),
-                                         QPageLayout::Millimeter));
-        writer.setTitle(tr("EENM-PID report: %1").arg(who));
-        writer.setCreator(QStringLiteral("Rehab Control Workbench %1").arg(version));
-        QPainter painter;
-        if (!painter.begin(&writer))
-            return tr("Cannot start the PDF for %1.").arg(pdfPath);
-        painter.setRenderHint(QPainter::Antialiasing);
-        PageFlow flow(writer, painter, tr("Rehab Control Workbench %1 · %2 · %3").arg(version, who, when));
-
+    const QString footer = tr("Rehab Control Workbench %1 · %2 · %3").arg(version, who, when);
+    return writeReportPdf(pdfPath, tr("EENM-PID report: %1").arg(who), version, footer, [&](PageFlow &flow) {
         flow.title(tr("EENM-PID report"),
                    tr("Digital PID for neuromuscular electrical stimulation · %1 · Rehab Control Workbench %2")
                        .arg(when, version));
@@ -422,13 +270,7 @@ std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &
         flow.paragraph(tr("The SHA-256 identifies every input of this study (patient, specifications, method and "
                           "simulation options); the same configuration always gives the same digest."),
                        QColor(0x55, 0x55, 0x55), true);
-        flow.finish();
-        if (!painter.end())
-            return tr("Could not finish the PDF for %1.").arg(pdfPath);
-    }
-    if (!file.commit())
-        return tr("Cannot write the report to %1: %2. Choose another folder.").arg(pdfPath, file.errorString());
-    return std::nullopt;
+    });
 }
 
 } // namespace rehab::widgets

@@ -1,0 +1,268 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The wheelchair PDF report: pdftotext finds the chair, motors, gains, stable Kp sets and hash; vector plots; pt_BR; CLI; menu.
+#include "core/control/stability_region.h"
+#include "core/device/dsp_protocol.h"
+#include "core/io/chair_file.h"
+#include "widget_test_util.h"
+#include "widgets/main_window.h"
+#include "widgets/report/chair_report.h"
+#include "widgets/translations.h"
+#include "widgets/wheelchair/chair_document.h"
+#include "widgets/wheelchair/wheelchair_tab.h"
+
+#include <QAction>
+#include <QDir>
+#include <QFile>
+#include <QFileDialog>
+#include <QImage>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <functional>
+
+using namespace rehab;
+
+namespace {
+QString run(const QString &program, const QStringList &args, int *exitCode = nullptr)
+{
+    QProcess p;
+    p.start(program, args);
+    if (!p.waitForFinished(60000))
+        qFatal("%s did not finish", qPrintable(program));
+    if (exitCode)
+        *exitCode = p.exitCode();
+    return QString::fromUtf8(p.readAllStandardOutput() + p.readAllStandardError());
+}
+
+QString pdfText(const QString &pdf)
+{
+    // one line of words, with the ligatures (fi, ff, fl) the PDF fonts use spelled out
+    return run(QStringLiteral("pdftotext"), {pdf, QStringLiteral("-")})
+        .replace(QChar(0xFB00), QStringLiteral("ff"))
+        .replace(QChar(0xFB01), QStringLiteral("fi"))
+        .replace(QChar(0xFB02), QStringLiteral("fl"))
+        .simplified();
+}
+
+int pageCount(const QString &pdf)
+{
+    const QString info = run(QStringLiteral("pdfinfo"), {pdf});
+    const QRegularExpressionMatch m = QRegularExpression(QStringLiteral("Pages:\\s+(\\d+)")).match(info);
+    return m.hasMatch() ? m.captured(1).toInt() : -1;
+}
+
+wheelchair::ChairSetup testChair()
+{
+    wheelchair::ChairSetup s = wheelchair::defaultChairSetup();
+    s.name = QStringLiteral("Ward 3 chair");
+    s.rightLoop.controller = control::ControllerKind::PID;
+    s.rightLoop.gains.kd = 0.002;
+    return s;
+}
+
+QString hashText(const wheelchair::ChairSetup &s)
+{
+    return QStringLiteral("0x")
+        + QString::number(device::dsp::paramSetHash(io::chairConfigOf(s).values), 16).toUpper().rightJustified(8, QLatin1Char('0'));
+}
+
+/// The upper bound of the digital loop's stable Kp interval as the report prints it.
+QString digitalKpTop(const wheelchair::ChairSetup &s, wheelchair::MotorSide side)
+{
+    const control::KpSetResult r = control::stableKpSet(s.motor(side).transferFunction(), s.loop(side).family(true));
+    return QLocale().toString(r.kp.intervals.back().hi, 'g', 6);
+}
+
+QProcessEnvironment headless()
+{
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    for (const char *v : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"})
+        env.remove(QLatin1String(v));
+    return env;
+}
+
+/// Accepts the next modal file dialog with `path` (polls until it appears).
+void acceptNextFileDialog(const QString &path, int triesLeft = 200)
+{
+    QTimer::singleShot(20, qApp, [=] {
+        auto *d = qobject_cast<QFileDialog *>(QApplication::activeModalWidget());
+        if (!d) {
+            if (triesLeft > 0)
+                acceptNextFileDialog(path, triesLeft - 1);
+            return;
+        }
+        d->selectFile(path);
+        static_cast<QDialog *>(d)->accept(); // QFileDialog::accept, through the public QDialog slot
+    });
+}
+} // namespace
+
+class TestChairReport : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { test::isolateSettings(); }
+    void init() { widgets::installTranslations(QStringLiteral("en")); }
+
+    void reportHasTheChairAndRenders()
+    {
+        QTemporaryDir dir;
+        const QString pdf = dir.filePath(QStringLiteral("chair.pdf"));
+        const wheelchair::ChairSetup s = testChair();
+        QCOMPARE(widgets::writeChairReport(pdf, s), std::nullopt);
+        QVERIFY(QFile::exists(pdf));
+
+        const QString text = pdfText(pdf);
+        QVERIFY2(text.contains(QStringLiteral("Ward 3 chair")), qPrintable(text.left(500)));
+        QVERIFY(text.contains(QStringLiteral("318.7 / (s + 10.09)"))); // the paper's left motor, pole form
+        QVERIFY(text.contains(QStringLiteral("135.4 / (s + 9.835)")));
+        QVERIFY(text.contains(QStringLiteral("PID (proportional-integral-derivative)")));
+        for (const wheelchair::MotorSide side : {wheelchair::MotorSide::Left, wheelchair::MotorSide::Right}) {
+            const control::PidGains g = s.loop(side).effectiveGains();
+            for (double v : {g.kp, g.ki})
+                QVERIFY2(text.contains(QLocale().toString(v, 'g', 6)), qPrintable(QLocale().toString(v, 'g', 6)));
+            QVERIFY2(text.contains(QStringLiteral("< Kp < ") + digitalKpTop(s, side)), qPrintable(digitalKpTop(s, side)));
+        }
+        QVERIFY(text.contains(QStringLiteral("0.002 V·s/rad"))); // the right loop's Kd
+        QVERIFY(text.contains(hashText(s)));
+        QVERIFY(text.contains(QStringLiteral(REHAB_VERSION)));
+        QVERIFY(text.contains(QStringLiteral("sp_medium_ms"))); // the DSP set, keyed as the protocol
+        QVERIFY(text.contains(QStringLiteral("Linear response to “forward”")));
+        QVERIFY(text.contains(QStringLiteral("Angular response to “right”")));
+        QVERIFY(text.contains(QStringLiteral("every sample stays within"))); // the metrics are defined
+        QVERIFY(text.contains(QStringLiteral("positive when the left wheel is faster")));
+        QVERIFY(text.contains(QStringLiteral("Figure 8")));
+
+        const int pages = pageCount(pdf);
+        QVERIFY2(pages >= 4 && pages <= 12, qPrintable(QString::number(pages)));
+        QVERIFY(text.contains(QStringLiteral("Page %1").arg(pages)));
+        int code = -1;
+        run(QStringLiteral("pdftoppm"), {QStringLiteral("-r"), QStringLiteral("40"), QStringLiteral("-png"), pdf,
+                                         dir.filePath(QStringLiteral("page"))},
+            &code);
+        QCOMPARE(code, 0);
+        const QStringList pngs = QDir(dir.path()).entryList({QStringLiteral("page*.png")});
+        QCOMPARE(pngs.size(), pages);
+        for (const QString &png : pngs) {
+            const QImage page(dir.filePath(png));
+            QVERIFY(!page.isNull());
+            int dark = 0;
+            for (int y = 0; y < page.height(); y += 2)
+                for (int x = 0; x < page.width(); x += 2)
+                    dark += qGray(page.pixel(x, y)) < 160;
+            QVERIFY2(dark > 150, qPrintable(png)); // every page has content
+        }
+    }
+
+    void plotsAreVector()
+    {
+        QTemporaryDir dir;
+        const QString pdf = dir.filePath(QStringLiteral("chair.pdf"));
+        QCOMPARE(widgets::writeChairReport(pdf, testChair()), std::nullopt);
+        const QString images = run(QStringLiteral("pdfimages"), {QStringLiteral("-list"), pdf});
+        QCOMPARE(images.split(QLatin1Char('\n'), Qt::SkipEmptyParts).size(), 2); // the two header lines only
+        const QString text = pdfText(pdf);
+        QVERIFY(text.contains(QStringLiteral("Shaft speed ω [rad/s]"))); // axis labels are text
+        QVERIFY(text.contains(QStringLiteral("Ki [V/rad]")));             // the region figure's too
+        QVERIFY(text.contains(QStringLiteral("digital loop stable at Ts = 1 ms")));
+    }
+
+    void portugueseReport()
+    {
+        QVERIFY(widgets::installTranslations(QStringLiteral("pt_BR")));
+        QTemporaryDir dir;
+        const QString pdf = dir.filePath(QStringLiteral("cadeira.pdf"));
+        const wheelchair::ChairSetup s = testChair();
+        QCOMPARE(widgets::writeChairReport(pdf, s), std::nullopt);
+        const QString text = pdfText(pdf);
+        QVERIFY2(text.contains(QStringLiteral("Relatório da cadeira de rodas")), qPrintable(text.left(300)));
+        QVERIFY(text.contains(QStringLiteral("Malha de velocidade esquerda")));
+        QVERIFY(text.contains(QStringLiteral("Decodificador de sopro e sucção")));
+        QVERIFY(text.contains(QStringLiteral("regiões de estabilidade no plano (Kp, Ki)")));
+        QVERIFY(text.contains(QStringLiteral("Em torno dos ganhos atuais")));
+        QVERIFY(text.contains(QStringLiteral("318,7 / (s + 10,09)"))); // decimal commas
+        QVERIFY(text.contains(QStringLiteral("< Kp < ") + digitalKpTop(s, wheelchair::MotorSide::Left)));
+        QVERIFY(digitalKpTop(s, wheelchair::MotorSide::Left).contains(QLatin1Char(',')));
+        QVERIFY(text.contains(QStringLiteral("Página 2")));
+        QVERIFY(!text.contains(QStringLiteral("Settling time")));
+        QVERIFY(!text.contains(QStringLiteral("Speed loop")));
+    }
+
+    void refusesAnInvalidSetupAndAnUnwritablePath()
+    {
+        wheelchair::ChairSetup bad = testChair();
+        bad.leftLoop.samplingTimeS = 0.0;
+        QTemporaryDir dir;
+        const QString pdf = dir.filePath(QStringLiteral("bad.pdf"));
+        const auto invalid = widgets::writeChairReport(pdf, bad);
+        QVERIFY(invalid.has_value());
+        QVERIFY2(invalid->contains(QStringLiteral("sampling period")), qPrintable(*invalid));
+        QVERIFY(!QFile::exists(pdf));
+        const auto e = widgets::writeChairReport(QStringLiteral("/nonexistent-dir/c.pdf"), testChair());
+        QVERIFY(e.has_value());
+        QVERIFY(e->contains(QStringLiteral("/nonexistent-dir/c.pdf")));
+    }
+
+    void rehabctlChairReport()
+    {
+        QTemporaryDir dir;
+        const QString chairPath = dir.filePath(QStringLiteral("chair.json"));
+        const wheelchair::ChairSetup s = testChair();
+        QCOMPARE(io::writeChairFile(chairPath, io::chairConfigOf(s)), std::nullopt);
+        const QString pdf = dir.filePath(QStringLiteral("cli.pdf"));
+        QProcess proc;
+        proc.setProcessEnvironment(headless()); // rehabctl must pick offscreen by itself
+        proc.start(QStringLiteral(REHAB_BIN_DIR "/rehabctl"),
+                   {QStringLiteral("report"), QStringLiteral("--chair"), chairPath, QStringLiteral("--lang"),
+                    QStringLiteral("pt_BR"), QStringLiteral("--out"), pdf});
+        QVERIFY(proc.waitForFinished(60000));
+        QCOMPARE(proc.exitCode(), 0);
+        QVERIFY(QString::fromUtf8(proc.readAllStandardOutput()).contains(pdf));
+        const QString text = pdfText(pdf);
+        QVERIFY(text.contains(QStringLiteral("Ward 3 chair")));
+        QVERIFY(text.contains(QStringLiteral("Relatório da cadeira de rodas")));
+        QVERIFY(text.contains(hashText(io::chairSetupOf(io::chairConfigOf(s)))));
+        QVERIFY(text.contains(chairPath));
+
+        const QString missing = dir.filePath(QStringLiteral("missing.json"));
+        for (const QStringList &args : {QStringList{QStringLiteral("--chair"), missing},
+                                        QStringList{QStringLiteral("--chair")},
+                                        QStringList{QStringLiteral("--chair"), chairPath, QStringLiteral("--preset"),
+                                                    QStringLiteral("p4")}}) {
+            QProcess bad;
+            bad.setProcessEnvironment(headless());
+            bad.start(QStringLiteral(REHAB_BIN_DIR "/rehabctl"),
+                      QStringList{QStringLiteral("report"), QStringLiteral("--out"), dir.filePath(QStringLiteral("x.pdf"))} + args);
+            QVERIFY(bad.waitForFinished(60000));
+            QCOMPARE(bad.exitCode(), 2);
+            QStringList lines = QString::fromUtf8(bad.readAllStandardError()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+            lines.removeIf([](const QString &l) { return l.startsWith(QStringLiteral("QStandardPaths:")); }); // Qt's own
+            QCOMPARE(lines.size(), 1);
+            const QString err = lines.first();
+            QVERIFY2(err.startsWith(QStringLiteral("rehabctl: ")), qPrintable(err));
+            QVERIFY2(err.contains(QStringLiteral("chair")) || err.contains(QStringLiteral("--preset")), qPrintable(err));
+        }
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("x.pdf"))));
+    }
+
+    void fileMenuExportsTheWheelchairTabsChair()
+    {
+        QTemporaryDir dir;
+        widgets::MainWindow w;
+        auto *action = w.findChild<QAction *>(QStringLiteral("actionExportChairReport"));
+        QVERIFY(action);
+        QVERIFY(!action->toolTip().isEmpty());
+        wheelchair::ChairSetup s = testChair();
+        s.name = QStringLiteral("Chair from the tab");
+        w.wheelchairTab()->document()->setSetup(s);
+        const QString pdf = dir.filePath(QStringLiteral("menu.pdf"));
+        acceptNextFileDialog(pdf);
+        action->trigger();
+        QVERIFY(QFile::exists(pdf));
+        QVERIFY(pdfText(pdf).contains(QStringLiteral("Chair from the tab")));
+    }
+};
+
+QTEST_MAIN(TestChairReport)
+#include "tst_chair_report.moc"

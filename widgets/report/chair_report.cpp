@@ -1,0 +1,850 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The wheelchair report: chair, motors, speed loops with their stability regions and steps, motion, decoder, DSP set.
+#include "widgets/report/chair_report.h"
+
+#include "core/control/stability_region.h"
+#include "core/device/dsp_protocol.h"
+#include "core/io/chair_file.h"
+#include "core/wheelchair/motion_response.h"
+#include "widgets/eenm/clinician_words.h"
+#include "widgets/plot/response_plot.h"
+#include "widgets/report/report_layout.h"
+
+#include <QCoreApplication>
+#include <QCryptographicHash>
+#include <QDir>
+#include <QFontMetricsF>
+#include <QLocale>
+#include <QPainter>
+#include <QPainterPath>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+namespace rehab::widgets {
+
+using namespace rehab::wheelchair;
+using control::ControllerKind;
+using control::GainInterval;
+using control::GainSet;
+
+namespace {
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("rehab::widgets", text);
+}
+
+const QColor Grey(0x55, 0x55, 0x55);
+const QColor Danger(0xb0, 0x00, 0x20);
+const QColor SpeedColor(0x1f, 0x5f, 0xa8);
+const QColor ReferenceColor(0x55, 0x55, 0x55);
+const QColor LimitColor(0xc0, 0x20, 0x20);
+const QColor ContinuousFill(0xd4, 0xe3, 0xf5);
+const QColor ContinuousEdge(0x6f, 0x95, 0xc8);
+const QColor DigitalFill(0x9f, 0xd4, 0x9f);
+const QColor DigitalEdge(0x2c, 0x80, 0x2c);
+const QColor MarkerColor(0xc0, 0x20, 0x20);
+
+QString num(double v, int significant = 5)
+{
+    return numberText(v, QString(), significant);
+}
+
+QString withUnit(double v, const QString &unit, int significant = 5)
+{
+    return numberText(v, unit, significant);
+}
+
+QString loopTitle(MotorSide side)
+{
+    return side == MotorSide::Left ? tr("Left speed loop") : tr("Right speed loop");
+}
+
+QString motorTitle(MotorSide side)
+{
+    return side == MotorSide::Left ? tr("Left motor") : tr("Right motor");
+}
+
+QString controllerName(ControllerKind k)
+{
+    switch (k) {
+    case ControllerKind::P: return tr("P (proportional)");
+    case ControllerKind::PI: return tr("PI (proportional-integral)");
+    case ControllerKind::PID: return tr("PID (proportional-integral-derivative)");
+    }
+    return {};
+}
+
+QString commandText(DriveCommand c)
+{
+    switch (c) {
+    case DriveCommand::Stop: return tr("stop");
+    case DriveCommand::Forward: return tr("forward");
+    case DriveCommand::Backward: return tr("backward");
+    case DriveCommand::Left: return tr("left");
+    case DriveCommand::Right: return tr("right");
+    }
+    return {};
+}
+
+/// "−0.0317 < Kp < 12.6 or Kp > 20": the exact set, bounds to six significant digits.
+QString kpSetText(const GainSet &s)
+{
+    if (s.empty())
+        return tr("none: no Kp makes this loop stable");
+    QStringList parts;
+    for (const GainInterval &i : s.intervals) {
+        const bool lo = std::isfinite(i.lo), hi = std::isfinite(i.hi);
+        if (lo && hi)
+            parts << QStringLiteral("%1 < Kp < %2").arg(num(i.lo, 6), num(i.hi, 6));
+        else if (lo)
+            parts << QStringLiteral("Kp > %1").arg(num(i.lo, 6));
+        else if (hi)
+            parts << QStringLiteral("Kp < %1").arg(num(i.hi, 6));
+        else
+            parts << tr("every Kp");
+    }
+    return parts.join(tr(" or "));
+}
+
+/// Distance from kp to the nearest finite bound of the interval holding it (infinity when unbounded).
+double distanceToBoundary(const GainSet &s, double kp)
+{
+    for (const GainInterval &i : s.intervals)
+        if (i.contains(kp))
+            return std::min(kp - i.lo, i.hi - kp);
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+QString paramUnitText(const char *unit)
+{
+    const QLatin1String u(unit);
+    if (u == QLatin1String("sensor units"))
+        return tr("sensor units");
+    if (u == QLatin1String("fraction"))
+        return tr("fraction of full scale");
+    if (u == QLatin1String("-"))
+        return QStringLiteral("—");
+    return QString(u).replace(QLatin1String("V.s"), QStringLiteral("V·s")).replace(QLatin1String("^2"), QStringLiteral("²"));
+}
+
+QString paramValueText(const device::dsp::ParamSpec &p, double v)
+{
+    if (p.type == device::dsp::ParamType::U32)
+        return QLocale().toString(qlonglong(std::llround(v)));
+    return QLocale().toString(v, 'g', 7); // float32 holds about 7 significant digits
+}
+
+// --- the stability-region figure --------------------------------------------------------------------------------
+
+/// One panel of the figure: both regions over a Kp x Ki window.
+struct RegionView {
+    control::RegionMap continuous;
+    control::RegionMap digital;
+    double kpLo = 0, kpHi = 1, kiLo = 0, kiHi = 1;
+};
+
+struct RegionFigure {
+    RegionView whole; ///< the whole digital region
+    RegionView near;  ///< around the current gains
+    double kp = 0, ki = 0;
+    QString error;
+};
+
+/// The Ki above which no Kp stabilizes the digital loop (infinity when there is none below 1e12, NaN when
+/// no Ki tried is stable): the top of the figure shows the whole digital region.
+double digitalKiLimit(const control::PreparedPlant &plant, ControllerKind kind, double kd, double ts, double ki)
+{
+    auto stable = [&](double k) { return !control::stableKpSet(plant, {kind, k, kd, ts}).kp.empty(); };
+    double lo = 0, hi = 0;
+    const double probe = ki > 0.0 ? ki : 1.0;
+    if (stable(probe)) {
+        lo = probe;
+        hi = 2 * probe;
+        while (stable(hi)) {
+            lo = hi;
+            hi *= 2;
+            if (hi > 1e12)
+                return std::numeric_limits<double>::infinity();
+        }
+    } else {
+        hi = probe;
+        lo = probe / 2;
+        while (!stable(lo)) {
+            hi = lo;
+            lo /= 2;
+            if (lo < probe * 1e-9)
+                return std::numeric_limits<double>::quiet_NaN();
+        }
+    }
+    for (int i = 0; i < 40; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (stable(mid) ? lo : hi) = mid;
+    }
+    return hi;
+}
+
+/// Both maps over kiLo .. kiHi (rows Ki rows) at the loop's Kd.
+std::optional<QString> fillMaps(RegionView &v, const control::TransferFunction &plant, const MotorLoopSetup &loop,
+                                int rows)
+{
+    control::RegionMapSpec spec;
+    spec.controller = loop.controller;
+    spec.kiValues = control::linearGrid(v.kiLo, v.kiHi, rows);
+    spec.kd = loop.effectiveGains().kd;
+    spec.samplingTimeS = 0.0;
+    v.continuous = control::stabilityRegionMap(plant, spec);
+    spec.samplingTimeS = loop.samplingTimeS;
+    v.digital = control::stabilityRegionMap(plant, spec);
+    if (!v.continuous.error.isEmpty())
+        return v.continuous.error;
+    if (!v.digital.error.isEmpty())
+        return v.digital.error;
+    return std::nullopt;
+}
+
+RegionFigure regionFigure(const MotorModel &motor, const MotorLoopSetup &loop)
+{
+    RegionFigure f;
+    const control::PidGains g = loop.effectiveGains();
+    f.kp = g.kp;
+    f.ki = g.ki;
+    const control::TransferFunction plant = motor.transferFunction();
+    const control::PreparedPlant digitalPlant = control::preparePlant(plant, loop.samplingTimeS);
+    if (!digitalPlant.error.isEmpty()) {
+        f.error = digitalPlant.error;
+        return f;
+    }
+    const double kiLimit = digitalKiLimit(digitalPlant, loop.controller, g.kd, loop.samplingTimeS, g.ki);
+    const double kiTop = std::isfinite(kiLimit) ? 1.12 * kiLimit : 3.0 * std::max(g.ki, 1.0);
+    RegionView &w = f.whole;
+    w.kiLo = 0.0;
+    w.kiHi = std::max(kiTop, 1.25 * g.ki);
+    if (auto e = fillMaps(w, plant, loop, 161)) {
+        f.error = *e;
+        return f;
+    }
+    // Kp: the digital region's finite bounds, the continuous lower bound, zero and the current Kp, with a margin.
+    double lo = std::min(0.0, g.kp), hi = std::max(0.0, g.kp);
+    bool finiteTop = false;
+    for (const control::RegionMap *m : {&w.digital, &w.continuous})
+        for (const GainSet &set : m->rowSets)
+            for (const GainInterval &i : set.intervals) {
+                if (std::isfinite(i.lo))
+                    lo = std::min(lo, i.lo);
+                if (std::isfinite(i.hi) && m == &w.digital) {
+                    hi = std::max(hi, i.hi);
+                    finiteTop = true;
+                }
+            }
+    if (!finiteTop)
+        hi = std::max(3.0 * std::abs(g.kp), 1.0);
+    const double span = hi - lo > 0 ? hi - lo : 1.0;
+    w.kpLo = lo - 0.06 * span;
+    w.kpHi = hi + 0.08 * span;
+
+    RegionView &n = f.near;
+    const double kpHalf = g.kp != 0.0 ? 1.6 * std::abs(g.kp) : 1.0;
+    n.kpLo = g.kp - kpHalf;
+    n.kpHi = g.kp + kpHalf;
+    n.kiLo = 0.0;
+    n.kiHi = g.ki > 0.0 ? 2.5 * g.ki : 1.0;
+    if (auto e = fillMaps(n, plant, loop, 121))
+        f.error = *e;
+    return f;
+}
+
+/// Tick values at a 1-2-2.5-5 step covering lo .. hi with about `count` intervals, and the decimals they need.
+std::pair<std::vector<double>, int> ticks(double lo, double hi, int count)
+{
+    const double raw = (hi - lo) / count;
+    const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+    double step = mag;
+    for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+        if (m * mag >= raw) {
+            step = m * mag;
+            break;
+        }
+    std::vector<double> t;
+    for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9 * step; v += step)
+        t.push_back(std::abs(v) < 1e-9 * step ? 0.0 : v);
+    const int decimals = std::max(0, int(std::ceil(-std::log10(step) - 1e-9)) + (std::fmod(step / mag, 1.0) > 0.01 ? 1 : 0));
+    return {t, decimals};
+}
+
+/// The region of one map as a path: between consecutive Ki rows with as many intervals, trapezoids joining the
+/// exact bounds; elsewhere each row's intervals over half the gap to its neighbours.
+QPainterPath regionPath(const control::RegionMap &m, const std::function<QPointF(double, double)> &at, double kpFar,
+                        double kpNear)
+{
+    QPainterPath path;
+    path.setFillRule(Qt::WindingFill);
+    auto clip = [&](double v) { return std::clamp(v, kpNear, kpFar); };
+    const std::vector<double> &ki = m.kiValues;
+    for (std::size_t r = 0; r + 1 < ki.size(); ++r) {
+        const auto &a = m.rowSets[r].intervals, &b = m.rowSets[r + 1].intervals;
+        if (a.size() == b.size()) {
+            for (std::size_t j = 0; j < a.size(); ++j) {
+                QPolygonF q;
+                q << at(clip(a[j].lo), ki[r]) << at(clip(a[j].hi), ki[r]) << at(clip(b[j].hi), ki[r + 1])
+                  << at(clip(b[j].lo), ki[r + 1]);
+                path.addPolygon(q);
+                path.closeSubpath();
+            }
+        } else {
+            const double mid = 0.5 * (ki[r] + ki[r + 1]);
+            for (const GainInterval &i : a)
+                path.addRect(QRectF(at(clip(i.lo), ki[r]), at(clip(i.hi), mid)).normalized());
+            for (const GainInterval &i : b)
+                path.addRect(QRectF(at(clip(i.lo), mid), at(clip(i.hi), ki[r + 1])).normalized());
+        }
+    }
+    return path;
+}
+
+/// The exact boundaries: each finite bound joined to the same bound of the next row (same interval count).
+void drawBoundaries(QPainter &p, const control::RegionMap &m, const std::function<QPointF(double, double)> &at,
+                    const QColor &color)
+{
+    p.setPen(QPen(color, 1.3));
+    p.setBrush(Qt::NoBrush);
+    const std::vector<double> &ki = m.kiValues;
+    for (std::size_t r = 0; r + 1 < ki.size(); ++r) {
+        const auto &a = m.rowSets[r].intervals, &b = m.rowSets[r + 1].intervals;
+        if (a.size() != b.size())
+            continue;
+        for (std::size_t j = 0; j < a.size(); ++j) {
+            if (std::isfinite(a[j].lo) && std::isfinite(b[j].lo))
+                p.drawLine(at(a[j].lo, ki[r]), at(b[j].lo, ki[r + 1]));
+            if (std::isfinite(a[j].hi) && std::isfinite(b[j].hi))
+                p.drawLine(at(a[j].hi, ki[r]), at(b[j].hi, ki[r + 1]));
+        }
+    }
+}
+
+void drawRegionPanel(QPainter &p, const QRectF &area, const QFont &body, const RegionView &v, double kp, double ki,
+                     const QString &title, bool labelGains)
+{
+    QFont small = body;
+    small.setPointSizeF(8);
+    QFont bold = body;
+    bold.setPointSizeF(8.5);
+    bold.setBold(true);
+    const QFontMetricsF fm(small, p.device());
+    const double titleH = fm.height() + 6;
+    const QRectF plot(area.left() + 58, area.top() + titleH, area.width() - 58 - 8, area.height() - titleH - 2 * fm.height() - 14);
+    auto at = [&](double x, double y) {
+        return QPointF(plot.left() + (x - v.kpLo) / (v.kpHi - v.kpLo) * plot.width(),
+                       plot.bottom() - (y - v.kiLo) / (v.kiHi - v.kiLo) * plot.height());
+    };
+    const double far = v.kpHi + (v.kpHi - v.kpLo), near = v.kpLo - (v.kpHi - v.kpLo);
+    const auto [xt, xDecimals] = ticks(v.kpLo, v.kpHi, 5);
+    const auto [yt, yDecimals] = ticks(v.kiLo, v.kiHi, 5);
+
+    p.setFont(bold);
+    p.setPen(QColor(0x1f, 0x3f, 0x6f));
+    p.drawText(QRectF(plot.left(), area.top(), plot.width(), titleH - 2), Qt::AlignLeft | Qt::AlignVCenter, title);
+
+    p.save();
+    p.setClipRect(plot);
+    p.fillRect(plot, Qt::white);
+    p.setPen(Qt::NoPen);
+    p.setBrush(ContinuousFill);
+    p.drawPath(regionPath(v.continuous, at, far, near));
+    p.setBrush(DigitalFill);
+    p.drawPath(regionPath(v.digital, at, far, near));
+    p.setPen(QPen(QColor(0x80, 0x80, 0x80), 0.5, Qt::DotLine));
+    for (double x : xt)
+        p.drawLine(at(x, v.kiLo), at(x, v.kiHi));
+    for (double y : yt)
+        p.drawLine(at(v.kpLo, y), at(v.kpHi, y));
+    drawBoundaries(p, v.continuous, at, ContinuousEdge);
+    drawBoundaries(p, v.digital, at, DigitalEdge);
+    // the Ki row the tables' Kp sets belong to, and the current gains
+    p.setPen(QPen(MarkerColor, 1.0, Qt::DashLine));
+    p.drawLine(at(v.kpLo, ki), at(v.kpHi, ki));
+    const QPointF g = at(kp, ki);
+    p.setPen(QPen(MarkerColor, 2.0));
+    p.setBrush(Qt::white);
+    p.drawEllipse(g, 5, 5);
+    p.drawLine(g + QPointF(-8, 0), g + QPointF(8, 0));
+    p.drawLine(g + QPointF(0, -8), g + QPointF(0, 8));
+    if (labelGains) {
+        p.setFont(small);
+        const QString gl = QStringLiteral("Kp = %1, Ki = %2").arg(num(kp, 4), num(ki, 4));
+        // above the marker (below it near the top), kept inside the plot
+        const double w = fm.horizontalAdvance(gl) + 8, h = fm.height() + 2;
+        double top = g.y() - h - 10;
+        if (top < plot.top() + 2)
+            top = g.y() + 10;
+        const double left = std::clamp(g.x() - w / 2, plot.left() + 2, std::max(plot.left() + 2, plot.right() - w - 2));
+        const QRectF labelRect(left, top, w, h);
+        p.fillRect(labelRect, Qt::white);
+        p.setPen(MarkerColor);
+        p.drawText(labelRect, Qt::AlignCenter, gl);
+    }
+    p.restore();
+
+    p.setPen(QPen(QColor(0x30, 0x30, 0x30), 1.0));
+    p.setBrush(Qt::NoBrush);
+    p.drawRect(plot);
+    p.setFont(small);
+    for (double x : xt) {
+        const QPointF a = at(x, v.kiLo);
+        p.drawLine(a, a + QPointF(0, 4));
+        p.drawText(QRectF(a.x() - 40, a.y() + 5, 80, fm.height()), Qt::AlignHCenter | Qt::AlignTop,
+                   QLocale().toString(x, 'f', xDecimals));
+    }
+    for (double y : yt) {
+        const QPointF a = at(v.kpLo, y);
+        p.drawLine(a, a - QPointF(4, 0));
+        p.drawText(QRectF(area.left() + 12, a.y() - fm.height() / 2, plot.left() - area.left() - 18, fm.height()),
+                   Qt::AlignRight | Qt::AlignVCenter, QLocale().toString(y, 'f', yDecimals));
+    }
+    p.drawText(QRectF(plot.left(), plot.bottom() + 6 + fm.height(), plot.width(), fm.height() + 4), Qt::AlignCenter,
+               tr("Kp [V/(rad/s)]"));
+    p.save();
+    p.translate(area.left() + 6, plot.center().y());
+    p.rotate(-90);
+    p.drawText(QRectF(-plot.height() / 2, -7, plot.height(), 14), Qt::AlignCenter, tr("Ki [V/rad]"));
+    p.restore();
+}
+
+/// Two panels side by side (the whole digital region, and around the current gains) over one legend row.
+void drawRegionFigure(QPainter &p, const QRectF &area, const QFont &body, const RegionFigure &f, double samplingTimeS)
+{
+    QFont small = body;
+    small.setPointSizeF(8);
+    const QFontMetricsF fm(small, p.device());
+    const double legendH = fm.height() + 8;
+    const double half = area.width() / 2;
+    drawRegionPanel(p, QRectF(area.left(), area.top(), half - 6, area.height() - legendH), body, f.whole, f.kp, f.ki,
+                    tr("The whole digital region"), false);
+    drawRegionPanel(p, QRectF(area.left() + half + 6, area.top(), half - 6, area.height() - legendH), body, f.near, f.kp,
+                    f.ki, tr("Around the current gains"), true);
+
+    p.setFont(small);
+    double x = area.left() + 58;
+    const double y = area.bottom() - legendH + 4;
+    auto swatch = [&](const QColor &fill, const QColor &edge, const QString &text) {
+        p.setPen(QPen(edge, 1.0));
+        p.setBrush(fill);
+        p.drawRect(QRectF(x, y + 2, 18, fm.height() - 4));
+        p.setPen(QColor(0x20, 0x20, 0x20));
+        const double w = fm.horizontalAdvance(text);
+        p.drawText(QRectF(x + 23, y, w + 4, fm.height()), Qt::AlignLeft | Qt::AlignVCenter, text);
+        x += 23 + w + 18;
+    };
+    swatch(ContinuousFill, ContinuousEdge, tr("continuous loop stable"));
+    swatch(DigitalFill, DigitalEdge, tr("digital loop stable at Ts = %1 ms").arg(num(samplingTimeS * 1000.0, 4)));
+    p.setPen(QPen(MarkerColor, 2.0));
+    p.setBrush(Qt::white);
+    p.drawEllipse(QPointF(x + 6, y + fm.height() / 2), 4, 4);
+    p.setPen(QColor(0x20, 0x20, 0x20));
+    const QString cur = tr("current gains (dashed: their Ki)");
+    p.drawText(QRectF(x + 16, y, fm.horizontalAdvance(cur) + 4, fm.height()), Qt::AlignLeft | Qt::AlignVCenter, cur);
+    p.setBrush(Qt::NoBrush);
+}
+
+// --- time responses --------------------------------------------------------------------------------------------
+
+std::vector<PlotMarker> stepMarkers(const std::vector<double> &t, const std::vector<double> &y,
+                                    const control::StepMetrics &m, const control::StepMetricsSpec &spec,
+                                    const QString &unit)
+{
+    std::vector<PlotMarker> markers;
+    if (t.empty() || y.empty())
+        return markers;
+    const double y0 = y.front();
+    auto firstAt = [&](double level) {
+        const bool rising = m.finalValue >= y0;
+        for (std::size_t i = 0; i < t.size() && i < y.size(); ++i)
+            if (rising ? y[i] >= level : y[i] <= level)
+                return std::pair{t[i], y[i]};
+        return std::pair{std::nan(""), std::nan("")};
+    };
+    if (std::isfinite(m.riseTimeS) && std::isfinite(m.finalValue)) {
+        const auto [tx, yx] = firstAt(y0 + spec.riseHigh * (m.finalValue - y0));
+        if (std::isfinite(tx))
+            markers.push_back({tr("Rise time %1 s").arg(num(m.riseTimeS, 4)), tx, yx});
+    }
+    if (m.settled) {
+        std::size_t i = 0;
+        while (i + 1 < t.size() && t[i] < m.settlingTimeS)
+            ++i;
+        markers.push_back({tr("Settling time %1 s").arg(num(m.settlingTimeS, 4)), m.settlingTimeS, y[i]});
+    }
+    if (std::isfinite(m.peak) && m.overshootPct > 0.0)
+        markers.push_back({tr("Peak %1 %2 (%3 % overshoot)").arg(num(m.peak, 4), unit, num(m.overshootPct, 3)),
+                           m.peakTimeS, m.peak});
+    return markers;
+}
+
+void addSettlingBand(ResponsePlot &plot, const control::StepMetrics &m, const control::StepMetricsSpec &spec,
+                     double y0, double tEnd)
+{
+    if (!std::isfinite(m.finalValue))
+        return;
+    const double half = spec.settlingBand * std::abs(m.finalValue - y0);
+    plot.addBand(tr("Settling band ±%1 %").arg(num(spec.settlingBand * 100.0)), m.finalValue - half,
+                 m.finalValue + half, 0.0, tEnd, QColor(0x2c, 0xa0, 0x2c));
+}
+
+QList<QPair<QString, QString>> metricRows(const control::StepMetrics &m, const control::StepMetricsSpec &spec,
+                                          const QString &unit, double durationS)
+{
+    return {
+        {tr("Rise time (%1-%2 %)").arg(spec.riseLow * 100).arg(spec.riseHigh * 100), withUnit(m.riseTimeS, tr("s"), 4)},
+        {tr("Settling time (±%1 %)").arg(num(spec.settlingBand * 100.0)),
+         m.settled ? withUnit(m.settlingTimeS, tr("s"), 4) : tr("not settled within %1 s").arg(num(durationS))},
+        {tr("Overshoot"), withUnit(m.overshootPct, tr("%"), 3)},
+        {tr("Peak"), tr("%1 at %2").arg(withUnit(m.peak, unit, 4), withUnit(m.peakTimeS, tr("s"), 4))},
+        {tr("Final value"), withUnit(m.finalValue, unit, 5)},
+        {tr("Steady-state error"), withUnit(m.steadyStateError, unit, 3)},
+    };
+}
+
+/// What every section writes into and the running figure number.
+struct ReportContext {
+    PageFlow &flow;
+    const ChairSetup &s;
+    const ChairReportOptions &o;
+    int figure;
+};
+
+QString figureCaption(ReportContext &c, const QString &text)
+{
+    return tr("Figure %1. %2").arg(++c.figure).arg(text);
+}
+
+void chairSection(ReportContext &c)
+{
+    PageFlow &flow = c.flow;
+    const ChairSetup &s = c.s;
+    const ChairParams &chair = s.chair;
+    flow.heading(tr("The chair"));
+    const QStringList header{tr("Quantity"), tr("Value"), tr("Unit")};
+    const QList<double> cols{0.56, 0.26, 0.18};
+    flow.grid(header,
+              {{tr("Name"), s.name.isEmpty() ? tr("(no name)") : s.name, QString()},
+               {tr("Drive wheel radius R"), num(chair.geometry.wheelRadiusM), tr("m")},
+               {tr("Distance between the drive wheels D"), num(chair.geometry.trackWidthM), tr("m")},
+               {tr("Gear ratio m (motor turns per wheel turn)"), num(chair.gearRatio), QStringLiteral("—")},
+               {tr("PWM limit (largest armature voltage, ±)"), num(chair.pwmLimitV), tr("V")},
+               {tr("Maximum linear speed V"), num(chair.maxSpeedMS), tr("m/s")},
+               {tr("Maximum angular speed W"), num(chair.maxTurnRateRadS), tr("rad/s")},
+               {tr("Acceleration ramp on the V reference"), num(chair.maxAccelerationMS2), tr("m/s²")},
+               {tr("Acceleration ramp on the W reference"), num(chair.maxAngularAccelerationRadS2), tr("rad/s²")}},
+              cols);
+    flow.paragraph(tr("Command speeds: what each decoded command asks for."), Grey, true);
+    flow.grid(header,
+              {{tr("Cruise speed (after “forward”)"), num(s.speeds.cruiseSpeedMS), tr("m/s")},
+               {tr("Reverse speed (after “backward”)"), num(s.speeds.reverseSpeedMS), tr("m/s")},
+               {tr("Turn rate (after “left” or “right”)"), num(s.speeds.turnRateRadS), tr("rad/s")},
+               {tr("Turning keeps the linear speed"), s.speeds.turnWhileMoving ? tr("yes") : tr("no (turns on the spot)"),
+                QString()},
+               {tr("Cruise speed at the motor shaft (the speed-loop step below)"), num(cruiseShaftSpeedRadS(s)),
+                tr("rad/s")}},
+              cols);
+}
+
+void motorsSection(ReportContext &c)
+{
+    PageFlow &flow = c.flow;
+    const ChairSetup &s = c.s;
+    flow.heading(tr("Motor models"));
+    flow.paragraph(tr("H(s) = ω(s) / V(s) = K m / (T s + 1) = b / (s + p), with b = K m / T and p = 1 / T: armature "
+                      "voltage [V] to the motor-shaft speed the encoder measures [rad/s]."));
+    auto pole = [](const MotorModel &m) {
+        return QStringLiteral("%1 / (s + %2)").arg(num(m.gainRadSPerV / m.timeConstantS, 5), num(1.0 / m.timeConstantS, 5));
+    };
+    const MotorModel pl = paperLeftMotor(), pr = paperRightMotor();
+    flow.grid({QString(), motorTitle(MotorSide::Left), motorTitle(MotorSide::Right)},
+              {{tr("Gain K m [rad/s per V]"), num(s.chair.left.gainRadSPerV), num(s.chair.right.gainRadSPerV)},
+               {tr("Time constant T [s]"), num(s.chair.left.timeConstantS), num(s.chair.right.timeConstantS)},
+               {tr("Pole form b / (s + p)"), pole(s.chair.left), pole(s.chair.right)},
+               {tr("The paper's identified model (reference)"), pole(pl), pole(pr)},
+               {tr("The paper's K m [rad/s per V], T [s]"), QStringLiteral("%1, %2").arg(num(pl.gainRadSPerV), num(pl.timeConstantS)),
+                QStringLiteral("%1, %2").arg(num(pr.gainRadSPerV), num(pr.timeConstantS))}},
+              {0.4, 0.3, 0.3});
+    flow.paragraph(tr("The paper identified its motors from a 7 V step sampled at 1 ms, filtered at 50 Hz, with an "
+                      "ARMAX fit."),
+                   Grey, true);
+}
+
+void loopSection(ReportContext &c, MotorSide side)
+{
+    PageFlow &flow = c.flow;
+    const ChairSetup &s = c.s;
+    const MotorLoopSetup &l = s.loop(side);
+    const MotorModel &motor = s.motor(side);
+    const control::PidGains g = l.effectiveGains();
+    flow.heading(loopTitle(side));
+    const control::TransferFunction plant = motor.transferFunction();
+    const control::KpSetResult cont = control::stableKpSet(plant, l.family(false));
+    const control::KpSetResult dig = control::stableKpSet(plant, l.family(true));
+    QList<QPair<QString, QString>> rows = {
+        {tr("Controller"), controllerName(l.controller)},
+        {tr("Kp"), withUnit(g.kp, tr("V/(rad/s)"), 6)},
+    };
+    if (l.controller != ControllerKind::P)
+        rows.append({tr("Ki"), withUnit(g.ki, tr("V/rad"), 6)});
+    if (l.controller == ControllerKind::PID)
+        rows.append({tr("Kd (on the measurement)"), withUnit(g.kd, tr("V·s/rad"), 6)});
+    rows.append({tr("Sampling period Ts"), tr("%1 ms").arg(num(l.samplingTimeS * 1000.0))});
+    rows.append({tr("Stable Kp, continuous loop"), cont.error.isEmpty() ? kpSetText(cont.kp) : cont.error});
+    rows.append({tr("Stable Kp, digital loop at Ts"), dig.error.isEmpty() ? kpSetText(dig.kp) : dig.error});
+    flow.table(rows);
+    if (l.controller != ControllerKind::P)
+        flow.paragraph(tr("The stable Kp sets are exact (Routh on the characteristic polynomial; the digital loop "
+                          "through w = (z − 1)/(z + 1) with the motor discretized by ZOH) at this loop's Ki and Kd."),
+                       Grey, true);
+    if (!dig.warning.isEmpty())
+        flow.paragraph(dig.warning, QColor(0x80, 0x50, 0x00), true);
+    if (dig.error.isEmpty()) {
+        if (dig.kp.contains(g.kp)) {
+            const double d = distanceToBoundary(dig.kp, g.kp);
+            flow.paragraph(std::isfinite(d) && g.kp != 0.0
+                               ? tr("The digital loop is stable: Kp is %1 from the nearest stability boundary (%2 % of Kp).")
+                                     .arg(num(d, 4), num(100.0 * d / std::abs(g.kp), 3))
+                               : tr("The digital loop is stable."));
+        } else {
+            flow.paragraph(tr("The digital loop is UNSTABLE with Kp = %1: choose Kp within the digital set above.")
+                               .arg(num(g.kp, 6)),
+                           Danger);
+        }
+    }
+
+    if (l.controller == ControllerKind::P) {
+        flow.paragraph(tr("The (Kp, Ki) stability region is drawn for PI and PID loops; this loop is P, its stable "
+                          "Kp set is given above."),
+                       Grey, true);
+    } else {
+        const RegionFigure f = regionFigure(motor, l);
+        if (!f.error.isEmpty()) {
+            flow.paragraph(tr("No stability region: %1").arg(f.error), Danger);
+        } else {
+            const double h = 300;
+            flow.ensure(h + 40);
+            drawRegionFigure(flow.painter(), flow.reserve(h), flow.body(), f, l.samplingTimeS);
+            flow.paragraph(figureCaption(c, 
+                               tr("%1: stability regions in the (Kp, Ki) plane at Kd = %2 of the continuous loop and of "
+                                  "the digital loop at Ts = %3 ms, on the left the whole digital region, on the right "
+                                  "around the current gains; each drawn from the exact Kp sets of its Ki rows.")
+                                   .arg(loopTitle(side), num(g.kd, 4), num(l.samplingTimeS * 1000.0))),
+                           Grey, true);
+        }
+    }
+
+    MotorStepSpec step;
+    step.stepRadS = cruiseShaftSpeedRadS(s);
+    step.durationS = c.o.motorStepDurationS;
+    step.pwmLimitV = s.chair.pwmLimitV;
+    const MotorStepResult r = simulateMotorStep(motor, l, step);
+    flow.ensure(330); // the heading, the step's description and the speed plot stay together
+    flow.heading(side == MotorSide::Left ? tr("Left motor step response") : tr("Right motor step response"));
+    if (!r.error.isEmpty()) {
+        flow.paragraph(r.error, Danger);
+        return;
+    }
+    flow.paragraph(tr("Speed reference step of %1 rad/s at the motor shaft (the cruise speed) from rest, PWM limit "
+                      "±%2 V, simulated sample by sample at Ts.")
+                       .arg(num(step.stepRadS), num(step.pwmLimitV)));
+    ResponsePlot speed, voltage;
+    speed.resize(int(flow.width()), 230);
+    voltage.resize(int(flow.width()), 150);
+    speed.setAxisLabels(tr("Time [s]"), tr("Shaft speed ω [rad/s]"));
+    speed.setLegendCorner(Qt::AlignRight | Qt::AlignBottom);
+    addSettlingBand(speed, r.metrics, step.metrics, 0.0, step.durationS);
+    speed.addLevel(tr("Reference %1 rad/s").arg(num(step.stepRadS)), step.stepRadS, 0.0, step.durationS, ReferenceColor);
+    speed.addSeries(tr("ω(t): %1").arg(motorTitle(side)), r.t, r.speedRadS, SpeedColor,
+                    ResponsePlot::Style::Line, 2.0);
+    speed.setMarkers(stepMarkers(r.t, r.speedRadS, r.metrics, step.metrics, tr("rad/s")));
+    speed.finish();
+    voltage.setAxisLabels(tr("Time [s]"), tr("Voltage [V]"));
+    voltage.setLegendCorner(Qt::AlignRight | Qt::AlignTop);
+    voltage.addLevel(tr("PWM limit ±%1 V").arg(num(step.pwmLimitV)), step.pwmLimitV, 0.0, step.durationS, LimitColor);
+    voltage.addLevel(tr("PWM lower limit"), -step.pwmLimitV, 0.0, step.durationS, LimitColor);
+    voltage.addSeries(tr("v(t): speed-loop output"), r.t, r.voltageV, SpeedColor, ResponsePlot::Style::Line, 1.8);
+    voltage.finish();
+    flow.plot(speed, figureCaption(c, tr("%1: shaft speed after the step, with the reference, the settling band and "
+                                      "the rise-time, settling-time and peak markers.")
+                                       .arg(motorTitle(side))),
+              230);
+    flow.plot(voltage, figureCaption(c, tr("%1: armature voltage the speed loop applies, with the PWM limits.")
+                                         .arg(motorTitle(side))),
+              150);
+    QList<QPair<QString, QString>> mrows = metricRows(r.metrics, step.metrics, tr("rad/s"), step.durationS);
+    const control::Range v = control::rangeOf(r.voltageV);
+    mrows.append({tr("Armature voltage range"), tr("%1 to %2 V").arg(num(v.min, 4), num(v.max, 4))});
+    mrows.append({tr("Time at the PWM limit"), withUnit(r.saturatedS, tr("s"), 4)});
+    flow.table(mrows);
+    if (r.diverged)
+        flow.paragraph(tr("The response grows without bound: these gains make the loop unstable."), Danger);
+}
+
+void motionSection(ReportContext &c, DriveCommand command)
+{
+    PageFlow &flow = c.flow;
+    const ChairSetup &s = c.s;
+    MotionStepSpec spec;
+    spec.command = command;
+    spec.durationS = c.o.motionDurationS;
+    const MotionStepResult r = simulateMotionStep(s, spec);
+    const bool angular = command == DriveCommand::Left || command == DriveCommand::Right;
+    flow.heading(angular ? tr("Angular response to “%1”").arg(commandText(command))
+                         : tr("Linear response to “%1”").arg(commandText(command)));
+    if (!r.error.isEmpty()) {
+        flow.paragraph(r.error, Danger);
+        return;
+    }
+    const QString unit = angular ? tr("rad/s") : tr("m/s");
+    QList<QPair<QString, QString>> rows = {
+        {angular ? tr("Target W") : tr("Target V"), withUnit(angular ? r.targetWRadS : r.targetVMS, unit)}};
+    rows.append(metricRows(r.metrics, spec.metrics, unit, spec.durationS));
+    rows.append({angular ? tr("Largest |V| during the turn") : tr("Largest |W| while driving straight"),
+                 withUnit(r.crossMotionPeak, angular ? tr("m/s") : tr("rad/s"), 3)});
+    rows.append({tr("Time at the PWM limit, left / right"),
+                 QStringLiteral("%1 / %2 s").arg(num(r.leftSaturatedS, 4), num(r.rightSaturatedS, 4))});
+    flow.table(rows);
+
+    ResponsePlot plot;
+    plot.resize(int(flow.width()), 230);
+    plot.setAxisLabels(tr("Time [s]"), angular ? tr("Angular speed W [rad/s]") : tr("Linear speed V [m/s]"));
+    plot.setLegendCorner(Qt::AlignRight | Qt::AlignBottom);
+    const std::vector<double> &y = angular ? r.wRadS : r.vMS;
+    const std::vector<double> &ref = angular ? r.wReferenceRadS : r.vReferenceMS;
+    addSettlingBand(plot, r.metrics, spec.metrics, y.empty() ? 0.0 : y.front(), spec.durationS);
+    plot.addSeries(angular ? tr("W reference (after the ramp)") : tr("V reference (after the ramp)"), r.t, ref,
+                   ReferenceColor, ResponsePlot::Style::Dashed, 1.4);
+    plot.addSeries(angular ? tr("W(t) of the simulated chair") : tr("V(t) of the simulated chair"), r.t, y,
+                   SpeedColor, ResponsePlot::Style::Line, 2.0);
+    plot.setMarkers(stepMarkers(r.t, y, r.metrics, spec.metrics, unit));
+    plot.finish();
+    flow.plot(plot,
+              figureCaption(c, angular ? tr("Angular speed W(t) after “%1” from rest (W > 0 turns right), both speed "
+                                         "loops and motors simulated.")
+                                          .arg(commandText(command))
+                                    : tr("Linear speed V(t) after “%1” from rest, both speed loops and motors "
+                                         "simulated.")
+                                          .arg(commandText(command))),
+              230);
+}
+
+void sipPuffSection(ReportContext &c)
+{
+    PageFlow &flow = c.flow;
+    const ChairSetup &s = c.s;
+    const SipPuffParams &p = s.sipPuff;
+    flow.heading(tr("Sip-and-puff decoder"));
+    flow.table({
+        {tr("Flow sensor full scale"), tr("%1 sensor units").arg(num(p.fullScale))},
+        {tr("Pulse threshold"), tr("%1 % of full scale (%2 sensor units)")
+                                    .arg(num(p.threshold * 100.0), num(p.threshold * p.fullScale))},
+        {tr("Hysteresis"), tr("%1 % of full scale: a pulse ends below %2 % (%3 sensor units)")
+                               .arg(num(p.hysteresis * 100.0), num((p.threshold - p.hysteresis) * 100.0),
+                                    num((p.threshold - p.hysteresis) * p.fullScale))},
+        {tr("Shortest gap that ends a pulse"), tr("%1 s (shorter dips belong to the pulse)").arg(num(p.minGapS))},
+        {tr("Window tolerance"), tr("± %1 s around each window centre").arg(num(p.toleranceS))},
+        {tr("Baseline drift tracking"), p.baselineTimeConstantS > 0.0
+                                            ? tr("time constant %1 s while the flow is idle").arg(num(p.baselineTimeConstantS))
+                                            : tr("off (the baseline stays 0)")},
+    });
+    auto window = [&](double centre) {
+        return tr("%1 to %2 s").arg(num(centre - p.toleranceS, 4), num(centre + p.toleranceS, 4));
+    };
+    flow.grid({tr("Pulse"), tr("Duration window"), tr("Puff (positive flow)"), tr("Sip (negative flow)")},
+              {{tr("short, %1 s").arg(num(p.shortS)), window(p.shortS), commandText(DriveCommand::Stop),
+                commandText(DriveCommand::Stop)},
+               {tr("medium, %1 s").arg(num(p.mediumS)), window(p.mediumS), commandText(DriveCommand::Forward),
+                commandText(DriveCommand::Left)},
+               {tr("long, %1 s").arg(num(p.longS)), window(p.longS), commandText(DriveCommand::Backward),
+                commandText(DriveCommand::Right)}},
+              {0.22, 0.26, 0.26, 0.26});
+    flow.paragraph(tr("A pulse's duration is measured between the threshold crossing and the fall below the "
+                      "hysteresis level; a pulse that falls in no window (too short, between windows, too long) is "
+                      "ignored."),
+                   Grey, true);
+}
+
+void dspSetSection(ReportContext &c, const io::ChairConfig &config, const QString &hash)
+{
+    PageFlow &flow = c.flow;
+    flow.heading(tr("DSP parameter set"));
+    flow.paragraph(tr("The values as the workbench pushes them and the DSP holds them (float32 rounding), keyed as in "
+                      "docs/dsp-protocol.md. After a push the device reports the CRC-32 of its set: it must be %1.")
+                       .arg(hash));
+    QList<QStringList> rows;
+    const auto &table = device::dsp::paramTable();
+    for (std::size_t i = 0; i < table.size() && i < config.values.size(); ++i)
+        rows.append({QString::number(table[i].id), QLatin1String(table[i].key), paramValueText(table[i], config.values[i]),
+                     paramUnitText(table[i].unit)});
+    flow.grid({tr("Id"), tr("Key"), tr("Value"), tr("Unit")}, rows, {0.07, 0.38, 0.23, 0.32});
+    flow.table({{tr("Parameter-set hash (CRC-32)"), hash}});
+}
+
+void conventionsSection(ReportContext &c)
+{
+    PageFlow &flow = c.flow;
+    flow.heading(tr("Sign convention and definitions"));
+    for (const QString &line :
+         {tr("Wheel speeds ωl, ωr [rad/s] are positive when the wheel rolls the chair forward."),
+          tr("V = R/2 (ωl + ωr): linear speed [m/s], positive forward."),
+          tr("W = R/D (ωl − ωr): angular speed [rad/s], positive when the left wheel is faster, that is a turn to "
+             "the right (clockwise seen from above); “left” sets W = −turn rate, “right” W = +turn rate."),
+          tr("ωl = V/R + D W/(2R), ωr = V/R − D W/(2R): the exact inverse of the two lines above (the paper's "
+             "eq. 5 as printed swaps the sign of W)."),
+          tr("The motor models and the speed loops work on the motor-shaft speed, m times the wheel speed.")})
+        flow.paragraph(QStringLiteral("• ") + line, QColor(0x30, 0x30, 0x30), true);
+    flow.ensure(110);
+    flow.paragraph(tr("Metrics"), QColor(0x40, 0x40, 0x40));
+    for (const QString &def : metricDefinitions({}))
+        flow.paragraph(QStringLiteral("• ") + def, QColor(0x40, 0x40, 0x40), true);
+}
+} // namespace
+
+std::optional<QString> writeChairReport(const QString &pdfPath, const ChairSetup &setup, const ChairReportOptions &options)
+{
+    if (auto e = validateChairSetup(setup))
+        return tr("Cannot write the chair report: %1").arg(*e);
+    const QString version = options.softwareVersion.isEmpty() ? QStringLiteral(REHAB_VERSION) : options.softwareVersion;
+    const io::ChairConfig config = io::chairConfigOf(setup);
+    const QString hash = QStringLiteral("0x")
+        + QString::number(device::dsp::paramSetHash(config.values), 16).toUpper().rightJustified(8, QLatin1Char('0'));
+    const QString sha = QString::fromLatin1(QCryptographicHash::hash(io::chairToJson(config), QCryptographicHash::Sha256).toHex());
+    const QString when = QLocale().toString(options.generatedAt, QLocale::LongFormat);
+    const QString name = setup.name.isEmpty() ? tr("(no name)") : setup.name;
+    const QString footer = tr("Rehab Control Workbench %1 · %2 · %3 · parameter set %4")
+                               .arg(version, name, QLocale().toString(options.generatedAt, QLocale::ShortFormat), hash);
+
+    return writeReportPdf(pdfPath, tr("Wheelchair report: %1").arg(name), version, footer, [&](PageFlow &flow) {
+        flow.title(tr("Wheelchair report"), tr("%1 · speed loops, sip-and-puff decoder and DSP parameter set · %2 · "
+                                               "Rehab Control Workbench %3")
+                                                .arg(name, when, version));
+        ReportContext c{flow, setup, options, 0};
+        chairSection(c);
+        motorsSection(c);
+        loopSection(c, MotorSide::Left);
+        loopSection(c, MotorSide::Right);
+        motionSection(c, DriveCommand::Forward);
+        motionSection(c, DriveCommand::Right);
+        sipPuffSection(c);
+        dspSetSection(c, config, hash);
+        conventionsSection(c);
+        flow.heading(tr("Configuration"));
+        QList<QPair<QString, QString>> rows = {{tr("Software version"), version}, {tr("Report date"), when}};
+        if (!options.chairFilePath.isEmpty())
+            rows.append({tr("Chair file"), QDir::toNativeSeparators(options.chairFilePath)});
+        rows.append({tr("DSP parameter-set hash (CRC-32)"), hash});
+        rows.append({tr("SHA-256 of the configuration"), sha.left(32) + QLatin1Char(' ') + sha.mid(32)});
+        flow.table(rows);
+        flow.paragraph(tr("The CRC-32 is the protocol's hash of the DSP parameter set (what the device reports after a "
+                          "push); the SHA-256 covers the chair file as the workbench writes it, the motor models and "
+                          "controller kinds included."),
+                       Grey, true);
+    });
+}
+
+} // namespace rehab::widgets
