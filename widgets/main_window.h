@@ -56,6 +56,7 @@ private:
     bool saveAs();
     void open();
     void exportReport();
+    void exportChairReport();
     void exportPlot();
     void exportCsv();
     void importMeasured();
