@@ -950,6 +950,8 @@
     <message>
         <source>The chair file's "turn_while_moving" must be true or false.</source>
         <translation>O "turn_while_moving" do arquivo da cadeira deve ser true ou false.</translation>
+    </message>
+    <message>
         <source>The flow recording needs a "t_s" and a "flow" column (found: %1).</source>
         <translation>O registro de fluxo precisa de uma coluna "t_s" e de uma coluna "flow" (encontradas: %1).</translation>
     </message>
@@ -1177,12 +1179,48 @@
         <translation>O degrau precisa de amplitude finita, limite de PWM positivo e no máximo 2 milhões de amostras.</translation>
     </message>
     <message>
+        <source>Choose a moving command (forward, backward, left or right) for the motion response.</source>
+        <translation>Escolha um comando de movimento (frente, ré, esquerda ou direita) para a resposta de movimento.</translation>
+    </message>
+    <message>
+        <source>The flow sampling rate must be between 1 and 10000 Hz (the sensor's ADC: 100 Hz).</source>
+        <translation>A taxa de amostragem do fluxo deve estar entre 1 e 10000 Hz (o ADC do sensor: 100 Hz).</translation>
+    </message>
+    <message>
+        <source>The pulse height (%1 of the full scale) must be above the threshold (%2) and at most 1, or the decoder never sees the pulses.</source>
+        <translation>A altura do pulso (%1 do fundo de escala) deve ficar acima do limiar (%2) e ser no máximo 1; senão o decodificador nunca vê os pulsos.</translation>
+    </message>
+    <message>
+        <source>The rise and fall time of a pulse must be at least 0 and under half the short window.</source>
+        <translation>O tempo de subida e de descida de um pulso deve ser pelo menos 0 e menor que metade da janela curta.</translation>
+    </message>
+    <message>
+        <source>The noise must be at least 0 and below the full scale.</source>
+        <translation>O ruído deve ser pelo menos 0 e menor que o fundo de escala.</translation>
+    </message>
+    <message>
+        <source>The time recorded after the last pulse must be between 0 and %1 s.</source>
+        <translation>O tempo registrado após o último pulso deve ficar entre 0 e %1 s.</translation>
+    </message>
+    <message>
+        <source>%1 at %2 s comes too soon: the pulse before it and the decoder's gap end at %3 s.</source>
+        <translation>%1 em %2 s vem cedo demais: o pulso anterior e o intervalo do decodificador só terminam em %3 s.</translation>
+    </message>
+    <message>
+        <source>The recording would last %1 s; keep it under %2 s.</source>
+        <translation>O registro duraria %1 s; mantenha-o abaixo de %2 s.</translation>
+    </message>
+    <message>
         <source>Name the columns in the first line: t [s] and v [m/s], w [rad/s] or the wheel speeds wl, wr [rad/s], e.g. "t,v,w" or "t,wl,wr".</source>
         <translation>Dê nome às colunas na primeira linha: t [s] e v [m/s], w [rad/s] ou as velocidades das rodas wl, wr [rad/s], por exemplo "t,v,w" ou "t,wl,wr".</translation>
     </message>
     <message>
         <source>The recording has no header row. %1</source>
         <translation>A gravação não tem linha de cabeçalho. %1</translation>
+    </message>
+    <message>
+        <source>The header names %1 columns but the data rows have %2; give every column a name.</source>
+        <translation>O cabeçalho nomeia %1 colunas, mas as linhas de dados têm %2; dê nome a todas as colunas.</translation>
     </message>
     <message>
         <source>The recording has two columns for "%1" (columns %2 and %3); keep one.</source>
@@ -1235,42 +1273,6 @@
     <message>
         <source>The linear and angular responses were simulated over different times; simulate them again.</source>
         <translation>As respostas linear e angular foram simuladas em tempos diferentes; simule-as de novo.</translation>
-    </message>
-    <message>
-        <source>Choose a moving command (forward, backward, left or right) for the motion response.</source>
-        <translation>Escolha um comando de movimento (para frente, para trás, à esquerda ou à direita) para a resposta de movimento.</translation>
-    </message>
-    <message>
-        <source>The header names %1 columns but the data rows have %2; give every column a name.</source>
-        <translation>O cabeçalho nomeia %1 colunas, mas as linhas de dados têm %2; dê nome a todas as colunas.</translation>
-        <source>The flow sampling rate must be between 1 and 10000 Hz (the sensor's ADC: 100 Hz).</source>
-        <translation>A taxa de amostragem do fluxo deve estar entre 1 e 10000 Hz (o ADC do sensor: 100 Hz).</translation>
-    </message>
-    <message>
-        <source>The pulse height (%1 of the full scale) must be above the threshold (%2) and at most 1, or the decoder never sees the pulses.</source>
-        <translation>A altura do pulso (%1 do fundo de escala) deve ficar acima do limiar (%2) e ser no máximo 1; senão o decodificador nunca vê os pulsos.</translation>
-    </message>
-    <message>
-        <source>The rise and fall time of a pulse must be at least 0 and under half the short window.</source>
-        <translation>O tempo de subida e de descida de um pulso deve ser pelo menos 0 e menor que metade da janela curta.</translation>
-    </message>
-    <message>
-        <source>The noise must be at least 0 and below the full scale.</source>
-        <translation>O ruído deve ser pelo menos 0 e menor que o fundo de escala.</translation>
-    </message>
-    <message>
-        <source>The time recorded after the last pulse must be between 0 and %1 s.</source>
-        <translation>O tempo registrado após o último pulso deve ficar entre 0 e %1 s.</translation>
-    </message>
-    <message>
-        <source>%1 at %2 s comes too soon: the pulse before it and the decoder's gap end at %3 s.</source>
-        <translation>%1 em %2 s vem cedo demais: o pulso anterior e o intervalo do decodificador só terminam em %3 s.</translation>
-    </message>
-    <message>
-        <source>The recording would last %1 s; keep it under %2 s.</source>
-        <translation>O registro duraria %1 s; mantenha-o abaixo de %2 s.</translation>
-        <source>Choose a moving command (forward, backward, left or right) for the motion response.</source>
-        <translation>Escolha um comando de movimento (frente, ré, esquerda ou direita) para a resposta de movimento.</translation>
     </message>
 </context>
 <context>
@@ -2665,170 +2667,6 @@
     <message>
         <source>%1 (%2 to %3 %4).</source>
         <translation>%1 (%2 a %3 %4).</translation>
-    <name>rehab::widgets::DspPanel</name>
-    <message>
-        <source>drive wheel radius</source>
-        <translation>raio da roda motriz</translation>
-    </message>
-    <message>
-        <source>distance between the drive wheels</source>
-        <translation>distância entre as rodas motrizes</translation>
-    </message>
-    <message>
-        <source>gear ratio (motor turns per wheel turn)</source>
-        <translation>relação de redução (voltas do motor por volta da roda)</translation>
-    </message>
-    <message>
-        <source>left speed loop Kp</source>
-        <translation>Kp da malha de velocidade esquerda</translation>
-    </message>
-    <message>
-        <source>left speed loop Ki</source>
-        <translation>Ki da malha de velocidade esquerda</translation>
-    </message>
-    <message>
-        <source>left speed loop Kd</source>
-        <translation>Kd da malha de velocidade esquerda</translation>
-    </message>
-    <message>
-        <source>left speed loop sampling time</source>
-        <translation>período de amostragem da malha de velocidade esquerda</translation>
-    </message>
-    <message>
-        <source>right speed loop Kp</source>
-        <translation>Kp da malha de velocidade direita</translation>
-    </message>
-    <message>
-        <source>right speed loop Ki</source>
-        <translation>Ki da malha de velocidade direita</translation>
-    </message>
-    <message>
-        <source>right speed loop Kd</source>
-        <translation>Kd da malha de velocidade direita</translation>
-    </message>
-    <message>
-        <source>right speed loop sampling time</source>
-        <translation>período de amostragem da malha de velocidade direita</translation>
-    </message>
-    <message>
-        <source>top speed</source>
-        <translation>velocidade máxima</translation>
-    </message>
-    <message>
-        <source>top turn rate</source>
-        <translation>velocidade de giro máxima</translation>
-    </message>
-    <message>
-        <source>acceleration limit</source>
-        <translation>limite de aceleração</translation>
-    </message>
-    <message>
-        <source>angular acceleration limit</source>
-        <translation>limite de aceleração angular</translation>
-    </message>
-    <message>
-        <source>largest motor voltage</source>
-        <translation>maior tensão no motor</translation>
-    </message>
-    <message>
-        <source>speed after "forward"</source>
-        <translation>velocidade após "frente"</translation>
-    </message>
-    <message>
-        <source>speed after "backward"</source>
-        <translation>velocidade após "ré"</translation>
-    </message>
-    <message>
-        <source>turn rate after "left" or "right"</source>
-        <translation>velocidade de giro após "esquerda" ou "direita"</translation>
-    </message>
-    <message>
-        <source>flow sensor full scale</source>
-        <translation>fundo de escala do sensor de fluxo</translation>
-    </message>
-    <message>
-        <source>sip-and-puff threshold</source>
-        <translation>limiar de sopro e sucção</translation>
-    </message>
-    <message>
-        <source>sip-and-puff hysteresis</source>
-        <translation>histerese de sopro e sucção</translation>
-    </message>
-    <message>
-        <source>short pulse (stop)</source>
-        <translation>pulso curto (parar)</translation>
-    </message>
-    <message>
-        <source>medium pulse (forward, left)</source>
-        <translation>pulso médio (frente, esquerda)</translation>
-    </message>
-    <message>
-        <source>long pulse (backward, right)</source>
-        <translation>pulso longo (ré, direita)</translation>
-    </message>
-    <message>
-        <source>pulse duration tolerance</source>
-        <translation>tolerância da duração do pulso</translation>
-    </message>
-    <message>
-        <source>dips shorter than this belong to the pulse</source>
-        <translation>quedas mais curtas que isto fazem parte do pulso</translation>
-    </message>
-    <message>
-        <source>sensor units</source>
-        <translation>unidades do sensor</translation>
-    </message>
-    <message>
-        <source>of full scale</source>
-        <translation>do fundo de escala</translation>
-    </message>
-    <message>
-        <source>Stop</source>
-        <translation>Parar</translation>
-    </message>
-    <message>
-        <source>Forward</source>
-        <translation>Frente</translation>
-    </message>
-    <message>
-        <source>Backward</source>
-        <translation>Ré</translation>
-    </message>
-    <message>
-        <source>Left</source>
-        <translation>Esquerda</translation>
-    </message>
-    <message>
-        <source>Right</source>
-        <translation>Direita</translation>
-    </message>
-    <message>
-        <source>%1 (%2)</source>
-        <translation>%1 (%2)</translation>
-    </message>
-    <message>
-        <source>%1 (%2, %3)</source>
-        <translation>%1 (%2, %3)</translation>
-    </message>
-    <message>
-        <source>The serial port of the chair's DSP, or the virtual wheelchair to try everything without hardware.</source>
-        <translation>A porta serial do DSP da cadeira, ou a cadeira de rodas virtual para experimentar tudo sem hardware.</translation>
-    </message>
-    <message>
-        <source>Re&amp;fresh</source>
-        <translation>A&amp;tualizar</translation>
-    </message>
-    <message>
-        <source>Look again for serial ports (after plugging the cable in).</source>
-        <translation>Procurar de novo as portas seriais (depois de conectar o cabo).</translation>
-    </message>
-    <message>
-        <source>&amp;Connect</source>
-        <translation>&amp;Conectar</translation>
-    </message>
-    <message>
-        <source>&amp;Disconnect</source>
-        <translation>&amp;Desconectar</translation>
     </message>
     <message>
         <source>Chair</source>
@@ -3043,12 +2881,24 @@
         <translation>Comandos</translation>
     </message>
     <message>
+        <source>Speed V after "forward"</source>
+        <translation>Velocidade V depois de "frente"</translation>
+    </message>
+    <message>
         <source>&amp;Cruise speed:</source>
         <translation>Velocidade de &amp;cruzeiro:</translation>
     </message>
     <message>
+        <source>Speed |V| after "backward"</source>
+        <translation>Velocidade |V| depois de "ré"</translation>
+    </message>
+    <message>
         <source>Re&amp;verse speed:</source>
         <translation>&amp;Velocidade de ré:</translation>
+    </message>
+    <message>
+        <source>Turn rate |W| after "left" or "right"</source>
+        <translation>Velocidade de giro |W| depois de "esquerda" ou "direita"</translation>
     </message>
     <message>
         <source>T&amp;urn rate:</source>
@@ -3090,17 +2940,178 @@
         <source>Cannot identify the motor</source>
         <translation>Não foi possível identificar o motor</translation>
     </message>
+</context>
+<context>
+    <name>rehab::widgets::DspPanel</name>
     <message>
-        <source>Speed V after "forward"</source>
-        <translation>Velocidade V depois de "frente"</translation>
+        <source>drive wheel radius</source>
+        <translation>raio da roda motriz</translation>
     </message>
     <message>
-        <source>Speed |V| after "backward"</source>
-        <translation>Velocidade |V| depois de "ré"</translation>
+        <source>distance between the drive wheels</source>
+        <translation>distância entre as rodas motrizes</translation>
     </message>
     <message>
-        <source>Turn rate |W| after "left" or "right"</source>
-        <translation>Velocidade de giro |W| depois de "esquerda" ou "direita"</translation>
+        <source>gear ratio (motor turns per wheel turn)</source>
+        <translation>relação de redução (voltas do motor por volta da roda)</translation>
+    </message>
+    <message>
+        <source>left speed loop Kp</source>
+        <translation>Kp da malha de velocidade esquerda</translation>
+    </message>
+    <message>
+        <source>left speed loop Ki</source>
+        <translation>Ki da malha de velocidade esquerda</translation>
+    </message>
+    <message>
+        <source>left speed loop Kd</source>
+        <translation>Kd da malha de velocidade esquerda</translation>
+    </message>
+    <message>
+        <source>left speed loop sampling time</source>
+        <translation>período de amostragem da malha de velocidade esquerda</translation>
+    </message>
+    <message>
+        <source>right speed loop Kp</source>
+        <translation>Kp da malha de velocidade direita</translation>
+    </message>
+    <message>
+        <source>right speed loop Ki</source>
+        <translation>Ki da malha de velocidade direita</translation>
+    </message>
+    <message>
+        <source>right speed loop Kd</source>
+        <translation>Kd da malha de velocidade direita</translation>
+    </message>
+    <message>
+        <source>right speed loop sampling time</source>
+        <translation>período de amostragem da malha de velocidade direita</translation>
+    </message>
+    <message>
+        <source>top speed</source>
+        <translation>velocidade máxima</translation>
+    </message>
+    <message>
+        <source>top turn rate</source>
+        <translation>velocidade de giro máxima</translation>
+    </message>
+    <message>
+        <source>acceleration limit</source>
+        <translation>limite de aceleração</translation>
+    </message>
+    <message>
+        <source>angular acceleration limit</source>
+        <translation>limite de aceleração angular</translation>
+    </message>
+    <message>
+        <source>largest motor voltage</source>
+        <translation>maior tensão no motor</translation>
+    </message>
+    <message>
+        <source>speed after "forward"</source>
+        <translation>velocidade após "frente"</translation>
+    </message>
+    <message>
+        <source>speed after "backward"</source>
+        <translation>velocidade após "ré"</translation>
+    </message>
+    <message>
+        <source>turn rate after "left" or "right"</source>
+        <translation>velocidade de giro após "esquerda" ou "direita"</translation>
+    </message>
+    <message>
+        <source>flow sensor full scale</source>
+        <translation>fundo de escala do sensor de fluxo</translation>
+    </message>
+    <message>
+        <source>sip-and-puff threshold</source>
+        <translation>limiar de sopro e sucção</translation>
+    </message>
+    <message>
+        <source>sip-and-puff hysteresis</source>
+        <translation>histerese de sopro e sucção</translation>
+    </message>
+    <message>
+        <source>short pulse (stop)</source>
+        <translation>pulso curto (parar)</translation>
+    </message>
+    <message>
+        <source>medium pulse (forward, left)</source>
+        <translation>pulso médio (frente, esquerda)</translation>
+    </message>
+    <message>
+        <source>long pulse (backward, right)</source>
+        <translation>pulso longo (ré, direita)</translation>
+    </message>
+    <message>
+        <source>pulse duration tolerance</source>
+        <translation>tolerância da duração do pulso</translation>
+    </message>
+    <message>
+        <source>dips shorter than this belong to the pulse</source>
+        <translation>quedas mais curtas que isto fazem parte do pulso</translation>
+    </message>
+    <message>
+        <source>sensor units</source>
+        <translation>unidades do sensor</translation>
+    </message>
+    <message>
+        <source>of full scale</source>
+        <translation>do fundo de escala</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Parar</translation>
+    </message>
+    <message>
+        <source>Forward</source>
+        <translation>Frente</translation>
+    </message>
+    <message>
+        <source>Backward</source>
+        <translation>Ré</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>Esquerda</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>Direita</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1 (%2, %3)</source>
+        <translation>%1 (%2, %3)</translation>
+    </message>
+    <message>
+        <source>The serial port of the chair's DSP, or the virtual wheelchair to try everything without hardware.</source>
+        <translation>A porta serial do DSP da cadeira, ou a cadeira de rodas virtual para experimentar tudo sem hardware.</translation>
+    </message>
+    <message>
+        <source>Re&amp;fresh</source>
+        <translation>A&amp;tualizar</translation>
+    </message>
+    <message>
+        <source>Look again for serial ports (after plugging the cable in).</source>
+        <translation>Procurar de novo as portas seriais (depois de conectar o cabo).</translation>
+    </message>
+    <message>
+        <source>&amp;Connect</source>
+        <translation>&amp;Conectar</translation>
+    </message>
+    <message>
+        <source>&amp;Disconnect</source>
+        <translation>&amp;Desconectar</translation>
+    </message>
+    <message>
+        <source>Chair</source>
+        <translation>Cadeira</translation>
+    </message>
+    <message>
         <source>&amp;Push to chair...</source>
         <translation>&amp;Enviar à cadeira...</translation>
     </message>
@@ -4092,6 +4103,26 @@
         <translation>Ajuste as malhas de velocidade, o decodificador sopro-e-sucção e o DSP da cadeira de rodas.</translation>
     </message>
     <message>
+        <source>Export &amp;chair report (PDF)…</source>
+        <translation>Exportar relatório da &amp;cadeira (PDF)…</translation>
+    </message>
+    <message>
+        <source>Write the PDF report of the wheelchair tab's chair: motors, speed loops, decoder and DSP parameter set.</source>
+        <translation>Gerar o relatório em PDF da cadeira da aba Cadeira de rodas: motores, malhas de velocidade, decodificador e conjunto de parâmetros do DSP.</translation>
+    </message>
+    <message>
+        <source>Export chair report</source>
+        <translation>Exportar relatório da cadeira</translation>
+    </message>
+    <message>
+        <source>Cannot export the chair report</source>
+        <translation>Não é possível exportar o relatório da cadeira</translation>
+    </message>
+    <message>
+        <source>Chair report written to %1</source>
+        <translation>Relatório da cadeira gravado em %1</translation>
+    </message>
+    <message>
         <source>Chair files (*.chair.json *.json);;All files (*)</source>
         <translation>Arquivos de cadeira (*.chair.json *.json);;Todos os arquivos (*)</translation>
     </message>
@@ -4169,109 +4200,14 @@
     </message>
 </context>
 <context>
-    <name>rehab::widgets::MotorIdentifyDialog</name>
-    <message>
-        <source>Identify the left motor from a recording</source>
-        <translation>Identificar o motor esquerdo a partir de uma gravação</translation>
-    </message>
-    <message>
-        <source>Identify the right motor from a recording</source>
-        <translation>Identificar o motor direito a partir de uma gravação</translation>
-    </message>
-    <message>
-        <source>&amp;Apply to the left motor</source>
-        <translation>&amp;Aplicar ao motor esquerdo</translation>
-    </message>
-    <message>
-        <source>&amp;Apply to the right motor</source>
-        <translation>&amp;Aplicar ao motor direito</translation>
-    </message>
-    <message>
-        <source>Replace the motor's gain K m and time constant T with the fitted values; the speed-loop gains stay as they are.</source>
-        <translation>Substitui o ganho K m e a constante de tempo T do motor pelos valores ajustados; os ganhos da malha de velocidade ficam como estão.</translation>
-    </message>
-    <message>
-        <source>&amp;Keep the motor as is</source>
-        <translation>&amp;Manter o motor como está</translation>
-    </message>
-    <message>
-        <source>Cannot read the recording %1: %2</source>
-        <translation>Não foi possível ler a gravação %1: %2</translation>
-    </message>
-    <message>
-        <source>Time [s]</source>
-        <translation>Tempo [s]</translation>
-    </message>
-    <message>
-        <source>Speed [rad/s]</source>
-        <translation>Velocidade [rad/s]</translation>
-    </message>
-    <message>
-        <source>Recorded speed: %1</source>
-        <translation>Velocidade gravada: %1</translation>
-    </message>
-    <message>
-        <source>Voltage [V]</source>
-        <translation>Tensão [V]</translation>
-    </message>
-    <message>
-        <source>Recorded voltage</source>
-        <translation>Tensão gravada</translation>
-    </message>
-    <message>
-        <source>Residual [rad/s]</source>
-        <translation>Resíduo [rad/s]</translation>
-    </message>
-    <message>
-        <source>%1 samples.</source>
-        <translation>%1 amostras.</translation>
-    </message>
-    <message>
-        <source>This recording cannot support a fit: %1</source>
-        <translation>Este registro não permite um ajuste: %1</translation>
-    </message>
-    <message>
-        <source>The recording %1 cannot support a fit: %2</source>
-        <translation>O registro %1 não permite um ajuste: %2</translation>
-    </message>
-    <message>
-        <source>Filtered (%1 Hz low-pass)</source>
-        <translation>Filtrada (passa-baixas de %1 Hz)</translation>
-    </message>
-    <message>
-        <source>Fitted model (fit %1 %)</source>
-        <translation>Modelo ajustado (ajuste %1 %)</translation>
-    </message>
-    <message>
-        <source>Residual: filtered speed − model</source>
-        <translation>Resíduo: velocidade filtrada − modelo</translation>
-    </message>
-    <message>
-        <source>good fit</source>
-        <translation>bom ajuste</translation>
-    </message>
-    <message>
-        <source>usable fit, check the plot</source>
-        <translation>ajuste utilizável, confira o gráfico</translation>
-    </message>
-    <message>
-        <source>poor fit: the model does not explain this recording</source>
-        <translation>ajuste ruim: o modelo não explica este registro</translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;%1&lt;/b&gt;, %2 samples at %3 ms; a %4 V step at %5 s.&lt;br&gt;Fitted: K m = &lt;b&gt;%6&lt;/b&gt; rad/s per V, T = &lt;b&gt;%7&lt;/b&gt; s, H(s) = &lt;b&gt;%8&lt;/b&gt; (now K m = %9 rad/s per V, T = %10 s, %11).&lt;br&gt;NRMSE = &lt;b&gt;%12 %&lt;/b&gt;, fit = &lt;b&gt;%13 %&lt;/b&gt; (%14). Plain least squares (ARX) before refinement: K m = %15 rad/s per V, T = %16 s.</source>
-        <translation>&lt;b&gt;%1&lt;/b&gt;, %2 amostras a cada %3 ms; um degrau de %4 V em %5 s.&lt;br&gt;Ajustado: K m = &lt;b&gt;%6&lt;/b&gt; rad/s por V, T = &lt;b&gt;%7&lt;/b&gt; s, H(s) = &lt;b&gt;%8&lt;/b&gt; (atual: K m = %9 rad/s por V, T = %10 s, %11).&lt;br&gt;NRMSE = &lt;b&gt;%12 %&lt;/b&gt;, ajuste = &lt;b&gt;%13 %&lt;/b&gt; (%14). Mínimos quadrados simples (ARX) antes do refinamento: K m = %15 rad/s por V, T = %16 s.</translation>
-    </message>
-</context>
-<context>
     <name>rehab::widgets::MotionView</name>
     <message>
         <source>Forward</source>
-        <translation>Para frente</translation>
+        <translation>Frente</translation>
     </message>
     <message>
         <source>Backward</source>
-        <translation>Para trás</translation>
+        <translation>Ré</translation>
     </message>
     <message>
         <source>The linear command of the left plot: forward at the cruise speed or backward at the reverse speed, from rest at t = 0.</source>
@@ -4491,19 +4427,19 @@
     </message>
     <message>
         <source>forward</source>
-        <translation>para frente</translation>
+        <translation>frente</translation>
     </message>
     <message>
         <source>backward</source>
-        <translation>para trás</translation>
+        <translation>ré</translation>
     </message>
     <message>
         <source>left</source>
-        <translation>à esquerda</translation>
+        <translation>esquerda</translation>
     </message>
     <message>
         <source>right</source>
-        <translation>à direita</translation>
+        <translation>direita</translation>
     </message>
     <message>
         <source>stop</source>
@@ -4566,6 +4502,10 @@
         <translation>linear</translation>
     </message>
     <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;: %2 samples, %3 .. %4 s, the answer to “%5”; drawn on the %6 motion plot.</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;: %2 amostras, %3 .. %4 s, a resposta a “%5”; desenhada no gráfico do movimento %6.</translation>
+    </message>
+    <message>
         <source>V and W from the wheel speeds (forward kinematics with this chair's R and D).</source>
         <translation>V e W calculados das velocidades das rodas (cinemática direta com R e D desta cadeira).</translation>
     </message>
@@ -4596,6 +4536,10 @@
     <message>
         <source>%1 is not a usable motion recording: %2</source>
         <translation>%1 não é uma gravação de movimento utilizável: %2</translation>
+    </message>
+    <message>
+        <source>Imported %1 samples from %2: NRMSE %3 % against the simulated “%4”.</source>
+        <translation>%1 amostras importadas de %2: NRMSE %3 % em relação a “%4” simulado.</translation>
     </message>
     <message>
         <source>Imported %1 samples from %2.</source>
@@ -4629,31 +4573,100 @@
         <source>Simulated motion responses saved to %1.</source>
         <translation>Respostas de movimento simuladas salvas em %1.</translation>
     </message>
+</context>
+<context>
+    <name>rehab::widgets::MotorIdentifyDialog</name>
     <message>
-        <source>&lt;b&gt;%1&lt;/b&gt;: %2 samples, %3 .. %4 s, the answer to “%5”; drawn on the %6 motion plot.</source>
-        <translation>&lt;b&gt;%1&lt;/b&gt;: %2 amostras, %3 .. %4 s, a resposta a “%5”; desenhada no gráfico do movimento %6.</translation>
+        <source>Identify the left motor from a recording</source>
+        <translation>Identificar o motor esquerdo a partir de uma gravação</translation>
     </message>
     <message>
-        <source>Imported %1 samples from %2: NRMSE %3 % against the simulated “%4”.</source>
-        <translation>%1 amostras importadas de %2: NRMSE %3 % em relação a “%4” simulado.</translation>
-        <source>Export &amp;chair report (PDF)…</source>
-        <translation>Exportar relatório da &amp;cadeira (PDF)…</translation>
+        <source>Identify the right motor from a recording</source>
+        <translation>Identificar o motor direito a partir de uma gravação</translation>
     </message>
     <message>
-        <source>Write the PDF report of the wheelchair tab's chair: motors, speed loops, decoder and DSP parameter set.</source>
-        <translation>Gerar o relatório em PDF da cadeira da aba Cadeira de rodas: motores, malhas de velocidade, decodificador e conjunto de parâmetros do DSP.</translation>
+        <source>&amp;Apply to the left motor</source>
+        <translation>&amp;Aplicar ao motor esquerdo</translation>
     </message>
     <message>
-        <source>Export chair report</source>
-        <translation>Exportar relatório da cadeira</translation>
+        <source>&amp;Apply to the right motor</source>
+        <translation>&amp;Aplicar ao motor direito</translation>
     </message>
     <message>
-        <source>Cannot export the chair report</source>
-        <translation>Não é possível exportar o relatório da cadeira</translation>
+        <source>Replace the motor's gain K m and time constant T with the fitted values; the speed-loop gains stay as they are.</source>
+        <translation>Substitui o ganho K m e a constante de tempo T do motor pelos valores ajustados; os ganhos da malha de velocidade ficam como estão.</translation>
     </message>
     <message>
-        <source>Chair report written to %1</source>
-        <translation>Relatório da cadeira gravado em %1</translation>
+        <source>&amp;Keep the motor as is</source>
+        <translation>&amp;Manter o motor como está</translation>
+    </message>
+    <message>
+        <source>Cannot read the recording %1: %2</source>
+        <translation>Não foi possível ler a gravação %1: %2</translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation>Tempo [s]</translation>
+    </message>
+    <message>
+        <source>Speed [rad/s]</source>
+        <translation>Velocidade [rad/s]</translation>
+    </message>
+    <message>
+        <source>Recorded speed: %1</source>
+        <translation>Velocidade gravada: %1</translation>
+    </message>
+    <message>
+        <source>Voltage [V]</source>
+        <translation>Tensão [V]</translation>
+    </message>
+    <message>
+        <source>Recorded voltage</source>
+        <translation>Tensão gravada</translation>
+    </message>
+    <message>
+        <source>Residual [rad/s]</source>
+        <translation>Resíduo [rad/s]</translation>
+    </message>
+    <message>
+        <source>%1 samples.</source>
+        <translation>%1 amostras.</translation>
+    </message>
+    <message>
+        <source>This recording cannot support a fit: %1</source>
+        <translation>Este registro não permite um ajuste: %1</translation>
+    </message>
+    <message>
+        <source>The recording %1 cannot support a fit: %2</source>
+        <translation>O registro %1 não permite um ajuste: %2</translation>
+    </message>
+    <message>
+        <source>Filtered (%1 Hz low-pass)</source>
+        <translation>Filtrada (passa-baixas de %1 Hz)</translation>
+    </message>
+    <message>
+        <source>Fitted model (fit %1 %)</source>
+        <translation>Modelo ajustado (ajuste %1 %)</translation>
+    </message>
+    <message>
+        <source>Residual: filtered speed − model</source>
+        <translation>Resíduo: velocidade filtrada − modelo</translation>
+    </message>
+    <message>
+        <source>good fit</source>
+        <translation>bom ajuste</translation>
+    </message>
+    <message>
+        <source>usable fit, check the plot</source>
+        <translation>ajuste utilizável, confira o gráfico</translation>
+    </message>
+    <message>
+        <source>poor fit: the model does not explain this recording</source>
+        <translation>ajuste ruim: o modelo não explica este registro</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;, %2 samples at %3 ms; a %4 V step at %5 s.&lt;br&gt;Fitted: K m = &lt;b&gt;%6&lt;/b&gt; rad/s per V, T = &lt;b&gt;%7&lt;/b&gt; s, H(s) = &lt;b&gt;%8&lt;/b&gt; (now K m = %9 rad/s per V, T = %10 s, %11).&lt;br&gt;NRMSE = &lt;b&gt;%12 %&lt;/b&gt;, fit = &lt;b&gt;%13 %&lt;/b&gt; (%14). Plain least squares (ARX) before refinement: K m = %15 rad/s per V, T = %16 s.</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;, %2 amostras a cada %3 ms; um degrau de %4 V em %5 s.&lt;br&gt;Ajustado: K m = &lt;b&gt;%6&lt;/b&gt; rad/s por V, T = &lt;b&gt;%7&lt;/b&gt; s, H(s) = &lt;b&gt;%8&lt;/b&gt; (atual: K m = %9 rad/s por V, T = %10 s, %11).&lt;br&gt;NRMSE = &lt;b&gt;%12 %&lt;/b&gt;, ajuste = &lt;b&gt;%13 %&lt;/b&gt; (%14). Mínimos quadrados simples (ARX) antes do refinamento: K m = %15 rad/s por V, T = %16 s.</translation>
     </message>
 </context>
 <context>
@@ -5713,8 +5726,16 @@
         <translation>Sucção: do nível de liberação ao limiar</translation>
     </message>
     <message>
+        <source>Release level to threshold</source>
+        <translation>Liberação até o limiar</translation>
+    </message>
+    <message>
         <source>✗ rejected</source>
         <translation>✗ rejeitado</translation>
+    </message>
+    <message>
+        <source>Decoded (when known)</source>
+        <translation>Decodificado (quando reconhecido)</translation>
     </message>
     <message>
         <source>Rejected pulses (end)</source>
@@ -5779,14 +5800,6 @@
     <message>
         <source>Sipping…</source>
         <translation>Sugando…</translation>
-    </message>
-    <message>
-        <source>Release level to threshold</source>
-        <translation>Liberação até o limiar</translation>
-    </message>
-    <message>
-        <source>Decoded (when known)</source>
-        <translation>Decodificado (quando reconhecido)</translation>
     </message>
 </context>
 <context>
@@ -6017,8 +6030,12 @@
     <message>
         <source>Motion</source>
         <translation>Movimento</translation>
+    </message>
+    <message>
         <source>Sip-and-puff</source>
         <translation>Sopro e sucção</translation>
+    </message>
+    <message>
         <source>Device</source>
         <translation>Dispositivo</translation>
     </message>
