@@ -2928,6 +2928,29 @@
     </message>
 </context>
 <context>
+    <name>rehab::widgets::RegionPlot</name>
+    <message>
+        <source>Drag the marker (or click the plot) to choose Kp and Ki; drag empty space to pan, wheel to zoom.</source>
+        <translation>Arraste o marcador (ou clique no gráfico) para escolher Kp e Ki; arraste um espaço vazio para mover a vista, use a roda para ampliar.</translation>
+    </message>
+    <message>
+        <source>Kp</source>
+        <translation>Kp</translation>
+    </message>
+    <message>
+        <source>Ki</source>
+        <translation>Ki</translation>
+    </message>
+    <message>
+        <source>unstable when sampled</source>
+        <translation>instável quando amostrado</translation>
+    </message>
+    <message>
+        <source>unstable</source>
+        <translation>instável</translation>
+    </message>
+</context>
+<context>
     <name>rehab::widgets::ResponsePlot</name>
     <message>
         <source>Drag to pan, wheel to zoom, double-click to reset the view.</source>
@@ -3521,6 +3544,320 @@
     <message>
         <source>Settling &amp;band:</source>
         <translation>&amp;Faixa de estabelecimento:</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::SpeedLoopView</name>
+    <message>
+        <source>P</source>
+        <translation>P</translation>
+    </message>
+    <message>
+        <source>PI</source>
+        <translation>PI</translation>
+    </message>
+    <message>
+        <source>PID</source>
+        <translation>PID</translation>
+    </message>
+    <message>
+        <source>The controller the DSP runs for this motor's speed loop.</source>
+        <translation>O controlador que o DSP executa na malha de velocidade deste motor.</translation>
+    </message>
+    <message>
+        <source>Proportional gain: volts per rad/s of speed error.</source>
+        <translation>Ganho proporcional: volts por rad/s de erro de velocidade.</translation>
+    </message>
+    <message>
+        <source>Integral gain: volts per rad of accumulated speed error.</source>
+        <translation>Ganho integral: volts por rad de erro de velocidade acumulado.</translation>
+    </message>
+    <message>
+        <source>Derivative gain (on the measured speed): volts per rad/s².</source>
+        <translation>Ganho derivativo (sobre a velocidade medida): volts por rad/s².</translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation> ms</translation>
+    </message>
+    <message>
+        <source>The speed loop's sampling period on the DSP (the paper uses 1 ms).</source>
+        <translation>O período de amostragem da malha de velocidade no DSP (o artigo usa 1 ms).</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>Controlador</translation>
+    </message>
+    <message>
+        <source>Kp</source>
+        <translation>Kp</translation>
+    </message>
+    <message>
+        <source>Ki</source>
+        <translation>Ki</translation>
+    </message>
+    <message>
+        <source>Kd</source>
+        <translation>Kd</translation>
+    </message>
+    <message>
+        <source>Sampling period Ts</source>
+        <translation>Período de amostragem Ts</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>The settling time (2 %) the design aims for.</source>
+        <translation>O tempo de acomodação (2 %) que o projeto busca.</translation>
+    </message>
+    <message>
+        <source>The damping ratio of the designed closed loop (1: no overshoot; 0.7: a little).</source>
+        <translation>O coeficiente de amortecimento da malha fechada projetada (1: sem sobressinal; 0,7: um pouco).</translation>
+    </message>
+    <message>
+        <source>Design gains</source>
+        <translation>Projetar ganhos</translation>
+    </message>
+    <message>
+        <source>Place the closed-loop poles of the PI/PID loop on this motor's model for the settling time and damping above (Kd is kept).</source>
+        <translation>Aloca os polos de malha fechada do PI/PID sobre o modelo deste motor para o tempo de acomodação e o amortecimento acima (Kd é mantido).</translation>
+    </message>
+    <message>
+        <source>Settling time</source>
+        <translation>Tempo de acomodação</translation>
+    </message>
+    <message>
+        <source>Damping</source>
+        <translation>Amortecimento</translation>
+    </message>
+    <message>
+        <source>The exact stable Kp intervals at the other gains (Routh for the continuous loop, the bilinear map and Routh for the digital loop).</source>
+        <translation>Os intervalos exatos de Kp estável com os outros ganhos fixos (Routh para a malha contínua; a transformação bilinear e Routh para a malha digital).</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Tempo (s)</translation>
+    </message>
+    <message>
+        <source>Shaft speed (rad/s)</source>
+        <translation>Velocidade (rad/s)</translation>
+    </message>
+    <message>
+        <source>Voltage (V)</source>
+        <translation>Tensão (V)</translation>
+    </message>
+    <message>
+        <source>Overshoot</source>
+        <translation>Sobressinal</translation>
+    </message>
+    <message>
+        <source>From the first crossing of 10 % to the first crossing of 90 % of the final speed.</source>
+        <translation>Da primeira passagem por 10 % à primeira passagem por 90 % da velocidade final.</translation>
+    </message>
+    <message>
+        <source>From the step until the speed stays within 2 % of its final value.</source>
+        <translation>Do degrau até a velocidade ficar dentro de 2 % do seu valor final.</translation>
+    </message>
+    <message>
+        <source>How far the peak goes past the final speed, in % of the step.</source>
+        <translation>Quanto o pico passa da velocidade final, em % do degrau.</translation>
+    </message>
+    <message>
+        <source>The reference minus the speed at the end of the record.</source>
+        <translation>A referência menos a velocidade no fim do registro.</translation>
+    </message>
+    <message>
+        <source>How long the controller asked for more than the PWM limit.</source>
+        <translation>Por quanto tempo o controlador pediu mais que o limite do PWM.</translation>
+    </message>
+    <message>
+        <source>Designed for ωn = %1 rad/s, ζ = %2.</source>
+        <translation>Projetado para ωn = %1 rad/s, ζ = %2.</translation>
+    </message>
+    <message>
+        <source>%1 / (s + %2)</source>
+        <translation>%1 / (s + %2)</translation>
+    </message>
+    <message>
+        <source>Left motor: %1</source>
+        <translation>Motor esquerdo: %1</translation>
+    </message>
+    <message>
+        <source>Right motor: %1</source>
+        <translation>Motor direito: %1</translation>
+    </message>
+    <message>
+        <source>Stable, continuous</source>
+        <translation>Estável, contínua</translation>
+    </message>
+    <message>
+        <source>Stable, digital at Ts = %1 ms</source>
+        <translation>Estável, digital com Ts = %1 ms</translation>
+    </message>
+    <message>
+        <source>Stable Kp of the P controller</source>
+        <translation>Kp estável do controlador P</translation>
+    </message>
+    <message>
+        <source>Stability region at Kd = %1</source>
+        <translation>Região de estabilidade com Kd = %1</translation>
+    </message>
+    <message>
+        <source>Stability region of the PI controller</source>
+        <translation>Região de estabilidade do controlador PI</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>nenhum</translation>
+    </message>
+    <message>
+        <source>%1 &lt; Kp &lt; %2</source>
+        <translation>%1 &lt; Kp &lt; %2</translation>
+    </message>
+    <message>
+        <source>Kp &gt; %1</source>
+        <translation>Kp &gt; %1</translation>
+    </message>
+    <message>
+        <source>Kp &lt; %1</source>
+        <translation>Kp &lt; %1</translation>
+    </message>
+    <message>
+        <source>any Kp</source>
+        <translation>qualquer Kp</translation>
+    </message>
+    <message>
+        <source>no Kp makes this loop stable</source>
+        <translation>nenhum Kp torna esta malha estável</translation>
+    </message>
+    <message>
+        <source>between %1 and %2</source>
+        <translation>entre %1 e %2</translation>
+    </message>
+    <message>
+        <source>above %1</source>
+        <translation>acima de %1</translation>
+    </message>
+    <message>
+        <source>below %1</source>
+        <translation>abaixo de %1</translation>
+    </message>
+    <message>
+        <source>Kp must be %1</source>
+        <translation>Kp deve estar %1</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>n/a</source>
+        <translation>n/d</translation>
+    </message>
+    <message>
+        <source>The step response is not shown: this loop would run away. Drag the marker into the dark blue region or type a Kp in that range. The chair keeps the gains you chose until you change them.</source>
+        <translation>A resposta ao degrau não é mostrada: esta malha divergiria. Arraste o marcador para a região azul-escura ou digite um Kp nessa faixa. A cadeira mantém os ganhos que você escolheu até você mudá-los.</translation>
+    </message>
+    <message>
+        <source>Reference</source>
+        <translation>Referência</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Velocidade</translation>
+    </message>
+    <message>
+        <source>Voltage</source>
+        <translation>Tensão</translation>
+    </message>
+    <message>
+        <source>PWM limit</source>
+        <translation>Limite do PWM</translation>
+    </message>
+    <message>
+        <source>not within %1 s</source>
+        <translation>não em %1 s</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>%1 rad/s</source>
+        <translation>%1 rad/s</translation>
+    </message>
+    <message>
+        <source>Rise (10-90 %)</source>
+        <translation>Subida (10-90 %)</translation>
+    </message>
+    <message>
+        <source>Settling (2 %)</source>
+        <translation>Acomodação (2 %)</translation>
+    </message>
+    <message>
+        <source>Steady-state error</source>
+        <translation>Erro em regime permanente</translation>
+    </message>
+    <message>
+        <source>At PWM limit</source>
+        <translation>No limite do PWM</translation>
+    </message>
+    <message>
+        <source>%1 or %2</source>
+        <translation>%1 ou %2</translation>
+    </message>
+    <message>
+        <source>%1, or %2</source>
+        <translation>%1, ou %2</translation>
+    </message>
+    <message>
+        <source>for Ki = %1</source>
+        <translation>para Ki = %1</translation>
+    </message>
+    <message>
+        <source>for Ki = %1 and Kd = %2</source>
+        <translation>para Ki = %1 e Kd = %2</translation>
+    </message>
+    <message>
+        <source>Stable Kp</source>
+        <translation>Kp estável</translation>
+    </message>
+    <message>
+        <source>Stable Kp %1</source>
+        <translation>Kp estável %1</translation>
+    </message>
+    <message>
+        <source>continuous: %1</source>
+        <translation>contínua: %1</translation>
+    </message>
+    <message>
+        <source>digital at Ts = %1 ms: %2</source>
+        <translation>digital com Ts = %1 ms: %2</translation>
+    </message>
+    <message>
+        <source>Unstable: %1.</source>
+        <translation>Instável: %1.</translation>
+    </message>
+    <message>
+        <source>Unstable: %1 %2.</source>
+        <translation>Instável: %1 %2.</translation>
+    </message>
+    <message>
+        <source>Unstable as sampled at Ts = %1 ms (only the continuous loop would be stable): %2.</source>
+        <translation>Instável quando amostrada com Ts = %1 ms (só a malha contínua seria estável): %2.</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::WheelchairTab</name>
+    <message>
+        <source>Speed loops</source>
+        <translation>Malhas de velocidade</translation>
     </message>
 </context>
 </TS>

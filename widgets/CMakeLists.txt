@@ -16,6 +16,8 @@ add_library(rehab_widgets STATIC
   report/eenm_report.cpp
   wheelchair/chair_document.cpp
   wheelchair/wheelchair_tab.cpp
+  plot/region_plot.cpp
+  wheelchair/speed_loop_view.cpp
   main_window.cpp
   translations.cpp
 )

@@ -17,3 +17,6 @@ if(TARGET rehab_widgets)
   rehab_add_benchmark(bench_workbench LIBS rehab_widgets Qt6::Test) # edit -> redraw, start -> shown window, report
 endif()
 rehab_add_benchmark(bench_stability_region) # 400 x 400 PID region map
+if(TARGET rehab_widgets)
+  rehab_add_benchmark(bench_wheelchair_tab LIBS rehab_widgets Qt6::Test) # speed-loop marker drag -> marker, step, metrics
+endif()

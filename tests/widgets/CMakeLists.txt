@@ -12,3 +12,4 @@ target_compile_definitions(tst_eenm_report PRIVATE REHAB_SOURCE_DIR="${PROJECT_S
 add_dependencies(tst_eenm_report rehabctl rehab-workbench)
 rehab_add_test(tst_pic18_panel LIBS rehab_widgets LABELS widgets device TIMEOUT 60)
 rehab_add_test(tst_robustness_view LIBS rehab_widgets LABELS widgets)
+rehab_add_test(tst_speed_loop_view LIBS rehab_widgets LABELS widgets)

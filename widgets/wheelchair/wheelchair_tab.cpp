@@ -3,6 +3,7 @@
 #include "widgets/wheelchair/wheelchair_tab.h"
 
 #include "widgets/wheelchair/chair_document.h"
+#include "widgets/wheelchair/speed_loop_view.h"
 
 #include <QHBoxLayout>
 #include <QScrollArea>
@@ -33,6 +34,7 @@ WheelchairTab::WheelchairTab(QWidget *parent)
     m_views = new QTabWidget;
     m_views->setObjectName(QStringLiteral("wheelchairViews"));
     // The views are added to m_views here, in this order: speed loops, motion, sip-and-puff, device.
+    m_views->addTab(new SpeedLoopView(m_document), tr("Speed loops"));
 
     auto *split = new QSplitter(Qt::Horizontal);
     split->addWidget(scroll);

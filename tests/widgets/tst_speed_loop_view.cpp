@@ -1,0 +1,259 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The speed-loop view: spin boxes and the region marker linked both ways, unstable choices flagged, the P and digital regions.
+#include "core/control/stability_region.h"
+#include "widgets/plot/region_plot.h"
+#include "widgets/plot/response_plot.h"
+#include "widgets/wheelchair/chair_document.h"
+#include "widgets/wheelchair/speed_loop_view.h"
+
+#include "widget_test_util.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QStackedWidget>
+#include <QTableWidget>
+#include <QtTest>
+
+#include <cmath>
+#include <memory>
+
+using namespace rehab;
+using namespace rehab::widgets;
+using wheelchair::MotorSide;
+
+class TestSpeedLoopView : public QObject {
+    Q_OBJECT
+private:
+    struct Fixture {
+        std::unique_ptr<ChairDocument> document = std::make_unique<ChairDocument>();
+        std::unique_ptr<SpeedLoopView> view;
+        template <typename T> T *child(const QString &name) const { return view->findChild<T *>(name); }
+    };
+
+    static std::unique_ptr<Fixture> makeView()
+    {
+        auto f = std::make_unique<Fixture>();
+        f->view = std::make_unique<SpeedLoopView>(f->document.get());
+        f->view->resize(1240, 900);
+        f->view->show();
+        if (!QTest::qWaitForWindowExposed(f->view.get()))
+            return nullptr;
+        return f;
+    }
+
+    /// Press on the marker, move in steps to the pixel of (kp, ki), release there.
+    static void dragMarkerTo(RegionPlot *plot, double kp, double ki)
+    {
+        QWidget *area = plot->plotArea();
+        const QPoint from = plot->pixelOf(plot->markerKp(), plot->markerKi());
+        const QPoint to = plot->pixelOf(kp, ki);
+        QTest::mousePress(area, Qt::LeftButton, {}, from);
+        for (int i = 1; i <= 10; ++i)
+            QTest::mouseMove(area, from + (to - from) * i / 10);
+        QTest::mouseRelease(area, Qt::LeftButton, {}, to);
+    }
+
+    static control::GainSet digitalKp(const wheelchair::ChairSetup &s, MotorSide side)
+    {
+        return control::stableKpSet(s.motor(side).transferFunction(), s.loop(side).family(true)).kp;
+    }
+
+private slots:
+    void initTestCase()
+    {
+        test::isolateSettings();
+        QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+    }
+
+    void typingKpMovesTheMarkerAndChangesTheMetrics()
+    {
+        auto f = makeView();
+        QVERIFY(f);
+        auto *kp = f->child<QDoubleSpinBox>(QStringLiteral("leftKpSpin"));
+        auto *plot = f->child<RegionPlot>(QStringLiteral("leftRegionPlot"));
+        auto *metrics = f->child<QTableWidget>(QStringLiteral("leftMetricsTable"));
+        QVERIFY(kp && plot && metrics);
+        const double kp0 = f->document->setup().leftLoop.gains.kp;
+        QCOMPARE(plot->markerKp(), kp0);
+        QCOMPARE(plot->markerState(), RegionPlot::MarkerState::StableDigital);
+        const QString rise0 = metrics->item(0, 0)->text();
+        const QString overshoot0 = metrics->item(0, 2)->text();
+        const int regions = f->view->regionComputations(MotorSide::Left);
+
+        test::typeInto(kp, QStringLiteral("0.1500"));
+        QTRY_COMPARE(f->document->setup().leftLoop.gains.kp, 0.15);
+        QCOMPARE(plot->markerKp(), 0.15);
+        QVERIFY(metrics->item(0, 0)->text() != rise0 || metrics->item(0, 2)->text() != overshoot0);
+        QVERIFY(f->view->lastStep(MotorSide::Left).metrics.riseTimeS > 0.0);
+        QCOMPARE(f->view->regionComputations(MotorSide::Left), regions); // Kp alone does not redraw the region
+        // the other motor is untouched
+        QCOMPARE(f->child<RegionPlot>(QStringLiteral("rightRegionPlot"))->markerKp(),
+                 f->document->setup().rightLoop.gains.kp);
+    }
+
+    void draggingTheMarkerSetsTheSpinBoxesAndTheDocument()
+    {
+        auto f = makeView();
+        QVERIFY(f);
+        auto *plot = f->child<RegionPlot>(QStringLiteral("rightRegionPlot"));
+        auto *kp = f->child<QDoubleSpinBox>(QStringLiteral("rightKpSpin"));
+        auto *ki = f->child<QDoubleSpinBox>(QStringLiteral("rightKiSpin"));
+        QVERIFY(plot && kp && ki);
+        const wheelchair::MotorLoopSetup before = f->document->setup().rightLoop;
+        const int regions = f->view->regionComputations(MotorSide::Right);
+        QSignalSpy finished(plot, &RegionPlot::gainsDragFinished);
+        const double targetKp = before.gains.kp + 0.3 * (plot->kpMax() - before.gains.kp);
+        const double targetKi = 1.5 * before.gains.ki;
+        dragMarkerTo(plot, targetKp, targetKi);
+        QCOMPARE(finished.count(), 1);
+
+        const wheelchair::MotorLoopSetup &after = f->document->setup().rightLoop;
+        const double pixelKp = (plot->kpMax() - plot->kpMin()) / plot->plotArea()->width();
+        const double pixelKi = (plot->kiMax() - plot->kiMin()) / plot->plotArea()->height();
+        QVERIFY2(std::abs(after.gains.kp - targetKp) < 3 * pixelKp, qPrintable(QString::number(after.gains.kp)));
+        QVERIFY2(std::abs(after.gains.ki - targetKi) < 3 * pixelKi, qPrintable(QString::number(after.gains.ki)));
+        QCOMPARE(kp->value(), after.gains.kp);
+        QCOMPARE(ki->value(), after.gains.ki);
+        QCOMPARE(plot->markerKp(), after.gains.kp);
+        QCOMPARE(plot->markerKi(), after.gains.ki);
+        QVERIFY(f->document->isModified());
+        QCOMPARE(f->view->regionComputations(MotorSide::Right), regions); // the drag never recomputed the region
+        QCOMPARE(plot->markerState(), RegionPlot::MarkerState::StableDigital);
+    }
+
+    void clickingThePlotMovesTheMarker()
+    {
+        auto f = makeView();
+        QVERIFY(f);
+        auto *plot = f->child<RegionPlot>(QStringLiteral("leftRegionPlot"));
+        QVERIFY(plot);
+        const double kp = 0.5 * (plot->kpMin() + plot->kpMax());
+        const double ki = 0.5 * (plot->kiMin() + plot->kiMax());
+        QTest::mouseClick(plot->plotArea(), Qt::LeftButton, {}, plot->pixelOf(kp, ki));
+        const double pixelKp = (plot->kpMax() - plot->kpMin()) / plot->plotArea()->width();
+        QVERIFY(std::abs(f->document->setup().leftLoop.gains.kp - kp) < 3 * pixelKp);
+        QCOMPARE(plot->markerKp(), f->document->setup().leftLoop.gains.kp);
+        QCOMPARE(plot->markerState(), RegionPlot::MarkerState::StableDigital);
+    }
+
+    void draggingOutOfTheRegionFlagsItAndKeepsTheChoice()
+    {
+        auto f = makeView();
+        QVERIFY(f);
+        auto *plot = f->child<RegionPlot>(QStringLiteral("leftRegionPlot"));
+        auto *stack = f->child<QStackedWidget>(QStringLiteral("leftStepStack"));
+        auto *warning = f->child<QLabel>(QStringLiteral("leftUnstableWarning"));
+        QVERIFY(plot && stack && warning);
+        const wheelchair::ChairSetup s = f->document->setup();
+        const control::GainSet continuous =
+            control::stableKpSet(s.chair.left.transferFunction(), s.leftLoop.family(false)).kp;
+        QCOMPARE(continuous.intervals.size(), std::size_t(1));
+        const double lowest = continuous.intervals.front().lo; // -1/K: below it nothing is stable
+        QVERIFY(std::isfinite(lowest) && lowest < 0.0);
+        QVERIFY(plot->kpMin() < 3.0 * lowest);
+
+        // left of both regions: red, "unstable", the step replaced by the warning, the document keeps the choice
+        dragMarkerTo(plot, 3.0 * lowest, s.leftLoop.gains.ki);
+        QCOMPARE(plot->markerState(), RegionPlot::MarkerState::Unstable);
+        QCOMPARE(plot->markerLabel(), QStringLiteral("unstable"));
+        QCOMPARE(RegionPlot::stateColor(plot->markerState()), QColor(205, 30, 30));
+        QCOMPARE(stack->currentWidget(), warning);
+        QVERIFY2(warning->text().contains(QStringLiteral("Unstable: Kp must be between")), qPrintable(warning->text()));
+        QVERIFY(warning->text().contains(QStringLiteral("for Ki = ")));
+        const double kept = f->document->setup().leftLoop.gains.kp;
+        QVERIFY(kept < lowest);
+        QVERIFY(f->view->lastStep(MotorSide::Left).t.empty());
+
+        // right of the digital boundary: only the continuous loop would be stable (amber), still a warning
+        const control::GainSet digital = digitalKp(f->document->setup(), MotorSide::Left);
+        QVERIFY(!digital.empty() && std::isfinite(digital.intervals.back().hi));
+        const double beyond = 1.2 * digital.intervals.back().hi;
+        QVERIFY(beyond < plot->kpMax());
+        dragMarkerTo(plot, beyond, f->document->setup().leftLoop.gains.ki);
+        QCOMPARE(plot->markerState(), RegionPlot::MarkerState::StableContinuousOnly);
+        QVERIFY(warning->text().contains(QStringLiteral("Unstable as sampled at Ts = 1 ms")));
+        QCOMPARE(stack->currentWidget(), warning);
+
+        // back inside: the step and metrics return
+        dragMarkerTo(plot, 0.5 * digital.intervals.back().hi, f->document->setup().leftLoop.gains.ki);
+        QCOMPARE(plot->markerState(), RegionPlot::MarkerState::StableDigital);
+        QVERIFY(stack->currentWidget() != warning);
+        QVERIFY(!f->view->lastStep(MotorSide::Left).t.empty());
+    }
+
+    void pControllerShowsTheKpAxis()
+    {
+        auto f = makeView();
+        QVERIFY(f);
+        auto *kind = f->child<QComboBox>(QStringLiteral("leftKindCombo"));
+        auto *plot = f->child<RegionPlot>(QStringLiteral("leftRegionPlot"));
+        auto *ki = f->child<QDoubleSpinBox>(QStringLiteral("leftKiSpin"));
+        QVERIFY(kind && plot && ki);
+        QCOMPARE(plot->mode(), RegionPlot::Mode::KpKi);
+        kind->setCurrentIndex(kind->findText(QStringLiteral("P")));
+        QCOMPARE(f->document->setup().leftLoop.controller, control::ControllerKind::P);
+        QCOMPARE(plot->mode(), RegionPlot::Mode::KpOnly);
+        QVERIFY(!ki->isEnabled());
+        QCOMPARE(plot->continuousRegion().rows.size(), std::size_t(1));
+        QCOMPARE(plot->digitalRegion().rows.size(), std::size_t(1));
+        const control::GainSet expected = digitalKp(f->document->setup(), MotorSide::Left);
+        QCOMPARE(plot->digitalRegion().rows.front().intervals, expected.intervals);
+
+        // dragging moves Kp only
+        const double ki0 = f->document->setup().leftLoop.gains.ki;
+        dragMarkerTo(plot, 0.5 * expected.intervals.back().hi, 123.0);
+        QCOMPARE(f->document->setup().leftLoop.gains.ki, ki0);
+        QVERIFY(std::abs(f->document->setup().leftLoop.gains.kp - 0.5 * expected.intervals.back().hi)
+                < 0.02 * expected.intervals.back().hi);
+    }
+
+    void digitalRegionLiesInsideTheContinuousOneAt20ms()
+    {
+        auto f = makeView();
+        QVERIFY(f);
+        auto *ts = f->child<QDoubleSpinBox>(QStringLiteral("leftTsSpin"));
+        auto *plot = f->child<RegionPlot>(QStringLiteral("leftRegionPlot"));
+        QVERIFY(ts && plot);
+        const int regions = f->view->regionComputations(MotorSide::Left);
+        ts->setValue(20.0);
+        QCOMPARE(f->document->setup().leftLoop.samplingTimeS, 0.02);
+        QCOMPARE(f->view->regionComputations(MotorSide::Left), regions + 1);
+        QCOMPARE(plot->digitalRegion().name, QStringLiteral("Stable, digital at Ts = 20 ms"));
+        QCOMPARE(plot->continuousRegion().name, QStringLiteral("Stable, continuous"));
+
+        const RegionRows &digital = plot->digitalRegion();
+        const RegionRows &continuous = plot->continuousRegion();
+        QCOMPARE(digital.rows.size(), std::size_t(200));
+        QCOMPARE(continuous.rows.size(), digital.rows.size());
+        const control::TransferFunction motor = f->document->setup().chair.left.transferFunction();
+        int smaller = 0;
+        for (std::size_t i = 0; i < digital.rows.size(); i += 7) {
+            const double ki = digital.kiValues[i];
+            const control::GainSet d = control::stableKpSet(motor, {control::ControllerKind::PI, ki, 0.0, 0.02}).kp;
+            const control::GainSet c = control::stableKpSet(motor, {control::ControllerKind::PI, ki, 0.0, 0.0}).kp;
+            QCOMPARE(digital.rows[i].intervals, d.intervals);
+            QCOMPARE(continuous.rows[i].intervals, c.intervals);
+            for (const control::GainInterval &iv : d.intervals) {
+                bool inside = false;
+                for (const control::GainInterval &cv : c.intervals)
+                    inside = inside || (iv.lo >= cv.lo - 1e-9 * std::abs(cv.lo) && iv.hi <= cv.hi); // the same -1/K
+                QVERIFY2(inside, qPrintable(QStringLiteral("Ki = %1: digital (%2, %3), continuous (%4, %5)")
+                                                .arg(ki).arg(iv.lo).arg(iv.hi).arg(c.intervals.front().lo)
+                                                .arg(c.intervals.front().hi)));
+            }
+            smaller += !d.empty() && std::isfinite(d.intervals.back().hi) && !std::isfinite(c.intervals.back().hi);
+        }
+        QVERIFY(smaller > 10);
+        // the view shows the digital boundary: Kp up to 1.5x its largest value
+        double largest = 0.0;
+        for (const control::GainSet &s : digital.rows)
+            for (const control::GainInterval &iv : s.intervals)
+                if (std::isfinite(iv.hi))
+                    largest = std::max(largest, iv.hi);
+        QVERIFY(largest > 0.0 && plot->kpMax() > 1.4 * largest && plot->kpMax() < 1.7 * largest);
+    }
+};
+
+QTEST_MAIN(TestSpeedLoopView)
+#include "tst_speed_loop_view.moc"

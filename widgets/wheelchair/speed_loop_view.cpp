@@ -1,0 +1,533 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The "Speed loops" view: per motor the controller and gains, the stability region with a draggable marker, the step.
+#include "widgets/wheelchair/speed_loop_view.h"
+
+#include "widgets/plot/region_plot.h"
+#include "widgets/plot/response_plot.h"
+#include "widgets/wheelchair/chair_document.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLocale>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QStackedWidget>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rehab::widgets {
+
+using control::ControllerKind;
+using wheelchair::MotorSide;
+
+namespace {
+constexpr int RegionRowCount = 200;  ///< Ki rows of the (Kp, Ki) region
+constexpr double StepDurationS = 1.0;
+constexpr double KiRowsFactor = 4.0; ///< the rows span 0 .. this many times the current Ki
+
+QString sideKey(MotorSide side)
+{
+    return side == MotorSide::Left ? QStringLiteral("left") : QStringLiteral("right");
+}
+
+QString gain(double v)
+{
+    return QLocale().toString(v, 'g', 4);
+}
+
+QString milliseconds(double seconds)
+{
+    return QLocale().toString(seconds * 1000.0, 'g', 4);
+}
+
+/// The header text broken at the space nearest its middle, so five columns fit side by side in any language.
+QString twoLines(QString text)
+{
+    const qsizetype middle = text.size() / 2;
+    qsizetype best = -1;
+    for (qsizetype i = 0; i < text.size(); ++i)
+        if (text[i] == QLatin1Char(' ') && (best < 0 || std::abs(i - middle) < std::abs(best - middle)))
+            best = i;
+    if (best >= 0)
+        text[best] = QLatin1Char('\n');
+    return text;
+}
+
+QDoubleSpinBox *spin(QWidget *parent, double lo, double hi, int decimals, double step, const QString &suffix = QString())
+{
+    auto *s = new QDoubleSpinBox(parent);
+    s->setRange(lo, hi);
+    s->setDecimals(decimals);
+    s->setSingleStep(step);
+    s->setSuffix(suffix);
+    s->setAccelerated(true);
+    return s;
+}
+} // namespace
+
+SpeedLoopView::SpeedLoopView(ChairDocument *document, QWidget *parent)
+    : QWidget(parent)
+    , m_document(document)
+{
+    setObjectName(QStringLiteral("speedLoopView"));
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(buildPane(MotorSide::Left), 1);
+    layout->addWidget(buildPane(MotorSide::Right), 1);
+
+    connect(m_document, &ChairDocument::loopChanged, this, [this](MotorSide side) { refresh(side, true); });
+    connect(m_document, &ChairDocument::setupChanged, this, &SpeedLoopView::refreshAll);
+    refreshAll();
+}
+
+SpeedLoopView::~SpeedLoopView() = default;
+
+int SpeedLoopView::regionComputations(MotorSide side) const
+{
+    return pane(side).regionComputations;
+}
+
+const wheelchair::MotorStepResult &SpeedLoopView::lastStep(MotorSide side) const
+{
+    return pane(side).step;
+}
+
+QWidget *SpeedLoopView::buildPane(MotorSide side)
+{
+    Pane &p = pane(side);
+    const QString key = sideKey(side);
+    p.box = new QGroupBox(this);
+    p.box->setObjectName(key + QStringLiteral("LoopBox"));
+
+    auto *controls = new QWidget(p.box);
+    auto *form = new QFormLayout(controls);
+    form->setContentsMargins(0, 0, 0, 0);
+    p.kind = new QComboBox(controls);
+    p.kind->addItem(tr("P"), static_cast<int>(ControllerKind::P));
+    p.kind->addItem(tr("PI"), static_cast<int>(ControllerKind::PI));
+    p.kind->addItem(tr("PID"), static_cast<int>(ControllerKind::PID));
+    p.kind->setToolTip(tr("The controller the DSP runs for this motor's speed loop."));
+    p.kp = spin(controls, -1000.0, 1000.0, 4, 0.005);
+    p.kp->setToolTip(tr("Proportional gain: volts per rad/s of speed error."));
+    p.ki = spin(controls, -10000.0, 10000.0, 4, 0.05);
+    p.ki->setToolTip(tr("Integral gain: volts per rad of accumulated speed error."));
+    p.kd = spin(controls, -10.0, 10.0, 5, 0.0005);
+    p.kd->setToolTip(tr("Derivative gain (on the measured speed): volts per rad/s²."));
+    p.tsMs = spin(controls, 0.1, 100.0, 2, 1.0, tr(" ms"));
+    p.tsMs->setToolTip(tr("The speed loop's sampling period on the DSP (the paper uses 1 ms)."));
+    form->addRow(tr("Controller"), p.kind);
+    form->addRow(tr("Kp"), p.kp);
+    form->addRow(tr("Ki"), p.ki);
+    form->addRow(tr("Kd"), p.kd);
+    form->addRow(tr("Sampling period Ts"), p.tsMs);
+
+    p.settlingS = spin(controls, 0.02, 5.0, 3, 0.05, tr(" s"));
+    p.settlingS->setValue(0.25);
+    p.settlingS->setToolTip(tr("The settling time (2 %) the design aims for."));
+    p.damping = spin(controls, 0.3, 2.0, 2, 0.05);
+    p.damping->setValue(1.0);
+    p.damping->setToolTip(tr("The damping ratio of the designed closed loop (1: no overshoot; 0.7: a little)."));
+    p.design = new QPushButton(tr("Design gains"), controls);
+    p.design->setToolTip(tr("Place the closed-loop poles of the PI/PID loop on this motor's model for the settling "
+                            "time and damping above (Kd is kept)."));
+    p.designNote = new QLabel(controls);
+    p.designNote->setWordWrap(true);
+    form->addRow(tr("Settling time"), p.settlingS);
+    form->addRow(tr("Damping"), p.damping);
+    form->addRow(p.design);
+    form->addRow(p.designNote);
+    p.intervals = new QLabel(controls);
+    p.intervals->setWordWrap(true);
+    p.intervals->setTextFormat(Qt::RichText);
+    p.intervals->setToolTip(tr("The exact stable Kp intervals at the other gains (Routh for the continuous loop, the "
+                               "bilinear map and Routh for the digital loop)."));
+    form->addRow(p.intervals);
+    controls->setFixedWidth(270);
+
+    p.region = new RegionPlot(p.box);
+
+    p.stepStack = new QStackedWidget(p.box);
+    auto *stepPage = new QWidget(p.stepStack);
+    auto *stepLayout = new QVBoxLayout(stepPage);
+    stepLayout->setContentsMargins(0, 0, 0, 0);
+    stepLayout->setSpacing(2);
+    p.speedPlot = new ResponsePlot(stepPage);
+    p.speedPlot->setAxisLabels(QString(), tr("Shaft speed (rad/s)")); // the time axis is labelled below
+    p.speedPlot->setLegendCorner(Qt::AlignRight | Qt::AlignBottom);
+    p.voltagePlot = new ResponsePlot(stepPage);
+    p.voltagePlot->setAxisLabels(tr("Time (s)"), tr("Voltage (V)"));
+    p.voltagePlot->setLegendCorner(Qt::AlignRight | Qt::AlignTop);
+    p.metrics = new QTableWidget(1, 5, stepPage);
+    p.metrics->setHorizontalHeaderLabels({twoLines(tr("Rise (10-90 %)")), twoLines(tr("Settling (2 %)")),
+                                          twoLines(tr("Overshoot")), twoLines(tr("Steady-state error")),
+                                          twoLines(tr("At PWM limit"))});
+    p.metrics->horizontalHeaderItem(0)->setToolTip(
+        tr("From the first crossing of 10 % to the first crossing of 90 % of the final speed."));
+    p.metrics->horizontalHeaderItem(1)->setToolTip(
+        tr("From the step until the speed stays within 2 % of its final value."));
+    p.metrics->horizontalHeaderItem(2)->setToolTip(tr("How far the peak goes past the final speed, in % of the step."));
+    p.metrics->horizontalHeaderItem(3)->setToolTip(tr("The reference minus the speed at the end of the record."));
+    p.metrics->horizontalHeaderItem(4)->setToolTip(tr("How long the controller asked for more than the PWM limit."));
+    p.metrics->verticalHeader()->setVisible(false);
+    p.metrics->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    p.metrics->horizontalHeader()->setStretchLastSection(true);
+    p.metrics->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    p.metrics->setSelectionMode(QAbstractItemView::NoSelection);
+    p.metrics->setFocusPolicy(Qt::NoFocus);
+    p.metrics->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    p.metrics->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    for (int c = 0; c < 5; ++c) {
+        auto *item = new QTableWidgetItem;
+        item->setTextAlignment(Qt::AlignCenter);
+        p.metrics->setItem(0, c, item);
+    }
+    p.metrics->resizeRowsToContents();
+    p.metrics->setFixedHeight(p.metrics->horizontalHeader()->sizeHint().height() + p.metrics->rowHeight(0) + 4);
+    stepLayout->addWidget(p.speedPlot, 1);
+    stepLayout->addWidget(p.voltagePlot, 1);
+    stepLayout->addWidget(p.metrics);
+    p.warning = new QLabel(p.stepStack);
+    p.warning->setWordWrap(true);
+    p.warning->setAlignment(Qt::AlignCenter);
+    p.warning->setTextFormat(Qt::RichText);
+    p.warning->setMargin(24);
+    p.warning->setStyleSheet(QStringLiteral("QLabel { background: #fdecea; border: 1px solid #cd1e1e; }"));
+    p.stepStack->addWidget(stepPage);
+    p.stepStack->addWidget(p.warning);
+
+    auto *row = new QHBoxLayout(p.box);
+    row->addWidget(controls);
+    row->addWidget(p.region, 1);
+    row->addWidget(p.stepStack, 1);
+
+    p.kind->setObjectName(key + QStringLiteral("KindCombo"));
+    p.kp->setObjectName(key + QStringLiteral("KpSpin"));
+    p.ki->setObjectName(key + QStringLiteral("KiSpin"));
+    p.kd->setObjectName(key + QStringLiteral("KdSpin"));
+    p.tsMs->setObjectName(key + QStringLiteral("TsSpin"));
+    p.settlingS->setObjectName(key + QStringLiteral("SettlingSpin"));
+    p.damping->setObjectName(key + QStringLiteral("DampingSpin"));
+    p.design->setObjectName(key + QStringLiteral("DesignButton"));
+    p.designNote->setObjectName(key + QStringLiteral("DesignNote"));
+    p.intervals->setObjectName(key + QStringLiteral("IntervalsLabel"));
+    p.region->setObjectName(key + QStringLiteral("RegionPlot"));
+    p.stepStack->setObjectName(key + QStringLiteral("StepStack"));
+    p.speedPlot->setObjectName(key + QStringLiteral("SpeedPlot"));
+    p.voltagePlot->setObjectName(key + QStringLiteral("VoltagePlot"));
+    p.metrics->setObjectName(key + QStringLiteral("MetricsTable"));
+    p.warning->setObjectName(key + QStringLiteral("UnstableWarning"));
+
+    connect(p.kind, &QComboBox::currentIndexChanged, this, [this, side] { editedInPane(side); });
+    for (QDoubleSpinBox *s : {p.kp, p.ki, p.kd, p.tsMs})
+        connect(s, &QDoubleSpinBox::valueChanged, this, [this, side] { editedInPane(side); });
+    connect(p.region, &RegionPlot::gainsDragged, this, [this, side](double kp, double ki) { dragged(side, kp, ki, false); });
+    connect(p.region, &RegionPlot::gainsDragFinished, this,
+            [this, side](double kp, double ki) { dragged(side, kp, ki, true); });
+    connect(p.design, &QPushButton::clicked, this, [this, side] { designLoop(side); });
+    return p.box;
+}
+
+void SpeedLoopView::editedInPane(MotorSide side)
+{
+    const Pane &p = pane(side);
+    wheelchair::MotorLoopSetup loop = m_document->setup().loop(side);
+    loop.controller = static_cast<ControllerKind>(p.kind->currentData().toInt());
+    loop.gains = {p.kp->value(), p.ki->value(), p.kd->value()};
+    loop.samplingTimeS = p.tsMs->value() / 1000.0;
+    m_document->setLoop(side, loop);
+}
+
+void SpeedLoopView::dragged(MotorSide side, double kp, double ki, bool finished)
+{
+    Pane &p = pane(side);
+    {
+        const QSignalBlocker blockKp(p.kp);
+        const QSignalBlocker blockKi(p.ki);
+        p.kp->setValue(kp);
+        if (p.region->mode() == RegionPlot::Mode::KpKi)
+            p.ki->setValue(ki);
+    }
+    m_dragging = !finished;
+    editedInPane(side);
+}
+
+void SpeedLoopView::designLoop(MotorSide side)
+{
+    Pane &p = pane(side);
+    const wheelchair::MotorModel &motor = m_document->setup().motor(side);
+    wheelchair::MotorLoopSetup loop = m_document->setup().loop(side);
+    control::FirstOrderDesignSpec spec;
+    spec.controller = loop.controller;
+    spec.settlingTimeS = p.settlingS->value();
+    spec.damping = p.damping->value();
+    spec.kd = loop.controller == ControllerKind::PID ? loop.gains.kd : 0.0;
+    spec.samplingTimeS = loop.samplingTimeS;
+    const control::FirstOrderDesignResult r = control::designFirstOrderPid(motor.gainRadSPerV, motor.timeConstantS, spec);
+    if (!r.design) {
+        p.designNote->setText(QStringLiteral("<span style=\"color:#b00020\">%1</span>").arg(r.error.toHtmlEscaped()));
+        return;
+    }
+    QStringList note{tr("Designed for ωn = %1 rad/s, ζ = %2.")
+                         .arg(QLocale().toString(r.design->naturalFrequencyRadS, 'f', 1),
+                              QLocale().toString(r.design->damping, 'f', 2))};
+    for (const QString &w : r.design->warnings)
+        note << w;
+    p.designNote->setText(note.join(QLatin1Char(' ')).toHtmlEscaped());
+    loop.gains.kp = r.design->gains.kp;
+    loop.gains.ki = r.design->gains.ki;
+    m_document->setLoop(side, loop);
+}
+
+void SpeedLoopView::refreshAll()
+{
+    refresh(MotorSide::Left, true);
+    refresh(MotorSide::Right, true);
+}
+
+SpeedLoopView::RegionKey SpeedLoopView::regionKeyOf(MotorSide side) const
+{
+    const wheelchair::MotorLoopSetup &loop = m_document->setup().loop(side);
+    const wheelchair::MotorModel &motor = m_document->setup().motor(side);
+    return {loop.controller, loop.effectiveGains().kd, loop.samplingTimeS, motor.gainRadSPerV, motor.timeConstantS};
+}
+
+void SpeedLoopView::refresh(MotorSide side, bool allowRegion)
+{
+    Pane &p = pane(side);
+    showLoopInPane(side);
+    const RegionKey key = regionKeyOf(side);
+    const double ki = m_document->setup().loop(side).effectiveGains().ki;
+    // Ki leaving the drawn rows redraws the region, but only once a drag has ended.
+    const bool kiOutside = key.controller != ControllerKind::P && (ki < p.rowsKiLow || ki > p.rowsKiHigh);
+    const bool needRegion = !p.hasRegion || !(key == p.key) || (allowRegion && !m_dragging && kiOutside);
+    if (needRegion) {
+        const control::TransferFunction plant = m_document->setup().motor(side).transferFunction();
+        p.continuous = control::preparePlant(plant, 0.0);
+        p.digital = control::preparePlant(plant, key.samplingTimeS);
+    }
+    updateLoopResults(side);
+    if (needRegion)
+        recomputeRegion(side);
+}
+
+void SpeedLoopView::showLoopInPane(MotorSide side)
+{
+    Pane &p = pane(side);
+    const wheelchair::MotorLoopSetup &loop = m_document->setup().loop(side);
+    const wheelchair::MotorModel &motor = m_document->setup().motor(side);
+    const QString model = tr("%1 / (s + %2)")
+                              .arg(QLocale().toString(motor.gainRadSPerV / motor.timeConstantS, 'f', 1),
+                                   QLocale().toString(1.0 / motor.timeConstantS, 'f', 3));
+    p.box->setTitle(side == MotorSide::Left ? tr("Left motor: %1").arg(model) : tr("Right motor: %1").arg(model));
+    const QSignalBlocker b0(p.kind), b1(p.kp), b2(p.ki), b3(p.kd), b4(p.tsMs);
+    p.kind->setCurrentIndex(p.kind->findData(static_cast<int>(loop.controller)));
+    // Only when they differ: a spin box being typed into keeps its text and cursor.
+    for (auto [box, value] : {std::pair{p.kp, loop.gains.kp}, std::pair{p.ki, loop.gains.ki},
+                              std::pair{p.kd, loop.gains.kd}, std::pair{p.tsMs, loop.samplingTimeS * 1000.0}})
+        if (box->value() != box->valueFromText(box->textFromValue(value)))
+            box->setValue(value);
+    p.ki->setEnabled(loop.controller != ControllerKind::P);
+    p.kd->setEnabled(loop.controller == ControllerKind::PID);
+}
+
+void SpeedLoopView::recomputeRegion(MotorSide side)
+{
+    Pane &p = pane(side);
+    const wheelchair::ChairSetup &setup = m_document->setup();
+    const wheelchair::MotorLoopSetup &loop = setup.loop(side);
+    const control::TransferFunction plant = setup.motor(side).transferFunction();
+    p.key = regionKeyOf(side);
+    p.hasRegion = true;
+    ++p.regionComputations;
+
+    RegionRows continuous, digital;
+    continuous.name = tr("Stable, continuous");
+    digital.name = tr("Stable, digital at Ts = %1 ms").arg(milliseconds(loop.samplingTimeS));
+    if (loop.controller == ControllerKind::P) {
+        continuous.kiValues = {0.0};
+        digital.kiValues = {0.0};
+        continuous.rows = {control::stableKpSet(p.continuous, loop.family(false)).kp};
+        digital.rows = {control::stableKpSet(p.digital, loop.family(true)).kp};
+        p.rowsKiLow = p.rowsKiHigh = 0.0;
+        p.region->setTitle(tr("Stable Kp of the P controller"));
+        p.region->setRegions(RegionPlot::Mode::KpOnly, continuous, digital);
+        return;
+    }
+    const double ki = loop.effectiveGains().ki;
+    p.rowsKiLow = ki < 0.0 ? 2.0 * ki : 0.0;
+    p.rowsKiHigh = std::max(KiRowsFactor * std::abs(ki), 1.0);
+    const double rowHeight = (p.rowsKiHigh - p.rowsKiLow) / RegionRowCount;
+    control::RegionMapSpec spec;
+    spec.controller = loop.controller;
+    spec.kd = loop.effectiveGains().kd;
+    for (int i = 0; i < RegionRowCount; ++i)
+        spec.kiValues.push_back(p.rowsKiLow + (i + 0.5) * rowHeight);
+    for (auto [rows, ts] : {std::pair{&continuous, 0.0}, std::pair{&digital, loop.samplingTimeS}}) {
+        spec.samplingTimeS = ts;
+        const control::RegionMap map = control::stabilityRegionMap(plant, spec);
+        rows->kiValues = spec.kiValues;
+        rows->rows = map.error.isEmpty() ? map.rowSets : std::vector<control::GainSet>();
+        rows->rowHalfHeight = rowHeight / 2.0;
+    }
+    p.region->setTitle(loop.controller == ControllerKind::PID ? tr("Stability region at Kd = %1").arg(gain(spec.kd))
+                                                               : tr("Stability region of the PI controller"));
+    p.region->setRegions(RegionPlot::Mode::KpKi, continuous, digital);
+}
+
+namespace {
+/// "a < Kp < b or Kp > c", the stable Kp set in words.
+QString describeSet(const control::GainSet &s)
+{
+    if (s.empty())
+        return SpeedLoopView::tr("none");
+    QStringList parts;
+    for (const control::GainInterval &iv : s.intervals) {
+        const bool lo = std::isfinite(iv.lo), hi = std::isfinite(iv.hi);
+        if (lo && hi)
+            parts << SpeedLoopView::tr("%1 < Kp < %2").arg(gain(iv.lo), gain(iv.hi));
+        else if (lo)
+            parts << SpeedLoopView::tr("Kp > %1").arg(gain(iv.lo));
+        else if (hi)
+            parts << SpeedLoopView::tr("Kp < %1").arg(gain(iv.hi));
+        else
+            parts << SpeedLoopView::tr("any Kp");
+    }
+    QString joined = parts.front();
+    for (qsizetype i = 1; i < parts.size(); ++i)
+        joined = SpeedLoopView::tr("%1 or %2").arg(joined, parts[i]);
+    return joined;
+}
+
+/// "Kp must be between a and b", what a stable choice needs.
+QString requirementOf(const control::GainSet &s)
+{
+    if (s.empty())
+        return SpeedLoopView::tr("no Kp makes this loop stable");
+    QStringList parts;
+    for (const control::GainInterval &iv : s.intervals) {
+        const bool lo = std::isfinite(iv.lo), hi = std::isfinite(iv.hi);
+        if (lo && hi)
+            parts << SpeedLoopView::tr("between %1 and %2").arg(gain(iv.lo), gain(iv.hi));
+        else if (lo)
+            parts << SpeedLoopView::tr("above %1").arg(gain(iv.lo));
+        else if (hi)
+            parts << SpeedLoopView::tr("below %1").arg(gain(iv.hi));
+    }
+    QString joined = parts.front();
+    for (qsizetype i = 1; i < parts.size(); ++i)
+        joined = SpeedLoopView::tr("%1, or %2").arg(joined, parts[i]);
+    return SpeedLoopView::tr("Kp must be %1").arg(joined);
+}
+
+/// "a < Kp < b" and "Ki = x" of HTML-escaped text kept on one line when the label wraps.
+QString unbreakable(QString html)
+{
+    return html.replace(QStringLiteral(" = "), QStringLiteral("&nbsp;=&nbsp;"))
+        .replace(QStringLiteral(" &lt; "), QStringLiteral("&nbsp;&lt;&nbsp;"))
+        .replace(QStringLiteral(" &gt; "), QStringLiteral("&nbsp;&gt;&nbsp;"));
+}
+
+QString seconds(double s)
+{
+    return std::isfinite(s) ? SpeedLoopView::tr("%1 s").arg(QLocale().toString(s, 'f', 3)) : SpeedLoopView::tr("n/a");
+}
+} // namespace
+
+void SpeedLoopView::updateLoopResults(MotorSide side)
+{
+    Pane &p = pane(side);
+    const wheelchair::ChairSetup &setup = m_document->setup();
+    const wheelchair::MotorLoopSetup &loop = setup.loop(side);
+    const control::PidGains g = loop.effectiveGains();
+    const control::KpSetResult continuous = control::stableKpSet(p.continuous, loop.family(false));
+    const control::KpSetResult digital = control::stableKpSet(p.digital, loop.family(true));
+    const RegionPlot::MarkerState state = digital.kp.contains(g.kp)      ? RegionPlot::MarkerState::StableDigital
+                                          : continuous.kp.contains(g.kp) ? RegionPlot::MarkerState::StableContinuousOnly
+                                                                         : RegionPlot::MarkerState::Unstable;
+    p.region->setMarker(g.kp, g.ki, state);
+
+    // "for Ki = ..." (PI) or "for Ki = ... and Kd = ..." (PID): the gains the Kp intervals hold for
+    QString at;
+    if (loop.controller == ControllerKind::PI)
+        at = tr("for Ki = %1").arg(gain(g.ki));
+    else if (loop.controller == ControllerKind::PID)
+        at = tr("for Ki = %1 and Kd = %2").arg(gain(g.ki), gain(g.kd));
+    QString text = QStringLiteral("<b>%1</b><br>%2")
+                       .arg(at.isEmpty() ? tr("Stable Kp") : tr("Stable Kp %1").arg(at).toHtmlEscaped(),
+                            tr("continuous: %1").arg(describeSet(continuous.kp)).toHtmlEscaped())
+                   + QStringLiteral("<br>")
+                   + tr("digital at Ts = %1 ms: %2")
+                         .arg(milliseconds(loop.samplingTimeS), describeSet(digital.kp))
+                         .toHtmlEscaped();
+    for (const QString &e : {continuous.error, digital.error, digital.warning})
+        if (!e.isEmpty())
+            text += QStringLiteral("<br><i>%1</i>").arg(e.toHtmlEscaped());
+    p.intervals->setText(unbreakable(text));
+
+    if (state != RegionPlot::MarkerState::StableDigital) {
+        p.step = {};
+        const QString headline = state == RegionPlot::MarkerState::Unstable
+                                     ? (at.isEmpty() ? tr("Unstable: %1.").arg(requirementOf(digital.kp))
+                                                     : tr("Unstable: %1 %2.").arg(requirementOf(digital.kp), at))
+                                     : tr("Unstable as sampled at Ts = %1 ms (only the continuous loop would be "
+                                          "stable): %2.")
+                                           .arg(milliseconds(loop.samplingTimeS),
+                                                at.isEmpty() ? requirementOf(digital.kp)
+                                                             : tr("%1 %2").arg(requirementOf(digital.kp), at));
+        p.warning->setText(QStringLiteral("<p style=\"color:#b00020; font-size:large\"><b>%1</b></p><p>%2</p>")
+                               .arg(headline.toHtmlEscaped(),
+                                    tr("The step response is not shown: this loop would run away. Drag the marker "
+                                       "into the dark blue region or type a Kp in that range. The chair keeps the gains "
+                                       "you chose until you change them.")
+                                        .toHtmlEscaped()));
+        p.stepStack->setCurrentWidget(p.warning);
+        return;
+    }
+
+    wheelchair::MotorStepSpec spec;
+    spec.stepRadS = wheelchair::cruiseShaftSpeedRadS(setup);
+    spec.durationS = StepDurationS;
+    spec.pwmLimitV = setup.chair.pwmLimitV;
+    p.step = wheelchair::simulateMotorStep(setup.motor(side), loop, spec);
+    if (!p.step.error.isEmpty()) {
+        p.warning->setText(QStringLiteral("<p style=\"color:#b00020\"><b>%1</b></p>").arg(p.step.error.toHtmlEscaped()));
+        p.stepStack->setCurrentWidget(p.warning);
+        return;
+    }
+    const double end = p.step.t.empty() ? StepDurationS : p.step.t.back();
+    p.speedPlot->clear();
+    p.speedPlot->addLevel(tr("Reference"), spec.stepRadS, 0.0, end, QColor(90, 90, 90));
+    p.speedPlot->addSeries(tr("Speed"), p.step.t, p.step.speedRadS, QColor(31, 119, 180));
+    p.speedPlot->finish();
+    p.voltagePlot->clear();
+    p.voltagePlot->addSeries(tr("Voltage"), p.step.t, p.step.voltageV, QColor(214, 39, 40));
+    const control::Range u = control::rangeOf(p.step.voltageV);
+    if (u.max > 0.0)
+        p.voltagePlot->addLevel(tr("PWM limit"), spec.pwmLimitV, 0.0, end, QColor(120, 120, 120), ResponsePlot::Style::Dotted);
+    if (u.min < 0.0)
+        p.voltagePlot->addLevel(tr("PWM limit"), -spec.pwmLimitV, 0.0, end, QColor(120, 120, 120), ResponsePlot::Style::Dotted);
+    p.voltagePlot->finish();
+
+    const control::StepMetrics &m = p.step.metrics;
+    const QLocale locale;
+    p.metrics->item(0, 0)->setText(seconds(m.riseTimeS));
+    p.metrics->item(0, 1)->setText(m.settled ? seconds(m.settlingTimeS)
+                                             : tr("not within %1 s").arg(locale.toString(StepDurationS, 'g', 3)));
+    p.metrics->item(0, 2)->setText(std::isfinite(m.overshootPct) ? tr("%1 %").arg(locale.toString(m.overshootPct, 'f', 1))
+                                                                 : tr("n/a"));
+    p.metrics->item(0, 3)->setText(std::isfinite(m.steadyStateError)
+                                       ? tr("%1 rad/s").arg(locale.toString(std::abs(m.steadyStateError) < 0.005 ? 0.0 : m.steadyStateError, 'f', 2))
+                                       : tr("n/a"));
+    p.metrics->item(0, 4)->setText(seconds(p.step.saturatedS));
+    p.stepStack->setCurrentIndex(0);
+}
+
+} // namespace rehab::widgets

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The "Speed loops" view: per motor the controller and gains, the stability region with a draggable marker, the step.
+#pragma once
+
+#include "core/control/stability_region.h"
+#include "core/wheelchair/chair_setup.h"
+
+#include <QWidget>
+
+#include <array>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QGroupBox;
+class QLabel;
+class QPushButton;
+class QStackedWidget;
+class QTableWidget;
+
+namespace rehab::widgets {
+
+class ChairDocument;
+class RegionPlot;
+class ResponsePlot;
+
+/// Spin boxes -> ChairDocument::setLoop -> marker, step and metrics; a marker drag -> spin boxes and the document.
+/// The region is recomputed only when what it depends on changes (the motor, the controller kind, Kd, Ts, or Ki
+/// leaving the drawn rows once a drag ends), so a drag recomputes only the marker, the step and the metrics.
+/// Per motor the children are named with the prefix "left" or "right": <side>KindCombo, <side>KpSpin, <side>KiSpin,
+/// <side>KdSpin, <side>TsSpin, <side>SettlingSpin, <side>DampingSpin, <side>DesignButton, <side>IntervalsLabel,
+/// <side>RegionPlot, <side>SpeedPlot, <side>VoltagePlot, <side>MetricsTable, <side>UnstableWarning.
+class SpeedLoopView : public QWidget {
+    Q_OBJECT
+public:
+    explicit SpeedLoopView(ChairDocument *document, QWidget *parent = nullptr);
+    ~SpeedLoopView() override;
+
+    /// How many times each motor's region has been computed (a drag must not add to it).
+    int regionComputations(wheelchair::MotorSide side) const;
+    /// The last step of that motor's loop (empty when the digital loop is unstable).
+    const wheelchair::MotorStepResult &lastStep(wheelchair::MotorSide side) const;
+
+private:
+    struct RegionKey {
+        control::ControllerKind controller = control::ControllerKind::PI;
+        double kd = 0.0;
+        double samplingTimeS = 0.0;
+        double gainRadSPerV = 0.0;
+        double timeConstantS = 0.0;
+        bool operator==(const RegionKey &) const = default;
+    };
+    struct Pane {
+        QGroupBox *box = nullptr;
+        QComboBox *kind = nullptr;
+        QDoubleSpinBox *kp = nullptr;
+        QDoubleSpinBox *ki = nullptr;
+        QDoubleSpinBox *kd = nullptr;
+        QDoubleSpinBox *tsMs = nullptr;
+        QDoubleSpinBox *settlingS = nullptr;
+        QDoubleSpinBox *damping = nullptr;
+        QPushButton *design = nullptr;
+        QLabel *designNote = nullptr;
+        QLabel *intervals = nullptr;
+        RegionPlot *region = nullptr;
+        QStackedWidget *stepStack = nullptr;
+        ResponsePlot *speedPlot = nullptr;
+        ResponsePlot *voltagePlot = nullptr;
+        QTableWidget *metrics = nullptr;
+        QLabel *warning = nullptr;
+        RegionKey key;
+        bool hasRegion = false;
+        double rowsKiLow = 0.0;
+        double rowsKiHigh = 0.0;
+        control::PreparedPlant continuous;
+        control::PreparedPlant digital;
+        wheelchair::MotorStepResult step;
+        int regionComputations = 0;
+    };
+
+    QWidget *buildPane(wheelchair::MotorSide side);
+    Pane &pane(wheelchair::MotorSide side) { return m_panes[side == wheelchair::MotorSide::Left ? 0 : 1]; }
+    const Pane &pane(wheelchair::MotorSide side) const { return m_panes[side == wheelchair::MotorSide::Left ? 0 : 1]; }
+
+    void editedInPane(wheelchair::MotorSide side);                   ///< a spin box or the kind changed
+    void dragged(wheelchair::MotorSide side, double kp, double ki, bool finished);
+    void designLoop(wheelchair::MotorSide side);
+    void refreshAll();
+    void refresh(wheelchair::MotorSide side, bool allowRegion);       ///< from the document
+    void showLoopInPane(wheelchair::MotorSide side);
+    void recomputeRegion(wheelchair::MotorSide side);
+    void updateLoopResults(wheelchair::MotorSide side);
+    RegionKey regionKeyOf(wheelchair::MotorSide side) const;
+
+    ChairDocument *m_document = nullptr;
+    std::array<Pane, 2> m_panes;
+    bool m_dragging = false;
+};
+
+} // namespace rehab::widgets
