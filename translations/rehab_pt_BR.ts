@@ -2943,7 +2943,7 @@
     </message>
     <message>
         <source>unstable when sampled</source>
-        <translation>instável quando amostrado</translation>
+        <translation>instável quando amostrada</translation>
     </message>
     <message>
         <source>unstable</source>

@@ -46,13 +46,16 @@ double percentile(std::vector<double> v, double p)
     return v[std::min(i, v.size() - 1)];
 }
 
-void line(const char *what, const std::vector<double> &ms)
+void line(const char *what, const std::vector<double> &ms, bool budgeted = true)
 {
     if (ms.empty())
         return;
     const double med = percentile(ms, 0.5), p95 = percentile(ms, 0.95), max = *std::max_element(ms.begin(), ms.end());
-    std::printf("%-52s median %7.2f ms   p95 %7.2f ms   max %7.2f ms   budget %4.0f ms   %s\n", what, med, p95, max,
-                BudgetMs, max < BudgetMs ? "OK" : (p95 < BudgetMs ? "p95 OK, max OVER" : "OVER"));
+    std::printf("%-54s median %7.2f ms   p95 %7.2f ms   max %7.2f ms", what, med, p95, max);
+    if (budgeted)
+        std::printf("   budget %2.0f ms: %s", BudgetMs,
+                    max < BudgetMs ? "OK" : (p95 < BudgetMs ? "p95 OK, max OVER" : "OVER"));
+    std::printf("\n");
 }
 
 /// One drag of the marker over `moves` mouse-move events, out to the pixel of (kpTo, kiTo) and back; each move timed
@@ -130,6 +133,15 @@ int main(int argc, char **argv)
         return 1;
     }
 
+    // Building the view computes both motors' regions (continuous and digital, 200 Ki rows each).
+    std::vector<double> build;
+    for (int i = 0; i < 10; ++i) {
+        rehab::widgets::ChairDocument document;
+        const double cpu0 = threadCpuMs();
+        rehab::widgets::SpeedLoopView built(&document);
+        build.push_back(threadCpuMs() - cpu0);
+    }
+
     std::printf("Speed-loop view in the wheelchair tab at %dx%d, %d mouse moves per drag\n", tab.width(), tab.height(), moves);
     int notUpdated = 0;
     // stable all the way: the 1 s step at 1 ms, both plots and the metrics every move
@@ -141,7 +153,8 @@ int main(int argc, char **argv)
     line("stable path: the same, CPU time of the GUI thread", stable.cpuMs);
     line("across the boundary (step or warning), wall", across.wallMs);
     line("across the boundary, CPU time of the GUI thread", across.cpuMs);
-    line("full replot of the region plot (CPU; not in a drag)", full);
+    line("full replot of the region plot (CPU; not in a drag)", full, false);
+    line("building the view, both regions (CPU; not in a drag)", build, false);
     double load[3] = {0, 0, 0};
     if (getloadavg(load, 3) > 0)
         std::printf("load average %.1f on %d cores while measuring (wall times include waiting for a core)\n", load[0],

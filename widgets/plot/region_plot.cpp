@@ -174,8 +174,6 @@ RegionPlot::RegionPlot(QWidget *parent)
     m_marker->setLineStyle(QCPGraph::lsNone);
     m_markerText = new QCPItemText(m_plot);
     m_markerText->setLayer(m_markerLayer);
-    m_markerText->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
-    m_markerText->setPadding(QMargins(12, 0, 0, 8));
     QFont labelFont = font();
     labelFont.setBold(true);
     m_markerText->setFont(labelFont);
@@ -264,6 +262,10 @@ void RegionPlot::placeMarker()
     m_marker->setData(QVector<double>{m_markerKp}, QVector<double>{y}, true);
     m_marker->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(QColor(25, 25, 25), 1.6), QBrush(c), 15));
     m_markerText->position->setCoords(m_markerKp, y);
+    // the label on the side of the marker with more room
+    const bool rightHalf = m_markerKp > m_plot->xAxis->range().center();
+    m_markerText->setPositionAlignment((rightHalf ? Qt::AlignRight : Qt::AlignLeft) | Qt::AlignBottom);
+    m_markerText->setPadding(rightHalf ? QMargins(0, 0, 12, 8) : QMargins(12, 0, 0, 8));
     m_markerText->setText(markerLabel());
     m_markerText->setColor(c.darker(120));
 }

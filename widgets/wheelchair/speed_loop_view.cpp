@@ -15,6 +15,7 @@
 #include <QLabel>
 #include <QLocale>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSignalBlocker>
 #include <QStackedWidget>
 #include <QTableWidget>
@@ -48,17 +49,22 @@ QString milliseconds(double seconds)
     return QLocale().toString(seconds * 1000.0, 'g', 4);
 }
 
-/// The header text broken at the space nearest its middle, so five columns fit side by side in any language.
-QString twoLines(QString text)
+/// The header text wrapped into lines of about ten characters (or its longest word), so five columns of equal
+/// width fit side by side in any language.
+QString wrapHeader(const QString &text)
 {
-    const qsizetype middle = text.size() / 2;
-    qsizetype best = -1;
-    for (qsizetype i = 0; i < text.size(); ++i)
-        if (text[i] == QLatin1Char(' ') && (best < 0 || std::abs(i - middle) < std::abs(best - middle)))
-            best = i;
-    if (best >= 0)
-        text[best] = QLatin1Char('\n');
-    return text;
+    const QStringList words = text.split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    qsizetype limit = 10;
+    for (const QString &w : words)
+        limit = std::max(limit, w.size());
+    QStringList lines;
+    for (const QString &w : words) {
+        if (!lines.isEmpty() && lines.back().size() + 1 + w.size() <= limit)
+            lines.back() += QLatin1Char(' ') + w;
+        else
+            lines << w;
+    }
+    return lines.join(QLatin1Char('\n'));
 }
 
 QDoubleSpinBox *spin(QWidget *parent, double lo, double hi, int decimals, double step, const QString &suffix = QString())
@@ -78,10 +84,19 @@ SpeedLoopView::SpeedLoopView(ChairDocument *document, QWidget *parent)
     , m_document(document)
 {
     setObjectName(QStringLiteral("speedLoopView"));
+    // Both motors fit at 1600 x 1000; a smaller window scrolls.
+    auto *content = new QWidget(this);
+    auto *panes = new QVBoxLayout(content);
+    panes->setContentsMargins(4, 4, 4, 4);
+    panes->addWidget(buildPane(MotorSide::Left, content), 1);
+    panes->addWidget(buildPane(MotorSide::Right, content), 1);
+    auto *scroll = new QScrollArea(this);
+    scroll->setWidget(content);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
     auto *layout = new QVBoxLayout(this);
-    layout->setContentsMargins(4, 4, 4, 4);
-    layout->addWidget(buildPane(MotorSide::Left), 1);
-    layout->addWidget(buildPane(MotorSide::Right), 1);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(scroll);
 
     connect(m_document, &ChairDocument::loopChanged, this, [this](MotorSide side) { refresh(side, true); });
     connect(m_document, &ChairDocument::setupChanged, this, &SpeedLoopView::refreshAll);
@@ -100,11 +115,11 @@ const wheelchair::MotorStepResult &SpeedLoopView::lastStep(MotorSide side) const
     return pane(side).step;
 }
 
-QWidget *SpeedLoopView::buildPane(MotorSide side)
+QWidget *SpeedLoopView::buildPane(MotorSide side, QWidget *parent)
 {
     Pane &p = pane(side);
     const QString key = sideKey(side);
-    p.box = new QGroupBox(this);
+    p.box = new QGroupBox(parent);
     p.box->setObjectName(key + QStringLiteral("LoopBox"));
 
     auto *controls = new QWidget(p.box);
@@ -166,9 +181,9 @@ QWidget *SpeedLoopView::buildPane(MotorSide side)
     p.voltagePlot->setAxisLabels(tr("Time (s)"), tr("Voltage (V)"));
     p.voltagePlot->setLegendCorner(Qt::AlignRight | Qt::AlignTop);
     p.metrics = new QTableWidget(1, 5, stepPage);
-    p.metrics->setHorizontalHeaderLabels({twoLines(tr("Rise (10-90 %)")), twoLines(tr("Settling (2 %)")),
-                                          twoLines(tr("Overshoot")), twoLines(tr("Steady-state error")),
-                                          twoLines(tr("At PWM limit"))});
+    p.metrics->setHorizontalHeaderLabels({wrapHeader(tr("Rise (10-90 %)")), wrapHeader(tr("Settling (2 %)")),
+                                          wrapHeader(tr("Overshoot")), wrapHeader(tr("Steady-state error")),
+                                          wrapHeader(tr("At PWM limit"))});
     p.metrics->horizontalHeaderItem(0)->setToolTip(
         tr("From the first crossing of 10 % to the first crossing of 90 % of the final speed."));
     p.metrics->horizontalHeaderItem(1)->setToolTip(
@@ -177,8 +192,7 @@ QWidget *SpeedLoopView::buildPane(MotorSide side)
     p.metrics->horizontalHeaderItem(3)->setToolTip(tr("The reference minus the speed at the end of the record."));
     p.metrics->horizontalHeaderItem(4)->setToolTip(tr("How long the controller asked for more than the PWM limit."));
     p.metrics->verticalHeader()->setVisible(false);
-    p.metrics->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    p.metrics->horizontalHeader()->setStretchLastSection(true);
+    p.metrics->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     p.metrics->setEditTriggers(QAbstractItemView::NoEditTriggers);
     p.metrics->setSelectionMode(QAbstractItemView::NoSelection);
     p.metrics->setFocusPolicy(Qt::NoFocus);

@@ -77,7 +77,7 @@ private:
         int regionComputations = 0;
     };
 
-    QWidget *buildPane(wheelchair::MotorSide side);
+    QWidget *buildPane(wheelchair::MotorSide side, QWidget *parent);
     Pane &pane(wheelchair::MotorSide side) { return m_panes[side == wheelchair::MotorSide::Left ? 0 : 1]; }
     const Pane &pane(wheelchair::MotorSide side) const { return m_panes[side == wheelchair::MotorSide::Left ? 0 : 1]; }
 
