@@ -23,6 +23,8 @@ add_library(rehab_widgets STATIC
   wheelchair/motion_view.cpp
   wheelchair/floor_plan_view.cpp
   wheelchair/sip_puff_view.cpp
+  plot/region_plot.cpp
+  wheelchair/speed_loop_view.cpp
   main_window.cpp
   translations.cpp
   plot/strip_chart.cpp

@@ -7,6 +7,7 @@
 #include "widgets/wheelchair/motion_view.h"
 #include "widgets/wheelchair/sip_puff_view.h"
 #include "widgets/device/dsp_panel.h"
+#include "widgets/wheelchair/speed_loop_view.h"
 
 #include <QHBoxLayout>
 #include <QScrollArea>
@@ -47,6 +48,7 @@ WheelchairTab::WheelchairTab(QWidget *parent)
     auto *device = new DspPanel(m_document);
     connect(device, &DspPanel::statusMessage, this, &WheelchairTab::statusMessage);
     m_views->addTab(device, tr("Device"));
+    m_views->addTab(new SpeedLoopView(m_document), tr("Speed loops"));
 
     auto *split = new QSplitter(Qt::Horizontal);
     split->addWidget(scroll);
