@@ -62,6 +62,7 @@ struct FlatPlant {
     std::array<double, MaxPlantOrder> c{};
     double d = 0.0;
 
+    FlatPlant() = default;
     explicit FlatPlant(const StateSpace &ss)
         : n(ss.order())
     {
@@ -75,173 +76,309 @@ struct FlatPlant {
     }
 };
 
-/// The loop in the controller's arithmetic `Real`, in the firmware's order of operations; Order > 0 fixes the
-/// plant order at compile time (the muscle model is 2), 0 takes it from the plant.
-template <typename Real, int Order>
-bool runLoop(const FlatPlant &plant, const LoopConfig &cfg, LoopTrace &trace, std::vector<LoopEvent> *events)
-{
-    const std::size_t count = cfg.sampleCount();
-    trace.t.resize(count);
-    trace.r.resize(count);
-    trace.y.resize(count);
-    trace.u.resize(count);
-    trace.uApplied.resize(count);
-    trace.e.resize(count);
+/// A converter's constants as locals of the loop: read once, not reloaded after every store of a double.
+struct Converter {
+    bool enabled;
+    double lowV;
+    double lsbV;
+    std::int64_t codeCount;
+    std::int64_t codeOffset;
+    Rounding rounding;
+    Overflow overflow;
 
-    const int n = Order > 0 ? Order : plant.n;
-    std::array<double, MaxPlantOrder> x{};
-    std::array<double, MaxPlantOrder> xNext{};
+    explicit Converter(const ConverterSpec &s)
+        : enabled(s.enabled), lowV(s.lowV), lsbV(s.lsbV()), codeCount(s.codeCount()), codeOffset(s.codeOffset),
+          rounding(s.rounding), overflow(s.overflow)
+    {
+    }
+};
+
+/// Takes the whole trace and the events of one plant (Lanes == 1).
+class TraceSink {
+public:
+    TraceSink(LoopTrace &trace, std::vector<LoopEvent> *events, const LoopConfig &cfg)
+        : trace_(trace), events_(events), count_(cfg.sampleCount()),
+          dacEvents_(cfg.dac.overflow == Overflow::Wrap ? LoopEvent::Kind::DacWrap : LoopEvent::Kind::DacClamp),
+          adcEvents_(cfg.adc.overflow == Overflow::Wrap ? LoopEvent::Kind::AdcWrap : LoopEvent::Kind::AdcClamp),
+          satEvents_(LoopEvent::Kind::ActuatorSaturation), limitEvents_(LoopEvent::Kind::OutputLimit)
+    {
+        resizeTrace(count_);
+    }
+    void diverged(int, std::size_t k)
+    {
+        diverged_ = true;
+        resizeTrace(k);
+    }
+    void adc(int, double t, bool overflowed, double y)
+    {
+        if (events_)
+            adcEvents_.mark(overflowed, t, y, *events_);
+    }
+    void limit(int, double t, bool held, double u)
+    {
+        if (events_)
+            limitEvents_.mark(held, t, u, *events_);
+    }
+    void dac(int, double t, bool overflowed, double u)
+    {
+        if (events_)
+            dacEvents_.mark(overflowed, t, u, *events_);
+    }
+    void saturation(int, double t, bool clamped, double out)
+    {
+        if (events_)
+            satEvents_.mark(clamped, t, out, *events_);
+    }
+    void sample(int, std::size_t k, double t, double r, double y, double u, double out, double e)
+    {
+        trace_.t[k] = t;
+        trace_.r[k] = r;
+        trace_.y[k] = y;
+        trace_.u[k] = u;
+        trace_.uApplied[k] = out;
+        trace_.e[k] = e;
+    }
+    /// Closes the open events; false when the run diverged.
+    bool finish()
+    {
+        if (events_) {
+            dacEvents_.flush(*events_);
+            adcEvents_.flush(*events_);
+            satEvents_.flush(*events_);
+            limitEvents_.flush(*events_);
+            std::sort(events_->begin(), events_->end(),
+                      [](const LoopEvent &a, const LoopEvent &b) { return a.startS < b.startS; });
+        }
+        return !diverged_;
+    }
+
+private:
+    void resizeTrace(std::size_t n)
+    {
+        for (auto *v : {&trace_.t, &trace_.r, &trace_.y, &trace_.u, &trace_.uApplied, &trace_.e})
+            v->resize(n);
+    }
+
+    LoopTrace &trace_;
+    std::vector<LoopEvent> *events_;
+    std::size_t count_;
+    EventTracker dacEvents_, adcEvents_, satEvents_, limitEvents_;
+    bool diverged_ = false;
+};
+
+/// Up to this many plants run side by side in one thread: their loops are independent chains of dependent
+/// operations, so the processor overlaps them (one loop alone waits on its divisions and conversions).
+constexpr int BatchLanes = 8;
+
+/// Keeps what the batch needs of each lane: y and u (metrics, ranges, envelope), where it diverged, and the
+/// numbers of samples in D/A wrap-around and in saturation (what the events would add up to).
+class BatchSink {
+public:
+    BatchSink(std::size_t count, bool dacWraps)
+        : count_(count), dacWraps_(dacWraps), y_(count * BatchLanes), u_(count * BatchLanes)
+    {
+    }
+    void start()
+    {
+        end_.fill(count_);
+        dacWrap_.fill(0);
+        saturation_.fill(0);
+    }
+    void diverged(int lane, std::size_t k) { end_[lane] = k; }
+    void adc(int, double, bool, double) {}
+    void limit(int, double, bool, double) {}
+    void dac(int lane, double, bool overflowed, double)
+    {
+        (dacWraps_ ? dacWrap_ : saturation_)[lane] += overflowed ? 1 : 0;
+    }
+    void saturation(int lane, double, bool clamped, double) { saturation_[lane] += clamped ? 1 : 0; }
+    void sample(int lane, std::size_t k, double, double, double y, double u, double, double)
+    {
+        y_[static_cast<std::size_t>(lane) * count_ + k] = y;
+        u_[static_cast<std::size_t>(lane) * count_ + k] = u;
+    }
+
+    std::size_t end(int lane) const { return end_[lane]; }
+    const double *y(int lane) const { return y_.data() + static_cast<std::size_t>(lane) * count_; }
+    const double *u(int lane) const { return u_.data() + static_cast<std::size_t>(lane) * count_; }
+    std::size_t dacWrapSamples(int lane) const { return dacWrap_[lane]; }
+    std::size_t saturationSamples(int lane) const { return saturation_[lane]; }
+
+private:
+    std::size_t count_;
+    bool dacWraps_;
+    std::vector<double> y_, u_;
+    std::array<std::size_t, BatchLanes> end_{}, dacWrap_{}, saturation_{};
+};
+
+/// The loop in the controller's arithmetic `Real`, in the firmware's order of operations, for `Lanes` plants of
+/// the same order side by side (each lane computes exactly what it would alone). Order > 0 fixes the plant order
+/// at compile time (the muscle model is 2), 0 takes it from the plants. A lane that diverges is reported to the
+/// sink and computes nothing that is kept; with one lane the loop stops there.
+template <typename Real, int Order, int Lanes, typename Sink>
+void runLanes(const FlatPlant *const *plants, const LoopConfig &cfg, Sink &sink)
+{
+    constexpr std::size_t Width = Order > 0 ? Order : MaxPlantOrder;
+    const std::size_t count = cfg.sampleCount();
+    const int n = Order > 0 ? Order : plants[0]->n;
 
     const Real ts = static_cast<Real>(cfg.samplingTimeS);
     const Real kp = static_cast<Real>(cfg.gains.kp);
     const Real ki = static_cast<Real>(cfg.gains.ki);
     const Real kd = static_cast<Real>(cfg.gains.kd);
+    const Real kdOverTs = kd / ts; // the firmware's (Kd/Ts): the same operation, done once
     const Real setpoint = static_cast<Real>(cfg.setpoint);
     const bool onMeasurement = cfg.derivative == DerivativeOn::Measurement;
 
-    const ConverterSpec &adc = cfg.adc;
-    const ConverterSpec &dac = cfg.dac;
-    const Real adcScale = static_cast<Real>(adc.rangeV()) / static_cast<Real>(adc.codeCount());
-    const double adcLsb = adc.lsbV(); // the hardware's step, as adcConvert() uses it
-    const double dacLsb = dac.lsbV();
-    const Real dacCodes = static_cast<Real>(dac.codeCount());
-    const Real dacRange = static_cast<Real>(dac.rangeV());
+    const Converter adc(cfg.adc);
+    const Converter dac(cfg.dac);
+    const Real adcScale = static_cast<Real>(cfg.adc.rangeV()) / static_cast<Real>(cfg.adc.codeCount());
+    const Real dacCodes = static_cast<Real>(cfg.dac.codeCount());
+    const Real dacRange = static_cast<Real>(cfg.dac.rangeV());
     const bool limited = cfg.outputLimitMinV || cfg.outputLimitMaxV;
     const Real limitMin = static_cast<Real>(cfg.outputLimitMinV.value_or(-HUGE_VAL));
     const Real limitMax = static_cast<Real>(cfg.outputLimitMaxV.value_or(HUGE_VAL));
+    const AntiWindup antiWindup = cfg.antiWindup;
     const Real trackingGain = static_cast<Real>(cfg.samplingTimeS / effectiveTrackingTime(cfg));
+    const double *const profile = cfg.setpointProfile.data();
+    const std::size_t profileLast = cfg.setpointProfile.empty() ? 0 : cfg.setpointProfile.size() - 1;
     const bool hasProfile = !cfg.setpointProfile.empty();
+    const double *const inputGain = cfg.plantInputGain.data();
+    const std::size_t inputGainLast = cfg.plantInputGain.empty() ? 0 : cfg.plantInputGain.size() - 1;
     const bool hasInputGain = !cfg.plantInputGain.empty();
     const bool saturates = cfg.actuatorMinV || cfg.actuatorMaxV;
     const double uMin = cfg.actuatorMinV.value_or(-HUGE_VAL);
     const double uMax = cfg.actuatorMaxV.value_or(HUGE_VAL);
-
-    EventTracker dacEvents(dac.overflow == Overflow::Wrap ? LoopEvent::Kind::DacWrap : LoopEvent::Kind::DacClamp);
-    EventTracker adcEvents(adc.overflow == Overflow::Wrap ? LoopEvent::Kind::AdcWrap : LoopEvent::Kind::AdcClamp);
-    EventTracker satEvents(LoopEvent::Kind::ActuatorSaturation);
-    EventTracker limitEvents(LoopEvent::Kind::OutputLimit);
-
-    Real sensorPrev = 0, sensor = 0, errorPrev = 0, error = 0, integral = 0;
-    double applied = 0.0;
+    const double setpointOut = cfg.setpoint;
     const double period = cfg.periodS();
-    bool diverged = false;
-    std::size_t k = 0;
-    for (; k < count; ++k) {
+
+    std::array<std::array<double, Width>, Lanes> x{};
+    std::array<double, Lanes> applied{};
+    std::array<Real, Lanes> sensor{}, error{}, integral{};
+    std::array<bool, Lanes> alive;
+    alive.fill(true);
+    int live = Lanes;
+
+    for (std::size_t k = 0; k < count; ++k) {
         const double t = static_cast<double>(k) * period;
-        double y = plant.d * applied;
-        for (int i = 0; i < n; ++i)
-            y += plant.c[static_cast<std::size_t>(i)] * x[static_cast<std::size_t>(i)];
-        if (!(std::abs(y) < DivergenceLimit)) {
-            diverged = true;
-            break;
+        std::array<double, Lanes> y;
+        for (int l = 0; l < Lanes; ++l) {
+            const FlatPlant &p = *plants[l];
+            double v = p.d * applied[l];
+            for (int i = 0; i < n; ++i)
+                v += p.c[static_cast<std::size_t>(i)] * x[l][static_cast<std::size_t>(i)];
+            y[l] = v;
         }
+        for (int l = 0; l < Lanes; ++l) {
+            if (alive[l] && !(std::abs(y[l]) < DivergenceLimit)) {
+                alive[l] = false;
+                --live;
+                sink.diverged(l, k);
+                x[l] = {}; // what the lane computes from here on is thrown away; keep it finite
+                applied[l] = 0.0;
+                integral[l] = 0;
+                y[l] = 0.0;
+            }
+        }
+        if (live == 0)
+            break;
 
         // A/D: the hardware converts, the firmware rescales the code.
-        sensorPrev = sensor;
-        if (adc.enabled) {
-            const CodeResult code = fitCode(roundToCode((y - adc.lowV) / adcLsb, adc.rounding), adc);
-            if (events)
-                adcEvents.mark(code.overflowed, t, y, *events);
-            sensor = static_cast<Real>(code.code - adc.codeOffset) * adcScale;
-        } else {
-            sensor = static_cast<Real>(y);
+        const std::array<Real, Lanes> sensorPrev = sensor;
+        for (int l = 0; l < Lanes; ++l) {
+            if (adc.enabled) {
+                const CodeResult code =
+                    fitCode(roundToCode((y[l] - adc.lowV) / adc.lsbV, adc.rounding), adc.codeCount, adc.overflow);
+                sink.adc(l, t, code.overflowed && alive[l], y[l]);
+                sensor[l] = static_cast<Real>(code.code - adc.codeOffset) * adcScale;
+            } else {
+                sensor[l] = static_cast<Real>(y[l]);
+            }
         }
 
         // The PID law (thesis eqs. 2.9-2.14), operand order as in the firmware listing.
-        const Real reference = hasProfile ? static_cast<Real>(cfg.setpointProfile[std::min(k, cfg.setpointProfile.size() - 1)])
-                                          : setpoint;
-        errorPrev = error;
-        error = reference - sensor;
-        const Real derivative = onMeasurement ? (kd / ts) * (sensorPrev - sensor) : (kd / ts) * (error - errorPrev);
-        const Real integralBefore = integral;
-        integral = integral + ki * error * ts;
-        const Real proportional = kp * error;
-        Real u = proportional + integral + derivative;
-        if (limited) {
-            const Real held = std::clamp(u, limitMin, limitMax);
-            if (events)
-                limitEvents.mark(held != u, t, static_cast<double>(u), *events);
-            if (held != u) {
-                if (cfg.antiWindup == AntiWindup::ConditionalIntegration && (u > held) == (error > 0))
-                    integral = integralBefore;
-                else if (cfg.antiWindup == AntiWindup::BackCalculation)
-                    integral = integral + (held - u) * trackingGain;
+        const double referenceOut = hasProfile ? profile[std::min(k, profileLast)] : setpointOut;
+        const Real reference = hasProfile ? static_cast<Real>(referenceOut) : setpoint;
+        std::array<Real, Lanes> u;
+        for (int l = 0; l < Lanes; ++l) {
+            const Real errorPrev = error[l];
+            error[l] = reference - sensor[l];
+            const Real derivative =
+                onMeasurement ? kdOverTs * (sensorPrev[l] - sensor[l]) : kdOverTs * (error[l] - errorPrev);
+            const Real integralBefore = integral[l];
+            integral[l] = integral[l] + ki * error[l] * ts;
+            const Real proportional = kp * error[l];
+            Real v = proportional + integral[l] + derivative;
+            if (limited) {
+                const Real held = std::clamp(v, limitMin, limitMax);
+                sink.limit(l, t, held != v && alive[l], static_cast<double>(v));
+                if (held != v) {
+                    if (antiWindup == AntiWindup::ConditionalIntegration && (v > held) == (error[l] > 0))
+                        integral[l] = integralBefore;
+                    else if (antiWindup == AntiWindup::BackCalculation)
+                        integral[l] = integral[l] + (held - v) * trackingGain;
+                }
+                v = held;
             }
-            u = held;
+            u[l] = v;
         }
 
         // D/A: the firmware scales and truncates; codes out of range wrap (or are clamped).
-        double out;
-        if (dac.enabled) {
-            const Real scaled = u * dacCodes / dacRange;
-            const CodeResult code = fitCode(roundToCode(static_cast<double>(scaled), dac.rounding) + dac.codeOffset, dac);
-            if (events)
-                dacEvents.mark(code.overflowed, t, static_cast<double>(u), *events);
-            out = dac.lowV + static_cast<double>(code.code) * dacLsb;
-        } else {
-            out = static_cast<double>(u);
-        }
-        if (saturates) {
-            const double clamped = std::clamp(out, uMin, uMax);
-            if (events)
-                satEvents.mark(clamped != out, t, out, *events);
-            out = clamped;
-        }
-        applied = out;
+        const double gain = hasInputGain ? inputGain[std::min(k, inputGainLast)] : 1.0;
+        for (int l = 0; l < Lanes; ++l) {
+            double out;
+            if (dac.enabled) {
+                const Real scaled = u[l] * dacCodes / dacRange;
+                const CodeResult code = fitCode(roundToCode(static_cast<double>(scaled), dac.rounding) + dac.codeOffset,
+                                                dac.codeCount, dac.overflow);
+                sink.dac(l, t, code.overflowed && alive[l], static_cast<double>(u[l]));
+                out = dac.lowV + static_cast<double>(code.code) * dac.lsbV;
+            } else {
+                out = static_cast<double>(u[l]);
+            }
+            if (saturates) {
+                const double clamped = std::clamp(out, uMin, uMax);
+                sink.saturation(l, t, clamped != out && alive[l], out);
+                out = clamped;
+            }
+            applied[l] = out;
+            sink.sample(l, k, t, referenceOut, y[l], static_cast<double>(u[l]), out, static_cast<double>(error[l]));
 
-        trace.t[k] = t;
-        trace.r[k] = static_cast<double>(hasProfile ? cfg.setpointProfile[std::min(k, cfg.setpointProfile.size() - 1)]
-                                                    : cfg.setpoint);
-        trace.y[k] = y;
-        trace.u[k] = static_cast<double>(u);
-        trace.uApplied[k] = out;
-        trace.e[k] = static_cast<double>(error);
-
-        const double input = hasInputGain ? out * cfg.plantInputGain[std::min(k, cfg.plantInputGain.size() - 1)] : out;
-        for (int i = 0; i < n; ++i) {
-            double acc = plant.b[static_cast<std::size_t>(i)] * input;
-            const double *row = &plant.a[static_cast<std::size_t>(i * n)];
-            for (int j = 0; j < n; ++j)
-                acc += row[j] * x[static_cast<std::size_t>(j)];
-            xNext[static_cast<std::size_t>(i)] = acc;
+            const FlatPlant &p = *plants[l];
+            const double input = hasInputGain ? out * gain : out;
+            std::array<double, Width> next;
+            for (int i = 0; i < n; ++i) {
+                double acc = p.b[static_cast<std::size_t>(i)] * input;
+                const double *row = &p.a[static_cast<std::size_t>(i * n)];
+                for (int j = 0; j < n; ++j)
+                    acc += row[j] * x[l][static_cast<std::size_t>(j)];
+                next[static_cast<std::size_t>(i)] = acc;
+            }
+            for (int i = 0; i < n; ++i)
+                x[l][static_cast<std::size_t>(i)] = next[static_cast<std::size_t>(i)];
         }
-        for (int i = 0; i < n; ++i)
-            x[static_cast<std::size_t>(i)] = xNext[static_cast<std::size_t>(i)];
-    }
-    if (k < count) {
-        trace.t.resize(k);
-        trace.r.resize(k);
-        trace.y.resize(k);
-        trace.u.resize(k);
-        trace.uApplied.resize(k);
-        trace.e.resize(k);
-    }
-    if (events) {
-        dacEvents.flush(*events);
-        adcEvents.flush(*events);
-        satEvents.flush(*events);
-        limitEvents.flush(*events);
-        std::sort(events->begin(), events->end(),
-                  [](const LoopEvent &a, const LoopEvent &b) { return a.startS < b.startS; });
-    }
-    return !diverged;
-}
-
-template <typename Real>
-bool runInArithmetic(const FlatPlant &plant, const LoopConfig &cfg, LoopTrace &trace, std::vector<LoopEvent> *events)
-{
-    switch (plant.n) {
-    case 1: return runLoop<Real, 1>(plant, cfg, trace, events);
-    case 2: return runLoop<Real, 2>(plant, cfg, trace, events);
-    case 3: return runLoop<Real, 3>(plant, cfg, trace, events);
-    default: return runLoop<Real, 0>(plant, cfg, trace, events);
     }
 }
 
-bool run(const FlatPlant &plant, const LoopConfig &cfg, LoopTrace &trace, std::vector<LoopEvent> *events)
+template <typename Real, int Lanes, typename Sink>
+void runInArithmetic(const FlatPlant *const *plants, const LoopConfig &cfg, Sink &sink)
 {
-    return cfg.arithmetic == Arithmetic::Float32 ? runInArithmetic<float>(plant, cfg, trace, events)
-                                                 : runInArithmetic<double>(plant, cfg, trace, events);
+    switch (plants[0]->n) {
+    case 1: return runLanes<Real, 1, Lanes>(plants, cfg, sink);
+    case 2: return runLanes<Real, 2, Lanes>(plants, cfg, sink);
+    case 3: return runLanes<Real, 3, Lanes>(plants, cfg, sink);
+    default: return runLanes<Real, 0, Lanes>(plants, cfg, sink);
+    }
+}
+
+/// Runs `Lanes` plants of one order, at most MaxPlantOrder, side by side.
+template <int Lanes, typename Sink>
+void run(const FlatPlant *const *plants, const LoopConfig &cfg, Sink &sink)
+{
+    if (cfg.arithmetic == Arithmetic::Float32)
+        runInArithmetic<float, Lanes>(plants, cfg, sink);
+    else
+        runInArithmetic<double, Lanes>(plants, cfg, sink);
 }
 
 std::optional<QString> validateConverter(const ConverterSpec &c, const char *name)
@@ -334,7 +471,11 @@ bool simulateLoopInto(const StateSpace &plantDiscrete, const LoopConfig &config,
     }
     if (events)
         events->clear();
-    return run(FlatPlant(plantDiscrete), config, trace, events);
+    const FlatPlant plant(plantDiscrete);
+    const FlatPlant *plants[] = {&plant};
+    TraceSink sink(trace, events, config);
+    run<1>(plants, config, sink);
+    return sink.finish();
 }
 
 LoopResult simulateLoop(const StateSpace &plantDiscrete, const LoopConfig &config)
@@ -364,9 +505,9 @@ void initEnvelope(LoopEnvelope &e, std::size_t n)
     e.uMax.assign(n, -HUGE_VAL);
 }
 
-void widenEnvelope(LoopEnvelope &e, const std::vector<double> &y, const std::vector<double> &u)
+void widenEnvelope(LoopEnvelope &e, const double *y, const double *u, std::size_t n)
 {
-    for (std::size_t k = 0; k < y.size() && k < e.yMin.size(); ++k) {
+    for (std::size_t k = 0; k < n && k < e.yMin.size(); ++k) {
         e.yMin[k] = std::min(e.yMin[k], y[k]);
         e.yMax[k] = std::max(e.yMax[k], y[k]);
         e.uMin[k] = std::min(e.uMin[k], u[k]);
@@ -389,31 +530,58 @@ std::vector<BatchOutcome> simulateBatch(const std::vector<StateSpace> &plants, c
     threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(plants.size(), 1)));
 
     const std::size_t samples = config.sampleCount();
+    std::vector<double> t(samples); // the same for every plant: the time the trace would hold
+    for (std::size_t k = 0; k < samples; ++k)
+        t[k] = static_cast<double>(k) * config.periodS();
     std::vector<LoopEnvelope> partial(envelope ? threads : 0);
     for (LoopEnvelope &e : partial)
         initEnvelope(e, samples);
     auto work = [&](std::size_t begin, std::size_t end, unsigned worker) {
-        LoopTrace trace;
-        std::vector<LoopEvent> events;
-        for (std::size_t i = begin; i < end; ++i) {
-            BatchOutcome &o = out[i];
+        BatchSink sink(samples, config.dac.overflow == Overflow::Wrap); // reused by every group of this thread
+        std::array<FlatPlant, BatchLanes> flat;
+        const FlatPlant *lanes[BatchLanes];
+        auto take = [&](std::size_t first, int count) {
+            for (int l = 0; l < count; ++l) {
+                BatchOutcome &o = out[first + static_cast<std::size_t>(l)];
+                const std::size_t n = sink.end(l);
+                o.diverged = n < samples;
+                o.metrics = computeStepMetrics(t.data(), sink.y(l), n, config.setpoint, metricsSpec);
+                o.y = rangeOf(sink.y(l), n);
+                o.u = rangeOf(sink.u(l), n);
+                if (envelope && !o.diverged)
+                    widenEnvelope(partial[worker], sink.y(l), sink.u(l), n);
+                o.dacWrapSamples = sink.dacWrapSamples(l);
+                o.saturationSamples = sink.saturationSamples(l);
+            }
+        };
+        std::size_t i = begin;
+        while (i < end) {
             if (plants[i].order() > MaxPlantOrder) {
-                o.diverged = true;
+                out[i].diverged = true;
+                ++i;
                 continue;
             }
-            events.clear();
-            o.diverged = !run(FlatPlant(plants[i]), config, trace, &events);
-            o.metrics = computeStepMetrics(trace.t, trace.y, config.setpoint, metricsSpec);
-            o.y = rangeOf(trace.y);
-            o.u = rangeOf(trace.u);
-            if (envelope && !o.diverged)
-                widenEnvelope(partial[worker], trace.y, trace.u);
-            for (const LoopEvent &e : events) {
-                if (e.kind == LoopEvent::Kind::DacWrap)
-                    o.dacWrapSamples += e.samples;
-                else if (e.kind == LoopEvent::Kind::ActuatorSaturation || e.kind == LoopEvent::Kind::DacClamp)
-                    o.saturationSamples += e.samples;
+            std::size_t group = 1; // the next plants of the same order, side by side
+            while (group < BatchLanes && i + group < end && plants[i + group].order() == plants[i].order())
+                ++group;
+            if (group == BatchLanes) {
+                for (int l = 0; l < BatchLanes; ++l) {
+                    flat[l] = FlatPlant(plants[i + static_cast<std::size_t>(l)]);
+                    lanes[l] = &flat[l];
+                }
+                sink.start();
+                run<BatchLanes>(lanes, config, sink);
+                take(i, BatchLanes);
+            } else {
+                for (std::size_t j = 0; j < group; ++j) {
+                    flat[0] = FlatPlant(plants[i + j]);
+                    lanes[0] = &flat[0];
+                    sink.start();
+                    run<1>(lanes, config, sink);
+                    take(i + j, 1);
+                }
             }
+            i += group;
         }
     };
     std::vector<std::thread> pool;
@@ -423,13 +591,11 @@ std::vector<BatchOutcome> simulateBatch(const std::vector<StateSpace> &plants, c
         pool.emplace_back(work, begin, std::min(plants.size(), begin + chunk), w);
     }
     work(0, std::min(plants.size(), chunk), 0);
-    for (auto &t : pool)
-        t.join();
+    for (auto &th : pool)
+        th.join();
     if (envelope) {
         initEnvelope(*envelope, samples);
-        envelope->t.resize(samples);
-        for (std::size_t k = 0; k < samples; ++k)
-            envelope->t[k] = static_cast<double>(k) * config.periodS();
+        envelope->t = t;
         for (const LoopEnvelope &p : partial) {
             for (std::size_t k = 0; k < samples; ++k) {
                 envelope->yMin[k] = std::min(envelope->yMin[k], p.yMin[k]);

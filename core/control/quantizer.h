@@ -50,31 +50,46 @@ inline double applyRounding(double x, Rounding mode)
 }
 
 /// Rounds a scaled value to an integer code; beyond +/-4e18 it saturates there, NaN gives 0.
+/// Exactly applyRounding() and a conversion, without the library calls: |clamped| < 2^63, so the conversion
+/// truncates exactly, trunc(x) is a double (converting it back is exact), and x - trunc(x) is exact.
 inline std::int64_t roundToCode(double scaled, Rounding mode)
 {
     constexpr double Limit = 4.0e18;
     if (!(scaled == scaled))
         return 0;
     const double clamped = scaled < -Limit ? -Limit : (scaled > Limit ? Limit : scaled);
-    return static_cast<std::int64_t>(applyRounding(clamped, mode));
+    const auto truncated = static_cast<std::int64_t>(clamped);
+    switch (mode) {
+    case Rounding::TowardZero: return truncated;
+    case Rounding::Floor: return truncated - (clamped < static_cast<double>(truncated) ? 1 : 0);
+    case Rounding::Nearest: {
+        const double fraction = clamped - static_cast<double>(truncated); // halves go away from zero
+        return truncated + (fraction >= 0.5 ? 1 : 0) - (fraction <= -0.5 ? 1 : 0);
+    }
+    }
+    return truncated;
 }
 
-/// Brings an integer code into 0 .. 2^bits - 1 as the spec's overflow mode says (wrap keeps the low bits).
-inline CodeResult fitCode(std::int64_t raw, const ConverterSpec &spec)
+/// Brings an integer code into 0 .. codeCount - 1 as the overflow mode says (wrap keeps the low bits).
+inline CodeResult fitCode(std::int64_t raw, std::int64_t codeCount, Overflow overflow)
 {
-    const std::int64_t count = spec.codeCount();
     CodeResult r;
     r.rawCode = raw;
-    if (raw >= 0 && raw < count) {
+    if (raw >= 0 && raw < codeCount) {
         r.code = raw;
         return r;
     }
     r.overflowed = true;
-    if (spec.overflow == Overflow::Clamp)
-        r.code = raw < 0 ? 0 : count - 1;
+    if (overflow == Overflow::Clamp)
+        r.code = raw < 0 ? 0 : codeCount - 1;
     else
-        r.code = raw & (count - 1); // two's complement: the low `bits` bits, as the port pins see them
+        r.code = raw & (codeCount - 1); // two's complement: the low `bits` bits, as the port pins see them
     return r;
+}
+
+inline CodeResult fitCode(std::int64_t raw, const ConverterSpec &spec)
+{
+    return fitCode(raw, spec.codeCount(), spec.overflow);
 }
 
 /// The A/D conversion done by the hardware: analog volts to a code.

@@ -9,9 +9,14 @@ namespace rehab::control {
 
 Range rangeOf(const std::vector<double> &v)
 {
-    if (v.empty())
+    return rangeOf(v.data(), v.size());
+}
+
+Range rangeOf(const double *v, std::size_t n)
+{
+    if (n == 0)
         return {};
-    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    const auto [lo, hi] = std::minmax_element(v, v + n);
     return {*lo, *hi};
 }
 

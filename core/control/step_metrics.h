@@ -13,6 +13,7 @@ struct Range {
 };
 
 Range rangeOf(const std::vector<double> &v);
+Range rangeOf(const double *v, std::size_t n);
 
 /// Definitions (stated in the UI and the report):
 ///  - final value y_f: the last sample of the response;

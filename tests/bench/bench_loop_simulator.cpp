@@ -14,6 +14,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <random>
 
 using namespace rehab::control;
@@ -24,6 +25,13 @@ namespace {
 double secondsSince(Clock::time_point t0)
 {
     return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// Processor time of the whole process (all threads): on a shared machine it shows the work when the wall
+/// clock also counts the waiting.
+double cpuSecondsSince(std::clock_t c0)
+{
+    return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
 }
 
 /// Best of `repeats` runs of one long loop (2 million steps, recorded); returns loop steps per second.
@@ -79,16 +87,34 @@ int main(int argc, char **argv)
     for (const auto &[name, base] : {std::pair{"firmware", firmware}, std::pair{"ideal", ideal}}) {
         LoopConfig batchCfg = base;
         batchCfg.durationS = 10.0;
+        // one plant at a time through the traced path, as a single simulation runs it: the reference for the batch
         auto t0 = Clock::now();
+        auto c0 = std::clock();
+        LoopTrace trace;
+        std::vector<LoopEvent> events;
+        for (const StateSpace &p : plants) {
+            simulateLoopInto(p, batchCfg, trace, &events);
+            computeStepMetrics(trace.t, trace.y, batchCfg.setpoint);
+        }
+        const double perPlant = secondsSince(t0);
+        const double perPlantCpu = cpuSecondsSince(c0);
+        t0 = Clock::now();
+        c0 = std::clock();
         simulateBatch(plants, batchCfg, {}, 1);
         const double oneThread = secondsSince(t0);
+        const double oneThreadCpu = cpuSecondsSince(c0);
         t0 = Clock::now();
+        c0 = std::clock();
         simulateBatch(plants, batchCfg, {}, 0);
         const double allThreads = secondsSince(t0);
+        const double allThreadsCpu = cpuSecondsSince(c0);
         std::printf("batch 10000 x 10 s at 1 ms, %s loop (with metrics): 1 thread %.2f s (%.1f M steps/s), all "
                     "threads %.2f s (%.1f M steps/s), speed-up %.2f\n",
                     name, oneThread, steps / oneThread / 1e6, allThreads, steps / allThreads / 1e6,
                     oneThread / allThreads);
+        std::printf("  processor time: per-plant traced path %.2f s, batch 1 thread %.2f s (%.2fx faster), all threads "
+                    "%.2f s; per-plant path wall %.2f s\n",
+                    perPlantCpu, oneThreadCpu, perPlantCpu / oneThreadCpu, allThreadsCpu, perPlant);
     }
 
     // SciPy's dlsim on the same ideal closed loop (tests/bench/make_scipy_baseline.py), timed now, on this machine.

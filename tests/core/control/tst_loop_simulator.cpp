@@ -6,6 +6,10 @@
 
 #include <QtTest>
 
+#include <bit>
+#include <cstdint>
+#include <random>
+
 using namespace rehab::control;
 
 class TestLoopSimulator : public QObject {
@@ -19,6 +23,9 @@ private slots:
     void divergenceStops();
     void timerPeriodDiffersFromTs();
     void batchEqualsSingleRuns();
+    void batchMatchesSingleRunsBitForBit_data();
+    void batchMatchesSingleRunsBitForBit();
+    void batchLaneKeepsEverySample();
     void invalidConfig();
     void antiWindupShortensRecovery();
     void fatigueNeedsMoreStimulus();
@@ -180,6 +187,166 @@ void TestLoopSimulator::batchEqualsSingleRuns()
         QCOMPARE(batch[i].metrics.peak, m.peak);
         QCOMPARE(batch[i].u.max, rangeOf(single.trace.u).max);
         QVERIFY(!batch[i].diverged);
+    }
+}
+
+static bool sameBits(double a, double b)
+{
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+/// Random muscles around p2, with a third-order plant in the middle so the batch's groups of equal order break.
+static std::vector<StateSpace> randomFamily(int count, unsigned seed)
+{
+    const rehab::eenm::Patient p = *rehab::eenm::presetPatient(QStringLiteral("p2"));
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> gain(0.3, 3.0), spread(0.5, 1.5);
+    std::vector<StateSpace> plants;
+    for (int i = 0; i < count; ++i) {
+        rehab::eenm::Patient q = p;
+        q.beta *= gain(rng);
+        q.xi *= spread(rng);
+        q.wnRadS *= spread(rng);
+        TransferFunction tf = rehab::eenm::plantTransferFunction(q);
+        if (i == count / 2)
+            tf.den = tf.den * Polynomial::fromAscending({1.0, 0.02}); // a pole at -50 rad/s
+        plants.push_back(c2dZoh(*realize(tf), 1e-3));
+    }
+    return plants;
+}
+
+static LoopConfig firmwareLike()
+{
+    LoopConfig c;
+    c.gains = {4e-3, 4e-2, 2e-4};
+    c.durationS = 2.0;
+    c.derivative = DerivativeOn::Measurement;
+    c.arithmetic = Arithmetic::Float32;
+    c.adc = rehab::eenm::firmwareAdc();
+    c.dac = rehab::eenm::firmwareDac();
+    return c;
+}
+
+void TestLoopSimulator::batchMatchesSingleRunsBitForBit_data()
+{
+    QTest::addColumn<int>("variant");
+    QTest::newRow("firmware preset, D/A wraps") << 0;
+    QTest::newRow("firmware preset, actuator limit") << 1;
+    QTest::newRow("double, no converters, some unstable") << 2;
+    QTest::newRow("output limit, back-calculation, profiles") << 3;
+    QTest::newRow("clamping converters, rounding to nearest") << 4;
+}
+
+void TestLoopSimulator::batchMatchesSingleRunsBitForBit()
+{
+    // The batch runs plants side by side and keeps only y and u; each plant's outcome must be exactly what
+    // simulateLoop() gives it alone: every metric, range and event count, bit for bit, and the envelope.
+    QFETCH(int, variant);
+    const std::vector<StateSpace> plants = randomFamily(301, 7u + unsigned(variant));
+    LoopConfig c = firmwareLike();
+    c.gains = {2e-2, 0.3, 1e-3}; // strong enough that part of the family wraps the D/A
+    if (variant == 1)
+        c.actuatorMaxV = 0.05;
+    if (variant == 2) {
+        c = LoopConfig{};
+        c.durationS = 2.0;
+        c.gains = {0.5, 0.5, 0.1}; // the derivative kick makes the most sensitive plants diverge
+    }
+    if (variant == 3) {
+        c.gains = {4e-3, 4e-2, 2e-4};
+        c.dac.enabled = false;
+        c.outputLimitMaxV = 0.03;
+        c.outputLimitMinV = 0.0;
+        c.antiWindup = AntiWindup::BackCalculation;
+        c.setpointProfile = {1.0, 1.0, 1.0, 0.5};
+        c.setpointProfile.resize(1200, 1.2);
+        for (std::size_t k = 0; k < c.sampleCount(); ++k)
+            c.plantInputGain.push_back(1.0 - 0.2 * double(k) / double(c.sampleCount()));
+    }
+    if (variant == 4) {
+        c.adc.rounding = Rounding::Nearest;
+        c.dac.rounding = Rounding::Nearest;
+        c.dac.overflow = Overflow::Clamp;
+        c.derivative = DerivativeOn::Error;
+    }
+    const StepMetricsSpec spec{0.05, 0.1, 0.9};
+    LoopEnvelope envelope;
+    const auto batch = simulateBatch(plants, c, spec, 2, &envelope);
+    QCOMPARE(batch.size(), plants.size());
+
+    const std::size_t n = c.sampleCount();
+    std::vector<double> yMin(n, HUGE_VAL), yMax(n, -HUGE_VAL), uMin(n, HUGE_VAL), uMax(n, -HUGE_VAL);
+    int diverged = 0, wrapping = 0, saturating = 0;
+    for (std::size_t i = 0; i < plants.size(); ++i) {
+        const LoopResult single = simulateLoop(plants[i], c);
+        const StepMetrics m = computeStepMetrics(single.trace.t, single.trace.y, c.setpoint, spec);
+        const BatchOutcome &b = batch[i];
+        const QByteArray where = QByteArray::number(qulonglong(i));
+        QVERIFY2(b.diverged == single.diverged, where);
+        QVERIFY2(sameBits(b.metrics.riseTimeS, m.riseTimeS), where);
+        QVERIFY2(sameBits(b.metrics.settlingTimeS, m.settlingTimeS), where);
+        QVERIFY2(sameBits(b.metrics.overshootPct, m.overshootPct), where);
+        QVERIFY2(sameBits(b.metrics.peak, m.peak), where);
+        QVERIFY2(sameBits(b.metrics.peakTimeS, m.peakTimeS), where);
+        QVERIFY2(sameBits(b.metrics.steadyStateError, m.steadyStateError), where);
+        QVERIFY2(sameBits(b.metrics.finalValue, m.finalValue), where);
+        QVERIFY2(b.metrics.settled == m.settled, where);
+        const Range y = rangeOf(single.trace.y), u = rangeOf(single.trace.u);
+        QVERIFY2(sameBits(b.y.min, y.min) && sameBits(b.y.max, y.max), where);
+        QVERIFY2(sameBits(b.u.min, u.min) && sameBits(b.u.max, u.max), where);
+        std::size_t wrap = 0, saturation = 0;
+        for (const LoopEvent &e : single.events) {
+            if (e.kind == LoopEvent::Kind::DacWrap)
+                wrap += e.samples;
+            else if (e.kind == LoopEvent::Kind::ActuatorSaturation || e.kind == LoopEvent::Kind::DacClamp)
+                saturation += e.samples;
+        }
+        QVERIFY2(b.dacWrapSamples == wrap, where);
+        QVERIFY2(b.saturationSamples == saturation, where);
+        diverged += single.diverged ? 1 : 0;
+        wrapping += wrap > 0 ? 1 : 0;
+        saturating += saturation > 0 ? 1 : 0;
+        if (!single.diverged) {
+            for (std::size_t k = 0; k < n; ++k) {
+                yMin[k] = std::min(yMin[k], single.trace.y[k]);
+                yMax[k] = std::max(yMax[k], single.trace.y[k]);
+                uMin[k] = std::min(uMin[k], single.trace.u[k]);
+                uMax[k] = std::max(uMax[k], single.trace.u[k]);
+            }
+        }
+    }
+    QCOMPARE(envelope.t.size(), n);
+    for (std::size_t k = 0; k < n; ++k) {
+        QVERIFY2(envelope.yMin[k] == yMin[k] && envelope.yMax[k] == yMax[k], QByteArray::number(qulonglong(k)));
+        QVERIFY2(envelope.uMin[k] == uMin[k] && envelope.uMax[k] == uMax[k], QByteArray::number(qulonglong(k)));
+    }
+    qInfo("%d plants: %d diverged, %d wrap the D/A, %d saturate", int(plants.size()), diverged, wrapping, saturating);
+    // the family exercises what the variant is about
+    if (variant == 0)
+        QVERIFY(wrapping > 0 && wrapping < int(plants.size()));
+    if (variant == 1 || variant == 4)
+        QVERIFY(saturating > 0);
+    if (variant == 2)
+        QVERIFY(diverged > 0 && diverged < int(plants.size()));
+}
+
+void TestLoopSimulator::batchLaneKeepsEverySample()
+{
+    // Four copies of one plant side by side: the envelope is that plant's trace, sample by sample, bit for bit.
+    const std::vector<StateSpace> family = randomFamily(12, 3u);
+    LoopConfig c = firmwareLike();
+    c.gains = {2e-2, 0.3, 1e-3};
+    for (const StateSpace &plant : family) {
+        const LoopResult single = simulateLoop(plant, c);
+        QVERIFY(!single.diverged);
+        LoopEnvelope e;
+        simulateBatch(std::vector<StateSpace>(4, plant), c, {}, 1, &e);
+        QCOMPARE(e.yMin.size(), single.trace.y.size());
+        for (std::size_t k = 0; k < single.trace.y.size(); ++k) {
+            QVERIFY(sameBits(e.yMin[k], single.trace.y[k]) && sameBits(e.yMax[k], single.trace.y[k]));
+            QVERIFY(sameBits(e.uMin[k], single.trace.u[k]) && sameBits(e.uMax[k], single.trace.u[k]));
+            QVERIFY(sameBits(e.t[k], single.trace.t[k]));
+        }
     }
 }
 
