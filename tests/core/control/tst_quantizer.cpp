@@ -5,12 +5,15 @@
 
 #include <QtTest>
 
+#include <random>
+
 using namespace rehab::control;
 
 class TestQuantizer : public QObject {
     Q_OBJECT
 private slots:
     void rounding();
+    void roundingMatchesLibrary();
     void firmwareAdc_data();
     void firmwareAdc();
     void firmwareDac_data();
@@ -27,6 +30,33 @@ void TestQuantizer::rounding()
     QCOMPARE(applyRounding(2.5, Rounding::Nearest), 3.0);
     QCOMPARE(roundToCode(1e300, Rounding::Floor), std::int64_t(4e18));
     QCOMPARE(roundToCode(std::nan(""), Rounding::Floor), std::int64_t(0));
+}
+
+void TestQuantizer::roundingMatchesLibrary()
+{
+    // roundToCode() avoids std::trunc/floor/round; it must give what they give, halves and extremes included.
+    std::vector<double> xs = {0.0, -0.0, 0.5, -0.5, 1.5, -1.5, 2.5, -2.5, 0.49999999999999994, -0.49999999999999994,
+                              4503599627370495.5, -4503599627370495.5, 9007199254740993.0, 3.9999999999999995e18,
+                              -3.9999999999999995e18, 4.5e18, -4.5e18, 1e300, -1e300, HUGE_VAL, -HUGE_VAL, 1e-320,
+                              -1e-320, std::nan("")};
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> value(-3000.0, 3000.0);
+    std::uniform_int_distribution<int> exponent(-60, 60);
+    for (int i = 0; i < 300000; ++i) {
+        const double x = value(rng);
+        xs.push_back(x);
+        xs.push_back(std::round(x * 2.0) / 2.0); // exact halves
+        xs.push_back(std::ldexp(x, exponent(rng)));
+    }
+    constexpr double Limit = 4.0e18;
+    for (double x : xs) {
+        for (Rounding mode : {Rounding::TowardZero, Rounding::Floor, Rounding::Nearest}) {
+            const std::int64_t expected =
+                std::isnan(x) ? 0 : static_cast<std::int64_t>(applyRounding(std::clamp(x, -Limit, Limit), mode));
+            if (roundToCode(x, mode) != expected)
+                QFAIL(qPrintable(QStringLiteral("roundToCode(%1, %2)").arg(x, 0, 'g', 17).arg(int(mode))));
+        }
+    }
 }
 
 void TestQuantizer::firmwareAdc_data()
