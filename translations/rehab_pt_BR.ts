@@ -789,10 +789,6 @@
         <translation>Um ganho saiu negativo (Kp %1, Ki %2, Kd %3): o músculo deste paciente responde mais rápido que o tempo de estabelecimento pedido, e a alocação de polos não consegue torná-lo mais lento com ganhos positivos. Peça um tempo de estabelecimento menor ou use o método do plano z.</translation>
     </message>
     <message>
-        <source>The %1 range must be positive with its upper end at or above its lower end (got %2 .. %3).</source>
-        <translation>A faixa de %1 deve ser positiva, com o limite superior maior ou igual ao inferior (recebido %2 .. %3).</translation>
-    </message>
-    <message>
         <source>The family must have between 1 and %1 plants (asked for %2).</source>
         <translation>A família deve ter entre 1 e %1 plantas (pedidas %2).</translation>
     </message>
@@ -809,28 +805,32 @@
         <translation>PERIGO: para %1 de %2 pacientes a saída do estimulador dá a volta (D/A fora da faixa). Amplie a faixa do D/A ou suavize o projeto.</translation>
     </message>
     <message>
-        <source>%1 % of the %2 patients meet the specification (settling within %3 s, overshoot at most %4 %, steady-state error at most %5 % of the setpoint). Slowest settling: %6 s (%7).</source>
-        <translation>%1 % dos %2 pacientes atendem à especificação (estabelecimento em até %3 s, sobressinal de no máximo %4 %, erro de regime de no máximo %5 % da referência). Estabelecimento mais lento: %6 s (%7).</translation>
-    </message>
-    <message>
         <source>Fatigue: the final fraction must be in (0, 1], and the fatigue time and duration positive.</source>
         <translation>Fadiga: a fração final deve estar em (0, 1], e o tempo de fadiga e a duração devem ser positivos.</translation>
     </message>
     <message>
-        <source>The integral action keeps up: as the muscle's gain falls to %1 % the force stays within %2 of the setpoint (worst %3 at t = %4 s).</source>
-        <translation>A ação integral acompanha: enquanto o ganho do músculo cai para %1 %, a força fica a até %2 da referência (pior %3 em t = %4 s).</translation>
-    </message>
-    <message>
-        <source>The force drops behind the setpoint as the muscle tires: worst error %1 at t = %2 s, beyond the %3 band. Consider a faster design, or shorter sessions.</source>
-        <translation>A força fica abaixo da referência à medida que o músculo se cansa: pior erro %1 em t = %2 s, além da faixa de %3. Considere um projeto mais rápido, ou sessões mais curtas.</translation>
-    </message>
-    <message>
-        <source>The stimulus reaches its limit (or the D/A range) at t = %1 s: from then on the controller cannot compensate further fatigue.</source>
-        <translation>O estímulo atinge seu limite (ou a faixa do D/A) em t = %1 s: a partir daí o controlador não consegue compensar mais fadiga.</translation>
-    </message>
-    <message>
         <source>This simulation does not model the D/A, but the controller asks for %1 V at t = %2 s, beyond the D/A range %3 .. %4 V: on the stimulator that output would wrap around. Simulate with the firmware preset to see what the device would do, and soften the design or widen the D/A range.</source>
         <translation>Esta simulação não modela o D/A, mas o controlador pede %1 V em t = %2 s, além da faixa do D/A de %3 .. %4 V: no estimulador essa saída daria a volta. Simule com a predefinição do firmware para ver o que o dispositivo faria, e suavize o projeto ou amplie a faixa do D/A.</translation>
+    </message>
+    <message>
+        <source>The %1 range must be positive with its upper end at or above its lower end (got %L2 .. %L3).</source>
+        <translation>A faixa de %1 deve ser positiva, com o limite superior maior ou igual ao inferior (recebido %L2 .. %L3).</translation>
+    </message>
+    <message>
+        <source>%L1 % of the %2 patients meet the specification (settling within %L3 s, overshoot at most %L4 %, steady-state error at most %L5 % of the setpoint). Slowest settling: %L6 s (%7).</source>
+        <translation>%L1 % dos %2 pacientes atendem à especificação (estabelecimento em até %L3 s, sobressinal de no máximo %L4 %, erro de regime de no máximo %L5 % da referência). Estabelecimento mais lento: %L6 s (%7).</translation>
+    </message>
+    <message>
+        <source>The integral action keeps up: as the muscle's gain falls to %L1 % the force stays within %L2 of the setpoint (worst %L3 at t = %L4 s).</source>
+        <translation>A ação integral acompanha: enquanto o ganho do músculo cai para %L1 %, a força fica a até %L2 da referência (pior %L3 em t = %L4 s).</translation>
+    </message>
+    <message>
+        <source>The force drops behind the setpoint as the muscle tires: worst error %L1 at t = %L2 s, beyond the %L3 band. Consider a faster design, or shorter sessions.</source>
+        <translation>A força fica abaixo da referência à medida que o músculo se cansa: pior erro %L1 em t = %L2 s, além da faixa de %L3. Considere um projeto mais rápido, ou sessões mais curtas.</translation>
+    </message>
+    <message>
+        <source>The stimulus reaches its limit (or the D/A range) at t = %L1 s: from then on the controller cannot compensate further fatigue.</source>
+        <translation>O estímulo atinge seu limite (ou a faixa do D/A) em t = %L1 s: a partir daí o controlador não consegue compensar mais fadiga.</translation>
     </message>
 </context>
 <context>

@@ -4,6 +4,7 @@
 #include "commands.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 
 #include <cstdio>
 #include <cstring>
@@ -40,6 +41,7 @@ int main(int argc, char **argv)
         return rehab::cli::runReportMain(argc, argv); // a QApplication instead of the QCoreApplication below
 #endif
     QCoreApplication app(argc, argv);
+    QLocale::setDefault(QLocale::c()); // numbers in messages, text and JSON with '.', whatever LANG says
     QCoreApplication::setApplicationName(QStringLiteral("rehabctl"));
     QCoreApplication::setApplicationVersion(QStringLiteral(REHAB_VERSION));
     const QStringList args = QCoreApplication::arguments().mid(1);

@@ -49,7 +49,7 @@ Distribution summarize(std::vector<double> v)
 std::optional<QString> checkRange(const char *name, const ParameterRange &r)
 {
     if (!std::isfinite(r.lo) || !std::isfinite(r.hi) || r.lo <= 0.0 || r.hi < r.lo)
-        return tr("The %1 range must be positive with its upper end at or above its lower end (got %2 .. %3).")
+        return tr("The %1 range must be positive with its upper end at or above its lower end (got %L2 .. %L3).")
             .arg(QLatin1String(name))
             .arg(r.lo)
             .arg(r.hi);
@@ -190,8 +190,8 @@ RobustnessResult runRobustness(const RobustnessSpec &spec)
                                  .arg(r.dacWrapPlants)
                                  .arg(patients.size())});
     r.verdict.push_back({QStringLiteral("family-share"),
-                         tr("%1 % of the %2 patients meet the specification (settling within %3 s, overshoot at most "
-                            "%4 %, steady-state error at most %5 % of the setpoint). Slowest settling: %6 s (%7).")
+                         tr("%L1 % of the %2 patients meet the specification (settling within %L3 s, overshoot at most "
+                            "%L4 %, steady-state error at most %L5 % of the setpoint). Slowest settling: %L6 s (%7).")
                              .arg(r.shareMeetingSpec * 100.0, 0, 'f', 1)
                              .arg(patients.size())
                              .arg(te * (1.0 + spec.acceptance.settlingTolerance), 0, 'g', 4)
@@ -263,22 +263,22 @@ FatigueResult runFatigue(const FatigueSpec &spec)
     r.holdsForce = !r.loop.diverged && r.worstTrackingError <= band;
     if (r.holdsForce)
         r.verdict.push_back({QStringLiteral("fatigue-holds"),
-                             tr("The integral action keeps up: as the muscle's gain falls to %1 % the force stays "
-                                "within %2 of the setpoint (worst %3 at t = %4 s).")
+                             tr("The integral action keeps up: as the muscle's gain falls to %L1 % the force stays "
+                                "within %L2 of the setpoint (worst %L3 at t = %L4 s).")
                                  .arg(spec.finalFraction * 100.0)
                                  .arg(band, 0, 'g', 3)
                                  .arg(r.worstTrackingError, 0, 'g', 3)
                                  .arg(r.worstTrackingTimeS, 0, 'g', 4)});
     else
         r.verdict.push_back({QStringLiteral("fatigue-lags"),
-                             tr("The force drops behind the setpoint as the muscle tires: worst error %1 at t = %2 s, "
-                                "beyond the %3 band. Consider a faster design, or shorter sessions.")
+                             tr("The force drops behind the setpoint as the muscle tires: worst error %L1 at t = %L2 s, "
+                                "beyond the %L3 band. Consider a faster design, or shorter sessions.")
                                  .arg(r.worstTrackingError, 0, 'g', 3)
                                  .arg(r.worstTrackingTimeS, 0, 'g', 4)
                                  .arg(band, 0, 'g', 3)});
     if (r.firstLimitS)
         r.verdict.push_back({QStringLiteral("fatigue-limit"),
-                             tr("The stimulus reaches its limit (or the D/A range) at t = %1 s: from then on the "
+                             tr("The stimulus reaches its limit (or the D/A range) at t = %L1 s: from then on the "
                                 "controller cannot compensate further fatigue.")
                                  .arg(*r.firstLimitS, 0, 'g', 4)});
     return r;

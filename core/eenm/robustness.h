@@ -58,7 +58,9 @@ struct RobustnessResult {
     std::optional<std::size_t> worst; ///< index of the worst plant (unstable > wrap > slowest settling)
     control::LoopEnvelope envelope;
     control::PidGains gains;       ///< the nominal design the family was run with
-    std::vector<Diagnostic> verdict; ///< the plain-words conclusion, most important first
+    /// The plain-words conclusion, most important first; its numbers are written in the default QLocale when the
+    /// run is made (the UI's language in the window, QLocale::c() in rehabctl).
+    std::vector<Diagnostic> verdict;
     QString error;
     bool ok() const { return error.isEmpty(); }
 };
@@ -83,7 +85,7 @@ struct FatigueResult {
     double worstTrackingTimeS = 0.0;
     std::optional<double> firstLimitS; ///< first time the output hit the D/A range or the output limit
     bool holdsForce = true;            ///< worst error within the settling band
-    std::vector<Diagnostic> verdict;
+    std::vector<Diagnostic> verdict;   ///< numbers in the default QLocale, as RobustnessResult::verdict
     QString error;
     bool ok() const { return error.isEmpty(); }
 };

@@ -5,6 +5,8 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QProcess>
+#include <QRegularExpression>
 
 class TestRehabctlEenm : public QObject {
     Q_OBJECT
@@ -26,9 +28,15 @@ private:
         QByteArray out;
         QByteArray err;
     };
-    static Run rehabctl(const QStringList &args)
+    static Run rehabctl(const QStringList &args, const QString &lcAll = QString())
     {
         QProcess p;
+        if (!lcAll.isEmpty()) {
+            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+            env.insert(QStringLiteral("LC_ALL"), lcAll);
+            env.insert(QStringLiteral("LANG"), lcAll);
+            p.setProcessEnvironment(env);
+        }
         p.start(QStringLiteral(REHAB_BIN_DIR "/rehabctl"), args);
         if (!p.waitForFinished(60000))
             return {-1, {}, "timeout"};
@@ -195,6 +203,14 @@ void TestRehabctlEenm::robustnessAndFatigue()
     QCOMPARE(json(grid.out).value("plants").toInt(), 8);
     QCOMPARE(rehabctl({"eenm", "robustness", "--beta-range", "-1:3"}).code, 2);
     QCOMPARE(rehabctl({"eenm", "robustness", "--grid", "3", "--samples", "3"}).code, 2);
+    // the verdict's numbers are written with '.' even when the system speaks Portuguese
+    const Run pt = rehabctl(args, QStringLiteral("pt_BR.UTF-8"));
+    QCOMPARE(pt.code, 0);
+    QString share;
+    for (const QJsonValue v : json(pt.out).value("verdict").toArray())
+        if (v.toObject().value("code").toString() == QLatin1String("family-share"))
+            share = v.toObject().value("message").toString();
+    QVERIFY2(share.contains(QRegularExpression(QStringLiteral("^\\d+\\.\\d % of the 30 patients"))), qPrintable(share));
 
     // The firmware ignores the clinician's limit: the integrator winds up until the D/A wraps around.
     const Run fw = rehabctl({"eenm", "fatigue", "--firmware", "--output-limit", "0.04", "--json"});

@@ -9,6 +9,7 @@
 #include "widgets/eenm/identify_dialog.h"
 #include "widgets/eenm/output_limit_editor.h"
 #include "widgets/eenm/robustness_view.h"
+#include "widgets/main_window.h"
 #include "widgets/plot/response_plot.h"
 #include "widgets/translations.h"
 
@@ -19,6 +20,7 @@
 #include <QLineEdit>
 #include <QProcess>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSet>
 #include <QSpinBox>
 #include <QTabWidget>
@@ -344,14 +346,16 @@ private slots:
         QVERIFY(installTranslations(language));
         const QString dir = qEnvironmentVariable("REHAB_GRAB_DIR");
         {
-            EenmTab tab;
-            tab.resize(1500, 900);
+            MainWindow window; // at the size the views must be readable in
+            window.resize(1600, 1000);
+            EenmTab &tab = *window.eenmTab();
             auto *views = child<QTabWidget>(&tab, "eenmViews");
             QCOMPARE(views->count(), 4); // step response, robustness, fatigue, stimulator
             if (language == QStringLiteral("pt_BR"))
                 QCOMPARE(views->tabText(1), QStringLiteral("Robustez"));
-            tab.show();
-            QVERIFY(QTest::qWaitForWindowExposed(&tab) || QGuiApplication::platformName() == QStringLiteral("offscreen"));
+            window.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&window) || QGuiApplication::platformName() == QStringLiteral("offscreen"));
+            child<QTabWidget>(&window, "mainTabs")->setCurrentWidget(&tab);
             auto *limitOn = child<QCheckBox>(&tab, "outputLimitCheck");
             limitOn->setChecked(true);
             child<QComboBox>(&tab, "antiWindupCombo")->setCurrentIndex(OutputLimitEditor::NoAntiWindup);
@@ -366,11 +370,31 @@ private slots:
             QSignalSpy doneF(fv, &FatigueView::finished);
             fv->run();
             QVERIFY(doneF.wait(30000) || doneF.count() == 1);
+            // the plots get most of the window; the settings stay a compact block above them
+            views->setCurrentIndex(1);
+            QTest::qWait(50);
+            const QSize envelope = child<ResponsePlot>(rv, "robustnessEnvelopePlot")->size();
+            const QSize scatter = child<ResponsePlot>(rv, "robustnessScatterPlot")->size();
+            QVERIFY2(envelope.width() >= rv->width() * 9 / 10 && envelope.height() >= 300,
+                     qPrintable(QStringLiteral("envelope %1 x %2").arg(envelope.width()).arg(envelope.height())));
+            QVERIFY2(scatter.width() >= rv->width() * 9 / 10 && scatter.height() >= 230,
+                     qPrintable(QStringLiteral("scatter %1 x %2").arg(scatter.width()).arg(scatter.height())));
+            QVERIFY(child<QWidget>(rv, "robustnessRunButton")->geometry().bottom() < rv->height() / 5);
+            views->setCurrentIndex(2);
+            QTest::qWait(50);
+            QVERIFY(child<ResponsePlot>(fv, "fatigueForcePlot")->width() >= fv->width() * 9 / 10);
+            QVERIFY(child<ResponsePlot>(fv, "fatigueForcePlot")->height() >= 250);
+            // the core's verdict writes its numbers as the interface language does
+            const QString share = child<QTextBrowser>(rv, "robustnessVerdict")->toPlainText();
+            QVERIFY2(share.contains(QRegularExpression(language == QStringLiteral("pt_BR")
+                                                           ? QStringLiteral("\\d+,\\d % dos \\d+ pacientes")
+                                                           : QStringLiteral("\\d+\\.\\d % of the \\d+ patients"))),
+                     qPrintable(share));
             const char *names[] = {"step", "robustness", "fatigue"};
             for (int i = 0; i < 3; ++i) {
                 views->setCurrentIndex(i);
                 QTest::qWait(50);
-                const QImage img = tab.grab().toImage();
+                const QImage img = window.grab().toImage();
                 QVERIFY(!img.isNull());
                 // something is drawn: more than a handful of colours
                 QSet<QRgb> colours;

@@ -9,7 +9,8 @@
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
-#include <QFormLayout>
+#include <QFrame>
+#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -17,6 +18,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QScrollArea>
 #include <QSpinBox>
 #include <QSizePolicy>
 #include <QSplitter>
@@ -61,6 +63,15 @@ QDoubleSpinBox *percentSpin(QWidget *parent, const char *name, const QString &ti
     s->setSuffix(QStringLiteral(" %"));
     s->setToolTip(tip);
     return s;
+}
+
+/// A label and its field at (row, pair) of a grid of label and field columns; the field spans `pairs` pairs.
+void addField(QGridLayout *grid, int row, int pair, const QString &label, QWidget *field, int pairs = 1)
+{
+    auto *l = new QLabel(label, grid->parentWidget());
+    l->setBuddy(field);
+    grid->addWidget(l, row, 2 * pair, Qt::AlignRight);
+    grid->addWidget(field, row, 2 * pair + 1, 1, 2 * pairs - 1);
 }
 
 QTextBrowser *verdictBox(QWidget *parent, const char *name)
@@ -111,90 +122,85 @@ RobustnessView::RobustnessView(QWidget *parent)
 {
     setObjectName(QStringLiteral("robustnessView"));
     auto *family = new QGroupBox(tr("Family of patients"), this);
-    auto *form = new QFormLayout(family);
-    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
+    auto *grid = new QGridLayout(family);
     m_beta = percentSpin(this, "robustnessBetaSpin", tr("Uncertainty of the static gain β, around the patient's value."));
     m_xi = percentSpin(this, "robustnessXiSpin", tr("Uncertainty of the damping ξ, around the patient's value."));
     m_wn = percentSpin(this, "robustnessWnSpin",
                        tr("Uncertainty of the natural frequency ωn, around the patient's value."));
-    form->addRow(tr("β range:"), m_beta);
-    form->addRow(tr("ξ range:"), m_xi);
-    form->addRow(tr("ωn range:"), m_wn);
     m_sampling = new QComboBox(this);
     m_sampling->setObjectName(QStringLiteral("robustnessSamplingCombo"));
     m_sampling->addItem(tr("Monte Carlo"));
     m_sampling->addItem(tr("Grid"));
     m_sampling->setToolTip(tr("Monte Carlo draws patients at random in the ranges (the same seed gives the same "
                               "patients); the grid takes every combination of evenly spaced values."));
-    form->addRow(tr("Sampling:"), m_sampling);
     m_samples = new QSpinBox(this);
     m_samples->setObjectName(QStringLiteral("robustnessSamplesSpin"));
     m_samples->setRange(1, 20000);
     m_samples->setValue(200);
     m_samples->setToolTip(tr("How many patients to draw (200 take about a tenth of a second)."));
-    form->addRow(tr("Patients:"), m_samples);
     m_seed = new QSpinBox(this);
     m_seed->setObjectName(QStringLiteral("robustnessSeedSpin"));
     m_seed->setRange(0, 2147483647);
     m_seed->setValue(1);
     m_seed->setToolTip(tr("The random seed: the same seed gives the same family."));
-    form->addRow(tr("Seed:"), m_seed);
     m_grid = new QSpinBox(this);
     m_grid->setObjectName(QStringLiteral("robustnessGridSpin"));
     m_grid->setRange(1, 21);
     m_grid->setValue(5);
     m_grid->setToolTip(tr("Values per parameter; the grid has this number cubed patients."));
-    form->addRow(tr("Grid points:"), m_grid);
     m_runButton = new QPushButton(tr("&Run robustness"), this);
     m_runButton->setObjectName(QStringLiteral("robustnessRunButton"));
     m_runButton->setToolTip(tr("Simulate the current design on every patient of the family."));
-    form->addRow(m_runButton);
     m_status = new QLabel(this);
     m_status->setObjectName(QStringLiteral("robustnessStatus"));
     m_status->setWordWrap(true);
-    form->addRow(m_status);
+    // two rows of label and field pairs (the ranges, then how the family is drawn), the status below
+    addField(grid, 0, 0, tr("β range:"), m_beta);
+    addField(grid, 0, 1, tr("ξ range:"), m_xi);
+    addField(grid, 0, 2, tr("ωn range:"), m_wn);
+    grid->addWidget(m_runButton, 0, 6, 1, 2);
+    addField(grid, 1, 0, tr("Sampling:"), m_sampling);
+    addField(grid, 1, 1, tr("Patients:"), m_samples);
+    addField(grid, 1, 2, tr("Seed:"), m_seed);
+    addField(grid, 1, 3, tr("Grid points:"), m_grid);
+    grid->addWidget(m_status, 2, 0, 1, 9);
+    grid->setColumnStretch(8, 1);
 
     m_summary = new QLabel(this);
     m_summary->setObjectName(QStringLiteral("robustnessSummary"));
     m_summary->setWordWrap(true);
     m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_summary->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    auto *summaryScroll = new QScrollArea(this);
+    summaryScroll->setWidget(m_summary);
+    summaryScroll->setWidgetResizable(true);
+    summaryScroll->setFrameShape(QFrame::NoFrame);
     m_verdict = verdictBox(this, "robustnessVerdict");
-
-    auto *left = new QWidget(this);
-    auto *lv = new QVBoxLayout(left);
-    lv->setContentsMargins(0, 0, 0, 0);
-    lv->addWidget(family);
-    lv->addStretch(1);
-    left->setMaximumWidth(270);
 
     m_envelope = new ResponsePlot(this);
     m_envelope->setObjectName(QStringLiteral("robustnessEnvelopePlot"));
     m_envelope->setLegendCorner(Qt::AlignRight | Qt::AlignBottom);
     m_scatter = new ResponsePlot(this);
     m_scatter->setObjectName(QStringLiteral("robustnessScatterPlot"));
-    // the plots side by side on top; below, the verdict (DANGER lines first) beside the numbers
+    // the plots one above the other across the whole width; below them the verdict (DANGER lines first) beside
+    // the numbers
     auto *text = new QWidget(this);
     auto *tv = new QHBoxLayout(text);
     tv->setContentsMargins(0, 0, 0, 0);
     tv->addWidget(m_verdict, 1);
-    tv->addWidget(m_summary, 1);
-    m_summary->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-    m_verdict->setMinimumHeight(70);
-    auto *top = new QSplitter(Qt::Horizontal, this);
-    top->addWidget(m_envelope);
-    top->addWidget(m_scatter);
-    top->setStretchFactor(0, 3);
-    top->setStretchFactor(1, 2);
+    tv->addWidget(summaryScroll, 1);
+    summaryScroll->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     auto *plots = new QSplitter(Qt::Vertical, this);
-    plots->addWidget(top);
+    plots->addWidget(m_envelope);
+    plots->addWidget(m_scatter);
     plots->addWidget(text);
-    plots->setStretchFactor(0, 3);
-    plots->setStretchFactor(1, 2);
+    plots->setStretchFactor(0, 5);
+    plots->setStretchFactor(1, 4);
+    plots->setStretchFactor(2, 3);
 
-    auto *layout = new QHBoxLayout(this);
+    auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(left);
+    layout->addWidget(family);
     layout->addWidget(plots, 1);
 
     connect(m_runButton, &QPushButton::clicked, this, &RobustnessView::run);
@@ -323,14 +329,12 @@ FatigueView::FatigueView(QWidget *parent)
 {
     setObjectName(QStringLiteral("fatigueView"));
     auto *box = new QGroupBox(tr("Fatigue scenario"), this);
-    auto *form = new QFormLayout(box);
-    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
+    auto *grid = new QGridLayout(box);
     m_profile = new QComboBox(this);
     m_profile->setObjectName(QStringLiteral("fatigueProfileCombo"));
     m_profile->addItem(tr("Exponential"));
     m_profile->addItem(tr("Linear"));
     m_profile->setToolTip(tr("How the muscle's gain β falls over the session."));
-    form->addRow(tr("Profile:"), m_profile);
     m_final = new QDoubleSpinBox(this);
     m_final->setObjectName(QStringLiteral("fatigueFinalSpin"));
     m_final->setRange(1.0, 100.0);
@@ -338,7 +342,6 @@ FatigueView::FatigueView(QWidget *parent)
     m_final->setValue(60.0);
     m_final->setSuffix(QStringLiteral(" %"));
     m_final->setToolTip(tr("β falls to this share of its value at the start."));
-    form->addRow(tr("Final β:"), m_final);
     m_time = new QDoubleSpinBox(this);
     m_time->setObjectName(QStringLiteral("fatigueTimeSpin"));
     m_time->setRange(0.1, 100000.0);
@@ -346,7 +349,6 @@ FatigueView::FatigueView(QWidget *parent)
     m_time->setValue(60.0);
     m_time->setSuffix(tr(" s"));
     m_time->setToolTip(tr("Linear: the time at which β reaches its final value. Exponential: the time constant."));
-    form->addRow(tr("Fatigue time:"), m_time);
     m_duration = new QDoubleSpinBox(this);
     m_duration->setObjectName(QStringLiteral("fatigueDurationSpin"));
     m_duration->setRange(0.5, 3600.0);
@@ -354,29 +356,26 @@ FatigueView::FatigueView(QWidget *parent)
     m_duration->setValue(120.0);
     m_duration->setSuffix(tr(" s"));
     m_duration->setToolTip(tr("How long the simulated session lasts."));
-    form->addRow(tr("Session:"), m_duration);
     m_steps = new QLineEdit(this);
     m_steps->setObjectName(QStringLiteral("fatigueStepsEdit"));
     m_steps->setPlaceholderText(tr("e.g. 40:0.8, 80:1"));
     m_steps->setToolTip(tr("Optional setpoint changes as time:value pairs (seconds, volts); empty: hold the "
                            "setpoint of the specifications."));
-    form->addRow(tr("Setpoint steps:"), m_steps);
     m_runButton = new QPushButton(tr("Run &fatigue"), this);
     m_runButton->setObjectName(QStringLiteral("fatigueRunButton"));
     m_runButton->setToolTip(tr("Simulate the current design while the muscle tires."));
-    form->addRow(m_runButton);
     m_status = new QLabel(this);
     m_status->setObjectName(QStringLiteral("fatigueStatus"));
     m_status->setWordWrap(true);
-    form->addRow(m_status);
+    addField(grid, 0, 0, tr("Profile:"), m_profile);
+    addField(grid, 0, 1, tr("Final β:"), m_final);
+    addField(grid, 0, 2, tr("Fatigue time:"), m_time);
+    grid->addWidget(m_runButton, 0, 6, 1, 2);
+    addField(grid, 1, 0, tr("Setpoint steps:"), m_steps, 2);
+    addField(grid, 1, 2, tr("Session:"), m_duration);
+    grid->addWidget(m_status, 2, 0, 1, 9);
+    grid->setColumnStretch(8, 1);
     m_verdict = verdictBox(this, "fatigueVerdict");
-
-    auto *left = new QWidget(this);
-    auto *lv = new QVBoxLayout(left);
-    lv->setContentsMargins(0, 0, 0, 0);
-    lv->addWidget(box);
-    lv->addWidget(m_verdict, 1);
-    left->setMaximumWidth(270);
 
     m_force = new ResponsePlot(this);
     m_force->setObjectName(QStringLiteral("fatigueForcePlot"));
@@ -388,13 +387,15 @@ FatigueView::FatigueView(QWidget *parent)
     plots->addWidget(m_force);
     plots->addWidget(m_stimulus);
     plots->addWidget(m_beta);
-    plots->setStretchFactor(0, 3);
-    plots->setStretchFactor(1, 2);
-    plots->setStretchFactor(2, 1);
+    plots->addWidget(m_verdict);
+    plots->setStretchFactor(0, 6);
+    plots->setStretchFactor(1, 4);
+    plots->setStretchFactor(2, 2);
+    plots->setStretchFactor(3, 2);
 
-    auto *layout = new QHBoxLayout(this);
+    auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(left);
+    layout->addWidget(box);
     layout->addWidget(plots, 1);
     connect(m_runButton, &QPushButton::clicked, this, &FatigueView::run);
     m_status->setText(tr("Set the scenario and press Run."));
