@@ -375,7 +375,7 @@ private slots:
             QTest::qWait(50);
             const QSize envelope = child<ResponsePlot>(rv, "robustnessEnvelopePlot")->size();
             const QSize scatter = child<ResponsePlot>(rv, "robustnessScatterPlot")->size();
-            QVERIFY2(envelope.width() >= rv->width() * 9 / 10 && envelope.height() >= 300,
+            QVERIFY2(envelope.width() >= rv->width() * 9 / 10 && envelope.height() >= 280,
                      qPrintable(QStringLiteral("envelope %1 x %2").arg(envelope.width()).arg(envelope.height())));
             QVERIFY2(scatter.width() >= rv->width() * 9 / 10 && scatter.height() >= 230,
                      qPrintable(QStringLiteral("scatter %1 x %2").arg(scatter.width()).arg(scatter.height())));

@@ -78,7 +78,7 @@ QTextBrowser *verdictBox(QWidget *parent, const char *name)
 {
     auto *b = new QTextBrowser(parent);
     b->setObjectName(QLatin1String(name));
-    b->setMinimumHeight(90);
+    b->setMinimumHeight(60);
     b->setOpenLinks(false);
     return b;
 }
@@ -158,13 +158,13 @@ RobustnessView::RobustnessView(QWidget *parent)
     addField(grid, 0, 0, tr("β range:"), m_beta);
     addField(grid, 0, 1, tr("ξ range:"), m_xi);
     addField(grid, 0, 2, tr("ωn range:"), m_wn);
-    grid->addWidget(m_runButton, 0, 6, 1, 2);
     addField(grid, 1, 0, tr("Sampling:"), m_sampling);
     addField(grid, 1, 1, tr("Patients:"), m_samples);
     addField(grid, 1, 2, tr("Seed:"), m_seed);
-    addField(grid, 1, 3, tr("Grid points:"), m_grid);
-    grid->addWidget(m_status, 2, 0, 1, 9);
-    grid->setColumnStretch(8, 1);
+    addField(grid, 2, 2, tr("Grid points:"), m_grid);
+    grid->addWidget(m_runButton, 2, 0, 1, 2);
+    grid->addWidget(m_status, 2, 6);
+    grid->setColumnStretch(6, 1);
 
     m_summary = new QLabel(this);
     m_summary->setObjectName(QStringLiteral("robustnessSummary"));
@@ -370,11 +370,11 @@ FatigueView::FatigueView(QWidget *parent)
     addField(grid, 0, 0, tr("Profile:"), m_profile);
     addField(grid, 0, 1, tr("Final β:"), m_final);
     addField(grid, 0, 2, tr("Fatigue time:"), m_time);
-    grid->addWidget(m_runButton, 0, 6, 1, 2);
     addField(grid, 1, 0, tr("Setpoint steps:"), m_steps, 2);
     addField(grid, 1, 2, tr("Session:"), m_duration);
-    grid->addWidget(m_status, 2, 0, 1, 9);
-    grid->setColumnStretch(8, 1);
+    grid->addWidget(m_runButton, 2, 0, 1, 2);
+    grid->addWidget(m_status, 2, 2, 1, 5);
+    grid->setColumnStretch(6, 1);
     m_verdict = verdictBox(this, "fatigueVerdict");
 
     m_force = new ResponsePlot(this);
