@@ -1179,10 +1179,6 @@
         <translation>O degrau precisa de amplitude finita, limite de PWM positivo e no máximo 2 milhões de amostras.</translation>
     </message>
     <message>
-        <source>Choose a moving command (forward, backward, left or right) for the motion response.</source>
-        <translation>Escolha um comando de movimento (frente, ré, esquerda ou direita) para a resposta de movimento.</translation>
-    </message>
-    <message>
         <source>The flow sampling rate must be between 1 and 10000 Hz (the sensor's ADC: 100 Hz).</source>
         <translation>A taxa de amostragem do fluxo deve estar entre 1 e 10000 Hz (o ADC do sensor: 100 Hz).</translation>
     </message>
@@ -1273,6 +1269,10 @@
     <message>
         <source>The linear and angular responses were simulated over different times; simulate them again.</source>
         <translation>As respostas linear e angular foram simuladas em tempos diferentes; simule-as de novo.</translation>
+    </message>
+    <message>
+        <source>Choose a moving command (forward, backward, left or right) for the motion response.</source>
+        <translation>Escolha um comando de movimento (frente, ré, esquerda ou direita) para a resposta de movimento.</translation>
     </message>
 </context>
 <context>
@@ -1448,6 +1448,10 @@
     <message>
         <source>u(t): PID output</source>
         <translation>u(t): saída do PID</translation>
+    </message>
+    <message>
+        <source>Page %1</source>
+        <translation>Página %1</translation>
     </message>
     <message>
         <source>not simulated (ideal)</source>
@@ -2142,6 +2146,14 @@
         <translation>Ki [V/rad]</translation>
     </message>
     <message>
+        <source>The whole digital region</source>
+        <translation>Toda a região digital</translation>
+    </message>
+    <message>
+        <source>Around the current gains</source>
+        <translation>Em torno dos ganhos atuais</translation>
+    </message>
+    <message>
         <source>continuous loop stable</source>
         <translation>malha contínua estável</translation>
     </message>
@@ -2160,46 +2172,6 @@
     <message>
         <source>not settled within %1 s</source>
         <translation>não acomodou em %1 s</translation>
-    </message>
-    <message>
-        <source>Cannot write the chair report: %1</source>
-        <translation>Não é possível gerar o relatório da cadeira: %1</translation>
-    </message>
-    <message>
-        <source>Rehab Control Workbench %1 · %2 · %3 · parameter set %4</source>
-        <translation>Rehab Control Workbench %1 · %2 · %3 · conjunto de parâmetros %4</translation>
-    </message>
-    <message>
-        <source>Wheelchair report: %1</source>
-        <translation>Relatório da cadeira de rodas: %1</translation>
-    </message>
-    <message>
-        <source>Wheelchair report</source>
-        <translation>Relatório da cadeira de rodas</translation>
-    </message>
-    <message>
-        <source>%1 · speed loops, sip-and-puff decoder and DSP parameter set · %2 · Rehab Control Workbench %3</source>
-        <translation>%1 · malhas de velocidade, decodificador de sopro e sucção e conjunto de parâmetros do DSP · %2 · Rehab Control Workbench %3</translation>
-    </message>
-    <message>
-        <source>Chair file</source>
-        <translation>Arquivo da cadeira</translation>
-    </message>
-    <message>
-        <source>DSP parameter-set hash (CRC-32)</source>
-        <translation>Hash do conjunto de parâmetros do DSP (CRC-32)</translation>
-    </message>
-    <message>
-        <source>The CRC-32 is the protocol's hash of the DSP parameter set (what the device reports after a push); the SHA-256 covers the chair file as the workbench writes it, the motor models and controller kinds included.</source>
-        <translation>O CRC-32 é o hash do protocolo para o conjunto de parâmetros do DSP (o que o dispositivo informa após um envio); o SHA-256 cobre o arquivo da cadeira como a bancada o grava, incluindo os modelos dos motores e os tipos de controlador.</translation>
-    </message>
-    <message>
-        <source>The whole digital region</source>
-        <translation>Toda a região digital</translation>
-    </message>
-    <message>
-        <source>Around the current gains</source>
-        <translation>Em torno dos ganhos atuais</translation>
     </message>
     <message>
         <source>Figure %1. %2</source>
@@ -2420,6 +2392,10 @@
     <message>
         <source>ω(t): %1</source>
         <translation>ω(t): %1</translation>
+    </message>
+    <message>
+        <source>Voltage [V]</source>
+        <translation>Tensão [V]</translation>
     </message>
     <message>
         <source>PWM limit ±%1 V</source>
@@ -2654,12 +2630,36 @@
         <translation>Métricas</translation>
     </message>
     <message>
-        <source>Voltage [V]</source>
-        <translation>Tensão [V]</translation>
+        <source>Cannot write the chair report: %1</source>
+        <translation>Não é possível gerar o relatório da cadeira: %1</translation>
     </message>
     <message>
-        <source>Page %1</source>
-        <translation>Página %1</translation>
+        <source>Rehab Control Workbench %1 · %2 · %3 · parameter set %4</source>
+        <translation>Rehab Control Workbench %1 · %2 · %3 · conjunto de parâmetros %4</translation>
+    </message>
+    <message>
+        <source>Wheelchair report: %1</source>
+        <translation>Relatório da cadeira de rodas: %1</translation>
+    </message>
+    <message>
+        <source>Wheelchair report</source>
+        <translation>Relatório da cadeira de rodas</translation>
+    </message>
+    <message>
+        <source>%1 · speed loops, sip-and-puff decoder and DSP parameter set · %2 · Rehab Control Workbench %3</source>
+        <translation>%1 · malhas de velocidade, decodificador de sopro e sucção e conjunto de parâmetros do DSP · %2 · Rehab Control Workbench %3</translation>
+    </message>
+    <message>
+        <source>Chair file</source>
+        <translation>Arquivo da cadeira</translation>
+    </message>
+    <message>
+        <source>DSP parameter-set hash (CRC-32)</source>
+        <translation>Hash do conjunto de parâmetros do DSP (CRC-32)</translation>
+    </message>
+    <message>
+        <source>The CRC-32 is the protocol's hash of the DSP parameter set (what the device reports after a push); the SHA-256 covers the chair file as the workbench writes it, the motor models and controller kinds included.</source>
+        <translation>O CRC-32 é o hash do protocolo para o conjunto de parâmetros do DSP (o que o dispositivo informa após um envio); o SHA-256 cobre o arquivo da cadeira como a bancada o grava, incluindo os modelos dos motores e os tipos de controlador.</translation>
     </message>
 </context>
 <context>
@@ -4103,26 +4103,6 @@
         <translation>Ajuste as malhas de velocidade, o decodificador sopro-e-sucção e o DSP da cadeira de rodas.</translation>
     </message>
     <message>
-        <source>Export &amp;chair report (PDF)…</source>
-        <translation>Exportar relatório da &amp;cadeira (PDF)…</translation>
-    </message>
-    <message>
-        <source>Write the PDF report of the wheelchair tab's chair: motors, speed loops, decoder and DSP parameter set.</source>
-        <translation>Gerar o relatório em PDF da cadeira da aba Cadeira de rodas: motores, malhas de velocidade, decodificador e conjunto de parâmetros do DSP.</translation>
-    </message>
-    <message>
-        <source>Export chair report</source>
-        <translation>Exportar relatório da cadeira</translation>
-    </message>
-    <message>
-        <source>Cannot export the chair report</source>
-        <translation>Não é possível exportar o relatório da cadeira</translation>
-    </message>
-    <message>
-        <source>Chair report written to %1</source>
-        <translation>Relatório da cadeira gravado em %1</translation>
-    </message>
-    <message>
         <source>Chair files (*.chair.json *.json);;All files (*)</source>
         <translation>Arquivos de cadeira (*.chair.json *.json);;Todos os arquivos (*)</translation>
     </message>
@@ -4163,6 +4143,14 @@
         <translation>Salva a cadeira em um novo arquivo.</translation>
     </message>
     <message>
+        <source>Export &amp;chair report (PDF)…</source>
+        <translation>Exportar relatório da &amp;cadeira (PDF)…</translation>
+    </message>
+    <message>
+        <source>Write the PDF report of the wheelchair tab's chair: motors, speed loops, decoder and DSP parameter set.</source>
+        <translation>Gerar o relatório em PDF da cadeira da aba Cadeira de rodas: motores, malhas de velocidade, decodificador e conjunto de parâmetros do DSP.</translation>
+    </message>
+    <message>
         <source>Untitled chair</source>
         <translation>Cadeira sem título</translation>
     </message>
@@ -4197,6 +4185,18 @@
     <message>
         <source>The chair has changes that are not saved. Save them before going on?</source>
         <translation>A cadeira tem alterações que não foram salvas. Salvá-las antes de continuar?</translation>
+    </message>
+    <message>
+        <source>Export chair report</source>
+        <translation>Exportar relatório da cadeira</translation>
+    </message>
+    <message>
+        <source>Cannot export the chair report</source>
+        <translation>Não é possível exportar o relatório da cadeira</translation>
+    </message>
+    <message>
+        <source>Chair report written to %1</source>
+        <translation>Relatório da cadeira gravado em %1</translation>
     </message>
 </context>
 <context>
@@ -6049,18 +6049,6 @@
     </message>
 </context>
 <context>
-    <name>rehab::widgets::WheelchairTab</name>
-    <message>
-        <source>Motion</source>
-        <translation>Movimento</translation>
-    </message>
-    <message>
-        <source>Sip-and-puff</source>
-        <translation>Sopro e sucção</translation>
-    </message>
-    <message>
-        <source>Device</source>
-        <translation>Dispositivo</translation>
     <name>rehab::widgets::SpeedLoopView</name>
     <message>
         <source>P</source>
@@ -6372,6 +6360,18 @@
     <message>
         <source>Speed loops</source>
         <translation>Malhas de velocidade</translation>
+    </message>
+    <message>
+        <source>Motion</source>
+        <translation>Movimento</translation>
+    </message>
+    <message>
+        <source>Sip-and-puff</source>
+        <translation>Sopro e sucção</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>Dispositivo</translation>
     </message>
 </context>
 </TS>

@@ -41,6 +41,7 @@ WheelchairTab::WheelchairTab(QWidget *parent)
     m_views = new QTabWidget;
     m_views->setObjectName(QStringLiteral("wheelchairViews"));
     // The views are added to m_views here, in this order: speed loops, motion, sip-and-puff, device.
+    m_views->addTab(new SpeedLoopView(m_document), tr("Speed loops"));
     auto *motion = new MotionView(m_document, this);
     connect(motion, &MotionView::statusMessage, this, &WheelchairTab::statusMessage);
     m_views->addTab(motion, tr("Motion"));
@@ -48,7 +49,6 @@ WheelchairTab::WheelchairTab(QWidget *parent)
     auto *device = new DspPanel(m_document);
     connect(device, &DspPanel::statusMessage, this, &WheelchairTab::statusMessage);
     m_views->addTab(device, tr("Device"));
-    m_views->addTab(new SpeedLoopView(m_document), tr("Speed loops"));
 
     auto *split = new QSplitter(Qt::Horizontal);
     split->addWidget(scroll);
