@@ -282,8 +282,8 @@ private slots:
         p.flowScript = parseFlowScript(QStringLiteral("0 0\n")); // the live flow overrides the script
         WheelchairVirtualDevice dev;
         QVERIFY(!dev.start(p));
+        QTRY_VERIFY(dev.status().pulseFlow > 0.0); // published once the device's thread has loaded its parameters
         const double height = dev.status().pulseFlow;
-        QVERIFY(height > 0.0);
         DspSession s;
         QVERIFY(!s.open(link()));
         std::vector<TelemetrySample> got;
