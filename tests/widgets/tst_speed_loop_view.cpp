@@ -5,6 +5,8 @@
 #include "widgets/plot/response_plot.h"
 #include "widgets/wheelchair/chair_document.h"
 #include "widgets/wheelchair/speed_loop_view.h"
+#include "widgets/wheelchair/wheelchair_tab.h"
+#include "widgets/translations.h"
 
 #include "widget_test_util.h"
 
@@ -13,6 +15,7 @@
 #include <QLabel>
 #include <QStackedWidget>
 #include <QTableWidget>
+#include <QTabWidget>
 #include <QtTest>
 
 #include <cmath>
@@ -252,6 +255,42 @@ private slots:
                 if (std::isfinite(iv.hi))
                     largest = std::max(largest, iv.hi);
         QVERIFY(largest > 0.0 && plot->kpMax() > 1.4 * largest && plot->kpMax() < 1.7 * largest);
+    }
+    /// REHAB_GRAB_DIR keeps PNGs of the tab at 1600x1000 (PI stable, PID with Kd, an unstable right loop) for a person to look at.
+    void rendersInBothLanguages_data()
+    {
+        QTest::addColumn<QString>("language");
+        QTest::newRow("en") << QStringLiteral("en");
+        QTest::newRow("pt_BR") << QStringLiteral("pt_BR");
+    }
+    void rendersInBothLanguages()
+    {
+        QFETCH(QString, language);
+        QVERIFY(installTranslations(language));
+        QLocale::setDefault(language == QLatin1String("pt_BR") ? QLocale(QLocale::Portuguese, QLocale::Brazil)
+                                                               : QLocale(QLocale::English, QLocale::UnitedStates));
+        {
+            WheelchairTab tab;
+            tab.resize(1600, 1000);
+            auto *views = tab.findChild<QTabWidget *>(QStringLiteral("wheelchairViews"));
+            auto *view = tab.findChild<SpeedLoopView *>(QStringLiteral("speedLoopView"));
+            QVERIFY(views && view);
+            QCOMPARE(views->indexOf(view), 0);
+            QCOMPARE(views->tabText(0), language == QLatin1String("pt_BR") ? QStringLiteral("Malhas de velocidade")
+                                                                           : QStringLiteral("Speed loops"));
+            wheelchair::MotorLoopSetup right = tab.document()->setup().rightLoop;
+            right.gains.kp = -1.0; // outside both regions
+            tab.document()->setLoop(MotorSide::Right, right);
+            tab.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&tab));
+            const QImage image = tab.grab().toImage();
+            QVERIFY(!image.isNull());
+            const QString dir = qEnvironmentVariable("REHAB_GRAB_DIR");
+            if (!dir.isEmpty())
+                QVERIFY(image.save(dir + QStringLiteral("/speed_loops_%1.png").arg(language)));
+        }
+        QVERIFY(installTranslations(QStringLiteral("en")));
+        QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
     }
 };
 
