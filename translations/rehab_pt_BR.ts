@@ -1274,6 +1274,10 @@
         <source>Choose a moving command (forward, backward, left or right) for the motion response.</source>
         <translation>Escolha um comando de movimento (frente, ré, esquerda ou direita) para a resposta de movimento.</translation>
     </message>
+    <message>
+        <source>Default chair</source>
+        <translation>Cadeira padrão</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets</name>
@@ -1875,7 +1879,7 @@
     </message>
     <message>
         <source>Settling time [s]</source>
-        <translation>Tempo de acomodação [s]</translation>
+        <translation>Tempo de estabelecimento [s]</translation>
     </message>
     <message>
         <source>Overshoot [%]</source>
@@ -1895,7 +1899,7 @@
     </message>
     <message>
         <source>Settling-time limit %1 s</source>
-        <translation>Limite do tempo de acomodação %1 s</translation>
+        <translation>Limite do tempo de estabelecimento %1 s</translation>
     </message>
     <message>
         <source>Setpoint r(t)</source>
@@ -2007,7 +2011,7 @@
     </message>
     <message>
         <source>Unstable or never settling</source>
-        <translation>Instáveis ou que nunca se acomodam</translation>
+        <translation>Instáveis ou que nunca se estabelecem</translation>
     </message>
     <message>
         <source>D/A wrap-around</source>
@@ -2023,7 +2027,7 @@
     </message>
     <message>
         <source>%1: settling %2 s, overshoot %3 %</source>
-        <translation>%1: acomodação %2 s, sobressinal %3 %</translation>
+        <translation>%1: estabelecimento %2 s, sobressinal %3 %</translation>
     </message>
     <message>
         <source>Figure 3. Envelope (min .. max) of the force y(t) over the family, with the nominal patient, the worst patient and a few others.</source>
@@ -2411,7 +2415,7 @@
     </message>
     <message>
         <source>%1: shaft speed after the step, with the reference, the settling band and the rise-time, settling-time and peak markers.</source>
-        <translation>%1: velocidade do eixo após o degrau, com a referência, a faixa de acomodação e as marcas de tempo de subida, tempo de acomodação e pico.</translation>
+        <translation>%1: velocidade do eixo após o degrau, com a referência, a faixa de estabelecimento e as marcas de tempo de subida, tempo de estabelecimento e pico.</translation>
     </message>
     <message>
         <source>%1: armature voltage the speed loop applies, with the PWM limits.</source>
@@ -4303,7 +4307,7 @@
     </message>
     <message>
         <source>Settling time (±2 %)</source>
-        <translation>Tempo de acomodação (±2 %)</translation>
+        <translation>Tempo de estabelecimento (±2 %)</translation>
     </message>
     <message>
         <source>Overshoot</source>
@@ -4399,7 +4403,7 @@
     </message>
     <message>
         <source>Settled %1 s</source>
-        <translation>Acomodado em %1 s</translation>
+        <translation>Estabelecido em %1 s</translation>
     </message>
     <message>
         <source>Peak (%1 % overshoot)</source>
@@ -5439,7 +5443,7 @@
     </message>
     <message>
         <source>Unstable or never settling: %1</source>
-        <translation>Instáveis ou sem acomodação: %1</translation>
+        <translation>Instáveis ou sem estabelecimento: %1</translation>
     </message>
     <message>
         <source>D/A wrap-around: %1</source>
@@ -5451,7 +5455,7 @@
     </message>
     <message>
         <source>Settling time [s]:</source>
-        <translation>Tempo de acomodação [s]:</translation>
+        <translation>Tempo de estabelecimento [s]:</translation>
     </message>
     <message>
         <source>Overshoot [%]:</source>
@@ -5467,7 +5471,7 @@
     </message>
     <message>
         <source>Worst patient: %1 (settling %2 s, overshoot %3 %)</source>
-        <translation>Pior paciente: %1 (acomodação %2 s, sobressinal %3 %)</translation>
+        <translation>Pior paciente: %1 (estabelecimento %2 s, sobressinal %3 %)</translation>
     </message>
     <message>
         <source>Robustness: %1 % of %2 patients meet the specification.</source>
@@ -6112,7 +6116,7 @@
     </message>
     <message>
         <source>The settling time (2 %) the design aims for.</source>
-        <translation>O tempo de acomodação (2 %) que o projeto busca.</translation>
+        <translation>O tempo de estabelecimento (2 %) que o projeto busca.</translation>
     </message>
     <message>
         <source>The damping ratio of the designed closed loop (1: no overshoot; 0.7: a little).</source>
@@ -6124,11 +6128,11 @@
     </message>
     <message>
         <source>Place the closed-loop poles of the PI/PID loop on this motor's model for the settling time and damping above (Kd is kept).</source>
-        <translation>Aloca os polos de malha fechada do PI/PID sobre o modelo deste motor para o tempo de acomodação e o amortecimento acima (Kd é mantido).</translation>
+        <translation>Aloca os polos de malha fechada do PI/PID sobre o modelo deste motor para o tempo de estabelecimento e o amortecimento acima (Kd é mantido).</translation>
     </message>
     <message>
         <source>Settling time</source>
-        <translation>Tempo de acomodação</translation>
+        <translation>Tempo de estabelecimento</translation>
     </message>
     <message>
         <source>Damping</source>
@@ -6296,7 +6300,7 @@
     </message>
     <message>
         <source>Settling (2 %)</source>
-        <translation>Acomodação (2 %)</translation>
+        <translation>Estabelecimento (2 %)</translation>
     </message>
     <message>
         <source>Steady-state error</source>

@@ -18,7 +18,7 @@ QString tr(const char *text)
 ChairSetup defaultChairSetup()
 {
     ChairSetup s;
-    s.name = QStringLiteral("Default chair");
+    s.name = tr("Default chair"); // in the language of the user who starts a new chair; a file keeps what they saved
     s.leftLoop.gains = defaultSpeedGains(s.chair.left, s.leftLoop.samplingTimeS);
     s.rightLoop.gains = defaultSpeedGains(s.chair.right, s.rightLoop.samplingTimeS);
     return s;
