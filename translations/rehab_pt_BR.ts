@@ -1278,6 +1278,26 @@
         <source>Default chair</source>
         <translation>Cadeira padrão</translation>
     </message>
+    <message>
+        <source>forward</source>
+        <translation>frente</translation>
+    </message>
+    <message>
+        <source>backward</source>
+        <translation>ré</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>esquerda</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>direita</translation>
+    </message>
+    <message>
+        <source>stop</source>
+        <translation>parar</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets</name>
@@ -4430,26 +4450,6 @@
         <translation>Roda direita</translation>
     </message>
     <message>
-        <source>forward</source>
-        <translation>frente</translation>
-    </message>
-    <message>
-        <source>backward</source>
-        <translation>ré</translation>
-    </message>
-    <message>
-        <source>left</source>
-        <translation>esquerda</translation>
-    </message>
-    <message>
-        <source>right</source>
-        <translation>direita</translation>
-    </message>
-    <message>
-        <source>stop</source>
-        <translation>parar</translation>
-    </message>
-    <message>
         <source>Linear motion: %1</source>
         <translation>Movimento linear: %1</translation>
     </message>
@@ -5703,26 +5703,6 @@
     <message>
         <source>Playback speed</source>
         <translation>Velocidade de reprodução</translation>
-    </message>
-    <message>
-        <source>stop</source>
-        <translation>parar</translation>
-    </message>
-    <message>
-        <source>forward</source>
-        <translation>frente</translation>
-    </message>
-    <message>
-        <source>backward</source>
-        <translation>ré</translation>
-    </message>
-    <message>
-        <source>left</source>
-        <translation>esquerda</translation>
-    </message>
-    <message>
-        <source>right</source>
-        <translation>direita</translation>
     </message>
     <message>
         <source>Not applied: %1</source>

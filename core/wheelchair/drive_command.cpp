@@ -16,6 +16,23 @@ QString tr(const char *text)
 }
 } // namespace
 
+QString driveCommandName(DriveCommand c)
+{
+    switch (c) {
+    case DriveCommand::Forward:
+        return tr("forward");
+    case DriveCommand::Backward:
+        return tr("backward");
+    case DriveCommand::Left:
+        return tr("left");
+    case DriveCommand::Right:
+        return tr("right");
+    case DriveCommand::Stop:
+        break;
+    }
+    return tr("stop");
+}
+
 QString driveCommandKey(DriveCommand c)
 {
     switch (c) {

@@ -15,6 +15,8 @@ enum class DriveCommand { Stop, Forward, Backward, Left, Right };
 
 QString driveCommandKey(DriveCommand c); ///< "stop", "forward", "backward", "left", "right"
 std::optional<DriveCommand> driveCommandFromKey(const QString &key);
+/// The command in the user's language ("forward", "para frente"), for labels and tables.
+QString driveCommandName(DriveCommand c);
 
 struct TimedCommand {
     double tS = 0.0;

@@ -339,24 +339,9 @@ void MotionView::redraw()
 
 void MotionView::showMetrics()
 {
-    const auto commandName = [](DriveCommand c) {
-        switch (c) {
-        case DriveCommand::Forward:
-            return tr("forward");
-        case DriveCommand::Backward:
-            return tr("backward");
-        case DriveCommand::Left:
-            return tr("left");
-        case DriveCommand::Right:
-            return tr("right");
-        case DriveCommand::Stop:
-            break;
-        }
-        return tr("stop");
-    };
     m_metrics->setHorizontalHeaderLabels(
-        {tr("Linear motion: %1").arg(commandName(DriveCommand(m_linearCommand->currentData().toInt()))),
-         tr("Angular motion: %1").arg(commandName(DriveCommand(m_turnCommand->currentData().toInt())))});
+        {tr("Linear motion: %1").arg(driveCommandName(DriveCommand(m_linearCommand->currentData().toInt()))),
+         tr("Angular motion: %1").arg(driveCommandName(DriveCommand(m_turnCommand->currentData().toInt())))});
     for (int col = 0; col < 2; ++col) {
         const MotionStepResult &r = col == 0 ? m_linear : m_angular;
         const QString unit = col == 0 ? tr("m/s") : tr("rad/s");

@@ -338,23 +338,6 @@ QWidget *SipPuffView::buildPlayback()
     return w;
 }
 
-QString SipPuffView::commandName(DriveCommand c) const
-{
-    switch (c) {
-    case DriveCommand::Stop:
-        return tr("stop");
-    case DriveCommand::Forward:
-        return tr("forward");
-    case DriveCommand::Backward:
-        return tr("backward");
-    case DriveCommand::Left:
-        return tr("left");
-    case DriveCommand::Right:
-        break;
-    }
-    return tr("right");
-}
-
 void SipPuffView::loadSetupIntoControls()
 {
     const SipPuffParams &p = m_document->setup().sipPuff;
@@ -497,7 +480,7 @@ void SipPuffView::drawTimeline()
                               : c.command == DriveCommand::Forward || c.command == DriveCommand::Left ? sp.mediumS
                                                                                                   : sp.longS;
         shadeWindows(c.startS, c.kind, centre);
-        m_timeline->addText(commandName(c.command), c.startS + c.durationS / 2, sign * on / 2, QColor(20, 110, 40));
+        m_timeline->addText(driveCommandName(c.command), c.startS + c.durationS / 2, sign * on / 2, QColor(20, 110, 40));
         cx.push_back(c.tS);
         cy.push_back(sign * off);
     }
@@ -530,7 +513,7 @@ void SipPuffView::fillPulseTable()
     std::vector<Row> rows;
     const QLocale locale;
     for (const DecodedCommand &c : m_decoded.commands)
-        rows.push_back({c.startS, c.durationS, c.kind, commandName(c.command),
+        rows.push_back({c.startS, c.durationS, c.kind, driveCommandName(c.command),
                         tr("known at %1 s").arg(locale.toString(c.tS, 'f', 2)), false});
     for (const RejectedPulse &r : m_decoded.rejected)
         rows.push_back({r.startS, r.durationS, r.kind, tr("rejected"), r.reason, true});
@@ -601,7 +584,7 @@ void SipPuffView::setPlaybackTimeS(double tS)
     QString command = tr("none yet");
     for (const DecodedCommand &c : m_decoded.commands)
         if (c.tS <= s.tS)
-            command = commandName(c.command);
+            command = driveCommandName(c.command);
     auto shown = [&](double v) { return locale.toString(std::abs(v) < 0.005 ? 0.0 : v, 'f', 2); }; // no "-0.00"
     m_playbackStatus->setText(tr("t = %1 s   V = %2 m/s   W = %3 rad/s   command: %4")
                                   .arg(locale.toString(s.tS, 'f', 2), shown(s.measured.vMS), shown(s.measured.wRadS), command));

@@ -76,7 +76,6 @@ private:
     void setPlaying(bool on);
     void showPlaybackIndex(int index);
     wheelchair::FlowSynthesisParams synthesisParams() const;
-    QString commandName(wheelchair::DriveCommand c) const;
 
     ChairDocument *m_document = nullptr;
     Source m_source = Source::Sequence;
