@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The patient panel: identity, notes, the muscle model's beta, xi, wn with units and ranges, presets, formula.
+#include "widgets/spin_box.h"
 #include "widgets/eenm/patient_panel.h"
 
 #include <QComboBox>
@@ -18,15 +19,7 @@ namespace {
 QDoubleSpinBox *spin(QWidget *parent, const char *name, double min, double max, int decimals, double step,
                      const QString &suffix)
 {
-    auto *s = new QDoubleSpinBox(parent);
-    s->setObjectName(QLatin1String(name));
-    s->setRange(min, max);
-    s->setDecimals(decimals);
-    s->setSingleStep(step);
-    s->setSuffix(suffix);
-    s->setKeyboardTracking(true);
-    s->setAccelerated(true);
-    return s;
+    return makeSpinBox(parent, name, min, max, decimals, step, suffix);
 }
 } // namespace
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The wheelchair tab's side panel: the chair's geometry and limits, the two motor models, the command speeds.
+#include "widgets/spin_box.h"
 #include "widgets/wheelchair/chair_panel.h"
 
 #include "core/device/dsp_protocol.h"
@@ -30,15 +31,7 @@ namespace {
 QDoubleSpinBox *spin(QWidget *parent, const char *name, double min, double max, int decimals, double step,
                      const QString &suffix)
 {
-    auto *s = new QDoubleSpinBox(parent);
-    s->setObjectName(QLatin1String(name));
-    s->setRange(min, max);
-    s->setDecimals(decimals);
-    s->setSingleStep(step);
-    s->setSuffix(suffix);
-    s->setKeyboardTracking(true);
-    s->setAccelerated(true);
-    return s;
+    return makeSpinBox(parent, name, min, max, decimals, step, suffix);
 }
 
 /// A spin box over a DSP parameter takes the protocol's range, so that what is typed can be written to the
