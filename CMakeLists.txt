@@ -13,6 +13,15 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
+# Compile through ccache when it is installed (scripts/bootstrap.sh installs it): another build directory or clone
+# reuses what an earlier build compiled. Paths relative to the checkout, so any folder hits the same entries; the
+# sloppiness lets it cache the files compiled with a precompiled header.
+find_program(REHAB_CCACHE ccache)
+if(REHAB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1
+      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${REHAB_CCACHE})
+endif()
+
 option(REHAB_WERROR "Treat warnings as errors" ON)
 option(REHAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(REHAB_BUILD_GUI "Build the widgets library and rehab-workbench" ON)
@@ -36,6 +45,13 @@ if(REHAB_SANITIZE)
 endif()
 target_compile_definitions(rehab_build_flags INTERFACE
   REHAB_VERSION="${PROJECT_VERSION}")
+
+# Link with lld when the compiler can: a test runner links in a third of ld.bfd's CPU time (0.5 s against 1.4 s).
+include(CheckLinkerFlag)
+check_linker_flag(CXX -fuse-ld=lld REHAB_HAVE_LLD)
+if(REHAB_HAVE_LLD)
+  add_link_options(-fuse-ld=lld)
+endif()
 
 add_subdirectory(core)
 if(REHAB_BUILD_GUI AND EXISTS ${PROJECT_SOURCE_DIR}/widgets/CMakeLists.txt)

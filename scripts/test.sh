@@ -3,9 +3,15 @@
 # Runs every test: the normal build (build/), then an AddressSanitizer + UBSan build (build-asan/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/install_missing.sh
+# What only the tests use: PDF to text and PNG (report tests), a virtual X server (screenshots).
+install_missing poppler-utils xvfb xauth
+
 jobs=$(nproc 2>/dev/null || echo 2)
 export QT_QPA_PLATFORM=offscreen
 
+echo "== build: the tests (build/)"
+cmake --build build -j"$jobs"
 echo "== tests: normal build"
 ctest --test-dir build --output-on-failure -j"$jobs"
 

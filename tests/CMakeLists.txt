@@ -1,16 +1,42 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Tests: QtTest executables found by name (tst_<what>.cpp), mirroring the source tree.
+set(REHAB_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(REHAB_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
-# rehab_add_test(<name> [LIBS lib...] [LABELS label...] [TIMEOUT s]): builds <name>.cpp of the calling folder.
+# The runner's main and the registry every test file joins (tests/support/test_runner.h).
+add_library(rehab_test_runner STATIC support/test_runner.cpp)
+target_include_directories(rehab_test_runner PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rehab_test_runner PRIVATE rehab_build_flags)
+
+# rehab_add_test(<name> [LIBS lib...] [LABELS label...] [TIMEOUT s] [DEPENDS target...]): <name>.cpp of the calling
+# folder joins that folder's runner, tst_<folder> (tests/core/control -> tst_core_control): one executable and one
+# link per folder instead of one per file. ctest runs `tst_<folder> <name>`, which runs that file's QTEST_MAIN.
+# DEPENDS: targets the test runs (rehabctl, rehab-workbench), built before the runner.
 function(rehab_add_test name)
-  cmake_parse_arguments(T "" "TIMEOUT" "LIBS;LABELS" ${ARGN})
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE rehab_core Qt6::Test rehab_build_flags ${T_LIBS})
-  target_compile_definitions(${name} PRIVATE
-    REHAB_TEST_DATA_DIR="${REHAB_TEST_DATA_DIR}"
-    REHAB_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-  add_test(NAME ${name} COMMAND ${name})
+  cmake_parse_arguments(T "" "TIMEOUT" "LIBS;LABELS;DEPENDS" ${ARGN})
+  file(RELATIVE_PATH folder ${REHAB_TESTS_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  string(REPLACE "/" "_" folder "${folder}")
+  set(runner tst_${folder})
+  if(NOT TARGET ${runner})
+    add_executable(${runner})
+    target_link_libraries(${runner} PRIVATE rehab_test_runner rehab_core Qt6::Test rehab_build_flags)
+    target_compile_definitions(${runner} PRIVATE
+      REHAB_TEST_DATA_DIR="${REHAB_TEST_DATA_DIR}"
+      REHAB_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+      REHAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
+  target_sources(${runner} PRIVATE ${name}.cpp)
+  # The file's main becomes rehab_test_main_<name>, registered by the force-included header (as Qt's own qMain).
+  set_source_files_properties(${name}.cpp PROPERTIES
+    COMPILE_DEFINITIONS "main=rehab_test_main_${name};REHAB_TEST_NAME=\"${name}\""
+    COMPILE_OPTIONS "-include;${REHAB_TESTS_DIR}/support/test_registration.h")
+  if(T_LIBS)
+    target_link_libraries(${runner} PRIVATE ${T_LIBS})
+  endif()
+  if(T_DEPENDS)
+    add_dependencies(${runner} ${T_DEPENDS})
+  endif()
+  add_test(NAME ${name} COMMAND ${runner} ${name})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 120)
   endif()

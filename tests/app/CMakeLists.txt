@@ -1,6 +1,4 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Tests of the executables' contracts (run build/bin/... with QProcess).
-rehab_add_test(tst_rehabctl_eenm)
-add_dependencies(tst_rehabctl_eenm rehabctl)
-rehab_add_test(tst_rehabctl_wheelchair LABELS app wheelchair)
-add_dependencies(tst_rehabctl_wheelchair rehabctl)
+rehab_add_test(tst_rehabctl_eenm DEPENDS rehabctl)
+rehab_add_test(tst_rehabctl_wheelchair LABELS app wheelchair DEPENDS rehabctl)

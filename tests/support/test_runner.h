@@ -1,0 +1,12 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The test runner: each test file's QTEST_MAIN registers itself; one executable per test folder runs one by name.
+#pragma once
+
+namespace rehab::test {
+
+using TestMain = int (*)(int argc, char *argv[]);
+
+/// Called once per test file before main (see test_registration.h); returns true so it can initialise a constant.
+bool registerTestMain(const char *name, TestMain main);
+
+} // namespace rehab::test
