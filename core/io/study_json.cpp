@@ -4,6 +4,7 @@
 
 #include "core/eenm/firmware_format.h"
 
+#include <QCoreApplication>
 #include <QCryptographicHash>
 #include <QJsonDocument>
 
@@ -121,9 +122,23 @@ QJsonObject studySpecToJson(const StudySpec &s)
             {QStringLiteral("simulation"), sim}};
 }
 
+QString hashedPatientName(const Patient &p)
+{
+    for (const PatientPreset &preset : patientPresets()) {
+        if (p.id != QLatin1String(preset.key))
+            continue;
+        const QString english = QLatin1String(preset.label);
+        if (p.name == english || p.name == QCoreApplication::translate("rehab::eenm", preset.label))
+            return english;
+    }
+    return p.name;
+}
+
 QString studySpecSha256(const StudySpec &spec)
 {
-    const QByteArray compact = QJsonDocument(studySpecToJson(spec)).toJson(QJsonDocument::Compact);
+    StudySpec canonical = spec;
+    canonical.patient.name = hashedPatientName(spec.patient);
+    const QByteArray compact = QJsonDocument(studySpecToJson(canonical)).toJson(QJsonDocument::Compact);
     return QString::fromLatin1(QCryptographicHash::hash(compact, QCryptographicHash::Sha256).toHex());
 }
 

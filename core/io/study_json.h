@@ -17,7 +17,11 @@ QJsonObject patientToJsonObject(const eenm::Patient &p);
 QJsonObject converterToJson(const control::ConverterSpec &c);
 /// Everything that determines the results, in a stable key order: the input of the report's SHA-256.
 QJsonObject studySpecToJson(const eenm::StudySpec &spec);
-/// SHA-256 (hex) of the compact JSON of studySpecToJson.
+/// The patient's name as the SHA-256 sees it: a preset's name (in English or in the current language, with the
+/// preset's ID) is its English label, so that the digest does not depend on the language.
+QString hashedPatientName(const eenm::Patient &p);
+/// SHA-256 (hex) of the compact JSON of studySpecToJson, with hashedPatientName: numbers, keys, the patient's
+/// name and ID, never a translated word.
 QString studySpecSha256(const eenm::StudySpec &spec);
 
 QJsonObject designToJson(const eenm::StudyResult &r);     ///< gains, timer, sizing, warnings

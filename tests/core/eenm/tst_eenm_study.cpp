@@ -23,7 +23,22 @@ private slots:
     void badInputIsAnError();
     void unmodelledDacRangeIsWarned();
     void configurationDigestCoversEveryInput();
+    void configurationDigestIgnoresTheLanguage_data();
+    void configurationDigestIgnoresTheLanguage();
 };
+
+namespace {
+/// A language in which every preset name reads differently (as pt_BR's "Paciente 4 ...").
+class RenamingTranslator : public QTranslator {
+public:
+    bool isEmpty() const override { return false; }
+    QString translate(const char *context, const char *source, const char *, int) const override
+    {
+        return QLatin1String(context) == QLatin1String("rehab::eenm") ? QStringLiteral("Traduzido: ") + QLatin1String(source)
+                                                                       : QString();
+    }
+};
+} // namespace
 
 static StudySpec specFor(const char *preset, double te)
 {
@@ -199,6 +214,34 @@ void TestEenmStudy::configurationDigestCoversEveryInput()
     s = specFor("avg", 4.0);
     s.patient.beta += 1e-9;
     QVERIFY(rehab::io::studySpecSha256(s) != base);
+}
+
+void TestEenmStudy::configurationDigestIgnoresTheLanguage_data()
+{
+    QTest::addColumn<QString>("preset");
+    for (const PatientPreset &p : patientPresets())
+        QTest::newRow(p.key) << QString::fromLatin1(p.key);
+}
+
+void TestEenmStudy::configurationDigestIgnoresTheLanguage()
+{
+    QFETCH(QString, preset);
+    StudySpec s;
+    s.patient = *presetPatient(preset);
+    const QString english = rehab::io::studySpecSha256(s);
+    RenamingTranslator translator;
+    QVERIFY(QCoreApplication::installTranslator(&translator));
+    StudySpec translated;
+    translated.patient = *presetPatient(preset);
+    QVERIFY(translated.patient.name.startsWith(QLatin1String("Traduzido: "))); // the name really is translated
+    QCOMPARE(rehab::io::studySpecSha256(translated), english);
+    QCOMPARE(rehab::io::studySpecSha256(s), english); // the English name of a preset, read in another language
+    QCoreApplication::removeTranslator(&translator);
+    // the patient's identity is hashed: a real name or another ID changes the digest
+    translated.patient.name = QStringLiteral("Maria Aparecida Souza");
+    QVERIFY(rehab::io::studySpecSha256(translated) != english);
+    s.patient.id = QStringLiteral("HC-2031");
+    QVERIFY(rehab::io::studySpecSha256(s) != english);
 }
 
 QTEST_GUILESS_MAIN(TestEenmStudy)

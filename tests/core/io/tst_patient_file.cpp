@@ -1,16 +1,75 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Patient files: round trip, atomic save, refusal of bad and newer files.
+// Patient files: round trip of the whole session, version 1 files, atomic save, refusal of bad and newer files.
 #include "core/io/patient_file.h"
 
 #include <QtTest>
 
 using namespace rehab::io;
-using rehab::eenm::Patient;
+using namespace rehab::eenm;
+using namespace rehab::control;
+
+Q_DECLARE_METATYPE(rehab::eenm::StudySpec)
+
+namespace {
+void compareSessions(const StudySpec &a, const StudySpec &b)
+{
+    QCOMPARE(a.patient.name, b.patient.name);
+    QCOMPARE(a.patient.id, b.patient.id);
+    QCOMPARE(a.patient.notes, b.patient.notes);
+    QCOMPARE(a.patient.beta, b.patient.beta);
+    QCOMPARE(a.patient.xi, b.patient.xi);
+    QCOMPARE(a.patient.wnRadS, b.patient.wnRadS);
+    QCOMPARE(a.clockMHz, b.clockMHz);
+    QCOMPARE(a.precisionFraction, b.precisionFraction);
+    QCOMPARE(a.design.samplingTimeS, b.design.samplingTimeS);
+    QCOMPARE(a.design.settlingTimeS, b.design.settlingTimeS);
+    QCOMPARE(a.design.method, b.design.method);
+    QCOMPARE(a.design.psi, b.design.psi);
+    QCOMPARE(a.design.overshootPct, b.design.overshootPct);
+    QCOMPARE(a.design.alpha, b.design.alpha);
+    const SimulationOptions &x = a.simulation, &y = b.simulation;
+    QCOMPARE(x.durationS, y.durationS);
+    QCOMPARE(x.setpoint, y.setpoint);
+    QCOMPARE(x.derivative, y.derivative);
+    QCOMPARE(x.arithmetic, y.arithmetic);
+    for (const auto &[c, d] : {std::pair{x.adc, y.adc}, std::pair{x.dac, y.dac}}) {
+        QCOMPARE(c.enabled, d.enabled);
+        QCOMPARE(c.bits, d.bits);
+        QCOMPARE(c.lowV, d.lowV);
+        QCOMPARE(c.highV, d.highV);
+        QCOMPARE(c.codeOffset, d.codeOffset);
+        QCOMPARE(c.rounding, d.rounding);
+        QCOMPARE(c.overflow, d.overflow);
+    }
+    QCOMPARE(x.metrics.settlingBand, y.metrics.settlingBand);
+    QCOMPARE(x.metrics.riseLow, y.metrics.riseLow);
+    QCOMPARE(x.metrics.riseHigh, y.metrics.riseHigh);
+    QCOMPARE(x.gainsAsFirmwareReadsThem, y.gainsAsFirmwareReadsThem);
+    QCOMPARE(x.samplePeriodFromTimer, y.samplePeriodFromTimer);
+    QCOMPARE(x.outputLimitV, y.outputLimitV);
+    QCOMPARE(x.antiWindup, y.antiWindup);
+    QCOMPARE(x.limitOutsideController, y.limitOutsideController);
+    QCOMPARE(x.gainsOverride.has_value(), y.gainsOverride.has_value());
+    if (x.gainsOverride) {
+        QCOMPARE(x.gainsOverride->kp, y.gainsOverride->kp);
+        QCOMPARE(x.gainsOverride->ki, y.gainsOverride->ki);
+        QCOMPARE(x.gainsOverride->kd, y.gainsOverride->kd);
+    }
+}
+
+QByteArray withReplaced(QByteArray json, const char *from, const char *to)
+{
+    return json.replace(from, to);
+}
+} // namespace
 
 class TestPatientFile : public QObject {
     Q_OBJECT
 private slots:
     void roundTrip();
+    void sessionRoundTrip_data();
+    void sessionRoundTrip();
+    void versionOneStillOpens();
     void refusals_data();
     void refusals();
     void missingFile();
@@ -42,6 +101,76 @@ void TestPatientFile::roundTrip()
     QCOMPARE(readPatientFile(path).patient->beta, 20.0);
 }
 
+void TestPatientFile::sessionRoundTrip_data()
+{
+    QTest::addColumn<StudySpec>("session");
+    StudySpec maria;
+    maria.patient = {QStringLiteral("HC-2031"), QStringLiteral("Maria Aparecida Souza"), QStringLiteral("Quadríceps"), 32.1,
+                     0.65, 14.5};
+    maria.design.settlingTimeS = 3.0;
+    maria.design.samplingTimeS = 0.002;
+    maria.clockMHz = 20.0;
+    maria.simulation = firmwareSimulation();
+    maria.simulation.durationS = 7.5;
+    maria.simulation.metrics.settlingBand = 0.01;
+    QTest::newRow("firmware, 3 s, 1 % band") << maria;
+
+    StudySpec analog = maria;
+    analog.design.method = DesignMethod::AnalogPolePlacement;
+    analog.design.alpha = 3.5;
+    analog.design.overshootPct = 4.0;
+    analog.precisionFraction = 0.005;
+    analog.simulation = idealSimulation();
+    analog.simulation.derivative = DerivativeOn::Measurement;
+    analog.simulation.arithmetic = Arithmetic::Float32;
+    analog.simulation.outputLimitV = 0.06;
+    analog.simulation.antiWindup = AntiWindup::BackCalculation;
+    analog.simulation.gainsOverride = PidGains{0.2, 3.5, 0.001};
+    analog.simulation.dac.enabled = true;
+    analog.simulation.dac.bits = 12;
+    analog.simulation.dac.lowV = -0.2;
+    analog.simulation.dac.highV = 0.2;
+    analog.simulation.dac.codeOffset = 2047;
+    analog.simulation.dac.rounding = Rounding::Nearest;
+    analog.simulation.dac.overflow = Overflow::Clamp;
+    QTest::newRow("analog, limit, gains override, custom D/A") << analog;
+
+    StudySpec outside = maria;
+    outside.simulation.outputLimitV = 0.05;
+    outside.simulation.antiWindup = AntiWindup::None;
+    outside.simulation.limitOutsideController = true;
+    QTest::newRow("limit after the D/A") << outside;
+}
+
+void TestPatientFile::sessionRoundTrip()
+{
+    QFETCH(StudySpec, session);
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("maria.json"));
+    QCOMPARE(writePatientFile(path, session), std::nullopt);
+    const PatientFileResult r = readPatientFile(path);
+    QVERIFY2(r.patient, qPrintable(r.error));
+    QCOMPARE(r.version, 2);
+    QVERIFY(r.hasSpecifications());
+    compareSessions(r.session, session);
+    // the file differs from the defaults where the session does (the check cannot pass by reading defaults)
+    QVERIFY(r.session.design.settlingTimeS != StudySpec{}.design.settlingTimeS);
+}
+
+void TestPatientFile::versionOneStillOpens()
+{
+    const PatientFileResult r = readPatientFile(QStringLiteral(REHAB_TEST_DATA_DIR "/io/patient_v1_maria.json"));
+    QVERIFY2(r.patient, qPrintable(r.error));
+    QCOMPARE(r.version, 1);
+    QVERIFY(!r.hasSpecifications());
+    QCOMPARE(r.patient->name, QStringLiteral("Maria Aparecida Souza"));
+    QCOMPARE(r.patient->id, QStringLiteral("HC-2031"));
+    QCOMPARE(r.patient->beta, 32.1);
+    StudySpec defaults;
+    defaults.patient = *r.patient;
+    compareSessions(r.session, defaults);
+}
+
 void TestPatientFile::refusals_data()
 {
     QTest::addColumn<QByteArray>("json");
@@ -56,6 +185,20 @@ void TestPatientFile::refusals_data()
     QTest::newRow("negative xi")
         << QByteArray(R"({"format":"rehab-workbench/patient","version":1,"patient":{"beta":1,"xi":-1,"wnRadS":1}})")
         << "xi";
+    const QByteArray v2 = patientToJson(StudySpec{});
+    QTest::newRow("version 3") << withReplaced(v2, "\"version\": 2", "\"version\": 3") << "newer version";
+    QTest::newRow("fractional version") << withReplaced(v2, "\"version\": 2", "\"version\": 1.5") << "no valid format version";
+    QTest::newRow("v2 without specifications")
+        << withReplaced(v2, "\"specifications\"", "\"specs\"") << "specifications";
+    QTest::newRow("v2 settling time as text")
+        << withReplaced(v2, "\"settlingTimeS\": 4", "\"settlingTimeS\": \"4\"") << "specifications.settlingTimeS";
+    QTest::newRow("v2 unknown method") << withReplaced(v2, "\"zplane\"", "\"bode\"") << "specifications.method";
+    QTest::newRow("v2 negative settling time")
+        << withReplaced(v2, "\"settlingTimeS\": 4", "\"settlingTimeS\": -4") << "specifications";
+    QTest::newRow("v2 zero duration") << withReplaced(v2, "\"durationS\": 10", "\"durationS\": 0") << "simulated time";
+    QTest::newRow("v2 band of 150 %")
+        << withReplaced(v2, "\"settlingBand\": 0.02", "\"settlingBand\": 1.5") << "settling band";
+    QTest::newRow("v2 A/D of 40 bits") << withReplaced(v2, "\"bits\": 10", "\"bits\": 40") << "simulation.adc.bits";
     QTest::newRow("string number")
         << QByteArray(R"({"format":"rehab-workbench/patient","version":1,"patient":{"beta":"3","xi":1,"wnRadS":1}})")
         << "beta";
@@ -76,6 +219,7 @@ void TestPatientFile::missingFile()
     QVERIFY(!r.patient);
     QVERIFY(r.error.contains(QLatin1String("/nonexistent/dir/p.json")));
     QVERIFY(writePatientFile(QStringLiteral("/nonexistent/dir/p.json"), Patient{}));
+    QVERIFY(writePatientFile(QStringLiteral("/nonexistent/dir/p.json"), StudySpec{}));
 }
 
 QTEST_GUILESS_MAIN(TestPatientFile)
