@@ -16,6 +16,7 @@ add_library(rehab_widgets STATIC
   report/eenm_report.cpp
   report/report_layout.cpp
   report/chair_report.cpp
+  report/report_details_dialog.cpp
   wheelchair/chair_document.cpp
   wheelchair/wheelchair_tab.cpp
   wheelchair/chair_panel.cpp

@@ -5,6 +5,7 @@
 #include "widgets/eenm/eenm_tab.h"
 #include "widgets/plot/response_plot.h"
 #include "widgets/report/chair_report.h"
+#include "widgets/report/report_details_dialog.h"
 #include "widgets/translations.h"
 #include "widgets/wheelchair/chair_document.h"
 #include "widgets/wheelchair/wheelchair_tab.h"
@@ -262,7 +263,13 @@ bool MainWindow::openPatientFile(const QString &path)
         return false;
     }
     addRecentFile(path);
-    statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), StatusTimeoutMs);
+    if (m_eenm->openedFileVersion() < 2)
+        statusBar()->showMessage(tr("Opened %1: an older patient file with the patient only; the specifications and "
+                                    "the simulation are the defaults. Check them, then save to keep them with the patient.")
+                                     .arg(QDir::toNativeSeparators(path)),
+                                 StatusTimeoutMs * 3);
+    else
+        statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), StatusTimeoutMs);
     return true;
 }
 
@@ -425,14 +432,27 @@ bool MainWindow::maybeSaveChair()
     return answer == QMessageBox::Discard;
 }
 
+std::optional<ClinicianFields> MainWindow::askReportDetails()
+{
+    ReportDetailsDialog dialog(clinicianFieldsFromSettings(), this);
+    if (dialog.exec() != QDialog::Accepted)
+        return std::nullopt;
+    const ClinicianFields fields = dialog.fields();
+    saveClinicianFields(fields);
+    return fields;
+}
+
 void MainWindow::exportReport()
 {
+    const auto clinician = askReportDetails();
+    if (!clinician)
+        return;
     QString path = QFileDialog::getSaveFileName(this, tr("Export report"), QString(), tr("PDF files (*.pdf)"));
     if (path.isEmpty())
         return;
     if (QFileInfo(path).suffix().isEmpty())
         path += QStringLiteral(".pdf");
-    if (auto e = m_eenm->exportReport(path))
+    if (auto e = m_eenm->exportReport(path, *clinician))
         showError(tr("Cannot export the report"), *e);
     else
         statusBar()->showMessage(tr("Report written to %1").arg(QDir::toNativeSeparators(path)), StatusTimeoutMs);
@@ -440,6 +460,9 @@ void MainWindow::exportReport()
 
 void MainWindow::exportChairReport()
 {
+    const auto clinician = askReportDetails();
+    if (!clinician)
+        return;
     QString path = QFileDialog::getSaveFileName(this, tr("Export chair report"), QString(), tr("PDF files (*.pdf)"));
     if (path.isEmpty())
         return;
@@ -447,6 +470,7 @@ void MainWindow::exportChairReport()
         path += QStringLiteral(".pdf");
     ChairReportOptions options;
     options.chairFilePath = m_wheelchair->document()->path();
+    options.clinician = *clinician;
     if (auto e = writeChairReport(path, m_wheelchair->document()->setup(), options))
         showError(tr("Cannot export the chair report"), *e);
     else

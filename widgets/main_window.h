@@ -2,8 +2,12 @@
 // The workbench's main window: tabs (EENM-PID first), menus, shortcuts, status bar, settings, language.
 #pragma once
 
+#include "widgets/report/report_layout.h"
+
 #include <QMainWindow>
 #include <QStringList>
+
+#include <optional>
 
 class QAction;
 class QLabel;
@@ -55,6 +59,8 @@ private:
     bool save();
     bool saveAs();
     void open();
+    /// The export dialog's clinician fields (remembered in the settings); nullopt when cancelled.
+    std::optional<ClinicianFields> askReportDetails();
     void exportReport();
     void exportChairReport();
     void exportPlot();

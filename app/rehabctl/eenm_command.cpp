@@ -6,6 +6,7 @@
 
 #include "core/eenm/firmware_format.h"
 #include "core/io/csv.h"
+#include "core/io/patient_file.h"
 #include "core/io/study_json.h"
 
 #include <cmath>
@@ -98,9 +99,27 @@ int runDesign(const QStringList &args)
     QCommandLineParser p;
     p.setApplicationDescription(QStringLiteral("Design the stimulator's PID for a patient."));
     addDesignOptions(p);
+    p.addOption({QStringLiteral("save-patient"),
+                 QStringLiteral("Write the session (patient, specifications, method and the patient file's simulation "
+                                "options) to this patient file (version %1).")
+                     .arg(io::PatientFileVersion),
+                 QStringLiteral("file")});
     parseOrThrow(p, args);
-    const StudySpec spec = studySpecFromOptions(p, false);
+    const StudySpec session = studySpecFromOptions(p, false);
+    // the design's own check runs the loop the design assumes, whatever the session simulates
+    StudySpec spec = session;
+    spec.simulation = idealSimulation();
+    spec.simulation.durationS = session.simulation.durationS;
+    spec.simulation.setpoint = session.simulation.setpoint;
+    spec.simulation.metrics = session.simulation.metrics;
     const StudyResult r = runStudyOrThrow(spec);
+    if (p.isSet(QStringLiteral("save-patient"))) {
+        const QString path = p.value(QStringLiteral("save-patient"));
+        if (path.trimmed().isEmpty())
+            throw UsageError(QStringLiteral("--save-patient needs a file name"));
+        if (auto e = io::writePatientFile(path, session))
+            throw UsageError(QStringLiteral("--save-patient: %1").arg(*e));
+    }
     if (p.isSet(QStringLiteral("json"))) {
         QJsonObject o = io::designToJson(r);
         o.insert(QStringLiteral("spec"), io::studySpecToJson(spec));

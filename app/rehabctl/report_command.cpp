@@ -10,32 +10,58 @@
 #include "widgets/translations.h"
 
 #include <QApplication>
+#include <QDate>
 #include <QDir>
 #include <QFileInfo>
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <utility>
 
 namespace rehab::cli {
 
 namespace {
+constexpr int MaxClinicianFieldLength = 120;
+
+/// --prepared-by, --clinic, --session-date (YYYY-MM-DD; default today).
+widgets::ClinicianFields clinicianFromOptions(const QCommandLineParser &p)
+{
+    widgets::ClinicianFields f;
+    for (const auto &[name, field] : {std::pair{"prepared-by", &f.preparedBy}, std::pair{"clinic", &f.clinic}}) {
+        if (!p.isSet(QLatin1String(name)))
+            continue;
+        *field = p.value(QLatin1String(name)).trimmed();
+        if (field->isEmpty() || field->size() > MaxClinicianFieldLength)
+            throw UsageError(QStringLiteral("--%1 must be 1 to %2 characters").arg(QLatin1String(name)).arg(MaxClinicianFieldLength));
+    }
+    if (p.isSet(QStringLiteral("session-date"))) {
+        f.sessionDate = QDate::fromString(p.value(QStringLiteral("session-date")), Qt::ISODate);
+        if (!f.sessionDate.isValid())
+            throw UsageError(QStringLiteral("--session-date: \"%1\" is not a date YYYY-MM-DD, e.g. 2026-12-17")
+                                 .arg(p.value(QStringLiteral("session-date"))));
+    }
+    return f;
+}
+
 int writeChairReportFromFile(const QCommandLineParser &p, const QString &out)
 {
     const QString path = p.value(QStringLiteral("chair"));
     if (path.trimmed().isEmpty())
         throw UsageError(QStringLiteral("--chair needs a chair file: --chair FILE.json"));
     QStringList eenmOptions = p.optionNames();
-    for (const char *own : {"chair", "out", "lang"})
+    for (const char *own : {"chair", "out", "lang", "prepared-by", "clinic", "session-date"})
         eenmOptions.removeAll(QLatin1String(own));
     if (!eenmOptions.isEmpty())
-        throw UsageError(QStringLiteral("--%1 does not apply to the chair report; give --chair FILE.json, --out and --lang only")
+        throw UsageError(QStringLiteral("--%1 does not apply to the chair report; give --chair FILE.json, --out, --lang "
+                                        "and the clinician's --prepared-by, --clinic, --session-date only")
                              .arg(eenmOptions.first()));
     const io::ChairFileResult file = io::readChairFile(path);
     if (!file.config)
         throw UsageError(QStringLiteral("--chair: %1").arg(file.error));
     widgets::ChairReportOptions options;
     options.chairFilePath = QFileInfo(path).absoluteFilePath();
+    options.clinician = clinicianFromOptions(p);
     if (auto e = widgets::writeChairReport(out, io::chairSetupOf(*file.config), options)) {
         std::fprintf(stderr, "rehabctl: %s\n", qPrintable(*e));
         return ExitFailure;
@@ -60,6 +86,11 @@ int runReportCommand(const QStringList &args)
                                 "the patient, design and simulation options do not apply."),
                  QStringLiteral("file.json")});
     p.addOption({QStringLiteral("out"), QStringLiteral("The PDF file to write."), QStringLiteral("file.pdf")});
+    p.addOption({QStringLiteral("prepared-by"), QStringLiteral("Who prepared the report (above the signature line)."),
+                 QStringLiteral("name")});
+    p.addOption({QStringLiteral("clinic"), QStringLiteral("The clinic or service."), QStringLiteral("name")});
+    p.addOption({QStringLiteral("session-date"), QStringLiteral("Date of the session (default: today)."),
+                 QStringLiteral("YYYY-MM-DD")});
     p.addOption({QStringLiteral("lang"), QStringLiteral("Language of the report: en or pt_BR (default: the system's)."),
                  QStringLiteral("code")});
     parseOrThrow(p, args);
@@ -77,7 +108,9 @@ int runReportCommand(const QStringList &args)
         return writeChairReportFromFile(p, out);
     const eenm::StudySpec spec = studySpecFromOptions(p, true);
     const eenm::StudyResult result = runStudyOrThrow(spec);
-    if (auto e = widgets::writeEenmReport(out, spec, result)) {
+    widgets::ReportOptions options;
+    options.clinician = clinicianFromOptions(p);
+    if (auto e = widgets::writeEenmReport(out, spec, result, options)) {
         std::fprintf(stderr, "rehabctl: %s\n", qPrintable(*e));
         return ExitFailure;
     }

@@ -73,7 +73,8 @@ void addDesignOptions(QCommandLineParser &p)
         opt("beta", "Static gain beta [N.s].", "B"),
         opt("xi", "Damping ratio xi.", "X"),
         opt("wn", "Natural frequency wn [rad/s].", "W"),
-        opt("patient", "Patient file (JSON) to read beta, xi and wn from.", "file"),
+        opt("patient", "Patient file (JSON): the patient and, in a version 2 file, the specifications and simulation "
+                        "options of the session; the options given here override them.", "file"),
         opt("ts", "Sampling time [s].", "seconds", "0.001"),
         opt("settling", "Desired settling time [s].", "seconds", "4"),
         opt("clock-mhz", "Microcontroller clock [MHz].", "MHz", "40"),
@@ -121,7 +122,8 @@ StudySpec studySpecFromOptions(const QCommandLineParser &p, bool withSim)
 {
     StudySpec s;
     const bool explicitPlant = p.isSet(QStringLiteral("beta")) || p.isSet(QStringLiteral("xi")) || p.isSet(QStringLiteral("wn"));
-    const int sources = int(p.isSet(QStringLiteral("preset"))) + int(p.isSet(QStringLiteral("patient"))) + int(explicitPlant);
+    const bool fromFile = p.isSet(QStringLiteral("patient"));
+    const int sources = int(p.isSet(QStringLiteral("preset"))) + int(fromFile) + int(explicitPlant);
     if (sources > 1)
         throw UsageError(QStringLiteral("give the patient one way only: --preset, --patient FILE, or --beta --xi --wn"));
     if (p.isSet(QStringLiteral("preset"))) {
@@ -130,11 +132,13 @@ StudySpec studySpecFromOptions(const QCommandLineParser &p, bool withSim)
             throw UsageError(QStringLiteral("--preset: unknown preset \"%1\"; use avg, p1, p2, p3 or p4")
                                  .arg(p.value(QStringLiteral("preset"))));
         s.patient = *patient;
-    } else if (p.isSet(QStringLiteral("patient"))) {
+    } else if (fromFile) {
+        // a version 2 file is a whole session: its specifications and simulation are the starting point, and
+        // the options given on the command line override them
         const auto file = io::readPatientFile(p.value(QStringLiteral("patient")));
         if (!file.patient)
             throw UsageError(QStringLiteral("--patient: %1").arg(file.error));
-        s.patient = *file.patient;
+        s = file.session;
     } else if (explicitPlant) {
         if (!(p.isSet(QStringLiteral("beta")) && p.isSet(QStringLiteral("xi")) && p.isSet(QStringLiteral("wn"))))
             throw UsageError(QStringLiteral("--beta, --xi and --wn go together; give all three"));
@@ -150,17 +154,25 @@ StudySpec studySpecFromOptions(const QCommandLineParser &p, bool withSim)
     if (auto e = validatePatient(s.patient))
         throw UsageError(*e);
 
-    s.design.samplingTimeS = doubleOption(p, QStringLiteral("ts"), 1e-3);
-    s.design.settlingTimeS = doubleOption(p, QStringLiteral("settling"), 4.0);
-    s.clockMHz = doubleOption(p, QStringLiteral("clock-mhz"), 40.0);
-    const auto method = designMethodFromKey(p.value(QStringLiteral("method")));
-    if (!method)
-        throw UsageError(QStringLiteral("--method: \"%1\" is not zplane or analog").arg(p.value(QStringLiteral("method"))));
-    s.design.method = *method;
-    s.design.alpha = doubleOption(p, QStringLiteral("alpha"), 5.0);
-    s.design.overshootPct = doubleOption(p, QStringLiteral("overshoot"), 0.0);
-    s.design.psi = doubleOption(p, QStringLiteral("psi"), 1.0);
-    s.precisionFraction = doubleOption(p, QStringLiteral("precision"), 0.01);
+    // an option given on the command line wins; otherwise the file's value, or the option's default
+    const auto take = [&p, fromFile](const char *name, double &field, double fallback) {
+        const QString n = QLatin1String(name);
+        if (p.isSet(n) || !fromFile)
+            field = doubleOption(p, n, fallback);
+    };
+    take("ts", s.design.samplingTimeS, 1e-3);
+    take("settling", s.design.settlingTimeS, 4.0);
+    take("clock-mhz", s.clockMHz, 40.0);
+    if (p.isSet(QStringLiteral("method")) || !fromFile) {
+        const auto method = designMethodFromKey(p.value(QStringLiteral("method")));
+        if (!method)
+            throw UsageError(QStringLiteral("--method: \"%1\" is not zplane or analog").arg(p.value(QStringLiteral("method"))));
+        s.design.method = *method;
+    }
+    take("alpha", s.design.alpha, 5.0);
+    take("overshoot", s.design.overshootPct, 0.0);
+    take("psi", s.design.psi, 1.0);
+    take("precision", s.precisionFraction, 0.01);
     requirePositive("clock-mhz", s.clockMHz);
     requirePositive("precision", s.precisionFraction);
     if (auto e = validateDesignSpec(s.design))
@@ -171,11 +183,22 @@ StudySpec studySpecFromOptions(const QCommandLineParser &p, bool withSim)
     if (p.isSet(QStringLiteral("firmware")) && p.isSet(QStringLiteral("ideal")))
         throw UsageError(QStringLiteral("--firmware and --ideal exclude each other"));
     SimulationOptions &o = s.simulation;
-    o = p.isSet(QStringLiteral("firmware")) ? firmwareSimulation() : idealSimulation();
-    o.durationS = doubleOption(p, QStringLiteral("duration"), 10.0);
+    const bool preset = p.isSet(QStringLiteral("firmware")) || p.isSet(QStringLiteral("ideal"));
+    if (preset || !fromFile) {
+        // as the workbench's simulation preset: the duration, setpoint, band and clinical limit are not part of it
+        SimulationOptions chosen = p.isSet(QStringLiteral("firmware")) ? firmwareSimulation() : idealSimulation();
+        if (fromFile) {
+            chosen.durationS = o.durationS;
+            chosen.setpoint = o.setpoint;
+            chosen.metrics = o.metrics;
+            chosen.outputLimitV = o.outputLimitV;
+        }
+        o = chosen;
+    }
+    take("duration", o.durationS, 10.0);
     requirePositive("duration", o.durationS);
-    o.setpoint = doubleOption(p, QStringLiteral("setpoint"), 1.0);
-    o.metrics.settlingBand = doubleOption(p, QStringLiteral("settling-band"), 0.02);
+    take("setpoint", o.setpoint, 1.0);
+    take("settling-band", o.metrics.settlingBand, 0.02);
     if (!(o.metrics.settlingBand > 0.0 && o.metrics.settlingBand < 1.0))
         throw UsageError(QStringLiteral("--settling-band must be a fraction above 0 and below 1, e.g. 0.02 for 2 %"));
     if (const auto d = optionalChoice(p, QStringLiteral("derivative"), {QStringLiteral("error"), QStringLiteral("measurement")}))
@@ -200,8 +223,12 @@ StudySpec studySpecFromOptions(const QCommandLineParser &p, bool withSim)
     const auto ki = optionalDouble(p, QStringLiteral("ki"));
     const auto kd = optionalDouble(p, QStringLiteral("kd"));
     if (kp || ki || kd) {
-        const DesignResult base = designPid(s.patient, s.design);
-        const PidGains g = base.design ? base.design->gains : PidGains{};
+        PidGains g = o.gainsOverride.value_or(PidGains{});
+        if (!o.gainsOverride) {
+            const DesignResult base = designPid(s.patient, s.design);
+            if (base.design)
+                g = base.design->gains;
+        }
         o.gainsOverride = PidGains{kp.value_or(g.kp), ki.value_or(g.ki), kd.value_or(g.kd)};
     }
     return s;

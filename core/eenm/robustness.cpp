@@ -65,7 +65,8 @@ std::vector<Patient> family(const RobustnessSpec &s)
         p.beta = b;
         p.xi = x;
         p.wnRadS = w;
-        p.name = QStringLiteral("beta %1, xi %2, wn %3").arg(b, 0, 'g', 4).arg(x, 0, 'g', 3).arg(w, 0, 'g', 4);
+        // the symbols and the decimal separator of the user's language (%L: QLocale's default)
+        p.name = QStringLiteral("β %L1 N·s, ξ %L2, ωn %L3 rad/s").arg(b, 0, 'g', 4).arg(x, 0, 'g', 3).arg(w, 0, 'g', 4);
         out.push_back(p);
     };
     if (s.sampling == FamilySampling::Grid) {
@@ -264,15 +265,15 @@ FatigueResult runFatigue(const FatigueSpec &spec)
     if (r.holdsForce)
         r.verdict.push_back({QStringLiteral("fatigue-holds"),
                              tr("The integral action keeps up: as the muscle's gain falls to %L1 % the force stays "
-                                "within %L2 of the setpoint (worst %L3 at t = %L4 s).")
+                                "within %L2 V of the setpoint (worst %L3 V at t = %L4 s).")
                                  .arg(spec.finalFraction * 100.0)
                                  .arg(band, 0, 'g', 3)
                                  .arg(r.worstTrackingError, 0, 'g', 3)
                                  .arg(r.worstTrackingTimeS, 0, 'g', 4)});
     else
         r.verdict.push_back({QStringLiteral("fatigue-lags"),
-                             tr("The force drops behind the setpoint as the muscle tires: worst error %L1 at t = %L2 s, "
-                                "beyond the %L3 band. Consider a faster design, or shorter sessions.")
+                             tr("The force drops behind the setpoint as the muscle tires: worst error %L1 V at t = %L2 s, "
+                                "beyond the %L3 V band. Consider a faster design, or shorter sessions.")
                                  .arg(r.worstTrackingError, 0, 'g', 3)
                                  .arg(r.worstTrackingTimeS, 0, 'g', 4)
                                  .arg(band, 0, 'g', 3)});

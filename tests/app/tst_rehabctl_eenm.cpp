@@ -16,6 +16,10 @@ private slots:
     void simulateJsonAndCsv();
     void firmwareAndIdeal();
     void patientFile();
+    void sessionFileIsTheSpecification_data();
+    void sessionFileIsTheSpecification();
+    void sessionFileSimulation_data();
+    void sessionFileSimulation();
     void badInput_data();
     void badInput();
     void textOutput();
@@ -139,6 +143,105 @@ void TestRehabctlEenm::patientFile()
     const Run r = rehabctl({"eenm", "design", "--patient", path, "--json"});
     QCOMPARE(r.code, 0);
     QCOMPARE_LT(std::abs(json(r.out).value("gains").toObject().value("Kp").toDouble() - 3.3503e-3), 3.3503e-3 * 5e-4);
+}
+
+void TestRehabctlEenm::sessionFileIsTheSpecification_data()
+{
+    QTest::addColumn<QStringList>("overrides");
+    QTest::addColumn<double>("settlingS");
+    QTest::addColumn<double>("tsS");
+    QTest::addColumn<double>("clockMHz");
+    QTest::newRow("as saved") << QStringList{} << 3.0 << 0.002 << 20.0;
+    QTest::newRow("--settling overrides") << QStringList{"--settling", "5"} << 5.0 << 0.002 << 20.0;
+    QTest::newRow("--ts and --clock-mhz override") << QStringList{"--ts", "0.001", "--clock-mhz", "40"} << 3.0 << 0.001 << 40.0;
+}
+
+void TestRehabctlEenm::sessionFileIsTheSpecification()
+{
+    QFETCH(QStringList, overrides);
+    QFETCH(double, settlingS);
+    QFETCH(double, tsS);
+    QFETCH(double, clockMHz);
+    QTemporaryDir dir;
+    const QString path = dir.filePath("maria.json");
+    const Run saved = rehabctl({"eenm", "design", "--preset", "p4", "--settling", "3", "--ts", "0.002", "--clock-mhz", "20",
+                                "--psi", "1.2", "--save-patient", path});
+    QVERIFY2(saved.code == 0, saved.err.constData());
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QJsonObject file = json(f.readAll());
+    QCOMPARE(file.value("version").toInt(), 2);
+    QCOMPARE(file.value("specifications").toObject().value("settlingTimeS").toDouble(), 3.0);
+
+    const Run r = rehabctl(QStringList{"eenm", "design", "--patient", path, "--json"} + overrides);
+    QVERIFY2(r.code == 0, r.err.constData());
+    const QJsonObject spec = json(r.out).value("spec").toObject();
+    const QJsonObject design = spec.value("design").toObject();
+    QCOMPARE(design.value("settlingTimeS").toDouble(), settlingS);
+    QCOMPARE(design.value("samplingTimeS").toDouble(), tsS);
+    QCOMPARE(design.value("psi").toDouble(), 1.2); // never overridden here: always the file's
+    QCOMPARE(spec.value("clockMHz").toDouble(), clockMHz);
+    QCOMPARE(spec.value("patient").toObject().value("beta").toDouble(), 32.1);
+    // the same session given on the command line designs the same gains
+    QStringList explicitArgs{"eenm", "design", "--preset", "p4", "--psi", "1.2", "--json", "--settling",
+                             QString::number(settlingS), "--ts", QString::number(tsS), "--clock-mhz", QString::number(clockMHz)};
+    const Run same = rehabctl(explicitArgs);
+    QCOMPARE(same.code, 0);
+    QCOMPARE(json(r.out).value("gains").toObject(), json(same.out).value("gains").toObject());
+}
+
+void TestRehabctlEenm::sessionFileSimulation_data()
+{
+    QTest::addColumn<QStringList>("overrides");
+    QTest::addColumn<QString>("derivative");
+    QTest::addColumn<double>("durationS");
+    QTest::addColumn<double>("band");
+    QTest::newRow("as saved") << QStringList{} << "measurement" << 6.0 << 0.01;
+    QTest::newRow("--duration overrides") << QStringList{"--duration", "8"} << "measurement" << 8.0 << 0.01;
+    QTest::newRow("--ideal keeps duration and band") << QStringList{"--ideal"} << "error" << 6.0 << 0.01;
+    QTest::newRow("--derivative overrides") << QStringList{"--derivative", "error", "--settling-band", "0.05"} << "error"
+                                            << 6.0 << 0.05;
+}
+
+void TestRehabctlEenm::sessionFileSimulation()
+{
+    QFETCH(QStringList, overrides);
+    QFETCH(QString, derivative);
+    QFETCH(double, durationS);
+    QFETCH(double, band);
+    QTemporaryDir dir;
+    const QString path = dir.filePath("session.json");
+    QCOMPARE(rehabctl({"eenm", "design", "--preset", "p2", "--settling", "3", "--save-patient", path}).code, 0);
+    // the session's simulation as the workbench saves it: derivative on the measurement, 6 s, 1 % band
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QJsonObject root = json(f.readAll());
+    f.close();
+    QJsonObject sim = root.value("simulation").toObject();
+    sim.insert("derivative", "measurement");
+    sim.insert("durationS", 6.0);
+    sim.insert("settlingBand", 0.01);
+    root.insert("simulation", sim);
+    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    f.write(QJsonDocument(root).toJson());
+    f.close();
+
+    const Run r = rehabctl(QStringList{"eenm", "simulate", "--patient", path, "--json"} + overrides);
+    QVERIFY2(r.code == 0, r.err.constData());
+    const QJsonObject spec = json(r.out).value("spec").toObject();
+    QCOMPARE(spec.value("design").toObject().value("settlingTimeS").toDouble(), 3.0);
+    QCOMPARE(spec.value("simulation").toObject().value("derivative").toString(), derivative);
+    QCOMPARE(spec.value("simulation").toObject().value("durationS").toDouble(), durationS);
+    QCOMPARE(spec.value("simulation").toObject().value("settlingBand").toDouble(), band);
+
+    // saving again from the file keeps its simulation options
+    const QString again = dir.filePath("again.json");
+    QCOMPARE(rehabctl({"eenm", "design", "--patient", path, "--settling", "4", "--save-patient", again}).code, 0);
+    QFile g(again);
+    QVERIFY(g.open(QIODevice::ReadOnly));
+    const QJsonObject copy = json(g.readAll());
+    QCOMPARE(copy.value("simulation").toObject().value("derivative").toString(), QStringLiteral("measurement"));
+    QCOMPARE(copy.value("specifications").toObject().value("settlingTimeS").toDouble(), 4.0);
 }
 
 void TestRehabctlEenm::badInput_data()

@@ -6,11 +6,15 @@
 #include "widget_test_util.h"
 #include "widgets/main_window.h"
 #include "widgets/report/chair_report.h"
+#include "widgets/report/report_details_dialog.h"
 #include "widgets/translations.h"
 #include "widgets/wheelchair/chair_document.h"
 #include "widgets/wheelchair/wheelchair_tab.h"
 
 #include <QAction>
+#include <QDateEdit>
+#include <QLineEdit>
+#include <QSettings>
 #include <QDir>
 #include <QFile>
 #include <QFileDialog>
@@ -80,6 +84,23 @@ QProcessEnvironment headless()
     for (const char *v : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"})
         env.remove(QLatin1String(v));
     return env;
+}
+
+/// Fills and accepts the next report details dialog (polls until it appears).
+void acceptNextReportDetails(const QString &preparedBy, const QString &clinic, const QDate &date, int triesLeft = 200)
+{
+    QTimer::singleShot(20, qApp, [=] {
+        auto *d = qobject_cast<QDialog *>(QApplication::activeModalWidget());
+        if (!d || d->objectName() != QLatin1String("reportDetailsDialog")) {
+            if (triesLeft > 0)
+                acceptNextReportDetails(preparedBy, clinic, date, triesLeft - 1);
+            return;
+        }
+        d->findChild<QLineEdit *>(QStringLiteral("preparedByEdit"))->setText(preparedBy);
+        d->findChild<QLineEdit *>(QStringLiteral("clinicEdit"))->setText(clinic);
+        d->findChild<QDateEdit *>(QStringLiteral("sessionDateEdit"))->setDate(date);
+        d->accept();
+    });
 }
 
 /// Accepts the next modal file dialog with `path` (polls until it appears).
@@ -257,10 +278,60 @@ private slots:
         s.name = QStringLiteral("Chair from the tab");
         w.wheelchairTab()->document()->setSetup(s);
         const QString pdf = dir.filePath(QStringLiteral("menu.pdf"));
+        acceptNextReportDetails(QStringLiteral("Eng. Paulo Lima"), QStringLiteral("Oficina de Tecnologia Assistiva"),
+                                QDate(2026, 11, 30));
         acceptNextFileDialog(pdf);
         action->trigger();
         QVERIFY(QFile::exists(pdf));
-        QVERIFY(pdfText(pdf).contains(QStringLiteral("Chair from the tab")));
+        const QString text = pdfText(pdf);
+        QVERIFY(text.contains(QStringLiteral("Chair from the tab")));
+        QVERIFY(text.contains(QStringLiteral("Eng. Paulo Lima")));
+        QVERIFY(text.contains(QStringLiteral("Oficina de Tecnologia Assistiva")));
+        QVERIFY(text.contains(QStringLiteral("November 30, 2026")));
+        // the names are remembered for the next report; the date is not
+        const widgets::ClinicianFields next = widgets::clinicianFieldsFromSettings();
+        QCOMPARE(next.preparedBy, QStringLiteral("Eng. Paulo Lima"));
+        QCOMPARE(next.clinic, QStringLiteral("Oficina de Tecnologia Assistiva"));
+        QCOMPARE(next.sessionDate, QDate::currentDate());
+    }
+
+    void documentForTheRecord_data()
+    {
+        QTest::addColumn<QString>("lang");
+        QTest::addColumn<QString>("sessionDate");
+        QTest::newRow("en") << "en" << "December 17, 2026";
+        QTest::newRow("pt_BR") << "pt_BR" << "17 de dezembro de 2026";
+    }
+
+    void documentForTheRecord()
+    {
+        QFETCH(QString, lang);
+        QFETCH(QString, sessionDate);
+        QTemporaryDir dir;
+        const QString chairPath = dir.filePath(QStringLiteral("chair.json"));
+        QCOMPARE(io::writeChairFile(chairPath, io::chairConfigOf(testChair())), std::nullopt);
+        const QString pdf = dir.filePath(QStringLiteral("record.pdf"));
+        QProcess proc;
+        proc.setProcessEnvironment(headless());
+        proc.start(QStringLiteral(REHAB_BIN_DIR "/rehabctl"),
+                   {QStringLiteral("report"), QStringLiteral("--chair"), chairPath, QStringLiteral("--lang"), lang,
+                    QStringLiteral("--prepared-by"), QStringLiteral("Eng. Paulo Lima"), QStringLiteral("--clinic"),
+                    QStringLiteral("Oficina 2"), QStringLiteral("--session-date"), QStringLiteral("2026-12-17"),
+                    QStringLiteral("--out"), pdf});
+        QVERIFY(proc.waitForFinished(60000));
+        QCOMPARE(proc.exitCode(), 0);
+        const QString text = pdfText(pdf);
+        QVERIFY(text.contains(QStringLiteral("Eng. Paulo Lima")));
+        QVERIFY(text.contains(QStringLiteral("Oficina 2")));
+        QVERIFY(text.contains(lang == QLatin1String("en") ? QStringLiteral("Signature") : QStringLiteral("Assinatura")));
+        // the session date in words in the clinician's table and in every footer, never "12/17/26"
+        QVERIFY2(text.count(sessionDate) >= pageCount(pdf) + 1, qPrintable(text.right(800)));
+        const QRegularExpressionMatch shortDate = QRegularExpression(QStringLiteral("\\b\\d{1,2}/\\d{1,2}/\\d{2,4}\\b")).match(text);
+        QVERIFY2(!shortDate.hasMatch(), qPrintable(shortDate.captured(0)));
+        for (const char *developer : {"docs/", ".md", "as printed", "eq. 5", "% of Kp", "1 sensor units", "sensor units)"})
+            QVERIFY2(!text.contains(QLatin1String(developer)), developer);
+        // the stability margin is told as the boundary's Kp, with its unit
+        QVERIFY2(text.contains(QRegularExpression(QStringLiteral("Kp = [-\\d.,]+ V/\\(rad/s\\)[;,.] "))), qPrintable(text));
     }
 };
 

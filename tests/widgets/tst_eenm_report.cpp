@@ -3,6 +3,7 @@
 #include "core/eenm/firmware_format.h"
 #include "core/io/patient_file.h"
 #include "core/io/study_json.h"
+#include "widgets/eenm/robustness_plots.h"
 #include "widgets/report/eenm_report.h"
 #include "widgets/translations.h"
 
@@ -31,6 +32,46 @@ QString pdfText(const QString &pdf)
 {
     // one line of words: a phrase is found wherever the page wrapped it
     return run(QStringLiteral("pdftotext"), {pdf, QStringLiteral("-")}).simplified();
+}
+
+/// The configuration's SHA-256 as the report prints it (two halves of 32 hex digits).
+QString printedSha(const QString &text)
+{
+    const QRegularExpressionMatch m = QRegularExpression(QStringLiteral("\\b([0-9a-f]{32}) ([0-9a-f]{32})\\b")).match(text);
+    return m.hasMatch() ? m.captured(1) + m.captured(2) : QString();
+}
+
+/// What is left of the text once the numbers that keep their point in every language are taken out: the
+/// 11-character firmware fields (the stimulator's own notation) and the software version.
+QString withoutFirmwareNotation(QString text)
+{
+    text.remove(QRegularExpression(QStringLiteral("[-+]?\\d\\.\\d{4}e[-+]\\d{3}")));
+    text.remove(QStringLiteral(REHAB_VERSION));
+    return text;
+}
+
+/// For every page but the last: how far down the page the content reaches (0 .. 1 of the space above the footer).
+QList<double> contentDepths(const QString &pdf, const QString &dir)
+{
+    QProcess p;
+    p.start(QStringLiteral("pdftoppm"), {QStringLiteral("-r"), QStringLiteral("40"), QStringLiteral("-png"), pdf,
+                                         dir + QStringLiteral("/depth")});
+    p.waitForFinished(60000);
+    QStringList pngs = QDir(dir).entryList({QStringLiteral("depth*.png")}, QDir::Files, QDir::Name);
+    QList<double> depths;
+    for (int i = 0; i + 1 < pngs.size(); ++i) {
+        const QImage page(dir + QLatin1Char('/') + pngs[i]);
+        const int usable = page.height() - page.height() * 46 / 297; // the bottom margin and the footer: 46 mm of A4
+        int last = 0;
+        for (int y = 0; y < usable; ++y)
+            for (int x = 0; x < page.width(); ++x)
+                if (qGray(page.pixel(x, y)) < 200) {
+                    last = y;
+                    break;
+                }
+        depths.append(double(last) / usable);
+    }
+    return depths;
 }
 
 int pageCount(const QString &pdf)
@@ -129,6 +170,122 @@ private slots:
         QVERIFY(!text.contains(QStringLiteral("Settling time")));
     }
 
+    void clinicianFieldsAndDates_data()
+    {
+        QTest::addColumn<QString>("lang");
+        QTest::addColumn<QString>("sessionDate");
+        QTest::addColumn<QStringList>("labels");
+        QTest::newRow("en") << "en" << "March 5, 2026" << QStringList{"Prepared by", "Clinic", "Session date", "Signature"};
+        QTest::newRow("pt_BR") << "pt_BR" << "5 de março de 2026"
+                               << QStringList{"Elaborado por", "Clínica", "Data da sessão", "Assinatura"};
+    }
+
+    void clinicianFieldsAndDates()
+    {
+        QFETCH(QString, lang);
+        QFETCH(QString, sessionDate);
+        QFETCH(QStringList, labels);
+        QVERIFY(widgets::installTranslations(lang));
+        QTemporaryDir dir;
+        const QString pdf = dir.filePath(QStringLiteral("record.pdf"));
+        const eenm::StudySpec spec = patient4();
+        widgets::ReportOptions options;
+        options.generatedAt = QDateTime(QDate(2026, 12, 17), QTime(9, 30));
+        options.clinician = {QStringLiteral("Dra. Helena Costa"), QStringLiteral("Clínica Escola de Fisioterapia"),
+                             QDate(2026, 3, 5)};
+        QCOMPARE(widgets::writeEenmReport(pdf, spec, eenm::runStudy(spec), options), std::nullopt);
+        const QString text = pdfText(pdf);
+        QVERIFY2(text.contains(QStringLiteral("Dra. Helena Costa")), qPrintable(text.left(600)));
+        QVERIFY(text.contains(QStringLiteral("Clínica Escola de Fisioterapia")));
+        for (const QString &label : labels)
+            QVERIFY2(text.contains(label), qPrintable(label));
+        // the session date in words on the first page and in every page's footer, which is never cut off
+        QVERIFY2(text.count(sessionDate) >= pageCount(pdf) + 1, qPrintable(text));
+        // no short numeric date such as 12/17/26 or 17/12/2026
+        const QRegularExpressionMatch shortDate = QRegularExpression(QStringLiteral("\\b\\d{1,2}/\\d{1,2}/\\d{2,4}\\b")).match(text);
+        QVERIFY2(!shortDate.hasMatch(), qPrintable(shortDate.captured(0)));
+        QVERIFY(text.contains(widgets::reportDateText(options.generatedAt.date()))); // the report's own date, in words
+    }
+
+    void patientDocumentHasNoDeveloperText_data()
+    {
+        QTest::addColumn<QString>("lang");
+        QTest::newRow("en") << "en";
+        QTest::newRow("pt_BR") << "pt_BR";
+    }
+
+    void patientDocumentHasNoDeveloperText()
+    {
+        QFETCH(QString, lang);
+        QVERIFY(widgets::installTranslations(lang));
+        QTemporaryDir dir;
+        const QString pdf = dir.filePath(QStringLiteral("full.pdf"));
+        eenm::StudySpec spec = patient4();
+        spec.simulation.outputLimitV = 0.08;
+        eenm::RobustnessSpec family = eenm::robustnessAroundNominal(spec, 20.0, 20.0, 20.0);
+        family.samples = 40;
+        const widgets::RobustnessRun robustness = widgets::computeRobustnessRun(family, 20.0, 20.0, 20.0);
+        eenm::FatigueSpec fatigue;
+        fatigue.nominal = spec;
+        fatigue.durationS = 30.0;
+        fatigue.overTimeS = 20.0;
+        const widgets::FatigueRun tiring = widgets::computeFatigueRun(fatigue);
+        widgets::ReportOptions options;
+        options.robustness = &robustness;
+        options.fatigue = &tiring;
+        QCOMPARE(widgets::writeEenmReport(pdf, spec, eenm::runStudy(spec), options), std::nullopt);
+        const QString text = pdfText(pdf);
+        QVERIFY(text.contains(lang == QLatin1String("en") ? QStringLiteral("Worst patient") : QStringLiteral("Pior paciente")));
+        for (const char *developer : {"docs/", ".md", "thesis eq.", "eq. 2.", "as printed", "% of Kp", "sensor units",
+                                      "beta ", " xi ", " wn "})
+            QVERIFY2(!text.contains(QLatin1String(developer)), developer);
+        // units on the numbers that had none
+        QVERIFY2(text.contains(QRegularExpression(QStringLiteral("\\d V (at|em) \\d"))), qPrintable(text)); // worst tracking error
+        // the family's patients are named with the symbols and the language's numbers
+        const QString decimal = lang == QLatin1String("en") ? QStringLiteral("\\.") : QStringLiteral(",");
+        QVERIFY2(text.contains(QRegularExpression(QStringLiteral("β \\d+%1\\d+ N·s, ξ 0%1\\d+, ωn \\d+(%1\\d+)? rad/s")
+                                                      .arg(decimal))),
+                 qPrintable(text));
+        if (lang == QLatin1String("pt_BR")) {
+            // decimal commas everywhere but in the characters the stimulator receives
+            const QRegularExpressionMatch point = QRegularExpression(QStringLiteral(".{30}\\d\\.\\d.{30}"))
+                                                      .match(withoutFirmwareNotation(text));
+            QVERIFY2(!point.hasMatch(), qPrintable(point.captured(0)));
+        }
+    }
+
+    void configurationDigestIsTheSameInEveryLanguage()
+    {
+        // the preset's name is translated, the digest is not: the same configuration, the same SHA-256
+        QStringList digests;
+        for (const QString lang : {QStringLiteral("en"), QStringLiteral("pt_BR")}) {
+            QVERIFY(widgets::installTranslations(lang));
+            eenm::StudySpec spec;
+            spec.patient = *eenm::presetPatient(QStringLiteral("p4"));
+            spec.simulation = eenm::firmwareSimulation();
+            QTemporaryDir dir;
+            const QString pdf = dir.filePath(QStringLiteral("p4.pdf"));
+            QCOMPARE(widgets::writeEenmReport(pdf, spec, eenm::runStudy(spec)), std::nullopt);
+            const QString text = pdfText(pdf);
+            QVERIFY(text.contains(spec.patient.name)); // the report shows the translated name
+            digests.append(printedSha(text));
+            QCOMPARE(digests.last().size(), 64);
+        }
+        QCOMPARE(digests[1], digests[0]);
+    }
+
+    void sectionsFlowWithoutHalfEmptyPages()
+    {
+        QTemporaryDir dir;
+        const QString pdf = dir.filePath(QStringLiteral("flow.pdf"));
+        const eenm::StudySpec spec = patient4();
+        QCOMPARE(widgets::writeEenmReport(pdf, spec, eenm::runStudy(spec)), std::nullopt);
+        const QList<double> depths = contentDepths(pdf, dir.path());
+        QVERIFY(!depths.isEmpty());
+        for (int i = 0; i < depths.size(); ++i)
+            QVERIFY2(depths[i] > 0.8, qPrintable(QStringLiteral("page %1 ends at %2 of its height").arg(i + 1).arg(depths[i])));
+    }
+
     void unwritablePathIsExplained()
     {
         const eenm::StudySpec spec = patient4();
@@ -158,6 +315,43 @@ private slots:
         const QString text = pdfText(pdf);
         QVERIFY(text.contains(QStringLiteral("Ana Ribeiro")));
         QVERIFY(text.contains(QStringLiteral("Relatório EENM-PID")));
+
+        // the clinician's fields from the command line
+        const QString signedPdf = dir.filePath(QStringLiteral("signed.pdf"));
+        QProcess clinician;
+        clinician.setProcessEnvironment(env);
+        clinician.start(QStringLiteral(REHAB_BIN_DIR "/rehabctl"),
+                        {QStringLiteral("report"), QStringLiteral("--patient"), patientPath, QStringLiteral("--lang"),
+                         QStringLiteral("pt_BR"), QStringLiteral("--prepared-by"), QStringLiteral("Dra. Helena Costa"),
+                         QStringLiteral("--clinic"), QStringLiteral("Clínica Escola"), QStringLiteral("--session-date"),
+                         QStringLiteral("2026-03-05"), QStringLiteral("--out"), signedPdf});
+        QVERIFY(clinician.waitForFinished(60000));
+        QCOMPARE(clinician.exitCode(), 0);
+        const QString signedText = pdfText(signedPdf);
+        QVERIFY2(signedText.contains(QStringLiteral("Elaborado por")), qPrintable(signedText.left(600)));
+        QVERIFY(signedText.contains(QStringLiteral("Dra. Helena Costa")));
+        QVERIFY(signedText.contains(QStringLiteral("Clínica Escola")));
+        QVERIFY(signedText.contains(QStringLiteral("5 de março de 2026")));
+        // the same file in English: the same configuration digest
+        const QString englishPdf = dir.filePath(QStringLiteral("english.pdf"));
+        QProcess english;
+        english.setProcessEnvironment(env);
+        english.start(QStringLiteral(REHAB_BIN_DIR "/rehabctl"),
+                      {QStringLiteral("report"), QStringLiteral("--patient"), patientPath, QStringLiteral("--lang"),
+                       QStringLiteral("en"), QStringLiteral("--out"), englishPdf});
+        QVERIFY(english.waitForFinished(60000));
+        QCOMPARE(english.exitCode(), 0);
+        QCOMPARE(printedSha(pdfText(englishPdf)), printedSha(signedText));
+        QCOMPARE(printedSha(signedText).size(), 64);
+
+        QProcess badDate;
+        badDate.setProcessEnvironment(env);
+        badDate.start(QStringLiteral(REHAB_BIN_DIR "/rehabctl"),
+                      {QStringLiteral("report"), QStringLiteral("--preset"), QStringLiteral("p4"), QStringLiteral("--session-date"),
+                       QStringLiteral("17/12/26"), QStringLiteral("--out"), dir.filePath(QStringLiteral("bad.pdf"))});
+        QVERIFY(badDate.waitForFinished(60000));
+        QCOMPARE(badDate.exitCode(), 2);
+        QVERIFY(QString::fromUtf8(badDate.readAllStandardError()).contains(QStringLiteral("--session-date")));
 
         QProcess bad;
         bad.setProcessEnvironment(env);

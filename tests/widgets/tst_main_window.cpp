@@ -16,6 +16,7 @@
 #include <QMenuBar>
 #include <QPushButton>
 #include <QSettings>
+#include <QStatusBar>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -90,6 +91,61 @@ private slots:
         const auto reread = io::readPatientFile(path);
         QVERIFY(reread.patient.has_value());
         QVERIFY(reread.patient->name.endsWith(QStringLiteral(" Joao")));
+    }
+
+    void savedSessionReopensWithItsSpecifications()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("maria.json"));
+        MainWindow w;
+        auto *settling = w.findChild<QDoubleSpinBox *>(QStringLiteral("settlingSpin"));
+        auto *band = w.findChild<QDoubleSpinBox *>(QStringLiteral("settlingBandSpin"));
+        auto *preset = w.findChild<QComboBox *>(QStringLiteral("simPresetCombo"));
+        QVERIFY(settling && band && preset);
+        settling->setValue(3.0);
+        QVERIFY(w.eenmTab()->isModified()); // the specifications are part of the saved session
+        preset->setCurrentIndex(1);
+        emit preset->activated(1); // Firmware (PIC18F4520 as programmed)
+        band->setValue(1.0);
+        w.eenmTab()->designNow();
+        QVERIFY(w.savePatientTo(path));
+        QCOMPARE(io::readPatientFile(path).version, 2);
+
+        w.eenmTab()->newPatient();
+        QCOMPARE(settling->value(), 4.0);
+        QCOMPARE(preset->currentIndex(), 0);
+        QVERIFY(w.openPatientFile(path));
+        QCOMPARE(settling->value(), 3.0);
+        QCOMPARE(band->value(), 1.0);
+        QCOMPARE(preset->currentIndex(), 1);
+        const eenm::StudySpec spec = w.eenmTab()->studySpec();
+        QCOMPARE(spec.simulation.derivative, control::DerivativeOn::Measurement);
+        QCOMPARE(spec.design.settlingTimeS, 3.0);
+        QVERIFY(!w.eenmTab()->isModified());
+        QVERIFY(!w.statusBar()->currentMessage().contains(QStringLiteral("defaults")));
+    }
+
+    void versionOneFileOpensWithTheDefaults_data()
+    {
+        QTest::addColumn<QString>("lang");
+        QTest::addColumn<QString>("said");
+        QTest::newRow("en") << "en" << "the specifications and the simulation are the defaults";
+        QTest::newRow("pt_BR") << "pt_BR" << "as especificações e a simulação são as padrão";
+    }
+
+    void versionOneFileOpensWithTheDefaults()
+    {
+        QFETCH(QString, lang);
+        QFETCH(QString, said);
+        QVERIFY(widgets::installTranslations(lang));
+        MainWindow w;
+        w.findChild<QDoubleSpinBox *>(QStringLiteral("settlingSpin"))->setValue(3.0); // the session before
+        w.eenmTab()->setModified(false);
+        QVERIFY(w.openPatientFile(QStringLiteral(REHAB_TEST_DATA_DIR "/io/patient_v1_maria.json")));
+        QCOMPARE(w.eenmTab()->studySpec().patient.name, QStringLiteral("Maria Aparecida Souza"));
+        QCOMPARE(w.eenmTab()->studySpec().design.settlingTimeS, 4.0); // the default, not the previous session's
+        QCOMPARE(w.eenmTab()->openedFileVersion(), 1);
+        QVERIFY2(w.statusBar()->currentMessage().contains(said), qPrintable(w.statusBar()->currentMessage()));
     }
 
     void recentFilesAndTitle()

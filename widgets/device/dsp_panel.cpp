@@ -523,19 +523,19 @@ void DspPanel::connectChair()
             return;
     }
     setBusy(true);
-    m_result->setText(tr("Connecting to %1...").arg(m_portLabel).toHtmlEscaped());
+    m_result->setText((m_connectedVirtual ? tr("Connecting to the virtual wheelchair...") : tr("Connecting to %1...").arg(m_portLabel)).toHtmlEscaped());
     const auto e = m_session.open(port);
     setBusy(false);
     m_linkFailed = false;
     m_connected = !e;
     if (e) {
         stopVirtualChair();
-        showResult(false, tr("Not connected to %1.").arg(m_portLabel), *e);
+        showResult(false, m_connectedVirtual ? tr("Not connected to the virtual wheelchair.") : tr("Not connected to %1.").arg(m_portLabel), *e);
         updateState();
         return;
     }
     showIdentity();
-    showResult(true, tr("Connected to %1.").arg(m_portLabel),
+    showResult(true, m_connectedVirtual ? tr("Connected to the virtual wheelchair.") : tr("Connected to %1.").arg(m_portLabel),
                tr("Push the workbench's parameters, read what the chair holds, or start the telemetry."));
     updateState();
     emit statusMessage(tr("Connected to the chair %1.").arg(QString::fromLatin1(m_session.identity().serial)));

@@ -101,11 +101,10 @@ QStringList metricDefinitions(const control::StepMetricsSpec &spec)
         tr("Final value y_f: the last sample of the simulated response."),
         tr("Rise time: from the first crossing of %1 % to the first crossing of %2 % of the way from the start to "
            "y_f, interpolated between samples.")
-            .arg(spec.riseLow * 100.0)
-            .arg(spec.riseHigh * 100.0),
+            .arg(numberText(spec.riseLow * 100.0), numberText(spec.riseHigh * 100.0)),
         tr("Settling time: the first instant after which every sample stays within ±%1 % of y_f (relative to "
            "the change from the start to y_f).")
-            .arg(spec.settlingBand * 100.0),
+            .arg(numberText(spec.settlingBand * 100.0)),
         tr("Overshoot: (peak − y_f) / (y_f − start) × 100 %, and 0 when the peak does not exceed y_f."),
         tr("Steady-state error: setpoint − y_f."),
     };

@@ -138,7 +138,10 @@ EenmTab::EenmTab(QWidget *parent)
         setModified(true);
         scheduleDesign();
     });
-    connect(m_spec, &SpecPanel::changed, this, &EenmTab::scheduleDesign);
+    connect(m_spec, &SpecPanel::changed, this, [this] {
+        setModified(true); // the specifications are part of the saved session
+        scheduleDesign();
+    });
 
     designNow();
 }
@@ -234,6 +237,10 @@ void EenmTab::newPatient()
     p.name.clear();
     p.id.clear();
     m_patient->setPatient(p);
+    StudySpec defaults;
+    defaults.patient = p;
+    m_spec->setSpec(defaults); // a new session starts from the default specifications
+    m_openedVersion = 0;
     m_path.clear();
     emit patientPathChanged(m_path);
     setModified(false);
@@ -245,7 +252,9 @@ std::optional<QString> EenmTab::openPatient(const QString &path)
     const io::PatientFileResult file = io::readPatientFile(path);
     if (!file.patient)
         return file.error;
-    m_patient->setPatient(*file.patient);
+    m_patient->setPatient(file.session.patient);
+    m_spec->setSpec(file.session);
+    m_openedVersion = file.version;
     m_path = path;
     emit patientPathChanged(m_path);
     setModified(false);
@@ -255,7 +264,7 @@ std::optional<QString> EenmTab::openPatient(const QString &path)
 
 std::optional<QString> EenmTab::savePatient(const QString &path)
 {
-    if (auto e = io::writePatientFile(path, m_patient->patient()))
+    if (auto e = io::writePatientFile(path, studySpec()))
         return e;
     m_path = path;
     emit patientPathChanged(m_path);
@@ -297,11 +306,12 @@ std::optional<QString> EenmTab::exportTraceCsv(const QString &path) const
                             {&t.t, &t.r, &t.y, &t.u, &t.uApplied, &t.e});
 }
 
-std::optional<QString> EenmTab::exportReport(const QString &path)
+std::optional<QString> EenmTab::exportReport(const QString &path, const ClinicianFields &clinician)
 {
     if (m_debounce.isActive())
         designNow();
     ReportOptions options;
+    options.clinician = clinician;
     options.robustness = m_robustness->currentRun();
     options.fatigue = m_fatigue->currentRun();
     return writeEenmReport(path, m_lastSpec, m_result, options);

@@ -4,6 +4,7 @@
 
 #include "core/eenm/eenm_study.h"
 #include "widgets/eenm/study_plots.h"
+#include "widgets/report/report_layout.h"
 
 #include <QTimer>
 #include <functional>
@@ -41,11 +42,16 @@ public:
     /// Takes over the file path of a tab this one replaces (language switch); no file is touched.
     void adoptPath(const QString &path);
     void newPatient();
-    std::optional<QString> openPatient(const QString &path);  ///< error text, or nullopt on success
+    /// Restores the whole session the file holds (patient, specifications, simulation); error text, or nullopt.
+    std::optional<QString> openPatient(const QString &path);
+    /// The format version of the file last opened (1: the patient only, the specifications were left at the defaults).
+    int openedFileVersion() const { return m_openedVersion; }
+    /// Saves the whole session (patient file version 2).
     std::optional<QString> savePatient(const QString &path);
     std::optional<QString> importMeasured(const QString &path);
     std::optional<QString> exportTraceCsv(const QString &path) const;
-    std::optional<QString> exportReport(const QString &path);
+    /// The report with the clinician's fields (prepared by, clinic, session date).
+    std::optional<QString> exportReport(const QString &path, const ClinicianFields &clinician = {});
 
     bool addComparison(); ///< false when MaxComparisons are already shown or there is nothing to compare
     void clearComparisons();
@@ -94,6 +100,7 @@ private:
     std::optional<OverlayTrace> m_measured;
     QString m_path;
     bool m_modified = false;
+    int m_openedVersion = 0;
 };
 
 } // namespace rehab::widgets

@@ -109,12 +109,17 @@ QString kpSetText(const GainSet &s)
     return parts.join(tr(" or "));
 }
 
-/// Distance from kp to the nearest finite bound of the interval holding it (infinity when unbounded).
-double distanceToBoundary(const GainSet &s, double kp)
+/// The finite bound of the interval holding kp nearest to it (NaN when kp is in no interval or both ends are open).
+double nearestBoundary(const GainSet &s, double kp)
 {
     for (const GainInterval &i : s.intervals)
-        if (i.contains(kp))
-            return std::min(kp - i.lo, i.hi - kp);
+        if (i.contains(kp)) {
+            const double below = std::isfinite(i.lo) ? kp - i.lo : std::numeric_limits<double>::infinity();
+            const double above = std::isfinite(i.hi) ? i.hi - kp : std::numeric_limits<double>::infinity();
+            if (!std::isfinite(below) && !std::isfinite(above))
+                return std::numeric_limits<double>::quiet_NaN();
+            return below <= above ? i.lo : i.hi;
+        }
     return std::numeric_limits<double>::quiet_NaN();
 }
 
@@ -496,7 +501,7 @@ QList<QPair<QString, QString>> metricRows(const control::StepMetrics &m, const c
                                           const QString &unit, double durationS)
 {
     return {
-        {tr("Rise time (%1-%2 %)").arg(spec.riseLow * 100).arg(spec.riseHigh * 100), withUnit(m.riseTimeS, tr("s"), 4)},
+        {tr("Rise time (%1-%2 %)").arg(num(spec.riseLow * 100), num(spec.riseHigh * 100)), withUnit(m.riseTimeS, tr("s"), 4)},
         {tr("Settling time (±%1 %)").arg(num(spec.settlingBand * 100.0)),
          m.settled ? withUnit(m.settlingTimeS, tr("s"), 4) : tr("not settled within %1 s").arg(num(durationS))},
         {tr("Overshoot"), withUnit(m.overshootPct, tr("%"), 3)},
@@ -594,8 +599,8 @@ void loopSection(ReportContext &c, MotorSide side)
     if (l.controller == ControllerKind::PID)
         rows.append({tr("Kd (on the measurement)"), withUnit(g.kd, tr("V·s/rad"), 6)});
     rows.append({tr("Sampling period Ts"), tr("%1 ms").arg(num(l.samplingTimeS * 1000.0))});
-    rows.append({tr("Stable Kp, continuous loop"), cont.error.isEmpty() ? kpSetText(cont.kp) : cont.error});
-    rows.append({tr("Stable Kp, digital loop at Ts"), dig.error.isEmpty() ? kpSetText(dig.kp) : dig.error});
+    rows.append({tr("Stable Kp [V/(rad/s)], continuous loop"), cont.error.isEmpty() ? kpSetText(cont.kp) : cont.error});
+    rows.append({tr("Stable Kp [V/(rad/s)], digital loop at Ts"), dig.error.isEmpty() ? kpSetText(dig.kp) : dig.error});
     flow.table(rows);
     if (l.controller != ControllerKind::P)
         flow.paragraph(tr("The stable Kp sets are exact (Routh on the characteristic polynomial; the digital loop "
@@ -605,10 +610,11 @@ void loopSection(ReportContext &c, MotorSide side)
         flow.paragraph(dig.warning, QColor(0x80, 0x50, 0x00), true);
     if (dig.error.isEmpty()) {
         if (dig.kp.contains(g.kp)) {
-            const double d = distanceToBoundary(dig.kp, g.kp);
-            flow.paragraph(std::isfinite(d) && g.kp != 0.0
-                               ? tr("The digital loop is stable: Kp is %1 from the nearest stability boundary (%2 % of Kp).")
-                                     .arg(num(d, 4), num(100.0 * d / std::abs(g.kp), 3))
+            const double boundary = nearestBoundary(dig.kp, g.kp);
+            flow.paragraph(std::isfinite(boundary)
+                               ? tr("The digital loop is stable with Kp = %1; the nearest stability boundary is at "
+                                    "Kp = %2.")
+                                     .arg(withUnit(g.kp, tr("V/(rad/s)"), 4), withUnit(boundary, tr("V/(rad/s)"), 4))
                                : tr("The digital loop is stable."));
         } else {
             flow.paragraph(tr("The digital loop is UNSTABLE with Kp = %1: choose Kp within the digital set above.")
@@ -740,12 +746,10 @@ void sipPuffSection(ReportContext &c)
     const SipPuffParams &p = s.sipPuff;
     flow.heading(tr("Sip-and-puff decoder"));
     flow.table({
-        {tr("Flow sensor full scale"), tr("%1 sensor units").arg(num(p.fullScale))},
-        {tr("Pulse threshold"), tr("%1 % of full scale (%2 sensor units)")
-                                    .arg(num(p.threshold * 100.0), num(p.threshold * p.fullScale))},
-        {tr("Hysteresis"), tr("%1 % of full scale: a pulse ends below %2 % (%3 sensor units)")
-                               .arg(num(p.hysteresis * 100.0), num((p.threshold - p.hysteresis) * 100.0),
-                                    num((p.threshold - p.hysteresis) * p.fullScale))},
+        {tr("Flow sensor full scale"), tr("a reading of %1 (in the sensor's own unit)").arg(num(p.fullScale))},
+        {tr("Pulse threshold"), tr("%1 % of full scale").arg(num(p.threshold * 100.0))},
+        {tr("Hysteresis"), tr("%1 % of full scale: a pulse ends below %2 % of full scale")
+                               .arg(num(p.hysteresis * 100.0), num((p.threshold - p.hysteresis) * 100.0))},
         {tr("Shortest gap that ends a pulse"), tr("%1 s (shorter dips belong to the pulse)").arg(num(p.minGapS))},
         {tr("Window tolerance"), tr("± %1 s around each window centre").arg(num(p.toleranceS))},
         {tr("Baseline drift tracking"), p.baselineTimeConstantS > 0.0
@@ -773,8 +777,8 @@ void dspSetSection(ReportContext &c, const io::ChairConfig &config, const QStrin
 {
     PageFlow &flow = c.flow;
     flow.heading(tr("DSP parameter set"));
-    flow.paragraph(tr("The values as the workbench pushes them and the DSP holds them (float32 rounding), keyed as in "
-                      "docs/dsp-protocol.md. After a push the device reports the CRC-32 of its set: it must be %1.")
+    flow.paragraph(tr("The values as the workbench pushes them and the chair's controller holds them. After a push "
+                      "the controller reports a check code of its set: it must be %1.")
                        .arg(hash));
     QList<QStringList> rows;
     const auto &table = device::dsp::paramTable();
@@ -794,8 +798,7 @@ void conventionsSection(ReportContext &c)
           tr("V = R/2 (ωl + ωr): linear speed [m/s], positive forward."),
           tr("W = R/D (ωl − ωr): angular speed [rad/s], positive when the left wheel is faster, that is a turn to "
              "the right (clockwise seen from above); “left” sets W = −turn rate, “right” W = +turn rate."),
-          tr("ωl = V/R + D W/(2R), ωr = V/R − D W/(2R): the exact inverse of the two lines above (the paper's "
-             "eq. 5 as printed swaps the sign of W)."),
+          tr("ωl = V/R + D W/(2R), ωr = V/R − D W/(2R): the wheel speeds that give V and W."),
           tr("The motor models and the speed loops work on the motor-shaft speed, m times the wheel speed.")})
         flow.paragraph(QStringLiteral("• ") + line, QColor(0x30, 0x30, 0x30), true);
     flow.ensure(110);
@@ -814,15 +817,18 @@ std::optional<QString> writeChairReport(const QString &pdfPath, const ChairSetup
     const QString hash = QStringLiteral("0x")
         + QString::number(device::dsp::paramSetHash(config.values), 16).toUpper().rightJustified(8, QLatin1Char('0'));
     const QString sha = QString::fromLatin1(QCryptographicHash::hash(io::chairToJson(config), QCryptographicHash::Sha256).toHex());
-    const QString when = QLocale().toString(options.generatedAt, QLocale::LongFormat);
+    const QString when = reportDateTimeText(options.generatedAt);
     const QString name = setup.name.isEmpty() ? tr("(no name)") : setup.name;
-    const QString footer = tr("Rehab Control Workbench %1 · %2 · %3 · parameter set %4")
-                               .arg(version, name, QLocale().toString(options.generatedAt, QLocale::ShortFormat), hash);
+    const QDate sessionDate = options.clinician.sessionDate.isValid() ? options.clinician.sessionDate
+                                                                      : options.generatedAt.date();
+    const QString footer = tr("Rehab Control Workbench %1 · %2 · session of %3 · parameter set %4")
+                               .arg(version, name, reportDateText(sessionDate), hash);
 
     return writeReportPdf(pdfPath, tr("Wheelchair report: %1").arg(name), version, footer, [&](PageFlow &flow) {
         flow.title(tr("Wheelchair report"), tr("%1 · speed loops, sip-and-puff decoder and DSP parameter set · %2 · "
                                                "Rehab Control Workbench %3")
                                                 .arg(name, when, version));
+        flow.clinicianTable(options.clinician, options.generatedAt.date());
         ReportContext c{flow, setup, options, 0};
         chairSection(c);
         motorsSection(c);
@@ -844,6 +850,7 @@ std::optional<QString> writeChairReport(const QString &pdfPath, const ChairSetup
                           "push); the SHA-256 covers the chair file as the workbench writes it, the motor models and "
                           "controller kinds included."),
                        Grey, true);
+        flow.signatureBlock(options.clinician);
     });
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/wheelchair/chair_setup.h"
+#include "widgets/report/report_layout.h"
 
 #include <QDateTime>
 #include <QString>
@@ -17,6 +18,7 @@ struct ChairReportOptions {
     QString chairFilePath;   ///< shown in the configuration section when given
     double motorStepDurationS = 1.0;
     double motionDurationS = 4.0;
+    ClinicianFields clinician; ///< prepared by, clinic, session date, for the signature block
 };
 
 /// Writes the report of a chair setup as an A4 PDF (vector plots), atomically. Needs a QApplication (the

@@ -78,7 +78,7 @@ void robustnessSection(PageFlow &flow, const RobustnessRun &run)
         {tr("D/A wrap-around"), QString::number(r.dacWrapPlants)},
         {tr("Settling time [s]"), distributionText(r.settlingTimeS)},
         {tr("Overshoot [%]"), distributionText(r.overshootPct, 3)},
-        {tr("Steady-state error"), distributionText(r.steadyStateError, 3)},
+        {tr("Steady-state error [V]"), distributionText(r.steadyStateError, 3)},
         {tr("Peak output [V]"), distributionText(r.peakOutputV, 4)},
     };
     if (r.worst) {
@@ -103,7 +103,7 @@ void fatigueSection(PageFlow &flow, const FatigueRun &run)
     flow.table({{tr("Profile"), run.spec.profile == FatigueProfile::Linear ? tr("linear") : tr("exponential")},
                 {tr("β falls to"), tr("%1 % over %2 s").arg(num(run.spec.finalFraction * 100.0)).arg(num(run.spec.overTimeS))},
                 {tr("Session"), tr("%1 s").arg(num(run.spec.durationS))},
-                {tr("Worst tracking error"), tr("%1 at %2 s")
+                {tr("Worst tracking error"), tr("%1 V at %2 s")
                                                  .arg(num(run.result.worstTrackingError, 3),
                                                       num(run.result.worstTrackingTimeS, 4))}});
     ResponsePlot force;
@@ -119,13 +119,18 @@ std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &
 {
     const QString version = options.softwareVersion.isEmpty() ? QStringLiteral(REHAB_VERSION) : options.softwareVersion;
     const QString sha = io::studySpecSha256(spec);
-    const QString when = QLocale().toString(options.generatedAt, QLocale::LongFormat);
+    const QString when = reportDateTimeText(options.generatedAt);
     const QString who = spec.patient.name.isEmpty() ? tr("(no name)") : spec.patient.name;
-    const QString footer = tr("Rehab Control Workbench %1 · %2 · %3").arg(version, who, when);
+    const QDate sessionDate = options.clinician.sessionDate.isValid() ? options.clinician.sessionDate
+                                                                      : options.generatedAt.date();
+    const QString footer = tr("Rehab Control Workbench %1 · %2 · session of %3")
+                               .arg(version, who, reportDateText(sessionDate));
     return writeReportPdf(pdfPath, tr("EENM-PID report: %1").arg(who), version, footer, [&](PageFlow &flow) {
         flow.title(tr("EENM-PID report"),
                    tr("Digital PID for neuromuscular electrical stimulation · %1 · Rehab Control Workbench %2")
                        .arg(when, version));
+
+        flow.clinicianTable(options.clinician, options.generatedAt.date());
 
         flow.heading(tr("Patient"));
         const Patient &p = spec.patient;
@@ -173,14 +178,16 @@ std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &
         if (r.design.design) {
             const PidDesign &d = *r.design.design;
             auto gainRow = [](const QString &name, double v, const QString &unit) {
-                return QPair<QString, QString>{name, tr("%1    (%2%3)").arg(firmwareText(v), num(v, 10), unit)};
+                return QStringList{name, numberText(v, unit, 10), firmwareText(v)};
             };
-            flow.table({gainRow(tr("Kp"), d.gains.kp, QString()), gainRow(tr("Ki"), d.gains.ki, tr(" 1/s")),
-                        gainRow(tr("Kd"), d.gains.kd, tr(" s")), gainRow(tr("Ti = Kp/Ki"), d.tiS, tr(" s")),
-                        gainRow(tr("Td = Kd/Kp"), d.tdS, tr(" s")),
-                        gainRow(tr("Ts"), spec.design.samplingTimeS, tr(" s"))});
-            flow.paragraph(tr("The first column is the 11-character form the stimulator's firmware receives; the "
-                              "value in parentheses is the full-precision result."),
+            flow.grid({tr("Quantity"), tr("Value"), tr("Characters sent to the stimulator")},
+                      {gainRow(tr("Kp"), d.gains.kp, QString()), gainRow(tr("Ki"), d.gains.ki, tr("1/s")),
+                       gainRow(tr("Kd"), d.gains.kd, tr("s")), gainRow(tr("Ti = Kp/Ki"), d.tiS, tr("s")),
+                       gainRow(tr("Td = Kd/Kp"), d.tdS, tr("s")), gainRow(tr("Ts"), spec.design.samplingTimeS, tr("s"))},
+                      {0.3, 0.35, 0.35});
+            flow.paragraph(tr("The last column is exactly what the stimulator receives: 11 characters in the "
+                              "firmware's own notation, with a decimal point; the value column is the full-precision "
+                              "result."),
                            QColor(0x55, 0x55, 0x55), true);
         } else {
             flow.paragraph(tr("No design: %1").arg(r.error), QColor(0xb0, 0x00, 0x20));
@@ -191,7 +198,7 @@ std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &
             const control::StepMetrics &m = r.metrics;
             const double band = o.metrics.settlingBand * 100.0;
             flow.table({
-                {tr("Rise time (%1-%2 %)").arg(o.metrics.riseLow * 100).arg(o.metrics.riseHigh * 100),
+                {tr("Rise time (%1-%2 %)").arg(num(o.metrics.riseLow * 100), num(o.metrics.riseHigh * 100)),
                  numberText(m.riseTimeS, tr("s"), 4)},
                 {tr("Settling time (±%1 %)").arg(num(band)), m.settled ? numberText(m.settlingTimeS, tr("s"), 4) : tr("not settled")},
                 {tr("Overshoot"), numberText(m.overshootPct, tr("%"), 3)},
@@ -209,10 +216,10 @@ std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &
 
         flow.heading(tr("Digital implementation"));
         QList<QPair<QString, QString>> implRows = {
-            {tr("A/D bits needed"), tr("%1 (log2(range / precision) = %2, thesis eq. 2.7)")
+            {tr("A/D bits needed"), tr("%1 (log2(range / precision) = %2)")
                                         .arg(r.adcSizing.bits)
                                         .arg(num(r.adcSizing.exactBits, 3))},
-            {tr("D/A bits needed"), tr("%1 (log2(range × static gain / precision) = %2, thesis eq. 2.8)")
+            {tr("D/A bits needed"), tr("%1 (log2(range × static gain / precision) = %2)")
                                         .arg(r.dacSizing.bits)
                                         .arg(num(r.dacSizing.exactBits, 3))},
             {tr("Word length"), tr("%1 bits: the smallest value %2 = %3 = 2^%4 needs %5 mantissa bits plus a sign bit")
@@ -250,7 +257,6 @@ std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &
             control.resize(int(flow.width()), 210);
             fillForcePlot(force, spec, r);
             fillControlPlot(control, spec, r);
-            flow.ensure(300 + 210 + 110); // both figures on one page
             flow.heading(tr("Plots"));
             flow.plot(force, tr("Figure 1. Force signal y(t) of the simulated digital loop, with the setpoint, the "
                                 "settling band and the rise-time, settling-time and peak markers."),
@@ -270,6 +276,7 @@ std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &
         flow.paragraph(tr("The SHA-256 identifies every input of this study (patient, specifications, method and "
                           "simulation options); the same configuration always gives the same digest."),
                        QColor(0x55, 0x55, 0x55), true);
+        flow.signatureBlock(options.clinician);
     });
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/eenm/eenm_study.h"
+#include "widgets/report/report_layout.h"
 
 #include <QDateTime>
 #include <QString>
@@ -19,6 +20,7 @@ struct ReportOptions {
     QString softwareVersion; ///< empty: this build's REHAB_VERSION
     const RobustnessRun *robustness = nullptr; ///< a "Robustness" section when given
     const FatigueRun *fatigue = nullptr;       ///< a "Fatigue" section when given
+    ClinicianFields clinician;                 ///< prepared by, clinic, session date, for the signature block
 };
 
 /// Writes the report for a study already run (spec and its result). Needs a QApplication (the plots are

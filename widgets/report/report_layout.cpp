@@ -6,10 +6,12 @@
 
 #include <QCoreApplication>
 #include <QFontMetricsF>
+#include <QLocale>
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
+#include <QRegularExpression>
 #include <QSaveFile>
 
 #include <algorithm>
@@ -23,9 +25,24 @@ QString tr(const char *text)
 }
 
 constexpr int Dpi = 96;
+constexpr double FooterHeight = 34; ///< two lines of the footer's font and the rule above them
 const QColor HeaderColor(0x1f, 0x3f, 0x6f);
 const QColor ShadeColor(0xf0, 0xf3, 0xf8);
 } // namespace
+
+QString reportDateText(const QDate &date)
+{
+    // QLocale's long format without the weekday: "December 17, 2026" / "17 de dezembro de 2026"
+    QString format = QLocale().dateFormat(QLocale::LongFormat);
+    static const QRegularExpression weekday(QStringLiteral("^\\s*dddd[,\\s]*"));
+    format.remove(weekday);
+    return QLocale().toString(date, format);
+}
+
+QString reportDateTimeText(const QDateTime &when)
+{
+    return QStringLiteral("%1, %2").arg(reportDateText(when.date()), when.time().toString(QStringLiteral("HH:mm")));
+}
 
 PageFlow::PageFlow(QPdfWriter &writer, QPainter &painter, QString footer)
     : m_writer(writer)
@@ -33,7 +50,7 @@ PageFlow::PageFlow(QPdfWriter &writer, QPainter &painter, QString footer)
     , m_footer(std::move(footer))
 {
     const QRect page = writer.pageLayout().paintRectPixels(Dpi);
-    m_area = QRectF(0, 0, page.width(), page.height() - 28);
+    m_area = QRectF(0, 0, page.width(), page.height() - FooterHeight);
     m_y = m_area.top();
     m_body = QFont(QStringLiteral("DejaVu Sans"));
     m_body.setPointSizeF(9.5);
@@ -192,6 +209,43 @@ QRectF PageFlow::reserve(double h)
     return r;
 }
 
+void PageFlow::clinicianTable(const ClinicianFields &fields, const QDate &fallbackDate)
+{
+    // explicit contexts: lupdate would file a tr() inside a member function under the class
+    const QString none = QCoreApplication::translate("rehab::widgets", "(not given)");
+    const QDate date = fields.sessionDate.isValid() ? fields.sessionDate : fallbackDate;
+    table({{QCoreApplication::translate("rehab::widgets", "Prepared by"), fields.preparedBy.trimmed().isEmpty() ? none : fields.preparedBy.trimmed()},
+           {QCoreApplication::translate("rehab::widgets", "Clinic"), fields.clinic.trimmed().isEmpty() ? none : fields.clinic.trimmed()},
+           {QCoreApplication::translate("rehab::widgets", "Session date"), reportDateText(date)}});
+}
+
+void PageFlow::signatureBlock(const ClinicianFields &fields)
+{
+    QFont f = m_body;
+    const QFontMetricsF fm(f, &m_writer);
+    const double lineGap = 34, h = fm.height() * 3 + lineGap + 16;
+    ensure(h + 10);
+    m_y += 10;
+    m_p.setFont(f);
+    m_p.setPen(QColor(0x20, 0x20, 0x20));
+    const QString who = fields.preparedBy.trimmed();
+    m_p.drawText(QRectF(0, m_y, width(), fm.height()), Qt::AlignLeft | Qt::AlignVCenter,
+                 who.isEmpty() ? QCoreApplication::translate("rehab::widgets", "Prepared by:") : QCoreApplication::translate("rehab::widgets", "Prepared by: %1").arg(who));
+    m_y += fm.height() + lineGap;
+    const double signW = width() * 0.58, dateX = width() * 0.66;
+    m_p.setPen(QPen(QColor(0x20, 0x20, 0x20), 0.8));
+    m_p.drawLine(QPointF(0, m_y), QPointF(signW, m_y));
+    m_p.drawLine(QPointF(dateX, m_y), QPointF(width(), m_y));
+    m_y += 2;
+    QFont small = m_body;
+    small.setPointSizeF(8.5);
+    m_p.setFont(small);
+    m_p.setPen(QColor(0x40, 0x40, 0x40));
+    m_p.drawText(QRectF(0, m_y, signW, fm.height()), Qt::AlignLeft | Qt::AlignTop, QCoreApplication::translate("rehab::widgets", "Signature"));
+    m_p.drawText(QRectF(dateX, m_y, width() - dateX, fm.height()), Qt::AlignLeft | Qt::AlignTop, QCoreApplication::translate("rehab::widgets", "Date"));
+    m_y += fm.height() + 8;
+}
+
 void PageFlow::drawFooter()
 {
     m_p.save(); // a block continued on the next page keeps its font and pen
@@ -199,14 +253,15 @@ void PageFlow::drawFooter()
     f.setPointSizeF(7.5);
     m_p.setFont(f);
     m_p.setPen(QColor(0x70, 0x70, 0x70));
-    const QRectF r(0, m_area.bottom() + 8, width(), 18);
+    const QRectF r(0, m_area.bottom() + 6, width(), FooterHeight - 6);
     m_p.drawLine(QPointF(0, r.top() - 2), QPointF(width(), r.top() - 2));
     // an explicit context: lupdate would file a tr() inside a member function under the class
     const QString page = QCoreApplication::translate("rehab::widgets", "Page %1").arg(m_page);
     const QFontMetricsF fm(f, &m_writer);
-    m_p.drawText(r, Qt::AlignLeft | Qt::AlignVCenter,
-                 fm.elidedText(m_footer, Qt::ElideRight, width() - fm.horizontalAdvance(page) - 16));
-    m_p.drawText(r, Qt::AlignRight | Qt::AlignVCenter, page);
+    // the whole footer, on two lines when one is not enough (a footer is never cut off)
+    const QRectF text(r.left(), r.top(), r.width() - fm.horizontalAdvance(page) - 16, r.height());
+    m_p.drawText(text, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, m_footer);
+    m_p.drawText(r, Qt::AlignRight | Qt::AlignTop, page);
     m_p.restore();
 }
 

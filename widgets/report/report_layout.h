@@ -3,6 +3,8 @@
 #pragma once
 
 #include <QColor>
+#include <QDate>
+#include <QDateTime>
 #include <QFont>
 #include <QList>
 #include <QPair>
@@ -19,6 +21,19 @@ class QPdfWriter;
 namespace rehab::widgets {
 
 class ResponsePlot;
+
+/// Who prepared the report, where and for which session: the clinician's part of a document for the record.
+struct ClinicianFields {
+    QString preparedBy;
+    QString clinic;
+    QDate sessionDate; ///< invalid: the day the report is written
+};
+
+/// A date in the report's language, in words ("December 17, 2026", "17 de dezembro de 2026"): never a short
+/// numeric date that reads differently in each country.
+QString reportDateText(const QDate &date);
+/// The date in words and the time (24 h).
+QString reportDateTimeText(const QDateTime &when);
 
 /// A top-to-bottom flow of blocks on A4 pages, with a footer (text and page number) on each page.
 /// One painter unit is one CSS pixel (96 dpi): the plots draw at their on-screen scale.
@@ -45,6 +60,10 @@ public:
     void plot(ResponsePlot &plot, const QString &caption, int h);
     /// A block of height h for the caller to draw into (on this page when it fits, else on the next).
     QRectF reserve(double h);
+    /// The session's rows: prepared by, clinic, session date (the fallback when the fields have none).
+    void clinicianTable(const ClinicianFields &fields, const QDate &fallbackDate);
+    /// The closing block: the name, a line to sign on and a line for the date, kept together on one page.
+    void signatureBlock(const ClinicianFields &fields);
 
 private:
     void drawFooter();
