@@ -13,7 +13,9 @@
 
 #include <QAction>
 #include <QDateEdit>
+#include <QLabel>
 #include <QLineEdit>
+#include <QPainter>
 #include <QSettings>
 #include <QDir>
 #include <QFile>
@@ -293,6 +295,52 @@ private slots:
         QCOMPARE(next.preparedBy, QStringLiteral("Eng. Paulo Lima"));
         QCOMPARE(next.clinic, QStringLiteral("Oficina de Tecnologia Assistiva"));
         QCOMPARE(next.sessionDate, QDate::currentDate());
+    }
+
+    /// REHAB_GRAB_DIR keeps PNGs of the export dialog over the window (1280x800, 1920x1080, en and pt_BR).
+    void reportDetailsDialogRenders_data()
+    {
+        QTest::addColumn<QString>("lang");
+        QTest::addColumn<QSize>("size");
+        QTest::addColumn<QString>("preparedBy");
+        for (const char *lang : {"en", "pt_BR"})
+            for (const QSize size : {QSize(1280, 800), QSize(1920, 1080)})
+                QTest::addRow("%s %dx%d", lang, size.width(), size.height())
+                    << QString::fromLatin1(lang) << size
+                    << (QLatin1String(lang) == QLatin1String("en") ? QStringLiteral("Prepared by:") : QStringLiteral("Elaborado por:"));
+    }
+
+    void reportDetailsDialogRenders()
+    {
+        QFETCH(QString, lang);
+        QFETCH(QSize, size);
+        QFETCH(QString, preparedBy);
+        QVERIFY(widgets::installTranslations(lang));
+        widgets::saveClinicianFields({QStringLiteral("Dra. Helena Costa"), QStringLiteral("Clínica Escola"), {}});
+        widgets::MainWindow w;
+        w.resize(size);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        widgets::ReportDetailsDialog d(widgets::clinicianFieldsFromSettings(), &w);
+        d.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&d));
+        QCOMPARE(d.findChild<QLineEdit *>(QStringLiteral("preparedByEdit"))->text(), QStringLiteral("Dra. Helena Costa"));
+        QCOMPARE(d.fields().sessionDate, QDate::currentDate());
+        bool labelled = false;
+        for (const QLabel *l : d.findChildren<QLabel *>())
+            labelled |= l->text().remove(QLatin1Char('&')) == preparedBy;
+        QVERIFY(labelled);
+        QVERIFY(d.width() < size.width() && d.height() < size.height());
+        QImage image = w.grab().toImage();
+        {
+            QPainter p(&image);
+            const QImage dialog = d.grab().toImage();
+            p.drawImage((image.width() - dialog.width()) / 2, (image.height() - dialog.height()) / 3, dialog);
+        }
+        const QString dir = qEnvironmentVariable("REHAB_GRAB_DIR");
+        if (!dir.isEmpty())
+            QVERIFY(image.save(dir + QStringLiteral("/report_details_%1_%2x%3.png").arg(lang).arg(size.width()).arg(size.height())));
+        QVERIFY(widgets::installTranslations(QStringLiteral("en")));
     }
 
     void documentForTheRecord_data()

@@ -258,7 +258,7 @@ private slots:
     {
         // the preset's name is translated, the digest is not: the same configuration, the same SHA-256
         QStringList digests;
-        for (const QString lang : {QStringLiteral("en"), QStringLiteral("pt_BR")}) {
+        for (const QString &lang : {QStringLiteral("en"), QStringLiteral("pt_BR")}) {
             QVERIFY(widgets::installTranslations(lang));
             eenm::StudySpec spec;
             spec.patient = *eenm::presetPatient(QStringLiteral("p4"));

@@ -127,7 +127,7 @@ QString paramUnitText(const char *unit)
 {
     const QLatin1String u(unit);
     if (u == QLatin1String("sensor units"))
-        return tr("sensor units");
+        return tr("sensor unit"); // a table's unit column names the unit, singular: "1 sensor units" reads wrong
     if (u == QLatin1String("fraction"))
         return tr("fraction of full scale");
     if (u == QLatin1String("-"))

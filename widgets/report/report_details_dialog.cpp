@@ -16,6 +16,7 @@ namespace {
 constexpr const char *PreparedByKey = "report/preparedBy";
 constexpr const char *ClinicKey = "report/clinic";
 constexpr int MaxFieldLength = 120;
+constexpr int MinimumWidthPx = 460;
 } // namespace
 
 ClinicianFields clinicianFieldsFromSettings()
@@ -40,6 +41,7 @@ ReportDetailsDialog::ReportDetailsDialog(const ClinicianFields &fields, QWidget 
 {
     setObjectName(QStringLiteral("reportDetailsDialog"));
     setWindowTitle(tr("Report details"));
+    setMinimumWidth(MinimumWidthPx); // room for a full name and a clinic's name
     auto *layout = new QVBoxLayout(this);
     auto *intro = new QLabel(tr("These go on the report for the patient's record, above the signature line."), this);
     intro->setWordWrap(true);
