@@ -821,16 +821,16 @@
         <translation>%L1 % dos %2 pacientes atendem à especificação (estabelecimento em até %L3 s, sobressinal de no máximo %L4 %, erro de regime de no máximo %L5 % da referência). Estabelecimento mais lento: %L6 s (%7).</translation>
     </message>
     <message>
-        <source>The integral action keeps up: as the muscle's gain falls to %L1 % the force stays within %L2 of the setpoint (worst %L3 at t = %L4 s).</source>
-        <translation>A ação integral acompanha: enquanto o ganho do músculo cai para %L1 %, a força fica a até %L2 da referência (pior %L3 em t = %L4 s).</translation>
-    </message>
-    <message>
-        <source>The force drops behind the setpoint as the muscle tires: worst error %L1 at t = %L2 s, beyond the %L3 band. Consider a faster design, or shorter sessions.</source>
-        <translation>A força fica abaixo da referência à medida que o músculo se cansa: pior erro %L1 em t = %L2 s, além da faixa de %L3. Considere um projeto mais rápido, ou sessões mais curtas.</translation>
-    </message>
-    <message>
         <source>The stimulus reaches its limit (or the D/A range) at t = %L1 s: from then on the controller cannot compensate further fatigue.</source>
         <translation>O estímulo atinge seu limite (ou a faixa do D/A) em t = %L1 s: a partir daí o controlador não consegue compensar mais fadiga.</translation>
+    </message>
+    <message>
+        <source>The integral action keeps up: as the muscle's gain falls to %L1 % the force stays within %L2 V of the setpoint (worst %L3 V at t = %L4 s).</source>
+        <translation>A ação integral acompanha: enquanto o ganho do músculo cai para %L1 %, a força fica a até %L2 V da referência (pior %L3 V em t = %L4 s).</translation>
+    </message>
+    <message>
+        <source>The force drops behind the setpoint as the muscle tires: worst error %L1 V at t = %L2 s, beyond the %L3 V band. Consider a faster design, or shorter sessions.</source>
+        <translation>A força fica abaixo da referência à medida que o músculo se cansa: pior erro %L1 V em t = %L2 s, além da faixa de %L3 V. Considere um projeto mais rápido, ou sessões mais curtas.</translation>
     </message>
 </context>
 <context>
@@ -966,6 +966,69 @@
     <message>
         <source>The time and flow columns have different lengths.</source>
         <translation>As colunas de tempo e de fluxo têm comprimentos diferentes.</translation>
+    </message>
+    <message>
+        <source>The patient file has no valid "%1" (expected [low, high] in volts, low below high).</source>
+        <translation>O arquivo de paciente não tem um "%1" válido (esperado: [mínimo, máximo] em volts, o mínimo abaixo do máximo).</translation>
+    </message>
+    <message>
+        <source>The patient file's microcontroller clock must be above 0 MHz (got %1).</source>
+        <translation>O clock do microcontrolador no arquivo de paciente deve ser maior que 0 MHz (valor: %1).</translation>
+    </message>
+    <message>
+        <source>The patient file's sizing precision must be above 0 (got %1).</source>
+        <translation>A precisão de dimensionamento no arquivo de paciente deve ser maior que 0 (valor: %1).</translation>
+    </message>
+    <message>
+        <source>The patient file holds invalid specifications: %1</source>
+        <translation>O arquivo de paciente contém especificações inválidas: %1</translation>
+    </message>
+    <message>
+        <source>The patient file has no valid "%1" (expected %2).</source>
+        <translation>O arquivo de paciente não tem um "%1" válido (esperado: %2).</translation>
+    </message>
+    <message>
+        <source>an object or null</source>
+        <translation>um objeto ou null</translation>
+    </message>
+    <message>
+        <source>The patient file's simulated time must be above 0 s (got %1).</source>
+        <translation>O tempo simulado no arquivo de paciente deve ser maior que 0 s (valor: %1).</translation>
+    </message>
+    <message>
+        <source>The patient file's settling band must be a fraction above 0 and below 1 (got %1).</source>
+        <translation>A faixa de estabelecimento no arquivo de paciente deve ser uma fração maior que 0 e menor que 1 (valor: %1).</translation>
+    </message>
+    <message>
+        <source>The patient file's rise-time levels must satisfy 0 &lt;= low &lt; high &lt;= 1 (got %1 and %2).</source>
+        <translation>Os níveis do tempo de subida no arquivo de paciente devem satisfazer 0 &lt;= inferior &lt; superior &lt;= 1 (valores: %1 e %2).</translation>
+    </message>
+    <message>
+        <source>The patient file's output limit must be above 0 V (got %1).</source>
+        <translation>O limite de saída no arquivo de paciente deve ser maior que 0 V (valor: %1).</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::io::FieldReader</name>
+    <message>
+        <source>a number</source>
+        <translation>um número</translation>
+    </message>
+    <message>
+        <source>a whole number from %1 to %2</source>
+        <translation>um número inteiro de %1 a %2</translation>
+    </message>
+    <message>
+        <source>true or false</source>
+        <translation>true ou false</translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>um objeto</translation>
+    </message>
+    <message>
+        <source>The patient file has no valid "%1" (expected %2).</source>
+        <translation>O arquivo de paciente não tem um "%1" válido (esperado: %2).</translation>
     </message>
 </context>
 <context>
@@ -1502,10 +1565,6 @@
         <translation>Não foi possível iniciar o PDF para %1.</translation>
     </message>
     <message>
-        <source>Rehab Control Workbench %1 · %2 · %3</source>
-        <translation>Rehab Control Workbench %1 · %2 · %3</translation>
-    </message>
-    <message>
         <source>EENM-PID report</source>
         <translation>Relatório EENM-PID</translation>
     </message>
@@ -1658,10 +1717,6 @@
         <translation>Ganhos do PID</translation>
     </message>
     <message>
-        <source>%1    (%2%3)</source>
-        <translation>%1    (%2%3)</translation>
-    </message>
-    <message>
         <source>Kp</source>
         <translation>Kp</translation>
     </message>
@@ -1670,16 +1725,8 @@
         <translation>Ki</translation>
     </message>
     <message>
-        <source> 1/s</source>
-        <translation> 1/s</translation>
-    </message>
-    <message>
         <source>Kd</source>
         <translation>Kd</translation>
-    </message>
-    <message>
-        <source> s</source>
-        <translation> s</translation>
     </message>
     <message>
         <source>Ti = Kp/Ki</source>
@@ -1692,10 +1739,6 @@
     <message>
         <source>Ts</source>
         <translation>Ts</translation>
-    </message>
-    <message>
-        <source>The first column is the 11-character form the stimulator's firmware receives; the value in parentheses is the full-precision result.</source>
-        <translation>A primeira coluna é a forma de 11 caracteres que o firmware do estimulador recebe; o valor entre parênteses é o resultado com precisão completa.</translation>
     </message>
     <message>
         <source>No design: %1</source>
@@ -1774,16 +1817,8 @@
         <translation>Bits necessários no A/D</translation>
     </message>
     <message>
-        <source>%1 (log2(range / precision) = %2, thesis eq. 2.7)</source>
-        <translation>%1 (log2(faixa / precisão) = %2, eq. 2.7 da dissertação)</translation>
-    </message>
-    <message>
         <source>D/A bits needed</source>
         <translation>Bits necessários no D/A</translation>
-    </message>
-    <message>
-        <source>%1 (log2(range × static gain / precision) = %2, thesis eq. 2.8)</source>
-        <translation>%1 (log2(faixa × ganho estático / precisão) = %2, eq. 2.8 da dissertação)</translation>
     </message>
     <message>
         <source>Word length</source>
@@ -2086,10 +2121,6 @@
         <translation>Pior erro de seguimento</translation>
     </message>
     <message>
-        <source>%1 at %2 s</source>
-        <translation>%1 em %2 s</translation>
-    </message>
-    <message>
         <source>Figure 4. Force and setpoint while the muscle tires.</source>
         <translation>Figura 4. Força e referência enquanto o músculo fadiga.</translation>
     </message>
@@ -2152,10 +2183,6 @@
     <message>
         <source> or </source>
         <translation> ou </translation>
-    </message>
-    <message>
-        <source>sensor units</source>
-        <translation>unidades do sensor</translation>
     </message>
     <message>
         <source>fraction of full scale</source>
@@ -2358,20 +2385,8 @@
         <translation>%1 ms</translation>
     </message>
     <message>
-        <source>Stable Kp, continuous loop</source>
-        <translation>Kp estável, malha contínua</translation>
-    </message>
-    <message>
-        <source>Stable Kp, digital loop at Ts</source>
-        <translation>Kp estável, malha digital com Ts</translation>
-    </message>
-    <message>
         <source>The stable Kp sets are exact (Routh on the characteristic polynomial; the digital loop through w = (z − 1)/(z + 1) with the motor discretized by ZOH) at this loop's Ki and Kd.</source>
         <translation>Os conjuntos de Kp estável são exatos (Routh sobre o polinômio característico; a malha digital por w = (z − 1)/(z + 1) com o motor discretizado por ZOH) com o Ki e o Kd desta malha.</translation>
-    </message>
-    <message>
-        <source>The digital loop is stable: Kp is %1 from the nearest stability boundary (%2 % of Kp).</source>
-        <translation>A malha digital é estável: Kp está a %1 da fronteira de estabilidade mais próxima (%2 % de Kp).</translation>
     </message>
     <message>
         <source>The digital loop is stable.</source>
@@ -2522,24 +2537,12 @@
         <translation>Fundo de escala do sensor de fluxo</translation>
     </message>
     <message>
-        <source>%1 sensor units</source>
-        <translation>%1 unidades do sensor</translation>
-    </message>
-    <message>
         <source>Pulse threshold</source>
         <translation>Limiar do pulso</translation>
     </message>
     <message>
-        <source>%1 % of full scale (%2 sensor units)</source>
-        <translation>%1 % do fundo de escala (%2 unidades do sensor)</translation>
-    </message>
-    <message>
         <source>Hysteresis</source>
         <translation>Histerese</translation>
-    </message>
-    <message>
-        <source>%1 % of full scale: a pulse ends below %2 % (%3 sensor units)</source>
-        <translation>%1 % do fundo de escala: um pulso termina abaixo de %2 % (%3 unidades do sensor)</translation>
     </message>
     <message>
         <source>Shortest gap that ends a pulse</source>
@@ -2610,10 +2613,6 @@
         <translation>Conjunto de parâmetros do DSP</translation>
     </message>
     <message>
-        <source>The values as the workbench pushes them and the DSP holds them (float32 rounding), keyed as in docs/dsp-protocol.md. After a push the device reports the CRC-32 of its set: it must be %1.</source>
-        <translation>Os valores como a bancada os envia e o DSP os guarda (arredondamento float32), com as chaves de docs/dsp-protocol.md. Após um envio o dispositivo informa o CRC-32 do seu conjunto: deve ser %1.</translation>
-    </message>
-    <message>
         <source>Id</source>
         <translation>Id</translation>
     </message>
@@ -2642,10 +2641,6 @@
         <translation>W = R/D (ωl − ωr): velocidade angular [rad/s], positiva quando a roda esquerda é mais rápida, ou seja, um giro à direita (sentido horário visto de cima); “esquerda” faz W = −taxa de giro, “direita” W = +taxa de giro.</translation>
     </message>
     <message>
-        <source>ωl = V/R + D W/(2R), ωr = V/R − D W/(2R): the exact inverse of the two lines above (the paper's eq. 5 as printed swaps the sign of W).</source>
-        <translation>ωl = V/R + D W/(2R), ωr = V/R − D W/(2R): a inversa exata das duas linhas acima (a eq. 5 do artigo, como impressa, troca o sinal de W).</translation>
-    </message>
-    <message>
         <source>The motor models and the speed loops work on the motor-shaft speed, m times the wheel speed.</source>
         <translation>Os modelos dos motores e as malhas de velocidade trabalham sobre a velocidade do eixo do motor, m vezes a velocidade da roda.</translation>
     </message>
@@ -2656,10 +2651,6 @@
     <message>
         <source>Cannot write the chair report: %1</source>
         <translation>Não é possível gerar o relatório da cadeira: %1</translation>
-    </message>
-    <message>
-        <source>Rehab Control Workbench %1 · %2 · %3 · parameter set %4</source>
-        <translation>Rehab Control Workbench %1 · %2 · %3 · conjunto de parâmetros %4</translation>
     </message>
     <message>
         <source>Wheelchair report: %1</source>
@@ -2684,6 +2675,110 @@
     <message>
         <source>The CRC-32 is the protocol's hash of the DSP parameter set (what the device reports after a push); the SHA-256 covers the chair file as the workbench writes it, the motor models and controller kinds included.</source>
         <translation>O CRC-32 é o hash do protocolo para o conjunto de parâmetros do DSP (o que o dispositivo informa após um envio); o SHA-256 cobre o arquivo da cadeira como a bancada o grava, incluindo os modelos dos motores e os tipos de controlador.</translation>
+    </message>
+    <message>
+        <source>Stable Kp [V/(rad/s)], continuous loop</source>
+        <translation>Kp estável [V/(rad/s)], malha contínua</translation>
+    </message>
+    <message>
+        <source>Stable Kp [V/(rad/s)], digital loop at Ts</source>
+        <translation>Kp estável [V/(rad/s)], malha digital com Ts</translation>
+    </message>
+    <message>
+        <source>The digital loop is stable with Kp = %1; the nearest stability boundary is at Kp = %2.</source>
+        <translation>A malha digital é estável com Kp = %1; a fronteira de estabilidade mais próxima está em Kp = %2.</translation>
+    </message>
+    <message>
+        <source>a reading of %1 (in the sensor's own unit)</source>
+        <translation>uma leitura de %1 (na unidade do próprio sensor)</translation>
+    </message>
+    <message>
+        <source>%1 % of full scale</source>
+        <translation>%1 % do fundo de escala</translation>
+    </message>
+    <message>
+        <source>%1 % of full scale: a pulse ends below %2 % of full scale</source>
+        <translation>%1 % do fundo de escala: um pulso termina abaixo de %2 % do fundo de escala</translation>
+    </message>
+    <message>
+        <source>The values as the workbench pushes them and the chair's controller holds them. After a push the controller reports a check code of its set: it must be %1.</source>
+        <translation>Os valores como a bancada os envia e o controlador da cadeira os guarda. Após um envio o controlador informa um código de verificação do seu conjunto: deve ser %1.</translation>
+    </message>
+    <message>
+        <source>ωl = V/R + D W/(2R), ωr = V/R − D W/(2R): the wheel speeds that give V and W.</source>
+        <translation>ωl = V/R + D W/(2R), ωr = V/R − D W/(2R): as velocidades das rodas que dão V e W.</translation>
+    </message>
+    <message>
+        <source>Rehab Control Workbench %1 · %2 · session of %3 · parameter set %4</source>
+        <translation>Rehab Control Workbench %1 · %2 · sessão de %3 · conjunto de parâmetros %4</translation>
+    </message>
+    <message>
+        <source>Steady-state error [V]</source>
+        <translation>Erro em regime permanente [V]</translation>
+    </message>
+    <message>
+        <source>%1 V at %2 s</source>
+        <translation>%1 V em %2 s</translation>
+    </message>
+    <message>
+        <source>Rehab Control Workbench %1 · %2 · session of %3</source>
+        <translation>Rehab Control Workbench %1 · %2 · sessão de %3</translation>
+    </message>
+    <message>
+        <source>Characters sent to the stimulator</source>
+        <translation>Caracteres enviados ao estimulador</translation>
+    </message>
+    <message>
+        <source>1/s</source>
+        <translation>1/s</translation>
+    </message>
+    <message>
+        <source>The last column is exactly what the stimulator receives: 11 characters in the firmware's own notation, with a decimal point; the value column is the full-precision result.</source>
+        <translation>A última coluna é exatamente o que o estimulador recebe: 11 caracteres na notação do próprio firmware, com ponto decimal; a coluna de valor é o resultado com precisão total.</translation>
+    </message>
+    <message>
+        <source>%1 (log2(range / precision) = %2)</source>
+        <translation>%1 (log2(faixa / precisão) = %2)</translation>
+    </message>
+    <message>
+        <source>%1 (log2(range × static gain / precision) = %2)</source>
+        <translation>%1 (log2(faixa × ganho estático / precisão) = %2)</translation>
+    </message>
+    <message>
+        <source>(not given)</source>
+        <translation>(não informado)</translation>
+    </message>
+    <message>
+        <source>Prepared by</source>
+        <translation>Elaborado por</translation>
+    </message>
+    <message>
+        <source>Clinic</source>
+        <translation>Clínica</translation>
+    </message>
+    <message>
+        <source>Session date</source>
+        <translation>Data da sessão</translation>
+    </message>
+    <message>
+        <source>Prepared by:</source>
+        <translation>Elaborado por:</translation>
+    </message>
+    <message>
+        <source>Prepared by: %1</source>
+        <translation>Elaborado por: %1</translation>
+    </message>
+    <message>
+        <source>Signature</source>
+        <translation>Assinatura</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Data</translation>
+    </message>
+    <message>
+        <source>sensor unit</source>
+        <translation>unidade do sensor</translation>
     </message>
 </context>
 <context>
@@ -3539,6 +3634,18 @@
         <source>&lt;- TELEMETRY_DATA frames: %1</source>
         <translation>&lt;- quadros TELEMETRY_DATA: %1</translation>
     </message>
+    <message>
+        <source>Connecting to the virtual wheelchair...</source>
+        <translation>Conectando à cadeira de rodas virtual...</translation>
+    </message>
+    <message>
+        <source>Not connected to the virtual wheelchair.</source>
+        <translation>Não conectado à cadeira de rodas virtual.</translation>
+    </message>
+    <message>
+        <source>Connected to the virtual wheelchair.</source>
+        <translation>Conectado à cadeira de rodas virtual.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets::EenmTab</name>
@@ -4221,6 +4328,10 @@
     <message>
         <source>Chair report written to %1</source>
         <translation>Relatório da cadeira gravado em %1</translation>
+    </message>
+    <message>
+        <source>Opened %1: an older patient file with the patient only; the specifications and the simulation are the defaults. Check them, then save to keep them with the patient.</source>
+        <translation>Aberto %1: um arquivo de paciente antigo, só com o paciente; as especificações e a simulação são as padrão. Confira-as e salve para guardá-las com o paciente.</translation>
     </message>
 </context>
 <context>
@@ -5103,6 +5214,33 @@
     <message>
         <source>unstable</source>
         <translation>instável</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::ReportDetailsDialog</name>
+    <message>
+        <source>Report details</source>
+        <translation>Dados do relatório</translation>
+    </message>
+    <message>
+        <source>These go on the report for the patient's record, above the signature line.</source>
+        <translation>Estes dados entram no relatório para o prontuário do paciente, acima da linha de assinatura.</translation>
+    </message>
+    <message>
+        <source>name of the clinician or engineer</source>
+        <translation>nome do profissional de saúde ou engenheiro</translation>
+    </message>
+    <message>
+        <source>&amp;Prepared by:</source>
+        <translation>&amp;Elaborado por:</translation>
+    </message>
+    <message>
+        <source>&amp;Clinic:</source>
+        <translation>&amp;Clínica:</translation>
+    </message>
+    <message>
+        <source>&amp;Session date:</source>
+        <translation>Data da &amp;sessão:</translation>
     </message>
 </context>
 <context>
