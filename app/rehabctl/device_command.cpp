@@ -6,6 +6,7 @@
 #include "wheelchair_device_command.h"
 
 #include "core/device/audit_log.h"
+#include "core/device/pic18_readback.h"
 #include "core/device/pic18_session.h"
 #include "core/eenm/pic_timer.h"
 
@@ -13,6 +14,7 @@
 #include <QEventLoop>
 #include <QJsonArray>
 #include <QJsonObject>
+#include <QSerialPortInfo>
 
 #include <cstdio>
 
@@ -46,11 +48,53 @@ QJsonObject readoutJson(const Pic18Readout &r)
         QJsonObject o{{QStringLiteral("stored"), rf.stored}, {QStringLiteral("effective"), printableValue(eff[f])}};
         if (rf.stored) {
             o.insert(QStringLiteral("value"), printableValue(rf.value));
-            o.insert(QStringLiteral("label"), rf.label);
+            o.insert(QStringLiteral("label"), fieldName(f));
+            o.insert(QStringLiteral("firmwareLabel"), rf.label); // the real firmware prints "Y = 10000" for N
         }
         fields.insert(fieldName(f), o);
     }
     return fields;
+}
+
+void printError(const QString &s)
+{
+    std::fprintf(stderr, "rehabctl: %s\n", qPrintable(s));
+}
+
+QJsonObject heldJson(const std::vector<Pic18FieldHeld> &held)
+{
+    QJsonObject fields;
+    for (const Pic18FieldHeld &h : held)
+        fields.insert(fieldName(h.field), QJsonObject{{QStringLiteral("sent"), printableValue(h.sent)},
+                                                      {QStringLiteral("stored"), h.stored},
+                                                      {QStringLiteral("holds"), printableValue(h.held)},
+                                                      {QStringLiteral("asSent"), h.asSent}});
+    return fields;
+}
+
+/// After a failed push that reached the board: its boot readout, compared with what was sent (text or JSON).
+QJsonObject readBackAfterFault(const SerialSettings &settings, const Pic18Config &sent, int waitMs, bool json)
+{
+    printError(QStringLiteral("To see what the board now holds: disconnect the electrodes, set SW1 to normal and reset "
+                              "the board within %1 s; its boot readout is read back (--readback-wait 0 skips this).")
+                   .arg(waitMs / 1000.0));
+    Pic18ReadBackOptions options;
+    options.waitMs = waitMs;
+    const Pic18ReadResult r = readBackBoard(settings, options);
+    QJsonObject o{{QStringLiteral("ok"), r.ok()}};
+    if (!r.readout) {
+        o.insert(QStringLiteral("error"), r.error);
+        printError(r.error);
+        return o;
+    }
+    const std::vector<Pic18FieldHeld> held = compareHeldWithSent(sent, *r.readout);
+    o.insert(QStringLiteral("fields"), heldJson(held));
+    if (!json) {
+        printLine(QStringLiteral("The board now holds (its boot readout), field by field:"));
+        for (const QString &line : describeHeld(held))
+            printLine(line);
+    }
+    return o;
 }
 
 SerialSettings portSettings(const QCommandLineParser &p)
@@ -125,7 +169,7 @@ Pic18Config configFromOptions(const QCommandLineParser &p, QString &patient)
         v.increments = t.config->increments;
         v.t0conCode = t.config->t0conCode;
     }
-    const Pic18ConfigResult c = makePic18Config(v);
+    const Pic18ConfigResult c = makePic18Config(v, spec.clockMHz);
     if (!c.config)
         throw UsageError(c.error);
     return *c.config;
@@ -149,6 +193,8 @@ int runPush(const QStringList &args)
         opt("time-scale", "Scale every timeout (for a virtual board faster than real time).", "factor"),
         opt("audit-log", "Audit log file (default: device-audit.jsonl in the user's data folder).", "file"),
         opt("dry-run", "Show what would be sent, and send nothing."),
+        opt("readback-wait", "After a failed push, how long to wait for the board's boot readout [s] (default 60; 0: "
+            "do not read back).", "seconds"),
     });
     parseOrThrow(p, args);
     QString patient;
@@ -166,6 +212,9 @@ int runPush(const QStringList &args)
     options.promptWaitMs = waitMsOption(p);
     options.sendCWhenPromptMissed = !p.isSet(QStringLiteral("no-send-c"));
     const QString auditPath = p.isSet(QStringLiteral("audit-log")) ? p.value(QStringLiteral("audit-log")) : defaultAuditLogPath();
+    const double readbackS = doubleOption(p, QStringLiteral("readback-wait"), Pic18Timeouts::PromptWaitMs / 1000.0);
+    if (!(readbackS >= 0.0 && readbackS <= 3600.0))
+        throw UsageError(QStringLiteral("--readback-wait must be 0 .. 3600 s"));
 
     if (!json) {
         printLine(QStringLiteral("Sending %1 to %2").arg(describeConfig(config), settings.portName));
@@ -195,7 +244,15 @@ int runPush(const QStringList &args)
         loop.exec();
     const qint64 elapsedMs = clock.elapsed();
 
+    if (!json && !result.verified())
+        printError(result.message);
+    std::optional<QJsonObject> readBack;
+    if (result.outcome == Pic18PushResult::Outcome::Failed && result.boardTouched && readbackS > 0.0)
+        readBack = readBackAfterFault(settings, config, int(readbackS * 1000.0), json);
+
     AuditEntry entry = auditEntryForPush(settings.portName, patient, result);
+    if (readBack)
+        entry.details.insert(QStringLiteral("readBack"), *readBack);
     entry.details.insert(QStringLiteral("elapsedMs"), double(elapsedMs));
     const auto auditError = appendAuditEntry(entry, auditPath);
 
@@ -228,9 +285,12 @@ int runPush(const QStringList &args)
         }
         if (auditError)
             o.insert(QStringLiteral("auditError"), *auditError);
+        if (readBack)
+            o.insert(QStringLiteral("readBack"), *readBack);
         printJson(o);
     } else {
-        printLine(result.message);
+        if (result.verified())
+            printLine(result.message);
         const auto &t = result.timing;
         printLine(QStringLiteral("(%1 characters confirmed; %2 s in all%3)")
                       .arg(result.confirmedChars)
@@ -279,9 +339,32 @@ int runRead(const QStringList &args)
                                 : QStringLiteral("%1 not stored: the firmware uses its default %2").arg(fieldName(f), printableValue(eff[f])));
         }
     } else {
-        printLine(r.error);
+        printError(r.error);
     }
     return r.ok() ? ExitOk : ExitFailure;
+}
+
+int runPorts(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral("List the serial ports of this computer (give one as --port)."));
+    p.addOptions({opt("json", "Print JSON instead of text.")});
+    parseOrThrow(p, args);
+    QJsonArray ports;
+    const auto infos = QSerialPortInfo::availablePorts();
+    for (const QSerialPortInfo &info : infos) {
+        ports.append(QJsonObject{{QStringLiteral("port"), info.systemLocation()},
+                                 {QStringLiteral("description"), info.description()},
+                                 {QStringLiteral("manufacturer"), info.manufacturer()}});
+        if (!p.isSet(QStringLiteral("json")))
+            printLine(QStringLiteral("%1  %2").arg(info.systemLocation(), info.description()).trimmed());
+    }
+    if (p.isSet(QStringLiteral("json")))
+        printJson(QJsonObject{{QStringLiteral("ports"), ports}});
+    else if (infos.isEmpty())
+        printError(QStringLiteral("No serial port found. A virtual board's link (rehabctl devsim pic18f4520 --link PATH) "
+                                  "is not listed: give its path as --port."));
+    return ExitOk;
 }
 } // namespace
 
@@ -311,7 +394,9 @@ int runDeviceCommand(const QStringList &args)
         return runPush(rest);
     if (sub == QLatin1String("read"))
         return runRead(rest);
-    throw UsageError(QStringLiteral("device: unknown command \"%1\"; use push or read").arg(sub));
+    if (sub == QLatin1String("ports"))
+        return runPorts(rest);
+    throw UsageError(QStringLiteral("device: unknown command \"%1\"; use push, read or ports").arg(sub));
 }
 
 } // namespace rehab::cli

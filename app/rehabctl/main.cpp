@@ -18,7 +18,7 @@ struct CommandGroup {
 
 constexpr CommandGroup Groups[] = {
     {"eenm", "design | simulate: the stimulator's PID", rehab::cli::runEenmCommand},
-    {"device", "push | read: configure the PIC18F4520 stimulator, verified", rehab::cli::runDeviceCommand},
+    {"device", "push | read | ports: configure the PIC18F4520 stimulator, verified", rehab::cli::runDeviceCommand},
     {"devsim", "pic18f4520: the virtual stimulator on a pseudo-terminal", rehab::cli::runDevsimCommand},
 #ifdef REHAB_CLI_WITH_GUI
     {"report", "the EENM-PID PDF report, or the chair's with --chair FILE.json (--out FILE.pdf, --lang en|pt_BR)", rehab::cli::runReportCommand},

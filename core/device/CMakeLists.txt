@@ -6,6 +6,7 @@ target_sources(rehab_core PRIVATE
   pic18_protocol.cpp
   serial_link.cpp
   pic18_session.cpp
+  pic18_readback.cpp
   audit_log.cpp
   virtual/pty_link.cpp
   virtual/pic18_device.cpp

@@ -4,10 +4,12 @@
 
 #include "core/i18n.h"
 #include "core/eenm/firmware_format.h"
+#include "core/eenm/pic_timer.h"
 
 #include <QCoreApplication>
 #include <QStringList>
 
+#include <cfloat>
 #include <cmath>
 #include <cstdlib>
 
@@ -23,7 +25,80 @@ bool isFloatChar(char c)
 {
     return (c >= '0' && c <= '9') || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-';
 }
+
+/// What the firmware's float holds after atof() of the 11 characters: single precision, subnormals flushed to 0.
+float firmwareFloat(const QByteArray &field)
+{
+    const float f = static_cast<float>(std::strtod(QByteArray(field).constData(), nullptr));
+    return std::fpclassify(f) == FP_SUBNORMAL ? 0.0f : f;
+}
+
+float flushed(float f)
+{
+    return std::fpclassify(f) == FP_SUBNORMAL ? 0.0f : f;
+}
+
+/// %Ln with 5 significant digits: decimal commas in pt_BR, points in the command line (C locale).
+QString num(const QString &text, double v)
+{
+    return text.arg(v, 0, 'g', 5);
+}
+
+/// "Kp = 3 is outside ... 0 .. 2. Nothing was sent." for one field.
+QString outsideRange(Pic18Field f, double value, double lo, double hi, const QString &unit, const QString &what)
+{
+    QString s = tr("%1 = %L2 is outside %3: accepted %L4 .. %L5%6. Nothing was sent.").arg(fieldName(f));
+    s = num(s, value).arg(what);
+    return num(num(s, lo), hi).arg(unit.isEmpty() ? QString() : QLatin1Char(' ') + unit);
+}
+
+/// Finite and held by the PIC's float: 0 or FLT_MIN .. FLT_MAX in magnitude (1e300 and 1e-300 are not).
+std::optional<QString> checkFloatRange(Pic18Field f, double v)
+{
+    const double a = std::abs(v);
+    if (a == 0.0 || (a >= Pic18Limits::floatMin() && a <= Pic18Limits::floatMax()))
+        return std::nullopt;
+    const QString s = tr("%1 = %L2 cannot be held by the PIC's 32-bit float: accepted 0 or %L3 .. %L4 in magnitude. "
+                         "Nothing was sent.")
+                          .arg(fieldName(f));
+    return num(num(num(s, v), Pic18Limits::floatMin()), Pic18Limits::floatMax());
+}
+
+/// A coefficient of the law as the firmware computes it (in its float) against the design's; null when within
+/// Pic18Limits::LawRelTolerance.
+std::optional<QString> checkLawCoefficient(Pic18Field f, double value, const QString &term, float held, double wanted,
+                                           double lo, double hi)
+{
+    if (wanted == 0.0 || std::abs(double(held) - wanted) <= Pic18Limits::LawRelTolerance * std::abs(wanted))
+        return std::nullopt;
+    QString s = tr("%1 = %L2: the firmware computes %3 = %L4 in its 32-bit float instead of %L5 (more than %L6 % off), "
+                   "another controller: accepted %1 = 0 or %L7 .. %L8. Nothing was sent.")
+                    .arg(fieldName(f));
+    s = num(s, value).arg(term);
+    s = num(num(num(s, double(held)), wanted), Pic18Limits::LawRelTolerance * 100.0);
+    return num(num(s, lo), hi);
+}
 } // namespace
+
+double Pic18Limits::floatMin()
+{
+    return double(FLT_MIN);
+}
+
+double Pic18Limits::floatMax()
+{
+    return double(FLT_MAX);
+}
+
+double Pic18Limits::tsMinS(double clockMHz)
+{
+    return MinCyclesPerSample * 4.0 / (clockMHz * 1e6);
+}
+
+double Pic18Limits::tsMaxS(double clockMHz)
+{
+    return 65535.0 * 256.0 * 4.0 / (clockMHz * 1e6);
+}
 
 int fieldWidth(Pic18Field f)
 {
@@ -92,10 +167,17 @@ Pic18Config firmwareDefaults()
     return c;
 }
 
-Pic18ConfigResult makePic18Config(const Pic18Values &v)
+Pic18ConfigResult makePic18Config(const Pic18Values &v, double clockMHz)
 {
     Pic18ConfigResult r;
     Pic18Config c;
+    if (!(std::isfinite(clockMHz) && clockMHz > 0.0 && clockMHz <= Pic18DefaultClockMHz)) {
+        r.error = num(num(tr("The clock %L1 MHz is outside what the PIC18F4520 runs at: accepted above 0 and up to %L2 "
+                             "MHz. Nothing was sent."),
+                          clockMHz),
+                      Pic18DefaultClockMHz);
+        return r;
+    }
     const struct {
         Pic18Field field;
         double value;
@@ -120,6 +202,31 @@ Pic18ConfigResult makePic18Config(const Pic18Values &v)
         r.error = tr("TS must be above 0 s. Nothing was sent.");
         return r;
     }
+    for (const auto &f : floats) {
+        if (auto e = checkFloatRange(f.field, f.value)) {
+            r.error = *e;
+            return r;
+        }
+    }
+    const double tsMin = Pic18Limits::tsMinS(clockMHz), tsMax = Pic18Limits::tsMaxS(clockMHz);
+    const struct {
+        Pic18Field field;
+        double value, lo, hi;
+        QString unit, what;
+    } ranges[] = {
+        {Pic18Field::Ts, v.tsS, tsMin, tsMax, QStringLiteral("s"),
+         num(tr("what Timer 0 gives at %L1 MHz with time for the control law"), clockMHz)},
+        {Pic18Field::Kp, v.kp, 0.0, Pic18Limits::KpMax, QString(), tr("the range of the design")},
+        {Pic18Field::Ki, v.ki, 0.0, Pic18Limits::KiMax, QStringLiteral("1/s"), tr("the range of the design")},
+        {Pic18Field::Kd, v.kd, 0.0, Pic18Limits::KdMax, QStringLiteral("s"), tr("the range of the design")},
+        {Pic18Field::Y, v.setpoint, 0.0, Pic18Limits::SetpointMax, QStringLiteral("V"), tr("the firmware's A/D range")},
+    };
+    for (const auto &g : ranges) {
+        if (!(g.value >= g.lo && g.value <= g.hi)) {
+            r.error = outsideRange(g.field, g.value, g.lo, g.hi, g.unit, g.what);
+            return r;
+        }
+    }
     const auto n = eenm::formatFirmwareIncrements(v.increments);
     if (!n || v.increments < 1) {
         r.error = tr("N = %1 increments does not fit Timer 0 (1 .. 65535). Nothing was sent; choose another sampling "
@@ -131,6 +238,42 @@ Pic18ConfigResult makePic18Config(const Pic18Values &v)
     c[Pic18Field::T0con] = v.t0conCode.toLatin1();
     if (auto e = validatePic18Config(c)) {
         r.error = *e;
+        return r;
+    }
+    // The law the firmware runs, in its float: P = Kp e, I += (Ki TS) e, D = (Kd / TS) (y(k-1) - y(k)).
+    const float ts = firmwareFloat(c[Pic18Field::Ts]);
+    const float kp = firmwareFloat(c[Pic18Field::Kp]);
+    const float kiTs = flushed(firmwareFloat(c[Pic18Field::Ki]) * ts);
+    const float kdOverTs = flushed(firmwareFloat(c[Pic18Field::Kd]) / ts);
+    const double fmin = Pic18Limits::floatMin();
+    if (auto e = checkLawCoefficient(Pic18Field::Ts, v.tsS, QStringLiteral("TS"), ts, v.tsS, tsMin, tsMax))
+        r.error = *e;
+    else if (auto e2 = checkLawCoefficient(Pic18Field::Kp, v.kp, QStringLiteral("Kp"), kp, v.kp, fmin, Pic18Limits::KpMax))
+        r.error = *e2;
+    else if (auto e3 = checkLawCoefficient(Pic18Field::Ki, v.ki, QStringLiteral("Ki TS"), kiTs, v.ki * v.tsS,
+                                           std::max(fmin, fmin / v.tsS), Pic18Limits::KiMax))
+        r.error = *e3;
+    else if (auto e4 = checkLawCoefficient(Pic18Field::Kd, v.kd, QStringLiteral("Kd / TS"), kdOverTs, v.kd / v.tsS,
+                                           std::max(fmin, fmin * v.tsS), Pic18Limits::KdMax))
+        r.error = *e4;
+    if (!r.error.isEmpty())
+        return r;
+    // N and T0CON must give TS at the clock, to one timer count: the law's TS is not measured, it is this number.
+    const Pic18Parsed parsed = parsePic18Config(c);
+    const double period = parsed.timerPeriodS(clockMHz);
+    const int prescaler = (parsed.t0conDivisor & 0x08) ? 1 : (2 << (parsed.t0conDivisor & 0x07));
+    const double count = prescaler * 4.0 / (clockMHz * 1e6);
+    if (!(std::abs(period - double(ts)) <= count * (1.0 + 1e-9))) {
+        const eenm::PicTimerResult t = eenm::picTimer0(double(ts), clockMHz);
+        const QString suggestion = t.config ? num(tr(" For TS = %L1 s use N = %2 and T0CON %3."), double(ts))
+                                                  .arg(t.config->increments)
+                                                  .arg(t.config->t0conCode)
+                                            : QString();
+        QString s = tr("N = %1 with T0CON %2 gives a sampling period of %L3 s at %L4 MHz, but TS = %L5 s: accepted "
+                       "within one timer count (%L6 s) of TS.%7 Nothing was sent.")
+                        .arg(QString::fromLatin1(c[Pic18Field::N]), QString::fromLatin1(c[Pic18Field::T0con]));
+        s = num(num(num(num(s, period), clockMHz), double(ts)), count);
+        r.error = s.arg(suggestion);
         return r;
     }
     r.config = c;

@@ -4,6 +4,7 @@
 
 #include "core/i18n.h"
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QStringList>
 
 namespace rehab::device {
@@ -33,6 +34,15 @@ QByteArrayView fieldPromptAnchor(Pic18Field f)
     return "";
 }
 
+/// "why" without its final period, to be embedded in a sentence.
+QString clause(QString why)
+{
+    why = why.trimmed();
+    while (why.endsWith(QLatin1Char('.')))
+        why.chop(1);
+    return why;
+}
+
 QString normalModeError()
 {
     return tr("The board started its boot readout instead of the configuration prompt: SW1 is in normal mode. "
@@ -53,6 +63,15 @@ Pic18ProtocolOptions Pic18ProtocolOptions::scaled(double factor) const
     o.echoMs = s(echoMs);
     o.readoutMs = s(readoutMs);
     return o;
+}
+
+QString portOpenError(const QString &portName, const QString &linkError)
+{
+    if (!portName.isEmpty() && !QFileInfo::exists(portName))
+        return tr("Cannot open %1: no such port. Check the cable and the port name (rehabctl device ports, or ls "
+                  "/dev/ttyUSB*).")
+            .arg(portName);
+    return linkError.isEmpty() ? tr("Cannot open %1.").arg(portName) : clause(linkError) + QLatin1Char('.');
 }
 
 QString outcomeKey(Pic18PushResult::Outcome o)
@@ -81,6 +100,8 @@ void Pic18PushEngine::start(const Pic18Config &config, qint64 nowMs)
     m_out.clear();
     m_confirmed = 0;
     m_charInFlight = m_cSent = m_blindC = m_configStarted = false;
+    m_mismatchAt = -1;
+    m_mismatchGot = 0;
     m_field = Pic18Field::Ts;
     m_lastByteMs = nowMs;
     m_promptSeenMs = -1;
@@ -142,6 +163,7 @@ void Pic18PushEngine::fail(const QString &error)
     m_result.outcome = Pic18PushResult::Outcome::Failed;
     m_result.error = error;
     m_result.confirmedChars = m_confirmed;
+    m_result.boardTouched = m_cSent;
     m_result.boardState = boardStateText();
     m_result.message = error + QLatin1Char(' ') + m_result.boardState;
 }
@@ -218,8 +240,11 @@ void Pic18PushEngine::process(qint64 nowMs)
             m_buffer.remove(0, 1);
             if (got != want) {
                 const int inField = m_confirmed - fieldPushOffset(m_field);
-                return fail(tr("Echo mismatch at %1 character %2 of %3: sent '%4', the board echoed '%5' (what it "
-                               "stored in EEPROM).")
+                m_charInFlight = false; // its echo came: the board stored what it echoed
+                m_mismatchAt = m_confirmed;
+                m_mismatchGot = got;
+                return fail(tr("Echo mismatch at %1 character %2 of %3: sent '%4', the board echoed '%5', which is what "
+                               "it stored in EEPROM; the push stopped there.")
                                 .arg(fieldName(m_field))
                                 .arg(inField + 1)
                                 .arg(fieldWidth(m_field))
@@ -354,7 +379,15 @@ void Pic18PushEngine::onLinkLost(const QString &why, qint64 nowMs)
     m_nowMs = nowMs;
     if (m_state == State::Finished || m_state == State::Idle)
         return;
-    fail(tr("The connection to the board was lost: %1.").arg(why));
+    fail(tr("The connection to the board was lost: %1.").arg(clause(why)));
+}
+
+void Pic18PushEngine::onOpenFailed(const QString &portName, const QString &linkError, qint64 nowMs)
+{
+    m_nowMs = nowMs;
+    if (m_state == State::Finished || m_state == State::Idle)
+        return;
+    fail(portOpenError(portName, linkError));
 }
 
 QString Pic18PushEngine::boardStateText() const
@@ -378,6 +411,15 @@ QString Pic18PushEngine::boardStateText() const
         const int end = begin + fieldWidth(f);
         if (m_confirmed >= end)
             complete << fieldName(f);
+        else if (m_mismatchAt >= begin && m_mismatchAt < end)
+            partial = tr("%1 is partly written (%2 of %3 characters confirmed, then character %4 stored as '%5' "
+                         "instead of '%6'; the rest of it is what the EEPROM held before)")
+                          .arg(fieldName(f))
+                          .arg(m_confirmed - begin)
+                          .arg(fieldWidth(f))
+                          .arg(m_mismatchAt - begin + 1)
+                          .arg(printableValue(QByteArray(1, m_mismatchGot)))
+                          .arg(QLatin1Char(m_push.at(m_mismatchAt)));
         else if (written > begin || (f == m_field && m_configStarted))
             partial = tr("%1 is partly written (%2 of %3 characters confirmed%4; the rest of it is what the EEPROM held "
                          "before)")
@@ -455,7 +497,18 @@ void Pic18ReadEngine::onLinkLost(const QString &why, qint64 nowMs)
     Q_UNUSED(nowMs)
     if (m_finished)
         return;
-    m_result.error = tr("The connection to the board was lost: %1.").arg(why);
+    m_result.error = tr("The connection to the board was lost: %1.").arg(clause(why));
+    m_result.linkFailed = true;
+    m_finished = true;
+}
+
+void Pic18ReadEngine::onOpenFailed(const QString &portName, const QString &linkError, qint64 nowMs)
+{
+    Q_UNUSED(nowMs)
+    if (m_finished)
+        return;
+    m_result.error = portOpenError(portName, linkError);
+    m_result.linkFailed = true;
     m_finished = true;
 }
 

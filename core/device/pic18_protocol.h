@@ -48,6 +48,8 @@ struct Pic18PushResult {
         Cancelled,   ///< the user cancelled (see boardState)
     };
     Outcome outcome = Outcome::Failed;
+    /// Failed after the `C` went out: the board may hold something else than before; read it back (boot readout).
+    bool boardTouched = false;
     QString error;      ///< what went wrong, when Failed
     QString boardState; ///< what the board holds now, in plain words
     QString message;    ///< the whole text for the user
@@ -85,6 +87,8 @@ public:
     void cancel(qint64 nowMs);
     /// The port is gone (unplugged, device closed).
     void onLinkLost(const QString &why, qint64 nowMs);
+    /// The port could not be opened: nothing was sent (see portOpenError()).
+    void onOpenFailed(const QString &portName, const QString &linkError, qint64 nowMs);
 
     QByteArray takeOutgoing();
     State state() const { return m_state; }
@@ -115,6 +119,8 @@ private:
     bool m_cSent = false;
     bool m_blindC = false;
     bool m_configStarted = false;
+    int m_mismatchAt = -1; ///< push index of a character the board echoed (and stored) differently
+    char m_mismatchGot = 0;
     qint64 m_startMs = 0;
     qint64 m_nowMs = 0;
     qint64 m_charSentMs = 0;
@@ -127,8 +133,13 @@ private:
 struct Pic18ReadResult {
     std::optional<Pic18Readout> readout;
     QString error;
+    bool linkFailed = false; ///< the port could not be opened or went away (a retry may succeed)
     bool ok() const { return readout.has_value(); }
 };
+
+/// "Cannot open /dev/xyz: no such port. Check the cable and the port name (...)." when the port does not exist;
+/// otherwise the link's own message (busy, permissions). One sentence group, no doubled periods.
+QString portOpenError(const QString &portName, const QString &linkError);
 
 /// Waits for the boot readout (the user resets the board) and parses it.
 class Pic18ReadEngine {
@@ -138,6 +149,7 @@ public:
     void onBytes(QByteArrayView bytes, qint64 nowMs);
     void onTick(qint64 nowMs);
     void onLinkLost(const QString &why, qint64 nowMs);
+    void onOpenFailed(const QString &portName, const QString &linkError, qint64 nowMs);
     bool finished() const { return m_finished; }
     const Pic18ReadResult &result() const { return m_result; }
 

@@ -28,7 +28,7 @@ void Pic18Session::startPush(const SerialSettings &settings, const Pic18Config &
     }
     if (!m_link.open(settings)) {
         if (m_push) {
-            m_push->onLinkLost(m_link.lastError(), m_clock.elapsed());
+            m_push->onOpenFailed(settings.portName, m_link.lastError(), m_clock.elapsed());
             afterEngine();
         }
         return;
@@ -44,7 +44,7 @@ void Pic18Session::startRead(const SerialSettings &settings, int timeoutMs)
     m_read->start(0);
     if (!m_link.open(settings)) {
         if (m_read) {
-            m_read->onLinkLost(m_link.lastError(), m_clock.elapsed());
+            m_read->onOpenFailed(settings.portName, m_link.lastError(), m_clock.elapsed());
             afterEngine();
         }
         return;

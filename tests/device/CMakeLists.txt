@@ -3,6 +3,7 @@
 rehab_add_test(tst_firmware_fields LABELS device TIMEOUT 30)
 rehab_add_test(tst_readout_parser LABELS device TIMEOUT 30)
 rehab_add_test(tst_pic18_protocol LABELS device TIMEOUT 30)
+rehab_add_test(tst_pic18_values LABELS device TIMEOUT 30)
 rehab_add_test(tst_audit_log LABELS device TIMEOUT 30)
 rehab_add_test(tst_pic18_device LIBS Qt6::SerialPort LABELS device TIMEOUT 90)
 rehab_add_test(tst_device_cli LABELS device TIMEOUT 90)

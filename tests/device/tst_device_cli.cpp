@@ -2,6 +2,7 @@
 // End to end through the command line: `rehabctl devsim pic18f4520` and `rehabctl device push|read`.
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -44,7 +45,7 @@ struct Devsim {
             QTest::qWait(20);
         return QFileInfo(link).isSymLink();
     }
-    ~Devsim()
+    void stop()
     {
         if (p.state() != QProcess::NotRunning) {
             p.terminate();
@@ -53,7 +54,35 @@ struct Devsim {
             p.waitForFinished();
         }
     }
+    ~Devsim() { stop(); }
 };
+
+/// A rehabctl run in the background, its output collected while the test drives the virtual boards.
+struct Background {
+    QProcess p;
+    QByteArray out, err;
+    explicit Background(const QStringList &args) { p.start(Rehabctl, args); }
+    bool errContains(const char *s)
+    {
+        err += p.readAllStandardError();
+        out += p.readAllStandardOutput();
+        return err.contains(s);
+    }
+    int finish(int timeoutMs = 30000)
+    {
+        if (!p.waitForFinished(timeoutMs))
+            p.kill();
+        p.waitForFinished();
+        out += p.readAllStandardOutput();
+        err += p.readAllStandardError();
+        return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    }
+    QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
+    ~Background() { finish(1000); }
+};
+
+const QByteArray ResetRequest = "set SW1 to normal and reset the board within";
+const QStringList FastBoard{"--time-scale", "0.2", "--boot-on-open", "--power-up-delay-ms", "100"};
 } // namespace
 
 class TstDeviceCli : public QObject {
@@ -94,24 +123,172 @@ private slots:
         QVERIFY2(read.exitCode == 0, read.out.constData());
         const QJsonObject fields = read.json().value(QStringLiteral("fields")).toObject();
         QCOMPARE(fields.value(QStringLiteral("Kd")).toObject().value(QStringLiteral("value")).toString(), QStringLiteral("1.6860e-004"));
-        QCOMPARE(fields.value(QStringLiteral("N")).toObject().value(QStringLiteral("label")).toString(), QStringLiteral("Y"));
+        // The N field is "N"; the firmware's own label for it ("Y = 10000") is kept apart.
+        const QJsonObject n = fields.value(QStringLiteral("N")).toObject();
+        QCOMPARE(n.value(QStringLiteral("label")).toString(), QStringLiteral("N"));
+        QCOMPARE(n.value(QStringLiteral("firmwareLabel")).toString(), QStringLiteral("Y"));
+        QCOMPARE(n.value(QStringLiteral("value")).toString(), QStringLiteral("10000"));
+        QCOMPARE(fields.value(QStringLiteral("Y")).toObject().value(QStringLiteral("label")).toString(), QStringLiteral("Y"));
+        QCOMPARE(fields.value(QStringLiteral("T0CON")).toObject().value(QStringLiteral("label")).toString(), QStringLiteral("T0CON"));
     }
 
-    void faultExitsNonZero()
+    void corruptSaysWhatHappenedAndReadsBack()
     {
+        // corrupt:3 flips the lowest bit of TS's 4th character: '0' is stored and echoed as '1'.
         const QString link = m_dir.filePath(QStringLiteral("pic-b"));
+        const QString eeprom = m_dir.filePath(QStringLiteral("b.eeprom"));
         Devsim sim;
-        QVERIFY(sim.start({"--link", link, "--eeprom", m_dir.filePath(QStringLiteral("b.eeprom")), "--mode", "config",
-                           "--time-scale", "0.2", "--boot-on-open", "--power-up-delay-ms", "100", "--fault", "corrupt:3"},
-                          link));
-        const Run push = run({"device", "push", "--port", link, "--kp", "4.7605e-3", "--ki", "5.0198e-2", "--kd", "2.3969e-4",
-                              "--json", "--time-scale", "0.2", "--audit-log", m_dir.filePath(QStringLiteral("b.jsonl"))});
-        QCOMPARE(push.exitCode, 1);
+        QVERIFY(sim.start(QStringList{"--link", link, "--eeprom", eeprom, "--mode", "config", "--fault", "corrupt:3"} + FastBoard, link));
+        Background push({"device", "push", "--port", link, "--kp", "4.7605e-3", "--ki", "5.0198e-2", "--kd", "2.3969e-4", "--json",
+                         "--time-scale", "0.2", "--readback-wait", "30", "--audit-log", m_dir.filePath(QStringLiteral("b.jsonl"))});
+        QTRY_VERIFY_WITH_TIMEOUT(push.errContains(ResetRequest), 20000);
+        // The user resets the board with SW1 at normal (a new virtual board on the same EEPROM, as the reset of
+        // branch virtual-devices is not there yet).
+        sim.stop();
+        Devsim normal;
+        QVERIFY(normal.start(QStringList{"--link", link, "--eeprom", eeprom, "--once"} + FastBoard, link));
+        QCOMPARE(push.finish(), 1);
         const QJsonObject o = push.json();
         QCOMPARE(o.value(QStringLiteral("result")).toString(), QStringLiteral("failed"));
-        QVERIFY(o.value(QStringLiteral("error")).toString().contains(QLatin1String("Echo mismatch at TS character 4")));
-        QVERIFY(o.value(QStringLiteral("boardState")).toString().contains(QLatin1String("PARTIAL")));
+        const QString error = o.value(QStringLiteral("error")).toString();
+        QVERIFY2(error.contains(QLatin1String("Echo mismatch at TS character 4 of 11: sent '0', the board echoed '1', which "
+                                              "is what it stored in EEPROM")),
+                 qPrintable(error));
+        const QString state = o.value(QStringLiteral("boardState")).toString();
+        QVERIFY2(state.contains(QLatin1String("TS is partly written (3 of 11 characters confirmed, then character 4 stored "
+                                              "as '1' instead of '0'")),
+                 qPrintable(state));
+        QVERIFY2(!state.contains(QLatin1String("without its echo")), qPrintable(state)); // its echo came back
         QCOMPARE(o.value(QStringLiteral("sent")).toObject().value(QStringLiteral("Kp")).toString(), QStringLiteral("4.7605e-003"));
+
+        const QJsonObject back = o.value(QStringLiteral("readBack")).toObject();
+        QVERIFY2(back.value(QStringLiteral("ok")).toBool(), qPrintable(back.value(QStringLiteral("error")).toString()));
+        const QJsonObject held = back.value(QStringLiteral("fields")).toObject();
+        const QJsonObject ts = held.value(QStringLiteral("TS")).toObject();
+        QVERIFY(ts.value(QStringLiteral("stored")).toBool());
+        QVERIFY(!ts.value(QStringLiteral("asSent")).toBool());
+        QVERIFY2(ts.value(QStringLiteral("holds")).toString().startsWith(QLatin1String("1.01")),
+                 qPrintable(ts.value(QStringLiteral("holds")).toString()));
+        const QJsonObject kp = held.value(QStringLiteral("Kp")).toObject();
+        QVERIFY(!kp.value(QStringLiteral("stored")).toBool()); // never reached: the firmware's default
+        QCOMPARE(kp.value(QStringLiteral("holds")).toString(), QStringLiteral("6.3668e-003"));
+        QCOMPARE(kp.value(QStringLiteral("sent")).toString(), QStringLiteral("4.7605e-003"));
+        QCOMPARE(held.size(), 7);
+    }
+
+    void disconnectReadsBackFieldByField()
+    {
+        // disconnect:20 stores Kp's 10th character, then the link disappears (the cable pulled).
+        const QString link = m_dir.filePath(QStringLiteral("pic-c"));
+        const QString eeprom = m_dir.filePath(QStringLiteral("c.eeprom"));
+        Devsim sim;
+        QVERIFY(sim.start(QStringList{"--link", link, "--eeprom", eeprom, "--mode", "config", "--fault", "disconnect:20"} + FastBoard, link));
+        Background push({"device", "push", "--port", link, "--kp", "4.7605e-3", "--ki", "5.0198e-2", "--kd", "2.3969e-4",
+                         "--time-scale", "0.2", "--readback-wait", "30", "--audit-log", m_dir.filePath(QStringLiteral("c.jsonl"))});
+        QTRY_VERIFY_WITH_TIMEOUT(push.errContains(ResetRequest), 20000);
+        QVERIFY2(push.err.contains("The connection to the board was lost"), push.err.constData());
+        sim.stop();
+        Devsim normal;
+        QVERIFY(normal.start(QStringList{"--link", link, "--eeprom", eeprom, "--once"} + FastBoard, link));
+        QCOMPARE(push.finish(), 1);
+        const QString out = QString::fromUtf8(push.out);
+        QVERIFY2(out.contains(QLatin1String("The board now holds (its boot readout), field by field:")), push.out.constData());
+        const auto line = [&out](const char *field) {
+            for (const QString &l : out.split(QLatin1Char('\n')))
+                if (l.trimmed().startsWith(QLatin1String(field) + QLatin1Char(' ')))
+                    return l;
+            return QString();
+        };
+        QVERIFY2(line("TS").contains(QLatin1String("sent 1.0000e-003")) && line("TS").contains(QLatin1String("holds 1.0000e-003"))
+                     && line("TS").endsWith(QLatin1String("as sent")),
+                 qPrintable(line("TS")));
+        QVERIFY2(line("Kp").contains(QLatin1String("holds 4.7605e-00")) && line("Kp").endsWith(QLatin1String("DIFFERENT")),
+                 qPrintable(line("Kp")));
+        QVERIFY2(line("Ki").contains(QLatin1String("NOT STORED")) && line("Ki").contains(QLatin1String("holds 7.4033e-002")),
+                 qPrintable(line("Ki")));
+        QVERIFY2(line("T0CON").contains(QLatin1String("NOT STORED")), qPrintable(line("T0CON")));
+        QVERIFY(!out.contains(QLatin1String("connection to the board was lost"))); // errors go to stderr
+    }
+
+    void refusedBeforeSending_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QStringList>("mentions");
+        const QStringList gains{"--kp", "3.1725e-3", "--ki", "3.5784e-2"};
+        // The two commands.
+        QTest::newRow("1e300, 1e-300, 3") << QStringList{"--kp", "1e300", "--ki", "1e-300", "--kd", "3"}
+                                          << QStringList{"Kp = 1e+300", "32-bit float", "0 or 1.1755e-38 .. 3.4028e+38"};
+        QTest::newRow("dry-run Kp 99999999999") << QStringList{"--dry-run", "--kp", "99999999999", "--ki", "1e-2", "--kd", "1e-4"}
+                                                << QStringList{"Kp = 1e+11", "range of the design", "0 .. 2."};
+        QTest::newRow("Ki 1e-300") << QStringList{"--kp", "1e-3", "--ki", "1e-300", "--kd", "1e-4"}
+                                   << QStringList{"Ki = 1e-300", "0 or 1.1755e-38 .. 3.4028e+38"};
+        QTest::newRow("Kd 3") << (gains + QStringList{"--kd", "3"}) << QStringList{"Kd = 3", "0 .. 0.1 s"};
+        QTest::newRow("Y 1.5") << (gains + QStringList{"--kd", "1.686e-4", "--y", "1.5"}) << QStringList{"Y = 1.5", "0 .. 1.0992 V"};
+        QTest::newRow("TS 50 us") << (gains + QStringList{"--kd", "1.686e-4", "--ts", "5e-5"})
+                                  << QStringList{"TS = 5e-05", "0.0001 .. 1.6777 s"};
+        QTest::newRow("N for 2 ms") << (gains + QStringList{"--kd", "1.686e-4", "--increments", "20000", "--t0con", "08", "--dry-run"})
+                                    << QStringList{"N = 20000 with T0CON 08", "use N = 10000 and T0CON 08"};
+        QTest::newRow("Ki TS underflows") << QStringList{"--kp", "1e-3", "--ki", "1e-35", "--kd", "1e-4", "--dry-run"}
+                                          << QStringList{"Ki TS = 0", "accepted Ki = 0 or 1.1755e-35 .. 20"};
+    }
+    void refusedBeforeSending()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QStringList, mentions);
+        const Run push = run(QStringList{"device", "push", "--port", m_dir.filePath(QStringLiteral("nothing-here")),
+                                         "--readback-wait", "0"}
+                             + args);
+        QCOMPARE(push.exitCode, 2);
+        const QString err = QString::fromUtf8(push.err);
+        for (const QString &m : mentions)
+            QVERIFY2(err.contains(m), qPrintable(QStringLiteral("\"%1\" not in: %2").arg(m, err)));
+        QVERIFY2(err.contains(QLatin1String("Nothing was sent")), qPrintable(err));
+        QCOMPARE(push.err.count('\n'), 1); // one line
+        QVERIFY2(push.out.isEmpty(), push.out.constData());
+    }
+
+    void acceptedDryRun()
+    {
+        const Run push = run({"device", "push", "--dry-run", "--kp", "2", "--ki", "20", "--kd", "0.1", "--y", "1.0992"});
+        QVERIFY2(push.exitCode == 0, push.err.constData());
+        QVERIFY2(push.out.contains("Kp = 2.0000e-000, Ki = 2.0000e+001, Kd = 1.0000e-001, Y = 1.0992e-000"), push.out.constData());
+    }
+
+    void portThatDoesNotExist_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::newRow("push") << QStringList{"push", "--kp", "1e-3", "--ki", "1e-2", "--kd", "1e-4", "--readback-wait", "0"};
+        QTest::newRow("push --json") << QStringList{"push", "--kp", "1e-3", "--ki", "1e-2", "--kd", "1e-4", "--json"};
+        QTest::newRow("read") << QStringList{"read", "--wait", "1"};
+        QTest::newRow("read --json") << QStringList{"read", "--wait", "1", "--json"};
+    }
+    void portThatDoesNotExist()
+    {
+        QFETCH(QStringList, args);
+        const QString port = m_dir.filePath(QStringLiteral("no-such-dir/ttyXYZ"));
+        const Run r = run(QStringList{"device"} + args + QStringList{"--port", port});
+        QCOMPARE(r.exitCode, 1);
+        const QString expected = QStringLiteral("Cannot open %1: no such port. Check the cable and the port name (rehabctl "
+                                                "device ports, or ls /dev/ttyUSB*).")
+                                     .arg(port);
+        const bool json = args.contains(QLatin1String("--json"));
+        const QString where = json ? r.json().value(QStringLiteral("error")).toString() : QString::fromUtf8(r.err);
+        QVERIFY2(where.contains(expected), qPrintable(where));
+        const QString all = QString::fromUtf8(r.out + r.err);
+        QVERIFY2(!all.contains(QLatin1String("connection to the board was lost")), qPrintable(all));
+        QVERIFY2(!all.contains(QLatin1String("..")), qPrintable(all));
+        QVERIFY2(!all.contains(QLatin1String("uses it")), qPrintable(all));
+        if (!json)
+            QVERIFY2(!r.out.contains("Cannot open"), r.out.constData()); // errors on stderr only
+    }
+
+    void portsListsWhatExists()
+    {
+        const Run r = run({"device", "ports", "--json"});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(r.json().value(QStringLiteral("ports")).isArray());
+        for (const QJsonValue &v : r.json().value(QStringLiteral("ports")).toArray())
+            QVERIFY(QFileInfo::exists(v.toObject().value(QStringLiteral("port")).toString()));
     }
 
     void negativeGainRefusedBeforeSending()

@@ -128,6 +128,46 @@ private slots:
         QVERIFY(s.take().isEmpty()); // nothing more is sent
     }
 
+    void echoMismatchSaysWhatTheBoardStored_data()
+    {
+        QTest::addColumn<int>("at");
+        QTest::addColumn<QByteArray>("echo");
+        QTest::addColumn<QString>("error");
+        QTest::addColumn<QString>("state");
+        // The virtual board's corrupt:N flips the lowest bit: TS = 1.0000e-003, its 4th character '0' echoed '1'.
+        QTest::newRow("TS char 4") << 3 << QByteArray("1")
+                                   << "Echo mismatch at TS character 4 of 11: sent '0', the board echoed '1', which is "
+                                      "what it stored in EEPROM; the push stopped there."
+                                   << "TS is partly written (3 of 11 characters confirmed, then character 4 stored as "
+                                      "'1' instead of '0'";
+        QTest::newRow("Kp char 3") << 13 << QByteArray("0")
+                                   << "Echo mismatch at Kp character 3 of 11: sent '1', the board echoed '0'"
+                                   << "Kp is partly written (2 of 11 characters confirmed, then character 3 stored as "
+                                      "'0' instead of '1'";
+        QTest::newRow("T0CON char 2") << 61 << QByteArray("9") << "Echo mismatch at T0CON character 2 of 2: sent '8', the board echoed '9'"
+                                      << "T0CON is partly written (1 of 2 characters confirmed, then character 2 stored "
+                                         "as '9' instead of '8'";
+    }
+    void echoMismatchSaysWhatTheBoardStored()
+    {
+        QFETCH(int, at);
+        QFETCH(QByteArray, echo);
+        QFETCH(QString, error);
+        QFETCH(QString, state);
+        Script s;
+        QVERIFY(s.runTo(thesisConfig(), at));
+        QCOMPARE(s.take(), thesisConfig().pushBytes().mid(at, 1));
+        s.feed(echo, 21);
+        const Pic18PushResult &r = s.engine.result();
+        QCOMPARE(r.outcome, Pic18PushResult::Outcome::Failed);
+        QVERIFY2(r.error.startsWith(error), qPrintable(r.error));
+        QVERIFY2(r.boardState.contains(state), qPrintable(r.boardState));
+        // Its echo came back: the message must not say the character went without one.
+        QVERIFY2(!r.message.contains(QLatin1String("without its echo")), qPrintable(r.message));
+        QVERIFY2(!r.message.contains(QLatin1String("may or may not")), qPrintable(r.message));
+        QVERIFY(r.boardTouched);
+    }
+
     void echoTimeout()
     {
         Script s;
@@ -256,6 +296,55 @@ private slots:
         QCOMPARE(s.engine.result().outcome, Pic18PushResult::Outcome::Failed);
         QVERIFY(s.engine.result().message.contains(QLatin1String("unplugged")));
         QVERIFY(s.engine.result().message.contains(QLatin1String("PARTIAL")));
+    }
+
+    void linkLostHasNoDoublePeriod()
+    {
+        Script s;
+        QVERIFY(s.runTo(thesisConfig(), 5));
+        s.engine.onLinkLost(QStringLiteral("Writing to /dev/ttyUSB0 failed: Input/output error."), s.now);
+        const QString m = s.engine.result().message;
+        QVERIFY2(m.startsWith(QLatin1String("The connection to the board was lost: Writing to /dev/ttyUSB0 failed: "
+                                            "Input/output error. ")),
+                 qPrintable(m));
+        QVERIFY2(!m.contains(QLatin1String("..")), qPrintable(m));
+        QVERIFY(s.engine.result().boardTouched);
+    }
+
+    void portThatDoesNotExist_data()
+    {
+        QTest::addColumn<QString>("port");
+        QTest::addColumn<QString>("linkError");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("missing") << "/dev/no-such-tty-xyz"
+                                 << "Cannot open /dev/no-such-tty-xyz: No such file or directory. Check the port name and "
+                                    "that no other program uses it."
+                                 << "Cannot open /dev/no-such-tty-xyz: no such port. Check the cable and the port name "
+                                    "(rehabctl device ports, or ls /dev/ttyUSB*). Nothing was sent: the board keeps the "
+                                    "configuration it had.";
+        // It exists but cannot be opened (here: a directory): the link's reason, once, without "lost".
+        QTest::newRow("exists") << "/tmp" << "Cannot open /tmp: Permission denied. Check that no other program uses it."
+                                << "Cannot open /tmp: Permission denied. Check that no other program uses it. Nothing was "
+                                   "sent: the board keeps the configuration it had.";
+    }
+    void portThatDoesNotExist()
+    {
+        QFETCH(QString, port);
+        QFETCH(QString, linkError);
+        QFETCH(QString, expected);
+        Pic18PushEngine e;
+        e.start(thesisConfig(), 0);
+        e.onOpenFailed(port, linkError, 1);
+        QVERIFY(e.finished());
+        QCOMPARE(e.result().message, expected);
+        QVERIFY(!e.result().boardTouched);
+
+        Pic18ReadEngine r(1000);
+        r.start(0);
+        r.onOpenFailed(port, linkError, 1);
+        QVERIFY(r.finished());
+        QVERIFY(r.result().linkFailed);
+        QCOMPARE(r.result().error + QStringLiteral(" Nothing was sent: the board keeps the configuration it had."), expected);
     }
 
     void thesisTranscript()

@@ -92,7 +92,7 @@ Pic18PushRequest pic18RequestForStudy(const eenm::StudySpec &spec, const eenm::S
     v.setpoint = spec.simulation.setpoint;
     v.increments = result.timer.config->increments;
     v.t0conCode = result.timer.config->t0conCode;
-    r.config = makePic18Config(v);
+    r.config = makePic18Config(v, spec.clockMHz);
     return r;
 }
 
