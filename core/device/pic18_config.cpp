@@ -263,16 +263,16 @@ Pic18ConfigResult makePic18Config(const Pic18Values &v, double clockMHz)
     const double period = parsed.timerPeriodS(clockMHz);
     const int prescaler = (parsed.t0conDivisor & 0x08) ? 1 : (2 << (parsed.t0conDivisor & 0x07));
     const double count = prescaler * 4.0 / (clockMHz * 1e6);
-    if (!(std::abs(period - double(ts)) <= count * (1.0 + 1e-9))) {
-        const eenm::PicTimerResult t = eenm::picTimer0(double(ts), clockMHz);
-        const QString suggestion = t.config ? num(tr(" For TS = %L1 s use N = %2 and T0CON %3."), double(ts))
+    if (!(std::abs(period - parsed.tsS) <= count * (1.0 + 1e-9))) {
+        const eenm::PicTimerResult t = eenm::picTimer0(parsed.tsS, clockMHz);
+        const QString suggestion = t.config ? num(tr(" For TS = %L1 s use N = %2 and T0CON %3."), parsed.tsS)
                                                   .arg(t.config->increments)
                                                   .arg(t.config->t0conCode)
                                             : QString();
         QString s = tr("N = %1 with T0CON %2 gives a sampling period of %L3 s at %L4 MHz, but TS = %L5 s: accepted "
                        "within one timer count (%L6 s) of TS.%7 Nothing was sent.")
                         .arg(QString::fromLatin1(c[Pic18Field::N]), QString::fromLatin1(c[Pic18Field::T0con]));
-        s = num(num(num(num(s, period), clockMHz), double(ts)), count);
+        s = num(num(num(num(s, period), clockMHz), parsed.tsS), count);
         r.error = s.arg(suggestion);
         return r;
     }
