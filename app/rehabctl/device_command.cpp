@@ -14,6 +14,7 @@
 #include <QEventLoop>
 #include <QJsonArray>
 #include <QJsonObject>
+#include <QLoggingCategory>
 #include <QSerialPortInfo>
 
 #include <cstdio>
@@ -370,6 +371,9 @@ int runPorts(const QStringList &args)
 
 int runDeviceCommand(const QStringList &args)
 {
+    // Each command prints every error itself, once, on stderr; the link's own log of it would repeat it
+    // (QT_LOGGING_RULES="rehab.device.warning=true" shows it again).
+    QLoggingCategory::setFilterRules(QStringLiteral("rehab.device.warning=false"));
     const QString sub = args.size() > 1 ? args[1] : QString();
     QStringList rest = QStringList{QStringLiteral("rehabctl device ") + sub} + args.mid(2);
     // --device NAME (default pic18f4520): the wheelchair DSP has its own protocol.

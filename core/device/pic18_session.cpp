@@ -3,6 +3,7 @@
 #include "core/device/pic18_session.h"
 
 #include <QEventLoop>
+#include <QSignalBlocker>
 
 namespace rehab::device {
 
@@ -26,7 +27,12 @@ void Pic18Session::startPush(const SerialSettings &settings, const Pic18Config &
         afterEngine();
         return;
     }
-    if (!m_link.open(settings)) {
+    bool opened = false;
+    {
+        const QSignalBlocker quiet(m_link); // an open failure is reported once, below, as such (not as a lost link)
+        opened = m_link.open(settings);
+    }
+    if (!opened) {
         if (m_push) {
             m_push->onOpenFailed(settings.portName, m_link.lastError(), m_clock.elapsed());
             afterEngine();
@@ -42,7 +48,12 @@ void Pic18Session::startRead(const SerialSettings &settings, int timeoutMs)
     m_read = std::make_unique<Pic18ReadEngine>(timeoutMs);
     m_clock.start();
     m_read->start(0);
-    if (!m_link.open(settings)) {
+    bool opened = false;
+    {
+        const QSignalBlocker quiet(m_link); // an open failure is reported once, below, as such (not as a lost link)
+        opened = m_link.open(settings);
+    }
+    if (!opened) {
         if (m_read) {
             m_read->onOpenFailed(settings.portName, m_link.lastError(), m_clock.elapsed());
             afterEngine();
