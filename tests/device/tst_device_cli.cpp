@@ -235,9 +235,7 @@ private slots:
     {
         QFETCH(QStringList, args);
         QFETCH(QStringList, mentions);
-        const Run push = run(QStringList{"device", "push", "--port", m_dir.filePath(QStringLiteral("nothing-here")),
-                                         "--readback-wait", "0"}
-                             + args);
+        const Run push = run(QStringList{"device", "push", "--port", m_dir.filePath(QStringLiteral("nothing-here"))} + args);
         QCOMPARE(push.exitCode, 2);
         const QString err = QString::fromUtf8(push.err);
         for (const QString &m : mentions)
@@ -257,7 +255,7 @@ private slots:
     void portThatDoesNotExist_data()
     {
         QTest::addColumn<QStringList>("args");
-        QTest::newRow("push") << QStringList{"push", "--kp", "1e-3", "--ki", "1e-2", "--kd", "1e-4", "--readback-wait", "0"};
+        QTest::newRow("push") << QStringList{"push", "--kp", "1e-3", "--ki", "1e-2", "--kd", "1e-4"};
         QTest::newRow("push --json") << QStringList{"push", "--kp", "1e-3", "--ki", "1e-2", "--kd", "1e-4", "--json"};
         QTest::newRow("read") << QStringList{"read", "--wait", "1"};
         QTest::newRow("read --json") << QStringList{"read", "--wait", "1", "--json"};
