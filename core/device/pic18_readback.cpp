@@ -61,18 +61,24 @@ Pic18ReadResult readBackBoard(const SerialSettings &settings, const Pic18ReadBac
         if (left <= 0)
             break;
         r = Pic18Session::read(settings, int(left));
-        if (r.ok() || !r.linkFailed)
+        if (r.ok())
             return r;
+        if (!r.linkFailed)
+            break;
         if (options.waitMs - clock.elapsed() <= options.retryMs)
             break;
         QEventLoop pause; // the port is missing or went away: try again shortly
         QTimer::singleShot(options.retryMs, &pause, &QEventLoop::quit);
         pause.exec();
     }
-    r.error = tr("No boot readout within %1 s: what the board holds is not known. %2")
-                  .arg(options.waitMs / 1000.0)
-                  .arg(r.error)
-                  .trimmed();
+    if (r.linkFailed || r.error.isEmpty()) // the port was missing or went away until the end
+        r.error = tr("No boot readout within %1 s: what the board holds is not known. %2")
+                      .arg(options.waitMs / 1000.0)
+                      .arg(r.error)
+                      .trimmed();
+    else // the board stayed silent (e.g. SW1 left at config: it waits at its prompt)
+        r.error += QLatin1Char(' ') + tr("What the board holds is not known; if SW1 was at config, set it to normal and "
+                                         "read it with rehabctl device read.");
     return r;
 }
 

@@ -210,6 +210,28 @@ private slots:
         QVERIFY(!out.contains(QLatin1String("connection to the board was lost"))); // errors go to stderr
     }
 
+    void readBackGivesUpWhenNobodyResets()
+    {
+        // stop:14: the board hangs at Kp's 4th character; nobody resets it within --readback-wait.
+        const QString link = m_dir.filePath(QStringLiteral("pic-d"));
+        Devsim sim;
+        QVERIFY(sim.start(QStringList{"--link", link, "--eeprom", m_dir.filePath(QStringLiteral("d.eeprom")), "--mode", "config",
+                                      "--fault", "stop:14"}
+                              + FastBoard,
+                          link));
+        const Run push = run({"device", "push", "--port", link, "--kp", "4.7605e-3", "--ki", "5.0198e-2", "--kd", "2.3969e-4",
+                              "--json", "--time-scale", "0.2", "--readback-wait", "1.5", "--audit-log",
+                              m_dir.filePath(QStringLiteral("d.jsonl"))});
+        QCOMPARE(push.exitCode, 1);
+        QVERIFY2(push.json().value(QStringLiteral("error")).toString().contains(QLatin1String("No echo for Kp character 4 of 11")),
+                 push.out.constData());
+        const QJsonObject back = push.json().value(QStringLiteral("readBack")).toObject();
+        QCOMPARE(back.value(QStringLiteral("ok")).toBool(true), false);
+        QVERIFY2(back.value(QStringLiteral("error")).toString().contains(QLatin1String("What the board holds is not known")),
+                 push.out.constData());
+        QVERIFY(push.err.contains(ResetRequest));
+    }
+
     void refusedBeforeSending_data()
     {
         QTest::addColumn<QStringList>("args");
