@@ -11,6 +11,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QGuiApplication>
+#include <QImage>
 #include <QLabel>
 #include <QPlainTextEdit>
 #include <QProcess>
@@ -113,6 +114,46 @@ private slots:
         QVERIFY2(result(panel).contains(QLatin1String("cannot be sent")), qPrintable(result(panel)));
         QVERIFY(result(panel).contains(refused.error.toHtmlEscaped()));
         QVERIFY(console(panel).isEmpty());
+    }
+
+    /// A gain no design produces (Kd = 3 s) is refused before anything is sent, naming the field and the range, in
+    /// en and pt_BR (decimal comma); REHAB_GRAB_DIR keeps PNGs at 1280x800 and 1920x1080 for a person to look at.
+    void refusalNamesTheFieldAndTheRange_data()
+    {
+        QTest::addColumn<QString>("language");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("en") << "en" << "Kd = 3 is outside the range of the design: accepted 0 .. 0.1 s. Nothing was sent.";
+        QTest::newRow("pt_BR") << "pt_BR" << "Kd = 3 está fora da faixa do projeto: aceito 0 .. 0,1 s. Nada foi enviado.";
+    }
+    void refusalNamesTheFieldAndTheRange()
+    {
+        QFETCH(QString, language);
+        QFETCH(QString, expected);
+        QVERIFY(rehab::widgets::installTranslations(language)); // and the locale: decimal comma in pt_BR
+        Pic18Values v;
+        v.kp = 3.1725e-3;
+        v.ki = 3.5784e-2;
+        v.kd = 3.0;
+        const Pic18ConfigResult refused = makePic18Config(v);
+        QCOMPARE(refused.error, expected);
+        for (const QSize size : {QSize(1280, 800), QSize(1920, 1080)}) {
+            Pic18Panel panel;
+            setUp(panel, refused);
+            bool asked = false;
+            panel.setConfirmation([&](const QString &, const QString &) { return asked = true; });
+            panel.resize(size);
+            panel.show();
+            QTest::mouseClick(child<QPushButton>(&panel, "pushButton"), Qt::LeftButton);
+            QVERIFY(!asked);
+            QVERIFY2(result(panel).contains(expected), qPrintable(result(panel)));
+            QVERIFY(console(panel).isEmpty());
+            const QImage image = panel.grab().toImage();
+            QCOMPARE(image.size(), size);
+            const QString dir = qEnvironmentVariable("REHAB_GRAB_DIR");
+            if (!dir.isEmpty())
+                QVERIFY(image.save(dir + QStringLiteral("/pic18_refusal_%1_%2.png").arg(language).arg(size.width())));
+        }
+        QVERIFY(rehab::widgets::installTranslations(QStringLiteral("en")));
     }
 
     void declinedConfirmationSendsNothing()
