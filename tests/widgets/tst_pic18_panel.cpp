@@ -147,6 +147,7 @@ private slots:
             QVERIFY(!asked);
             QVERIFY2(result(panel).contains(expected), qPrintable(result(panel)));
             QVERIFY(console(panel).isEmpty());
+            QCoreApplication::processEvents(); // the layout gives the result its height, as the event loop would
             const QImage image = panel.grab().toImage();
             QCOMPARE(image.size(), size);
             const QString dir = qEnvironmentVariable("REHAB_GRAB_DIR");
