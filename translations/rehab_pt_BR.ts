@@ -230,6 +230,78 @@
         <source>Cannot read the flow script %1: %2.</source>
         <translation>Não foi possível ler o roteiro de fluxo %1: %2.</translation>
     </message>
+    <message>
+        <source>%1 = %L2 is outside %3: accepted %L4 .. %L5%6. Nothing was sent.</source>
+        <translation>%1 = %L2 está fora d%3: aceito %L4 .. %L5%6. Nada foi enviado.</translation>
+    </message>
+    <message>
+        <source>%1 = %L2 cannot be held by the PIC's 32-bit float: accepted 0 or %L3 .. %L4 in magnitude. Nothing was sent.</source>
+        <translation>%1 = %L2 não cabe no float de 32 bits do PIC: aceito 0 ou %L3 .. %L4 em módulo. Nada foi enviado.</translation>
+    </message>
+    <message>
+        <source>%1 = %L2: the firmware computes %3 = %L4 in its 32-bit float instead of %L5 (more than %L6 % off), another controller: accepted %1 = 0 or %L7 .. %L8. Nothing was sent.</source>
+        <translation>%1 = %L2: o firmware calcula %3 = %L4 no seu float de 32 bits em vez de %L5 (mais de %L6 % de diferença), outro controlador: aceito %1 = 0 ou %L7 .. %L8. Nada foi enviado.</translation>
+    </message>
+    <message>
+        <source>The clock %L1 MHz is outside what the PIC18F4520 runs at: accepted above 0 and up to %L2 MHz. Nothing was sent.</source>
+        <translation>O clock de %L1 MHz está fora do que o PIC18F4520 suporta: aceito acima de 0 e até %L2 MHz. Nada foi enviado.</translation>
+    </message>
+    <message>
+        <source>what Timer 0 gives at %L1 MHz with time for the control law</source>
+        <translation>o que o Timer 0 fornece a %L1 MHz com tempo para a lei de controle</translation>
+    </message>
+    <message>
+        <source>the range of the design</source>
+        <translation>a faixa do projeto</translation>
+    </message>
+    <message>
+        <source>the firmware's A/D range</source>
+        <translation>a faixa do A/D do firmware</translation>
+    </message>
+    <message>
+        <source> For TS = %L1 s use N = %2 and T0CON %3.</source>
+        <translation> Para TS = %L1 s use N = %2 e T0CON %3.</translation>
+    </message>
+    <message>
+        <source>N = %1 with T0CON %2 gives a sampling period of %L3 s at %L4 MHz, but TS = %L5 s: accepted within one timer count (%L6 s) of TS.%7 Nothing was sent.</source>
+        <translation>N = %1 com T0CON %2 dá um período de amostragem de %L3 s a %L4 MHz, mas TS = %L5 s: aceito a até uma contagem do timer (%L6 s) de TS.%7 Nada foi enviado.</translation>
+    </message>
+    <message>
+        <source>Cannot open %1: no such port. Check the cable and the port name (rehabctl device ports, or ls /dev/ttyUSB*).</source>
+        <translation>Não foi possível abrir %1: a porta não existe. Verifique o cabo e o nome da porta (rehabctl device ports, ou ls /dev/ttyUSB*).</translation>
+    </message>
+    <message>
+        <source>Cannot open %1.</source>
+        <translation>Não foi possível abrir %1.</translation>
+    </message>
+    <message>
+        <source>as sent</source>
+        <translation>como enviado</translation>
+    </message>
+    <message>
+        <source>DIFFERENT</source>
+        <translation>DIFERENTE</translation>
+    </message>
+    <message>
+        <source>NOT STORED: the firmware runs its default</source>
+        <translation>NÃO GRAVADO: o firmware usa seu padrão</translation>
+    </message>
+    <message>
+        <source>sent %1</source>
+        <translation>enviado %1</translation>
+    </message>
+    <message>
+        <source>holds %1</source>
+        <translation>contém %1</translation>
+    </message>
+    <message>
+        <source>No boot readout within %1 s: what the board holds is not known. %2</source>
+        <translation>Nenhuma leitura de inicialização em %1 s: não se sabe o que a placa contém. %2</translation>
+    </message>
+    <message>
+        <source>What the board holds is not known; if SW1 was at config, set it to normal and read it with rehabctl device read.</source>
+        <translation>Não se sabe o que a placa contém; se SW1 estava em configuração, coloque-a em normal e leia com rehabctl device read.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::device::AuditLog</name>
@@ -356,10 +428,6 @@
         <translation>A placa cancelou a configuração (não recebeu um `C`). Reinicie a placa com a SW1 em configuração e envie novamente.</translation>
     </message>
     <message>
-        <source>Echo mismatch at %1 character %2 of %3: sent '%4', the board echoed '%5' (what it stored in EEPROM).</source>
-        <translation>Eco diferente em %1, caractere %2 de %3: enviado '%4', a placa ecoou '%5' (o que ela gravou na EEPROM).</translation>
-    </message>
-    <message>
         <source>All 62 characters were echoed, but the board's readout cannot be read: %1</source>
         <translation>Os 62 caracteres foram ecoados, mas a leitura da placa não pode ser interpretada: %1</translation>
     </message>
@@ -446,6 +514,14 @@
     <message>
         <source>The board waits for the remaining characters; after a reset it runs this partial configuration completed with old values or defaults.</source>
         <translation>A placa espera os caracteres restantes; após reiniciar, ela executa esta configuração parcial completada com valores antigos ou padrão.</translation>
+    </message>
+    <message>
+        <source>Echo mismatch at %1 character %2 of %3: sent '%4', the board echoed '%5', which is what it stored in EEPROM; the push stopped there.</source>
+        <translation>Eco diferente em %1, caractere %2 de %3: enviado '%4', a placa ecoou '%5', que é o que ela gravou na EEPROM; o envio parou aí.</translation>
+    </message>
+    <message>
+        <source>%1 is partly written (%2 of %3 characters confirmed, then character %4 stored as '%5' instead of '%6'; the rest of it is what the EEPROM held before)</source>
+        <translation>%1 está escrito em parte (%2 de %3 caracteres confirmados, depois o caractere %4 gravado como '%5' em vez de '%6'; o restante é o que a EEPROM tinha antes)</translation>
     </message>
 </context>
 <context>
