@@ -45,6 +45,7 @@ int main(int argc, char **argv)
     if (headless) {
         rehab::eenm::StudySpec spec;
         spec.patient = *rehab::eenm::presetPatient(QStringLiteral("avg"));
+        spec.simulation = rehab::eenm::firmwareSimulation(); // as the window's default: what the stimulator runs
         const QString out = QDir::current().absoluteFilePath(QStringLiteral("eenm-report-average-patient.pdf"));
         if (auto e = rehab::widgets::writeEenmReport(out, spec, rehab::eenm::runStudy(spec))) {
             std::fprintf(stderr, "rehab-workbench: %s\n", qPrintable(*e));

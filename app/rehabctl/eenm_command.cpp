@@ -80,7 +80,9 @@ void printMetricsText(const StudySpec &s, const StudyResult &r)
                            ? QStringLiteral("digital loop with converters/arithmetic as configured")
                            : QStringLiteral("ideal digital loop")));
     printLine(QStringLiteral("Rise time (10-90 %) = %1 s").arg(num(m.riseTimeS)));
-    printLine(QStringLiteral("Settling time (%1 % band) = %2 s").arg(s.simulation.metrics.settlingBand * 100.0).arg(num(m.settlingTimeS)));
+    printLine(QStringLiteral("Settling time (%1 % band) = %2")
+                  .arg(s.simulation.metrics.settlingBand * 100.0)
+                  .arg(m.settled ? num(m.settlingTimeS) + QStringLiteral(" s") : QStringLiteral("not settled")));
     printLine(QStringLiteral("Overshoot = %1 %, peak %2 at %3 s").arg(num(m.overshootPct, 4), num(m.peak), num(m.peakTimeS)));
     printLine(QStringLiteral("Steady-state error = %1").arg(num(m.steadyStateError, 4)));
     printLine(QStringLiteral("Output range y = [%1, %2], controller output u = [%3, %4] V")
@@ -90,7 +92,13 @@ void printMetricsText(const StudySpec &s, const StudyResult &r)
 void printWarnings(const StudyResult &r)
 {
     for (const Diagnostic &w : r.warnings)
-        printLine(QStringLiteral("Warning: %1").arg(w.message));
+        printLine(QStringLiteral("%1: %2")
+                      .arg(w.severity == Severity::Danger    ? QStringLiteral("Danger")
+                           : w.severity == Severity::Warning ? QStringLiteral("Warning")
+                                                             : QStringLiteral("Note"),
+                           w.message));
+    printLine(r.canBeSent() ? QStringLiteral("Device check (firmware preset): passed, the design can be sent.")
+                            : QStringLiteral("Device check (firmware preset): FAILED, do not send this design."));
 }
 
 int runDesign(const QStringList &args)

@@ -81,8 +81,11 @@ StepMetrics computeStepMetrics(const double *t, const double *y, std::size_t n, 
             break;
         firstInside = i;
     }
-    // The tail must be more than the final sample alone to say the response has settled.
-    if (firstInside < n - 1) {
+    // The tail must be more than the final sample alone, and long enough that the last sample is a final value
+    // and not a point of a response still on its way.
+    const double tailS = firstInside < n ? t[n - 1] - t[firstInside] : 0.0;
+    const double recordS = t[n - 1] - t[0];
+    if (firstInside < n - 1 && tailS >= spec.minSettledTailFraction * recordS) {
         m.settled = true;
         m.settlingTimeS = t[firstInside];
     }

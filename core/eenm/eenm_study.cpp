@@ -6,6 +6,7 @@
 
 #include <QCoreApplication>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rehab::eenm {
@@ -51,7 +52,8 @@ void addEventWarnings(const LoopResult &loop, std::vector<Diagnostic> &out)
                           "measurement, or ask for a longer settling time.")
                            .arg(worstWrap, 0, 'g', 4)
                            .arg(firstWrap, 0, 'g', 4)
-                           .arg(wrapSamples)});
+                           .arg(wrapSamples),
+                       Severity::Danger});
     if (clampSamples > 0)
         out.push_back({QStringLiteral("dac-clamp"),
                        tr("The controller output went beyond the D/A range for %1 samples and was held at its "
@@ -72,16 +74,115 @@ void addEventWarnings(const LoopResult &loop, std::vector<Diagnostic> &out)
     if (loop.diverged)
         out.push_back({QStringLiteral("unstable"),
                        tr("The simulated loop is unstable: its output grew without bound. Do not use these "
-                          "gains.")});
+                          "gains."),
+                       Severity::Danger});
 }
-/// With the D/A not modelled but the law as the firmware runs it (derivative on the measurement), a command
-/// beyond the D/A range would wrap on the stimulator: say so. (With the derivative on the error the kick at the
-/// step is the design's idealisation, which the firmware does not have.)
-void addUnmodelledDacWarning(const SimulationOptions &o, const LoopTrace &t, std::vector<Diagnostic> &out)
+
+/// The events of the firmware run, said as what the stimulator will do.
+void addDeviceEventFindings(const LoopResult &loop, const SimulationOptions &o, std::vector<Diagnostic> &out)
 {
-    const ConverterSpec &dac = o.dac;
-    if (dac.enabled || t.u.empty() || o.derivative != DerivativeOn::Measurement)
+    std::size_t wrapSamples = 0, limitSamples = 0, adcSamples = 0;
+    double firstWrap = -1.0, worstWrap = 0.0, firstLimit = -1.0, worstLimit = 0.0;
+    for (const LoopEvent &e : loop.events) {
+        switch (e.kind) {
+        case LoopEvent::Kind::DacWrap:
+            wrapSamples += e.samples;
+            if (firstWrap < 0.0)
+                firstWrap = e.startS;
+            if (std::abs(e.worstValue) > std::abs(worstWrap))
+                worstWrap = e.worstValue;
+            break;
+        case LoopEvent::Kind::ActuatorSaturation:
+        case LoopEvent::Kind::OutputLimit:
+            limitSamples += e.samples;
+            if (firstLimit < 0.0)
+                firstLimit = e.startS;
+            if (std::abs(e.worstValue) > std::abs(worstLimit))
+                worstLimit = e.worstValue;
+            break;
+        case LoopEvent::Kind::AdcWrap:
+        case LoopEvent::Kind::AdcClamp: adcSamples += e.samples; break;
+        case LoopEvent::Kind::DacClamp: break; // the firmware's D/A wraps; it never clamps
+        }
+    }
+    if (wrapSamples > 0)
+        out.push_back({QStringLiteral("dac-wrap"),
+                       tr("DANGER: as the PIC18F4520 firmware runs these gains, the controller asks for %1 V, outside "
+                          "the D/A range %2 .. %3 V, and the firmware's code wraps around (first at t = %4 s, %5 "
+                          "samples in all): the stimulator output jumps to the opposite end. Lower the gains or ask "
+                          "for a longer settling time.")
+                           .arg(worstWrap, 0, 'g', 4)
+                           .arg(o.dac.lowV)
+                           .arg(o.dac.highV)
+                           .arg(firstWrap, 0, 'g', 4)
+                           .arg(wrapSamples),
+                       Severity::Danger});
+    if (limitSamples > 0 && o.outputLimitV)
+        out.push_back({QStringLiteral("output-limit-exceeded"),
+                       tr("The firmware does not know the clinical output limit: it asks for up to %1 V, above the "
+                          "%2 V you allow (first at t = %3 s, %4 samples in all). Only the stimulator's own limit "
+                          "holds the stimulus there, and meanwhile the integral winds up. Lower the gains or ask for "
+                          "a longer settling time.")
+                           .arg(worstLimit, 0, 'g', 4)
+                           .arg(*o.outputLimitV, 0, 'g', 4)
+                           .arg(firstLimit, 0, 'g', 4)
+                           .arg(limitSamples)});
+    if (adcSamples > 0)
+        out.push_back({QStringLiteral("adc-range"),
+                       tr("As the firmware runs these gains, the force signal leaves the A/D range %1 .. %2 V for %3 "
+                          "samples: the controller no longer sees the force.")
+                           .arg(o.adc.lowV)
+                           .arg(o.adc.highV)
+                           .arg(adcSamples)});
+    if (loop.diverged)
+        out.push_back({QStringLiteral("unstable"),
+                       tr("As the PIC18F4520 firmware runs these gains, the loop is unstable: the force grows without "
+                          "bound. Do not use these gains."),
+                       Severity::Danger});
+}
+
+/// Every value the firmware receives must fit its 11 characters and its 32-bit float.
+void addFieldFindings(const StudySpec &spec, const PidGains &gains, std::vector<Diagnostic> &out)
+{
+    const std::pair<const char *, double> fields[] = {{"TS", spec.design.samplingTimeS},
+                                                      {"Kp", gains.kp},
+                                                      {"Ki", gains.ki},
+                                                      {"Kd", gains.kd},
+                                                      {"Y", spec.simulation.setpoint}};
+    for (const auto &[name, v] : fields) {
+        const auto back = firmwareRoundTrip(v);
+        if (!back) {
+            out.push_back({QStringLiteral("firmware-field"),
+                           tr("%1 = %2 cannot be written in the firmware's %3 characters (a positive number as "
+                              "%.4e with a three-digit exponent): it cannot be sent to the stimulator.")
+                               .arg(QLatin1String(name))
+                               .arg(v, 0, 'g', 5)
+                               .arg(FirmwareFloatWidth),
+                           Severity::Danger});
+            continue;
+        }
+        const float f = static_cast<float>(*back);
+        if (*back != 0.0 && (!std::isfinite(f) || std::fpclassify(f) == FP_ZERO || std::fpclassify(f) == FP_SUBNORMAL))
+            out.push_back({QStringLiteral("firmware-float"),
+                           tr("%1 = %2 is beyond what the firmware's 32-bit float holds (about 1.2e-38 .. 3.4e38): "
+                              "the stimulator would run with %3.")
+                               .arg(QLatin1String(name))
+                               .arg(*back, 0, 'g', 5)
+                               .arg(double(f), 0, 'g', 5),
+                           Severity::Danger});
+    }
+}
+
+/// With the D/A not modelled, a command beyond its range is explained next to what the device run does.
+void addUnmodelledDacNote(const SimulationOptions &o, const LoopTrace &t, const DeviceCheck &device,
+                          std::vector<Diagnostic> &out)
+{
+    if (o.dac.enabled || t.u.empty())
         return;
+    for (const Diagnostic &f : device.findings)
+        if (f.code == QLatin1String("dac-wrap"))
+            return; // the device check already says it, with the firmware's numbers
+    const ConverterSpec dac = firmwareDac();
     const double top = dac.lowV + static_cast<double>(dac.codeCount() - 1) * dac.lsbV();
     std::size_t worst = 0;
     double excess = 0.0;
@@ -94,15 +195,45 @@ void addUnmodelledDacWarning(const SimulationOptions &o, const LoopTrace &t, std
     }
     if (excess <= 0.0)
         return;
+    QString why = o.derivative == DerivativeOn::Error
+                      ? tr("That is the kick of the derivative on the error at the step, which the design assumes; "
+                           "the firmware takes the derivative on the measurement.")
+                      : tr("The firmware's own run of these gains stays inside the range.");
+    if (device.loop)
+        why += QLatin1Char(' ') + tr("As the PIC18F4520 firmware runs these gains, the controller asks for %1 .. %2 V.")
+                                      .arg(device.uRange.min, 0, 'g', 4)
+                                      .arg(device.uRange.max, 0, 'g', 4);
     out.push_back({QStringLiteral("u-beyond-dac-range"),
-                   tr("This simulation does not model the D/A, but the controller asks for %1 V at t = %2 s, beyond "
-                      "the D/A range %3 .. %4 V: on the stimulator that output would wrap around. Simulate with the "
-                      "firmware preset to see what the device would do, and soften the design or widen the D/A "
-                      "range.")
-                       .arg(t.u[worst], 0, 'g', 4)
-                       .arg(t.t[worst], 0, 'g', 4)
-                       .arg(dac.lowV)
-                       .arg(dac.highV)});
+                   tr("This simulation does not model the D/A: its controller asks for %1 V at t = %2 s, beyond the "
+                      "D/A range %3 .. %4 V.")
+                           .arg(t.u[worst], 0, 'g', 4)
+                           .arg(t.t[worst], 0, 'g', 4)
+                           .arg(dac.lowV)
+                           .arg(dac.highV) +
+                       QLatin1Char(' ') + why,
+                   Severity::Note});
+}
+
+bool hasCode(const std::vector<Diagnostic> &list, const QString &code)
+{
+    return std::any_of(list.begin(), list.end(), [&](const Diagnostic &d) { return d.code == code; });
+}
+
+void sortBySeverity(std::vector<Diagnostic> &list)
+{
+    std::stable_sort(list.begin(), list.end(),
+                     [](const Diagnostic &a, const Diagnostic &b) { return int(a.severity) < int(b.severity); });
+}
+
+/// The preset-independent part of the options: what the user set for this study whatever the preset.
+SimulationOptions keepStudyFields(SimulationOptions preset, const SimulationOptions &o)
+{
+    preset.durationS = o.durationS;
+    preset.setpoint = o.setpoint;
+    preset.metrics = o.metrics;
+    preset.outputLimitV = o.outputLimitV;
+    preset.gainsOverride = o.gainsOverride;
+    return preset;
 }
 } // namespace
 
@@ -184,6 +315,67 @@ LoopConfig loopConfigFor(const StudySpec &spec, const PidGains &gains, double ti
     return c;
 }
 
+SimulationOptions deviceSimulationFor(const SimulationOptions &o)
+{
+    return keepStudyFields(firmwareSimulation(), o);
+}
+
+SimulationOptions idealSimulationFor(const SimulationOptions &o)
+{
+    SimulationOptions i = keepStudyFields(idealSimulation(), o);
+    i.outputLimitV.reset(); // the design's loop knows no limit
+    return i;
+}
+
+DeviceCheck checkOnDevice(const StudySpec &spec, const PidGains &gains, const PicTimerResult &timer,
+                          const TransferFunction &plant)
+{
+    DeviceCheck c;
+    StudySpec fs = spec;
+    fs.simulation = deviceSimulationFor(spec.simulation);
+    const SimulationOptions &o = fs.simulation;
+
+    if (!timer.config)
+        c.findings.push_back({QStringLiteral("timer-unreachable"), timer.error, Severity::Danger});
+    else if (!timer.config->matchesRequest)
+        c.findings.push_back({QStringLiteral("timer-mismatch"), timer.config->warning});
+    addFieldFindings(fs, gains, c.findings);
+    const WordLength wl = wordLengthNeeded(gains, spec.design.samplingTimeS, o.setpoint / plant.dcGain());
+    if (!wl.fitsFloat32)
+        c.findings.push_back({QStringLiteral("word-length"),
+                              tr("%1 = %2 needs %3 bits of mantissa, more than IEEE single precision has: the "
+                                 "firmware will lose it to rounding.")
+                                  .arg(wl.smallestName)
+                                  .arg(wl.smallestValue, 0, 'g', 5)
+                                  .arg(wl.mantissaBits)});
+
+    const LoopConfig cfg = loopConfigFor(fs, gains, timer.config ? timer.config->actualTsS : 0.0);
+    if (auto e = validateLoopConfig(cfg)) {
+        c.findings.push_back({QStringLiteral("device-not-simulated"),
+                              tr("The firmware's loop could not be simulated (%1): nothing says what the stimulator "
+                                 "would do.")
+                                  .arg(*e),
+                              Severity::Danger});
+    } else {
+        c.loop = simulateLoop(plant, cfg);
+        if (!c.loop) {
+            c.findings.push_back({QStringLiteral("device-not-simulated"),
+                                  tr("The firmware's loop could not be simulated for this plant: nothing says what "
+                                     "the stimulator would do."),
+                                  Severity::Danger});
+        } else {
+            const LoopTrace &t = c.loop->trace;
+            c.metrics = computeStepMetrics(t.t, t.y, cfg.setpoint, o.metrics);
+            c.uRange = rangeOf(t.u);
+            addDeviceEventFindings(*c.loop, o, c.findings);
+        }
+    }
+    sortBySeverity(c.findings);
+    c.canBeSent = std::none_of(c.findings.begin(), c.findings.end(),
+                               [](const Diagnostic &d) { return d.severity != Severity::Note; });
+    return c;
+}
+
 StudyResult runStudy(const StudySpec &spec)
 {
     StudyResult r;
@@ -197,10 +389,6 @@ StudyResult runStudy(const StudySpec &spec)
         r.warnings.push_back(w);
 
     r.timer = picTimer0(spec.design.samplingTimeS, spec.clockMHz);
-    if (!r.timer.config)
-        r.warnings.push_back({QStringLiteral("timer-unreachable"), r.timer.error});
-    else if (!r.timer.config->matchesRequest)
-        r.warnings.push_back({QStringLiteral("timer-mismatch"), r.timer.config->warning});
 
     const double precision = spec.precisionFraction * std::abs(spec.simulation.setpoint);
     const double dcGain = d.plant.dcGain();
@@ -208,13 +396,13 @@ StudyResult runStudy(const StudySpec &spec)
     r.dacSizing = dacBitsNeeded(spec.simulation.dac.lowV, spec.simulation.dac.highV, dcGain, precision);
     const PidGains gains = spec.simulation.gainsOverride.value_or(d.gains);
     r.wordLength = wordLengthNeeded(gains, spec.design.samplingTimeS, spec.simulation.setpoint / dcGain);
-    if (!r.wordLength.fitsFloat32)
-        r.warnings.push_back({QStringLiteral("word-length"),
-                              tr("%1 = %2 needs %3 bits of mantissa, more than IEEE single precision has: the "
-                                 "firmware will lose it to rounding.")
-                                  .arg(r.wordLength.smallestName)
-                                  .arg(r.wordLength.smallestValue, 0, 'g', 5)
-                                  .arg(r.wordLength.mantissaBits)});
+
+    // What the stimulator will do, whatever preset is shown: its findings come first.
+    r.device = checkOnDevice(spec, gains, r.timer, d.plant);
+    for (const Diagnostic &f : r.device.findings)
+        if (!hasCode(r.warnings, f.code))
+            r.warnings.push_back(f);
+
     if (spec.simulation.adc.enabled && spec.simulation.adc.bits < r.adcSizing.bits)
         r.warnings.push_back({QStringLiteral("adc-bits"),
                               tr("The A/D has %1 bits; %2 are needed for a precision of %3 % of the setpoint.")
@@ -240,18 +428,28 @@ StudyResult runStudy(const StudySpec &spec)
         r.error = tr("The loop could not be simulated for this plant.");
         return r;
     }
+    {
+        StudySpec is = spec;
+        is.simulation = idealSimulationFor(spec.simulation);
+        r.idealLoop = simulateLoop(d.plant, loopConfigFor(is, gains, timerPeriod));
+    }
     const LoopTrace &t = r.loop->trace;
     r.metrics = computeStepMetrics(t.t, t.y, cfg.setpoint, spec.simulation.metrics);
     r.yRange = rangeOf(t.y);
     r.uRange = rangeOf(t.u);
     r.uAppliedRange = rangeOf(t.uApplied);
-    addEventWarnings(*r.loop, r.warnings);
-    addUnmodelledDacWarning(spec.simulation, t, r.warnings);
+    std::vector<Diagnostic> shown;
+    addEventWarnings(*r.loop, shown);
+    addUnmodelledDacNote(spec.simulation, t, r.device, shown);
+    for (const Diagnostic &w : shown)
+        if (!hasCode(r.warnings, w.code))
+            r.warnings.push_back(w);
     if (!r.loop->diverged && !r.metrics.settled)
         r.warnings.push_back({QStringLiteral("not-settled"),
                               tr("The response has not settled within the %1 s simulated; simulate longer or check "
                                  "the design.")
                                   .arg(spec.simulation.durationS)});
+    sortBySeverity(r.warnings);
     return r;
 }
 

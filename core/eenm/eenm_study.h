@@ -52,6 +52,23 @@ struct StudySpec {
     SimulationOptions simulation = idealSimulation();
 };
 
+/// What the stimulator will do with a design, whatever preset the user looks at: the firmware (PIC18F4520)
+/// preset's simulation of the same gains, and every check of the device — D/A range and wrap-around, the
+/// clinical output limit, values the 11-character fields or the 32-bit float cannot hold, Timer 0.
+struct DeviceCheck {
+    std::vector<Diagnostic> findings;       ///< each with its severity, Danger first
+    std::optional<control::LoopResult> loop; ///< the firmware run (absent when it could not run)
+    control::StepMetrics metrics;
+    control::Range uRange;                  ///< what the firmware's controller asks for [V]
+    bool canBeSent = false;                 ///< no finding of severity Danger or Warning
+};
+
+/// The firmware preset with what is not part of a preset kept from `o`: duration, setpoint, metric definitions,
+/// the clinician's output limit and overridden gains.
+SimulationOptions deviceSimulationFor(const SimulationOptions &o);
+/// The ideal preset with the same kept fields: the loop the design assumes, drawn for comparison.
+SimulationOptions idealSimulationFor(const SimulationOptions &o);
+
 struct StudyResult {
     DesignResult design;
     PicTimerResult timer;
@@ -64,14 +81,24 @@ struct StudyResult {
     control::Range yRange;
     control::Range uRange;
     control::Range uAppliedRange;
-    std::vector<Diagnostic> warnings;      ///< everything the user should read, design and simulation
+    /// Everything the user should read, Danger first: the design's, the device check's (whatever the preset
+    /// shown) and the displayed simulation's that the device check does not already say.
+    std::vector<Diagnostic> warnings;
+    DeviceCheck device;                    ///< the firmware preset's run of the same gains and its checks
+    std::optional<control::LoopResult> idealLoop; ///< the ideal preset's run of the same gains, for comparison
     QString error;                         ///< set when nothing could be computed
 
     bool ok() const { return error.isEmpty(); }
+    /// True only when the firmware preset of this design passes every device check.
+    bool canBeSent() const { return ok() && device.canBeSent; }
 };
 
 /// Validates, designs, sizes and simulates. Never throws; errors come back in StudyResult::error.
 StudyResult runStudy(const StudySpec &spec);
+
+/// Runs the firmware preset of `spec` with gains (the design's unless overridden) and every device check.
+DeviceCheck checkOnDevice(const StudySpec &spec, const control::PidGains &gains, const PicTimerResult &timer,
+                          const control::TransferFunction &plant);
 
 /// Builds the loop configuration the study would simulate (for batch runs and for the device simulator).
 control::LoopConfig loopConfigFor(const StudySpec &spec, const control::PidGains &gains, double timerPeriodS);

@@ -36,7 +36,8 @@ void checkSigns(PidDesign &d)
                                  "the z-plane method.")
                                   .arg(g.kp, 0, 'g', 5)
                                   .arg(g.ki, 0, 'g', 5)
-                                  .arg(g.kd, 0, 'g', 5)});
+                                  .arg(g.kd, 0, 'g', 5),
+                              Severity::Danger});
     }
 }
 
@@ -132,6 +133,16 @@ DesignResult designAnalog(const Patient &patient, const DesignSpec &spec)
     return {d, {}};
 }
 } // namespace
+
+QString severityKey(Severity s)
+{
+    switch (s) {
+    case Severity::Danger: return QStringLiteral("danger");
+    case Severity::Warning: return QStringLiteral("warning");
+    case Severity::Note: return QStringLiteral("note");
+    }
+    return {};
+}
 
 QString designMethodKey(DesignMethod m)
 {

@@ -28,10 +28,17 @@ struct DesignSpec {
     double alpha = 5.0;         ///< analog: weight of the third pole (s + alpha w)
 };
 
-/// A warning or remark for the user: a stable machine-readable code and a translated sentence.
+/// How much a diagnostic matters: Danger (never send / never run on a patient), Warning (the device will not do
+/// what was designed), Note (an explanation, nothing to fix).
+enum class Severity { Danger, Warning, Note };
+
+QString severityKey(Severity s); ///< "danger" / "warning" / "note"
+
+/// A warning or remark for the user: a stable machine-readable code, a translated sentence and its severity.
 struct Diagnostic {
     QString code;
     QString message;
+    Severity severity = Severity::Warning;
 };
 
 struct PidDesign {

@@ -65,7 +65,8 @@ std::vector<Patient> family(const RobustnessSpec &s)
         p.beta = b;
         p.xi = x;
         p.wnRadS = w;
-        p.name = QStringLiteral("beta %1, xi %2, wn %3").arg(b, 0, 'g', 4).arg(x, 0, 'g', 3).arg(w, 0, 'g', 4);
+        // the symbols and the default QLocale's decimal separator, as the verdict's numbers
+        p.name = QStringLiteral("β %L1, ξ %L2, ωn %L3").arg(b, 0, 'g', 4).arg(x, 0, 'g', 3).arg(w, 0, 'g', 4);
         out.push_back(p);
     };
     if (s.sampling == FamilySampling::Grid) {

@@ -67,6 +67,46 @@ QJsonArray warningsArray(const std::vector<Diagnostic> &w, bool codes)
         a.append(codes ? d.code : d.message);
     return a;
 }
+
+QJsonArray diagnosticsArray(const std::vector<Diagnostic> &w)
+{
+    QJsonArray a;
+    for (const Diagnostic &d : w)
+        a.append(QJsonObject{{QStringLiteral("code"), d.code},
+                             {QStringLiteral("severity"), severityKey(d.severity)},
+                             {QStringLiteral("message"), d.message}});
+    return a;
+}
+
+QJsonObject metricsObject(const StepMetrics &m)
+{
+    return {{QStringLiteral("riseTime"), jsonNumber(m.riseTimeS)},
+            {QStringLiteral("settlingTime"), m.settled ? jsonNumber(m.settlingTimeS) : QJsonValue(QJsonValue::Null)},
+            {QStringLiteral("overshootPct"), jsonNumber(m.overshootPct)},
+            {QStringLiteral("peak"), jsonNumber(m.peak)},
+            {QStringLiteral("peakTime"), jsonNumber(m.peakTimeS)},
+            {QStringLiteral("steadyStateError"), jsonNumber(m.steadyStateError)},
+            {QStringLiteral("finalValue"), jsonNumber(m.finalValue)},
+            {QStringLiteral("settled"), m.settled}};
+}
+
+/// The same keys in `design` and `simulate`: the warnings with their severities and the device verdict.
+void insertVerdict(QJsonObject &o, const StudyResult &r)
+{
+    o.insert(QStringLiteral("warnings"), warningsArray(r.warnings, false));
+    o.insert(QStringLiteral("warningCodes"), warningsArray(r.warnings, true));
+    o.insert(QStringLiteral("diagnostics"), diagnosticsArray(r.warnings));
+    o.insert(QStringLiteral("canBeSent"), r.canBeSent());
+    QJsonObject device{{QStringLiteral("preset"), QStringLiteral("firmware")},
+                       {QStringLiteral("canBeSent"), r.device.canBeSent},
+                       {QStringLiteral("findings"), diagnosticsArray(r.device.findings)},
+                       {QStringLiteral("simulated"), r.device.loop.has_value()}};
+    if (r.device.loop) {
+        device.insert(QStringLiteral("metrics"), metricsObject(r.device.metrics));
+        device.insert(QStringLiteral("u"), jsonRange(r.device.uRange));
+    }
+    o.insert(QStringLiteral("device"), device);
+}
 } // namespace
 
 QJsonObject patientToJsonObject(const Patient &p)
@@ -201,22 +241,13 @@ QJsonObject designToJson(const StudyResult &r)
                          {QStringLiteral("adcRangeV"), jsonNumber(r.adcSizing.rangeV)},
                          {QStringLiteral("dacRangeV"), jsonNumber(r.dacSizing.rangeV)},
                          {QStringLiteral("precision"), jsonNumber(r.adcSizing.precision)}});
-    o.insert(QStringLiteral("warnings"), warningsArray(r.warnings, false));
-    o.insert(QStringLiteral("warningCodes"), warningsArray(r.warnings, true));
+    insertVerdict(o, r);
     return o;
 }
 
 QJsonObject simulationToJson(const StudyResult &r)
 {
-    const StepMetrics &m = r.metrics;
-    QJsonObject o{{QStringLiteral("metrics"), QJsonObject{{QStringLiteral("riseTime"), jsonNumber(m.riseTimeS)},
-                                                          {QStringLiteral("settlingTime"), jsonNumber(m.settlingTimeS)},
-                                                          {QStringLiteral("overshootPct"), jsonNumber(m.overshootPct)},
-                                                          {QStringLiteral("peak"), jsonNumber(m.peak)},
-                                                          {QStringLiteral("peakTime"), jsonNumber(m.peakTimeS)},
-                                                          {QStringLiteral("steadyStateError"), jsonNumber(m.steadyStateError)},
-                                                          {QStringLiteral("finalValue"), jsonNumber(m.finalValue)},
-                                                          {QStringLiteral("settled"), m.settled}}},
+    QJsonObject o{{QStringLiteral("metrics"), metricsObject(r.metrics)},
                   {QStringLiteral("ranges"), QJsonObject{{QStringLiteral("y"), jsonRange(r.yRange)},
                                                          {QStringLiteral("u"), jsonRange(r.uRange)},
                                                          {QStringLiteral("uApplied"), jsonRange(r.uAppliedRange)}}},
@@ -235,8 +266,7 @@ QJsonObject simulationToJson(const StudyResult &r)
         o.insert(QStringLiteral("diverged"), r.loop->diverged);
     }
     o.insert(QStringLiteral("events"), events);
-    o.insert(QStringLiteral("warnings"), warningsArray(r.warnings, false));
-    o.insert(QStringLiteral("warningCodes"), warningsArray(r.warnings, true));
+    insertVerdict(o, r);
     return o;
 }
 

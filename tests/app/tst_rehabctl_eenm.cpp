@@ -15,6 +15,9 @@ private slots:
     void designByParameters();
     void simulateJsonAndCsv();
     void firmwareAndIdeal();
+    void deviceVerdictInJson_data();
+    void deviceVerdictInJson();
+    void notSettledIsNullWithAFlag();
     void patientFile();
     void badInput_data();
     void badInput();
@@ -70,7 +73,10 @@ void TestRehabctlEenm::designJson()
     QCOMPARE(o.value("converters").toObject().value("adcBits").toInt(), 7);
     QCOMPARE(o.value("converters").toObject().value("dacBits").toInt(), 10);
     QVERIFY(o.value("warnings").isArray());
-    QCOMPARE(o.value("warnings").toArray().size(), 0);
+    // the ideal loop's derivative kick at the step is explained; nothing stops the design being sent
+    for (const QJsonValue &d : o.value("diagnostics").toArray())
+        QCOMPARE(d.toObject().value("severity").toString(), QStringLiteral("note"));
+    QCOMPARE(o.value("canBeSent").toBool(), true);
     QCOMPARE(o.value("firmwareFields").toObject().value("Kp").toString(), QStringLiteral("4.7604e-003"));
     QCOMPARE(o.value("firmwareFields").toObject().value("N").toString(), QStringLiteral("10000"));
 }
@@ -126,6 +132,71 @@ void TestRehabctlEenm::firmwareAndIdeal()
     QCOMPARE(override.code, 0);
     // Proportional only: steady-state error 1/(1 + 30.5 * 0.01)
     QCOMPARE_LT(std::abs(json(override.out).value("metrics").toObject().value("steadyStateError").toDouble() - 1.0 / 1.305), 1e-3);
+}
+
+void TestRehabctlEenm::deviceVerdictInJson_data()
+{
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<bool>("canBeSent");
+    for (const char *te : {"0.01", "4"}) {
+        const bool ok = QLatin1String(te) == QLatin1String("4");
+        const QStringList common{"--preset", "avg", "--settling", QLatin1String(te), "--json"};
+        QTest::newRow(qPrintable(QStringLiteral("design te=%1").arg(QLatin1String(te)))) << (QStringList{"eenm", "design"} + common) << ok;
+        QTest::newRow(qPrintable(QStringLiteral("simulate --ideal te=%1").arg(QLatin1String(te))))
+            << (QStringList{"eenm", "simulate", "--ideal"} + common) << ok;
+        QTest::newRow(qPrintable(QStringLiteral("simulate --firmware te=%1").arg(QLatin1String(te))))
+            << (QStringList{"eenm", "simulate", "--firmware"} + common) << ok;
+    }
+}
+
+void TestRehabctlEenm::deviceVerdictInJson()
+{
+    // design and simulate carry the same verdict keys: the firmware's run of the gains, whatever the preset
+    QFETCH(QStringList, args);
+    QFETCH(bool, canBeSent);
+    const Run r = rehabctl(args);
+    QCOMPARE(r.code, 0);
+    const QJsonObject o = json(r.out);
+    for (const char *k : {"warnings", "warningCodes", "diagnostics", "canBeSent", "device"})
+        QVERIFY2(o.contains(QLatin1String(k)), k);
+    QCOMPARE(o.value("canBeSent").toBool(), canBeSent);
+    const QJsonObject device = o.value("device").toObject();
+    QCOMPARE(device.value("preset").toString(), QStringLiteral("firmware"));
+    QCOMPARE(device.value("canBeSent").toBool(), canBeSent);
+    QCOMPARE(device.value("simulated").toBool(), true);
+    QCOMPARE(device.value("u").toArray().size(), 2);
+    QVERIFY(device.value("metrics").toObject().contains(QStringLiteral("settled")));
+    bool danger = false;
+    for (const QJsonValue &v : o.value("diagnostics").toArray()) {
+        const QJsonObject d = v.toObject();
+        QVERIFY(d.contains(QStringLiteral("code")) && d.contains(QStringLiteral("message")));
+        const QString severity = d.value("severity").toString();
+        QVERIFY2(QStringList({"danger", "warning", "note"}).contains(severity), qPrintable(severity));
+        danger |= d.value("code").toString() == QStringLiteral("dac-wrap") && severity == QStringLiteral("danger");
+    }
+    QCOMPARE(danger, !canBeSent);
+    bool deviceDanger = false;
+    for (const QJsonValue &v : device.value("findings").toArray())
+        deviceDanger |= v.toObject().value("code").toString() == QStringLiteral("dac-wrap");
+    QCOMPARE(deviceDanger, !canBeSent);
+    if (args.contains(QStringLiteral("simulate")))
+        QCOMPARE(o.value("design").toObject().value("canBeSent").toBool(), canBeSent);
+}
+
+void TestRehabctlEenm::notSettledIsNullWithAFlag()
+{
+    // a tiny integral gain: the force still creeps up at 10 s, 70 % short of the setpoint; before, "9.8 s"
+    const Run r = rehabctl({"eenm", "simulate", "--preset", "avg", "--kp", "0.001", "--ki", "0.001", "--kd", "0", "--json"});
+    QCOMPARE(r.code, 0);
+    const QJsonObject m = json(r.out).value("metrics").toObject();
+    QVERIFY(m.contains(QStringLiteral("settlingTime")));
+    QVERIFY2(m.value("settlingTime").isNull(), qPrintable(QString::number(m.value("settlingTime").toDouble())));
+    QCOMPARE(m.value("settled").toBool(true), false);
+    QCOMPARE_GT(m.value("steadyStateError").toDouble(), 0.6);
+    QVERIFY(json(r.out).value("warningCodes").toArray().contains(QStringLiteral("not-settled")));
+    const Run text = rehabctl({"eenm", "simulate", "--preset", "avg", "--kp", "0.001", "--ki", "0.001", "--kd", "0"});
+    QCOMPARE(text.code, 0);
+    QVERIFY2(text.out.contains("Settling time (2 % band) = not settled"), text.out.constData());
 }
 
 void TestRehabctlEenm::patientFile()

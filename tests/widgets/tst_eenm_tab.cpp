@@ -61,6 +61,69 @@ private slots:
         QVERIFY(!tab.isModified());
     }
 
+    void defaultIsWhatTheStimulatorRuns()
+    {
+        EenmTab tab;
+        // the Firmware (PIC18F4520) preset, not the ideal loop
+        QCOMPARE(child<QComboBox>(&tab, "simPresetCombo")->currentIndex(), 1);
+        const eenm::SimulationOptions &o = tab.studySpec().simulation;
+        const eenm::SimulationOptions f = eenm::firmwareSimulation();
+        QVERIFY(o.adc.enabled && o.dac.enabled);
+        QCOMPARE(o.arithmetic, f.arithmetic);
+        QCOMPARE(o.derivative, f.derivative);
+        QCOMPARE(o.dac.overflow, control::Overflow::Wrap);
+        QVERIFY(o.gainsAsFirmwareReadsThem && o.samplePeriodFromTimer);
+        // the ideal loop of the same gains is drawn beside it, and the legend says which is which
+        QVERIFY(tab.result().idealLoop);
+        const auto &ideal = tab.result().idealLoop->trace;
+        bool overlayY = false, overlayU = false, mainNamed = false;
+        for (const widgets::PlotSeriesData &s : tab.forcePlot()->series()) {
+            if (s.name.startsWith(QStringLiteral("Ideal loop (as the design assumes)"))) {
+                overlayY = true;
+                QCOMPARE(s.y.back(), ideal.y.back());
+            }
+            mainNamed |= s.name.startsWith(QStringLiteral("y(t), firmware (PIC18F4520) simulation"));
+        }
+        double idealUMax = -1e300;
+        for (double u : ideal.u)
+            idealUMax = std::max(idealUMax, u);
+        for (const widgets::PlotSeriesData &s : tab.controlPlot()->series())
+            overlayU |= s.name.startsWith(QStringLiteral("Ideal loop (as the design assumes)")) && s.y[0] == ideal.u[0];
+        QVERIFY(overlayY && overlayU && mainNamed);
+        // the ideal loop's spike at t = 0 (0.18 V) is inside the view, and not under the y axis
+        QCOMPARE_GT(ideal.u[0], 0.18);
+        QCOMPARE(ideal.u[0], idealUMax);
+        QCOMPARE_GE(tab.controlPlot()->yMax(), idealUMax);
+        QCOMPARE_LT(tab.controlPlot()->xMin(), 0.0);
+        QCOMPARE_LT(tab.forcePlot()->xMin(), 0.0);
+    }
+
+    void deviceVerdictWhateverThePreset_data()
+    {
+        QTest::addColumn<int>("preset"); // index in the combo: 0 ideal, 1 firmware
+        QTest::newRow("ideal") << 0;
+        QTest::newRow("firmware") << 1;
+    }
+
+    void deviceVerdictWhateverThePreset()
+    {
+        QFETCH(int, preset);
+        EenmTab tab;
+        auto *sim = child<QComboBox>(&tab, "simPresetCombo");
+        sim->setCurrentIndex(preset);
+        emit sim->activated(preset);
+        child<QDoubleSpinBox>(&tab, "settlingSpin")->setValue(0.01);
+        tab.designNow();
+        QVERIFY(tab.result().ok());
+        QVERIFY(!tab.result().canBeSent());
+        const QStringList codes = tab.resultsPanel()->warningCodes();
+        QVERIFY2(codes.value(0) == QStringLiteral("do-not-send"), qPrintable(codes.join(QLatin1Char(','))));
+        QVERIFY2(codes.contains(QStringLiteral("dac-wrap")), qPrintable(codes.join(QLatin1Char(','))));
+        QVERIFY(!codes.contains(QStringLiteral("none")));
+        for (const QString &text : tab.resultsPanel()->warningTexts())
+            QVERIFY2(!text.contains(QStringLiteral("can be sent")), qPrintable(text));
+    }
+
     void typingPatient4GivesTheThesisGains()
     {
         EenmTab tab;

@@ -29,6 +29,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace rehab;
@@ -188,15 +189,13 @@ private slots:
             QVERIFY(nominal.y[k] <= direct.envelope.yMax[k] + 1e-9);
             QVERIFY(nominal.y[k] >= direct.envelope.yMin[k] - 1e-9);
         }
-        // the scatter has one point per patient with finite metrics
+        // the scatter has one point per patient, settled or not
         std::size_t points = 0;
         for (const PlotSeriesData &s : view->scatterPlot()->series())
-            if (s.name.startsWith(QStringLiteral("Meets")) || s.name.startsWith(QStringLiteral("Does not")))
+            if (s.name.startsWith(QStringLiteral("Meets")) || s.name.startsWith(QStringLiteral("Does not")) ||
+                s.name.startsWith(QStringLiteral("Not settled")))
                 points += s.x.size();
-        std::size_t finite = 0;
-        for (const auto &m : direct.members)
-            finite += std::isfinite(m.outcome.metrics.settlingTimeS) && std::isfinite(m.outcome.metrics.overshootPct);
-        QCOMPARE(points, finite);
+        QCOMPARE(points, direct.members.size());
 
         // a change of the patient makes the run out of date
         tab.setStudySpec([&] {
@@ -206,6 +205,81 @@ private slots:
         }());
         QVERIFY(!view->currentRun());
         QVERIFY(view->lastRun());
+    }
+
+    void scatterDrawsEveryPatient_data()
+    {
+        QTest::addColumn<int>("patients");
+        QTest::addColumn<double>("spreadPct");
+        QTest::newRow("200 patients, ±20 %") << 200 << 20.0;
+        QTest::newRow("60 patients, ±50 %") << 60 << 50.0;
+    }
+
+    void scatterDrawsEveryPatient()
+    {
+        QFETCH(int, patients);
+        QFETCH(double, spreadPct);
+        EenmTab tab;
+        tab.resize(1280, 800);
+        tab.show();
+        auto *view = tab.robustnessView();
+        // before a run: no axes that mean nothing and no empty legend, and a hint that reads as a sentence
+        for (const char *name : {"robustnessEnvelopePlot", "robustnessScatterPlot"}) {
+            QVERIFY2(!child<ResponsePlot>(view, name)->axesVisible(), name);
+            QVERIFY2(!child<ResponsePlot>(view, name)->legendVisible(), name);
+        }
+        for (const char *name : {"fatigueForcePlot", "fatigueStimulusPlot", "fatigueBetaPlot"}) {
+            QVERIFY2(!child<ResponsePlot>(tab.fatigueView(), name)->axesVisible(), name);
+            QVERIFY2(!child<ResponsePlot>(tab.fatigueView(), name)->legendVisible(), name);
+        }
+        child<QTabWidget>(&tab, "eenmViews")->setCurrentIndex(1);
+        QTest::qWait(50);
+        auto *status = child<QLabel>(view, "robustnessStatus");
+        QVERIFY2(status->width() >= status->fontMetrics().horizontalAdvance(status->text()),
+                 qPrintable(QStringLiteral("hint %1 px wide").arg(status->width())));
+        child<QTabWidget>(&tab, "eenmViews")->setCurrentIndex(2);
+        QTest::qWait(50);
+        auto *fstatus = child<QLabel>(tab.fatigueView(), "fatigueStatus");
+        QVERIFY2(fstatus->width() >= fstatus->fontMetrics().horizontalAdvance(fstatus->text()),
+                 qPrintable(QStringLiteral("hint %1 px wide").arg(fstatus->width())));
+
+        view->setRanges(spreadPct, spreadPct, spreadPct);
+        view->setMonteCarlo(patients, 7);
+        QSignalSpy done(view, &RobustnessView::finished);
+        view->run();
+        QVERIFY(done.wait(30000) || done.count() == 1);
+        const RobustnessRun *run = view->currentRun();
+        QVERIFY(run);
+        QCOMPARE(int(run->result.members.size()), patients);
+        const ResponsePlot &scatter = *view->scatterPlot();
+        QVERIFY(scatter.axesVisible());
+        // every patient is a dot that the plot really draws in its view
+        int drawn = 0;
+        double leftmost = std::numeric_limits<double>::infinity();
+        for (const PlotSeriesData &s : scatter.series()) {
+            if (!(s.name.startsWith(QStringLiteral("Meets")) || s.name.startsWith(QStringLiteral("Does not")) ||
+                  s.name.startsWith(QStringLiteral("Not settled"))))
+                continue;
+            const int n = scatter.drawnPointCount(s.name);
+            QCOMPARE(n, int(s.x.size()));
+            drawn += n;
+            for (double x : s.x)
+                leftmost = std::min(leftmost, x);
+        }
+        QCOMPARE(drawn, patients);
+        // the fastest patient marked is the leftmost dot and the summary's minimum
+        QVERIFY(!scatter.markers().empty());
+        QVERIFY(scatter.markers().front().label.startsWith(QStringLiteral("Fastest")));
+        QCOMPARE(scatter.markers().front().x, leftmost);
+        QCOMPARE(run->result.settlingTimeS.min, leftmost);
+        // the requested settling time and the accepted limit are both drawn and explained
+        const double te = tab.studySpec().design.settlingTimeS;
+        const PlotSeriesData *requested = seriesNamed(scatter, QStringLiteral("Requested settling time te = "));
+        const PlotSeriesData *accepted = seriesNamed(scatter, QStringLiteral("Accepted up to "));
+        QVERIFY(requested && accepted);
+        QCOMPARE(requested->x.front(), te);
+        QCOMPARE(accepted->x.front(), te * 1.1);
+        QVERIFY2(accepted->name.contains(QStringLiteral("te + 10 % tolerance")), qPrintable(accepted->name));
     }
 
     void gridAndDangerFirst()
@@ -333,6 +407,33 @@ private slots:
 
     /// Grabs the views in English and Portuguese; REHAB_GRAB_DIR keeps the PNGs (and a screenshot of the
     /// whole screen when REHAB_GRAB_SCREEN is set, under Xvfb) for a person to look at.
+    void robustnessNumbersInTheInterfaceLanguage()
+    {
+        QVERIFY(installTranslations(QStringLiteral("pt_BR")));
+        {
+            EenmTab tab;
+            auto *view = tab.robustnessView();
+            view->setRanges(30.0, 30.0, 30.0);
+            view->setMonteCarlo(40, 3);
+            QSignalSpy done(view, &RobustnessView::finished);
+            view->run();
+            QVERIFY(done.wait(30000) || done.count() == 1);
+            const RobustnessRun *run = view->currentRun();
+            QVERIFY(run && run->result.worst);
+            // "Pior: β 24,66, ξ 0,649, ωn 14,4": the symbols and decimal commas, in the legend and the summary
+            const QRegularExpression name(QStringLiteral("β \\d+(,\\d+)?, ξ \\d+(,\\d+)?, ωn \\d+(,\\d+)?"));
+            const PlotSeriesData *worst = seriesNamed(*view->envelopePlot(), QStringLiteral("Pior: "));
+            QVERIFY(worst);
+            QVERIFY2(name.match(worst->name).hasMatch(), qPrintable(worst->name));
+            QVERIFY2(worst->name.contains(QLatin1Char(',')) && !worst->name.contains(QStringLiteral("beta")),
+                     qPrintable(worst->name));
+            const QString summary = child<QLabel>(view, "robustnessSummary")->text();
+            QVERIFY2(name.match(summary).hasMatch(), qPrintable(summary));
+            QVERIFY2(!summary.contains(QRegularExpression(QStringLiteral("\\d\\.\\d"))), qPrintable(summary));
+        }
+        QVERIFY(installTranslations(QStringLiteral("en")));
+    }
+
     void viewsRenderInBothLanguages_data()
     {
         QTest::addColumn<QString>("language");

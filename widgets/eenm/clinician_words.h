@@ -8,7 +8,7 @@
 
 namespace rehab::widgets {
 
-enum class Severity { Danger, Warning, Note };
+using Severity = eenm::Severity;
 
 struct ClinicianWarning {
     Severity severity = Severity::Warning;
@@ -17,6 +17,20 @@ struct ClinicianWarning {
 };
 
 ClinicianWarning clinicianWarning(const eenm::Diagnostic &d);
+
+/// Whether the design may go to the stimulator, said once for the results panel and the report.
+struct SendVerdict {
+    bool canBeSent = false;
+    QString headline;
+    QString detail;
+};
+SendVerdict sendVerdict(const eenm::StudyResult &r);
+/// Which simulation a trace is: "firmware (PIC18F4520)", "ideal" or "custom".
+QString simulationName(const eenm::SimulationOptions &o);
+/// True when the options are the ideal preset's (the comparison drawn is then the firmware's run).
+bool isIdealSimulation(const eenm::SimulationOptions &o);
+/// "not settled" (translated) when the response does not settle within the record, else the time with unit.
+QString settlingText(const control::StepMetrics &m, int significant = 4);
 QString methodLabel(eenm::DesignMethod m);
 QString derivativeLabel(control::DerivativeOn d);
 QString arithmeticLabel(control::Arithmetic a);

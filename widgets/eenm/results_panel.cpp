@@ -286,13 +286,21 @@ void ResultsPanel::showResult(const StudySpec &spec, const StudyResult &r)
     setRows(m_sizing, sizing);
 
     // rebuilt only when they change: most edits keep the same (or no) warnings
-    QStringList signature;
+    const SendVerdict verdict = sendVerdict(r);
+    QStringList signature{verdict.canBeSent ? QStringLiteral("send") : QStringLiteral("do-not-send")};
     for (const Diagnostic &diag : r.warnings)
         signature << diag.code << diag.message;
     if (signature == m_warningSignature && !m_warnings->findChildren<QWidget *>().isEmpty())
         return;
     clearWarnings();
     m_warningSignature = signature;
+    // the verdict first: it is the firmware's run of these gains, whatever preset is shown
+    if (!verdict.canBeSent)
+        addWarningRow(QStringLiteral("do-not-send"), verdict.headline, verdict.detail,
+                      QStyle::SP_MessageBoxCritical, QColor(0xb0, 0x00, 0x20));
+    else if (!r.warnings.empty())
+        addWarningRow(QStringLiteral("can-be-sent"), verdict.headline, verdict.detail, QStyle::SP_DialogApplyButton,
+                      QColor(0x20, 0x60, 0x20));
     for (const Diagnostic &diag : r.warnings) {
         const ClinicianWarning w = clinicianWarning(diag);
         addWarningRow(diag.code, w.headline, w.detail,
@@ -303,9 +311,9 @@ void ResultsPanel::showResult(const StudySpec &spec, const StudyResult &r)
                       : w.severity == Severity::Warning ? QColor(0x80, 0x50, 0x00)
                                                         : QColor(0x30, 0x30, 0x30));
     }
-    if (r.warnings.empty())
-        addWarningRow(QStringLiteral("none"), tr("No warnings: the design can be sent to the stimulator."), QString(),
-                      QStyle::SP_DialogApplyButton, QColor(0x20, 0x60, 0x20));
+    if (r.warnings.empty() && verdict.canBeSent)
+        addWarningRow(QStringLiteral("none"), tr("No warnings: the design can be sent to the stimulator."),
+                      verdict.detail, QStyle::SP_DialogApplyButton, QColor(0x20, 0x60, 0x20));
 }
 
 } // namespace rehab::widgets

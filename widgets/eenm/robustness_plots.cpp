@@ -138,6 +138,7 @@ void fillEnvelopePlot(ResponsePlot &plot, const RobustnessRun &run)
 {
     plot.clear();
     plot.setAxisLabels(tr("Time [s]"), tr("Force signal y [V]"));
+    plot.setPlaceholder(tr("Press Run to simulate the current design on a family of patients around this one."));
     const RobustnessResult &r = run.result;
     if (!r.ok() || r.envelope.t.empty()) {
         plot.finish();
@@ -162,30 +163,62 @@ void fillMetricsScatter(ResponsePlot &plot, const RobustnessRun &run)
     plot.clear();
     plot.setAxisLabels(tr("Settling time [s]"), tr("Overshoot [%]"));
     plot.setLegendCorner(Qt::AlignRight | Qt::AlignTop);
-    std::vector<double> okX, okY, badX, badY;
-    for (const FamilyMember &m : run.result.members) {
-        const double ts = m.outcome.metrics.settlingTimeS, os = m.outcome.metrics.overshootPct;
-        if (!std::isfinite(ts) || !std::isfinite(os))
+    plot.setPlaceholder(tr("Each patient of the family will be a dot here: its settling time and overshoot."));
+    // every patient is a dot; one that does not settle within the record is drawn at the record's end
+    const double tEnd = run.spec.nominal.simulation.durationS;
+    std::vector<double> okX, okY, badX, badY, lateX, lateY;
+    std::optional<std::size_t> fastest, slowest;
+    for (std::size_t i = 0; i < run.result.members.size(); ++i) {
+        const FamilyMember &m = run.result.members[i];
+        const control::StepMetrics &mt = m.outcome.metrics;
+        const double os = !m.outcome.diverged && std::isfinite(mt.overshootPct) ? mt.overshootPct : 0.0;
+        if (m.outcome.diverged || !mt.settled || !std::isfinite(mt.settlingTimeS)) {
+            lateX.push_back(tEnd);
+            lateY.push_back(os);
             continue;
-        (m.meetsSpec ? okX : badX).push_back(ts);
+        }
+        (m.meetsSpec ? okX : badX).push_back(mt.settlingTimeS);
         (m.meetsSpec ? okY : badY).push_back(os);
+        if (!fastest || mt.settlingTimeS < run.result.members[*fastest].outcome.metrics.settlingTimeS)
+            fastest = i;
+        if (!slowest || mt.settlingTimeS > run.result.members[*slowest].outcome.metrics.settlingTimeS)
+            slowest = i;
     }
     if (!okX.empty())
         plot.addSeries(tr("Meets the specification (%1)").arg(okX.size()), okX, okY, QColor(0x2c, 0xa0, 0x2c),
                        ResponsePlot::Style::Points);
     if (!badX.empty())
         plot.addSeries(tr("Does not meet it (%1)").arg(badX.size()), badX, badY, DangerColor, ResponsePlot::Style::Points);
+    if (!lateX.empty())
+        plot.addSeries(tr("Not settled within %1 s (%2), drawn at the end").arg(numberText(tEnd)).arg(lateX.size()),
+                       lateX, lateY, QColor(0x60, 0x00, 0x10), ResponsePlot::Style::Points);
     if (!run.result.members.empty()) {
-        const double limitTs = run.spec.nominal.design.settlingTimeS * (1.0 + run.spec.acceptance.settlingTolerance);
+        const double te = run.spec.nominal.design.settlingTimeS;
+        const double tolerancePct = run.spec.acceptance.settlingTolerance * 100.0;
+        const double limitTs = te * (1.0 + run.spec.acceptance.settlingTolerance);
         double maxOs = run.spec.acceptance.maxOvershootPct;
-        for (double v : okY)
-            maxOs = std::max(maxOs, v);
-        for (double v : badY)
-            maxOs = std::max(maxOs, v);
+        for (const auto *v : {&okY, &badY, &lateY})
+            for (double y : *v)
+                maxOs = std::max(maxOs, y);
         plot.addLevel(tr("Overshoot limit %1 %").arg(numberText(run.spec.acceptance.maxOvershootPct)),
                       run.spec.acceptance.maxOvershootPct, 0.0, limitTs, QColor(0x90, 0x90, 0x90));
-        plot.addSeries(tr("Settling-time limit %1 s").arg(numberText(limitTs, QString(), 4)), {limitTs, limitTs},
-                       {0.0, maxOs}, QColor(0x90, 0x90, 0x90), ResponsePlot::Style::Dashed, 1.2);
+        plot.addSeries(tr("Requested settling time te = %1 s").arg(numberText(te, QString(), 4)), {te, te}, {0.0, maxOs},
+                       QColor(0x1f, 0x5f, 0xa8), ResponsePlot::Style::Dotted, 1.2);
+        plot.addSeries(tr("Accepted up to %1 s (te + %2 % tolerance)")
+                           .arg(numberText(limitTs, QString(), 4), numberText(tolerancePct)),
+                       {limitTs, limitTs}, {0.0, maxOs}, QColor(0x90, 0x90, 0x90), ResponsePlot::Style::Dashed, 1.2);
+        std::vector<PlotMarker> markers;
+        if (fastest) {
+            const control::StepMetrics &f = run.result.members[*fastest].outcome.metrics;
+            markers.push_back({tr("Fastest %1 s").arg(numberText(f.settlingTimeS, QString(), 4)), f.settlingTimeS,
+                               std::isfinite(f.overshootPct) ? f.overshootPct : 0.0});
+        }
+        if (slowest && slowest != fastest) {
+            const control::StepMetrics &w = run.result.members[*slowest].outcome.metrics;
+            markers.push_back({tr("Slowest settled %1 s").arg(numberText(w.settlingTimeS, QString(), 4)), w.settlingTimeS,
+                               std::isfinite(w.overshootPct) ? w.overshootPct : 0.0});
+        }
+        plot.setMarkers(markers);
     }
     plot.finish();
 }
@@ -194,6 +227,7 @@ void fillFatigueForcePlot(ResponsePlot &plot, const FatigueRun &run)
 {
     plot.clear();
     plot.setAxisLabels(tr("Time [s]"), tr("Force signal y [V]"));
+    plot.setPlaceholder(tr("Press Run to simulate the current design while the muscle tires."));
     const control::LoopTrace &t = run.result.loop.trace;
     if (run.result.ok() && !t.t.empty()) {
         plot.addSeries(tr("Setpoint r(t)"), t.t, t.r, QColor(0x55, 0x55, 0x55), ResponsePlot::Style::Dashed, 1.4);

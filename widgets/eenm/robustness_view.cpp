@@ -163,7 +163,8 @@ RobustnessView::RobustnessView(QWidget *parent)
     addField(grid, 1, 2, tr("Seed:"), m_seed);
     addField(grid, 2, 2, tr("Grid points:"), m_grid);
     grid->addWidget(m_runButton, 2, 0, 1, 2);
-    grid->addWidget(m_status, 2, 6);
+    // the hint on a row of its own across the whole box, not squeezed into the last column
+    grid->addWidget(m_status, 3, 0, 1, 7);
     grid->setColumnStretch(6, 1);
 
     m_summary = new QLabel(this);
@@ -308,8 +309,8 @@ void RobustnessView::showRun(RobustnessRun run)
     if (r.worst) {
         const FamilyMember &w = r.members[*r.worst];
         s += QStringLiteral("<br><br>") +
-             tr("Worst patient: %1 (settling %2 s, overshoot %3 %)")
-                 .arg(w.patient.name.toHtmlEscaped(), numberText(w.outcome.metrics.settlingTimeS, QString(), 4),
+             tr("Worst patient: %1 (settling time %2, overshoot %3 %)")
+                 .arg(w.patient.name.toHtmlEscaped(), settlingText(w.outcome.metrics),
                       numberText(w.outcome.metrics.overshootPct, QString(), 3));
     }
     m_summary->setText(s);
@@ -373,7 +374,7 @@ FatigueView::FatigueView(QWidget *parent)
     addField(grid, 1, 0, tr("Setpoint steps:"), m_steps, 2);
     addField(grid, 1, 2, tr("Session:"), m_duration);
     grid->addWidget(m_runButton, 2, 0, 1, 2);
-    grid->addWidget(m_status, 2, 2, 1, 5);
+    grid->addWidget(m_status, 3, 0, 1, 7);
     grid->setColumnStretch(6, 1);
     m_verdict = verdictBox(this, "fatigueVerdict");
 

@@ -161,6 +161,7 @@ SpecPanel::SpecPanel(QWidget *parent)
     form->addRow(tr("Settling &band:"), m_band);
 
     StudySpec defaults;
+    defaults.simulation = firmwareSimulation(); // what the stimulator runs; the ideal loop is drawn beside it
     setSpec(defaults);
 
     auto emitChanged = [this] {

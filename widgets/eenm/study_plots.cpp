@@ -18,6 +18,7 @@ QString tr(const char *text)
 }
 
 const QColor CurrentColor(0x1f, 0x5f, 0xa8);
+const QColor ComparisonColor(0x70, 0x70, 0x70);
 
 /// Time of the first sample at or beyond a level (display only: the metric itself comes from the core).
 double firstCrossing(const std::vector<double> &t, const std::vector<double> &y, double level, bool rising)
@@ -73,8 +74,18 @@ void fillForcePlot(ResponsePlot &plot, const eenm::StudySpec &spec, const eenm::
         if (measured)
             plot.addSeries(measured->label, measured->t, measured->y, QColor(0x20, 0x20, 0x20),
                            ResponsePlot::Style::Points);
-        plot.addSeries(tr("y(t): %1").arg(studyLabel(spec)), tr_.t, tr_.y, CurrentColor, ResponsePlot::Style::Line,
-                       2.2);
+        // the other run of the same gains, for comparison: the ideal loop the design assumes, or, when the ideal
+        // is shown, what the stimulator's firmware does
+        if (isIdealSimulation(spec.simulation)) {
+            if (r.device.loop)
+                plot.addSeries(tr("As the stimulator runs it (firmware preset), for comparison"), r.device.loop->trace.t,
+                               r.device.loop->trace.y, ComparisonColor, ResponsePlot::Style::Dashed, 1.4);
+        } else if (r.idealLoop) {
+            plot.addSeries(tr("Ideal loop (as the design assumes), for comparison"), r.idealLoop->trace.t,
+                           r.idealLoop->trace.y, ComparisonColor, ResponsePlot::Style::Dashed, 1.4);
+        }
+        plot.addSeries(tr("y(t), %1 simulation: %2").arg(simulationName(spec.simulation), studyLabel(spec)), tr_.t,
+                       tr_.y, CurrentColor, ResponsePlot::Style::Line, 2.2);
         std::vector<PlotMarker> markers;
         if (std::isfinite(m.riseTimeS) && std::isfinite(m.finalValue)) {
             const double y0 = tr_.y.empty() ? 0.0 : tr_.y.front();
@@ -112,10 +123,28 @@ void fillControlPlot(ResponsePlot &plot, const eenm::StudySpec &spec, const eenm
             if (!comparisons[i].u.empty())
                 plot.addSeries(comparisons[i].label, comparisons[i].t, comparisons[i].u, overlayColor(int(i)),
                                ResponsePlot::Style::Line, 1.4);
+        if (isIdealSimulation(spec.simulation)) {
+            if (r.device.loop)
+                plot.addSeries(tr("As the stimulator runs it (firmware preset), for comparison"), r.device.loop->trace.t,
+                               r.device.loop->trace.u, ComparisonColor, ResponsePlot::Style::Dashed, 1.4);
+        } else if (r.idealLoop) {
+            plot.addSeries(tr("Ideal loop (as the design assumes), for comparison"), r.idealLoop->trace.t,
+                           r.idealLoop->trace.u, ComparisonColor, ResponsePlot::Style::Dashed, 1.4);
+        }
         if (dac.enabled)
             plot.addSeries(tr("Stimulator output after the D/A"), t.t, t.uApplied, QColor(0x90, 0x90, 0x90),
                            ResponsePlot::Style::Line, 1.2);
-        plot.addSeries(tr("u(t): PID output"), t.t, t.u, CurrentColor, ResponsePlot::Style::Line, 2.0);
+        plot.addSeries(tr("u(t): PID output, %1 simulation").arg(simulationName(spec.simulation)), t.t, t.u,
+                       CurrentColor, ResponsePlot::Style::Line, 2.0);
+        // the largest command, often the single sample at the step: marked so that it cannot go unseen
+        std::size_t peak = 0;
+        for (std::size_t k = 1; k < t.u.size(); ++k)
+            if (std::abs(t.u[k]) > std::abs(t.u[peak]))
+                peak = k;
+        if (!t.u.empty() && std::isfinite(t.u[peak]))
+            plot.setMarkers({{tr("Largest u %1 V at t = %2 s").arg(numberText(t.u[peak], QString(), 4),
+                                                                   numberText(t.t[peak], QString(), 3)),
+                              t.t[peak], t.u[peak]}});
     }
     plot.finish();
 }

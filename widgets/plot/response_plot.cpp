@@ -116,11 +116,19 @@ void ResponsePlot::addSeries(const QString &name, const std::vector<double> &x, 
     QCPGraph *g = m_plot->addGraph();
     g->setName(name);
     QVector<double> dx, dy;
-    decimate(x, y, dx, dy);
-    g->setData(dx, dy, true);
+    if (style == Style::Points) {
+        // every point is drawn, in key order as the library needs it (a scatter's x is not sorted)
+        const std::size_t n = std::min(x.size(), y.size());
+        dx = QVector<double>(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n));
+        dy = QVector<double>(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(n));
+        g->setData(dx, dy, false);
+    } else {
+        decimate(x, y, dx, dy);
+        g->setData(dx, dy, true);
+    }
     if (style == Style::Points) {
         g->setLineStyle(QCPGraph::lsNone);
-        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, color, color, 3));
+        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, color, color, 5));
     } else {
         g->setPen(QPen(color, widthPx, penStyle(style)));
     }
@@ -240,9 +248,55 @@ void ResponsePlot::finish()
     resetView();
 }
 
+void ResponsePlot::setPlaceholder(const QString &text)
+{
+    m_placeholder = text;
+}
+
+bool ResponsePlot::axesVisible() const
+{
+    return m_plot->xAxis->visible();
+}
+
+bool ResponsePlot::legendVisible() const
+{
+    return m_plot->legend->visible();
+}
+
+int ResponsePlot::drawnPointCount(const QString &name) const
+{
+    for (int i = 0; i < m_plot->graphCount(); ++i) {
+        const QCPGraph *g = m_plot->graph(i);
+        if (g->name() != name)
+            continue;
+        const QCPRange range = m_plot->xAxis->range();
+        const auto data = g->data();
+        return int(data->findEnd(range.upper, false) - data->findBegin(range.lower, false));
+    }
+    return -1;
+}
+
 void ResponsePlot::resetView()
 {
-    if (m_series.empty()) {
+    // no data: no axes that mean nothing and no empty legend, only the placeholder
+    const bool empty = m_series.empty();
+    m_plot->xAxis->setVisible(!empty);
+    m_plot->yAxis->setVisible(!empty);
+    m_plot->legend->setVisible(!empty && m_plot->legend->itemCount() > 0);
+    if (empty) {
+        bool shown = false;
+        for (int i = 0; i < m_plot->itemCount(); ++i)
+            shown = shown || m_plot->item(i)->objectName() == QLatin1String("placeholder");
+        if (!m_placeholder.isEmpty() && !shown) {
+            auto *item = new QCPItemText(m_plot);
+            item->setObjectName(QStringLiteral("placeholder"));
+            item->position->setType(QCPItemPosition::ptAxisRectRatio);
+            item->position->setCoords(0.5, 0.5);
+            item->setPositionAlignment(Qt::AlignCenter);
+            item->setText(m_placeholder);
+            item->setColor(QColor(0x60, 0x60, 0x60));
+            item->setClipToAxisRect(false);
+        }
         m_plot->replot();
         return;
     }
@@ -266,7 +320,8 @@ void ResponsePlot::resetView()
         y1 += 0.5;
     }
     const double pad = 0.06 * (y1 - y0);
-    m_plot->xAxis->setRange(x0, x1);
+    // a little room left of the first sample: a spike at t = 0 is not hidden under the y axis
+    m_plot->xAxis->setRange(x0 - 0.015 * (x1 - x0), x1);
     m_plot->yAxis->setRange(y0 - pad, y1 + pad);
     m_plot->replot(QCustomPlot::rpQueuedReplot); // drawn once, with the rest of the window
 }

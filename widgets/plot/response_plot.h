@@ -58,6 +58,8 @@ public:
     void addText(const QString &text, double x, double y, const QColor &color);
     /// Takes the series of that name out of the legend (a second line of a pair, say).
     void hideFromLegend(const QString &name);
+    /// The text shown instead of axes and legend while the plot has no data (e.g. "Press Run").
+    void setPlaceholder(const QString &text);
     /// Redraws after the add* calls and fits the view to the data.
     void finish();
     void resetView();
@@ -68,6 +70,12 @@ public:
     double xMax() const;
     double yMin() const;
     double yMax() const;
+    /// Whether axes and legend are shown (false while there is no data: no empty axes, no empty legend).
+    bool axesVisible() const;
+    bool legendVisible() const;
+    /// Points of the series `name` that the plot draws in the current view (the data the library keeps in
+    /// key order), -1 when there is no such series.
+    int drawnPointCount(const QString &name) const;
 
     /// By the file's extension: .png (raster, 2x), .svg or .pdf (vector). Returns the error, if any.
     std::optional<QString> exportTo(const QString &path, int widthPx = 900, int heightPx = 450);
@@ -80,6 +88,7 @@ private:
     QCustomPlot *m_plot = nullptr;
     std::vector<PlotSeriesData> m_series;
     std::vector<PlotMarker> m_markers;
+    QString m_placeholder;
 };
 
 } // namespace rehab::widgets

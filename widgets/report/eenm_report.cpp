@@ -83,8 +83,8 @@ void robustnessSection(PageFlow &flow, const RobustnessRun &run)
     };
     if (r.worst) {
         const FamilyMember &w = r.members[*r.worst];
-        rows.append({tr("Worst patient"), tr("%1: settling %2 s, overshoot %3 %")
-                                              .arg(w.patient.name, num(w.outcome.metrics.settlingTimeS, 4),
+        rows.append({tr("Worst patient"), tr("%1: settling time %2, overshoot %3 %")
+                                              .arg(w.patient.name, settlingText(w.outcome.metrics),
                                                    num(w.outcome.metrics.overshootPct, 3))});
     }
     flow.table(rows);
@@ -235,12 +235,19 @@ std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &
         flow.table(implRows);
 
         flow.heading(tr("Warnings"));
-        if (r.warnings.empty())
-            flow.paragraph(tr("No warnings: the design can be sent to the stimulator."));
+        // the verdict is the firmware's run of these gains, whatever simulation preset the report shows
+        const SendVerdict verdict = sendVerdict(r);
+        if (verdict.canBeSent && r.warnings.empty())
+            flow.paragraph(tr("No warnings: the design can be sent to the stimulator."), QColor(0x20, 0x60, 0x20));
+        else
+            flow.paragraph(verdict.headline, verdict.canBeSent ? QColor(0x20, 0x60, 0x20) : QColor(0xb0, 0x00, 0x20));
+        flow.paragraph(verdict.detail, QColor(0x30, 0x30, 0x30), true);
         for (const Diagnostic &d : r.warnings) {
             const ClinicianWarning w = clinicianWarning(d);
             flow.paragraph(QStringLiteral("• ") + w.headline,
-                           w.severity == Severity::Danger ? QColor(0xb0, 0x00, 0x20) : QColor(0x80, 0x50, 0x00));
+                           w.severity == Severity::Danger    ? QColor(0xb0, 0x00, 0x20)
+                           : w.severity == Severity::Warning ? QColor(0x80, 0x50, 0x00)
+                                                             : QColor(0x30, 0x30, 0x30));
             flow.paragraph(w.detail, QColor(0x30, 0x30, 0x30), true);
         }
 

@@ -15,6 +15,8 @@ private slots:
     void firstOrder();
     void underdamped();
     void notSettled();
+    void stillCreepingIsNotSettled_data();
+    void stillCreepingIsNotSettled();
     void degenerate();
 };
 
@@ -66,6 +68,38 @@ void TestStepMetrics::notSettled()
     const StepMetrics m = computeStepMetrics(t, y, 1.0);
     QVERIFY(!m.settled);
     QVERIFY(std::isnan(m.settlingTimeS));
+}
+
+void TestStepMetrics::stillCreepingIsNotSettled_data()
+{
+    // Responses that are still on their way at the end of a 10 s record, sampled every 1 ms: each is inside a band
+    // around its own last sample only for its last few samples. Before, these read "settled at 9.99 s".
+    QTest::addColumn<double>("tau");  // time constant of y = yEnd (1 - exp(-t / tau)) [s]
+    QTest::addColumn<double>("yEnd"); // where it would end; 0.18 is an 82 % steady-state error
+    QTest::addColumn<bool>("settled");
+    QTest::newRow("82 % error, creeping (tau 50 s)") << 50.0 << 0.18 << false;
+    QTest::newRow("ramp-like (tau 1000 s)") << 1000.0 << 1.0 << false;
+    QTest::newRow("in the band for its last 6 % only (tau 5 s)") << 5.0 << 1.0 << false;
+    QTest::newRow("settled by 7.3 s (tau 2 s)") << 2.0 << 1.0 << true;
+    QTest::newRow("settled early (tau 0.5 s)") << 0.5 << 1.0 << true;
+}
+
+void TestStepMetrics::stillCreepingIsNotSettled()
+{
+    QFETCH(double, tau);
+    QFETCH(double, yEnd);
+    QFETCH(bool, settled);
+    std::vector<double> t, y;
+    sampleResponse(1e-3, 10.0, [&](double s) { return yEnd * (1.0 - std::exp(-s / tau)); }, t, y);
+    const StepMetrics m = computeStepMetrics(t, y, 1.0);
+    QCOMPARE(m.settled, settled);
+    QCOMPARE(std::isfinite(m.settlingTimeS), settled);
+    if (settled)
+    {
+        // |y - y_f| <= 0.02 |y_f| from -tau ln(0.02 (1 - E) + E), E = exp(-10 / tau)
+        const double e = std::exp(-10.0 / tau);
+        QCOMPARE_LT(std::abs(m.settlingTimeS + tau * std::log(0.02 * (1.0 - e) + e)), 2e-3);
+    }
 }
 
 void TestStepMetrics::degenerate()

@@ -22,6 +22,12 @@ private slots:
     void negativeAnalogGainsAreReported();
     void badInputIsAnError();
     void unmodelledDacRangeIsWarned();
+    void deviceChecksWhateverThePreset_data();
+    void deviceChecksWhateverThePreset();
+    void idealKickAtTheStepIsExplained();
+    void valuesTheFirmwareCannotHold_data();
+    void valuesTheFirmwareCannotHold();
+    void outputLimitIsCheckedOnTheDevice();
     void configurationDigestCoversEveryInput();
 };
 
@@ -43,7 +49,10 @@ void TestEenmStudy::patient4SettlesInFourSeconds()
     QVERIFY(r.metrics.settled);
     QCOMPARE_LT(std::abs(r.metrics.settlingTimeS - 4.003), 0.005);
     QCOMPARE_LT(r.metrics.overshootPct, 1e-6);
-    QVERIFY(r.warnings.empty());
+    // the ideal loop's derivative kick at the step is explained (a note); the firmware's run passes every check
+    for (const Diagnostic &w : r.warnings)
+        QCOMPARE(w.severity, Severity::Note);
+    QVERIFY(r.canBeSent());
 }
 
 void TestEenmStudy::idealSettlingMatchesSpecification_data()
@@ -166,23 +175,164 @@ void TestEenmStudy::badInputIsAnError()
     QVERIFY(r.error.contains(QLatin1String("wn")));
 }
 
+static const Diagnostic *find(const std::vector<Diagnostic> &list, const char *code)
+{
+    for (const Diagnostic &d : list)
+        if (d.code == QLatin1String(code))
+            return &d;
+    return nullptr;
+}
+
 void TestEenmStudy::unmodelledDacRangeIsWarned()
 {
-    // A 0.05 s design asks for 0.26 V at the step; the D/A is not modelled but its range is known.
+    // A 0.05 s design asks for about 0.3 V at the step, with either derivative: the D/A is not modelled here, but
+    // the device check runs the firmware, whose D/A wraps.
     StudySpec s = specFor("avg", 0.05);
     s.simulation.derivative = DerivativeOn::Measurement;
     s.simulation.durationS = 1.0;
-    StudyResult r = runStudy(s);
-    QVERIFY(r.ok());
-    QVERIFY(!r.warnings.empty());
-    QCOMPARE(r.warnings.back().code, QStringLiteral("u-beyond-dac-range"));
-    // The design's own idealisation (derivative on the error) is not warned about, nor a gentle design.
-    s.simulation.derivative = DerivativeOn::Error;
-    for (const auto &w : runStudy(s).warnings)
-        QVERIFY(w.code != QLatin1String("u-beyond-dac-range"));
+    for (DerivativeOn d : {DerivativeOn::Measurement, DerivativeOn::Error}) {
+        s.simulation.derivative = d;
+        const StudyResult r = runStudy(s);
+        QVERIFY(r.ok());
+        const Diagnostic *wrap = find(r.warnings, "dac-wrap");
+        QVERIFY(wrap);
+        QCOMPARE(wrap->severity, Severity::Danger);
+        QCOMPARE(r.warnings.front().severity, Severity::Danger);
+        QVERIFY(!r.canBeSent());
+    }
+    // a gentle design with the firmware's derivative asks for nothing beyond the D/A: nothing to say
     s = specFor("avg", 4.0);
     s.simulation.derivative = DerivativeOn::Measurement;
-    QVERIFY(runStudy(s).warnings.empty());
+    const StudyResult gentle = runStudy(s);
+    QVERIFY(gentle.warnings.empty());
+    QVERIFY(gentle.canBeSent());
+}
+
+void TestEenmStudy::deviceChecksWhateverThePreset_data()
+{
+    QTest::addColumn<QString>("preset");
+    QTest::addColumn<double>("te");
+    QTest::addColumn<bool>("canBeSent");
+    for (const char *preset : {"ideal", "firmware", "firmware-derivative-on-error", "ideal-wide-dac"}) {
+        QTest::newRow(qPrintable(QStringLiteral("%1 te=0.01").arg(QLatin1String(preset)))) << QString::fromLatin1(preset) << 0.01 << false;
+        QTest::newRow(qPrintable(QStringLiteral("%1 te=4").arg(QLatin1String(preset)))) << QString::fromLatin1(preset) << 4.0 << true;
+    }
+}
+
+void TestEenmStudy::deviceChecksWhateverThePreset()
+{
+    // The device check is the firmware's run of the same gains: the displayed preset does not change it.
+    QFETCH(QString, preset);
+    QFETCH(double, te);
+    QFETCH(bool, canBeSent);
+    StudySpec s = specFor("avg", te);
+    if (preset.startsWith(QLatin1String("firmware")))
+        s.simulation = firmwareSimulation();
+    if (preset == QLatin1String("firmware-derivative-on-error"))
+        s.simulation.derivative = DerivativeOn::Error;
+    if (preset == QLatin1String("ideal-wide-dac")) { // a D/A that is not the device's
+        s.simulation.dac.enabled = true;
+        s.simulation.dac.lowV = -100.0;
+        s.simulation.dac.highV = 100.0;
+        s.simulation.dac.overflow = Overflow::Clamp;
+    }
+    const StudyResult r = runStudy(s);
+    QVERIFY2(r.ok(), qPrintable(r.error));
+    QVERIFY(r.device.loop);
+    QCOMPARE(r.canBeSent(), canBeSent);
+    QCOMPARE(r.device.canBeSent, canBeSent);
+    const Diagnostic *wrap = find(r.warnings, "dac-wrap");
+    if (canBeSent) {
+        QVERIFY(!wrap);
+        QCOMPARE_LE(r.device.uRange.max, 0.1);
+        QCOMPARE_GE(r.device.uRange.min, -0.1);
+        return;
+    }
+    // DANGER, first in the list, with the firmware's numbers
+    QVERIFY(wrap);
+    QCOMPARE(wrap->severity, Severity::Danger);
+    QVERIFY(wrap->message.startsWith(QLatin1String("DANGER")));
+    QCOMPARE(r.warnings.front().severity, Severity::Danger);
+    QVERIFY(find(r.device.findings, "dac-wrap"));
+    QCOMPARE_GT(r.device.uRange.max, 0.1);
+    if (preset == QLatin1String("ideal")) {
+        // the ideal loop itself asks for -11 .. 45.6 V: what the issue saw with a green box
+        QCOMPARE_LT(std::abs(r.uRange.max - 45.6) / 45.6, 0.01);
+        QCOMPARE_LT(std::abs(r.uRange.min + 11.0) / 11.0, 0.05);
+    }
+}
+
+void TestEenmStudy::idealKickAtTheStepIsExplained()
+{
+    // The average patient at te = 4 s: the ideal loop (derivative on the error) asks for 0.1834 V at t = 0, beyond
+    // the D/A's +0.1 V. The firmware takes the derivative on the measurement and stays inside the range.
+    const StudySpec s = specFor("avg", 4.0);
+    const StudyResult r = runStudy(s);
+    QVERIFY(r.ok());
+    QCOMPARE_LT(std::abs(r.loop->trace.u.front() - 0.1834), 5e-4);
+    const Diagnostic *note = find(r.warnings, "u-beyond-dac-range");
+    QVERIFY2(note, "the box is not silently green");
+    QCOMPARE(note->severity, Severity::Note);
+    QVERIFY2(note->message.contains(QStringLiteral("0.1834 V at t = 0 s")), qPrintable(note->message));
+    QVERIFY2(note->message.contains(QStringLiteral("derivative on the measurement")), qPrintable(note->message));
+    QCOMPARE_LT(r.device.uRange.max, 0.1);
+    QVERIFY(r.device.findings.empty());
+    QVERIFY(r.canBeSent());
+    // the firmware preset of the same design has no kick and nothing to say
+    StudySpec f = s;
+    f.simulation = firmwareSimulation();
+    const StudyResult rf = runStudy(f);
+    QVERIFY(rf.warnings.empty());
+    QVERIFY(rf.canBeSent());
+}
+
+void TestEenmStudy::valuesTheFirmwareCannotHold_data()
+{
+    QTest::addColumn<double>("kp");
+    QTest::addColumn<double>("ki");
+    QTest::addColumn<double>("kd");
+    QTest::addColumn<QString>("code");
+    const PidGains g = designPid(*presetPatient(QStringLiteral("avg")), DesignSpec{}).design->gains;
+    QTest::newRow("negative Kd: no 11 characters") << g.kp << g.ki << -g.kd << QStringLiteral("firmware-field");
+    QTest::newRow("Ki below float32") << g.kp << 1e-45 << g.kd << QStringLiteral("firmware-float");
+    QTest::newRow("Kp beyond float32") << 1e39 << g.ki << g.kd << QStringLiteral("firmware-float");
+}
+
+void TestEenmStudy::valuesTheFirmwareCannotHold()
+{
+    QFETCH(double, kp);
+    QFETCH(double, ki);
+    QFETCH(double, kd);
+    QFETCH(QString, code);
+    for (const SimulationOptions &preset : {idealSimulation(), firmwareSimulation()}) {
+        StudySpec s = specFor("avg", 4.0);
+        s.simulation = preset;
+        s.simulation.durationS = 1.0;
+        s.simulation.gainsOverride = PidGains{kp, ki, kd};
+        const StudyResult r = runStudy(s);
+        const Diagnostic *d = find(r.device.findings, code.toLatin1().constData());
+        QVERIFY2(d, qPrintable(code));
+        QCOMPARE(d->severity, Severity::Danger);
+        QVERIFY(find(r.warnings, code.toLatin1().constData()));
+        QVERIFY(!r.canBeSent());
+    }
+}
+
+void TestEenmStudy::outputLimitIsCheckedOnTheDevice()
+{
+    // The firmware does not know the clinician's limit: a design that asks for more fails the device check,
+    // even when the displayed (ideal) loop limits itself with anti-windup.
+    StudySpec s = specFor("avg", 4.0);
+    s.simulation.outputLimitV = 0.002;
+    const StudyResult r = runStudy(s);
+    QVERIFY(r.ok());
+    const Diagnostic *d = find(r.device.findings, "output-limit-exceeded");
+    QVERIFY(d);
+    QCOMPARE(d->severity, Severity::Warning);
+    QVERIFY(find(r.warnings, "output-limit-exceeded"));
+    QVERIFY(!r.canBeSent());
+    s.simulation.outputLimitV = 0.09;
+    QVERIFY(runStudy(s).canBeSent());
 }
 
 void TestEenmStudy::configurationDigestCoversEveryInput()
