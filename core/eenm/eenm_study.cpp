@@ -107,8 +107,8 @@ void addDeviceEventFindings(const LoopResult &loop, const SimulationOptions &o, 
     }
     if (wrapSamples > 0)
         out.push_back({QStringLiteral("dac-wrap"),
-                       tr("DANGER: as the PIC18F4520 firmware runs these gains, the controller asks for %1 V, outside "
-                          "the D/A range %2 .. %3 V, and the firmware's code wraps around (first at t = %4 s, %5 "
+                       tr("DANGER: as the PIC18F4520 firmware runs these gains, the controller asks for %L1 V, outside "
+                          "the D/A range %L2 .. %L3 V, and the firmware's code wraps around (first at t = %L4 s, %5 "
                           "samples in all): the stimulator output jumps to the opposite end. Lower the gains or ask "
                           "for a longer settling time.")
                            .arg(worstWrap, 0, 'g', 4)
@@ -119,8 +119,8 @@ void addDeviceEventFindings(const LoopResult &loop, const SimulationOptions &o, 
                        Severity::Danger});
     if (limitSamples > 0 && o.outputLimitV)
         out.push_back({QStringLiteral("output-limit-exceeded"),
-                       tr("The firmware does not know the clinical output limit: it asks for up to %1 V, above the "
-                          "%2 V you allow (first at t = %3 s, %4 samples in all). Only the stimulator's own limit "
+                       tr("The firmware does not know the clinical output limit: it asks for up to %L1 V, above the "
+                          "%L2 V you allow (first at t = %L3 s, %4 samples in all). Only the stimulator's own limit "
                           "holds the stimulus there, and meanwhile the integral winds up. Lower the gains or ask for "
                           "a longer settling time.")
                            .arg(worstLimit, 0, 'g', 4)
@@ -129,7 +129,7 @@ void addDeviceEventFindings(const LoopResult &loop, const SimulationOptions &o, 
                            .arg(limitSamples)});
     if (adcSamples > 0)
         out.push_back({QStringLiteral("adc-range"),
-                       tr("As the firmware runs these gains, the force signal leaves the A/D range %1 .. %2 V for %3 "
+                       tr("As the firmware runs these gains, the force signal leaves the A/D range %L1 .. %L2 V for %3 "
                           "samples: the controller no longer sees the force.")
                            .arg(o.adc.lowV)
                            .arg(o.adc.highV)
@@ -153,7 +153,7 @@ void addFieldFindings(const StudySpec &spec, const PidGains &gains, std::vector<
         const auto back = firmwareRoundTrip(v);
         if (!back) {
             out.push_back({QStringLiteral("firmware-field"),
-                           tr("%1 = %2 cannot be written in the firmware's %3 characters (a positive number as "
+                           tr("%1 = %L2 cannot be written in the firmware's %3 characters (a positive number as "
                               "%.4e with a three-digit exponent): it cannot be sent to the stimulator.")
                                .arg(QLatin1String(name))
                                .arg(v, 0, 'g', 5)
@@ -164,8 +164,8 @@ void addFieldFindings(const StudySpec &spec, const PidGains &gains, std::vector<
         const float f = static_cast<float>(*back);
         if (*back != 0.0 && (!std::isfinite(f) || std::fpclassify(f) == FP_ZERO || std::fpclassify(f) == FP_SUBNORMAL))
             out.push_back({QStringLiteral("firmware-float"),
-                           tr("%1 = %2 is beyond what the firmware's 32-bit float holds (about 1.2e-38 .. 3.4e38): "
-                              "the stimulator would run with %3.")
+                           tr("%1 = %L2 is beyond what the firmware's 32-bit float holds (about 1.2e-38 .. 3.4e38): "
+                              "the stimulator would run with %L3.")
                                .arg(QLatin1String(name))
                                .arg(*back, 0, 'g', 5)
                                .arg(double(f), 0, 'g', 5),
@@ -200,12 +200,12 @@ void addUnmodelledDacNote(const SimulationOptions &o, const LoopTrace &t, const 
                            "the firmware takes the derivative on the measurement.")
                       : tr("The firmware's own run of these gains stays inside the range.");
     if (device.loop)
-        why += QLatin1Char(' ') + tr("As the PIC18F4520 firmware runs these gains, the controller asks for %1 .. %2 V.")
+        why += QLatin1Char(' ') + tr("As the PIC18F4520 firmware runs these gains, the controller asks for %L1 .. %L2 V.")
                                       .arg(device.uRange.min, 0, 'g', 4)
                                       .arg(device.uRange.max, 0, 'g', 4);
     out.push_back({QStringLiteral("u-beyond-dac-range"),
-                   tr("This simulation does not model the D/A: its controller asks for %1 V at t = %2 s, beyond the "
-                      "D/A range %3 .. %4 V.")
+                   tr("This simulation does not model the D/A: its controller asks for %L1 V at t = %L2 s, beyond the "
+                      "D/A range %L3 .. %L4 V.")
                            .arg(t.u[worst], 0, 'g', 4)
                            .arg(t.t[worst], 0, 'g', 4)
                            .arg(dac.lowV)

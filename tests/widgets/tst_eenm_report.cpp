@@ -102,6 +102,39 @@ private slots:
         QVERIFY(dark > 500);
     }
 
+    void verdictIsTheFirmwaresWhateverThePreset_data()
+    {
+        QTest::addColumn<bool>("firmwarePreset");
+        QTest::addColumn<double>("te");
+        QTest::addColumn<bool>("canBeSent");
+        QTest::newRow("ideal te=0.01") << false << 0.01 << false;
+        QTest::newRow("firmware te=0.01") << true << 0.01 << false;
+        QTest::newRow("ideal te=4") << false << 4.0 << true;
+        QTest::newRow("firmware te=4") << true << 4.0 << true;
+    }
+
+    void verdictIsTheFirmwaresWhateverThePreset()
+    {
+        // The ideal preset at te = 0.01 s asks for -11 .. 45.6 V: the report used to say "No warnings".
+        QFETCH(bool, firmwarePreset);
+        QFETCH(double, te);
+        QFETCH(bool, canBeSent);
+        eenm::StudySpec spec;
+        spec.patient = *eenm::presetPatient(QStringLiteral("avg"));
+        spec.design.settlingTimeS = te;
+        if (firmwarePreset)
+            spec.simulation = eenm::firmwareSimulation();
+        QTemporaryDir dir;
+        const QString pdf = dir.filePath(QStringLiteral("verdict.pdf"));
+        QCOMPARE(widgets::writeEenmReport(pdf, spec, eenm::runStudy(spec)), std::nullopt);
+        const QString text = pdfText(pdf);
+        QCOMPARE(text.contains(QStringLiteral("Do not send this design to the stimulator.")), !canBeSent);
+        QCOMPARE(text.contains(QStringLiteral("DANGER")), !canBeSent);
+        QVERIFY(text.contains(QStringLiteral("can be sent to the stimulator")) == canBeSent);
+        if (!canBeSent)
+            QVERIFY(!text.contains(QStringLiteral("No warnings")));
+    }
+
     void plotsAreVector()
     {
         QTemporaryDir dir;

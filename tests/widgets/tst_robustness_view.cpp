@@ -434,6 +434,63 @@ private slots:
         QVERIFY(installTranslations(QStringLiteral("en")));
     }
 
+    void grabAtTheSizesUsersHave_data()
+    {
+        QTest::addColumn<QString>("language");
+        QTest::addColumn<QSize>("size");
+        for (const char *language : {"en", "pt_BR"})
+            for (const QSize &size : {QSize(1280, 800), QSize(1920, 1080)})
+                QTest::newRow(qPrintable(QStringLiteral("%1 %2x%3").arg(QLatin1String(language)).arg(size.width()).arg(size.height())))
+                    << QString::fromLatin1(language) << size;
+    }
+
+    void grabAtTheSizesUsersHave()
+    {
+        // the default (firmware) step response with the ideal overlay, the empty then run Robustness and Fatigue
+        // views; saved as PNG when REHAB_GRAB_DIR is set, for people to look at
+        QFETCH(QString, language);
+        QFETCH(QSize, size);
+        QVERIFY(installTranslations(language));
+        const QString dir = qEnvironmentVariable("REHAB_GRAB_DIR");
+        {
+            MainWindow window;
+            window.resize(size);
+            window.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&window) || QGuiApplication::platformName() == QStringLiteral("offscreen"));
+            EenmTab &tab = *window.eenmTab();
+            child<QTabWidget>(&window, "mainTabs")->setCurrentWidget(&tab);
+            auto *views = child<QTabWidget>(&tab, "eenmViews");
+            const QString tag = QStringLiteral("%1_%2x%3").arg(language).arg(size.width()).arg(size.height());
+            auto grab = [&](const QString &name) {
+                QTest::qWait(50);
+                const QImage img = window.grab().toImage();
+                QVERIFY(!img.isNull());
+                if (!dir.isEmpty())
+                    QVERIFY(img.save(QStringLiteral("%1/%2_%3.png").arg(dir, name, tag)));
+            };
+            views->setCurrentIndex(0);
+            grab(QStringLiteral("step"));
+            views->setCurrentIndex(1);
+            grab(QStringLiteral("robustness_empty"));
+            views->setCurrentIndex(2);
+            grab(QStringLiteral("fatigue_empty"));
+            auto *rv = tab.robustnessView();
+            rv->setRanges(20.0, 20.0, 20.0);
+            rv->setMonteCarlo(200, 1);
+            QSignalSpy done(rv, &RobustnessView::finished);
+            rv->run();
+            QVERIFY(done.wait(30000) || done.count() == 1);
+            views->setCurrentIndex(1);
+            grab(QStringLiteral("robustness"));
+            // the hint and status lines read as sentences at every size
+            auto *status = child<QLabel>(rv, "robustnessStatus");
+            QVERIFY2(status->width() >= status->fontMetrics().horizontalAdvance(status->text()) ||
+                         status->height() <= 3 * status->fontMetrics().height(),
+                     qPrintable(status->text()));
+        }
+        QVERIFY(installTranslations(QStringLiteral("en")));
+    }
+
     void viewsRenderInBothLanguages_data()
     {
         QTest::addColumn<QString>("language");
