@@ -2,6 +2,8 @@
 // Step-response metrics with stated, configurable definitions.
 #include "core/control/step_metrics.h"
 
+#include "core/control/settling_rule.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -85,7 +87,7 @@ StepMetrics computeStepMetrics(const double *t, const double *y, std::size_t n, 
     // and not a point of a response still on its way.
     const double tailS = firstInside < n ? t[n - 1] - t[firstInside] : 0.0;
     const double recordS = t[n - 1] - t[0];
-    if (firstInside < n - 1 && tailS >= spec.minSettledTailFraction * recordS) {
+    if (firstInside < n - 1 && tailS >= MinSettledTailFraction * recordS) {
         m.settled = true;
         m.settlingTimeS = t[firstInside];
     }

@@ -20,27 +20,24 @@ Range rangeOf(const double *v, std::size_t n);
 ///  - rise time: from the first crossing of y0 + riseLow*(y_f - y0) to the first crossing of
 ///    y0 + riseHigh*(y_f - y0), each crossing linearly interpolated between samples (10-90 % by default);
 ///  - settling time: the time of the first sample from which every later sample stays within
-///    settlingBand * |y_f - y0| of y_f (2 % by default; the thesis quotes 1 %), provided that this in-band tail
-///    lasts at least minSettledTailFraction of the record: a response still creeping at the end of the record
-///    is inside a band around its own last sample only for its last few samples, and is "not settled";
+///    settlingBand * |y_f - y0| of y_f (2 % by default; the thesis quotes 1 %);
 ///  - overshoot: (peak - y_f) / (y_f - y0) * 100, and 0 when the peak does not exceed y_f;
 ///  - steady-state error: setpoint - y_f.
 struct StepMetricsSpec {
     double settlingBand = 0.02;
-    double minSettledTailFraction = 0.10; ///< of the record's duration
     double riseLow = 0.10;
     double riseHigh = 0.90;
 };
 
 struct StepMetrics {
     double riseTimeS = std::numeric_limits<double>::quiet_NaN();
-    double settlingTimeS = std::numeric_limits<double>::quiet_NaN(); ///< NaN unless settled
+    double settlingTimeS = std::numeric_limits<double>::quiet_NaN(); ///< NaN: not settled within the record
     double overshootPct = std::numeric_limits<double>::quiet_NaN();
     double peak = std::numeric_limits<double>::quiet_NaN();
     double peakTimeS = std::numeric_limits<double>::quiet_NaN();
     double steadyStateError = std::numeric_limits<double>::quiet_NaN();
     double finalValue = std::numeric_limits<double>::quiet_NaN();
-    bool settled = false; ///< false: the response does not settle within the record (no settling time)
+    bool settled = false;
 };
 
 /// t and y of equal length, t increasing; setpoint is the reference the loop was asked to reach.

@@ -2,6 +2,7 @@
 // Short clinician-facing headlines for the study's diagnostics and the labels of the engine's choices.
 #include "widgets/eenm/clinician_words.h"
 
+#include "core/control/settling_rule.h"
 #include "core/eenm/firmware_format.h"
 
 #include <QCoreApplication>
@@ -157,7 +158,7 @@ QStringList metricDefinitions(const control::StepMetricsSpec &spec)
            "the change from the start to y_f); when that is true for less than the last %2 % of the simulated "
            "time, the response is still on its way and reads \"not settled\".")
             .arg(QLocale().toString(spec.settlingBand * 100.0))
-            .arg(QLocale().toString(spec.minSettledTailFraction * 100.0)),
+            .arg(QLocale().toString(control::MinSettledTailFraction * 100.0)),
         tr("Overshoot: (peak − y_f) / (y_f − start) × 100 %, and 0 when the peak does not exceed y_f."),
         tr("Steady-state error: setpoint − y_f."),
     };
