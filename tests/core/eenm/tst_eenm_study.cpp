@@ -243,7 +243,10 @@ void TestEenmStudy::deviceChecksWhateverThePreset()
     QCOMPARE(r.device.canBeSent, canBeSent);
     const Diagnostic *wrap = find(r.warnings, "dac-wrap");
     if (canBeSent) {
-        QVERIFY(!wrap);
+        QVERIFY(!find(r.device.findings, "dac-wrap"));
+        // a custom loop the firmware does not run (derivative on the error) may still wrap in the simulation
+        // shown: that is said, but it is not the device's verdict
+        QCOMPARE(wrap != nullptr, preset == QLatin1String("firmware-derivative-on-error"));
         QCOMPARE_LE(r.device.uRange.max, 0.1);
         QCOMPARE_GE(r.device.uRange.min, -0.1);
         return;
