@@ -144,7 +144,10 @@ private slots:
         // the preset combo recognises patient 4
         QCOMPARE(child<QComboBox>(&tab, "presetCombo")->currentData().toString(), QStringLiteral("p4"));
 
-        // 1 % band as the thesis: settling time about 4.0 s
+        // 1 % band as the thesis's figure 4.4, which is the ideal loop (MATLAB): settling time about 4.0 s
+        auto *sim = child<QComboBox>(&tab, "simPresetCombo");
+        sim->setCurrentIndex(0);
+        emit sim->activated(0);
         test::typeInto(child<QDoubleSpinBox>(&tab, "settlingBandSpin"), QStringLiteral("1"));
         QTest::mouseClick(child<QPushButton>(&tab, "designButton"), Qt::LeftButton);
         QVERIFY(!tab.designPending());
@@ -177,7 +180,8 @@ private slots:
         }
         QVERIFY(foundY && foundSetpoint && foundBand);
         // markers at the metrics the core computed
-        QCOMPARE(force->markers().size(), std::size_t(2)); // rise and settling; no overshoot for the average patient
+        // rise and settling, and the peak when there is an overshoot (the firmware's A/D step can give one)
+        QCOMPARE(force->markers().size(), std::size_t(tab.result().metrics.overshootPct > 0.0 ? 3 : 2));
         QCOMPARE(force->markers()[1].x, tab.result().metrics.settlingTimeS);
         // the controller plot has u(t) and the D/A range lines
         bool foundU = false;

@@ -162,7 +162,8 @@ void fillMetricsScatter(ResponsePlot &plot, const RobustnessRun &run)
 {
     plot.clear();
     plot.setAxisLabels(tr("Settling time [s]"), tr("Overshoot [%]"));
-    plot.setLegendCorner(Qt::AlignRight | Qt::AlignTop);
+    // top left: the dots sit at the settling times (right of the axis start) and low overshoots
+    plot.setLegendCorner(Qt::AlignLeft | Qt::AlignTop);
     plot.setPlaceholder(tr("Each patient of the family will be a dot here: its settling time and overshoot."));
     // every patient is a dot; one that does not settle within the record is drawn at the record's end
     const double tEnd = run.spec.nominal.simulation.durationS;
