@@ -251,9 +251,11 @@ private slots:
         const RobustnessRun *run = view->currentRun();
         QVERIFY(run);
         QCOMPARE(int(run->result.members.size()), patients);
+        child<QTabWidget>(&tab, "eenmViews")->setCurrentIndex(1);
+        QTest::qWait(50);
         const ResponsePlot &scatter = *view->scatterPlot();
         QVERIFY(scatter.axesVisible());
-        // every patient is a dot that the plot really draws in its view
+        // every patient is a dot that the plot really draws in its view, not hidden under the legend
         int drawn = 0;
         double leftmost = std::numeric_limits<double>::infinity();
         for (const PlotSeriesData &s : scatter.series()) {

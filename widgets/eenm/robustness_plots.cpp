@@ -162,8 +162,8 @@ void fillMetricsScatter(ResponsePlot &plot, const RobustnessRun &run)
 {
     plot.clear();
     plot.setAxisLabels(tr("Settling time [s]"), tr("Overshoot [%]"));
-    // top left: the dots sit at the settling times (right of the axis start) and low overshoots
-    plot.setLegendCorner(Qt::AlignLeft | Qt::AlignTop);
+    // beside the plot: a patient's dot can be anywhere, and none may hide under the legend
+    plot.setLegendCorner(Qt::AlignAbsolute | Qt::AlignRight | Qt::AlignTop);
     plot.setPlaceholder(tr("Each patient of the family will be a dot here: its settling time and overshoot."));
     // every patient is a dot; one that does not settle within the record is drawn at the record's end
     const double tEnd = run.spec.nominal.simulation.durationS;

@@ -99,7 +99,19 @@ void ResponsePlot::setAxisLabels(const QString &x, const QString &y)
 
 void ResponsePlot::setLegendCorner(Qt::Alignment corner)
 {
-    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, corner);
+    // Qt::AlignAbsolute asks for the legend beside the axis rectangle, on the right, where it covers no data
+    // (a scatter has points anywhere); the other corners are inside the axis rectangle
+    const bool outside = m_plot->plotLayout()->hasElement(0, 1);
+    if (corner.testFlag(Qt::AlignAbsolute)) {
+        if (!outside && m_plot->axisRect()->insetLayout()->take(m_plot->legend)) {
+            m_plot->plotLayout()->addElement(0, 1, m_plot->legend);
+            m_plot->plotLayout()->setColumnStretchFactor(1, 0.001);
+            m_plot->legend->setMargins(QMargins(4, 4, 4, 4));
+        }
+        return;
+    }
+    if (!outside)
+        m_plot->axisRect()->insetLayout()->setInsetAlignment(0, corner);
 }
 
 void ResponsePlot::clear()
@@ -269,9 +281,18 @@ int ResponsePlot::drawnPointCount(const QString &name) const
         const QCPGraph *g = m_plot->graph(i);
         if (g->name() != name)
             continue;
+        // laid out as the user sees it; a point outside the axis rectangle or under the legend is not seen
+        m_plot->replot(QCustomPlot::rpImmediateRefresh);
+        const QRect area = m_plot->axisRect()->rect();
+        const QRect legend = m_plot->legend->visible() ? m_plot->legend->outerRect() : QRect();
         const QCPRange range = m_plot->xAxis->range();
         const auto data = g->data();
-        return int(data->findEnd(range.upper, false) - data->findBegin(range.lower, false));
+        int seen = 0;
+        for (auto it = data->findBegin(range.lower, false); it != data->findEnd(range.upper, false); ++it) {
+            const QPoint px(int(m_plot->xAxis->coordToPixel(it->key)), int(m_plot->yAxis->coordToPixel(it->value)));
+            seen += area.contains(px) && !legend.contains(px);
+        }
+        return seen;
     }
     return -1;
 }
@@ -320,8 +341,8 @@ void ResponsePlot::resetView()
         y1 += 0.5;
     }
     const double pad = 0.06 * (y1 - y0);
-    // a little room left of the first sample: a spike at t = 0 is not hidden under the y axis
-    m_plot->xAxis->setRange(x0 - 0.015 * (x1 - x0), x1);
+    // a little room on both sides: a spike at t = 0 is not hidden under the y axis, a dot at the end is whole
+    m_plot->xAxis->setRange(x0 - 0.015 * (x1 - x0), x1 + 0.015 * (x1 - x0));
     m_plot->yAxis->setRange(y0 - pad, y1 + pad);
     m_plot->replot(QCustomPlot::rpQueuedReplot); // drawn once, with the rest of the window
 }
