@@ -809,10 +809,6 @@
         <translation>Fadiga: a fração final deve estar em (0, 1], e o tempo de fadiga e a duração devem ser positivos.</translation>
     </message>
     <message>
-        <source>This simulation does not model the D/A, but the controller asks for %1 V at t = %2 s, beyond the D/A range %3 .. %4 V: on the stimulator that output would wrap around. Simulate with the firmware preset to see what the device would do, and soften the design or widen the D/A range.</source>
-        <translation>Esta simulação não modela o D/A, mas o controlador pede %1 V em t = %2 s, além da faixa do D/A de %3 .. %4 V: no estimulador essa saída daria a volta. Simule com a predefinição do firmware para ver o que o dispositivo faria, e suavize o projeto ou amplie a faixa do D/A.</translation>
-    </message>
-    <message>
         <source>The %1 range must be positive with its upper end at or above its lower end (got %L2 .. %L3).</source>
         <translation>A faixa de %1 deve ser positiva, com o limite superior maior ou igual ao inferior (recebido %L2 .. %L3).</translation>
     </message>
@@ -831,6 +827,54 @@
     <message>
         <source>The stimulus reaches its limit (or the D/A range) at t = %L1 s: from then on the controller cannot compensate further fatigue.</source>
         <translation>O estímulo atinge seu limite (ou a faixa do D/A) em t = %L1 s: a partir daí o controlador não consegue compensar mais fadiga.</translation>
+    </message>
+    <message>
+        <source>DANGER: as the PIC18F4520 firmware runs these gains, the controller asks for %L1 V, outside the D/A range %L2 .. %L3 V, and the firmware's code wraps around (first at t = %L4 s, %5 samples in all): the stimulator output jumps to the opposite end. Lower the gains or ask for a longer settling time.</source>
+        <translation>PERIGO: como o firmware do PIC18F4520 executa estes ganhos, o controlador pede %L1 V, fora da faixa do D/A %L2 .. %L3 V, e o código do firmware dá a volta (primeiro em t = %L4 s, %5 amostras ao todo): a saída do estimulador salta para o extremo oposto. Reduza os ganhos ou peça um tempo de estabelecimento maior.</translation>
+    </message>
+    <message>
+        <source>The firmware does not know the clinical output limit: it asks for up to %L1 V, above the %L2 V you allow (first at t = %L3 s, %4 samples in all). Only the stimulator's own limit holds the stimulus there, and meanwhile the integral winds up. Lower the gains or ask for a longer settling time.</source>
+        <translation>O firmware não conhece o limite clínico de saída: ele pede até %L1 V, acima dos %L2 V que você permite (primeiro em t = %L3 s, %4 amostras ao todo). Só o limite do próprio estimulador segura o estímulo ali, e enquanto isso a integral acumula. Reduza os ganhos ou peça um tempo de estabelecimento maior.</translation>
+    </message>
+    <message>
+        <source>As the firmware runs these gains, the force signal leaves the A/D range %L1 .. %L2 V for %3 samples: the controller no longer sees the force.</source>
+        <translation>Como o firmware executa estes ganhos, o sinal de força sai da faixa do A/D %L1 .. %L2 V por %3 amostras: o controlador deixa de ver a força.</translation>
+    </message>
+    <message>
+        <source>As the PIC18F4520 firmware runs these gains, the loop is unstable: the force grows without bound. Do not use these gains.</source>
+        <translation>Como o firmware do PIC18F4520 executa estes ganhos, a malha é instável: a força cresce sem limite. Não use estes ganhos.</translation>
+    </message>
+    <message>
+        <source>%1 = %L2 cannot be written in the firmware's %3 characters (a positive number as %.4e with a three-digit exponent): it cannot be sent to the stimulator.</source>
+        <translation>%1 = %L2 não pode ser escrito nos %3 caracteres do firmware (um número positivo no formato %.4e com expoente de três dígitos): não pode ser enviado ao estimulador.</translation>
+    </message>
+    <message>
+        <source>%1 = %L2 is beyond what the firmware's 32-bit float holds (about 1.2e-38 .. 3.4e38): the stimulator would run with %L3.</source>
+        <translation>%1 = %L2 está além do que o float de 32 bits do firmware comporta (cerca de 1,2e-38 .. 3,4e38): o estimulador funcionaria com %L3.</translation>
+    </message>
+    <message>
+        <source>That is the kick of the derivative on the error at the step, which the design assumes; the firmware takes the derivative on the measurement.</source>
+        <translation>É o pico da derivada sobre o erro no degrau, que o projeto supõe; o firmware calcula a derivada sobre a medida.</translation>
+    </message>
+    <message>
+        <source>The firmware's own run of these gains stays inside the range.</source>
+        <translation>A execução destes ganhos pelo próprio firmware fica dentro da faixa.</translation>
+    </message>
+    <message>
+        <source>As the PIC18F4520 firmware runs these gains, the controller asks for %L1 .. %L2 V.</source>
+        <translation>Como o firmware do PIC18F4520 executa estes ganhos, o controlador pede %L1 .. %L2 V.</translation>
+    </message>
+    <message>
+        <source>This simulation does not model the D/A: its controller asks for %L1 V at t = %L2 s, beyond the D/A range %L3 .. %L4 V.</source>
+        <translation>Esta simulação não modela o D/A: seu controlador pede %L1 V em t = %L2 s, além da faixa do D/A %L3 .. %L4 V.</translation>
+    </message>
+    <message>
+        <source>The firmware's loop could not be simulated (%1): nothing says what the stimulator would do.</source>
+        <translation>A malha do firmware não pôde ser simulada (%1): nada indica o que o estimulador faria.</translation>
+    </message>
+    <message>
+        <source>The firmware's loop could not be simulated for this plant: nothing says what the stimulator would do.</source>
+        <translation>A malha do firmware não pôde ser simulada para esta planta: nada indica o que o estimulador faria.</translation>
     </message>
 </context>
 <context>
@@ -1394,10 +1438,6 @@
         <translation>Tempo de subida: da primeira passagem por %1 % à primeira passagem por %2 % do caminho entre o início e y_f, interpolado entre amostras.</translation>
     </message>
     <message>
-        <source>Settling time: the first instant after which every sample stays within ±%1 % of y_f (relative to the change from the start to y_f).</source>
-        <translation>Tempo de estabelecimento: o primeiro instante a partir do qual todas as amostras ficam dentro de ±%1 % de y_f (relativo à variação entre o início e y_f).</translation>
-    </message>
-    <message>
         <source>Overshoot: (peak − y_f) / (y_f − start) × 100 %, and 0 when the peak does not exceed y_f.</source>
         <translation>Sobressinal: (pico − y_f) / (y_f − início) × 100 %, e 0 quando o pico não passa de y_f.</translation>
     </message>
@@ -1436,10 +1476,6 @@
     <message>
         <source>Setpoint</source>
         <translation>Referência</translation>
-    </message>
-    <message>
-        <source>y(t): %1</source>
-        <translation>y(t): %1</translation>
     </message>
     <message>
         <source>Rise time %1 s</source>
@@ -1918,10 +1954,6 @@
         <translation>Limite de sobressinal %1 %</translation>
     </message>
     <message>
-        <source>Settling-time limit %1 s</source>
-        <translation>Limite do tempo de estabelecimento %1 s</translation>
-    </message>
-    <message>
         <source>Setpoint r(t)</source>
         <translation>Referência r(t)</translation>
     </message>
@@ -2044,10 +2076,6 @@
     <message>
         <source>Worst patient</source>
         <translation>Pior paciente</translation>
-    </message>
-    <message>
-        <source>%1: settling %2 s, overshoot %3 %</source>
-        <translation>%1: estabelecimento %2 s, sobressinal %3 %</translation>
     </message>
     <message>
         <source>Figure 3. Envelope (min .. max) of the force y(t) over the family, with the nominal patient, the worst patient and a few others.</source>
@@ -2684,6 +2712,114 @@
     <message>
         <source>The CRC-32 is the protocol's hash of the DSP parameter set (what the device reports after a push); the SHA-256 covers the chair file as the workbench writes it, the motor models and controller kinds included.</source>
         <translation>O CRC-32 é o hash do protocolo para o conjunto de parâmetros do DSP (o que o dispositivo informa após um envio); o SHA-256 cobre o arquivo da cadeira como a bancada o grava, incluindo os modelos dos motores e os tipos de controlador.</translation>
+    </message>
+    <message>
+        <source>A value cannot be sent to the stimulator as the firmware reads it.</source>
+        <translation>Um valor não pode ser enviado ao estimulador do modo como o firmware o lê.</translation>
+    </message>
+    <message>
+        <source>The firmware would ask for more stimulus than you allow.</source>
+        <translation>O firmware pediria mais estímulo do que você permite.</translation>
+    </message>
+    <message>
+        <source>What the stimulator would do could not be checked.</source>
+        <translation>Não foi possível verificar o que o estimulador faria.</translation>
+    </message>
+    <message>
+        <source>This simulation asks for more than the D/A can give; see what the stimulator does.</source>
+        <translation>Esta simulação pede mais do que o D/A pode dar; veja o que o estimulador faz.</translation>
+    </message>
+    <message>
+        <source>Do not send: the design could not be checked.</source>
+        <translation>Não envie: o projeto não pôde ser verificado.</translation>
+    </message>
+    <message>
+        <source>The design can be sent to the stimulator.</source>
+        <translation>O projeto pode ser enviado ao estimulador.</translation>
+    </message>
+    <message>
+        <source>As the PIC18F4520 firmware runs these gains (10-bit converters, 32-bit float, derivative on the measurement, the gains as read from their 11 characters, Timer 0's period), every device check passes: D/A range, clinical output limit, the values sent, Timer 0.</source>
+        <translation>Como o firmware do PIC18F4520 executa estes ganhos (conversores de 10 bits, float de 32 bits, derivada sobre a medida, os ganhos como lidos de seus 11 caracteres, o período do Timer 0), todas as verificações do dispositivo passam: faixa do D/A, limite clínico de saída, os valores enviados, Timer 0.</translation>
+    </message>
+    <message>
+        <source>Do not send this design to the stimulator.</source>
+        <translation>Não envie este projeto ao estimulador.</translation>
+    </message>
+    <message>
+        <source>As the PIC18F4520 firmware runs these gains, the device checks listed below fail, whatever simulation preset is shown.</source>
+        <translation>Como o firmware do PIC18F4520 executa estes ganhos, as verificações do dispositivo listadas abaixo falham, qualquer que seja a predefinição de simulação exibida.</translation>
+    </message>
+    <message>
+        <source>ideal</source>
+        <translation>ideal</translation>
+    </message>
+    <message>
+        <source>firmware (PIC18F4520)</source>
+        <translation>firmware (PIC18F4520)</translation>
+    </message>
+    <message>
+        <source>custom</source>
+        <translation>personalizada</translation>
+    </message>
+    <message>
+        <source>Settling time: the first instant after which every sample stays within ±%1 % of y_f (relative to the change from the start to y_f); when that is true for less than the last %2 % of the simulated time, the response is still on its way and reads "not settled".</source>
+        <translation>Tempo de estabelecimento: o primeiro instante a partir do qual todas as amostras ficam dentro de ±%1 % de y_f (relativo à variação entre o início e y_f); quando isso vale por menos que os últimos %2 % do tempo simulado, a resposta ainda está a caminho e aparece como "não estabelecido".</translation>
+    </message>
+    <message>
+        <source>Press Run to simulate the current design on a family of patients around this one.</source>
+        <translation>Clique em Simular para simular o projeto atual em uma família de pacientes em torno deste.</translation>
+    </message>
+    <message>
+        <source>Each patient of the family will be a dot here: its settling time and overshoot.</source>
+        <translation>Cada paciente da família será um ponto aqui: seu tempo de estabelecimento e seu sobressinal.</translation>
+    </message>
+    <message>
+        <source>Not settled within %1 s (%2), drawn at the end</source>
+        <translation>Não estabelecidos em %1 s (%2), desenhados no fim</translation>
+    </message>
+    <message>
+        <source>Requested settling time te = %1 s</source>
+        <translation>Tempo de estabelecimento pedido te = %1 s</translation>
+    </message>
+    <message>
+        <source>Accepted up to %1 s (te + %2 % tolerance)</source>
+        <translation>Aceito até %1 s (te + %2 % de tolerância)</translation>
+    </message>
+    <message>
+        <source>Fastest %1 s</source>
+        <translation>Mais rápido %1 s</translation>
+    </message>
+    <message>
+        <source>Slowest settled %1 s</source>
+        <translation>Mais lento estabelecido %1 s</translation>
+    </message>
+    <message>
+        <source>Press Run to simulate the current design while the muscle tires.</source>
+        <translation>Clique em Simular para simular o projeto atual enquanto o músculo se cansa.</translation>
+    </message>
+    <message>
+        <source>As the stimulator runs it (firmware preset), for comparison</source>
+        <translation>Como o estimulador a executa (predefinição firmware), para comparação</translation>
+    </message>
+    <message>
+        <source>Ideal loop (as the design assumes), for comparison</source>
+        <translation>Malha ideal (como o projeto supõe), para comparação</translation>
+    </message>
+    <message>
+        <source>y(t), %1 simulation: %2</source>
+        <translation>y(t), simulação %1: %2</translation>
+    </message>
+    <message>
+        <source>u(t): PID output, %1 simulation</source>
+        <translation>u(t): saída do PID, simulação %1</translation>
+    </message>
+    <message>
+        <source>Largest u %1 V at t = %2 s</source>
+        <translation>Maior u %1 V em t = %2 s</translation>
+    </message>
+    <message>
+        <source>%1: settling time %2, overshoot %3 %</source>
+        <translation>%1: tempo de estabelecimento %2, sobressinal %3 %</translation>
     </message>
 </context>
 <context>
@@ -5470,12 +5606,12 @@
         <translation>Saída de pico [V]:</translation>
     </message>
     <message>
-        <source>Worst patient: %1 (settling %2 s, overshoot %3 %)</source>
-        <translation>Pior paciente: %1 (estabelecimento %2 s, sobressinal %3 %)</translation>
-    </message>
-    <message>
         <source>Robustness: %1 % of %2 patients meet the specification.</source>
         <translation>Robustez: %1 % de %2 pacientes atendem à especificação.</translation>
+    </message>
+    <message>
+        <source>Worst patient: %1 (settling time %2, overshoot %3 %)</source>
+        <translation>Pior paciente: %1 (tempo de estabelecimento %2, sobressinal %3 %)</translation>
     </message>
 </context>
 <context>
