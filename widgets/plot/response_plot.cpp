@@ -99,7 +99,19 @@ void ResponsePlot::setAxisLabels(const QString &x, const QString &y)
 
 void ResponsePlot::setLegendCorner(Qt::Alignment corner)
 {
-    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, corner);
+    // Qt::AlignAbsolute asks for the legend beside the axis rectangle, on the right, where it covers no data
+    // (a scatter has points anywhere); the other corners are inside the axis rectangle
+    const bool outside = m_plot->plotLayout()->hasElement(0, 1);
+    if (corner.testFlag(Qt::AlignAbsolute)) {
+        if (!outside && m_plot->axisRect()->insetLayout()->take(m_plot->legend)) {
+            m_plot->plotLayout()->addElement(0, 1, m_plot->legend);
+            m_plot->plotLayout()->setColumnStretchFactor(1, 0.001);
+            m_plot->legend->setMargins(QMargins(4, 4, 4, 4));
+        }
+        return;
+    }
+    if (!outside)
+        m_plot->axisRect()->insetLayout()->setInsetAlignment(0, corner);
 }
 
 void ResponsePlot::clear()
@@ -116,11 +128,19 @@ void ResponsePlot::addSeries(const QString &name, const std::vector<double> &x, 
     QCPGraph *g = m_plot->addGraph();
     g->setName(name);
     QVector<double> dx, dy;
-    decimate(x, y, dx, dy);
-    g->setData(dx, dy, true);
+    if (style == Style::Points) {
+        // every point is drawn, in key order as the library needs it (a scatter's x is not sorted)
+        const std::size_t n = std::min(x.size(), y.size());
+        dx = QVector<double>(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n));
+        dy = QVector<double>(y.begin(), y.begin() + static_cast<std::ptrdiff_t>(n));
+        g->setData(dx, dy, false);
+    } else {
+        decimate(x, y, dx, dy);
+        g->setData(dx, dy, true);
+    }
     if (style == Style::Points) {
         g->setLineStyle(QCPGraph::lsNone);
-        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, color, color, 3));
+        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, color, color, 5));
     } else {
         g->setPen(QPen(color, widthPx, penStyle(style)));
     }
@@ -240,9 +260,64 @@ void ResponsePlot::finish()
     resetView();
 }
 
+void ResponsePlot::setPlaceholder(const QString &text)
+{
+    m_placeholder = text;
+}
+
+bool ResponsePlot::axesVisible() const
+{
+    return m_plot->xAxis->visible();
+}
+
+bool ResponsePlot::legendVisible() const
+{
+    return m_plot->legend->visible();
+}
+
+int ResponsePlot::drawnPointCount(const QString &name) const
+{
+    for (int i = 0; i < m_plot->graphCount(); ++i) {
+        const QCPGraph *g = m_plot->graph(i);
+        if (g->name() != name)
+            continue;
+        // laid out as the user sees it; a point outside the axis rectangle or under the legend is not seen
+        m_plot->replot(QCustomPlot::rpImmediateRefresh);
+        const QRect area = m_plot->axisRect()->rect();
+        const QRect legend = m_plot->legend->visible() ? m_plot->legend->outerRect() : QRect();
+        const QCPRange range = m_plot->xAxis->range();
+        const auto data = g->data();
+        int seen = 0;
+        for (auto it = data->findBegin(range.lower, false); it != data->findEnd(range.upper, false); ++it) {
+            const QPoint px(int(m_plot->xAxis->coordToPixel(it->key)), int(m_plot->yAxis->coordToPixel(it->value)));
+            seen += area.contains(px) && !legend.contains(px);
+        }
+        return seen;
+    }
+    return -1;
+}
+
 void ResponsePlot::resetView()
 {
-    if (m_series.empty()) {
+    // no data: no axes that mean nothing and no empty legend, only the placeholder
+    const bool empty = m_series.empty();
+    m_plot->xAxis->setVisible(!empty);
+    m_plot->yAxis->setVisible(!empty);
+    m_plot->legend->setVisible(!empty && m_plot->legend->itemCount() > 0);
+    if (empty) {
+        bool shown = false;
+        for (int i = 0; i < m_plot->itemCount(); ++i)
+            shown = shown || m_plot->item(i)->objectName() == QLatin1String("placeholder");
+        if (!m_placeholder.isEmpty() && !shown) {
+            auto *item = new QCPItemText(m_plot);
+            item->setObjectName(QStringLiteral("placeholder"));
+            item->position->setType(QCPItemPosition::ptAxisRectRatio);
+            item->position->setCoords(0.5, 0.5);
+            item->setPositionAlignment(Qt::AlignCenter);
+            item->setText(m_placeholder);
+            item->setColor(QColor(0x60, 0x60, 0x60));
+            item->setClipToAxisRect(false);
+        }
         m_plot->replot();
         return;
     }
@@ -266,7 +341,8 @@ void ResponsePlot::resetView()
         y1 += 0.5;
     }
     const double pad = 0.06 * (y1 - y0);
-    m_plot->xAxis->setRange(x0, x1);
+    // a little room on both sides: a spike at t = 0 is not hidden under the y axis, a dot at the end is whole
+    m_plot->xAxis->setRange(x0 - 0.015 * (x1 - x0), x1 + 0.015 * (x1 - x0));
     m_plot->yAxis->setRange(y0 - pad, y1 + pad);
     m_plot->replot(QCustomPlot::rpQueuedReplot); // drawn once, with the rest of the window
 }
