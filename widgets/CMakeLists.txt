@@ -26,6 +26,7 @@ add_library(rehab_widgets STATIC
   plot/region_plot.cpp
   wheelchair/speed_loop_view.cpp
   main_window.cpp
+  session_recovery.cpp
   translations.cpp
   plot/strip_chart.cpp
   device/dsp_panel.cpp

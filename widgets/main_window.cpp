@@ -5,6 +5,7 @@
 #include "widgets/eenm/eenm_tab.h"
 #include "widgets/plot/response_plot.h"
 #include "widgets/report/chair_report.h"
+#include "widgets/session_recovery.h"
 #include "widgets/translations.h"
 #include "widgets/wheelchair/chair_document.h"
 #include "widgets/wheelchair/wheelchair_tab.h"
@@ -52,6 +53,9 @@ MainWindow::MainWindow(QWidget *parent)
 {
     setObjectName(QStringLiteral("mainWindow"));
     setWindowIcon(QIcon(QStringLiteral(":/rehab/icons/rehab-workbench.svg")));
+    m_recovery = new SessionRecovery(this);
+    m_recovery->setSource([this] { return sessionSnapshot(); });
+    connect(m_recovery, &SessionRecovery::failed, this, [this](const QString &m) { statusBar()->showMessage(m, StatusTimeoutMs * 2); });
     buildUi();
     QSettings settings;
     restoreGeometry(settings.value(QLatin1String(GeometryKey)).toByteArray());
@@ -96,6 +100,15 @@ void MainWindow::buildUi()
     connect(m_tabs, &QTabWidget::currentChanged, this, &MainWindow::updateTitle);
     connect(m_wheelchair->document(), &ChairDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(m_wheelchair->document(), &ChairDocument::pathChanged, this, &MainWindow::updateTitle);
+    // Every change of the study (each one is designed) or of the chair reaches the recovery file a little later.
+    connect(m_eenm, &EenmTab::designed, m_recovery, &SessionRecovery::markChanged);
+    connect(m_eenm, &EenmTab::modifiedChanged, m_recovery, &SessionRecovery::markChanged);
+    connect(m_eenm, &EenmTab::patientPathChanged, m_recovery, &SessionRecovery::markChanged);
+    ChairDocument *chair = m_wheelchair->document();
+    connect(chair, &ChairDocument::setupChanged, m_recovery, &SessionRecovery::markChanged);
+    connect(chair, &ChairDocument::loopChanged, m_recovery, &SessionRecovery::markChanged);
+    connect(chair, &ChairDocument::modifiedChanged, m_recovery, &SessionRecovery::markChanged);
+    connect(chair, &ChairDocument::pathChanged, m_recovery, &SessionRecovery::markChanged);
     m_eenm->designNow();
     buildMenus();
     updateTitle();
@@ -532,7 +545,93 @@ void MainWindow::closeEvent(QCloseEvent *event)
     QSettings settings;
     settings.setValue(QLatin1String(GeometryKey), saveGeometry());
     settings.setValue(QLatin1String(StateKey), saveState());
+    m_recovery->finish(); // a clean exit: nothing to recover
     event->accept();
+}
+
+SessionSnapshot MainWindow::sessionSnapshot() const
+{
+    SessionSnapshot s;
+    s.study = m_eenm->studySpec();
+    s.patientPath = m_eenm->patientPath();
+    s.patientModified = m_eenm->isModified();
+    s.chair = m_wheelchair->document()->setup();
+    s.chairPath = m_wheelchair->document()->path();
+    s.chairModified = m_wheelchair->document()->isModified();
+    return s;
+}
+
+void MainWindow::restoreSession(const SessionSnapshot &s)
+{
+    m_eenm->setStudySpec(s.study);
+    m_eenm->adoptPath(s.patientPath);
+    m_eenm->setModified(s.patientModified);
+    ChairDocument *chair = m_wheelchair->document();
+    chair->setSetup(s.chair);
+    chair->setPath(s.chairPath);
+    chair->setModified(s.chairModified);
+    updateTitle();
+}
+
+void MainWindow::saveSessionBeforeExit()
+{
+    m_exiting = true;
+    if (auto e = m_recovery->saveNow())
+        qCWarning(lcSession) << *e;
+    else if (m_recovery->isStarted())
+        qCInfo(lcSession) << "session kept in" << m_recovery->path() << "before exiting";
+}
+
+bool MainWindow::startSessionRecovery()
+{
+    QString error;
+    const std::optional<SessionSnapshot> pending = m_recovery->pending(&error);
+    bool restored = false;
+    if (pending) {
+        const QString when = QLocale().toString(pending->savedAt.toLocalTime(), QLocale::ShortFormat);
+        const auto name = [](const QString &path, const QString &untitled) {
+            return path.isEmpty() ? untitled : QDir::toNativeSeparators(path);
+        };
+        QString what;
+        if (pending->patientModified)
+            what += QStringLiteral("<li>%1</li>").arg(tr("the patient %1 (%2), changed and not saved")
+                                                          .arg(name(pending->patientPath, tr("Untitled patient")),
+                                                               pending->study.patient.name)
+                                                          .toHtmlEscaped());
+        if (pending->chairModified)
+            what += QStringLiteral("<li>%1</li>").arg(tr("the chair %1, changed and not saved")
+                                                          .arg(name(pending->chairPath, tr("Untitled chair")))
+                                                          .toHtmlEscaped());
+        QMessageBox box(QMessageBox::Question, tr("Restore the unsaved work?"),
+                        tr("<p>Rehab Control Workbench did not close properly. A copy of the work that was not saved "
+                           "was kept at %1:</p><ul>%2</ul><p>Restore it? It is not written to its files until you save "
+                           "it.</p>")
+                            .arg(when.toHtmlEscaped(), what),
+                        QMessageBox::Yes | QMessageBox::Discard, this);
+        box.setObjectName(QStringLiteral("sessionRecoveryBox"));
+        box.setTextFormat(Qt::RichText);
+        box.button(QMessageBox::Yes)->setText(tr("&Restore"));
+        box.setDefaultButton(QMessageBox::Yes);
+        qCInfo(lcSession) << "offering to restore" << m_recovery->path();
+        box.exec();
+        if (m_exiting) // terminated while asking: the file stays for the next start
+            return false;
+        if (box.clickedButton() == box.button(QMessageBox::Yes)) {
+            restoreSession(*pending);
+            restored = true;
+            statusBar()->showMessage(tr("The unsaved work was restored: save the patient and the chair to keep it."),
+                                     StatusTimeoutMs * 2);
+        } else {
+            m_recovery->setPendingAside();
+        }
+    } else if (!error.isEmpty()) {
+        showError(tr("Cannot restore the unsaved work"), error);
+        m_recovery->setPendingAside();
+    }
+    m_recovery->start();
+    if (restored)
+        m_recovery->saveNow(); // the restored work is at once in the file again (and still only there)
+    return restored;
 }
 
 } // namespace rehab::widgets

@@ -13,6 +13,8 @@ class QTabWidget;
 namespace rehab::widgets {
 
 class EenmTab;
+class SessionRecovery;
+struct SessionSnapshot;
 class WheelchairTab;
 
 class MainWindow : public QMainWindow {
@@ -41,6 +43,18 @@ public:
     /// Asks what to do with an unsaved chair only; true when it is fine to go on.
     bool maybeSaveChair();
     QStringList recentChairFiles() const;
+
+    /// The autosave of the open patient and chair (its path can be changed before startSessionRecovery()).
+    SessionRecovery *sessionRecovery() const { return m_recovery; }
+    /// Offers to restore what a previous run left in the recovery file (a message box "sessionRecoveryBox"),
+    /// then autosaves from now on. True when something was restored.
+    bool startSessionRecovery();
+    /// What the window has open now, for the recovery file.
+    SessionSnapshot sessionSnapshot() const;
+    /// SIGTERM, logout: the work goes to the recovery file now, and nothing more is asked (the file stays).
+    void saveSessionBeforeExit();
+    /// Puts a recovered session in the tabs: the study and the chair with their paths and modified flags.
+    void restoreSession(const SessionSnapshot &s);
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -74,6 +88,8 @@ private:
     QMenu *m_recentMenu = nullptr;
     QMenu *m_recentChairMenu = nullptr;
     QLabel *m_designStatus = nullptr;
+    SessionRecovery *m_recovery = nullptr; ///< kept across the language switch's rebuild
+    bool m_exiting = false;                ///< saveSessionBeforeExit() was called
 };
 
 } // namespace rehab::widgets

@@ -2,12 +2,14 @@
 // rehab-workbench: the GUI of Rehab Control Workbench (EENM-PID first). `--lang en|pt_BR` overrides the locale.
 #include "widgets/main_window.h"
 #include "widgets/report/eenm_report.h"
+#include "widgets/session_recovery.h"
 #include "widgets/translations.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QSettings>
+#include <QTimer>
 
 #include <cstdio>
 
@@ -57,5 +59,12 @@ int main(int argc, char **argv)
     window.show();
     if (parser.isSet(patient))
         window.openPatientFile(parser.value(patient));
+    // What a crash or a kill left unsaved is offered once the window is up; from then on it is autosaved.
+    QTimer::singleShot(0, &window, [&window] { window.startSessionRecovery(); });
+    // SIGTERM and SIGHUP (shutdown, logout, kill): the work goes to the recovery file, then a normal exit.
+    rehab::widgets::handleTerminationSignals([&window](int) {
+        window.saveSessionBeforeExit();
+        QApplication::exit(0);
+    });
     return app.exec();
 }

@@ -1,0 +1,341 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Autosave of the open patient study and chair to a recovery file, offered back after a crash or a kill.
+#include "widgets/session_recovery.h"
+
+#include "core/eenm/pid_design.h"
+#include "core/io/chair_file.h"
+#include "core/io/study_json.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLoggingCategory>
+#include <QSaveFile>
+#include <QSocketNotifier>
+#include <QStandardPaths>
+
+#ifdef Q_OS_UNIX
+#include <csignal>
+#include <fcntl.h>
+#include <sys/socket.h>
+#include <unistd.h>
+#endif
+
+Q_LOGGING_CATEGORY(lcSession, "rehab.session", QtInfoMsg)
+
+namespace rehab::widgets {
+
+using namespace rehab::control;
+using namespace rehab::eenm;
+
+namespace {
+constexpr qint64 MaxSessionFileBytes = 4 << 20;
+
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("rehab::widgets", text);
+}
+
+double number(const QJsonObject &o, const char *key, double fallback)
+{
+    const QJsonValue v = o.value(QLatin1String(key));
+    return v.isDouble() ? v.toDouble() : fallback;
+}
+
+bool flag(const QJsonObject &o, const char *key, bool fallback)
+{
+    const QJsonValue v = o.value(QLatin1String(key));
+    return v.isBool() ? v.toBool() : fallback;
+}
+
+ConverterSpec converterFromJson(const QJsonObject &o, ConverterSpec c)
+{
+    c.enabled = flag(o, "enabled", c.enabled);
+    c.bits = int(number(o, "bits", c.bits));
+    const QJsonArray range = o.value(QStringLiteral("range")).toArray();
+    if (range.size() == 2 && range[0].isDouble() && range[1].isDouble()) {
+        c.lowV = range[0].toDouble();
+        c.highV = range[1].toDouble();
+    }
+    c.codeOffset = int(number(o, "codeOffset", c.codeOffset));
+    const QString rounding = o.value(QStringLiteral("rounding")).toString();
+    if (rounding == QLatin1String("toward-zero"))
+        c.rounding = Rounding::TowardZero;
+    else if (rounding == QLatin1String("floor"))
+        c.rounding = Rounding::Floor;
+    else if (rounding == QLatin1String("nearest"))
+        c.rounding = Rounding::Nearest;
+    const QString overflow = o.value(QStringLiteral("overflow")).toString();
+    if (!overflow.isEmpty())
+        c.overflow = overflow == QLatin1String("wrap") ? Overflow::Wrap : Overflow::Clamp;
+    return c;
+}
+
+/// io::studySpecToJson with what it leaves out (the patient's notes, the rise band of the metrics).
+QJsonObject studyToJson(const StudySpec &s)
+{
+    QJsonObject o = io::studySpecToJson(s);
+    QJsonObject patient = o.value(QStringLiteral("patient")).toObject();
+    patient.insert(QStringLiteral("notes"), s.patient.notes);
+    o.insert(QStringLiteral("patient"), patient);
+    QJsonObject sim = o.value(QStringLiteral("simulation")).toObject();
+    sim.insert(QStringLiteral("riseBand"), QJsonArray{s.simulation.metrics.riseLow, s.simulation.metrics.riseHigh});
+    o.insert(QStringLiteral("simulation"), sim);
+    return o;
+}
+
+/// The inverse of studyToJson; what is absent keeps the default of StudySpec.
+StudySpec studyFromJson(const QJsonObject &o)
+{
+    StudySpec s;
+    const QJsonObject p = o.value(QStringLiteral("patient")).toObject();
+    s.patient.id = p.value(QStringLiteral("id")).toString();
+    s.patient.name = p.value(QStringLiteral("name")).toString();
+    s.patient.notes = p.value(QStringLiteral("notes")).toString();
+    s.patient.beta = number(p, "beta", s.patient.beta);
+    s.patient.xi = number(p, "xi", s.patient.xi);
+    s.patient.wnRadS = number(p, "wnRadS", s.patient.wnRadS);
+
+    const QJsonObject d = o.value(QStringLiteral("design")).toObject();
+    if (const auto m = designMethodFromKey(d.value(QStringLiteral("method")).toString()))
+        s.design.method = *m;
+    s.design.samplingTimeS = number(d, "samplingTimeS", s.design.samplingTimeS);
+    s.design.settlingTimeS = number(d, "settlingTimeS", s.design.settlingTimeS);
+    s.design.psi = number(d, "psi", s.design.psi);
+    s.design.overshootPct = number(d, "overshootPct", s.design.overshootPct);
+    s.design.alpha = number(d, "alpha", s.design.alpha);
+    s.clockMHz = number(o, "clockMHz", s.clockMHz);
+    s.precisionFraction = number(o, "precisionFraction", s.precisionFraction);
+
+    const QJsonObject m = o.value(QStringLiteral("simulation")).toObject();
+    SimulationOptions &sim = s.simulation;
+    sim.durationS = number(m, "durationS", sim.durationS);
+    sim.setpoint = number(m, "setpoint", sim.setpoint);
+    sim.derivative = m.value(QStringLiteral("derivative")).toString() == QLatin1String("measurement") ? DerivativeOn::Measurement
+                                                                                                    : DerivativeOn::Error;
+    sim.arithmetic = m.value(QStringLiteral("arithmetic")).toString() == QLatin1String("float32") ? Arithmetic::Float32
+                                                                                                : Arithmetic::Double;
+    sim.adc = converterFromJson(m.value(QStringLiteral("adc")).toObject(), sim.adc);
+    sim.dac = converterFromJson(m.value(QStringLiteral("dac")).toObject(), sim.dac);
+    sim.metrics.settlingBand = number(m, "settlingBand", sim.metrics.settlingBand);
+    const QJsonArray rise = m.value(QStringLiteral("riseBand")).toArray();
+    if (rise.size() == 2 && rise[0].isDouble() && rise[1].isDouble()) {
+        sim.metrics.riseLow = rise[0].toDouble();
+        sim.metrics.riseHigh = rise[1].toDouble();
+    }
+    sim.gainsAsFirmwareReadsThem = flag(m, "gainsAsFirmwareReadsThem", sim.gainsAsFirmwareReadsThem);
+    sim.samplePeriodFromTimer = flag(m, "samplePeriodFromTimer", sim.samplePeriodFromTimer);
+    const QJsonValue limit = m.value(QStringLiteral("outputLimitV"));
+    sim.outputLimitV = limit.isDouble() ? std::optional<double>(limit.toDouble()) : std::nullopt;
+    const QString aw = m.value(QStringLiteral("antiWindup")).toString();
+    if (aw == QLatin1String("none"))
+        sim.antiWindup = AntiWindup::None;
+    else if (aw == QLatin1String("conditional"))
+        sim.antiWindup = AntiWindup::ConditionalIntegration;
+    else if (aw == QLatin1String("back-calculation"))
+        sim.antiWindup = AntiWindup::BackCalculation;
+    sim.limitOutsideController = flag(m, "limitOutsideController", sim.limitOutsideController);
+    const QJsonValue g = m.value(QStringLiteral("gainsOverride"));
+    if (g.isObject()) {
+        const QJsonObject go = g.toObject();
+        sim.gainsOverride = PidGains{number(go, "Kp", 0.0), number(go, "Ki", 0.0), number(go, "Kd", 0.0)};
+    } else {
+        sim.gainsOverride.reset();
+    }
+    return s;
+}
+
+void fail(QString *error, const QString &message)
+{
+    if (error)
+        *error = message;
+}
+} // namespace
+
+QByteArray sessionToJson(const SessionSnapshot &s)
+{
+    const QJsonObject chairConfig = QJsonDocument::fromJson(io::chairToJson(io::chairConfigOf(s.chair))).object();
+    const QJsonObject root{
+        {QStringLiteral("format"), QLatin1String(SessionFileFormat)},
+        {QStringLiteral("version"), SessionFileVersion},
+        {QStringLiteral("savedAt"), s.savedAt.toUTC().toString(Qt::ISODateWithMs)},
+        {QStringLiteral("pid"), s.pid},
+        {QStringLiteral("patient"), QJsonObject{{QStringLiteral("study"), studyToJson(s.study)},
+                                                {QStringLiteral("path"), s.patientPath},
+                                                {QStringLiteral("modified"), s.patientModified}}},
+        {QStringLiteral("chair"), QJsonObject{{QStringLiteral("config"), chairConfig},
+                                              {QStringLiteral("path"), s.chairPath},
+                                              {QStringLiteral("modified"), s.chairModified}}}};
+    return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+std::optional<SessionSnapshot> sessionFromJson(const QByteArray &json, QString *error)
+{
+    QJsonParseError pe;
+    const QJsonDocument doc = QJsonDocument::fromJson(json, &pe);
+    if (pe.error != QJsonParseError::NoError || !doc.isObject()) {
+        fail(error, tr("The recovery file is damaged (%1 at byte %2).").arg(pe.errorString()).arg(pe.offset));
+        return std::nullopt;
+    }
+    const QJsonObject root = doc.object();
+    if (root.value(QStringLiteral("format")).toString() != QLatin1String(SessionFileFormat)) {
+        fail(error, tr("This is not a recovery file of Rehab Control Workbench."));
+        return std::nullopt;
+    }
+    const int version = root.value(QStringLiteral("version")).toInt(-1);
+    if (version < 1 || version > SessionFileVersion) {
+        fail(error, tr("The recovery file has format version %1; this version reads %2.").arg(version).arg(SessionFileVersion));
+        return std::nullopt;
+    }
+    SessionSnapshot s;
+    s.savedAt = QDateTime::fromString(root.value(QStringLiteral("savedAt")).toString(), Qt::ISODateWithMs);
+    s.pid = qint64(root.value(QStringLiteral("pid")).toDouble());
+    const QJsonObject patient = root.value(QStringLiteral("patient")).toObject();
+    s.study = studyFromJson(patient.value(QStringLiteral("study")).toObject());
+    s.patientPath = patient.value(QStringLiteral("path")).toString();
+    s.patientModified = patient.value(QStringLiteral("modified")).toBool();
+    const QJsonObject chair = root.value(QStringLiteral("chair")).toObject();
+    const io::ChairFileResult c = io::chairFromJson(QJsonDocument(chair.value(QStringLiteral("config")).toObject()).toJson());
+    if (!c.config) {
+        fail(error, tr("The chair in the recovery file cannot be read: %1").arg(c.error));
+        return std::nullopt;
+    }
+    s.chair = io::chairSetupOf(*c.config);
+    s.chairPath = chair.value(QStringLiteral("path")).toString();
+    s.chairModified = chair.value(QStringLiteral("modified")).toBool();
+    return s;
+}
+
+SessionRecovery::SessionRecovery(QObject *parent)
+    : QObject(parent)
+    , m_path(defaultPath())
+{
+    m_timer.setSingleShot(true);
+    m_timer.setInterval(AutosaveIntervalMs);
+    connect(&m_timer, &QTimer::timeout, this, [this] { saveNow(); });
+}
+
+QString SessionRecovery::defaultPath()
+{
+    return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath(QStringLiteral("session-recovery.json"));
+}
+
+std::optional<SessionSnapshot> SessionRecovery::pending(QString *error) const
+{
+    QFile f(m_path);
+    if (!f.exists())
+        return std::nullopt;
+    if (!f.open(QIODevice::ReadOnly)) {
+        fail(error, tr("Cannot read the recovery file %1: %2.").arg(QDir::toNativeSeparators(m_path), f.errorString()));
+        return std::nullopt;
+    }
+    if (f.size() > MaxSessionFileBytes) {
+        fail(error, tr("The recovery file %1 is too large.").arg(QDir::toNativeSeparators(m_path)));
+        return std::nullopt;
+    }
+    return sessionFromJson(f.readAll(), error);
+}
+
+void SessionRecovery::setPendingAside()
+{
+    if (!QFile::exists(m_path))
+        return;
+    const QFileInfo info(m_path);
+    const QString aside = info.dir().filePath(info.completeBaseName() + QStringLiteral(".discarded.json"));
+    QFile::remove(aside);
+    if (!QFile::rename(m_path, aside))
+        QFile::remove(m_path);
+    qCInfo(lcSession) << "previous session set aside in" << aside;
+}
+
+void SessionRecovery::start()
+{
+    m_started = true;
+    qCInfo(lcSession) << "autosaving to" << m_path << "every" << m_timer.interval() << "ms after a change";
+}
+
+void SessionRecovery::markChanged()
+{
+    if (m_started && !m_timer.isActive())
+        m_timer.start();
+}
+
+std::optional<QString> SessionRecovery::saveNow()
+{
+    m_timer.stop();
+    if (!m_started || !m_source)
+        return std::nullopt;
+    SessionSnapshot s = m_source();
+    if (!s.hasUnsavedWork()) { // everything is in its files: nothing to recover
+        QFile::remove(m_path);
+        return std::nullopt;
+    }
+    s.savedAt = QDateTime::currentDateTimeUtc();
+    s.pid = QCoreApplication::applicationPid();
+    QDir().mkpath(QFileInfo(m_path).absolutePath());
+    QSaveFile f(m_path);
+    QString error;
+    if (!f.open(QIODevice::WriteOnly))
+        error = f.errorString();
+    else if (f.write(sessionToJson(s)) < 0 || !f.commit())
+        error = f.errorString();
+    if (!error.isEmpty()) {
+        const QString message = tr("The recovery copy cannot be written to %1: %2").arg(QDir::toNativeSeparators(m_path), error);
+        if (message != m_lastError) { // once, not every five seconds
+            m_lastError = message;
+            qCWarning(lcSession) << message;
+            emit failed(message);
+        }
+        return message;
+    }
+    m_lastError.clear();
+    emit saved(m_path);
+    return std::nullopt;
+}
+
+void SessionRecovery::finish()
+{
+    m_timer.stop();
+    if (m_started)
+        QFile::remove(m_path);
+    m_started = false;
+}
+
+#ifdef Q_OS_UNIX
+namespace {
+int g_signalPipe[2] = {-1, -1};
+
+extern "C" void onTerminationSignal(int signal)
+{
+    const char s = char(signal);
+    [[maybe_unused]] const auto n = ::write(g_signalPipe[1], &s, 1);
+}
+} // namespace
+
+void handleTerminationSignals(std::function<void(int signal)> handler)
+{
+    if (g_signalPipe[0] >= 0 || ::socketpair(AF_UNIX, SOCK_STREAM, 0, g_signalPipe) != 0)
+        return;
+    ::fcntl(g_signalPipe[1], F_SETFL, O_NONBLOCK);
+    auto *notifier = new QSocketNotifier(g_signalPipe[0], QSocketNotifier::Read, QCoreApplication::instance());
+    QObject::connect(notifier, &QSocketNotifier::activated, notifier, [handler = std::move(handler)] {
+        char s = 0;
+        if (::read(g_signalPipe[0], &s, 1) == 1)
+            handler(int(s));
+    });
+    struct sigaction sa = {};
+    sa.sa_handler = onTerminationSignal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESTART;
+    ::sigaction(SIGTERM, &sa, nullptr);
+    ::sigaction(SIGHUP, &sa, nullptr);
+}
+#else
+void handleTerminationSignals(std::function<void(int)>) {}
+#endif
+
+} // namespace rehab::widgets

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Autosave of the open patient study and chair to a recovery file, offered back after a crash or a kill.
+#pragma once
+
+#include "core/eenm/eenm_study.h"
+#include "core/wheelchair/chair_setup.h"
+
+#include <QByteArray>
+#include <QDateTime>
+#include <QLoggingCategory>
+#include <QObject>
+#include <QString>
+#include <QTimer>
+
+#include <functional>
+#include <optional>
+
+Q_DECLARE_LOGGING_CATEGORY(lcSession)
+
+namespace rehab::widgets {
+
+/// What the window had open: the EENM-PID tab's study and the Wheelchair tab's chair, with their files and flags.
+struct SessionSnapshot {
+    eenm::StudySpec study;
+    QString patientPath;
+    bool patientModified = false;
+    wheelchair::ChairSetup chair = wheelchair::defaultChairSetup();
+    QString chairPath;
+    bool chairModified = false;
+    QDateTime savedAt; ///< UTC, set when written
+    qint64 pid = 0;    ///< the process that wrote it
+
+    bool hasUnsavedWork() const { return patientModified || chairModified; }
+};
+
+constexpr int SessionFileVersion = 1;
+inline constexpr const char *SessionFileFormat = "rehab-workbench/session-recovery";
+
+/// {"format": "rehab-workbench/session-recovery", "version": 1, "savedAt": ..., "patient": {"study": <io::studySpecToJson
+/// plus the notes and the rise band>, "path", "modified"}, "chair": {"config": <the chair file's JSON>, "path", "modified"}}.
+QByteArray sessionToJson(const SessionSnapshot &s);
+/// The snapshot, or the error in words.
+std::optional<SessionSnapshot> sessionFromJson(const QByteArray &json, QString *error = nullptr);
+
+/// Writes the snapshot its source gives to a recovery file (QSaveFile) a few seconds after something changed, and
+/// removes the file when nothing is left unsaved or the window closes cleanly. Nothing is written until start().
+class SessionRecovery : public QObject {
+    Q_OBJECT
+public:
+    static constexpr int AutosaveIntervalMs = 5000;
+
+    explicit SessionRecovery(QObject *parent = nullptr);
+
+    /// session-recovery.json in the user's data folder (QStandardPaths::AppDataLocation).
+    static QString defaultPath();
+    QString path() const { return m_path; }
+    void setPath(const QString &path) { m_path = path; }
+    void setIntervalMs(int ms) { m_timer.setInterval(ms); }
+    int intervalMs() const { return m_timer.interval(); }
+    void setSource(std::function<SessionSnapshot()> source) { m_source = std::move(source); }
+
+    /// The file a previous run left, if any (unreadable ones are reported through error).
+    std::optional<SessionSnapshot> pending(QString *error = nullptr) const;
+    /// Moves the previous run's file aside (session-recovery.discarded.json), so one mistaken "discard" is not final.
+    void setPendingAside();
+    /// From now on changes are autosaved.
+    void start();
+    bool isStarted() const { return m_started; }
+    /// Something changed: written at most intervalMs() later (one write however many changes come).
+    void markChanged();
+    bool savePending() const { return m_timer.isActive(); }
+    /// Writes (or removes, when nothing is unsaved) now; the error, if any. Does nothing before start().
+    std::optional<QString> saveNow();
+    /// A clean exit: the file is removed and nothing more is written.
+    void finish();
+
+signals:
+    void saved(const QString &path);
+    void failed(const QString &error);
+
+private:
+    QString m_path;
+    QTimer m_timer;
+    std::function<SessionSnapshot()> m_source;
+    bool m_started = false;
+    QString m_lastError;
+};
+
+/// SIGTERM and SIGHUP call `handler` from the event loop (a self-pipe), instead of killing the process at once.
+/// POSIX only; elsewhere it does nothing. Once per process.
+void handleTerminationSignals(std::function<void(int signal)> handler);
+
+} // namespace rehab::widgets
