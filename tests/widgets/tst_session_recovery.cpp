@@ -15,6 +15,7 @@
 #include <QFile>
 #include <QJsonDocument>
 #include <QLineEdit>
+#include <QPainter>
 #include <QProcess>
 #include <QSettings>
 #include <QPointer>
@@ -403,6 +404,72 @@ private slots:
         QVERIFY(w.close());
         QCOMPARE(prompts.size(), 2);
         QVERIFY(!QFile::exists(file));
+    }
+
+    /// REHAB_GRAB_DIR keeps PNGs of the offer over the window, for a person to read.
+    void offerIsTranslatedAndReadable_data()
+    {
+        QTest::addColumn<QString>("language");
+        QTest::addColumn<QSize>("size");
+        QTest::addColumn<QString>("title");
+        QTest::addColumn<QString>("restore");
+        for (const QSize size : {QSize(1280, 800), QSize(1920, 1080)}) {
+            const QByteArray tag = QByteArray::number(size.width()) + 'x' + QByteArray::number(size.height());
+            QTest::newRow(("en " + tag).constData()) << QStringLiteral("en") << size << QStringLiteral("Restore the unsaved work?")
+                                                     << QStringLiteral("&Restore");
+            QTest::newRow(("pt_BR " + tag).constData()) << QStringLiteral("pt_BR") << size
+                                                        << QStringLiteral("Restaurar o trabalho não salvo?")
+                                                        << QStringLiteral("&Restaurar");
+        }
+    }
+
+    void offerIsTranslatedAndReadable()
+    {
+        QFETCH(QString, language);
+        QFETCH(QSize, size);
+        QFETCH(QString, title);
+        QFETCH(QString, restore);
+        QTemporaryDir home;
+        const QString file = recoveryFileForTheWorkbench(home.path());
+        QVERIFY(!file.isEmpty());
+        QVERIFY(widgets::installTranslations(language));
+        MainWindow w;
+        w.resize(size);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.sessionRecovery()->setPath(file);
+        QString seenTitle, seenText, seenButton;
+        QImage boxImage;
+        std::function<void(int)> poll = [&](int triesLeft) {
+            QTimer::singleShot(10, qApp, [&, triesLeft] {
+                auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+                if (!box) {
+                    if (triesLeft > 0)
+                        poll(triesLeft - 1);
+                    return;
+                }
+                seenTitle = box->windowTitle();
+                seenText = box->text();
+                seenButton = box->button(QMessageBox::Yes)->text();
+                boxImage = box->grab().toImage();
+                box->button(QMessageBox::Discard)->click();
+            });
+        };
+        poll(500);
+        QVERIFY(!w.startSessionRecovery());
+        QCOMPARE(seenTitle, title);
+        QCOMPARE(seenButton, restore);
+        QVERIFY2(seenText.contains(QLatin1String("Maria")) && seenText.contains(QLatin1String("<li>")), qPrintable(seenText));
+        QVERIFY(!boxImage.isNull() && boxImage.width() < size.width());
+        const QString dir = qEnvironmentVariable("REHAB_GRAB_DIR");
+        if (!dir.isEmpty()) {
+            QImage shot = w.grab().toImage();
+            QPainter p(&shot);
+            p.drawImage((shot.width() - boxImage.width()) / 2, (shot.height() - boxImage.height()) / 3, boxImage);
+            p.end();
+            QVERIFY(shot.save(dir + QStringLiteral("/session_recovery_%1_%2x%3.png").arg(language).arg(size.width()).arg(size.height())));
+        }
+        QVERIFY(widgets::installTranslations(QStringLiteral("en")));
     }
 
     void discardedSessionIsSetAside()
