@@ -116,8 +116,11 @@ void MainWindow::buildUi()
 
 void MainWindow::buildMenus()
 {
+    // The menus of the previous language. Not deleted at once: the language switch runs inside the click of the
+    // Language menu's action, and that QMenu is still in its mouse event (deleting it there corrupts the heap).
     for (QAction *a : menuBar()->actions())
-        delete a->menu(); // the menus of the previous language
+        if (QMenu *m = a->menu())
+            m->deleteLater();
     menuBar()->clear();
     QMenu *file = menuBar()->addMenu(tr("&File"));
     auto add = [this](QMenu *menu, const QString &text, QKeySequence key, const QString &tip, auto slot,

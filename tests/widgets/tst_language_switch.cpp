@@ -18,6 +18,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
+#include <QMenu>
 #include <QMenuBar>
 #include <QPushButton>
 #include <QSettings>
@@ -77,11 +78,19 @@ class TestLanguageSwitch : public QObject {
         QCOMPARE(chairViews(w)->currentWidget()->objectName(), QStringLiteral("dspPanel"));
     }
 
+    /// Language > the language, clicked in the menu as a user does (the menu is rebuilt under the click).
     static void switchTo(MainWindow &w, const QString &code, const QString &fileMenu)
     {
         QAction *a = w.findChild<QAction *>(QStringLiteral("actionLanguage_%1").arg(code));
         QVERIFY(a);
-        a->trigger();
+        auto *menu = qobject_cast<QMenu *>(a->parent());
+        QVERIFY(menu);
+        QMenuBar *bar = w.menuBar();
+        QTest::mouseClick(bar, Qt::LeftButton, {}, bar->actionGeometry(menu->menuAction()).center());
+        QTRY_VERIFY(menu->isVisible());
+        QTest::mouseMove(menu, menu->actionGeometry(a).center());
+        QTRY_COMPARE(menu->activeAction(), a);
+        QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(a).center());
         QCOMPARE(widgets::currentLanguage(), code);
         QCOMPARE(w.menuBar()->actions().first()->text(), fileMenu);
         QCoreApplication::processEvents(); // what the old widgets left queued runs now
