@@ -80,7 +80,7 @@ eenm::StudySpec unusualStudy()
     s.patient.beta = 27.5;
     s.patient.xi = 0.81;
     s.patient.wnRadS = 11.25;
-    s.design.method = eenm::DesignMethod::Analog;
+    s.design.method = eenm::DesignMethod::AnalogPolePlacement;
     s.design.samplingTimeS = 2e-3;
     s.design.settlingTimeS = 0.75;
     s.design.psi = 0.9;
@@ -147,7 +147,7 @@ class TestSessionRecovery : public QObject {
     }
 
     /// The recovery file of an in-process window after editBoth(), copied where the workbench looks for it.
-    QString recoveryFileForTheWorkbench(const QString &dataHome)
+    void recoveryFileForTheWorkbench(const QString &dataHome, QString *target)
     {
         const QString path = freshPath();
         {
@@ -157,12 +157,10 @@ class TestSessionRecovery : public QObject {
             QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(path), 5000);
             QTRY_VERIFY(w.sessionRecovery()->pending().has_value() && w.sessionRecovery()->pending()->chairModified);
         } // destroyed without a close, as by a crash: the file stays
-        const QString target = QDir(dataHome).filePath(QStringLiteral("rehab-workbench/rehab-workbench/session-recovery.json"));
-        QDir().mkpath(QFileInfo(target).absolutePath());
-        QFile::remove(target);
-        if (!QFile::copy(path, target))
-            return {};
-        return target;
+        *target = QDir(dataHome).filePath(QStringLiteral("rehab-workbench/rehab-workbench/session-recovery.json"));
+        QDir().mkpath(QFileInfo(*target).absolutePath());
+        QFile::remove(*target);
+        QVERIFY(QFile::copy(path, *target));
     }
 
     /// The real workbench on an isolated home, started until it offers the recovery file.
@@ -226,7 +224,7 @@ private slots:
         }
         s.patientModified = patientModified;
         s.chairModified = chairModified;
-        s.savedAt = QDateTime(QDate(2026, 12, 17), QTime(12, 34, 56, 789), QTimeZone::UTC);
+        s.savedAt = QDateTime(QDate(2026, 12, 17), QTime(12, 34, 56, 789), QTimeZone::utc());
         s.pid = 4242;
         QString error;
         const auto back = widgets::sessionFromJson(widgets::sessionToJson(s), &error);
@@ -363,8 +361,9 @@ private slots:
         QFETCH(bool, sigterm);
         QTemporaryDir home;
         QVERIFY(home.isValid());
-        const QString file = recoveryFileForTheWorkbench(QDir(home.path()).filePath(QStringLiteral("data")));
-        QVERIFY(!file.isEmpty());
+        QString file;
+        recoveryFileForTheWorkbench(QDir(home.path()).filePath(QStringLiteral("data")), &file);
+        QVERIFY(!QTest::currentTestFailed() && !file.isEmpty());
         const QByteArray written = readAll(file);
         QVERIFY(!written.isEmpty());
 
@@ -430,8 +429,9 @@ private slots:
         QFETCH(QString, title);
         QFETCH(QString, restore);
         QTemporaryDir home;
-        const QString file = recoveryFileForTheWorkbench(home.path());
-        QVERIFY(!file.isEmpty());
+        QString file;
+        recoveryFileForTheWorkbench(home.path(), &file);
+        QVERIFY(!QTest::currentTestFailed() && !file.isEmpty());
         QVERIFY(widgets::installTranslations(language));
         MainWindow w;
         w.resize(size);
@@ -475,8 +475,9 @@ private slots:
     void discardedSessionIsSetAside()
     {
         QTemporaryDir home;
-        const QString file = recoveryFileForTheWorkbench(home.path());
-        QVERIFY(!file.isEmpty());
+        QString file;
+        recoveryFileForTheWorkbench(home.path(), &file);
+        QVERIFY(!QTest::currentTestFailed() && !file.isEmpty());
         const QByteArray written = readAll(file);
         MainWindow w;
         w.sessionRecovery()->setPath(file);
