@@ -116,11 +116,14 @@ void MainWindow::buildUi()
 
 void MainWindow::buildMenus()
 {
-    // The menus of the previous language. Not deleted at once: the language switch runs inside the click of the
-    // Language menu's action, and that QMenu is still in its mouse event (deleting it there corrupts the heap).
+    // The menus of the previous language leave the window at once but are deleted later: the language switch runs
+    // inside the click on the Language menu's action, and that QMenu is still in its mouse event (deleting it there
+    // writes to freed memory).
     for (QAction *a : menuBar()->actions())
-        if (QMenu *m = a->menu())
+        if (QMenu *m = a->menu()) {
+            m->setParent(nullptr);
             m->deleteLater();
+        }
     menuBar()->clear();
     QMenu *file = menuBar()->addMenu(tr("&File"));
     auto add = [this](QMenu *menu, const QString &text, QKeySequence key, const QString &tip, auto slot,
