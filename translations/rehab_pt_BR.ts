@@ -2685,6 +2685,22 @@
         <source>The CRC-32 is the protocol's hash of the DSP parameter set (what the device reports after a push); the SHA-256 covers the chair file as the workbench writes it, the motor models and controller kinds included.</source>
         <translation>O CRC-32 é o hash do protocolo para o conjunto de parâmetros do DSP (o que o dispositivo informa após um envio); o SHA-256 cobre o arquivo da cadeira como a bancada o grava, incluindo os modelos dos motores e os tipos de controlador.</translation>
     </message>
+    <message>
+        <source>The recovery file is damaged (%1 at byte %2).</source>
+        <translation>O arquivo de recuperação está danificado (%1 no byte %2).</translation>
+    </message>
+    <message>
+        <source>This is not a recovery file of Rehab Control Workbench.</source>
+        <translation>Este não é um arquivo de recuperação do Rehab Control Workbench.</translation>
+    </message>
+    <message>
+        <source>The recovery file has format version %1; this version reads %2.</source>
+        <translation>O arquivo de recuperação tem a versão de formato %1; esta versão lê a %2.</translation>
+    </message>
+    <message>
+        <source>The chair in the recovery file cannot be read: %1</source>
+        <translation>A cadeira no arquivo de recuperação não pode ser lida: %1</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets::ChairPanel</name>
@@ -4222,6 +4238,34 @@
         <source>Chair report written to %1</source>
         <translation>Relatório da cadeira gravado em %1</translation>
     </message>
+    <message>
+        <source>the patient %1 (%2), changed and not saved</source>
+        <translation>o paciente %1 (%2), alterado e não salvo</translation>
+    </message>
+    <message>
+        <source>the chair %1, changed and not saved</source>
+        <translation>a cadeira %1, alterada e não salva</translation>
+    </message>
+    <message>
+        <source>Restore the unsaved work?</source>
+        <translation>Restaurar o trabalho não salvo?</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Rehab Control Workbench did not close properly. A copy of the work that was not saved was kept at %1:&lt;/p&gt;&lt;ul&gt;%2&lt;/ul&gt;&lt;p&gt;Restore it? It is not written to its files until you save it.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;O Rehab Control Workbench não foi fechado corretamente. Uma cópia do trabalho não salvo foi guardada em %1:&lt;/p&gt;&lt;ul&gt;%2&lt;/ul&gt;&lt;p&gt;Restaurá-la? Ela não é gravada nos arquivos até que você a salve.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&amp;Restore</source>
+        <translation>&amp;Restaurar</translation>
+    </message>
+    <message>
+        <source>The unsaved work was restored: save the patient and the chair to keep it.</source>
+        <translation>O trabalho não salvo foi restaurado: salve o paciente e a cadeira para mantê-lo.</translation>
+    </message>
+    <message>
+        <source>Cannot restore the unsaved work</source>
+        <translation>Não foi possível restaurar o trabalho não salvo</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets::MotionView</name>
@@ -5476,6 +5520,21 @@
     <message>
         <source>Robustness: %1 % of %2 patients meet the specification.</source>
         <translation>Robustez: %1 % de %2 pacientes atendem à especificação.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::SessionRecovery</name>
+    <message>
+        <source>Cannot read the recovery file %1: %2.</source>
+        <translation>Não foi possível ler o arquivo de recuperação %1: %2.</translation>
+    </message>
+    <message>
+        <source>The recovery file %1 is too large.</source>
+        <translation>O arquivo de recuperação %1 é grande demais.</translation>
+    </message>
+    <message>
+        <source>The recovery copy cannot be written to %1: %2</source>
+        <translation>A cópia de recuperação não pode ser gravada em %1: %2</translation>
     </message>
 </context>
 <context>
