@@ -16,5 +16,4 @@ rehab_add_test(tst_dsp_panel LIBS rehab_widgets LABELS widgets device TIMEOUT 60
 rehab_add_test(tst_chair_report LIBS rehab_widgets LABELS widgets DEPENDS rehabctl)
 rehab_add_test(tst_speed_loop_view LIBS rehab_widgets LABELS widgets)
 rehab_add_test(tst_language_switch LIBS rehab_widgets LABELS widgets device TIMEOUT 120)
-rehab_add_test(tst_session_recovery LIBS rehab_widgets LABELS widgets TIMEOUT 120)
-add_dependencies(tst_session_recovery rehab-workbench)
+rehab_add_test(tst_session_recovery LIBS rehab_widgets LABELS widgets TIMEOUT 120 DEPENDS rehab-workbench)
