@@ -3,6 +3,7 @@
 #include "core/eenm/patient.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 
 #include <array>
 #include <cmath>
@@ -63,6 +64,27 @@ std::optional<QString> validatePatient(const Patient &p)
     if (auto e = checkRange("xi", p.xi, PatientLimits::XiMax, ""))
         return e;
     return checkRange("wn", p.wnRadS, PatientLimits::WnMaxRadS, " rad/s");
+}
+
+QStringList patientPlausibilityWarnings(const Patient &p)
+{
+    using P = PatientPlausibility;
+    QStringList out;
+    const QLocale loc;
+    auto check = [&](double v, double lo, double hi, const char *text) {
+        if (std::isfinite(v) && (v < lo || v > hi))
+            out << tr(text).arg(loc.toString(v), loc.toString(lo), loc.toString(hi));
+    };
+    check(p.beta, P::BetaLow, P::BetaHigh,
+          QT_TRANSLATE_NOOP("rehab::eenm", "β = %1 N·s is outside the range of measured patients (%2 to %3 N·s, "
+                                           "Law & Shields 2006); check the value and its unit."));
+    check(p.xi, P::XiLow, P::XiHigh,
+          QT_TRANSLATE_NOOP("rehab::eenm", "ξ = %1 is outside the range of measured patients (%2 to %3, "
+                                           "Law & Shields 2006); check the value."));
+    check(p.wnRadS, P::WnLowRadS, P::WnHighRadS,
+          QT_TRANSLATE_NOOP("rehab::eenm", "ωn = %1 rad/s is outside the range of measured patients (%2 to %3 rad/s, "
+                                           "Law & Shields 2006); check the value and its unit (rad/s, not Hz)."));
+    return out;
 }
 
 control::TransferFunction plantTransferFunction(const Patient &p)

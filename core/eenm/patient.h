@@ -5,6 +5,7 @@
 #include "core/control/transfer_function.h"
 
 #include <QString>
+#include <QStringList>
 
 #include <optional>
 #include <span>
@@ -40,6 +41,24 @@ std::optional<Patient> presetPatient(const QString &key);
 
 /// Null when the parameters are valid; otherwise one line naming the field and the accepted range.
 std::optional<QString> validatePatient(const Patient &p);
+
+/// Where measured patients lie. Law & Shields 2006 (thesis table 4.1), the soleus of four people with chronic
+/// spinal cord injury: beta 27 to 32.8 N.s, xi 0.63 to 0.80, wn 12.7 to 15.8 rad/s. A valid patient outside these
+/// bands is possible (another muscle, electrode or force sensor scales beta; a fresher or a fatigued muscle is
+/// slower or faster) but more often a typing or unit error, so it is warned about, not refused: beta and wn within
+/// about a factor of three of the table (10 to 100 N.s, 5 to 40 rad/s), xi from lightly damped to overdamped
+/// (0.3 to 1.5).
+struct PatientPlausibility {
+    static constexpr double BetaLow = 10.0;
+    static constexpr double BetaHigh = 100.0;
+    static constexpr double XiLow = 0.3;
+    static constexpr double XiHigh = 1.5;
+    static constexpr double WnLowRadS = 5.0;
+    static constexpr double WnHighRadS = 40.0;
+};
+
+/// One line per parameter of a valid patient outside its PatientPlausibility band (empty: all plausible).
+QStringList patientPlausibilityWarnings(const Patient &p);
 
 control::TransferFunction plantTransferFunction(const Patient &p);
 

@@ -12,6 +12,7 @@
 #include "widgets/eenm/spec_panel.h"
 #include "widgets/plot/response_plot.h"
 #include "widgets/report/eenm_report.h"
+#include "widgets/spin_box.h"
 
 #include <QElapsedTimer>
 #include <QFileDialog>
@@ -19,6 +20,7 @@
 #include <QLocale>
 #include <QMessageBox>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSplitter>
@@ -81,6 +83,16 @@ EenmTab::EenmTab(QWidget *parent)
     buttons->addStretch(1);
     buttons->addWidget(reset);
 
+    m_staleLabel = new QLabel(tr("Not designed: a field marked in red holds a value that cannot be used (the "
+                                 "reason is under the field). The gains, results and plots are still those of the "
+                                 "last valid entries."),
+                              this);
+    m_staleLabel->setObjectName(QStringLiteral("staleLabel"));
+    m_staleLabel->setWordWrap(true);
+    m_staleLabel->setStyleSheet(QStringLiteral("QLabel { background:#fde2e2; color:#8b0000; border:1px solid #c02020;"
+                                               " padding:4px; }"));
+    m_staleLabel->hide();
+
     auto *plots = new QSplitter(Qt::Vertical, this);
     plots->addWidget(m_forcePlot);
     plots->addWidget(m_controlPlot);
@@ -90,6 +102,7 @@ EenmTab::EenmTab(QWidget *parent)
     auto *cv = new QVBoxLayout(center);
     cv->setContentsMargins(0, 0, 0, 0);
     cv->addLayout(buttons);
+    cv->addWidget(m_staleLabel);
     cv->addWidget(plots, 1);
     // The step response, the family of patients, the tiring muscle, and the stimulator this design is sent to.
     auto *views = new QTabWidget(this);
@@ -108,6 +121,12 @@ EenmTab::EenmTab(QWidget *parent)
     device->setRequestSource([this] {
         if (designPending())
             designNow();
+        if (m_stale) { // never the last valid design while the fields show other values
+            Pic18PushRequest r;
+            r.config.error = tr("Fix the fields marked in red first: the last valid design is not what the "
+                                "fields show.");
+            return r;
+        }
         return pic18RequestForStudy(m_lastSpec, m_result);
     });
     connect(device, &Pic18Panel::statusMessage, this, &EenmTab::statusMessage);
@@ -140,6 +159,8 @@ EenmTab::EenmTab(QWidget *parent)
     });
     connect(m_spec, &SpecPanel::changed, this, &EenmTab::scheduleDesign);
 
+    // every field of the tab takes the wheel only when focused; the wheel scrolls the panels
+    guardWheelIn(this);
     designNow();
 }
 
@@ -170,9 +191,26 @@ void EenmTab::scheduleDesign()
     m_debounce.start();
 }
 
+bool EenmTab::inputsAcceptable() const
+{
+    return m_patient->isAcceptable() && m_spec->isAcceptable();
+}
+
+void EenmTab::setStale(bool stale)
+{
+    m_stale = stale;
+    m_staleLabel->setVisible(stale);
+    m_results->setEnabled(!stale);
+    m_compareButton->setEnabled(!stale && comparisonCount() < MaxComparisons && m_result.loop.has_value());
+}
+
 void EenmTab::designNow()
 {
     m_debounce.stop();
+    if (!inputsAcceptable()) { // not used until fixed; the last valid design stays, marked stale
+        setStale(true);
+        return;
+    }
     QElapsedTimer clock;
     clock.start();
     m_lastSpec = studySpec();
@@ -180,6 +218,7 @@ void EenmTab::designNow()
     m_results->showResult(m_lastSpec, m_result);
     m_robustness->nominalChanged(m_lastSpec);
     m_fatigue->nominalChanged(m_lastSpec);
+    setStale(false);
     redraw();
     const double ms = double(clock.nsecsElapsed()) / 1e6;
     emit designed(ms);
@@ -189,7 +228,7 @@ void EenmTab::redraw()
 {
     fillForcePlot(*m_forcePlot, m_lastSpec, m_result, m_comparisons, m_measured ? &*m_measured : nullptr);
     fillControlPlot(*m_controlPlot, m_lastSpec, m_result, m_comparisons);
-    m_compareButton->setEnabled(comparisonCount() < MaxComparisons && m_result.loop.has_value());
+    m_compareButton->setEnabled(!m_stale && comparisonCount() < MaxComparisons && m_result.loop.has_value());
 }
 
 void EenmTab::resetZoom()
@@ -206,7 +245,7 @@ void EenmTab::copyGains()
 
 bool EenmTab::addComparison()
 {
-    if (comparisonCount() >= MaxComparisons || !m_result.loop)
+    if (m_stale || comparisonCount() >= MaxComparisons || !m_result.loop)
         return false;
     const control::LoopTrace &t = m_result.loop->trace;
     m_comparisons.push_back({studyLabel(m_lastSpec), t.t, t.y, t.u});
@@ -255,6 +294,8 @@ std::optional<QString> EenmTab::openPatient(const QString &path)
 
 std::optional<QString> EenmTab::savePatient(const QString &path)
 {
+    if (!m_patient->isAcceptable())
+        return tr("The patient cannot be saved: %1").arg(m_patient->problems().join(QLatin1Char(' ')));
     if (auto e = io::writePatientFile(path, m_patient->patient()))
         return e;
     m_path = path;
@@ -288,6 +329,8 @@ std::optional<QString> EenmTab::importMeasured(const QString &path)
 
 std::optional<QString> EenmTab::exportTraceCsv(const QString &path) const
 {
+    if (m_stale)
+        return tr("No export of values that are not shown: fix the fields marked in red first.");
     if (!m_result.loop)
         return tr("There is no simulated response to export; fix the design first.");
     const control::LoopTrace &t = m_result.loop->trace;
@@ -301,6 +344,8 @@ std::optional<QString> EenmTab::exportReport(const QString &path)
 {
     if (m_debounce.isActive())
         designNow();
+    if (m_stale)
+        return tr("No report of values that are not shown: fix the fields marked in red first.");
     ReportOptions options;
     options.robustness = m_robustness->currentRun();
     options.fatigue = m_fatigue->currentRun();

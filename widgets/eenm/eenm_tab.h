@@ -11,6 +11,7 @@
 
 #include <optional>
 
+class QLabel;
 class QPushButton;
 
 namespace rehab::widgets {
@@ -56,6 +57,8 @@ public:
     ResponsePlot *controlPlot() const { return m_controlPlot; }
     ResultsPanel *resultsPanel() const { return m_results; }
     bool designPending() const { return m_debounce.isActive(); }
+    /// A field holds a wrong entry: nothing is designed, and what is shown is the last valid design.
+    bool isStale() const { return m_stale; }
     RobustnessView *robustnessView() const { return m_robustness; }
     FatigueView *fatigueView() const { return m_fatigue; }
     /// Fits the patient to a recording (time, stimulus, force) and applies beta, xi, wn only if confirm says so
@@ -78,6 +81,8 @@ signals:
 private:
     void scheduleDesign();
     void redraw();
+    bool inputsAcceptable() const;
+    void setStale(bool stale);
 
     PatientPanel *m_patient = nullptr;
     SpecPanel *m_spec = nullptr;
@@ -85,6 +90,7 @@ private:
     ResponsePlot *m_forcePlot = nullptr;
     ResponsePlot *m_controlPlot = nullptr;
     QPushButton *m_compareButton = nullptr;
+    QLabel *m_staleLabel = nullptr;
     RobustnessView *m_robustness = nullptr;
     FatigueView *m_fatigue = nullptr;
     QTimer m_debounce;
@@ -94,6 +100,7 @@ private:
     std::optional<OverlayTrace> m_measured;
     QString m_path;
     bool m_modified = false;
+    bool m_stale = false;
 };
 
 } // namespace rehab::widgets

@@ -13,13 +13,15 @@
 #include <QPlainTextEdit>
 #include <QPushButton>
 
+#include <cmath>
+
 namespace rehab::widgets {
 
 namespace {
-QDoubleSpinBox *spin(QWidget *parent, const char *name, double min, double max, int decimals, double step,
-                     const QString &suffix)
+/// True when the box shows `value` at its precision.
+bool shows(const QDoubleSpinBox *box, double value)
 {
-    return makeSpinBox(parent, name, min, max, decimals, step, suffix);
+    return std::abs(box->value() - value) <= 0.5 * std::pow(10.0, -box->decimals());
 }
 } // namespace
 
@@ -48,17 +50,31 @@ PatientPanel::PatientPanel(QWidget *parent)
     m_id->setPlaceholderText(tr("Record number"));
     form->addRow(tr("&ID:"), m_id);
 
-    m_beta = spin(this, "betaSpin", 0.001, eenm::PatientLimits::BetaMax, 3, 0.1, tr(" N·s"));
+    m_beta = makeSpinBox(this, "betaSpin", 0.001, eenm::PatientLimits::BetaMax, 3, 0.1, tr(" N·s"));
     m_beta->setToolTip(tr("Static gain β of the muscle: force per unit of stimulus, 0.001 to %1 N·s.")
                            .arg(eenm::PatientLimits::BetaMax));
     form->addRow(tr("Static gain &β:"), m_beta);
-    m_xi = spin(this, "xiSpin", 0.001, eenm::PatientLimits::XiMax, 3, 0.01, QString());
+    m_xi = makeSpinBox(this, "xiSpin", 0.001, eenm::PatientLimits::XiMax, 3, 0.01, QString());
     m_xi->setToolTip(tr("Damping ratio ξ of the muscle response, 0.001 to %1 (below 1: oscillatory).")
                          .arg(eenm::PatientLimits::XiMax));
     form->addRow(tr("Damping &ξ:"), m_xi);
-    m_wn = spin(this, "wnSpin", 0.001, eenm::PatientLimits::WnMaxRadS, 3, 0.1, tr(" rad/s"));
+    m_wn = makeSpinBox(this, "wnSpin", 0.001, eenm::PatientLimits::WnMaxRadS, 3, 0.1, tr(" rad/s"));
     m_wn->setToolTip(tr("Natural frequency ωn of the muscle, 0.001 to %1 rad/s.").arg(eenm::PatientLimits::WnMaxRadS));
     form->addRow(tr("Natural frequency ω&n:"), m_wn);
+    m_problem = new QLabel(this);
+    m_problem->setObjectName(QStringLiteral("patientProblemLabel"));
+    m_problem->setWordWrap(true);
+    m_problem->setStyleSheet(QStringLiteral("color:#c02020"));
+    m_problem->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_problem->hide();
+    form->addRow(m_problem);
+    m_warning = new QLabel(this);
+    m_warning->setObjectName(QStringLiteral("patientWarningLabel"));
+    m_warning->setWordWrap(true);
+    m_warning->setStyleSheet(QStringLiteral("color:#9a5b00"));
+    m_warning->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_warning->hide();
+    form->addRow(m_warning);
 
     m_formula = new QLabel(this);
     m_formula->setObjectName(QStringLiteral("formulaLabel"));
@@ -80,18 +96,25 @@ PatientPanel::PatientPanel(QWidget *parent)
     setPatient(*eenm::presetPatient(QStringLiteral("avg")));
 
     connect(m_preset, &QComboBox::activated, this, &PatientPanel::applyPreset);
-    for (QDoubleSpinBox *s : {m_beta, m_xi, m_wn}) {
+    for (CheckedSpinBox *s : {m_beta, m_xi, m_wn}) {
         connect(s, &QDoubleSpinBox::valueChanged, this, [this] {
+            if (!m_loading)
+                parametersEdited();
+        });
+        // a wrong entry does not change the value: the tab still has to know that the fields changed
+        connect(s, &CheckedSpinBox::entryEdited, this, [this] {
             if (m_loading)
                 return;
-            // the combo names the preset these values are, or "Custom"
-            m_preset->setCurrentIndex(presetIndexOf(m_beta->value(), m_xi->value(), m_wn->value()));
-            updateFormula();
+            updateChecks();
             emit changed();
         });
     }
-    connect(m_name, &QLineEdit::textEdited, this, &PatientPanel::changed);
-    connect(m_id, &QLineEdit::textEdited, this, &PatientPanel::changed);
+    for (QLineEdit *e : {m_name, m_id}) {
+        connect(e, &QLineEdit::textEdited, this, [this] {
+            m_userNamed = true;
+            emit changed();
+        });
+    }
     connect(m_notes, &QPlainTextEdit::textChanged, this, [this] {
         if (!m_loading)
             emit changed();
@@ -104,9 +127,10 @@ eenm::Patient PatientPanel::patient() const
     p.name = m_name->text().trimmed();
     p.id = m_id->text().trimmed();
     p.notes = m_notes->toPlainText();
-    p.beta = m_beta->value();
-    p.xi = m_xi->value();
-    p.wnRadS = m_wn->value();
+    // a loaded value the box shows rounded is used exactly, not rounded to the box's decimals
+    p.beta = shows(m_beta, m_origin.beta) ? m_origin.beta : m_beta->value();
+    p.xi = shows(m_xi, m_origin.xi) ? m_origin.xi : m_xi->value();
+    p.wnRadS = shows(m_wn, m_origin.wnRadS) ? m_origin.wnRadS : m_wn->value();
     return p;
 }
 
@@ -119,9 +143,75 @@ void PatientPanel::setPatient(const eenm::Patient &p)
     m_beta->setValue(p.beta);
     m_xi->setValue(p.xi);
     m_wn->setValue(p.wnRadS);
-    m_preset->setCurrentIndex(presetIndexOf(p.beta, p.xi, p.wnRadS));
+    const int preset = presetIndexOf(p.beta, p.xi, p.wnRadS);
+    m_preset->setCurrentIndex(preset);
+    m_origin = p;
+    m_originIsPreset = preset > 0 && p.id == m_preset->itemData(preset).toString();
+    m_userNamed = false;
     m_loading = false;
     updateFormula();
+    updateChecks();
+}
+
+bool PatientPanel::isAcceptable() const
+{
+    return m_beta->isAcceptable() && m_xi->isAcceptable() && m_wn->isAcceptable();
+}
+
+QStringList PatientPanel::problems() const
+{
+    QStringList out;
+    for (const CheckedSpinBox *s : {m_beta, m_xi, m_wn})
+        if (const auto e = s->problem())
+            out << *e;
+    return out;
+}
+
+QStringList PatientPanel::warnings() const
+{
+    return isAcceptable() ? eenm::patientPlausibilityWarnings(patient()) : QStringList();
+}
+
+void PatientPanel::updateChecks()
+{
+    const QStringList problems = this->problems();
+    m_problem->setText(problems.join(QLatin1Char('\n')));
+    m_problem->setVisible(!problems.isEmpty());
+    const QStringList warnings = this->warnings();
+    m_warning->setText(warnings.join(QLatin1Char('\n')));
+    m_warning->setVisible(!warnings.isEmpty());
+}
+
+void PatientPanel::showIdentity(const QString &name, const QString &id)
+{
+    if (m_name->text() != name)
+        m_name->setText(name);
+    if (m_id->text() != id)
+        m_id->setText(id);
+}
+
+void PatientPanel::parametersEdited()
+{
+    // the combo names the preset these values are, or "Custom"
+    const int preset = presetIndexOf(m_beta->value(), m_xi->value(), m_wn->value());
+    m_preset->setCurrentIndex(preset);
+    if (!m_userNamed) {
+        const bool same = shows(m_beta, m_origin.beta) && shows(m_xi, m_origin.xi) && shows(m_wn, m_origin.wnRadS);
+        if (same) {
+            showIdentity(m_origin.name, m_origin.id);
+        } else if (m_originIsPreset && preset > 0) {
+            // typed from one preset to another: the values are that preset's, so is the name
+            m_origin = *eenm::presetPatient(m_preset->itemData(preset).toString());
+            showIdentity(m_origin.name, m_origin.id);
+        } else {
+            // the name no longer describes these values; a preset's ID is its key, not a record number
+            showIdentity(m_origin.name.isEmpty() ? QString() : tr("%1 (modified)").arg(m_origin.name),
+                         m_originIsPreset ? QString() : m_origin.id);
+        }
+    }
+    updateFormula();
+    updateChecks();
+    emit changed();
 }
 
 int PatientPanel::presetIndexOf(double beta, double xi, double wnRadS) const
@@ -143,11 +233,13 @@ void PatientPanel::applyPreset(int index)
     now.beta = p->beta;
     now.xi = p->xi;
     now.wnRadS = p->wnRadS;
-    if (now.name.isEmpty() || now.id.isEmpty()) {
-        now.name = now.name.isEmpty() ? p->name : now.name;
-        now.id = now.id.isEmpty() ? p->id : now.id;
+    const bool userNamed = m_userNamed;
+    if (!userNamed) { // the name and ID came with other values: now they are the preset's
+        now.name = p->name;
+        now.id = p->id;
     }
     setPatient(now);
+    m_userNamed = userNamed;
     emit changed();
 }
 

@@ -4,15 +4,14 @@
 
 #include "widgets/eenm/clinician_words.h"
 #include "widgets/eenm/output_limit_editor.h"
+#include "widgets/spin_box.h"
 
 #include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
-#include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QLabel>
-#include <QSpinBox>
 
 namespace rehab::widgets {
 
@@ -20,26 +19,19 @@ using namespace rehab::control;
 using namespace rehab::eenm;
 
 namespace {
-QDoubleSpinBox *dspin(QWidget *parent, const char *name, double min, double max, int decimals, double step,
+CheckedSpinBox *dspin(QWidget *parent, const char *name, double min, double max, int decimals, double step,
                       const QString &suffix, const QString &tip)
 {
-    auto *s = new QDoubleSpinBox(parent);
-    s->setObjectName(QLatin1String(name));
-    s->setRange(min, max);
-    s->setDecimals(decimals);
-    s->setSingleStep(step);
-    s->setSuffix(suffix);
+    CheckedSpinBox *s = makeSpinBox(parent, name, min, max, decimals, step, suffix);
     s->setToolTip(tip);
-    s->setAccelerated(true);
     return s;
 }
 
-QSpinBox *bitsSpin(QWidget *parent, const char *name, const QString &tip)
+CheckedSpinBox *bitsSpin(QWidget *parent, const char *name, const QString &tip)
 {
-    auto *s = new QSpinBox(parent);
-    s->setObjectName(QLatin1String(name));
-    s->setRange(1, 24);
-    s->setSuffix(QCoreApplication::translate("rehab::widgets::SpecPanel", " bits"));
+    CheckedSpinBox *s = makeSpinBox(parent, name, 1, 24, 0, 1,
+                                    QCoreApplication::translate("rehab::widgets::SpecPanel", " bits"));
+    s->setAccelerated(false);
     s->setToolTip(tip);
     return s;
 }
@@ -137,6 +129,12 @@ SpecPanel::SpecPanel(QWidget *parent)
     m_dacBits = bitsSpin(conv, "dacBitsSpin", tr("D/A resolution, 1 to 24 bits (the board: 10)."));
     m_dacLow = dspin(conv, "dacLowSpin", -100.0, 100.0, 3, 0.01, tr(" V"), tr("Lowest voltage of the D/A output."));
     m_dacHigh = dspin(conv, "dacHighSpin", -100.0, 100.0, 3, 0.01, tr(" V"), tr("Highest voltage of the D/A output."));
+    m_adcBits->setAccessibleName(tr("A/D resolution"));
+    m_adcLow->setAccessibleName(tr("A/D lowest voltage"));
+    m_adcHigh->setAccessibleName(tr("A/D highest voltage"));
+    m_dacBits->setAccessibleName(tr("D/A resolution"));
+    m_dacLow->setAccessibleName(tr("D/A lowest voltage"));
+    m_dacHigh->setAccessibleName(tr("D/A highest voltage"));
     grid->addWidget(m_adcOn, 0, 0);
     grid->addWidget(m_adcBits, 0, 1);
     grid->addWidget(m_adcLow, 0, 2);
@@ -159,6 +157,13 @@ SpecPanel::SpecPanel(QWidget *parent)
                    tr("Settling band for the settling time, 0.1 to 20 % of the final value (2 % by default; "
                       "the thesis quotes 1 %)."));
     form->addRow(tr("Settling &band:"), m_band);
+    m_problem = new QLabel(this);
+    m_problem->setObjectName(QStringLiteral("specProblemLabel"));
+    m_problem->setWordWrap(true);
+    m_problem->setStyleSheet(QStringLiteral("color:#c02020"));
+    m_problem->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_problem->hide();
+    form->addRow(m_problem);
 
     StudySpec defaults;
     setSpec(defaults);
@@ -177,14 +182,15 @@ SpecPanel::SpecPanel(QWidget *parent)
         m_loading = false;
         emitChanged();
     };
-    for (QDoubleSpinBox *s : {m_clock, m_ts, m_settling, m_psi, m_overshoot, m_alpha, m_precision, m_band})
+    for (CheckedSpinBox *s : {m_clock, m_ts, m_settling, m_psi, m_overshoot, m_alpha, m_precision, m_band})
         connect(s, &QDoubleSpinBox::valueChanged, this, emitChanged);
-    for (QDoubleSpinBox *s : {m_duration, m_setpoint})
+    for (CheckedSpinBox *s : {m_duration, m_setpoint})
         connect(s, &QDoubleSpinBox::valueChanged, this, emitChanged);
-    for (QDoubleSpinBox *s : {m_adcLow, m_adcHigh, m_dacLow, m_dacHigh})
+    for (CheckedSpinBox *s : {m_adcLow, m_adcHigh, m_dacLow, m_dacHigh, m_adcBits, m_dacBits})
         connect(s, &QDoubleSpinBox::valueChanged, this, simEdited);
-    for (QSpinBox *s : {m_adcBits, m_dacBits})
-        connect(s, &QSpinBox::valueChanged, this, simEdited);
+    // a wrong entry does not change the value: the tab still has to know that the fields changed
+    for (CheckedSpinBox *s : fields())
+        connect(s, &CheckedSpinBox::entryEdited, this, emitChanged);
     for (QComboBox *c : {m_derivative, m_arithmetic, m_dacOverflow})
         connect(c, &QComboBox::currentIndexChanged, this, simEdited);
     for (QCheckBox *c : {m_firmwareGains, m_timerPeriod, m_adcOn, m_dacOn})
@@ -192,6 +198,37 @@ SpecPanel::SpecPanel(QWidget *parent)
     connect(m_method, &QComboBox::currentIndexChanged, this, emitChanged);
     connect(m_limits, &OutputLimitEditor::changed, this, simEdited);
     connect(m_simPreset, &QComboBox::activated, this, &SpecPanel::applySimulationPreset);
+}
+
+std::vector<CheckedSpinBox *> SpecPanel::fields() const
+{
+    return {m_clock,    m_ts,       m_settling, m_psi,    m_overshoot, m_alpha,   m_precision, m_duration,
+            m_setpoint, m_adcBits,  m_adcLow,   m_adcHigh, m_dacBits,  m_dacLow,  m_dacHigh,   m_band};
+}
+
+bool SpecPanel::isAcceptable() const
+{
+    for (const CheckedSpinBox *s : fields())
+        if (s->isEnabled() && !s->isAcceptable())
+            return false;
+    return true;
+}
+
+QStringList SpecPanel::problems() const
+{
+    QStringList out;
+    for (const CheckedSpinBox *s : fields())
+        if (s->isEnabled())
+            if (const auto e = s->problem())
+                out << *e;
+    return out;
+}
+
+void SpecPanel::updateChecks()
+{
+    const QStringList problems = this->problems();
+    m_problem->setText(problems.join(QLatin1Char('\n')));
+    m_problem->setVisible(!problems.isEmpty());
 }
 
 ConverterSpec SpecPanel::converter(const ConverterSpec &base, bool enabled, int bits, double low, double high) const
@@ -226,8 +263,8 @@ StudySpec SpecPanel::spec() const
     o.arithmetic = m_arithmetic->currentIndex() == 0 ? Arithmetic::Double : Arithmetic::Float32;
     o.gainsAsFirmwareReadsThem = m_firmwareGains->isChecked();
     o.samplePeriodFromTimer = m_timerPeriod->isChecked();
-    o.adc = converter(m_adcBase, m_adcOn->isChecked(), m_adcBits->value(), m_adcLow->value(), m_adcHigh->value());
-    o.dac = converter(m_dacBase, m_dacOn->isChecked(), m_dacBits->value(), m_dacLow->value(), m_dacHigh->value());
+    o.adc = converter(m_adcBase, m_adcOn->isChecked(), qRound(m_adcBits->value()), m_adcLow->value(), m_adcHigh->value());
+    o.dac = converter(m_dacBase, m_dacOn->isChecked(), qRound(m_dacBits->value()), m_dacLow->value(), m_dacHigh->value());
     o.dac.overflow = m_dacOverflow->currentIndex() == 0 ? Overflow::Wrap : Overflow::Clamp;
     o.metrics.settlingBand = m_band->value() / 100.0;
     m_limits->apply(o);
@@ -313,6 +350,7 @@ void SpecPanel::updateEnabled()
         w->setEnabled(m_adcOn->isChecked());
     for (QWidget *w : std::initializer_list<QWidget *>{m_dacBits, m_dacLow, m_dacHigh, m_dacOverflow})
         w->setEnabled(m_dacOn->isChecked());
+    updateChecks(); // a disabled field is not used, so its entry is not a problem
 }
 
 } // namespace rehab::widgets

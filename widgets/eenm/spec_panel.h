@@ -6,14 +6,15 @@
 
 #include <QGroupBox>
 
+#include <vector>
+
 class QCheckBox;
 class QComboBox;
-class QDoubleSpinBox;
 class QLabel;
-class QSpinBox;
 
 namespace rehab::widgets {
 
+class CheckedSpinBox;
 class OutputLimitEditor;
 
 class SpecPanel : public QGroupBox {
@@ -25,42 +26,50 @@ public:
     eenm::StudySpec spec() const;
     void setSpec(const eenm::StudySpec &s); ///< does not emit changed()
 
+    /// Every enabled field holds a number in its range (otherwise spec() is not to be used).
+    bool isAcceptable() const;
+    /// One line per enabled field that is not acceptable.
+    QStringList problems() const;
+
 signals:
     void changed();
 
 private:
     void applySimulationPreset(int index);
     void updateEnabled();
+    void updateChecks();
+    std::vector<CheckedSpinBox *> fields() const;
     void setSimulation(const eenm::SimulationOptions &o);
     control::ConverterSpec converter(const control::ConverterSpec &base, bool enabled, int bits, double low,
                                      double high) const;
 
-    QDoubleSpinBox *m_clock = nullptr;
-    QDoubleSpinBox *m_ts = nullptr;
-    QDoubleSpinBox *m_settling = nullptr;
+    CheckedSpinBox *m_clock = nullptr;
+    CheckedSpinBox *m_ts = nullptr;
+    CheckedSpinBox *m_settling = nullptr;
     QComboBox *m_method = nullptr;
-    QDoubleSpinBox *m_psi = nullptr;
-    QDoubleSpinBox *m_overshoot = nullptr;
-    QDoubleSpinBox *m_alpha = nullptr;
-    QDoubleSpinBox *m_precision = nullptr;
+    CheckedSpinBox *m_psi = nullptr;
+    CheckedSpinBox *m_overshoot = nullptr;
+    CheckedSpinBox *m_alpha = nullptr;
+    CheckedSpinBox *m_precision = nullptr;
     QComboBox *m_simPreset = nullptr;
-    QDoubleSpinBox *m_duration = nullptr;
-    QDoubleSpinBox *m_setpoint = nullptr;
+    CheckedSpinBox *m_duration = nullptr;
+    CheckedSpinBox *m_setpoint = nullptr;
     QComboBox *m_derivative = nullptr;
     QComboBox *m_arithmetic = nullptr;
     QCheckBox *m_firmwareGains = nullptr;
     QCheckBox *m_timerPeriod = nullptr;
     QCheckBox *m_adcOn = nullptr;
-    QSpinBox *m_adcBits = nullptr;
-    QDoubleSpinBox *m_adcLow = nullptr;
-    QDoubleSpinBox *m_adcHigh = nullptr;
+    CheckedSpinBox *m_adcBits = nullptr;
+    CheckedSpinBox *m_adcLow = nullptr;
+    CheckedSpinBox *m_adcHigh = nullptr;
     QCheckBox *m_dacOn = nullptr;
-    QSpinBox *m_dacBits = nullptr;
-    QDoubleSpinBox *m_dacLow = nullptr;
-    QDoubleSpinBox *m_dacHigh = nullptr;
+    CheckedSpinBox *m_dacBits = nullptr;
+    CheckedSpinBox *m_dacLow = nullptr;
+    CheckedSpinBox *m_dacHigh = nullptr;
     QComboBox *m_dacOverflow = nullptr;
-    QDoubleSpinBox *m_band = nullptr;
+    CheckedSpinBox *m_band = nullptr;
     OutputLimitEditor *m_limits = nullptr;
+    QLabel *m_problem = nullptr;
     control::ConverterSpec m_adcBase;
     control::ConverterSpec m_dacBase;
     bool m_loading = false;

@@ -8,7 +8,6 @@
 #include "widgets/wheelchair/motor_identify_dialog.h"
 
 #include <QCheckBox>
-#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -28,7 +27,7 @@ namespace rehab::widgets {
 using namespace rehab::wheelchair;
 
 namespace {
-QDoubleSpinBox *spin(QWidget *parent, const char *name, double min, double max, int decimals, double step,
+CheckedSpinBox *spin(QWidget *parent, const char *name, double min, double max, int decimals, double step,
                      const QString &suffix)
 {
     return makeSpinBox(parent, name, min, max, decimals, step, suffix);
@@ -36,7 +35,7 @@ QDoubleSpinBox *spin(QWidget *parent, const char *name, double min, double max, 
 
 /// A spin box over a DSP parameter takes the protocol's range, so that what is typed can be written to the
 /// device and read back from the chair file unchanged.
-QDoubleSpinBox *deviceSpin(QWidget *parent, const char *name, const char *key, int decimals, double step,
+CheckedSpinBox *deviceSpin(QWidget *parent, const char *name, const char *key, int decimals, double step,
                            const QString &suffix)
 {
     const device::dsp::ParamSpec *p = device::dsp::findParam(QLatin1String(key));
@@ -50,19 +49,19 @@ bool shows(const QDoubleSpinBox *box, double value)
     return std::abs(box->value() - value) <= 0.5 * std::pow(10.0, -box->decimals());
 }
 
-void display(QDoubleSpinBox *box, double value)
+void display(CheckedSpinBox *box, double value)
 {
-    if (shows(box, value))
+    if (box->isAcceptable() && shows(box, value))
         return;
     const QSignalBlocker block(box);
     box->setValue(value);
 }
 
 /// The box's value, or the document's exact value when the box shows it rounded (editing one field must not
-/// round the others).
-double edited(const QDoubleSpinBox *box, double documentValue)
+/// round the others) or holds an entry that is not acceptable (that is not used).
+double edited(const CheckedSpinBox *box, double documentValue)
 {
-    return shows(box, documentValue) ? documentValue : box->value();
+    return !box->isAcceptable() || shows(box, documentValue) ? documentValue : box->value();
 }
 
 /// "R: radius of the drive wheels, 0.05 to 0.5 m." from the box's range.
@@ -93,13 +92,15 @@ ChairPanel::ChairPanel(ChairDocument *document, QWidget *parent)
     refresh();
     updateStatus();
 
-    for (QDoubleSpinBox *s : {m_wheelRadius, m_trackWidth, m_gearRatio, m_pwmLimit, m_maxSpeed, m_maxTurnRate,
+    for (CheckedSpinBox *s : {m_wheelRadius, m_trackWidth, m_gearRatio, m_pwmLimit, m_maxSpeed, m_maxTurnRate,
                               m_maxAccel, m_maxAngularAccel, m_cruiseSpeed, m_reverseSpeed, m_turnRate})
         connect(s, &QDoubleSpinBox::valueChanged, this, &ChairPanel::commitSetup);
+    for (CheckedSpinBox *s : allFields())
+        connect(s, &CheckedSpinBox::acceptableChanged, this, &ChairPanel::updateStatus);
     connect(m_name, &QLineEdit::textEdited, this, &ChairPanel::commitSetup);
     connect(m_turnWhileMoving, &QCheckBox::toggled, this, &ChairPanel::commitSetup);
     for (MotorSide side : {MotorSide::Left, MotorSide::Right})
-        for (QDoubleSpinBox *s : {fields(side).gain, fields(side).timeConstant})
+        for (CheckedSpinBox *s : {fields(side).gain, fields(side).timeConstant})
             connect(s, &QDoubleSpinBox::valueChanged, this, [this, side] { commitMotor(side); });
     connect(m_document, &ChairDocument::setupChanged, this, [this] {
         if (!m_committing)
@@ -172,11 +173,13 @@ QWidget *ChairPanel::buildMotorsGroup()
         f.gain = spin(box, left ? "leftGainSpin" : "rightGainSpin", 0.0, 100000.0, 3, 0.5, tr(" rad/s/V"));
         f.gain->setToolTip(rangeTip(left ? tr("K m: steady speed of the left motor per volt") : tr("K m: steady speed of the right motor per volt"),
                                     f.gain, tr("rad/s per V")));
+        f.gain->setAccessibleName(left ? tr("Left motor's gain K m") : tr("Right motor's gain K m"));
         form->addRow(tr("Gain K m:"), f.gain);
         f.timeConstant = spin(box, left ? "leftTimeConstantSpin" : "rightTimeConstantSpin", 0.0, 100.0, 5, 0.001, tr(" s"));
         f.timeConstant->setToolTip(rangeTip(left ? tr("T: time constant of the left motor (63 % of a step's final speed)")
                                                  : tr("T: time constant of the right motor (63 % of a step's final speed)"),
                                             f.timeConstant, tr("s")));
+        f.timeConstant->setAccessibleName(left ? tr("Left motor's time constant T") : tr("Right motor's time constant T"));
         form->addRow(tr("Time constant T:"), f.timeConstant);
         f.poleForm = new QLabel(box);
         f.poleForm->setObjectName(QLatin1String(left ? "leftPoleFormLabel" : "rightPoleFormLabel"));
@@ -251,9 +254,29 @@ void ChairPanel::updateStatus()
     const ChairSetup &s = m_document->setup();
     for (MotorSide side : {MotorSide::Left, MotorSide::Right})
         fields(side).poleForm->setText(motorPoleFormText(s.motor(side)));
-    const auto problem = validateChairSetup(s);
-    m_problem->setText(problem ? tr("Cannot simulate or send these values: %1").arg(*problem) : QString());
-    m_problem->setVisible(problem.has_value());
+    QStringList lines;
+    for (const CheckedSpinBox *f : allFields())
+        if (const auto e = f->problem())
+            lines << tr("%1 Not used: the chair keeps the last valid value.").arg(*e);
+    if (const auto problem = validateChairSetup(s))
+        lines << tr("Cannot simulate or send these values: %1").arg(*problem);
+    m_problem->setText(lines.join(QLatin1Char('\n')));
+    m_problem->setVisible(!lines.isEmpty());
+}
+
+std::vector<CheckedSpinBox *> ChairPanel::allFields() const
+{
+    return {m_wheelRadius, m_trackWidth,         m_gearRatio,     m_pwmLimit,          m_maxSpeed,
+            m_maxTurnRate, m_maxAccel,           m_maxAngularAccel, m_left.gain,       m_left.timeConstant,
+            m_right.gain,  m_right.timeConstant, m_cruiseSpeed,   m_reverseSpeed,      m_turnRate};
+}
+
+bool ChairPanel::isAcceptable() const
+{
+    for (const CheckedSpinBox *f : allFields())
+        if (!f->isAcceptable())
+            return false;
+    return true;
 }
 
 void ChairPanel::commitSetup()

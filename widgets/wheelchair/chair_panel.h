@@ -8,19 +8,21 @@
 
 #include <functional>
 #include <optional>
+#include <vector>
 
 class QCheckBox;
-class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
 
 namespace rehab::widgets {
 
+class CheckedSpinBox;
 class ChairDocument;
 class MotorIdentifyDialog;
 
-/// Edits go to the document as they are typed (nothing typed is lost, also when it is invalid: the problem is
-/// shown in words under the fields); the fields follow the document on setupChanged.
+/// Edits go to the document as they are typed (nothing typed is lost: a value the chair cannot have is shown in
+/// words under the fields); the fields follow the document on setupChanged. An entry outside a field's range (the
+/// DSP protocol's) or not a number stays in the field, red, and does not reach the document.
 class ChairPanel : public QWidget {
     Q_OBJECT
 public:
@@ -34,13 +36,17 @@ public:
     /// Asks for the CSV, then identifyFromRecording.
     void identifyInteractive(wheelchair::MotorSide side);
 
+    /// Every field holds a number in its range; a field that does not is shown red, explained under the fields,
+    /// and not written to the document (which keeps the last acceptable value).
+    bool isAcceptable() const;
+
 signals:
     void statusMessage(const QString &message);
 
 private:
     struct MotorFields {
-        QDoubleSpinBox *gain = nullptr;
-        QDoubleSpinBox *timeConstant = nullptr;
+        CheckedSpinBox *gain = nullptr;
+        CheckedSpinBox *timeConstant = nullptr;
         QLabel *poleForm = nullptr;
     };
 
@@ -51,24 +57,25 @@ private:
     void updateStatus(); ///< the pole forms and the problem line, from the document
     void commitSetup();  ///< fields -> document
     void commitMotor(wheelchair::MotorSide side);
+    std::vector<CheckedSpinBox *> allFields() const;
     MotorFields &fields(wheelchair::MotorSide side) { return side == wheelchair::MotorSide::Left ? m_left : m_right; }
 
     ChairDocument *m_document = nullptr;
     bool m_committing = false;
     QLineEdit *m_name = nullptr;
-    QDoubleSpinBox *m_wheelRadius = nullptr;
-    QDoubleSpinBox *m_trackWidth = nullptr;
-    QDoubleSpinBox *m_gearRatio = nullptr;
-    QDoubleSpinBox *m_pwmLimit = nullptr;
-    QDoubleSpinBox *m_maxSpeed = nullptr;
-    QDoubleSpinBox *m_maxTurnRate = nullptr;
-    QDoubleSpinBox *m_maxAccel = nullptr;
-    QDoubleSpinBox *m_maxAngularAccel = nullptr;
+    CheckedSpinBox *m_wheelRadius = nullptr;
+    CheckedSpinBox *m_trackWidth = nullptr;
+    CheckedSpinBox *m_gearRatio = nullptr;
+    CheckedSpinBox *m_pwmLimit = nullptr;
+    CheckedSpinBox *m_maxSpeed = nullptr;
+    CheckedSpinBox *m_maxTurnRate = nullptr;
+    CheckedSpinBox *m_maxAccel = nullptr;
+    CheckedSpinBox *m_maxAngularAccel = nullptr;
     MotorFields m_left;
     MotorFields m_right;
-    QDoubleSpinBox *m_cruiseSpeed = nullptr;
-    QDoubleSpinBox *m_reverseSpeed = nullptr;
-    QDoubleSpinBox *m_turnRate = nullptr;
+    CheckedSpinBox *m_cruiseSpeed = nullptr;
+    CheckedSpinBox *m_reverseSpeed = nullptr;
+    CheckedSpinBox *m_turnRate = nullptr;
     QCheckBox *m_turnWhileMoving = nullptr;
     QLabel *m_problem = nullptr;
 };

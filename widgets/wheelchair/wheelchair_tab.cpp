@@ -8,6 +8,7 @@
 #include "widgets/wheelchair/sip_puff_view.h"
 #include "widgets/device/dsp_panel.h"
 #include "widgets/wheelchair/speed_loop_view.h"
+#include "widgets/spin_box.h"
 
 #include <QHBoxLayout>
 #include <QScrollArea>
@@ -59,6 +60,8 @@ WheelchairTab::WheelchairTab(QWidget *parent)
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addWidget(split);
+    // every field of the tab takes the wheel only when focused; the wheel scrolls the panels
+    guardWheelIn(this);
 }
 
 } // namespace rehab::widgets
