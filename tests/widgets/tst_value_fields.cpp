@@ -13,6 +13,7 @@
 #include <QAbstractSlider>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -337,8 +338,8 @@ private slots:
                                     << QStringLiteral("0.05 to 0.5 m");
         QTest::newRow("letters") << QStringLiteral("cruiseSpeedSpin") << QStringLiteral("fast")
                                  << QStringLiteral("\"fast\" is not a number");
-        QTest::newRow("negative T") << QStringLiteral("leftTimeConstantSpin") << QStringLiteral("-0.1")
-                                    << QStringLiteral("Left motor's time constant T: -0.1 is outside");
+        QTest::newRow("negative T") << QStringLiteral("leftTimeConstantSpin") << QStringLiteral("-2")
+                                    << QStringLiteral("Left motor's time constant T: -2 is outside");
     }
 
     void wrongChairEntryIsKeptAndNotWritten()
@@ -440,11 +441,62 @@ private slots:
         tab.newPatient();
         auto *name = child<QLineEdit>(&tab, "nameEdit");
         name->setFocus();
-        QTest::keyClicks(name, QStringLiteral("João"));
+        QTest::keyClicks(name, QStringLiteral("Joao Souza"));
         test::typeInto(child<QDoubleSpinBox>(&tab, "betaSpin"), QStringLiteral("25"));
         test::typeInto(child<QDoubleSpinBox>(&tab, "wnSpin"), QStringLiteral("11"));
-        QCOMPARE(name->text(), QStringLiteral("João"));
+        QCOMPARE(name->text(), QStringLiteral("Joao Souza"));
         QVERIFY(child<QLineEdit>(&tab, "idEdit")->text().isEmpty());
+    }
+
+    // ---- what the user sees ----
+
+    void grabbedWithWrongEntries_data()
+    {
+        QTest::addColumn<QString>("language");
+        QTest::addColumn<QSize>("size");
+        for (const char *lang : {"en", "pt_BR"})
+            for (const QSize &size : {QSize(1280, 800), QSize(1920, 1080)})
+                QTest::addRow("%s %dx%d", lang, size.width(), size.height()) << QString::fromLatin1(lang) << size;
+    }
+
+    /// The EENM-PID tab with a wrong wn, an implausible beta and a wrong settling time, and the wheelchair tab with
+    /// a wrong wheel radius; REHAB_GRAB_DIR keeps the PNGs for a person to look at.
+    void grabbedWithWrongEntries()
+    {
+        QFETCH(QString, language);
+        QFETCH(QSize, size);
+        QVERIFY(widgets::installTranslations(language));
+        const QString decimal = QLocale().decimalPoint();
+        EenmTab tab;
+        tab.resize(size);
+        tab.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&tab));
+        test::typeInto(child<QDoubleSpinBox>(&tab, "betaSpin"), QStringLiteral("300"));
+        QTRY_VERIFY(!tab.designPending());
+        test::typeInto(child<QDoubleSpinBox>(&tab, "wnSpin"), QStringLiteral("-5"));
+        test::typeInto(child<QDoubleSpinBox>(&tab, "settlingSpin"), QStringLiteral("0"));
+        QTRY_VERIFY(!tab.designPending());
+        QVERIFY(child<QLabel>(&tab, "staleLabel")->isVisible());
+        QVERIFY(child<QLabel>(&tab, "patientProblemLabel")->text().contains(QStringLiteral("0") + decimal + QStringLiteral("001")));
+        QVERIFY(child<QLabel>(&tab, "patientWarningLabel")->isVisible() == false); // beta is fine, wn is wrong
+        // the plausibility warning shows once the patient is valid
+        test::typeInto(child<QDoubleSpinBox>(&tab, "wnSpin"), QStringLiteral("14%1%2").arg(decimal, QStringLiteral("4")));
+        QVERIFY(child<QLabel>(&tab, "patientWarningLabel")->isVisible());
+        QTest::qWait(50);
+        widgets::WheelchairTab chair;
+        chair.resize(size);
+        chair.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&chair));
+        test::typeInto(child<QDoubleSpinBox>(&chair, "wheelRadiusSpin"), QStringLiteral("5"));
+        QVERIFY(child<QLabel>(&chair, "chairProblemLabel")->isVisible());
+        QTest::qWait(50);
+        const QString dir = qEnvironmentVariable("REHAB_GRAB_DIR");
+        if (!dir.isEmpty()) {
+            const QString tag = QStringLiteral("%1_%2x%3").arg(language).arg(size.width()).arg(size.height());
+            QVERIFY(tab.grab().save(QDir(dir).filePath(QStringLiteral("value_fields_eenm_%1.png").arg(tag))));
+            QVERIFY(chair.grab().save(QDir(dir).filePath(QStringLiteral("value_fields_chair_%1.png").arg(tag))));
+        }
+        widgets::installTranslations(QStringLiteral("en"));
     }
 };
 

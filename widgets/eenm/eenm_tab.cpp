@@ -84,7 +84,7 @@ EenmTab::EenmTab(QWidget *parent)
     buttons->addWidget(reset);
 
     m_staleLabel = new QLabel(tr("Not designed: a field marked in red holds a value that cannot be used (the "
-                                 "reason is under the field). The gains, results and plots are still those of the "
+                                 "reason is shown below the fields). The gains, results and plots are still those of the "
                                  "last valid entries."),
                               this);
     m_staleLabel->setObjectName(QStringLiteral("staleLabel"));

@@ -96,7 +96,7 @@ ChairPanel::ChairPanel(ChairDocument *document, QWidget *parent)
                               m_maxAccel, m_maxAngularAccel, m_cruiseSpeed, m_reverseSpeed, m_turnRate})
         connect(s, &QDoubleSpinBox::valueChanged, this, &ChairPanel::commitSetup);
     for (CheckedSpinBox *s : allFields())
-        connect(s, &CheckedSpinBox::acceptableChanged, this, &ChairPanel::updateStatus);
+        connect(s, &CheckedSpinBox::entryEdited, this, &ChairPanel::updateStatus);
     connect(m_name, &QLineEdit::textEdited, this, &ChairPanel::commitSetup);
     connect(m_turnWhileMoving, &QCheckBox::toggled, this, &ChairPanel::commitSetup);
     for (MotorSide side : {MotorSide::Left, MotorSide::Right})
