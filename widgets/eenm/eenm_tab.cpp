@@ -83,10 +83,7 @@ EenmTab::EenmTab(QWidget *parent)
     buttons->addStretch(1);
     buttons->addWidget(reset);
 
-    m_staleLabel = new QLabel(tr("Not designed: a field marked in red holds a value that cannot be used (the "
-                                 "reason is shown below the fields). The gains, results and plots are still those of the "
-                                 "last valid entries."),
-                              this);
+    m_staleLabel = new QLabel(this);
     m_staleLabel->setObjectName(QStringLiteral("staleLabel"));
     m_staleLabel->setWordWrap(true);
     m_staleLabel->setStyleSheet(QStringLiteral("QLabel { background:#fde2e2; color:#8b0000; border:1px solid #c02020;"
@@ -199,6 +196,14 @@ bool EenmTab::inputsAcceptable() const
 void EenmTab::setStale(bool stale)
 {
     m_stale = stale;
+    if (stale) {
+        QStringList lines = m_patient->problems() + m_spec->problems();
+        for (QString &l : lines)
+            l = l.toHtmlEscaped();
+        m_staleLabel->setText(QStringLiteral("<b>%1</b><br>%2<br>%3")
+                                  .arg(tr("Not designed: these entries cannot be used."), lines.join(QStringLiteral("<br>")),
+                                       tr("The gains, results and plots are still those of the last valid entries.")));
+    }
     m_staleLabel->setVisible(stale);
     m_results->setEnabled(!stale);
     m_compareButton->setEnabled(!stale && comparisonCount() < MaxComparisons && m_result.loop.has_value());

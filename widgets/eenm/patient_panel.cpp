@@ -184,10 +184,12 @@ void PatientPanel::updateChecks()
 
 void PatientPanel::showIdentity(const QString &name, const QString &id)
 {
-    if (m_name->text() != name)
-        m_name->setText(name);
-    if (m_id->text() != id)
-        m_id->setText(id);
+    for (const auto &[edit, text] : {std::pair{m_name, name}, std::pair{m_id, id}}) {
+        if (edit->text() != text) {
+            edit->setText(text);
+            edit->setCursorPosition(0); // the start of the name, not its end
+        }
+    }
 }
 
 void PatientPanel::parametersEdited()
