@@ -175,13 +175,16 @@ private slots:
         QCOMPARE(gainsOf(tab), gains);
     }
 
-    void wheelOverFocusedFieldChangesIt()
+    void wheelChangesAFieldOnlyWithFocus()
     {
         EenmTab tab;
         tab.show();
         tab.activateWindow();
         QVERIFY(QTest::qWaitForWindowActive(&tab));
         auto *xi = child<QDoubleSpinBox>(&tab, "xiSpin");
+        wheel(xi, -3);
+        QCOMPARE(xi->value(), 0.69);
+        QVERIFY(!xi->hasFocus()); // the wheel does not give it focus either
         xi->setFocus();
         QTRY_VERIFY(xi->hasFocus());
         wheel(xi, -3);
@@ -410,6 +413,13 @@ private slots:
         test::typeInto(child<QDoubleSpinBox>(&tab, "wnSpin"), QStringLiteral("14.5"));
         QCOMPARE(id->text(), QStringLiteral("p4"));
         QCOMPARE(name->text(), eenm::presetPatient(QStringLiteral("p4"))->name);
+        // a name the user typed is the user's: edits of the parameters leave it alone
+        name->selectAll();
+        QTest::keyClicks(name, QStringLiteral("Joao Souza"));
+        test::typeInto(child<QDoubleSpinBox>(&tab, "betaSpin"), QStringLiteral("25"));
+        test::typeInto(child<QDoubleSpinBox>(&tab, "wnSpin"), QStringLiteral("11"));
+        QCOMPARE(name->text(), QStringLiteral("Joao Souza"));
+        QVERIFY(id->text().isEmpty()); // the preset's key was not typed: it goes
     }
 
     void editedSavedPatientIsMarkedModified()
@@ -433,19 +443,6 @@ private slots:
         QCOMPARE(name->text(), QStringLiteral("Maria Silva (modified)"));
         QCOMPARE(id->text(), QStringLiteral("HC-1234")); // her record number still
         QCOMPARE(tab.studySpec().patient.beta, 28.25);
-    }
-
-    void typedNameIsTheUsers()
-    {
-        EenmTab tab;
-        tab.newPatient();
-        auto *name = child<QLineEdit>(&tab, "nameEdit");
-        name->setFocus();
-        QTest::keyClicks(name, QStringLiteral("Joao Souza"));
-        test::typeInto(child<QDoubleSpinBox>(&tab, "betaSpin"), QStringLiteral("25"));
-        test::typeInto(child<QDoubleSpinBox>(&tab, "wnSpin"), QStringLiteral("11"));
-        QCOMPARE(name->text(), QStringLiteral("Joao Souza"));
-        QVERIFY(child<QLineEdit>(&tab, "idEdit")->text().isEmpty());
     }
 
     // ---- what the user sees ----

@@ -109,12 +109,14 @@ PatientPanel::PatientPanel(QWidget *parent)
             emit changed();
         });
     }
-    for (QLineEdit *e : {m_name, m_id}) {
-        connect(e, &QLineEdit::textEdited, this, [this] {
-            m_userNamed = true;
-            emit changed();
-        });
-    }
+    connect(m_name, &QLineEdit::textEdited, this, [this] {
+        m_userName = true;
+        emit changed();
+    });
+    connect(m_id, &QLineEdit::textEdited, this, [this] {
+        m_userId = true;
+        emit changed();
+    });
     connect(m_notes, &QPlainTextEdit::textChanged, this, [this] {
         if (!m_loading)
             emit changed();
@@ -147,7 +149,8 @@ void PatientPanel::setPatient(const eenm::Patient &p)
     m_preset->setCurrentIndex(preset);
     m_origin = p;
     m_originIsPreset = preset > 0 && p.id == m_preset->itemData(preset).toString();
-    m_userNamed = false;
+    m_userName = false;
+    m_userId = false;
     m_loading = false;
     updateFormula();
     updateChecks();
@@ -197,20 +200,22 @@ void PatientPanel::parametersEdited()
     // the combo names the preset these values are, or "Custom"
     const int preset = presetIndexOf(m_beta->value(), m_xi->value(), m_wn->value());
     m_preset->setCurrentIndex(preset);
-    if (!m_userNamed) {
-        const bool same = shows(m_beta, m_origin.beta) && shows(m_xi, m_origin.xi) && shows(m_wn, m_origin.wnRadS);
-        if (same) {
-            showIdentity(m_origin.name, m_origin.id);
-        } else if (m_originIsPreset && preset > 0) {
-            // typed from one preset to another: the values are that preset's, so is the name
-            m_origin = *eenm::presetPatient(m_preset->itemData(preset).toString());
-            showIdentity(m_origin.name, m_origin.id);
-        } else {
-            // the name no longer describes these values; a preset's ID is its key, not a record number
-            showIdentity(m_origin.name.isEmpty() ? QString() : tr("%1 (modified)").arg(m_origin.name),
-                         m_originIsPreset ? QString() : m_origin.id);
-        }
+    const bool same = shows(m_beta, m_origin.beta) && shows(m_xi, m_origin.xi) && shows(m_wn, m_origin.wnRadS);
+    QString name, id;
+    if (same) {
+        name = m_origin.name;
+        id = m_origin.id;
+    } else if (m_originIsPreset && preset > 0) {
+        // typed from one preset to another: the values are that preset's, so are the name and ID
+        m_origin = *eenm::presetPatient(m_preset->itemData(preset).toString());
+        name = m_origin.name;
+        id = m_origin.id;
+    } else {
+        // the name no longer describes these values; a preset's ID is its key, not a record number
+        name = m_origin.name.isEmpty() ? QString() : tr("%1 (modified)").arg(m_origin.name);
+        id = m_originIsPreset ? QString() : m_origin.id;
     }
+    showIdentity(m_userName ? m_name->text() : name, m_userId ? m_id->text() : id);
     updateFormula();
     updateChecks();
     emit changed();
@@ -235,13 +240,15 @@ void PatientPanel::applyPreset(int index)
     now.beta = p->beta;
     now.xi = p->xi;
     now.wnRadS = p->wnRadS;
-    const bool userNamed = m_userNamed;
-    if (!userNamed) { // the name and ID came with other values: now they are the preset's
+    // the name and ID came with other values: now they are the preset's, unless the user typed them
+    const bool userName = m_userName, userId = m_userId;
+    if (!userName)
         now.name = p->name;
+    if (!userId)
         now.id = p->id;
-    }
     setPatient(now);
-    m_userNamed = userNamed;
+    m_userName = userName;
+    m_userId = userId;
     emit changed();
 }
 

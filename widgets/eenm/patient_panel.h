@@ -17,7 +17,7 @@ class CheckedSpinBox;
 
 /// The name and ID describe the parameters they came with (a preset, a file): once beta, xi or wn are edited away
 /// from them the name reads "<name> (modified)" and a preset's ID (its key) is cleared, and both come back when
-/// the values do. A name or ID the user typed is the user's and is never rewritten.
+/// the values do. A name or an ID the user typed is the user's and is never rewritten.
 class PatientPanel : public QGroupBox {
     Q_OBJECT
 public:
@@ -57,7 +57,8 @@ private:
     QLabel *m_warning = nullptr;
     eenm::Patient m_origin;    ///< the identity and the parameters it belongs to
     bool m_originIsPreset = false;
-    bool m_userNamed = false;  ///< the user typed the name or the ID
+    bool m_userName = false;   ///< the user typed the name
+    bool m_userId = false;     ///< the user typed the ID
     bool m_loading = false;
 };
 
