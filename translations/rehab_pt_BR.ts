@@ -832,6 +832,18 @@
         <source>The stimulus reaches its limit (or the D/A range) at t = %L1 s: from then on the controller cannot compensate further fatigue.</source>
         <translation>O estímulo atinge seu limite (ou a faixa do D/A) em t = %L1 s: a partir daí o controlador não consegue compensar mais fadiga.</translation>
     </message>
+    <message>
+        <source>β = %1 N·s is outside the range of measured patients (%2 to %3 N·s, Law &amp; Shields 2006); check the value and its unit.</source>
+        <translation>β = %1 N·s está fora da faixa dos pacientes medidos (%2 a %3 N·s, Law &amp; Shields 2006); confira o valor e sua unidade.</translation>
+    </message>
+    <message>
+        <source>ξ = %1 is outside the range of measured patients (%2 to %3, Law &amp; Shields 2006); check the value.</source>
+        <translation>ξ = %1 está fora da faixa dos pacientes medidos (%2 a %3, Law &amp; Shields 2006); confira o valor.</translation>
+    </message>
+    <message>
+        <source>ωn = %1 rad/s is outside the range of measured patients (%2 to %3 rad/s, Law &amp; Shields 2006); check the value and its unit (rad/s, not Hz).</source>
+        <translation>ωn = %1 rad/s está fora da faixa dos pacientes medidos (%2 a %3 rad/s, Law &amp; Shields 2006); confira o valor e sua unidade (rad/s, não Hz).</translation>
+    </message>
 </context>
 <context>
     <name>rehab::io</name>
@@ -2964,6 +2976,53 @@
         <source>Cannot identify the motor</source>
         <translation>Não foi possível identificar o motor</translation>
     </message>
+    <message>
+        <source>Left motor's gain K m</source>
+        <translation>Ganho K m do motor esquerdo</translation>
+    </message>
+    <message>
+        <source>Right motor's gain K m</source>
+        <translation>Ganho K m do motor direito</translation>
+    </message>
+    <message>
+        <source>Left motor's time constant T</source>
+        <translation>Constante de tempo T do motor esquerdo</translation>
+    </message>
+    <message>
+        <source>Right motor's time constant T</source>
+        <translation>Constante de tempo T do motor direito</translation>
+    </message>
+    <message>
+        <source>%1 Not used: the chair keeps the last valid value.</source>
+        <translation>%1 Não usado: a cadeira mantém o último valor válido.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::CheckedSpinBox</name>
+    <message>
+        <source>%1 to %2%3</source>
+        <translation>%1 a %2%3</translation>
+    </message>
+    <message>
+        <source>%1 is empty; enter %2.</source>
+        <translation>%1: campo vazio; digite um valor de %2.</translation>
+    </message>
+    <message>
+        <source>%1: "%2" is not a number; enter %3.</source>
+        <translation>%1: "%2" não é um número; digite um valor de %3.</translation>
+    </message>
+    <message>
+        <source>%1: %2 is outside the accepted range, %3.</source>
+        <translation>%1: %2 está fora da faixa aceita, de %3.</translation>
+    </message>
+    <message>
+        <source>%1: %2 is not a whole number; enter %3.</source>
+        <translation>%1: %2 não é um número inteiro; digite um valor de %3.</translation>
+    </message>
+    <message>
+        <source>%1: %2 has more than %3 decimals.</source>
+        <translation>%1: %2 tem mais de %3 casas decimais.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets::DspPanel</name>
@@ -3625,6 +3684,30 @@
     <message>
         <source>Stimulator</source>
         <translation>Estimulador</translation>
+    </message>
+    <message>
+        <source>Fix the fields marked in red first: the last valid design is not what the fields show.</source>
+        <translation>Corrija primeiro os campos marcados em vermelho: o último projeto válido não é o que os campos mostram.</translation>
+    </message>
+    <message>
+        <source>Not designed: these entries cannot be used.</source>
+        <translation>Não projetado: estes valores não podem ser usados.</translation>
+    </message>
+    <message>
+        <source>The gains, results and plots are still those of the last valid entries.</source>
+        <translation>Os ganhos, resultados e gráficos ainda são os dos últimos valores válidos.</translation>
+    </message>
+    <message>
+        <source>The patient cannot be saved: %1</source>
+        <translation>O paciente não pode ser salvo: %1</translation>
+    </message>
+    <message>
+        <source>No export of values that are not shown: fix the fields marked in red first.</source>
+        <translation>Nenhuma exportação de valores que não estão na tela: corrija primeiro os campos marcados em vermelho.</translation>
+    </message>
+    <message>
+        <source>No report of values that are not shown: fix the fields marked in red first.</source>
+        <translation>Nenhum relatório de valores que não estão na tela: corrija primeiro os campos marcados em vermelho.</translation>
     </message>
 </context>
 <context>
@@ -4813,6 +4896,10 @@
     <message>
         <source>Fit β, ξ and ωn to a recorded force response to a stimulation step (CSV: time, stimulus, force).</source>
         <translation>Ajusta β, ξ e ωn a uma resposta de força registrada a um degrau de estimulação (CSV: tempo, estímulo, força).</translation>
+    </message>
+    <message>
+        <source>%1 (modified)</source>
+        <translation>%1 (modificado)</translation>
     </message>
 </context>
 <context>
@@ -6030,6 +6117,30 @@
     <message>
         <source>Settling &amp;band:</source>
         <translation>&amp;Faixa de estabelecimento:</translation>
+    </message>
+    <message>
+        <source>A/D resolution</source>
+        <translation>Resolução do A/D</translation>
+    </message>
+    <message>
+        <source>A/D lowest voltage</source>
+        <translation>Tensão mínima do A/D</translation>
+    </message>
+    <message>
+        <source>A/D highest voltage</source>
+        <translation>Tensão máxima do A/D</translation>
+    </message>
+    <message>
+        <source>D/A resolution</source>
+        <translation>Resolução do D/A</translation>
+    </message>
+    <message>
+        <source>D/A lowest voltage</source>
+        <translation>Tensão mínima do D/A</translation>
+    </message>
+    <message>
+        <source>D/A highest voltage</source>
+        <translation>Tensão máxima do D/A</translation>
     </message>
 </context>
 <context>
