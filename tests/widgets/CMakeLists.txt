@@ -17,3 +17,4 @@ rehab_add_test(tst_chair_report LIBS rehab_widgets LABELS widgets DEPENDS rehabc
 rehab_add_test(tst_speed_loop_view LIBS rehab_widgets LABELS widgets)
 rehab_add_test(tst_language_switch LIBS rehab_widgets LABELS widgets device TIMEOUT 120)
 rehab_add_test(tst_session_recovery LIBS rehab_widgets LABELS widgets TIMEOUT 120 DEPENDS rehab-workbench)
+rehab_add_test(tst_value_fields LIBS rehab_widgets LABELS widgets)
