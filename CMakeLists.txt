@@ -38,6 +38,7 @@ target_compile_definitions(rehab_build_flags INTERFACE
   REHAB_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(core)
+add_subdirectory(virtual)
 if(REHAB_BUILD_GUI AND EXISTS ${PROJECT_SOURCE_DIR}/widgets/CMakeLists.txt)
   add_subdirectory(widgets)
 endif()

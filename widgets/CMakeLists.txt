@@ -31,7 +31,7 @@ add_library(rehab_widgets STATIC
   device/dsp_panel.cpp
 )
 target_link_libraries(rehab_widgets
-  PUBLIC rehab_core Qt6::Widgets Qt6::PrintSupport Qt6::Svg QCustomPlotQt6::QCustomPlotQt6
+  PUBLIC rehab_core rehab_virtual Qt6::Widgets Qt6::PrintSupport Qt6::Svg QCustomPlotQt6::QCustomPlotQt6
   PRIVATE rehab_build_flags)
 
 qt_add_resources(rehab_widgets rehab_widgets_icons
@@ -43,6 +43,7 @@ qt_add_resources(rehab_widgets rehab_widgets_icons
 # refreshes the .ts from the sources of core, widgets and the apps.
 file(GLOB_RECURSE REHAB_TR_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/core/*.cpp ${PROJECT_SOURCE_DIR}/core/*.h
+  ${PROJECT_SOURCE_DIR}/virtual/*.cpp ${PROJECT_SOURCE_DIR}/virtual/*.h
   ${PROJECT_SOURCE_DIR}/widgets/*.cpp ${PROJECT_SOURCE_DIR}/widgets/*.h
   ${PROJECT_SOURCE_DIR}/app/*.cpp)
 qt_add_translations(rehab_widgets

@@ -12,7 +12,7 @@ add_executable(rehabctl
   wheelchair_command.cpp
   wheelchair_device_command.cpp
 )
-target_link_libraries(rehabctl PRIVATE rehab_core rehab_build_flags)
+target_link_libraries(rehabctl PRIVATE rehab_core rehab_virtual rehab_build_flags)
 if(TARGET rehab_widgets)
   target_sources(rehabctl PRIVATE report_command.cpp)
   target_link_libraries(rehabctl PRIVATE rehab_widgets)

@@ -4,7 +4,7 @@
 #include "commands.h"
 #include "wheelchair_device_command.h"
 
-#include "core/device/virtual/pic18_device.h"
+#include "virtual/pic18_device.h"
 #include "core/eenm/patient.h"
 
 #include <QCoreApplication>

@@ -5,7 +5,7 @@
 #include "cli_common.h"
 
 #include "core/device/dsp_session.h"
-#include "core/device/virtual/wheelchair_device.h"
+#include "virtual/wheelchair_device.h"
 #include "core/io/chair_file.h"
 
 #include <QCoreApplication>

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# core/device: the PIC18F4520 stimulator's serial dialogue, the serial link, the audit log, the virtual board.
+# core/device: the PIC18F4520 stimulator's serial dialogue, the serial link, the audit log.
 target_sources(rehab_core PRIVATE
   pic18_config.cpp
   readout_parser.cpp
@@ -7,12 +7,9 @@ target_sources(rehab_core PRIVATE
   serial_link.cpp
   pic18_session.cpp
   audit_log.cpp
-  virtual/pty_link.cpp
-  virtual/pic18_device.cpp
   crc16.cpp
   dsp_protocol.cpp
   dsp_session.cpp
-  virtual/wheelchair_device.cpp
   dsp_monitor.cpp
 )
 # serial_link.h exposes QSerialPort's enums in SerialSettings.

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Integration over real pseudo-terminals: pushes to the virtual PIC18F4520, faults, the FIFO model, the next boot.
 #include "core/device/pic18_session.h"
-#include "core/device/virtual/pic18_device.h"
+#include "virtual/pic18_device.h"
 #include "firmware_text.h"
 
 #include <QElapsedTimer>

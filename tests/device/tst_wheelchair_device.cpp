@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The virtual wheelchair DSP over real pseudo-terminals: handshake, push with verify, faults, bad frames, flash, telemetry.
 #include "core/device/dsp_session.h"
-#include "core/device/virtual/wheelchair_device.h"
+#include "virtual/wheelchair_device.h"
 
 #include <QElapsedTimer>
 #include <QTemporaryDir>

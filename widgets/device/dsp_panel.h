@@ -4,7 +4,7 @@
 
 #include "core/device/dsp_monitor.h"
 #include "core/device/dsp_session.h"
-#include "core/device/virtual/wheelchair_device.h"
+#include "virtual/wheelchair_device.h"
 
 #include <QElapsedTimer>
 #include <QTemporaryDir>

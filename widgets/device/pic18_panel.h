@@ -3,7 +3,7 @@
 #pragma once
 
 #include "core/device/pic18_session.h"
-#include "core/device/virtual/pic18_device.h"
+#include "virtual/pic18_device.h"
 #include "core/eenm/eenm_study.h"
 
 #include <QElapsedTimer>

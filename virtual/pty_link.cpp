@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A raw, non-blocking pseudo-terminal whose slave is reachable through a symbolic link: the virtual devices' port.
-#include "core/device/virtual/pty_link.h"
+#include "virtual/pty_link.h"
 
 #include <QFile>
 #include <QFileInfo>

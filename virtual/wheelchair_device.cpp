@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The virtual wheelchair DSP: protocol, parameters in RAM and flash, PID speed loops on the motor models, sip-and-puff.
-#include "core/device/virtual/wheelchair_device.h"
+#include "virtual/wheelchair_device.h"
 
-#include "core/device/virtual/pty_link.h"
+#include "virtual/pty_link.h"
 
 #include "core/device/crc16.h"
 #include "core/wheelchair/drive_command.h"

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The virtual PIC18F4520 stimulator: the appendix-F firmware on a pseudo-terminal, with UART, EEPROM file and plant.
-#include "core/device/virtual/pic18_device.h"
+#include "virtual/pic18_device.h"
 
-#include "core/device/virtual/pty_link.h"
+#include "virtual/pty_link.h"
 
 #include "core/control/step_metrics.h"
 #include "core/eenm/eenm_study.h"
