@@ -2,7 +2,6 @@
 // The virtual PIC18F4520 stimulator: the appendix-F firmware on a pseudo-terminal, with UART, EEPROM file and plant.
 #include "virtual/pic18_device.h"
 
-#include "virtual/pty_link.h"
 
 #include "core/control/step_metrics.h"
 #include "core/eenm/eenm_study.h"
@@ -45,6 +44,8 @@ constexpr double WaitSliceMs = 10.0;       ///< the longest sleep between checks
 
 /// Thrown inside the firmware thread only, to unwind when the board is powered off.
 struct PowerOff {};
+/// Thrown inside the firmware thread only: the reset button (Pic18VirtualDevice::reset, or a new open of the link).
+struct ResetPressed {};
 
 /// The firmware's texts, as its ANSI editor saved them: Latin-1.
 QByteArray latin1(const char *utf8)
@@ -53,19 +54,13 @@ QByteArray latin1(const char *utf8)
 }
 } // namespace
 
-struct Pic18VirtualDevice::Shared {
+struct Pic18VirtualDevice::Shared : BoardLine {
     Pic18DeviceParams params;
-    int masterFd = -1;
     int eepromFd = -1;
-    std::atomic<bool> stop{false};
-    mutable std::mutex mutex;
-    Pic18DeviceStatus status;
+    std::atomic<bool> resetPressed{false};
+    BoardStatus<Pic18DeviceStatus> status;
 
-    template <class F> void update(F f)
-    {
-        std::lock_guard lock(mutex);
-        f(status);
-    }
+    template <class F> void update(F f) { status.update(f); }
     void log(const QString &s) const
     {
         if (params.log)
@@ -82,6 +77,14 @@ public:
         : m_s(s)
         , m_byteMs(BitsPerByte / BaudRate * 1000.0 * s.params.timeScale)
     {
+        m_wasConnected = clientConnected();
+    }
+
+    /// From now on a new open of the link resets the board (Pic18DeviceParams::resetOnOpen).
+    void armResetOnOpen()
+    {
+        m_resetOnOpen = m_s.params.resetOnOpen;
+        m_wasConnected = clientConnected();
     }
 
     double scaledMs(double ms) const { return ms * m_s.params.timeScale; }
@@ -101,6 +104,16 @@ public:
         for (;;) {
             if (m_s.stop.load())
                 throw PowerOff{};
+            if (m_s.resetPressed.exchange(false))
+                throw ResetPressed{};
+            if (m_resetOnOpen) {
+                const bool connected = clientConnected();
+                if (connected && !m_wasConnected) {
+                    m_s.log(QStringLiteral("a client opened the link: reset"));
+                    throw ResetPressed{};
+                }
+                m_wasConnected = connected;
+            }
             const auto now = Clock::now();
             pump(now);
             if (now >= deadline || (m_readerPolling && !m_fifo.empty()))
@@ -219,6 +232,8 @@ private:
     bool m_readerPolling = false; ///< the firmware sits in while(!Usart_Data_Ready())
     Clock::time_point m_rxLineFreeAt{};
     Clock::time_point m_txFreeAt{};
+    bool m_resetOnOpen = false;
+    bool m_wasConnected = false;
 };
 
 /// The program of appendix F, statement by statement.
@@ -233,6 +248,7 @@ public:
     void main()
     {
         powerUp();
+        m_uart.armResetOnOpen();
         m_s.update([](Pic18DeviceStatus &st) { st.booted = true; });
         m_s.log(QStringLiteral("powered up in %1 mode").arg(m_s.params.mode == Pic18DeviceParams::Mode::Config ? "config" : "normal"));
         if (m_s.params.mode == Pic18DeviceParams::Mode::Config) // if (PORTE.F0 == 0) configuracao_PID();
@@ -248,7 +264,7 @@ private:
     void powerUp()
     {
         const auto &p = m_s.params;
-        if (p.powerUpWhenOpened)
+        if (p.powerUpWhenOpened || p.resetOnOpen)
             while (!m_uart.clientConnected())
                 m_uart.waitUntil(Clock::now() + std::chrono::milliseconds(5));
         m_uart.waitUntil(Clock::now() + std::chrono::milliseconds(p.powerUpDelayMs));
@@ -300,8 +316,7 @@ private:
                     eepromWrite(addr, c);
                     m_s.update([](Pic18DeviceStatus &st) { ++st.configCharsStored; });
                     m_s.log(QStringLiteral("fault: the link disappears after configuration character %1").arg(index));
-                    ::close(m_s.masterFd);
-                    m_s.masterFd = -1;
+                    m_s.cut();
                     m_uart.hangForever();
                     break;
                 case Pic18DeviceFault::Kind::None:
@@ -537,7 +552,32 @@ std::optional<QString> Pic18VirtualDevice::start(const Pic18DeviceParams &params
             return tr("Cannot open the EEPROM file %1.").arg(params.eepromPath);
     }
 
-    const PtyLink pty = openPtyLink(params.linkPath, B9600);
+    shared->update([](Pic18DeviceStatus &st) { st.running = true; });
+    const PtyLink pty = m_runner.start(params.linkPath, B9600, shared, [shared] {
+        for (;;) {
+            shared->update([](Pic18DeviceStatus &st) {
+                const int powerUps = st.powerUps + 1;
+                st = Pic18DeviceStatus{};
+                st.running = true;
+                st.powerUps = powerUps;
+            });
+            try {
+                Firmware fw(*shared);
+                fw.loadEeprom();
+                fw.main();
+                break;
+            } catch (const ResetPressed &) {
+                shared->log(QStringLiteral("reset"));
+                continue;
+            } catch (const PowerOff &) {
+                break;
+            }
+        }
+        shared->update([](Pic18DeviceStatus &st) {
+            st.running = false;
+            st.controlRunning = false;
+        });
+    });
     if (pty.failure != PtyLink::Failure::None) {
         if (shared->eepromFd >= 0)
             ::close(shared->eepromFd);
@@ -550,23 +590,7 @@ std::optional<QString> Pic18VirtualDevice::start(const Pic18DeviceParams &params
             return tr("Cannot create a pseudo-terminal: %1.").arg(pty.systemError);
         }
     }
-    shared->masterFd = pty.masterFd;
-    m_slaveName = pty.slaveName;
-    m_linkPath = params.linkPath;
     m_shared = shared;
-    shared->status.running = true;
-    m_thread = std::thread([shared] {
-        try {
-            Firmware fw(*shared);
-            fw.loadEeprom();
-            fw.main();
-        } catch (const PowerOff &) {
-        }
-        shared->update([](Pic18DeviceStatus &st) {
-            st.running = false;
-            st.controlRunning = false;
-        });
-    });
     return std::nullopt;
 }
 
@@ -574,25 +598,24 @@ void Pic18VirtualDevice::stop()
 {
     if (!m_shared)
         return;
-    m_shared->stop = true;
-    if (m_thread.joinable())
-        m_thread.join();
-    if (m_shared->masterFd >= 0)
-        ::close(m_shared->masterFd);
-    m_shared->masterFd = -1;
+    m_runner.stop();
     if (m_shared->eepromFd >= 0)
         ::close(m_shared->eepromFd);
     m_shared->eepromFd = -1;
-    removePtyLink(m_linkPath, m_slaveName);
     m_shared.reset();
+}
+
+void Pic18VirtualDevice::reset()
+{
+    if (m_shared)
+        m_shared->resetPressed = true;
 }
 
 Pic18DeviceStatus Pic18VirtualDevice::status() const
 {
     if (!m_shared)
         return {};
-    std::lock_guard lock(m_shared->mutex);
-    return m_shared->status;
+    return m_shared->status.snapshot();
 }
 
 } // namespace rehab::device

@@ -4,6 +4,7 @@
 
 #include "core/device/pic18_config.h"
 #include "core/eenm/patient.h"
+#include "virtual/board_runner.h"
 
 #include <QString>
 
@@ -11,7 +12,6 @@
 #include <functional>
 #include <memory>
 #include <optional>
-#include <thread>
 
 namespace rehab::device {
 
@@ -38,6 +38,9 @@ struct Pic18DeviceParams {
     double timeScale = 1.0;        ///< 1: real time; 0.1: every delay and the baud rate 10 times faster
     int powerUpDelayMs = 1000;     ///< wall-clock delay before the firmware starts (not scaled)
     bool powerUpWhenOpened = false; ///< count the delay from the moment a client opens the link
+    /// Every new open of the link after the power-up is a press of the reset button: the firmware restarts from
+    /// the power-up (delay, prompt or readout), with the EEPROM as it is. Implies powerUpWhenOpened.
+    bool resetOnOpen = false;
     Pic18DeviceFault fault;
     eenm::Patient patient;          ///< the plant in normal mode
     double clockMHz = 40.0;
@@ -55,6 +58,7 @@ struct Pic18DeviceStatus {
     bool overrun = false;      ///< OERR: the receiver stopped until the next power-up
     int bytesLost = 0;         ///< received bytes that did not fit the 2-deep FIFO (or came after an overrun)
     int configCharsStored = 0; ///< configuration characters written to EEPROM in this power-up
+    int powerUps = 0;          ///< the power-up and every reset since start()
 };
 
 class Pic18VirtualDevice {
@@ -69,8 +73,11 @@ public:
     /// Powers the board off: stops the firmware, closes the pseudo-terminal, removes the link.
     void stop();
     Pic18DeviceStatus status() const;
+    /// Presses the board's reset button (any thread): the firmware restarts from its power-up, the UART's overrun
+    /// clears, the EEPROM keeps what it holds. `rehabctl devsim pic18f4520` does this on SIGUSR1.
+    void reset();
     /// The pseudo-terminal's slave (/dev/pts/N).
-    QString slaveName() const { return m_slaveName; }
+    QString slaveName() const { return m_runner.slaveName(); }
 
     /// The firmware's EEPROM image (256 bytes) as stored in the file; erased (0xFF) when there is none.
     static QByteArray readEepromFile(const QString &path);
@@ -79,9 +86,7 @@ public:
 
 private:
     std::shared_ptr<Shared> m_shared;
-    std::thread m_thread;
-    QString m_slaveName;
-    QString m_linkPath;
+    BoardRunner m_runner;
 };
 
 } // namespace rehab::device

@@ -3,6 +3,8 @@
 #pragma once
 
 #include "core/device/dsp_protocol.h"
+#include "virtual/board_runner.h"
+#include "virtual/flow_script.h"
 #include "core/wheelchair/drive_command.h"
 
 #include <QString>
@@ -11,7 +13,6 @@
 #include <functional>
 #include <memory>
 #include <optional>
-#include <thread>
 #include <vector>
 
 namespace rehab::device {
@@ -31,20 +32,6 @@ struct WheelchairDeviceFault {
 
 /// "drop:N", "corrupt:N", "stop:N", "disconnect:N".
 std::optional<WheelchairDeviceFault> parseWheelchairDeviceFault(const QString &text, QString *error = nullptr);
-
-/// One point of the flow script: a flow value, or a drive command that the script turns into a pulse.
-struct FlowScriptPoint {
-    double tS = 0.0;
-    std::optional<double> flow;   ///< raw sensor units
-    std::optional<int> command;   ///< 0 stop .. 4 right: a pulse of the command's window, 0.6 of the full scale
-};
-struct FlowScript {
-    std::vector<FlowScriptPoint> points;
-    QString error;
-};
-/// Lines "t flow" or "t command" (forward, stop, ...); '#' starts a comment; times non-decreasing.
-FlowScript parseFlowScript(const QString &text);
-FlowScript readFlowScriptFile(const QString &path);
 
 struct WheelchairDeviceParams {
     QString linkPath;        ///< symlink to the pseudo-terminal's slave; an existing symlink is replaced
@@ -66,6 +53,8 @@ struct WheelchairDeviceStatus {
     std::uint32_t ramHash = 0;
     std::uint32_t flashHash = 0;
     double pulseFlow = 0.0;  ///< the height of a scripted pulse in raw units (a fraction of the sp_full_scale in RAM)
+    std::uint32_t flashGeneration = 0;      ///< of the flash record in use (0: none)
+    std::vector<std::uint8_t> bootRepaired; ///< ids the boot check replaced by their defaults (HASH flag bit 1)
 };
 
 class WheelchairVirtualDevice {
@@ -86,19 +75,16 @@ public:
     /// backward; sip for left and right), starting at the sensor's next sample; it overrides the live flow and the
     /// script while it lasts. Any thread.
     void sendPulse(wheelchair::DriveCommand command);
-    QString slaveName() const { return m_slaveName; }
+    QString slaveName() const { return m_runner.slaveName(); }
 
-    /// The values in a flash file, or nullopt (and why) when it is missing or damaged.
+    /// The set a flash file holds (virtual/chair_flash.h), or nullopt (and why) when it has no valid record.
     static std::optional<dsp::ParamValues> readFlashFile(const QString &path, QString *error = nullptr);
-    static std::optional<QString> writeFlashFile(const QString &path, const dsp::ParamValues &values);
 
     struct Shared;
 
 private:
     std::shared_ptr<Shared> m_shared;
-    std::thread m_thread;
-    QString m_slaveName;
-    QString m_linkPath;
+    BoardRunner m_runner;
 };
 
 } // namespace rehab::device

@@ -21,10 +21,16 @@ using namespace rehab::device;
 
 namespace {
 std::atomic<bool> g_interrupted{false};
+std::atomic<bool> g_resetPressed{false};
 
 extern "C" void onSignal(int)
 {
     g_interrupted = true;
+}
+
+extern "C" void onReset(int)
+{
+    g_resetPressed = true;
 }
 
 QCommandLineOption opt(const char *name, const char *help, const char *valueName = nullptr, const char *def = nullptr)
@@ -49,6 +55,7 @@ int runPic18(const QStringList &args)
         opt("time-scale", "1 for real time; 0.1 runs every delay and the baud rate 10 times faster.", "factor", "1"),
         opt("power-up-delay-ms", "Delay before the firmware starts, so that a client can open the link first.", "ms", "1000"),
         opt("boot-on-open", "Count the power-up delay from the moment a client opens the link."),
+        opt("reset-on-open", "Every new open of the link resets the board, as its reset button (SIGUSR1 does the same)."),
         opt("once", "Exit after the boot readout (config mode: after the configuration and its readout)."),
         opt("preset", "Patient preset for the plant in normal mode: avg, p1 .. p4.", "name", "avg"),
         opt("beta", "Plant static gain beta [N.s].", "B"),
@@ -77,6 +84,7 @@ int runPic18(const QStringList &args)
     params.timeScale = doubleOption(p, QStringLiteral("time-scale"), 1.0);
     params.powerUpDelayMs = optionalInt(p, QStringLiteral("power-up-delay-ms"), 0, 600000).value_or(1000);
     params.powerUpWhenOpened = p.isSet(QStringLiteral("boot-on-open"));
+    params.resetOnOpen = p.isSet(QStringLiteral("reset-on-open"));
     const bool explicitPlant = p.isSet(QStringLiteral("beta")) || p.isSet(QStringLiteral("xi")) || p.isSet(QStringLiteral("wn"));
     if (explicitPlant) {
         if (!(p.isSet(QStringLiteral("beta")) && p.isSet(QStringLiteral("xi")) && p.isSet(QStringLiteral("wn"))))
@@ -111,16 +119,22 @@ int runPic18(const QStringList &args)
         std::fprintf(stderr, "rehabctl: %s\n", qPrintable(*e));
         return ExitFailure;
     }
-    std::fprintf(stdout, "Virtual PIC18F4520 on %s (%s), EEPROM %s, SW1 at %s, time scale %g; power-up in %d ms%s.\n",
+    std::fprintf(stdout, "Virtual PIC18F4520 on %s (%s), EEPROM %s, SW1 at %s, time scale %g; power-up in %d ms%s%s; "
+                         "kill -USR1 %lld resets it.\n",
                  qPrintable(params.linkPath), qPrintable(device.slaveName()), qPrintable(params.eepromPath), qPrintable(mode),
-                 params.timeScale, params.powerUpDelayMs, params.powerUpWhenOpened ? " after a client opens the link" : "");
+                 params.timeScale, params.powerUpDelayMs,
+                 params.powerUpWhenOpened || params.resetOnOpen ? " after a client opens the link" : "",
+                 params.resetOnOpen ? ", and again at every new open" : "", qint64(QCoreApplication::applicationPid()));
     std::fflush(stdout);
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
+    std::signal(SIGUSR1, onReset);
     const bool once = p.isSet(QStringLiteral("once"));
     QTimer poll;
     int rc = ExitOk;
     QObject::connect(&poll, &QTimer::timeout, [&] {
+        if (g_resetPressed.exchange(false))
+            device.reset();
         const Pic18DeviceStatus st = device.status();
         if (g_interrupted || !st.running || (once && st.readoutDone))
             QCoreApplication::quit();

@@ -156,6 +156,16 @@ std::vector<FrameDecoder::Event> FrameDecoder::feed(QByteArrayView bytes)
     return out;
 }
 
+std::vector<FrameDecoder::Event> FrameDecoder::expirePartial()
+{
+    if (m_buf.isEmpty())
+        return {};
+    const QByteArray rest = m_buf.mid(1);
+    m_buf.clear();
+    ++m_garbage;
+    return feed(rest);
+}
+
 bool FrameDecoder::discardPartial()
 {
     if (m_buf.isEmpty())
@@ -205,6 +215,16 @@ const std::vector<ParamSpec> &paramTable()
         };
     }();
     return table;
+}
+
+double paramMin(const ParamSpec &p)
+{
+    return representable(p.type, p.minValue);
+}
+
+double paramMax(const ParamSpec &p)
+{
+    return representable(p.type, p.maxValue);
 }
 
 const ParamSpec *findParam(std::uint8_t id)
@@ -271,8 +291,10 @@ WriteOutcome applyWriteRule(const ParamValues &current, std::size_t index, doubl
     if (!std::isfinite(requested))
         return {current[index], WriteStatus::RefusedNotFinite};
     WriteOutcome o{requested, WriteStatus::Ok};
-    if (requested < p.minValue || requested > p.maxValue) {
-        o.value = std::clamp(requested, p.minValue, p.maxValue);
+    // The limits are float32 values, as the device holds them: f32(1.2) is inside 0.2 .. 1.2.
+    const double lo = paramMin(p), hi = paramMax(p);
+    if (requested < lo || requested > hi) {
+        o.value = std::clamp(requested, lo, hi);
         o.status = WriteStatus::Clamped;
     }
     if (p.type == ParamType::U32 && o.value != std::round(o.value)) {
@@ -287,6 +309,36 @@ WriteOutcome applyWriteRule(const ParamValues &current, std::size_t index, doubl
     if (validateSipPuffParams(sipPuffParams(next)))
         return {current[index], WriteStatus::RefusedInconsistent};
     return o;
+}
+
+BootCheck checkBootSet(const ParamValues &fromFlash)
+{
+    const auto &table = paramTable();
+    const ParamValues defaults = defaultParamValues();
+    BootCheck c;
+    c.values = fromFlash;
+    c.values.resize(table.size(), 0.0);
+    std::vector<bool> replaced(table.size(), false);
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        const ParamSpec &p = table[i];
+        const double v = c.values[i];
+        const bool ok = std::isfinite(v) && v >= paramMin(p) && v <= paramMax(p) && (p.type != ParamType::U32 || v == std::round(v));
+        if (!ok) {
+            c.values[i] = defaults[i];
+            replaced[i] = true;
+        }
+    }
+    if (validateSipPuffParams(sipPuffParams(c.values))) {
+        for (std::size_t i = 0; i < table.size(); ++i)
+            if (QByteArrayView(table[i].key).startsWith("sp_")) {
+                replaced[i] = replaced[i] || c.values[i] != defaults[i];
+                c.values[i] = defaults[i];
+            }
+    }
+    for (std::size_t i = 0; i < table.size(); ++i)
+        if (replaced[i])
+            c.replacedIds.push_back(table[i].id);
+    return c;
 }
 
 double paramValue(const ParamValues &values, const char *key)

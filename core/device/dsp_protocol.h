@@ -93,6 +93,10 @@ public:
     std::vector<Event> feed(QByteArrayView bytes);
     /// Drops a partial frame (after InterByteTimeoutMs of silence); true if there was one.
     bool discardPartial();
+    /// The device's inter-byte timeout: drops only the start byte of the partial frame and searches the bytes
+    /// after it again, so that a request behind a stray 0xA5 is found (its frames and errors); an unfinished frame
+    /// found there stays buffered.
+    std::vector<Event> expirePartial();
     int buffered() const { return int(m_buf.size()); }
     int garbageBytes() const { return m_garbage; }
 
@@ -117,6 +121,9 @@ struct ParamSpec {
 };
 
 const std::vector<ParamSpec> &paramTable();
+/// The range limits as the device holds them: float32 for F32 (the float nearest the table's decimal), exact for U32.
+double paramMin(const ParamSpec &p);
+double paramMax(const ParamSpec &p);
 const ParamSpec *findParam(std::uint8_t id);
 const ParamSpec *findParam(const QString &key);
 
@@ -145,6 +152,20 @@ struct WriteOutcome {
     WriteStatus status = WriteStatus::Ok;
 };
 WriteOutcome applyWriteRule(const ParamValues &current, std::size_t index, double requested);
+
+/// The boot check of a set loaded from flash, by the same rules as a write: a value that is not finite, outside its
+/// range or (U32) not an integer takes its default; when the sip-and-puff parameters together break the rules,
+/// all of them (ids 20 .. 27) take their defaults. `replacedIds` lists what was replaced, ascending.
+struct BootCheck {
+    ParamValues values;
+    std::vector<std::uint8_t> replacedIds;
+};
+BootCheck checkBootSet(const ParamValues &fromFlash);
+
+/// HASH's last byte: bit 0 RAM differs from flash (dirty); bit 1 the flash set failed the boot check and the
+/// device runs defaults for some parameters (until the next COMMIT).
+constexpr std::uint8_t HashFlagDirty = 0x01;
+constexpr std::uint8_t HashFlagBootRepaired = 0x02;
 
 // --- payloads -------------------------------------------------------------------------------------------
 

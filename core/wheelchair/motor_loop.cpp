@@ -37,6 +37,13 @@ SpeedLoop::SpeedLoop(const control::PidGains &gains, double samplingTimeS, doubl
 {
 }
 
+void SpeedLoop::retune(const control::PidGains &gains, double samplingTimeS, double limitV)
+{
+    m_g = gains;
+    m_ts = samplingTimeS;
+    m_limit = limitV;
+}
+
 std::pair<double, bool> SpeedLoop::update(double ref, double y)
 {
     if (!m_started) {

@@ -34,6 +34,9 @@ public:
     SpeedLoop(const control::PidGains &gains, double samplingTimeS, double limitV);
     /// The applied voltage and whether it was clamped.
     std::pair<double, bool> update(double reference, double measured);
+    /// New gains, period and limit from the next update on; the integral and the last measurement are kept
+    /// (the DSP's loop picks up the parameters in RAM without a bump).
+    void retune(const control::PidGains &gains, double samplingTimeS, double limitV);
 
 private:
     control::PidGains m_g;

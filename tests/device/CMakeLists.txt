@@ -12,3 +12,5 @@ rehab_add_test(tst_wheelchair_device LIBS rehab_virtual Qt6::SerialPort LABELS d
 rehab_add_test(tst_wheelchair_cli LABELS device TIMEOUT 60)
 add_dependencies(tst_wheelchair_cli rehabctl)
 rehab_add_test(tst_dsp_monitor LABELS device TIMEOUT 30)
+rehab_add_test(tst_chair_flash LIBS rehab_virtual LABELS device TIMEOUT 30)
+rehab_add_test(tst_flow_script LIBS rehab_virtual LABELS device TIMEOUT 30)

@@ -8,6 +8,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <csignal>
+
 namespace {
 const QString Rehabctl = QStringLiteral(REHAB_BIN_DIR "/rehabctl");
 
@@ -95,6 +97,42 @@ private slots:
         const QJsonObject fields = read.json().value(QStringLiteral("fields")).toObject();
         QCOMPARE(fields.value(QStringLiteral("Kd")).toObject().value(QStringLiteral("value")).toString(), QStringLiteral("1.6860e-004"));
         QCOMPARE(fields.value(QStringLiteral("N")).toObject().value(QStringLiteral("label")).toString(), QStringLiteral("Y"));
+    }
+
+    // The board's reset button: with --reset-on-open every new open of the link is a power-up, so a second push and
+    // a read work on the same devsim (before, the second push waited 60 s for a prompt that never came); SIGUSR1
+    // presses the button too.
+    void secondPushOnTheSameDevsim()
+    {
+        const QString link = m_dir.filePath(QStringLiteral("pic-r"));
+        const QString eeprom = m_dir.filePath(QStringLiteral("r.eeprom"));
+        Devsim sim;
+        QVERIFY(sim.start({"--link", link, "--eeprom", eeprom, "--mode", "config", "--time-scale", "0.2", "--reset-on-open",
+                           "--power-up-delay-ms", "100"},
+                          link));
+        const QStringList common{"--json", "--time-scale", "0.2", "--wait", "10", "--audit-log", m_dir.filePath(QStringLiteral("r.jsonl"))};
+        const Run first = run(QStringList{"device", "push", "--port", link, "--preset", "p4"} + common);
+        QVERIFY2(first.exitCode == 0, first.out.constData());
+        const Run second = run(QStringList{"device", "push", "--port", link, "--preset", "p1"} + common);
+        QVERIFY2(second.exitCode == 0, second.out.constData());
+        QCOMPARE(second.json().value(QStringLiteral("result")).toString(), QStringLiteral("verified"));
+        QCOMPARE(second.json().value(QStringLiteral("patient")).toString(), QStringLiteral("p1"));
+        QVERIFY(sim.p.readAllStandardOutput().contains("reset"));
+    }
+
+    void sigusr1ResetsTheBoard()
+    {
+        const QString link = m_dir.filePath(QStringLiteral("pic-u"));
+        Devsim sim;
+        QVERIFY(sim.start({"--link", link, "--eeprom", m_dir.filePath(QStringLiteral("u.eeprom")), "--time-scale", "0.2",
+                           "--power-up-delay-ms", "0"},
+                          link));
+        QByteArray out;
+        QTRY_VERIFY_WITH_TIMEOUT((out += sim.p.readAllStandardOutput()).contains("kill -USR1"), 5000);
+        QTRY_VERIFY_WITH_TIMEOUT((out += sim.p.readAllStandardOutput()).contains("powered up"), 5000);
+        ::kill(pid_t(sim.p.processId()), SIGUSR1);
+        QTRY_VERIFY_WITH_TIMEOUT((out += sim.p.readAllStandardOutput()).contains("[board] reset"), 5000);
+        QTRY_VERIFY_WITH_TIMEOUT((out += sim.p.readAllStandardOutput()).count("powered up") >= 2, 5000);
     }
 
     void faultExitsNonZero()

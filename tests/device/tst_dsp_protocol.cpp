@@ -4,6 +4,7 @@
 #include "core/device/dsp_protocol.h"
 #include "core/io/chair_file.h"
 
+#include <QFile>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -189,6 +190,155 @@ private slots:
         o = applyWriteRule(v, shortMs, 1000.0); // on top of the medium window
         QCOMPARE(o.status, WriteStatus::RefusedInconsistent);
         QCOMPARE(o.value, v[shortMs]);
+    }
+    // docs/dsp-protocol.md section 5: every limit and default in the table is the device's float32 (9 significant
+    // digits for the defaults), and the default set's CRC-32 printed under it is the device's.
+    void documentedParameterTable()
+    {
+        QFile doc(QStringLiteral(REHAB_TEST_DATA_DIR "/../../docs/dsp-protocol.md"));
+        QVERIFY(doc.open(QIODevice::ReadOnly | QIODevice::Text));
+        const QStringList lines = QString::fromUtf8(doc.readAll()).split(QLatin1Char('\n'));
+        const ParamValues defaults = defaultParamValues();
+        QStringList missing;
+        for (std::size_t i = 0; i < paramTable().size(); ++i) {
+            const ParamSpec &p = paramTable()[i];
+            const bool f32 = p.type == ParamType::F32;
+            // Limits: the decimal whose nearest float32 is the limit; defaults: the float32 itself, 9 digits.
+            auto limit = [&](double x) {
+                if (representable(p.type, x) != (x == p.minValue ? paramMin(p) : paramMax(p)))
+                    missing << QStringLiteral("%1: a limit is not the float32 of its decimal").arg(QLatin1String(p.key));
+                return QString::number(x, 'f', QLocale::FloatingPointShortest);
+            };
+            const QString row = QStringLiteral("| %1 | `%2` | %3 | %4 | %5 | %6 | %7 | %8 |")
+                                    .arg(p.id)
+                                    .arg(QLatin1String(p.key), f32 ? QStringLiteral("f32") : QStringLiteral("u32"), QLatin1String(p.unit),
+                                         limit(p.minValue), limit(p.maxValue),
+                                         f32 ? QString::number(defaults[i], 'g', 9) : QString::number(qint64(defaults[i])),
+                                         QLatin1String(p.description));
+            if (!lines.contains(row))
+                missing << row;
+        }
+        QVERIFY2(missing.isEmpty(), qPrintable(QStringLiteral("rows missing from the doc:\n") + missing.join(QLatin1Char('\n'))));
+        const QString crc = QStringLiteral("CRC-32 of the default set: `0x%1`").arg(paramSetHash(defaults), 8, 16, QLatin1Char('0'));
+        QVERIFY2(lines.filter(crc).size() == 1, qPrintable(crc));
+        // The worked example of "9 significant digits give back every bit".
+        const QString example = QStringLiteral("`left_kp`'s default %1 is `%2` on the wire")
+                                    .arg(QString::number(defaults[3], 'g', 9),
+                                         QString::fromLatin1(encodeValue(ParamType::F32, defaults[3]).toHex(' ')));
+        QVERIFY2(lines.join(QLatin1Char(' ')).contains(example), qPrintable(example));
+    }
+
+    // "Ranges are inclusive" at the float32 limits: the float nearest a limit is inside; the next float is clamped.
+    void float32LimitsAreInclusive_data()
+    {
+        QTest::addColumn<QString>("key");
+        QTest::addColumn<float>("value");
+        QTest::addColumn<int>("status");
+        QTest::addColumn<float>("held");
+        const float above = std::nextafter(1.2f, 2.0f);
+        QTest::newRow("track_width_m = f32(1.2)") << "track_width_m" << 1.2f << int(WriteStatus::Ok) << 1.2f;
+        QTest::newRow("track_width_m above f32(1.2)") << "track_width_m" << above << int(WriteStatus::Clamped) << 1.2f;
+        QTest::newRow("track_width_m = f32(0.2)") << "track_width_m" << 0.2f << int(WriteStatus::Ok) << 0.2f;
+        QTest::newRow("wheel_radius_m = f32(0.05)") << "wheel_radius_m" << 0.05f << int(WriteStatus::Ok) << 0.05f;
+        QTest::newRow("sp_threshold = f32(0.01)") << "sp_threshold" << 0.01f << int(WriteStatus::Ok) << 0.01f;
+        QTest::newRow("sp_threshold below f32(0.01)") << "sp_threshold" << std::nextafter(0.01f, 0.0f) << int(WriteStatus::Clamped) << 0.01f;
+        QTest::newRow("left_ts_s = f32(0.0005)") << "left_ts_s" << 0.0005f << int(WriteStatus::Ok) << 0.0005f;
+    }
+    void float32LimitsAreInclusive()
+    {
+        QFETCH(QString, key);
+        QFETCH(float, value);
+        QFETCH(int, status);
+        QFETCH(float, held);
+        ParamValues v = defaultParamValues();
+        v[std::size_t(findParam(QStringLiteral("sp_hysteresis")) - paramTable().data())] = 0.0; // below any threshold
+        const std::size_t i = std::size_t(findParam(key) - paramTable().data());
+        // As on the wire: the f32 the host sent.
+        const double sent = decodeValue(ParamType::F32, encodeValue(ParamType::F32, double(value)));
+        const WriteOutcome o = applyWriteRule(v, i, sent);
+        QCOMPARE(int(o.status), status);
+        QCOMPARE(encodeValue(ParamType::F32, o.value).toHex(), encodeValue(ParamType::F32, double(held)).toHex());
+    }
+
+    // Decided in docs/dsp-protocol.md section 5: the rules apply to the value after clamping; -0.0 is held as sent.
+    void clampIntoAnInconsistentSetIsRefused()
+    {
+        const ParamValues v = defaultParamValues(); // hysteresis 0.05
+        const std::size_t thr = std::size_t(findParam(QStringLiteral("sp_threshold")) - paramTable().data());
+        const WriteOutcome o = applyWriteRule(v, thr, 0.001); // clamped to 0.01 would be below the hysteresis
+        QCOMPARE(o.status, WriteStatus::RefusedInconsistent);
+        QCOMPARE(o.value, v[thr]);
+    }
+    void negativeZeroIsHeldAsSent()
+    {
+        const ParamValues v = defaultParamValues();
+        const std::size_t kd = std::size_t(findParam(QStringLiteral("left_kd")) - paramTable().data());
+        const WriteOutcome o = applyWriteRule(v, kd, -0.0);
+        QCOMPARE(o.status, WriteStatus::Ok);
+        QCOMPARE(encodeValue(ParamType::F32, o.value).toHex(' '), QByteArray("00 00 00 80"));
+        ParamValues w = v;
+        w[kd] = o.value;
+        QVERIFY(paramSetHash(w) != paramSetHash(v)); // the hash covers the bytes: -0.0 is not +0.0
+    }
+
+    // A stray 0xA5 before a request: the inter-byte timeout drops only it, and the request behind it is found.
+    void strayStartByteDoesNotSwallowTheRequest()
+    {
+        FrameDecoder d;
+        const QByteArray read = encodeFrame(Frame{0x02, 9, QByteArray::fromHex("01")});
+        QVERIFY(d.feed(QByteArray(1, char(0xA5)) + read).empty()); // LEN = 0xA5: waiting for 169 more bytes
+        const auto ev = d.expirePartial();
+        QCOMPARE(ev.size(), std::size_t(1));
+        QVERIFY(ev[0].frame);
+        QCOMPARE(ev[0].frame->type, std::uint8_t(0x02));
+        QCOMPARE(ev[0].frame->seq, std::uint8_t(9));
+        QCOMPARE(d.buffered(), 0);
+    }
+
+    // The boot check: what a write would refuse or clamp takes its default; a valid set passes untouched.
+    void bootCheck_data()
+    {
+        QTest::addColumn<QString>("key");
+        QTest::addColumn<double>("value");
+        QTest::addColumn<QList<int>>("replaced");
+        QTest::newRow("valid") << "left_kp" << 0.5 << QList<int>{};
+        QTest::newRow("wheel radius 5.0") << "wheel_radius_m" << 5.0 << QList<int>{1};
+        QTest::newRow("NaN left_kp") << "left_kp" << std::numeric_limits<double>::quiet_NaN() << QList<int>{4};
+        QTest::newRow("hysteresis above the threshold") << "sp_hysteresis" << 0.3 << QList<int>{22};
+        QTest::newRow("zero window") << "sp_tolerance_ms" << 0.0 << QList<int>{26};
+        QTest::newRow("zero short window") << "sp_short_ms" << 0.0 << QList<int>{23};
+    }
+    void bootCheck()
+    {
+        QFETCH(QString, key);
+        QFETCH(double, value);
+        QFETCH(QList<int>, replaced);
+        ParamValues v = defaultParamValues();
+        const std::size_t i = std::size_t(findParam(key) - paramTable().data());
+        v[i] = value;
+        const BootCheck c = checkBootSet(v);
+        QCOMPARE(QList<int>(c.replacedIds.begin(), c.replacedIds.end()), replaced);
+        QCOMPARE(c.values[i], replaced.isEmpty() ? value : defaultParamValues()[i]);
+        QVERIFY(!rehab::wheelchair::validateSipPuffParams(sipPuffParams(c.values)));
+    }
+    // docs/dsp-protocol.md section 9: the push writes in ascending id, never reordered; a set whose id-order path
+    // breaks a sip-and-puff rule is refused at that write (and the push commits nothing).
+    void idOrderPushRefusesAnUnreachableSet()
+    {
+        ParamValues target = defaultParamValues();
+        target[std::size_t(findParam(QStringLiteral("sp_short_ms")) - paramTable().data())] = 1000;
+        target[std::size_t(findParam(QStringLiteral("sp_medium_ms")) - paramTable().data())] = 2000;
+        target[std::size_t(findParam(QStringLiteral("sp_long_ms")) - paramTable().data())] = 3000;
+        QVERIFY(!rehab::wheelchair::validateSipPuffParams(sipPuffParams(target))); // valid as a whole
+        ParamValues device = defaultParamValues();
+        int refusedId = 0;
+        for (std::size_t i = 0; i < paramTable().size() && !refusedId; ++i) {
+            const WriteOutcome o = applyWriteRule(device, i, target[i]);
+            if (o.status != WriteStatus::Ok)
+                refusedId = paramTable()[i].id;
+            device[i] = o.value;
+        }
+        QCOMPARE(refusedId, 23); // sp_short_ms = 1000 lands on the old medium window
     }
     void hashCoversEveryValue()
     {

@@ -102,6 +102,35 @@ private slots:
         QCOMPARE((*next.readout)[Pic18Field::N].label, QStringLiteral("Y")); // the firmware's quirk
     }
 
+    // The reset button: with resetOnOpen every new open of the link is a power-up, so push after push works on one
+    // board (without it the second push never sees a prompt); reset() presses the button from any thread.
+    void resetOnOpenAllowsPushAfterPush()
+    {
+        const QString eeprom = m_dir.filePath(QStringLiteral("reset.eeprom"));
+        Pic18VirtualDevice board;
+        Pic18DeviceParams p = params(Pic18DeviceParams::Mode::Config, FastScale, eeprom);
+        p.resetOnOpen = true;
+        QVERIFY(!board.start(p));
+        for (int k = 0; k < 2; ++k) {
+            const Pic18PushResult r = Pic18Session::push(port(p), designConfig());
+            QVERIFY2(r.verified(), qPrintable(QStringLiteral("push %1: %2").arg(k + 1).arg(r.message)));
+        }
+        QCOMPARE(board.status().powerUps, 2); // the first open powered it up, the second reset it
+    }
+
+    void resetButtonRestartsTheFirmware()
+    {
+        Pic18VirtualDevice board;
+        Pic18DeviceParams p = params(Pic18DeviceParams::Mode::Normal, FastScale, m_dir.filePath(QStringLiteral("button.eeprom")));
+        p.powerUpWhenOpened = false;
+        QVERIFY(!board.start(p));
+        QTRY_VERIFY(board.status().booted);
+        QCOMPARE(board.status().powerUps, 1);
+        board.reset();
+        QTRY_COMPARE(board.status().powerUps, 2);
+        QTRY_VERIFY(board.status().booted);
+    }
+
     void freshBoardRunsDefaults()
     {
         const Pic18ReadResult r = nextBoot(m_dir.filePath(QStringLiteral("fresh.eeprom")), FastScale);

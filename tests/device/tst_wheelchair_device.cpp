@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The virtual wheelchair DSP over real pseudo-terminals: handshake, push with verify, faults, bad frames, flash, telemetry.
 #include "core/device/dsp_session.h"
+#include "core/wheelchair/drive_simulator.h"
+#include "virtual/chair_drive.h"
+#include "virtual/chair_flash.h"
 #include "virtual/wheelchair_device.h"
 
 #include <QElapsedTimer>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <numbers>
 
 #include <fcntl.h>
 #include <poll.h>
@@ -61,6 +66,80 @@ std::vector<Frame> rawExchange(const QString &link, const QByteArray &bytes, int
     }
     ::close(fd);
     return out;
+}
+
+/// A raw client on the link: frames out, frames in, no session logic.
+class RawClient {
+public:
+    explicit RawClient(const QString &link)
+    {
+        m_fd = ::open(QFile::encodeName(link).constData(), O_RDWR | O_NOCTTY | O_NONBLOCK);
+        if (m_fd >= 0) {
+            termios t{};
+            ::tcgetattr(m_fd, &t);
+            cfmakeraw(&t);
+            ::tcsetattr(m_fd, TCSANOW, &t);
+        }
+    }
+    ~RawClient()
+    {
+        if (m_fd >= 0)
+            ::close(m_fd);
+    }
+    bool ok() const { return m_fd >= 0; }
+    bool send(const QByteArray &bytes) { return ::write(m_fd, bytes.constData(), size_t(bytes.size())) == bytes.size(); }
+    bool send(MsgType type, std::uint8_t seq, const QByteArray &payload = {})
+    {
+        return send(encodeFrame(Frame{std::uint8_t(type), seq, payload}));
+    }
+    /// Reads for up to ms; stops early at the first non-telemetry frame when stopAtAnswer.
+    void pump(int ms, bool stopAtAnswer = false)
+    {
+        QElapsedTimer clock;
+        clock.start();
+        while (clock.elapsed() < ms) {
+            pollfd p{m_fd, POLLIN, 0};
+            if (::poll(&p, 1, 2) > 0 && (p.revents & POLLIN)) {
+                char buf[512];
+                const ssize_t n = ::read(m_fd, buf, sizeof buf);
+                bool answered = false;
+                if (n > 0)
+                    for (const auto &e : m_decoder.feed(QByteArrayView(buf, n)))
+                        if (e.frame) {
+                            if (e.frame->type == std::uint8_t(MsgType::TelemetryData)) {
+                                telemetry.push_back(*decodeTelemetry(e.frame->payload));
+                            } else {
+                                answers.push_back(*e.frame);
+                                answered = true;
+                            }
+                        }
+                if (answered && stopAtAnswer)
+                    return;
+            }
+        }
+    }
+    /// One request and its answer (nullopt after 250 ms of silence).
+    std::optional<Frame> request(MsgType type, std::uint8_t seq, const QByteArray &payload = {})
+    {
+        answers.clear();
+        if (!send(type, seq, payload))
+            return std::nullopt;
+        pump(250, true);
+        if (answers.empty())
+            return std::nullopt;
+        return answers.front();
+    }
+    std::vector<Frame> answers;
+    std::vector<TelemetrySample> telemetry;
+
+private:
+    int m_fd = -1;
+    FrameDecoder m_decoder;
+};
+
+std::size_t indexOf(const char *key)
+{
+    return std::size_t(findParam(QString::fromLatin1(key)) - paramTable().data());
 }
 } // namespace
 
@@ -307,6 +386,198 @@ private slots:
         QVERIFY(!s.setTelemetry(false));
     }
 
+    // The virtual chair runs wheelchair::SpeedLoop: after a commanded step its telemetry (encoder speeds, references,
+    // duties) follows `rehabctl wheelchair simulate`'s drive simulation within the encoder's resolution.
+    void driveFollowsTheWorkbenchSimulation_data()
+    {
+        QTest::addColumn<QString>("command");
+        QTest::addColumn<double>("accel");
+        QTest::addColumn<double>("pwmLimit");
+        QTest::addColumn<double>("counts");   // tolerance on the wheel speeds, in encoder counts per period
+        QTest::addColumn<double>("duty");     // tolerance on the duties
+        QTest::newRow("forward, defaults") << "forward" << 0.6 << 24.0 << 2.0 << 0.02;
+        QTest::newRow("backward") << "backward" << 0.6 << 24.0 << 2.0 << 0.02;
+        QTest::newRow("left turn") << "left" << 0.6 << 24.0 << 2.0 << 0.02;
+        // In and out of saturation the encoder's half-period lag moves the switching of the anti-windup by a period.
+        QTest::newRow("forward, hard ramp, saturating 8 V PWM") << "forward" << 3.0 << 8.0 << 5.0 << 0.1;
+    }
+    void driveFollowsTheWorkbenchSimulation()
+    {
+        QFETCH(QString, command);
+        QFETCH(double, accel);
+        QFETCH(double, pwmLimit);
+        QFETCH(double, counts);
+        QFETCH(double, duty);
+        ParamValues v = defaultParamValues();
+        v[indexOf("max_accel_m_s2")] = representable(ParamType::F32, accel);
+        v[indexOf("pwm_limit_v")] = representable(ParamType::F32, pwmLimit);
+        const auto c = rehab::wheelchair::driveCommandFromKey(command);
+        QVERIFY(c);
+        VirtualChairDrive drive(v);
+        drive.command(*c);
+
+        rehab::wheelchair::DriveSimParams sim;
+        sim.chair.geometry = {paramValue(v, "wheel_radius_m"), paramValue(v, "track_width_m")};
+        sim.chair.gearRatio = paramValue(v, "gear_ratio");
+        sim.chair.pwmLimitV = paramValue(v, "pwm_limit_v");
+        sim.chair.maxSpeedMS = paramValue(v, "max_speed_m_s");
+        sim.chair.maxTurnRateRadS = paramValue(v, "max_turn_rate_rad_s");
+        sim.chair.maxAccelerationMS2 = paramValue(v, "max_accel_m_s2");
+        sim.chair.maxAngularAccelerationRadS2 = paramValue(v, "max_ang_accel_rad_s2");
+        sim.speeds = {paramValue(v, "cruise_speed_m_s"), paramValue(v, "reverse_speed_m_s"), paramValue(v, "turn_rate_rad_s")};
+        sim.leftGains = rehab::control::PidGains{paramValue(v, "left_kp"), paramValue(v, "left_ki"), paramValue(v, "left_kd")};
+        sim.rightGains = rehab::control::PidGains{paramValue(v, "right_kp"), paramValue(v, "right_ki"), paramValue(v, "right_kd")};
+        sim.samplingTimeS = paramValue(v, "left_ts_s"); // the float32 period the DSP runs
+        sim.durationS = 4.0;
+        sim.recordEveryS = 0.02;
+        const auto r = rehab::wheelchair::simulateDrive(sim, {{0.0, *c}});
+        QVERIFY2(r.error.isEmpty(), qPrintable(r.error));
+        // One encoder count per period, at the wheel: the resolution of the chair's measured speed.
+        const double countRadS = 2.0 * std::numbers::pi / ChairEncoderCountsPerRev / 1e-3 / sim.chair.gearRatio;
+        double worstSpeed = 0.0, worstDuty = 0.0, worstRef = 0.0;
+        for (const auto &s : r.trace) {
+            drive.advanceTo(s.tS);
+            const VirtualChairDrive::State d = drive.state();
+            worstSpeed = std::max({worstSpeed, std::abs(d.wheelLeftRadS - s.wheel.leftRadS), std::abs(d.wheelRightRadS - s.wheel.rightRadS)});
+            worstRef = std::max({worstRef, std::abs(d.refLeftRadS - s.wheelReference.leftRadS),
+                                 std::abs(d.refRightRadS - s.wheelReference.rightRadS)});
+            worstDuty = std::max({worstDuty, std::abs(d.dutyLeft - s.leftVoltage / sim.chair.pwmLimitV),
+                                  std::abs(d.dutyRight - s.rightVoltage / sim.chair.pwmLimitV)});
+        }
+        qInfo("worst differences: wheel speed %.4f rad/s (%.2f counts), reference %.2g rad/s, duty %.4f", worstSpeed,
+              worstSpeed / countRadS, worstRef, worstDuty);
+        QVERIFY(worstRef < 1e-9);
+        QVERIFY2(worstSpeed < counts * countRadS, qPrintable(QString::number(worstSpeed)));
+        QVERIFY2(worstDuty < duty, qPrintable(QString::number(worstDuty)));
+    }
+
+    // A DSP timer does not skip samples: under a READ every 20 ms the counter has no gaps, it counts 20 ms ticks from
+    // power-up (not from TELEMETRY(1)), and the device time is on the 20 ms grid.
+    void telemetryHasNoGapsUnderRequests()
+    {
+        WheelchairVirtualDevice dev;
+        QVERIFY(!startDevice(dev));
+        RawClient c(link());
+        QVERIFY(c.ok());
+        QTest::qWait(400);
+        QVERIFY(c.request(MsgType::Telemetry, 1, QByteArray(1, '\x01')));
+        int reads = 0;
+        QElapsedTimer clock;
+        clock.start();
+        while (clock.elapsed() < 2500) {
+            const auto a = c.request(MsgType::Read, std::uint8_t(2 + reads % 200), QByteArray(1, char(1 + reads % 27)));
+            QVERIFY(a);
+            QCOMPARE(a->type, std::uint8_t(MsgType::Value));
+            ++reads;
+            c.pump(20);
+        }
+        QVERIFY(c.request(MsgType::Telemetry, 250, QByteArray(1, '\x00')));
+        const auto &t = c.telemetry;
+        QVERIFY2(t.size() > 100, qPrintable(QString::number(t.size())));
+        QVERIFY2(t.front().counter >= 15, qPrintable(QString::number(t.front().counter))); // >= 400 ms after power-up
+        int gaps = 0;
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            QCOMPARE(t[i].timeMs, t[i].counter * 20u);
+            if (i > 0 && t[i].counter != t[i - 1].counter + 1)
+                ++gaps;
+        }
+        qInfo("%d READs, %zu samples, %d gaps", reads, t.size(), gaps);
+        QCOMPARE(gaps, 0);
+        // While off, the counter keeps counting: the next sample after TELEMETRY(1) again jumps ahead.
+        const std::uint32_t last = t.back().counter;
+        c.telemetry.clear();
+        QTest::qWait(200);
+        QVERIFY(c.request(MsgType::Telemetry, 251, QByteArray(1, '\x01')));
+        c.pump(100);
+        QVERIFY(!c.telemetry.empty());
+        QVERIFY(c.telemetry.front().counter >= last + 10);
+    }
+
+    // A flash record with a good CRC but values a write would refuse: the boot check runs the defaults for them, and
+    // says so in HASH (flag 0x02) and the status; a COMMIT of a good set clears it.
+    void bootCheckRepairsInvalidFlash()
+    {
+        ParamValues bad = defaultParamValues();
+        bad[indexOf("wheel_radius_m")] = 5.0;
+        bad[indexOf("left_kp")] = std::numeric_limits<double>::quiet_NaN();
+        bad[indexOf("sp_hysteresis")] = representable(ParamType::F32, 0.3);
+        bad[indexOf("right_ki")] = representable(ParamType::F32, 2.5); // valid: kept
+        QFile::remove(flash());
+        {
+            QFile f(flash());
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            QVERIFY(f.write(encodeChairFlashRecord(bad, 1).leftJustified(2 * ChairFlashSectorBytes, char(0xFF))) > 0);
+        }
+        WheelchairVirtualDevice dev;
+        QVERIFY(!startDevice(dev));
+        QTRY_COMPARE(int(dev.status().bootRepaired.size()), 3);
+        RawClient c(link());
+        auto readOne = [&](const char *key) {
+            const auto a = c.request(MsgType::Read, 9, QByteArray(1, char(findParam(QString::fromLatin1(key))->id)));
+            return a ? decodeValueReply(a->payload) : std::nullopt;
+        };
+        for (const char *key : {"wheel_radius_m", "left_kp", "sp_hysteresis"}) {
+            const auto v = readOne(key);
+            QVERIFY(v);
+            QCOMPARE(v->value, defaultParamValues()[indexOf(key)]);
+        }
+        QCOMPARE(readOne("right_ki")->value, double(2.5f));
+        auto flags = [&] {
+            const auto h = c.request(MsgType::GetHash, 10);
+            return h && h->payload.size() == 9 ? int(std::uint8_t(h->payload[8])) : -1;
+        };
+        QCOMPARE(flags(), int(HashFlagDirty | HashFlagBootRepaired));
+        QVERIFY(c.request(MsgType::Commit, 11));
+        QCOMPARE(flags(), 0);
+        QVERIFY(dev.status().bootRepaired.empty());
+    }
+
+    // The behaviours docs/dsp-protocol.md decides (section 3 and 4), on the wire.
+    void documentedEdgeCases()
+    {
+        QFile::remove(flash());
+        WheelchairVirtualDevice dev;
+        QVERIFY(!startDevice(dev));
+        RawClient c(link());
+        // READ before HELLO is answered: HELLO only identifies the device.
+        auto a = c.request(MsgType::Read, 3, QByteArray(1, '\x03'));
+        QVERIFY(a);
+        QCOMPARE(a->type, std::uint8_t(MsgType::Value));
+        // Dirty after a blank flash: RAM holds the defaults, the flash nothing (hash 0).
+        a = c.request(MsgType::GetHash, 4);
+        QVERIFY(a);
+        QCOMPARE(a->payload.mid(4, 4).toHex(), QByteArray("00000000"));
+        QCOMPARE(int(a->payload[8]), int(HashFlagDirty));
+        // TELEMETRY(2): BAD_PAYLOAD, telemetry stays off.
+        a = c.request(MsgType::Telemetry, 5, QByteArray(1, '\x02'));
+        QVERIFY(a);
+        QCOMPARE(a->type, std::uint8_t(MsgType::Nack));
+        QCOMPARE(a->payload.toHex(), QByteArray("0604"));
+        c.pump(100);
+        QVERIFY(c.telemetry.empty());
+        // BAD_LENGTH: type 0, SEQ 0 (neither byte is trusted).
+        c.answers.clear();
+        QVERIFY(c.send(QByteArray::fromHex("a5c90307")));
+        c.pump(150, true);
+        QCOMPARE(c.answers.size(), std::size_t(1));
+        QCOMPARE(c.answers[0].seq, std::uint8_t(0));
+        QCOMPARE(c.answers[0].payload.toHex(), QByteArray("0002"));
+        c.pump(100); // the rest of that junk times out
+        // A stray 0xA5 before a request: answered after the 50 ms inter-byte timeout, without a retry.
+        c.answers.clear();
+        QElapsedTimer clock;
+        clock.start();
+        QVERIFY(c.send(QByteArray(1, char(0xA5)) + encodeFrame(Frame{std::uint8_t(MsgType::Read), 12, QByteArray(1, '\x01')})));
+        c.pump(240, true);
+        QCOMPARE(c.answers.size(), std::size_t(1));
+        QCOMPARE(c.answers[0].type, std::uint8_t(MsgType::Value));
+        QCOMPARE(c.answers[0].seq, std::uint8_t(12));
+        QVERIFY2(clock.elapsed() < ReplyTimeoutMs, qPrintable(QString::number(clock.elapsed())));
+        // -0.0 is held as sent.
+        a = c.request(MsgType::Write, 13, QByteArray(1, char(findParam(QStringLiteral("left_kd"))->id)) + QByteArray::fromHex("00000080"));
+        QVERIFY(a);
+        QCOMPARE(a->payload.toHex(' '), QByteArray("06 00 01 00 00 00 80"));
+    }
     void flowScriptErrors()
     {
         QVERIFY(!parseFlowScript(QStringLiteral("1 0.5\n0.5 0.1\n")).error.isEmpty());
