@@ -117,7 +117,8 @@ private slots:
         QVERIFY2(second.exitCode == 0, second.out.constData());
         QCOMPARE(second.json().value(QStringLiteral("result")).toString(), QStringLiteral("verified"));
         QCOMPARE(second.json().value(QStringLiteral("patient")).toString(), QStringLiteral("p1"));
-        QVERIFY(sim.p.readAllStandardOutput().contains("reset"));
+        QByteArray out;
+        QTRY_VERIFY_WITH_TIMEOUT((out += sim.p.readAllStandardOutput()).contains("[board] a client opened the link: reset"), 3000);
     }
 
     void sigusr1ResetsTheBoard()
