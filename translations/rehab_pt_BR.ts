@@ -230,6 +230,50 @@
         <source>Cannot read the flow script %1: %2.</source>
         <translation>Não foi possível ler o roteiro de fluxo %1: %2.</translation>
     </message>
+    <message>
+        <source>blank</source>
+        <translation>apagado</translation>
+    </message>
+    <message>
+        <source>not a format-%1 record of %2 parameters</source>
+        <translation>não é um registro no formato %1 de %2 parâmetros</translation>
+    </message>
+    <message>
+        <source>its CRC-32 does not match (a torn or damaged record)</source>
+        <translation>seu CRC-32 não confere (registro incompleto ou danificado)</translation>
+    </message>
+    <message>
+        <source>entry %1 is not parameter %2</source>
+        <translation>a entrada %1 não é o parâmetro %2</translation>
+    </message>
+    <message>
+        <source>no flash file yet</source>
+        <translation>ainda não há arquivo de flash</translation>
+    </message>
+    <message>
+        <source>sector %1: %2</source>
+        <translation>setor %1: %2</translation>
+    </message>
+    <message>
+        <source>no valid record (%1)</source>
+        <translation>nenhum registro válido (%1)</translation>
+    </message>
+    <message>
+        <source>Cannot open the flash file %1: %2.</source>
+        <translation>Não foi possível abrir o arquivo de flash %1: %2.</translation>
+    </message>
+    <message>
+        <source>Cannot write the flash file %1: %2.</source>
+        <translation>Não foi possível gravar o arquivo de flash %1: %2.</translation>
+    </message>
+    <message>
+        <source>power cut while programming the flash</source>
+        <translation>falta de energia durante a gravação da flash</translation>
+    </message>
+    <message>
+        <source>the flash does not read back what was programmed</source>
+        <translation>a leitura da flash não confere com o que foi gravado</translation>
+    </message>
 </context>
 <context>
     <name>rehab::device::AuditLog</name>
@@ -534,26 +578,6 @@
 </context>
 <context>
     <name>rehab::device::WheelchairVirtualDevice</name>
-    <message>
-        <source>no flash file yet</source>
-        <translation>ainda não há arquivo de flash</translation>
-    </message>
-    <message>
-        <source>the flash file is not a format-%1 image of %2 parameters</source>
-        <translation>o arquivo de flash não é uma imagem no formato %1 de %2 parâmetros</translation>
-    </message>
-    <message>
-        <source>the flash file's CRC-32 does not match</source>
-        <translation>o CRC-32 do arquivo de flash não confere</translation>
-    </message>
-    <message>
-        <source>the flash file's entry %1 is not parameter %2</source>
-        <translation>a entrada %1 do arquivo de flash não é o parâmetro %2</translation>
-    </message>
-    <message>
-        <source>Cannot write the flash file %1: %2.</source>
-        <translation>Não foi possível gravar o arquivo de flash %1: %2.</translation>
-    </message>
     <message>
         <source>Give the path where the virtual chair's link is created.</source>
         <translation>Informe o caminho onde o enlace da cadeira virtual é criado.</translation>
