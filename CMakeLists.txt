@@ -54,6 +54,7 @@ if(REHAB_HAVE_LLD)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(virtual)
 if(REHAB_BUILD_GUI AND EXISTS ${PROJECT_SOURCE_DIR}/widgets/CMakeLists.txt)
   add_subdirectory(widgets)
 endif()
