@@ -21,3 +21,4 @@ rehab_add_test(tst_dsp_panel LIBS rehab_widgets LABELS widgets device TIMEOUT 60
 rehab_add_test(tst_chair_report LIBS rehab_widgets LABELS widgets)
 add_dependencies(tst_chair_report rehabctl)
 rehab_add_test(tst_speed_loop_view LIBS rehab_widgets LABELS widgets)
+rehab_add_test(tst_layout_screenshots LIBS rehab_widgets LABELS widgets TIMEOUT 180)

@@ -21,13 +21,20 @@
 #include <QHBoxLayout>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSplitter>
 #include <QTabWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace rehab::widgets {
 
 using namespace rehab::eenm;
+
+namespace {
+constexpr int ComboFirstShowSlackPx = 12;
+}
 
 EenmTab::EenmTab(QWidget *parent)
     : QWidget(parent)
@@ -51,7 +58,11 @@ EenmTab::EenmTab(QWidget *parent)
     leftScroll->setWidget(left);
     leftScroll->setWidgetResizable(true);
     leftScroll->setFrameShape(QFrame::NoFrame);
-    leftScroll->setMinimumWidth(400);
+    // As wide as the patient's and the specification's fields need (the preset's name, the anti-windup modes),
+    // plus the scroll bar and the few pixels the combo boxes add when they are first shown.
+    left->ensurePolished();
+    leftScroll->setMinimumWidth(left->minimumSizeHint().width() + leftScroll->verticalScrollBar()->sizeHint().width()
+                                + ComboFirstShowSlackPx);
 
     auto *design = new QPushButton(tr("&Design && simulate"), this);
     design->setObjectName(QStringLiteral("designButton"));
@@ -117,7 +128,7 @@ EenmTab::EenmTab(QWidget *parent)
     rightScroll->setWidget(m_results);
     rightScroll->setWidgetResizable(true);
     rightScroll->setFrameShape(QFrame::NoFrame);
-    rightScroll->setMinimumWidth(350);
+    rightScroll->setMinimumWidth(340); // the gains with their Copy buttons and the metrics without scrolling
 
     auto *split = new QSplitter(Qt::Horizontal, this);
     split->setObjectName(QStringLiteral("eenmSplitter"));

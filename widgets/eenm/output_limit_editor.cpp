@@ -38,7 +38,11 @@ OutputLimitEditor::OutputLimitEditor(QWidget *parent)
     row->setContentsMargins(0, 0, 0, 0);
     row->addWidget(m_limitOn);
     row->addWidget(m_limit, 1);
-    form->addRow(tr("Clinical output &limit:"), row);
+    // A row of a layout gets no buddy from QFormLayout: without one, "&limit" would show the "&".
+    auto *limitLabel = new QLabel(tr("Clinical output &limit:"), this);
+    limitLabel->setObjectName(QStringLiteral("outputLimitLabel"));
+    limitLabel->setBuddy(m_limit);
+    form->addRow(limitLabel, row);
 
     m_mode = new QComboBox(this);
     m_mode->setObjectName(QStringLiteral("antiWindupCombo"));

@@ -115,6 +115,9 @@ void PatientPanel::setPatient(const eenm::Patient &p)
     m_loading = true;
     m_name->setText(p.name);
     m_id->setText(p.id);
+    // Read from the start ("Average patient ..."): setText leaves the cursor, and the view, at the end.
+    m_name->setCursorPosition(0);
+    m_id->setCursorPosition(0);
     m_notes->setPlainText(p.notes);
     m_beta->setValue(p.beta);
     m_xi->setValue(p.xi);

@@ -100,7 +100,8 @@ void fillControlPlot(ResponsePlot &plot, const eenm::StudySpec &spec, const eenm
 {
     plot.clear();
     plot.setAxisLabels(tr("Time [s]"), tr("Controller output u [V]"));
-    plot.setLegendCorner(Qt::AlignRight | Qt::AlignTop);
+    // Above the axes: in the top-right corner it covered the D/A range line the output runs into.
+    plot.setLegendAbove(3);
     const double tEnd = spec.simulation.durationS;
     if (r.loop) {
         const control::LoopTrace &t = r.loop->trace;

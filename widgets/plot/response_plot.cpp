@@ -99,7 +99,24 @@ void ResponsePlot::setAxisLabels(const QString &x, const QString &y)
 
 void ResponsePlot::setLegendCorner(Qt::Alignment corner)
 {
-    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, corner);
+    if (m_plot->legend->layout() == m_plot->axisRect()->insetLayout())
+        m_plot->axisRect()->insetLayout()->setInsetAlignment(0, corner);
+}
+
+void ResponsePlot::setLegendAbove(int columns)
+{
+    QCPLayoutGrid *grid = m_plot->plotLayout();
+    if (m_plot->legend->layout() != grid) {
+        grid->insertRow(0);
+        grid->addElement(0, 0, m_plot->legend); // takes it out of the axis rect's inset layout
+        grid->setRowStretchFactor(0, 0.001);
+        grid->setRowSpacing(0);
+    }
+    m_plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    m_plot->legend->setWrap(std::max(1, columns));
+    m_plot->legend->setBorderPen(Qt::NoPen);
+    m_plot->legend->setBrush(Qt::NoBrush);
+    m_plot->legend->setMargins(QMargins(6, 2, 6, 0));
 }
 
 void ResponsePlot::clear()

@@ -40,6 +40,9 @@ public:
     void setAxisLabels(const QString &x, const QString &y);
     /// Corner of the legend inside the plot, e.g. Qt::AlignRight | Qt::AlignTop.
     void setLegendCorner(Qt::Alignment corner);
+    /// The legend in a row above the axes, `columns` entries a line, so that it covers no data (live plots, plots
+    /// whose data fill every corner).
+    void setLegendAbove(int columns);
     void clear();
     void addSeries(const QString &name, const std::vector<double> &x, const std::vector<double> &y,
                    const QColor &color, Style style = Style::Line, double widthPx = 1.8);

@@ -58,7 +58,7 @@ QTableWidgetItem *cell(const QString &text)
 
 void fitTableHeight(QTableWidget *table)
 {
-    int h = table->horizontalHeader()->height() + 2 * table->frameWidth();
+    int h = table->horizontalHeader()->sizeHint().height() + 2 * table->frameWidth();
     for (int r = 0; r < table->rowCount(); ++r)
         h += table->rowHeight(r);
     table->setFixedHeight(h);
@@ -111,7 +111,9 @@ MotionView::MotionView(ChairDocument *document, QWidget *parent)
     m_export->setToolTip(tr("Save both simulated responses (references, V, W, wheel speeds, voltages) as CSV."));
     connect(m_export, &QPushButton::clicked, this, &MotionView::exportInteractive);
 
+    // Two rows: in one, the Portuguese labels and buttons needed a 1300 px window.
     auto *controls = new QHBoxLayout;
+    auto *actions = new QHBoxLayout;
     auto *linearLabel = new QLabel(tr("&Linear:"), this);
     linearLabel->setBuddy(m_linearCommand);
     auto *turnLabel = new QLabel(tr("&Turn:"), this);
@@ -129,9 +131,10 @@ MotionView::MotionView(ChairDocument *document, QWidget *parent)
     controls->addSpacing(8);
     controls->addWidget(m_showWheels);
     controls->addStretch(1);
-    controls->addWidget(import);
-    controls->addWidget(m_clearMeasured);
-    controls->addWidget(m_export);
+    actions->addWidget(import);
+    actions->addWidget(m_clearMeasured);
+    actions->addWidget(m_export);
+    actions->addStretch(1);
 
     auto *caption = new QLabel(tr("Each response starts from rest at t = 0 and runs through the chair's two speed "
                                   "loops. Sign convention: V > 0 drives forward; W > 0 turns right (the paper's eq. 4)."),
@@ -215,11 +218,14 @@ MotionView::MotionView(ChairDocument *document, QWidget *parent)
     mv->addStretch(1);
 
     auto *bottom = new QHBoxLayout;
-    bottom->addWidget(m_metrics, 3);
-    bottom->addWidget(measuredBox, 2);
+    // The comparison as wide as its columns ("0.0101 m/s at 3.08 s"), the metrics take the rest.
+    m_comparisonTable->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    bottom->addWidget(m_metrics, 1);
+    bottom->addWidget(measuredBox, 0);
 
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(controls);
+    layout->addLayout(actions);
     layout->addWidget(caption);
     layout->addWidget(m_error);
     layout->addLayout(plots, 1);
@@ -339,9 +345,11 @@ void MotionView::redraw()
 
 void MotionView::showMetrics()
 {
+    // The command on a line of its own: "Movimento angular: direita" is wider than a column at 1280 px.
     m_metrics->setHorizontalHeaderLabels(
-        {tr("Linear motion: %1").arg(driveCommandName(DriveCommand(m_linearCommand->currentData().toInt()))),
-         tr("Angular motion: %1").arg(driveCommandName(DriveCommand(m_turnCommand->currentData().toInt())))});
+        {tr("Linear motion") + QLatin1Char('\n') + driveCommandName(DriveCommand(m_linearCommand->currentData().toInt())),
+         tr("Angular motion") + QLatin1Char('\n') + driveCommandName(DriveCommand(m_turnCommand->currentData().toInt()))});
+    fitTableHeight(m_metrics);
     for (int col = 0; col < 2; ++col) {
         const MotionStepResult &r = col == 0 ? m_linear : m_angular;
         const QString unit = col == 0 ? tr("m/s") : tr("rad/s");

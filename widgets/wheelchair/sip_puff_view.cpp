@@ -111,7 +111,8 @@ SipPuffView::SipPuffView(ChairDocument *document, QWidget *parent)
     m_timeline = new ResponsePlot(this);
     m_timeline->setObjectName(QStringLiteral("sipPuffTimeline"));
     m_timeline->setAxisLabels(tr("Time (s)"), tr("Flow (sensor units)"));
-    m_timeline->setLegendCorner(Qt::AlignRight | Qt::AlignTop);
+    // Above the axes: inside, any corner covers a pulse (the "stop" at the start, the newest one while live).
+    m_timeline->setLegendAbove(4);
     auto *windowsNote = new QLabel(tr("Shaded: where each pulse must end to count as stop, forward/left or backward/right "
                                       "(green: the window it matched). Red and violet bands: from the release level "
                                       "(threshold − hysteresis) up to the threshold; dotted: the sensor's full scale."),

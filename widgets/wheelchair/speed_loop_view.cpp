@@ -49,12 +49,12 @@ QString milliseconds(double seconds)
     return QLocale().toString(seconds * 1000.0, 'g', 4);
 }
 
-/// The header text wrapped into lines of about ten characters (or its longest word), so five columns of equal
-/// width fit side by side in any language.
+/// The header text wrapped into lines of about sixteen characters (or its longest word): the five columns span the
+/// whole pane, so two lines fit them side by side in either language.
 QString wrapHeader(const QString &text)
 {
     const QStringList words = text.split(QLatin1Char(' '), Qt::SkipEmptyParts);
-    qsizetype limit = 10;
+    qsizetype limit = 16;
     for (const QString &w : words)
         limit = std::max(limit, w.size());
     QStringList lines;
@@ -165,7 +165,7 @@ QWidget *SpeedLoopView::buildPane(MotorSide side, QWidget *parent)
     p.intervals->setToolTip(tr("The exact stable Kp intervals at the other gains (Routh for the continuous loop, the "
                                "bilinear map and Routh for the digital loop)."));
     form->addRow(p.intervals);
-    controls->setFixedWidth(270);
+    controls->setFixedWidth(std::max(270, controls->minimumSizeHint().width())); // the Portuguese labels are longer
 
     p.region = new RegionPlot(p.box);
 
@@ -180,7 +180,7 @@ QWidget *SpeedLoopView::buildPane(MotorSide side, QWidget *parent)
     p.voltagePlot = new ResponsePlot(stepPage);
     p.voltagePlot->setAxisLabels(tr("Time (s)"), tr("Voltage (V)"));
     p.voltagePlot->setLegendCorner(Qt::AlignRight | Qt::AlignTop);
-    p.metrics = new QTableWidget(1, 5, stepPage);
+    p.metrics = new QTableWidget(1, 5, p.box);
     p.metrics->setHorizontalHeaderLabels({wrapHeader(tr("Rise (10-90 %)")), wrapHeader(tr("Settling (2 %)")),
                                           wrapHeader(tr("Overshoot")), wrapHeader(tr("Steady-state error")),
                                           wrapHeader(tr("At PWM limit"))});
@@ -207,7 +207,6 @@ QWidget *SpeedLoopView::buildPane(MotorSide side, QWidget *parent)
     p.metrics->setFixedHeight(p.metrics->horizontalHeader()->sizeHint().height() + p.metrics->rowHeight(0) + 4);
     stepLayout->addWidget(p.speedPlot, 1);
     stepLayout->addWidget(p.voltagePlot, 1);
-    stepLayout->addWidget(p.metrics);
     p.warning = new QLabel(p.stepStack);
     p.warning->setWordWrap(true);
     p.warning->setAlignment(Qt::AlignCenter);
@@ -217,10 +216,17 @@ QWidget *SpeedLoopView::buildPane(MotorSide side, QWidget *parent)
     p.stepStack->addWidget(stepPage);
     p.stepStack->addWidget(p.warning);
 
-    auto *row = new QHBoxLayout(p.box);
+    // The metrics under the whole pane, not under the step only: five headers need more than a third of the width.
+    auto *column = new QVBoxLayout(p.box);
+    auto *row = new QHBoxLayout;
     row->addWidget(controls);
     row->addWidget(p.region, 1);
     row->addWidget(p.stepStack, 1);
+    column->addLayout(row, 1);
+    column->addWidget(p.metrics);
+    connect(p.stepStack, &QStackedWidget::currentChanged, p.metrics, [stack = p.stepStack, table = p.metrics] {
+        table->setVisible(stack->currentIndex() == 0); // no metrics of a step that is not shown
+    });
 
     p.kind->setObjectName(key + QStringLiteral("KindCombo"));
     p.kp->setObjectName(key + QStringLiteral("KpSpin"));

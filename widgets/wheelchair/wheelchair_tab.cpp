@@ -11,6 +11,7 @@
 
 #include <QHBoxLayout>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSplitter>
 #include <QTabWidget>
 #include <QVBoxLayout>
@@ -37,6 +38,10 @@ WheelchairTab::WheelchairTab(QWidget *parent)
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    // One width in every view and state: the device view's texts (connection, telemetry) must not move the
+    // splitter and squeeze the chair's parameters. As wide as they need, plus the vertical scroll bar.
+    side->ensurePolished();
+    scroll->setFixedWidth(side->sizeHint().width() + scroll->verticalScrollBar()->sizeHint().width());
 
     m_views = new QTabWidget;
     m_views->setObjectName(QStringLiteral("wheelchairViews"));
