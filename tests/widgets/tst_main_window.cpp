@@ -30,6 +30,7 @@ class TestMainWindow : public QObject {
     {
         auto *name = w.findChild<QLineEdit *>(QStringLiteral("nameEdit"));
         QVERIFY(name);
+        QTest::keyClick(name, Qt::Key_End); // appends, as a user would after clicking at the end of the name
         QTest::keyClicks(name, QStringLiteral(" Joao"));
         QVERIFY(w.eenmTab()->isModified());
     }

@@ -26,8 +26,6 @@
 #include <QTabWidget>
 #include <QVBoxLayout>
 
-#include <algorithm>
-
 namespace rehab::widgets {
 
 using namespace rehab::eenm;

@@ -21,6 +21,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rehab::widgets {
@@ -49,6 +50,23 @@ QString speedErrorText(double v, const QString &unit)
     return numberText(std::abs(v) < 1e-6 ? 0.0 : v, unit, 3);
 }
 
+/// A row label broken into lines of about `limit` characters (or its longest word), so that the metric names do not
+/// take the width the two columns of values need.
+QString wrapped(const QString &text, qsizetype limit = 16)
+{
+    const QStringList words = text.split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    for (const QString &w : words)
+        limit = std::max(limit, w.size());
+    QStringList lines;
+    for (const QString &w : words) {
+        if (!lines.isEmpty() && lines.back().size() + 1 + w.size() <= limit)
+            lines.back() += QLatin1Char(' ') + w;
+        else
+            lines << w;
+    }
+    return lines.join(QLatin1Char('\n'));
+}
+
 QTableWidgetItem *cell(const QString &text)
 {
     auto *item = new QTableWidgetItem(text);
@@ -58,6 +76,7 @@ QTableWidgetItem *cell(const QString &text)
 
 void fitTableHeight(QTableWidget *table)
 {
+    table->resizeRowsToContents(); // the two-line row names
     int h = table->horizontalHeader()->sizeHint().height() + 2 * table->frameWidth();
     for (int r = 0; r < table->rowCount(); ++r)
         h += table->rowHeight(r);
@@ -181,10 +200,14 @@ MotionView::MotionView(ChairDocument *document, QWidget *parent)
 
     m_metrics = new QTableWidget(7, 2, this);
     m_metrics->setObjectName(QStringLiteral("motionMetrics"));
-    m_metrics->setVerticalHeaderLabels({tr("Command"), tr("Rise time (10–90 %)"), tr("Settling time (±2 %)"),
-                                        tr("Overshoot"), tr("Final error (target − final)"), tr("Cross-motion peak"),
-                                        tr("Time at the PWM limit (left, right)")});
+    QStringList rowNames{tr("Command"), tr("Rise time (10–90 %)"), tr("Settling time (±2 %)"),
+                         tr("Overshoot"), tr("Final error (target − final)"), tr("Cross-motion peak"),
+                         tr("Time at the PWM limit (left, right)")};
+    for (QString &name : rowNames)
+        name = wrapped(name);
+    m_metrics->setVerticalHeaderLabels(rowNames);
     m_metrics->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    m_metrics->setWordWrap(false); // one line a value: a wrapped value outgrew its row
     m_metrics->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_metrics->setToolTip(tr("Metrics of V against its target for the linear command and of W against its target "
                              "for the turn. The cross-motion peak is the largest |W| while driving straight and "
