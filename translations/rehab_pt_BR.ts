@@ -4450,14 +4450,6 @@
         <translation>Roda direita</translation>
     </message>
     <message>
-        <source>Linear motion: %1</source>
-        <translation>Movimento linear: %1</translation>
-    </message>
-    <message>
-        <source>Angular motion: %1</source>
-        <translation>Movimento angular: %1</translation>
-    </message>
-    <message>
         <source>m/s</source>
         <translation>m/s</translation>
     </message>
@@ -4576,6 +4568,14 @@
     <message>
         <source>Simulated motion responses saved to %1.</source>
         <translation>Respostas de movimento simuladas salvas em %1.</translation>
+    </message>
+    <message>
+        <source>Linear motion</source>
+        <translation>Movimento linear</translation>
+    </message>
+    <message>
+        <source>Angular motion</source>
+        <translation>Movimento angular</translation>
     </message>
 </context>
 <context>
