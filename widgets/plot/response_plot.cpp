@@ -101,17 +101,33 @@ void ResponsePlot::setLegendCorner(Qt::Alignment corner)
 {
     // Qt::AlignAbsolute asks for the legend beside the axis rectangle, on the right, where it covers no data
     // (a scatter has points anywhere); the other corners are inside the axis rectangle
-    const bool outside = m_plot->plotLayout()->hasElement(0, 1);
+    const bool inInset = m_plot->legend->layout() == m_plot->axisRect()->insetLayout();
     if (corner.testFlag(Qt::AlignAbsolute)) {
-        if (!outside && m_plot->axisRect()->insetLayout()->take(m_plot->legend)) {
+        if (inInset && m_plot->axisRect()->insetLayout()->take(m_plot->legend)) {
             m_plot->plotLayout()->addElement(0, 1, m_plot->legend);
             m_plot->plotLayout()->setColumnStretchFactor(1, 0.001);
             m_plot->legend->setMargins(QMargins(4, 4, 4, 4));
         }
         return;
     }
-    if (!outside)
+    if (inInset)
         m_plot->axisRect()->insetLayout()->setInsetAlignment(0, corner);
+}
+
+void ResponsePlot::setLegendAbove(int columns)
+{
+    QCPLayoutGrid *grid = m_plot->plotLayout();
+    if (m_plot->legend->layout() != grid) {
+        grid->insertRow(0);
+        grid->addElement(0, 0, m_plot->legend); // takes it out of the axis rect's inset layout
+        grid->setRowStretchFactor(0, 0.001);
+        grid->setRowSpacing(0);
+    }
+    m_plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    m_plot->legend->setWrap(std::max(1, columns));
+    m_plot->legend->setBorderPen(Qt::NoPen);
+    m_plot->legend->setBrush(Qt::NoBrush);
+    m_plot->legend->setMargins(QMargins(6, 2, 6, 0));
 }
 
 void ResponsePlot::clear()

@@ -21,6 +21,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rehab::widgets {
@@ -49,6 +50,23 @@ QString speedErrorText(double v, const QString &unit)
     return numberText(std::abs(v) < 1e-6 ? 0.0 : v, unit, 3);
 }
 
+/// A row label broken into lines of about `limit` characters (or its longest word), so that the metric names do not
+/// take the width the two columns of values need.
+QString wrapped(const QString &text, qsizetype limit = 16)
+{
+    const QStringList words = text.split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    for (const QString &w : words)
+        limit = std::max(limit, w.size());
+    QStringList lines;
+    for (const QString &w : words) {
+        if (!lines.isEmpty() && lines.back().size() + 1 + w.size() <= limit)
+            lines.back() += QLatin1Char(' ') + w;
+        else
+            lines << w;
+    }
+    return lines.join(QLatin1Char('\n'));
+}
+
 QTableWidgetItem *cell(const QString &text)
 {
     auto *item = new QTableWidgetItem(text);
@@ -58,7 +76,8 @@ QTableWidgetItem *cell(const QString &text)
 
 void fitTableHeight(QTableWidget *table)
 {
-    int h = table->horizontalHeader()->height() + 2 * table->frameWidth();
+    table->resizeRowsToContents(); // the two-line row names
+    int h = table->horizontalHeader()->sizeHint().height() + 2 * table->frameWidth();
     for (int r = 0; r < table->rowCount(); ++r)
         h += table->rowHeight(r);
     table->setFixedHeight(h);
@@ -111,7 +130,9 @@ MotionView::MotionView(ChairDocument *document, QWidget *parent)
     m_export->setToolTip(tr("Save both simulated responses (references, V, W, wheel speeds, voltages) as CSV."));
     connect(m_export, &QPushButton::clicked, this, &MotionView::exportInteractive);
 
+    // Two rows: in one, the Portuguese labels and buttons needed a 1300 px window.
     auto *controls = new QHBoxLayout;
+    auto *actions = new QHBoxLayout;
     auto *linearLabel = new QLabel(tr("&Linear:"), this);
     linearLabel->setBuddy(m_linearCommand);
     auto *turnLabel = new QLabel(tr("&Turn:"), this);
@@ -129,9 +150,10 @@ MotionView::MotionView(ChairDocument *document, QWidget *parent)
     controls->addSpacing(8);
     controls->addWidget(m_showWheels);
     controls->addStretch(1);
-    controls->addWidget(import);
-    controls->addWidget(m_clearMeasured);
-    controls->addWidget(m_export);
+    actions->addWidget(import);
+    actions->addWidget(m_clearMeasured);
+    actions->addWidget(m_export);
+    actions->addStretch(1);
 
     auto *caption = new QLabel(tr("Each response starts from rest at t = 0 and runs through the chair's two speed "
                                   "loops. Sign convention: V > 0 drives forward; W > 0 turns right (the paper's eq. 4)."),
@@ -178,10 +200,14 @@ MotionView::MotionView(ChairDocument *document, QWidget *parent)
 
     m_metrics = new QTableWidget(7, 2, this);
     m_metrics->setObjectName(QStringLiteral("motionMetrics"));
-    m_metrics->setVerticalHeaderLabels({tr("Command"), tr("Rise time (10–90 %)"), tr("Settling time (±2 %)"),
-                                        tr("Overshoot"), tr("Final error (target − final)"), tr("Cross-motion peak"),
-                                        tr("Time at the PWM limit (left, right)")});
+    QStringList rowNames{tr("Command"), tr("Rise time (10–90 %)"), tr("Settling time (±2 %)"),
+                         tr("Overshoot"), tr("Final error (target − final)"), tr("Cross-motion peak"),
+                         tr("Time at the PWM limit (left, right)")};
+    for (QString &name : rowNames)
+        name = wrapped(name);
+    m_metrics->setVerticalHeaderLabels(rowNames);
     m_metrics->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    m_metrics->setWordWrap(false); // one line a value: a wrapped value outgrew its row
     m_metrics->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_metrics->setToolTip(tr("Metrics of V against its target for the linear command and of W against its target "
                              "for the turn. The cross-motion peak is the largest |W| while driving straight and "
@@ -215,11 +241,14 @@ MotionView::MotionView(ChairDocument *document, QWidget *parent)
     mv->addStretch(1);
 
     auto *bottom = new QHBoxLayout;
-    bottom->addWidget(m_metrics, 3);
-    bottom->addWidget(measuredBox, 2);
+    // The comparison as wide as its columns ("0.0101 m/s at 3.08 s"), the metrics take the rest.
+    m_comparisonTable->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    bottom->addWidget(m_metrics, 1);
+    bottom->addWidget(measuredBox, 0);
 
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(controls);
+    layout->addLayout(actions);
     layout->addWidget(caption);
     layout->addWidget(m_error);
     layout->addLayout(plots, 1);
@@ -339,9 +368,11 @@ void MotionView::redraw()
 
 void MotionView::showMetrics()
 {
+    // The command on a line of its own: "Movimento angular: direita" is wider than a column at 1280 px.
     m_metrics->setHorizontalHeaderLabels(
-        {tr("Linear motion: %1").arg(driveCommandName(DriveCommand(m_linearCommand->currentData().toInt()))),
-         tr("Angular motion: %1").arg(driveCommandName(DriveCommand(m_turnCommand->currentData().toInt())))});
+        {tr("Linear motion") + QLatin1Char('\n') + driveCommandName(DriveCommand(m_linearCommand->currentData().toInt())),
+         tr("Angular motion") + QLatin1Char('\n') + driveCommandName(DriveCommand(m_turnCommand->currentData().toInt()))});
+    fitTableHeight(m_metrics);
     for (int col = 0; col < 2; ++col) {
         const MotionStepResult &r = col == 0 ? m_linear : m_angular;
         const QString unit = col == 0 ? tr("m/s") : tr("rad/s");
