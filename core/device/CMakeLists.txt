@@ -11,7 +11,10 @@ target_sources(rehab_core PRIVATE
   virtual/pic18_device.cpp
   crc16.cpp
   dsp_protocol.cpp
+  dsp_engine.cpp
   dsp_session.cpp
+  link_worker.cpp
+  devsim_registry.cpp
   virtual/wheelchair_device.cpp
   dsp_monitor.cpp
 )

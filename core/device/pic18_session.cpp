@@ -9,6 +9,9 @@ namespace rehab::device {
 Pic18Session::Pic18Session(QObject *parent)
     : QObject(parent)
 {
+    // Children, so that moveToThread() takes them along (Pic18Link runs the session on its own thread).
+    m_link.setParent(this);
+    m_tick.setParent(this);
     m_tick.setInterval(TickMs);
     connect(&m_tick, &QTimer::timeout, this, &Pic18Session::onTick);
     connect(&m_link, &SerialLink::bytesReceived, this, &Pic18Session::onBytes);

@@ -12,3 +12,4 @@ rehab_add_test(tst_wheelchair_device LIBS Qt6::SerialPort LABELS device TIMEOUT 
 rehab_add_test(tst_wheelchair_cli LABELS device TIMEOUT 60)
 add_dependencies(tst_wheelchair_cli rehabctl)
 rehab_add_test(tst_dsp_monitor LABELS device TIMEOUT 30)
+rehab_add_test(tst_dsp_engine LABELS device TIMEOUT 30)

@@ -257,7 +257,7 @@ private slots:
         QVERIFY(!s.setTelemetry(true));
         QElapsedTimer clock;
         clock.start();
-        s.pump(2000);
+        QTest::qWait(2000);
         const double seconds = clock.elapsed() / 1000.0;
         QVERIFY(!s.setTelemetry(false));
         const double rate = got.size() / seconds;
@@ -289,10 +289,10 @@ private slots:
         std::vector<TelemetrySample> got;
         connect(&s, &DspSession::telemetryReceived, this, [&](const TelemetrySample &t) { got.push_back(t); });
         QVERIFY(!s.setTelemetry(true));
-        s.pump(300);
+        QTest::qWait(300);
         // A held puff of about the medium window (1 s): forward.
         dev.setLiveFlow(height);
-        s.pump(1000);
+        QTest::qWait(1000);
         QVERIFY(!got.empty());
         QCOMPARE(double(got.back().flow), double(float(height))); // the sensor reads the live value, not the script
         dev.setLiveFlow(std::nullopt);
