@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "wheelchair_device_command.h"
 
+#include "core/device/devsim_registry.h"
 #include "core/device/virtual/pic18_device.h"
 #include "core/eenm/patient.h"
 
@@ -115,6 +116,8 @@ int runPic18(const QStringList &args)
                  qPrintable(params.linkPath), qPrintable(device.slaveName()), qPrintable(params.eepromPath), qPrintable(mode),
                  params.timeScale, params.powerUpDelayMs, params.powerUpWhenOpened ? " after a client opens the link" : "");
     std::fflush(stdout);
+    // The window's port list shows the links of running devsims (removed again on exit).
+    const auto announced = announceDevsimLink({QStringLiteral("pic18f4520"), params.linkPath, device.slaveName(), QCoreApplication::applicationPid()});
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     const bool once = p.isSet(QStringLiteral("once"));
@@ -127,6 +130,8 @@ int runPic18(const QStringList &args)
     });
     poll.start(20);
     QCoreApplication::exec();
+    if (announced)
+        withdrawDevsimLink(*announced);
     const Pic18DeviceStatus st = device.status();
     device.stop();
     std::fprintf(stdout, "Virtual PIC18F4520 off (%d configuration characters stored%s).\n", st.configCharsStored,

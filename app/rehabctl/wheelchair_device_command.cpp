@@ -4,6 +4,7 @@
 
 #include "cli_common.h"
 
+#include "core/device/devsim_registry.h"
 #include "core/device/dsp_session.h"
 #include "core/device/virtual/wheelchair_device.h"
 #include "core/io/chair_file.h"
@@ -230,6 +231,8 @@ int runWheelchairDevsim(const QStringList &args)
                  qPrintable(device.slaveName()), params.flashPath.isEmpty() ? "(none)" : qPrintable(params.flashPath), ProtocolMajor,
                  ProtocolMinor);
     std::fflush(stdout);
+    // The window's port list shows the links of running devsims (removed again on exit).
+    const auto announced = announceDevsimLink({QStringLiteral("wheelchair"), params.linkPath, device.slaveName(), QCoreApplication::applicationPid()});
     std::optional<RawTerminal> raw;
     KeyFlow keyFlow(device);
     std::unique_ptr<QSocketNotifier> keyNotifier;
@@ -268,6 +271,8 @@ int runWheelchairDevsim(const QStringList &args)
     raw.reset();
     if (keys)
         std::fprintf(stdout, "\n");
+    if (announced)
+        withdrawDevsimLink(*announced);
     const WheelchairDeviceStatus st = device.status();
     device.stop();
     std::fprintf(stdout, "Virtual wheelchair off (%d frames, %d bad, %d commits, %d telemetry samples, %d commands decoded).\n",
