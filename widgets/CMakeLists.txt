@@ -29,6 +29,7 @@ add_library(rehab_widgets STATIC
   translations.cpp
   plot/strip_chart.cpp
   device/dsp_panel.cpp
+  device/port_combo.cpp
 )
 target_link_libraries(rehab_widgets
   PUBLIC rehab_core Qt6::Widgets Qt6::PrintSupport Qt6::Svg QCustomPlotQt6::QCustomPlotQt6

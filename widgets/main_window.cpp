@@ -2,6 +2,8 @@
 // The workbench's main window: tabs (EENM-PID first), menus, shortcuts, status bar, settings, language.
 #include "widgets/main_window.h"
 
+#include "widgets/device/dsp_panel.h"
+
 #include "widgets/eenm/eenm_tab.h"
 #include "widgets/plot/response_plot.h"
 #include "widgets/report/chair_report.h"
@@ -510,9 +512,15 @@ void MainWindow::switchLanguage(const QString &code)
     const QString chairPath = m_wheelchair->document()->path();
     const bool chairModified = m_wheelchair->document()->isModified();
     const int currentTab = m_tabs->currentIndex();
+    // The chair's link (and its virtual chair, and the telemetry) is handed over, not closed: the language is no reason
+    // to drop a connection.
+    auto *oldDevice = m_wheelchair->findChild<DspPanel *>(QStringLiteral("dspPanel"));
+    DspPanel::ConnectionHandle link = oldDevice ? oldDevice->takeConnection() : DspPanel::ConnectionHandle{};
     QWidget *old = m_tabs;
     buildUi();
     delete old;
+    if (auto *device = m_wheelchair->findChild<DspPanel *>(QStringLiteral("dspPanel")); device && link)
+        device->adoptConnection(std::move(link));
     m_wheelchair->document()->setSetup(chair);
     m_wheelchair->document()->setPath(chairPath);
     m_wheelchair->document()->setModified(chairModified);

@@ -2,6 +2,8 @@
 // The wheelchair's Device view driven like a user against the in-process virtual chair over a pseudo-terminal.
 #include "widget_test_util.h"
 
+#include "core/device/audit_log.h"
+#include "core/device/devsim_registry.h"
 #include "core/io/chair_file.h"
 #include "widgets/device/dsp_panel.h"
 #include "widgets/plot/strip_chart.h"
@@ -9,7 +11,14 @@
 #include "widgets/wheelchair/chair_document.h"
 #include "widgets/wheelchair/wheelchair_tab.h"
 
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
+#include <QLineEdit>
+#include <QPointer>
+#include <QSettings>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QTabWidget>
@@ -17,6 +26,8 @@
 #include <QTemporaryDir>
 #include <QToolButton>
 #include <QtTest>
+
+#include <qcustomplot.h>
 
 using namespace rehab;
 using namespace rehab::device;
@@ -72,6 +83,7 @@ class TestDspPanel : public QObject {
         panel.show();
         QVERIFY(panel.selectPort(DspPanel::virtualPortId()));
         click(&panel, "connectButton");
+        QTRY_VERIFY_WITH_TIMEOUT(!panel.busy(), OpMs); // the link answers from its own thread
         QVERIFY2(panel.isConnected(), qPrintable(text(&panel, "resultLabel")));
     }
 
@@ -84,6 +96,18 @@ class TestDspPanel : public QObject {
         QCOMPARE(name, QStringLiteral("dspConfirmDialog"));
         if (dialogText)
             *dialogText = body;
+    }
+
+    static bool selectPortAndConnect(DspPanel &panel, const QString &id)
+    {
+        if (!panel.selectPort(id))
+            return false;
+        click(&panel, "connectButton");
+        if (!QTest::qWaitFor([&] { return !panel.busy(); }, OpMs))
+            return false;
+        const bool ok = panel.isConnected();
+        click(&panel, "disconnectButton");
+        return ok;
     }
 
 private slots:
@@ -211,7 +235,7 @@ private slots:
         int redraws = 0;
         connect(&panel, &DspPanel::telemetryRedrawn, this, [&](double) { ++redraws; });
         click(&panel, "telemetryButton");
-        QVERIFY(panel.telemetryOn());
+        QTRY_VERIFY(panel.telemetryOn());
         QTRY_VERIFY_WITH_TIMEOUT(left->pointCount(1) > 10, 3000);
         const int first = left->pointCount(1);
         QTRY_VERIFY_WITH_TIMEOUT(left->pointCount(1) > first + 10, 3000);
@@ -236,7 +260,7 @@ private slots:
         QVERIFY2(redraws < s.received, qPrintable(QStringLiteral("%1 redraws, %2 samples").arg(redraws).arg(s.received)));
         QVERIFY(redraws > 10);
         click(&panel, "telemetryButton");
-        QVERIFY(!panel.telemetryOn());
+        QTRY_VERIFY(!panel.telemetryOn() && !panel.busy());
         QVERIFY(child<QPlainTextEdit>(&panel, "deviceConsole")->toPlainText().contains(QLatin1String("TELEMETRY_DATA frames")));
     }
 
@@ -265,11 +289,166 @@ private slots:
         click(&panel, "telemetryButton");
         QTRY_VERIFY_WITH_TIMEOUT(panel.recorder().size() > 5, 3000);
         click(&panel, "readButton"); // frame 2: the chair hangs
+        QTRY_VERIFY_WITH_TIMEOUT(!panel.busy(), OpMs);
         const QString result = text(&panel, "resultLabel");
         QVERIFY2(result.contains(QLatin1String("could not be read")) && result.contains(QLatin1String("no answer"))
                      && result.contains(QLatin1String("#b00020")),
                  qPrintable(result));
         QTRY_VERIFY_WITH_TIMEOUT(text(&panel, "telemetryStatusLabel").contains(QLatin1String("No telemetry for")), 3000);
+    }
+
+    void guiThreadBlockedInTheMiddleOfAPush()
+    {
+        // The link runs on its own thread: a GUI thread that stops for 2 s (a long redraw, a slow disk) costs nothing.
+        ChairDocument doc;
+        wheelchair::ChairSetup s = doc.setup();
+        s.rightLoop.gains.ki *= 1.3;
+        doc.setSetup(s);
+        DspPanel panel(&doc);
+        connectVirtual(panel);
+        int blockedAt = -1;
+        int total = 0;
+        connect(&panel, &DspPanel::pushProgress, this, [&](int done, int all) {
+            total = all;
+            if (blockedAt < 0 && done >= 10) {
+                blockedAt = done;
+                QElapsedTimer busy;
+                busy.start();
+                while (busy.elapsed() < 2000) {
+                } // a busy sleep: no event is handled on this thread meanwhile
+            }
+        });
+        pushConfirmed(panel);
+        QVERIFY(blockedAt >= 10 && blockedAt < total);
+        const DspPushResult r = *panel.lastPush();
+        QVERIFY2(r.verified, qPrintable(r.error));
+        QCOMPARE(r.retries, 0); // not one answer was missed while the GUI thread slept
+        QCOMPARE(*WheelchairVirtualDevice::readFlashFile(panel.virtualFlashPath()), io::chairConfigOf(doc.setup()).values);
+    }
+
+    void closedInTheMiddleOfAPushIsAudited()
+    {
+        QFile::remove(defaultAuditLogPath());
+        ChairDocument doc;
+        auto *panel = new DspPanel(&doc);
+        // The chair hangs at the 10th write (frame 0 is HELLO): the push is surely still writing when the window goes.
+        connectVirtual(*panel, *parseWheelchairDeviceFault(QStringLiteral("stop:10")));
+        const QString flash = panel->virtualFlashPath();
+        QPointer<DspPanel> alive(panel);
+        connect(panel, &DspPanel::pushProgress, this, [&](int done, int) {
+            if (done == 5 && alive)
+                QTimer::singleShot(0, this, [&] { delete alive.data(); }); // the window closes, the push not finished
+        });
+        panel->setConfirmation([](const QString &, const QString &) { return true; });
+        click(panel, "pushButton");
+        QTRY_VERIFY_WITH_TIMEOUT(!alive, OpMs);
+        QFile log(defaultAuditLogPath());
+        QVERIFY(log.open(QIODevice::ReadOnly));
+        const QList<QByteArray> lines = log.readAll().trimmed().split('\n');
+        const QJsonObject e = QJsonDocument::fromJson(lines.last()).object();
+        QCOMPARE(e.value(QStringLiteral("action")).toString(), QStringLiteral("push"));
+        QCOMPARE(e.value(QStringLiteral("result")).toString(), QStringLiteral("interrupted"));
+        const QJsonObject d = e.value(QStringLiteral("details")).toObject();
+        QCOMPARE(d.value(QStringLiteral("device")).toString(), QStringLiteral("wheelchair-dsp"));
+        QVERIFY(d.value(QStringLiteral("closedDuringPush")).toBool());
+        QCOMPARE(d.value(QStringLiteral("parameters")).toObject().size(), int(paramTable().size()));
+        const QString message = e.value(QStringLiteral("message")).toString();
+        QVERIFY2(message.contains(QLatin1String("The window was closed during the push")), qPrintable(message));
+        // Stopped while writing: the audit says so, and the flash was indeed never written.
+        QCOMPARE(d.value(QStringLiteral("stage")).toString(), QStringLiteral("writing"));
+        QVERIFY2(message.contains(QStringLiteral("9 of %1 values confirmed").arg(paramTable().size()))
+                     && message.contains(QLatin1String("nothing was committed")),
+                 qPrintable(message));
+        QVERIFY(!QFile::exists(flash));
+    }
+
+    void portListTakesATypedLinkAndRemembersIt()
+    {
+        QSettings().remove(QStringLiteral("device/wheelchairRecentPorts"));
+        // A chair served like `rehabctl devsim wheelchair --link PATH`, outside the panel.
+        WheelchairDeviceParams p;
+        p.linkPath = m_dir.filePath(QStringLiteral("typed-chair"));
+        p.flashPath = m_dir.filePath(QStringLiteral("typed.flash"));
+        p.serial = "VWC-TYPED";
+        WheelchairVirtualDevice chair;
+        QVERIFY(!chair.start(p));
+        {
+            ChairDocument doc;
+            DspPanel panel(&doc);
+            panel.show();
+            auto *combo = child<QComboBox>(&panel, "portCombo");
+            QVERIFY(combo->isEditable());
+            combo->lineEdit()->clear();
+            QTest::keyClicks(combo->lineEdit(), p.linkPath);
+            click(&panel, "connectButton");
+            QTRY_VERIFY_WITH_TIMEOUT(!panel.busy(), OpMs);
+            QVERIFY2(panel.isConnected(), qPrintable(text(&panel, "resultLabel")));
+            QVERIFY(text(&panel, "identityLabel").contains(QLatin1String("VWC-TYPED")));
+            QVERIFY(!panel.virtualChair());
+            click(&panel, "disconnectButton");
+        }
+        ChairDocument doc;
+        DspPanel again(&doc);
+        auto *combo = child<QComboBox>(&again, "portCombo");
+        const int i = combo->findData(p.linkPath);
+        QVERIFY(i >= 0);
+        QVERIFY2(combo->itemText(i).contains(QLatin1String("used recently")), qPrintable(combo->itemText(i)));
+        chair.stop();
+    }
+
+    void runningDevsimLinksAreListed()
+    {
+        QTemporaryDir registry;
+        qputenv("REHAB_DEVSIM_DIR", registry.path().toLocal8Bit());
+        WheelchairDeviceParams p;
+        p.linkPath = m_dir.filePath(QStringLiteral("announced-chair"));
+        WheelchairVirtualDevice chair;
+        QVERIFY(!chair.start(p));
+        const auto running = announceDevsimLink({QStringLiteral("wheelchair"), p.linkPath, chair.slaveName(), QCoreApplication::applicationPid()});
+        QVERIFY(running);
+        // One whose process is gone (killed without cleaning up): not listed, and its file is removed.
+        const auto stale = announceDevsimLink({QStringLiteral("wheelchair"), p.linkPath, QStringLiteral("/dev/pts/999"), 0x7ffffff0});
+        QVERIFY(stale);
+        // A stimulator's link is not a chair's.
+        const auto pic = announceDevsimLink({QStringLiteral("pic18f4520"), p.linkPath, chair.slaveName(), QCoreApplication::applicationPid() + 0});
+        QVERIFY(pic && *pic != *running);
+        ChairDocument doc;
+        DspPanel panel(&doc);
+        auto *combo = child<QComboBox>(&panel, "portCombo");
+        const int i = combo->findData(p.linkPath);
+        QVERIFY(i >= 0);
+        QVERIFY2(combo->itemText(i).contains(QLatin1String("rehabctl devsim")) && combo->itemText(i).contains(chair.slaveName()),
+                 qPrintable(combo->itemText(i)));
+        QCOMPARE(int(runningDevsimLinks(QStringLiteral("wheelchair")).size()), 1);
+        QVERIFY(!QFile::exists(*stale));
+        QVERIFY(selectPortAndConnect(panel, p.linkPath));
+        withdrawDevsimLink(*running);
+        withdrawDevsimLink(*pic);
+        QVERIFY(runningDevsimLinks().empty());
+        qunsetenv("REHAB_DEVSIM_DIR");
+    }
+
+    void parameterNamesAreShownWhole()
+    {
+        ChairDocument doc;
+        DspPanel panel(&doc);
+        connectVirtual(panel);
+        pushConfirmed(panel);
+        auto *table = child<QTableWidget>(&panel, "pushResultsTable");
+        QVERIFY(table->isVisible());
+        const QFontMetrics fm(table->font());
+        for (int row = 0; row < table->rowCount(); ++row) {
+            const QTableWidgetItem *name = table->item(row, 0);
+            const QRect cell = table->visualItemRect(name).adjusted(3, 1, -3, -1);
+            const QRect need = fm.boundingRect(QRect(0, 0, cell.width(), 10000), Qt::TextWordWrap, name->text());
+            QVERIFY2(need.width() <= cell.width() && need.height() <= cell.height(),
+                     qPrintable(QStringLiteral("%1: needs %2x%3, the cell is %4x%5")
+                                    .arg(name->text())
+                                    .arg(need.width())
+                                    .arg(need.height())
+                                    .arg(cell.width())
+                                    .arg(cell.height())));
+        }
     }
 
     void isTheDeviceViewOfTheWheelchairTab()
@@ -286,24 +465,30 @@ private slots:
     {
         // Connected, after a push, with telemetry; saved for a person to look at when REHAB_SCREENSHOT_DIR is set.
         const QString dir = qEnvironmentVariable("REHAB_SCREENSHOT_DIR");
-        for (const QString &lang : {QStringLiteral("en"), QStringLiteral("pt_BR")}) {
+        int shot = 0;
+        for (const QString &lang : {QStringLiteral("en"), QStringLiteral("pt_BR")})
+        for (const QSize size : {QSize(1280, 800), QSize(1920, 1080)}) {
             QVERIFY(widgets::installTranslations(lang));
             widgets::WheelchairTab tab;
-            tab.resize(1600, 1000);
+            tab.resize(size);
             auto *panel = child<DspPanel>(&tab, "dspPanel");
             auto *views = child<QTabWidget>(&tab, "wheelchairViews");
             views->setCurrentWidget(panel);
             tab.show();
             QVERIFY(QTest::qWaitForWindowExposed(&tab));
             DspPanel::VirtualOptions o;
-            o.flashPath = m_dir.filePath(QStringLiteral("shot-%1.flash").arg(lang));
+            o.flashPath = m_dir.filePath(QStringLiteral("shot-%1.flash").arg(++shot));
             panel->setVirtualOptions(o);
             QVERIFY(panel->selectPort(DspPanel::virtualPortId()));
             click(panel, "connectButton");
-            QVERIFY(panel->isConnected());
+            QTRY_VERIFY_WITH_TIMEOUT(panel->isConnected(), OpMs);
+            if (lang == QLatin1String("pt_BR"))
+                QVERIFY2(text(panel, "resultLabel").contains(QStringLiteral("Conectado à cadeira de rodas virtual")),
+                         qPrintable(text(panel, "resultLabel")));
             panel->setConfirmation([](const QString &, const QString &) { return true; });
             click(panel, "pushButton");
-            QVERIFY(panel->lastPush() && panel->lastPush()->verified);
+            QTRY_VERIFY_WITH_TIMEOUT(panel->lastPush().has_value(), OpMs);
+            QVERIFY(panel->lastPush()->verified);
             click(panel, "telemetryButton");
             QTest::qWait(200);
             panel->virtualChair()->sendPulse(wheelchair::DriveCommand::Forward);
@@ -311,12 +496,31 @@ private slots:
             panel->virtualChair()->sendPulse(wheelchair::DriveCommand::Left);
             QTest::qWait(1300);
             QTRY_VERIFY(child<StripChart>(panel, "flowPlot")->pointCount(0) > 100);
+            // With the frames console open: the plots are shorter and their legends must still leave the data free.
+            QTest::mouseClick(child<QToolButton>(panel, "consoleToggle"), Qt::LeftButton);
+            QTest::qWait(3 * DspPanel::RedrawIntervalMs);
+            for (const char *name : {"leftWheelPlot", "rightWheelPlot", "dutyPlot", "flowPlot"}) {
+                auto *plot = child<StripChart>(panel, name)->findChild<QCustomPlot *>(QStringLiteral("customPlot"));
+                const double legendBottom = plot->legend->outerRect().bottom();
+                for (int g = 0; g < plot->graphCount(); ++g) {
+                    if (plot->graph(g)->valueAxis() != plot->yAxis)
+                        continue;
+                    bool found = false;
+                    const QCPRange r = plot->graph(g)->data()->valueRange(found);
+                    if (found)
+                        QVERIFY2(plot->yAxis->coordToPixel(r.upper) > legendBottom,
+                                 qPrintable(QStringLiteral("%1: data at %2 px, legend down to %3 px")
+                                                .arg(QLatin1String(name))
+                                                .arg(plot->yAxis->coordToPixel(r.upper))
+                                                .arg(legendBottom)));
+                }
+            }
             const QImage image = tab.grab().toImage();
-            QCOMPARE(image.size(), QSize(1600, 1000));
+            QCOMPARE(image.size(), size);
             if (lang == QLatin1String("pt_BR"))
                 QVERIFY2(text(panel, "resultLabel").contains(QLatin1String("Verificado")), qPrintable(text(panel, "resultLabel")));
             if (!dir.isEmpty())
-                QVERIFY(image.save(QStringLiteral("%1/dsp-panel-%2.png").arg(dir, lang)));
+                QVERIFY(image.save(QStringLiteral("%1/dsp-panel-%2-%3x%4.png").arg(dir, lang).arg(size.width()).arg(size.height())));
             click(panel, "disconnectButton");
         }
         QVERIFY(widgets::installTranslations(QStringLiteral("en")));

@@ -3,6 +3,7 @@
 #include "widget_test_util.h"
 
 #include "core/io/patient_file.h"
+#include "widgets/device/dsp_panel.h"
 #include "widgets/eenm/eenm_tab.h"
 #include "widgets/main_window.h"
 #include "widgets/translations.h"
@@ -138,6 +139,49 @@ private slots:
         QCOMPARE(QSettings().value(QStringLiteral("language")).toString(), QStringLiteral("pt_BR"));
         w.findChild<QAction *>(QStringLiteral("actionLanguage_en"))->trigger();
         QCOMPARE(w.menuBar()->actions().first()->text(), QStringLiteral("&File"));
+    }
+
+    void languageSwitchWhileTelemetryRuns()
+    {
+        // The window rebuilds its widgets in the new language; the chair's link, its virtual chair and the telemetry
+        // go on in the new Device view.
+        QTemporaryDir dir;
+        MainWindow w;
+        w.resize(1280, 800);
+        w.show();
+        auto *panel = w.findChild<widgets::DspPanel *>(QStringLiteral("dspPanel"));
+        QVERIFY(panel);
+        widgets::DspPanel::VirtualOptions o;
+        o.flashPath = dir.filePath(QStringLiteral("chair.flash"));
+        panel->setVirtualOptions(o);
+        QVERIFY(panel->selectPort(widgets::DspPanel::virtualPortId()));
+        panel->connectChair();
+        QTRY_VERIFY_WITH_TIMEOUT(panel->isConnected(), 10000);
+        panel->setTelemetry(true);
+        QTRY_VERIFY_WITH_TIMEOUT(panel->recorder().size() > 10, 5000);
+        const auto *chair = panel->virtualChair();
+        QVERIFY(chair && chair->status().running);
+        w.findChild<QAction *>(QStringLiteral("actionLanguage_pt_BR"))->trigger();
+        QCOMPARE(widgets::currentLanguage(), QStringLiteral("pt_BR"));
+        auto *after = w.findChild<widgets::DspPanel *>(QStringLiteral("dspPanel"));
+        QVERIFY(after && after != panel);
+        QVERIFY(after->isConnected());
+        QVERIFY(after->telemetryOn());
+        QCOMPARE(after->virtualChair(), chair); // the same chair, still running
+        const std::size_t before = after->recorder().size();
+        QTRY_VERIFY_WITH_TIMEOUT(after->recorder().size() > before + 10, 5000);
+        QCOMPARE(int(after->recorder().stats(1e9).gaps), 0);
+        auto *telemetry = after->findChild<QPushButton *>(QStringLiteral("telemetryButton"));
+        QVERIFY(telemetry && telemetry->isChecked() && telemetry->text().contains(QStringLiteral("telemetria")));
+        // And back, then off: the switch can happen again and the link still answers.
+        w.findChild<QAction *>(QStringLiteral("actionLanguage_en"))->trigger();
+        after = w.findChild<widgets::DspPanel *>(QStringLiteral("dspPanel"));
+        QVERIFY(after->isConnected() && after->telemetryOn());
+        after->setTelemetry(false);
+        QTRY_VERIFY_WITH_TIMEOUT(!after->telemetryOn() && !after->busy(), 5000);
+        QVERIFY(after->isConnected());
+        after->disconnectChair();
+        QVERIFY(!after->isConnected());
     }
 
     void grabbedWindowShowsTheDesign_data()

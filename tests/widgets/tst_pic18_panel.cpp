@@ -14,6 +14,11 @@
 #include <QLabel>
 #include <QPlainTextEdit>
 #include <QProcess>
+#include <QJsonDocument>
+#include <QLineEdit>
+#include <QSettings>
+#include <QJsonObject>
+#include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -32,15 +37,14 @@ constexpr double FastScale = 0.1;   ///< the virtual board 10 times faster than 
 constexpr int FastPushMs = 15000;   ///< a fast push takes about 1 s; generous for ASan on a shared machine
 constexpr int RealTimePushMs = 30000;
 
-/// Each sent character followed by its echo, as the console shows a confirmed field.
-QString echoed(const QByteArray &field)
+/// A confirmed field as the console shows it: the sent text on one line, its echo aligned on the next.
+bool echoed(const QString &console, const QString &field)
 {
-    QString s;
-    for (char c : field) {
-        s += QLatin1Char(c);
-        s += QLatin1Char(c);
-    }
-    return s;
+    const QStringList lines = console.split(QLatin1Char('\n'));
+    for (qsizetype i = 0; i + 1 < lines.size(); ++i)
+        if (lines[i] == QStringLiteral("\u2192 ") + field)
+            return lines[i + 1] == QStringLiteral("\u2190 ") + field;
+    return false;
 }
 } // namespace
 
@@ -95,6 +99,43 @@ private slots:
         QVERIFY(child<QLabel>(&panel, "stepsLabel")->text().contains(QLatin1String("sets its switch SW1")));
         QVERIFY(!panel.selectPort(QStringLiteral("/dev/no-such-port")));
         QVERIFY(!child<QPushButton>(&panel, "cancelButton")->isEnabled());
+    }
+
+    void portListTakesATypedLinkAndRemembersIt()
+    {
+        QSettings().remove(QStringLiteral("device/pic18RecentPorts"));
+        // A board served like `rehabctl devsim pic18f4520 --link PATH --mode config`, outside the panel.
+        Pic18DeviceParams p;
+        p.linkPath = m_dir.filePath(QStringLiteral("typed-board"));
+        p.eepromPath = m_dir.filePath(QStringLiteral("typed.eeprom"));
+        p.mode = Pic18DeviceParams::Mode::Config;
+        p.timeScale = FastScale;
+        p.powerUpDelayMs = 50;
+        p.powerUpWhenOpened = true;
+        Pic18VirtualDevice board;
+        QVERIFY(!board.start(p));
+        {
+            Pic18Panel panel;
+            const Pic18ConfigResult config = makePic18Config(Pic18Values{});
+            panel.setRequestSource([config] { return Pic18PushRequest{config, QStringLiteral("p1")}; });
+            panel.setConfirmation([](const QString &, const QString &) { return true; });
+            auto *combo = child<QComboBox>(&panel, "portCombo");
+            QVERIFY(combo->isEditable());
+            combo->lineEdit()->clear();
+            QTest::keyClicks(combo->lineEdit(), p.linkPath);
+            QVERIFY(child<QLabel>(&panel, "stepsLabel")->text().contains(QLatin1String("SW1")));
+            QSignalSpy finished(&panel, &Pic18Panel::pushFinished);
+            QTest::mouseClick(child<QPushButton>(&panel, "pushButton"), Qt::LeftButton);
+            QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, FastPushMs);
+            const auto r = finished.at(0).at(0).value<Pic18PushResult>();
+            QVERIFY2(r.verified(), qPrintable(r.message));
+        }
+        Pic18Panel again;
+        auto *combo = child<QComboBox>(&again, "portCombo");
+        const int i = combo->findData(p.linkPath);
+        QVERIFY(i >= 0);
+        QVERIFY2(combo->itemText(i).contains(QLatin1String("used recently")), qPrintable(combo->itemText(i)));
+        board.stop();
     }
 
     void refusesADesignThatCannotBeSent()
@@ -152,8 +193,9 @@ private slots:
         QCOMPARE(progress(panel), 62);
         const QString c = console(panel);
         QVERIFY2(c.contains(QStringLiteral("Iniciando configuração")), qPrintable(c)); // Latin-1 decoded
-        QVERIFY2(c.contains(echoed("3.1725e-003")), qPrintable(c));
-        QVERIFY(c.contains(echoed("30000")));
+        QVERIFY2(echoed(c, QStringLiteral("3.1725e-003")), qPrintable(c));
+        QVERIFY(echoed(c, QStringLiteral("30000")));
+        QVERIFY2(!c.contains(QLatin1String("33..11")), qPrintable(c)); // not interleaved character by character
         QVERIFY(c.contains(QLatin1String("Final da leitura")));
         QVERIFY(child<QPushButton>(&panel, "pushButton")->isEnabled());
         QVERIFY(!child<QPushButton>(&panel, "cancelButton")->isEnabled());
@@ -218,7 +260,63 @@ private slots:
         QVERIFY2(result(panel).contains(QLatin1String("Cancelled: the stimulator holds a partial configuration")),
                  qPrintable(result(panel)));
         QVERIFY(result(panel).contains(QLatin1String("Stored as sent: TS.")));
-        QCOMPARE(progress(panel), 15);
+        // The cancel crosses to the link's thread: a character already in flight may still be confirmed.
+        QVERIFY2(progress(panel) >= 15 && progress(panel) <= 17, qPrintable(QString::number(progress(panel))));
+    }
+
+    void guiThreadBlockedInTheMiddleOfAPush()
+    {
+        // The link runs on its own thread: each echo is seen when it arrives, not when the GUI thread gets to it.
+        Pic18Panel panel;
+        setUp(panel, makePic18Config({3e-3, 3.1725e-3, 3.5784e-2, 1.686e-4, 1.0, 30000, QStringLiteral("08")}));
+        QSignalSpy finished(&panel, &Pic18Panel::pushFinished);
+        auto *bar = child<QProgressBar>(&panel, "pushProgress");
+        bool blocked = false;
+        connect(bar, &QProgressBar::valueChanged, this, [&](int v) {
+            if (!blocked && v >= 20) {
+                blocked = true;
+                QElapsedTimer busy;
+                busy.start();
+                while (busy.elapsed() < 2000) {
+                } // a busy sleep: no event is handled on this thread meanwhile
+            }
+        });
+        clickPushAndConfirm(panel, nullptr);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, FastPushMs);
+        QVERIFY(blocked);
+        const auto r = finished.at(0).at(0).value<Pic18PushResult>();
+        QVERIFY2(r.verified(), qPrintable(r.message));
+        const int echoMs = Pic18ProtocolOptions{}.scaled(FastScale).echoMs;
+        QVERIFY2(r.timing.echoWaitMaxMs < echoMs,
+                 qPrintable(QStringLiteral("the slowest echo took %1 ms (timeout %2 ms)").arg(r.timing.echoWaitMaxMs).arg(echoMs)));
+    }
+
+    void closedInTheMiddleOfAPushIsAudited()
+    {
+        QFile::remove(defaultAuditLogPath());
+        auto *panel = new Pic18Panel;
+        setUp(*panel, makePic18Config({1e-3, 3.1725e-3, 3.5784e-2, 1.686e-4, 1.0, 10000, QStringLiteral("08")}));
+        QPointer<Pic18Panel> alive(panel);
+        auto *bar = child<QProgressBar>(panel, "pushProgress");
+        connect(bar, &QProgressBar::valueChanged, this, [&](int v) {
+            if (v == 20 && alive)
+                QTimer::singleShot(0, this, [&] { delete alive.data(); }); // the window closes, the push not finished
+        });
+        clickPushAndConfirm(*panel, nullptr);
+        QTRY_VERIFY_WITH_TIMEOUT(!alive, FastPushMs);
+        QFile log(defaultAuditLogPath());
+        QVERIFY(log.open(QIODevice::ReadOnly));
+        const QJsonObject e = QJsonDocument::fromJson(log.readAll().trimmed().split('\n').last()).object();
+        QCOMPARE(e.value(QStringLiteral("action")).toString(), QStringLiteral("push"));
+        QCOMPARE(e.value(QStringLiteral("result")).toString(), QStringLiteral("cancelled"));
+        QCOMPARE(e.value(QStringLiteral("patient")).toString(), QStringLiteral("p4"));
+        const QJsonObject d = e.value(QStringLiteral("details")).toObject();
+        QVERIFY(d.value(QStringLiteral("closedDuringPush")).toBool());
+        const int confirmed = d.value(QStringLiteral("confirmedChars")).toInt();
+        QVERIFY2(confirmed >= 20 && confirmed < 62, qPrintable(QString::number(confirmed)));
+        const QString message = e.value(QStringLiteral("message")).toString();
+        QVERIFY2(message.contains(QLatin1String("The window was closed during the push")) && message.contains(QLatin1String("TS")),
+                 qPrintable(message));
     }
 
     void realTimePushTakesAsLongAsTheFirmware()
@@ -263,10 +361,11 @@ private slots:
 
         // Optional screenshots for a person to look at (REHAB_SCREENSHOT_DIR), in English and pt_BR.
         const QString dir = qEnvironmentVariable("REHAB_SCREENSHOT_DIR");
-        for (const QString &lang : {QStringLiteral("en"), QStringLiteral("pt_BR")}) {
+        for (const QString &lang : {QStringLiteral("en"), QStringLiteral("pt_BR")})
+        for (const QSize size : {QSize(1280, 800), QSize(1920, 1080)}) {
             QVERIFY(widgets::installTranslations(lang));
             EenmTab t;
-            t.resize(1500, 900);
+            t.resize(size);
             auto *p = child<Pic18Panel>(&t, "pic18Panel");
             setUp(*p, r.config);
             auto *tabs = child<QTabWidget>(&t, "eenmViews");
@@ -283,15 +382,15 @@ private slots:
                 QTest::qWait(300);
                 QCOMPARE(QProcess::execute(QStringLiteral("import"),
                                            {QStringLiteral("-window"), QStringLiteral("root"),
-                                            QStringLiteral("%1/screen-%2.png").arg(dir, lang)}),
+                                            QStringLiteral("%1/screen-%2-%3x%4.png").arg(dir, lang).arg(size.width()).arg(size.height())}),
                          0);
             }
             const QImage image = t.grab().toImage();
-            QCOMPARE(image.size(), QSize(1500, 900));
+            QCOMPARE(image.size(), size);
             if (lang == QLatin1String("pt_BR"))
                 QVERIFY2(result(*p).contains(QLatin1String("Verificad")), qPrintable(result(*p)));
             if (!dir.isEmpty())
-                QVERIFY(image.save(QStringLiteral("%1/panel-%2.png").arg(dir, lang)));
+                QVERIFY(image.save(QStringLiteral("%1/panel-%2-%3x%4.png").arg(dir, lang).arg(size.width()).arg(size.height())));
         }
         QVERIFY(widgets::installTranslations(QStringLiteral("en")));
     }

@@ -2,7 +2,9 @@
 // The wheelchair's Device view: connect to the DSP (or the virtual chair), push with read-back, read, live telemetry.
 #include "widgets/device/dsp_panel.h"
 
+#include "core/device/audit_log.h"
 #include "core/io/chair_file.h"
+#include "widgets/device/port_combo.h"
 #include "widgets/plot/strip_chart.h"
 #include "widgets/wheelchair/chair_document.h"
 
@@ -20,7 +22,6 @@
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QScrollBar>
-#include <QSerialPortInfo>
 #include <QStackedWidget>
 #include <QStandardPaths>
 #include <QTableWidget>
@@ -131,7 +132,10 @@ QTableWidget *paramTableWidget(const QStringList &headers, QWidget *parent)
         t->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
     t->setEditTriggers(QAbstractItemView::NoEditTriggers);
     t->setSelectionMode(QAbstractItemView::NoSelection);
-    t->setWordWrap(false);
+    // Long names ("distance between the drive wheels (m)") wrap onto a second line instead of being cut off.
+    t->setWordWrap(true);
+    t->setTextElideMode(Qt::ElideNone);
+    t->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     return t;
 }
 
@@ -160,11 +164,11 @@ DspPanel::DspPanel(ChairDocument *document, QWidget *parent)
     setObjectName(QStringLiteral("dspPanel"));
 
     // --- the chair: port, connect, identity ---------------------------------------------------------
-    m_ports = new QComboBox(this);
+    m_ports = new PortCombo(QStringLiteral("device/wheelchairRecentPorts"), QStringLiteral("wheelchair"), this);
     m_ports->setObjectName(QStringLiteral("portCombo"));
-    m_ports->setMinimumContentsLength(20);
     m_ports->setToolTip(tr("The serial port of the chair's DSP, or the virtual wheelchair to try everything without "
-                           "hardware."));
+                           "hardware. Any path can be typed in: the link of a running \"rehabctl devsim wheelchair\", "
+                           "or /dev/ttyUSB0."));
     m_refresh = new QPushButton(tr("Re&fresh"), this);
     m_refresh->setObjectName(QStringLiteral("refreshPortsButton"));
     m_refresh->setToolTip(tr("Look again for serial ports (after plugging the cable in)."));
@@ -354,6 +358,7 @@ DspPanel::DspPanel(ChairDocument *document, QWidget *parent)
     m_console->setMaximumBlockCount(ConsoleMaxBlocks);
     m_console->setLineWrapMode(QPlainTextEdit::NoWrap);
     m_console->setMinimumHeight(140);
+    m_console->setMaximumHeight(220); // the plots keep most of the height
     m_console->setVisible(false);
     connect(m_consoleToggle, &QToolButton::toggled, this, [this](bool on) {
         m_console->setVisible(on);
@@ -376,13 +381,7 @@ DspPanel::DspPanel(ChairDocument *document, QWidget *parent)
     layout->addWidget(m_consoleToggle);
     layout->addWidget(m_console);
 
-    connect(&m_session, &DspSession::telemetryReceived, this, &DspPanel::addTelemetrySample);
-    connect(&m_session, &DspSession::exchanged, this, &DspPanel::onExchanged);
-    connect(&m_session, &DspSession::linkFailed, this, [this] {
-        // Handled once the link's error handler has returned; an operation under way reports it itself first.
-        m_linkFailed = true;
-        QTimer::singleShot(0, this, &DspPanel::onLinkLost);
-    });
+    attachLink(std::make_unique<DspLink>());
     m_redrawTimer.setInterval(RedrawIntervalMs);
     connect(&m_redrawTimer, &QTimer::timeout, this, &DspPanel::redrawTelemetry);
     if (m_document)
@@ -399,9 +398,135 @@ DspPanel::DspPanel(ChairDocument *document, QWidget *parent)
 DspPanel::~DspPanel()
 {
     m_redrawTimer.stop();
-    m_session.disconnect(this);
-    m_session.close();
+    m_link->disconnect(this);
+    // Stops what runs on the link's thread and waits for it; a push cut short is written to the audit log.
+    const LinkShutdown s = m_link->shutdown();
+    if (s.wasBusy && m_pushing)
+        auditPush(QStringLiteral("interrupted"),
+                  tr("The window was closed during the push (%1). %2").arg(s.stage, s.deviceState),
+                  QJsonObject{{QStringLiteral("closedDuringPush"), true}, {QStringLiteral("stage"), s.stage}});
     stopVirtualChair();
+}
+
+void DspPanel::attachLink(std::unique_ptr<DspLink> link)
+{
+    m_link = std::move(link);
+    connect(m_link.get(), &DspLink::telemetryReceived, this, &DspPanel::addTelemetrySample);
+    connect(m_link.get(), &DspLink::exchanged, this, &DspPanel::onExchanged);
+    connect(m_link.get(), &DspLink::opFinished, this, &DspPanel::onOpFinished);
+    connect(m_link.get(), &DspLink::progress, this, [this](int done, int total) {
+        if (m_busy && m_pushing)
+            m_result->setText(tr("Writing %1 parameters and reading each one back... (%2 of %3 answers)")
+                                  .arg(paramTable().size())
+                                  .arg(done)
+                                  .arg(total)
+                                  .toHtmlEscaped());
+        emit pushProgress(done, total);
+    });
+    connect(m_link.get(), &DspLink::linkFailed, this, [this] {
+        // Handled once the link's error handler has returned; an operation under way reports it itself first.
+        m_linkFailed = true;
+        QTimer::singleShot(0, this, &DspPanel::onLinkLost);
+    });
+}
+
+struct DspPanel::Connection {
+    std::unique_ptr<DspLink> link;
+    std::unique_ptr<WheelchairVirtualDevice> chair;
+    std::unique_ptr<QTemporaryDir> linkDir;
+    QString portLabel;
+    QString portPath;
+    bool connectedVirtual = false;
+    bool telemetryOn = false;
+    TelemetryRecorder recorder;
+    QElapsedTimer hostClock;
+    std::optional<ParamValues> deviceValues;
+    std::optional<DspPushResult> lastPush;
+};
+
+void DspPanel::ConnectionDeleter::operator()(Connection *c) const
+{
+    delete c;
+}
+
+DspPanel::ConnectionHandle DspPanel::takeConnection()
+{
+    if (m_busy || !m_link->isOpen() || !m_connected)
+        return {};
+    m_redrawTimer.stop();
+    ConnectionHandle c(new Connection);
+    m_link->disconnect(this);
+    c->link = std::move(m_link);
+    c->chair = std::move(m_chair);
+    c->linkDir = std::move(m_linkDir);
+    c->portLabel = m_portLabel;
+    c->portPath = m_portPath;
+    c->connectedVirtual = m_connectedVirtual;
+    c->telemetryOn = m_telemetryOn;
+    c->recorder = m_recorder;
+    c->hostClock = m_hostClock;
+    c->deviceValues = m_deviceValues;
+    c->lastPush = m_lastPush;
+    m_connected = false;
+    m_telemetryOn = false;
+    attachLink(std::make_unique<DspLink>());
+    updateState();
+    return c;
+}
+
+void DspPanel::adoptConnection(ConnectionHandle c)
+{
+    if (!c || m_busy || m_link->isOpen())
+        return;
+    stopVirtualChair();
+    m_link->disconnect(this);
+    m_link->shutdown();
+    attachLink(std::move(c->link));
+    m_chair = std::move(c->chair);
+    m_linkDir = std::move(c->linkDir);
+    m_portLabel = c->portLabel;
+    m_portPath = c->portPath;
+    m_connectedVirtual = c->connectedVirtual;
+    m_connected = true;
+    m_linkFailed = false;
+    m_recorder = c->recorder;
+    m_hostClock = c->hostClock;
+    m_deviceValues = c->deviceValues;
+    m_lastPush = c->lastPush;
+    m_telemetryOn = c->telemetryOn;
+    {
+        const QSignalBlocker block(m_telemetry);
+        m_telemetry->setChecked(m_telemetryOn);
+    }
+    if (m_telemetryOn)
+        m_redrawTimer.start();
+    showIdentity();
+    showResult(true, connectedText(),
+               tr("Push the workbench's parameters, read what the chair holds, or start the telemetry."));
+    updateState();
+}
+
+void DspPanel::auditPush(const QString &result, const QString &message, const QJsonObject &details)
+{
+    AuditEntry e;
+    e.time = QDateTime::currentDateTimeUtc();
+    e.action = QStringLiteral("push");
+    e.port = m_portPath;
+    e.patient = m_pushing ? m_pushing->name : QString();
+    e.result = result;
+    e.message = message;
+    e.details = details;
+    e.details.insert(QStringLiteral("device"), QStringLiteral("wheelchair-dsp"));
+    e.details.insert(QStringLiteral("virtual"), m_connectedVirtual);
+    if (m_pushing) {
+        QJsonObject values;
+        const auto &table = paramTable();
+        for (std::size_t i = 0; i < table.size() && i < m_pushing->values.size(); ++i)
+            values.insert(QLatin1String(table[i].key), m_pushing->values[i]);
+        e.details.insert(QStringLiteral("parameters"), values);
+    }
+    if (auto err = appendAuditEntry(e))
+        emit statusMessage(tr("The audit log could not be written: %1").arg(*err));
 }
 
 QString DspPanel::virtualFlashPath() const
@@ -413,31 +538,29 @@ QString DspPanel::virtualFlashPath() const
 
 void DspPanel::refreshPorts()
 {
-    const QString current = m_ports->currentData().toString();
-    const QSignalBlocker block(m_ports);
-    m_ports->clear();
-    m_ports->addItem(tr("Virtual wheelchair (no hardware needed)"), virtualPortId());
-    const QList<QSerialPortInfo> infos = QSerialPortInfo::availablePorts();
-    for (const QSerialPortInfo &info : infos) {
-        const QString what = info.description().isEmpty() ? info.manufacturer() : info.description();
-        m_ports->addItem(what.isEmpty() ? info.systemLocation() : tr("%1 (%2)").arg(info.systemLocation(), what), info.systemLocation());
-    }
-    const int keep = m_ports->findData(current);
-    m_ports->setCurrentIndex(keep >= 0 ? keep : (infos.isEmpty() ? 0 : 1));
+    m_ports->refresh(tr("Virtual wheelchair (no hardware needed)"), virtualPortId());
 }
 
 bool DspPanel::selectPort(const QString &id)
 {
-    const int i = m_ports->findData(id);
-    if (i < 0)
-        return false;
-    m_ports->setCurrentIndex(i);
-    return true;
+    return m_ports->selectPort(id);
 }
 
 bool DspPanel::virtualSelected() const
 {
-    return m_ports->currentData().toString() == virtualPortId();
+    return m_ports->selectedPort() == virtualPortId();
+}
+
+QString DspPanel::connectedText() const
+{
+    // Not "Connected to %1" with "the virtual wheelchair": Portuguese contracts "a a" to "à".
+    return m_connectedVirtual ? tr("Connected to the virtual wheelchair.") : tr("Connected to %1.").arg(m_portLabel);
+}
+
+void DspPanel::rememberPort()
+{
+    if (!m_connectedVirtual)
+        m_ports->remember(m_portPath);
 }
 
 QString DspPanel::startVirtualChair()
@@ -483,7 +606,7 @@ void DspPanel::setBusy(bool busy)
 
 void DspPanel::updateState()
 {
-    const bool open = m_session.isOpen();
+    const bool open = m_link->isOpen();
     m_ports->setEnabled(!open && !m_busy);
     m_refresh->setEnabled(!open && !m_busy);
     m_connect->setEnabled(!open && !m_busy);
@@ -502,7 +625,7 @@ void DspPanel::updateState()
 
 void DspPanel::connectChair()
 {
-    if (m_busy || m_session.isOpen())
+    if (m_busy || m_link->isOpen())
         return;
     m_console->clear();
     m_consoleDecoder = FrameDecoder{};
@@ -514,7 +637,11 @@ void DspPanel::connectChair()
     m_hashes->clear();
     m_telemetryStatus->clear();
     m_identity->clear();
-    QString port = m_ports->currentData().toString();
+    QString port = m_ports->selectedPort();
+    if (port.isEmpty()) {
+        showResult(false, tr("Which port?"), tr("Choose a port from the list or type its path."));
+        return;
+    }
     m_connectedVirtual = virtualSelected();
     m_portLabel = m_connectedVirtual ? tr("the virtual wheelchair") : port;
     if (m_connectedVirtual) {
@@ -522,36 +649,82 @@ void DspPanel::connectChair()
         if (port.isEmpty())
             return;
     }
+    m_portPath = m_connectedVirtual ? QStringLiteral("%1 (%2)").arg(virtualPortId(), port) : port;
     setBusy(true);
-    m_result->setText(tr("Connecting to %1...").arg(m_portLabel).toHtmlEscaped());
-    const auto e = m_session.open(port);
-    setBusy(false);
     m_linkFailed = false;
-    m_connected = !e;
-    if (e) {
+    m_result->setText((m_connectedVirtual ? tr("Connecting to the virtual wheelchair...") : tr("Connecting to %1...").arg(m_portLabel))
+                          .toHtmlEscaped());
+    SerialSettings settings;
+    settings.portName = port;
+    settings.baudRate = BaudRate;
+    m_link->connectTo(settings);
+}
+
+void DspPanel::onOpFinished(const DspOpResult &r)
+{
+    setBusy(false);
+    switch (r.op) {
+    case DspRequest::Op::Hello:
+        onConnected(r);
+        break;
+    case DspRequest::Op::Push:
+        onPushFinished(r.push);
+        break;
+    case DspRequest::Op::ReadAll:
+        onReadFinished(r);
+        break;
+    case DspRequest::Op::Telemetry:
+        onTelemetrySwitched(r);
+        break;
+    default:
+        break;
+    }
+}
+
+void DspPanel::onConnected(const DspOpResult &r)
+{
+    m_connected = r.ok;
+    if (!r.ok) {
         stopVirtualChair();
-        showResult(false, tr("Not connected to %1.").arg(m_portLabel), *e);
+        showResult(false, m_connectedVirtual ? tr("Not connected to the virtual wheelchair.") : tr("Not connected to %1.").arg(m_portLabel),
+                   r.error);
         updateState();
         return;
     }
+    rememberPort();
     showIdentity();
-    showResult(true, tr("Connected to %1.").arg(m_portLabel),
+    showResult(true, connectedText(),
                tr("Push the workbench's parameters, read what the chair holds, or start the telemetry."));
     updateState();
-    emit statusMessage(tr("Connected to the chair %1.").arg(QString::fromLatin1(m_session.identity().serial)));
+    emit statusMessage(tr("Connected to the chair %1.").arg(QString::fromLatin1(m_link->identity().serial)));
 }
 
 void DspPanel::disconnectChair()
 {
     if (m_busy)
         return;
-    if (m_telemetryOn && m_session.isOpen())
-        m_session.setTelemetry(false);
+    if (m_telemetryOn && m_link->isOpen()) {
+        // The chair is asked to stop sending first; the link closes when it has answered (or given up).
+        DspRequest q;
+        q.op = DspRequest::Op::Telemetry;
+        q.enable = false;
+        if (m_link->start(q)) {
+            m_disconnectAfterTelemetry = true;
+            setBusy(true);
+            return;
+        }
+    }
+    finishDisconnect();
+}
+
+void DspPanel::finishDisconnect()
+{
+    m_disconnectAfterTelemetry = false;
     m_telemetryOn = false;
     m_redrawTimer.stop();
     flushTelemetryCount();
     m_connected = false;
-    m_session.close();
+    m_link->disconnectFrom();
     stopVirtualChair();
     m_identity->clear();
     showResult(true, tr("Disconnected."), QString());
@@ -568,7 +741,7 @@ void DspPanel::onLinkLost()
     m_redrawTimer.stop();
     redrawTelemetry();
     flushTelemetryCount();
-    m_session.close();
+    m_link->disconnectFrom();
     stopVirtualChair();
     m_identity->clear();
     const QString what = tr("Check the cable and that the chair is powered, then press Connect again.");
@@ -583,7 +756,7 @@ void DspPanel::onLinkLost()
 
 void DspPanel::showIdentity()
 {
-    const IdentityInfo &i = m_session.identity();
+    const IdentityInfo &i = m_link->identity();
     QStringList caps;
     if (i.capabilities & CapTelemetry)
         caps << tr("telemetry");
@@ -626,7 +799,7 @@ QString DspPanel::confirmationText(const ParamValues &values) const
 
 void DspPanel::push()
 {
-    if (m_busy || !m_session.isOpen() || !m_document)
+    if (m_busy || !m_link->isOpen() || !m_document)
         return;
     if (const auto invalid = wheelchair::validateChairSetup(m_document->setup())) {
         showResult(false, tr("These parameters cannot be pushed."), tr("%1 Nothing was sent.").arg(*invalid));
@@ -653,10 +826,20 @@ void DspPanel::push()
         emit statusMessage(tr("Push cancelled: nothing was sent."));
         return;
     }
+    if (!m_link->isOpen()) // the link broke while the dialog was open
+        return;
+    DspRequest q;
+    q.op = DspRequest::Op::Push;
+    q.values = config.values;
+    if (!m_link->start(q))
+        return;
+    m_pushing = config;
     setBusy(true);
     m_result->setText(tr("Writing %1 parameters and reading each one back...").arg(paramTable().size()).toHtmlEscaped());
-    const DspPushResult r = m_session.push(config.values);
-    setBusy(false);
+}
+
+void DspPanel::onPushFinished(const DspPushResult &r)
+{
     m_lastPush = r;
     showPushResult(r);
     if (r.verified) {
@@ -664,6 +847,12 @@ void DspPanel::push()
         for (const DspParamCheck &c : r.checks)
             m_deviceValues->push_back(c.held);
     }
+    auditPush(r.verified ? QStringLiteral("verified") : QStringLiteral("not-verified"), r.verified ? tr("Verified.") : r.error,
+              QJsonObject{{QStringLiteral("committed"), r.committed},
+                          {QStringLiteral("expectedHash"), hex8(r.expectedHash)},
+                          {QStringLiteral("flashHash"), hex8(r.flashHash)},
+                          {QStringLiteral("retries"), r.retries}});
+    m_pushing.reset();
     emit statusMessage(r.verified ? tr("Chair parameters verified.") : tr("Chair parameters NOT verified."));
     onLinkLost();
     updateState();
@@ -702,24 +891,27 @@ void DspPanel::showPushResult(const DspPushResult &r)
 
 void DspPanel::readFromChair()
 {
-    if (m_busy || !m_session.isOpen())
+    if (m_busy || !m_link->isOpen())
+        return;
+    DspRequest q;
+    q.op = DspRequest::Op::ReadAll;
+    q.withHashes = true;
+    if (!m_link->start(q))
         return;
     setBusy(true);
     m_result->setText(tr("Reading %1 parameters...").arg(paramTable().size()).toHtmlEscaped());
-    QString error;
-    const auto values = m_session.readAll(&error);
-    std::optional<DspSession::HashInfo> h;
-    if (values)
-        h = m_session.hashes(&error);
-    setBusy(false);
-    if (!values || !h) {
-        showResult(false, tr("The chair's parameters could not be read."), error);
+}
+
+void DspPanel::onReadFinished(const DspOpResult &r)
+{
+    if (!r.values || !r.hashes) {
+        showResult(false, tr("The chair's parameters could not be read."), r.error);
         onLinkLost();
         updateState();
         return;
     }
-    m_deviceValues = *values;
-    const DspSession::HashInfo held = *h;
+    m_deviceValues = *r.values;
+    const DspHashInfo held = *r.hashes;
     m_hashes->setText(held.dirty ? tr("RAM hash %1, flash hash %2: the chair has changes that are not committed (lost at "
                                       "power-off).")
                                        .arg(hex8(held.ram), hex8(held.flash))
@@ -773,22 +965,37 @@ void DspPanel::useChairValues()
 
 void DspPanel::setTelemetry(bool on)
 {
-    if (!m_session.isOpen() || m_busy || on == m_telemetryOn) {
+    if (!m_link->isOpen() || m_busy || on == m_telemetryOn) {
+        const QSignalBlocker block(m_telemetry);
+        m_telemetry->setChecked(m_telemetryOn);
         updateState();
         return;
     }
+    DspRequest q;
+    q.op = DspRequest::Op::Telemetry;
+    q.enable = on;
+    if (!m_link->start(q))
+        return;
     setBusy(true);
-    const auto e = m_session.setTelemetry(on);
-    setBusy(false);
-    if (e) {
-        m_telemetryStatus->setText(colored(BadColor, on ? tr("The telemetry could not be started: %1").arg(*e)
-                                                        : tr("The telemetry could not be stopped: %1").arg(*e)));
+}
+
+void DspPanel::onTelemetrySwitched(const DspOpResult &r)
+{
+    if (m_disconnectAfterTelemetry) {
+        finishDisconnect();
+        return;
+    }
+    if (!r.ok) {
+        const bool on = !m_telemetryOn;
+        m_telemetryStatus->setText(colored(BadColor, on ? tr("The telemetry could not be started: %1").arg(r.error)
+                                                        : tr("The telemetry could not be stopped: %1").arg(r.error)));
         const QSignalBlocker block(m_telemetry);
         m_telemetry->setChecked(m_telemetryOn);
         onLinkLost();
         updateState();
         return;
     }
+    const bool on = r.telemetryOn;
     m_telemetryOn = on;
     {
         const QSignalBlocker block(m_telemetry);

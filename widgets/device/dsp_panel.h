@@ -3,10 +3,13 @@
 #pragma once
 
 #include "core/device/dsp_monitor.h"
-#include "core/device/dsp_session.h"
+#include "core/device/link_worker.h"
 #include "core/device/virtual/wheelchair_device.h"
 
+#include "core/io/chair_file.h"
+
 #include <QElapsedTimer>
+#include <QJsonObject>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QWidget>
@@ -27,9 +30,10 @@ class QGroupBox;
 namespace rehab::widgets {
 
 class ChairDocument;
+class PortCombo;
 class StripChart;
 
-/// Everything here only drives device::DspSession and device::WheelchairVirtualDevice and shows what they report;
+/// Everything here only drives device::DspLink (the link on its own thread) and device::WheelchairVirtualDevice and shows what they report;
 /// the parameter set it pushes is io::chairConfigOf(the document's setup).
 class DspPanel : public QWidget {
     Q_OBJECT
@@ -59,12 +63,24 @@ public:
     /// Selects the port whose data (system location, or virtualPortId()) is `id`; false when it is not listed.
     bool selectPort(const QString &id);
 
-    bool isConnected() const { return m_session.isOpen(); }
+    bool isConnected() const { return m_link->isOpen(); }
+    /// An operation (connect, push, read, telemetry on/off) is under way on the link.
+    bool busy() const { return m_busy; }
     bool telemetryOn() const { return m_telemetryOn; }
     const device::TelemetryRecorder &recorder() const { return m_recorder; }
     /// The in-process chair while it runs (the virtual entry is connected), else null.
     device::WheelchairVirtualDevice *virtualChair() const { return m_chair.get(); }
     std::optional<device::DspPushResult> lastPush() const { return m_lastPush; }
+
+    /// The open link with its virtual chair and telemetry, handed from one panel to its successor (the window rebuilds
+    /// its widgets on a language switch); empty while an operation runs or nothing is connected.
+    struct Connection;
+    struct ConnectionDeleter {
+        void operator()(Connection *c) const;
+    };
+    using ConnectionHandle = std::unique_ptr<Connection, ConnectionDeleter>;
+    ConnectionHandle takeConnection();
+    void adoptConnection(ConnectionHandle connection);
 
 public slots:
     void refreshPorts();
@@ -81,6 +97,8 @@ public slots:
 
 signals:
     void statusMessage(const QString &message);
+    /// During a push: answers received of all (writes, commit, re-reads, hash).
+    void pushProgress(int done, int total);
     /// After each redraw of the telemetry: how long it took.
     void telemetryRedrawn(double costMs);
 
@@ -91,10 +109,20 @@ private:
     void setBusy(bool busy);
     void updateState();
     void showIdentity();
+    void rememberPort();
+    QString connectedText() const;
     void showResult(bool good, const QString &headline, const QString &detail);
     void showPushResult(const device::DspPushResult &r);
     void showComparison();
     void onLinkLost();
+    void attachLink(std::unique_ptr<device::DspLink> link);
+    void onOpFinished(const device::DspOpResult &r);
+    void onConnected(const device::DspOpResult &r);
+    void onPushFinished(const device::DspPushResult &r);
+    void onReadFinished(const device::DspOpResult &r);
+    void onTelemetrySwitched(const device::DspOpResult &r);
+    void finishDisconnect();
+    void auditPush(const QString &result, const QString &message, const QJsonObject &details);
     void onExchanged(const QByteArray &bytes, bool outgoing);
     void consoleLine(const QString &text, bool outgoing);
     void flushTelemetryCount();
@@ -103,7 +131,7 @@ private:
     QString confirmationText(const device::dsp::ParamValues &values) const;
 
     ChairDocument *m_document = nullptr;
-    device::DspSession m_session;
+    std::unique_ptr<device::DspLink> m_link;
     std::unique_ptr<device::WheelchairVirtualDevice> m_chair;
     std::unique_ptr<QTemporaryDir> m_linkDir;
     VirtualOptions m_virtual;
@@ -113,7 +141,10 @@ private:
     bool m_linkFailed = false; ///< the link reported an error since connecting
     bool m_connectedVirtual = false;
     QString m_portLabel;
+    QString m_portPath; ///< what was opened (for the audit log and the recent ports)
     bool m_telemetryOn = false;
+    bool m_disconnectAfterTelemetry = false; ///< Disconnect pressed while the telemetry ran: stopping it first
+    std::optional<io::ChairConfig> m_pushing; ///< the set being pushed
     device::TelemetryRecorder m_recorder;
     device::TelemetryColumns m_columns;
     QElapsedTimer m_hostClock;
@@ -125,7 +156,7 @@ private:
     int m_heldFlow = 0; ///< +1 puff, -1 sip held on the virtual chair
     QElapsedTimer m_flowClock;
 
-    QComboBox *m_ports = nullptr;
+    PortCombo *m_ports = nullptr;
     QPushButton *m_refresh = nullptr;
     QPushButton *m_connect = nullptr;
     QPushButton *m_disconnect = nullptr;

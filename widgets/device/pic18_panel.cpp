@@ -3,6 +3,7 @@
 #include "widgets/device/pic18_panel.h"
 
 #include "core/device/audit_log.h"
+#include "widgets/device/port_combo.h"
 
 #include <QColor>
 #include <QComboBox>
@@ -19,7 +20,6 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollBar>
-#include <QSerialPortInfo>
 #include <QStandardPaths>
 #include <QTextCharFormat>
 #include <QTextCursor>
@@ -101,16 +101,17 @@ Pic18Panel::Pic18Panel(QWidget *parent)
 {
     setObjectName(QStringLiteral("pic18Panel"));
 
-    m_ports = new QComboBox(this);
+    m_ports = new PortCombo(QStringLiteral("device/pic18RecentPorts"), QStringLiteral("pic18f4520"), this);
     m_ports->setObjectName(QStringLiteral("portCombo"));
-    m_ports->setMinimumContentsLength(24);
     m_ports->setToolTip(tr("The serial port of the stimulator, or the virtual stimulator to try everything without "
-                           "hardware."));
+                           "hardware. Any path can be typed in: the link of a running \"rehabctl devsim pic18f4520\", "
+                           "or /dev/ttyUSB0."));
     m_refresh = new QPushButton(tr("Re&fresh"), this);
     m_refresh->setObjectName(QStringLiteral("refreshPortsButton"));
     m_refresh->setToolTip(tr("Look again for serial ports (after plugging the cable in)."));
     connect(m_refresh, &QPushButton::clicked, this, &Pic18Panel::refreshPorts);
     connect(m_ports, &QComboBox::currentIndexChanged, this, &Pic18Panel::updateSteps);
+    connect(m_ports, &QComboBox::editTextChanged, this, &Pic18Panel::updateSteps);
 
     m_steps = new QLabel(this);
     m_steps->setObjectName(QStringLiteral("stepsLabel"));
@@ -187,19 +188,27 @@ Pic18Panel::Pic18Panel(QWidget *parent)
     layout->addWidget(resultBox);
     layout->addWidget(consoleBox, 1);
 
-    connect(&m_session, &Pic18Session::progress, this, &Pic18Panel::onProgress);
-    connect(&m_session, &Pic18Session::exchanged, this, &Pic18Panel::appendConsole);
-    connect(&m_session, &Pic18Session::pushFinished, this, &Pic18Panel::onPushFinished);
-    connect(&m_session, &Pic18Session::readFinished, this, &Pic18Panel::onReadFinished);
+    connect(&m_link, &Pic18Link::progress, this, &Pic18Panel::onProgress);
+    connect(&m_link, &Pic18Link::exchanged, this, &Pic18Panel::appendConsole);
+    connect(&m_link, &Pic18Link::pushFinished, this, &Pic18Panel::onPushFinished);
+    connect(&m_link, &Pic18Link::readFinished, this, &Pic18Panel::onReadFinished);
 
     refreshPorts();
 }
 
 Pic18Panel::~Pic18Panel()
 {
-    m_session.disconnect(this);
-    if (m_session.busy())
-        m_session.cancel();
+    m_link.disconnect(this);
+    // Stops what runs on the link's thread and waits for it; a push cut short is written to the audit log.
+    const LinkShutdown s = m_link.shutdown();
+    if (s.picPush) {
+        AuditEntry entry = auditEntryForPush(m_port, m_patient, *s.picPush);
+        entry.message = tr("The window was closed during the push. %1").arg(s.deviceState);
+        entry.details.insert(QStringLiteral("closedDuringPush"), true);
+        entry.details.insert(QStringLiteral("elapsedMs"), double(m_clock.isValid() ? m_clock.elapsed() : 0));
+        entry.details.insert(QStringLiteral("virtual"), m_portVirtual);
+        appendAuditEntry(entry); // nobody is left to tell when it fails
+    }
     stopVirtualBoard();
 }
 
@@ -213,39 +222,23 @@ QString Pic18Panel::virtualEepromPath() const
 
 void Pic18Panel::refreshPorts()
 {
-    const QString current = m_ports->currentData().toString();
-    const QSignalBlocker block(m_ports);
-    m_ports->clear();
-    m_ports->addItem(tr("Virtual stimulator (no hardware needed)"), virtualPortId());
-    const QList<QSerialPortInfo> infos = QSerialPortInfo::availablePorts();
-    for (const QSerialPortInfo &info : infos) {
-        const QString what = info.description().isEmpty() ? info.manufacturer() : info.description();
-        m_ports->addItem(what.isEmpty() ? info.systemLocation() : tr("%1 (%2)").arg(info.systemLocation(), what),
-                         info.systemLocation());
-    }
-    // A real port is the likely choice when there is one; otherwise the virtual stimulator.
-    const int keep = m_ports->findData(current);
-    m_ports->setCurrentIndex(keep >= 0 ? keep : (infos.isEmpty() ? 0 : 1));
+    m_ports->refresh(tr("Virtual stimulator (no hardware needed)"), virtualPortId());
     updateSteps();
 }
 
 bool Pic18Panel::selectPort(const QString &id)
 {
-    const int i = m_ports->findData(id);
-    if (i < 0)
-        return false;
-    m_ports->setCurrentIndex(i);
-    return true;
+    return m_ports->selectPort(id);
 }
 
 bool Pic18Panel::virtualSelected() const
 {
-    return m_ports->currentData().toString() == virtualPortId();
+    return m_ports->selectedPort() == virtualPortId();
 }
 
 QString Pic18Panel::selectedPortName() const
 {
-    return m_ports->currentData().toString();
+    return m_ports->selectedPort();
 }
 
 void Pic18Panel::updateSteps()
@@ -323,7 +316,7 @@ void Pic18Panel::stopVirtualBoard()
 
 void Pic18Panel::push()
 {
-    if (m_session.busy())
+    if (m_link.busy())
         return;
     const Pic18PushRequest request = m_source ? m_source() : Pic18PushRequest{};
     if (!request.config.config) {
@@ -358,6 +351,8 @@ void Pic18Panel::push()
     m_haveDesign = true;
     m_console->clear();
     m_consoleAfterCr = false;
+    m_pairOpen = false;
+    m_afterPair = false;
     m_progress->setValue(0);
     m_field->clear();
     Pic18ProtocolOptions options;
@@ -375,12 +370,13 @@ void Pic18Panel::push()
     SerialSettings settings;
     settings.portName = port;
     m_clock.start();
-    m_session.startPush(settings, config, options);
+    m_ports->remember(m_portVirtual ? QString() : port);
+    m_link.startPush(settings, config, options);
 }
 
 void Pic18Panel::readConfiguration()
 {
-    if (m_session.busy())
+    if (m_link.busy())
         return;
     if (m_source) {
         const Pic18PushRequest request = m_source();
@@ -390,6 +386,8 @@ void Pic18Panel::readConfiguration()
     }
     m_console->clear();
     m_consoleAfterCr = false;
+    m_pairOpen = false;
+    m_afterPair = false;
     m_progress->setValue(0);
     m_field->clear();
     QString port = selectedPortName();
@@ -407,13 +405,14 @@ void Pic18Panel::readConfiguration()
     SerialSettings settings;
     settings.portName = port;
     m_clock.start();
-    m_session.startRead(settings, timeoutMs);
+    m_ports->remember(m_portVirtual ? QString() : port);
+    m_link.startRead(settings, timeoutMs);
 }
 
 void Pic18Panel::cancel()
 {
-    if (m_session.busy())
-        m_session.cancel();
+    if (m_link.busy())
+        m_link.cancel();
 }
 
 void Pic18Panel::onProgress(int confirmed, int total, const QString &field)
@@ -431,9 +430,61 @@ void Pic18Panel::onProgress(int confirmed, int total, const QString &field)
 
 void Pic18Panel::appendConsole(const QByteArray &bytes, bool outgoing)
 {
+    QTextCharFormat sentFormat;
+    sentFormat.setForeground(QColor(0x15, 0x5d, 0xc0));
+    sentFormat.setFontWeight(QFont::Bold);
+    if (outgoing) {
+        // What is sent goes on its own line; the echoes line up under it.
+        if (!m_pairOpen) {
+            QTextCursor end(m_console->document());
+            end.movePosition(QTextCursor::End);
+            if (!m_console->document()->isEmpty() && !m_console->toPlainText().endsWith(QLatin1Char('\n')))
+                end.insertText(QStringLiteral("\n"));
+            end.insertText(QStringLiteral("\u2192 "), sentFormat);
+            m_sentCursor = end;
+            end.insertText(QStringLiteral("\n"));
+            end.insertText(QStringLiteral("\u2190 "), QTextCharFormat());
+            m_echoCursor = end;
+            end.insertText(QStringLiteral("\n"));
+            m_pairOpen = true;
+            m_pairSent = 0;
+            m_pairEchoed = 0;
+            m_consoleAfterCr = false;
+        }
+        QString sent;
+        for (char c : bytes)
+            if (c != '\r' && c != '\n')
+                sent += QChar(QLatin1Char(c));
+        m_sentCursor.insertText(sent, sentFormat);
+        m_pairSent += int(sent.size());
+        m_console->verticalScrollBar()->setValue(m_console->verticalScrollBar()->maximum());
+        return;
+    }
+    qsizetype from = 0;
+    if (m_pairOpen) {
+        QString echoes;
+        while (from < bytes.size() && m_pairEchoed < m_pairSent && bytes[from] != '\r' && bytes[from] != '\n') {
+            echoes += QChar(QLatin1Char(bytes[from]));
+            ++from;
+            ++m_pairEchoed;
+        }
+        if (!echoes.isEmpty())
+            m_echoCursor.insertText(echoes, QTextCharFormat());
+        if (from == bytes.size())
+            return;
+        closeEchoPair();
+    }
+    const QByteArray rest = bytes.mid(from);
     QString text;
     text.reserve(bytes.size());
-    for (char c : bytes) {
+    for (char c : rest) {
+        if (m_afterPair) { // the pair's lines already end with a line break
+            m_afterPair = false;
+            if (c == '\r' || c == '\n') {
+                m_consoleAfterCr = c == '\r';
+                continue;
+            }
+        }
         if (c == '\r') {
             text += QLatin1Char('\n');
             m_consoleAfterCr = true;
@@ -446,15 +497,23 @@ void Pic18Panel::appendConsole(const QByteArray &bytes, bool outgoing)
         m_consoleAfterCr = false;
         text += QChar(QLatin1Char(c)); // Latin-1, as the firmware writes its Portuguese texts
     }
+    consoleText(text, QTextCharFormat());
+}
+
+void Pic18Panel::consoleText(const QString &text, const QTextCharFormat &format)
+{
     QTextCursor cursor(m_console->document());
     cursor.movePosition(QTextCursor::End);
-    QTextCharFormat format;
-    if (outgoing) {
-        format.setForeground(QColor(0x15, 0x5d, 0xc0));
-        format.setFontWeight(QFont::Bold);
-    }
     cursor.insertText(text, format);
     m_console->verticalScrollBar()->setValue(m_console->verticalScrollBar()->maximum());
+}
+
+void Pic18Panel::closeEchoPair()
+{
+    m_pairOpen = false;
+    m_sentCursor = QTextCursor();
+    m_echoCursor = QTextCursor();
+    m_afterPair = true;
 }
 
 void Pic18Panel::consoleNote(const QString &text)

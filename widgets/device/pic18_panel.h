@@ -2,24 +2,26 @@
 // The PIC18F4520 device panel: port (or virtual stimulator), steps, confirmed push, progress, console, result.
 #pragma once
 
-#include "core/device/pic18_session.h"
+#include "core/device/link_worker.h"
 #include "core/device/virtual/pic18_device.h"
 #include "core/eenm/eenm_study.h"
 
 #include <QElapsedTimer>
 #include <QTemporaryDir>
+#include <QTextCursor>
 #include <QWidget>
 
 #include <functional>
 #include <memory>
 
-class QComboBox;
 class QLabel;
 class QPlainTextEdit;
 class QProgressBar;
 class QPushButton;
 
 namespace rehab::widgets {
+
+class PortCombo;
 
 /// What the panel would send: the formatted configuration (or why it cannot be sent) and whom it is for.
 struct Pic18PushRequest {
@@ -31,7 +33,7 @@ struct Pic18PushRequest {
 /// design cannot be sent.
 Pic18PushRequest pic18RequestForStudy(const eenm::StudySpec &spec, const eenm::StudyResult &result);
 
-/// Everything here only drives device::Pic18Session and device::Pic18VirtualDevice and shows what they report.
+/// Everything here only drives device::Pic18Link (the session on its own thread) and device::Pic18VirtualDevice and shows what they report.
 class Pic18Panel : public QWidget {
     Q_OBJECT
 public:
@@ -59,7 +61,7 @@ public:
     const VirtualOptions &virtualOptions() const { return m_virtual; }
     QString virtualEepromPath() const;
 
-    bool busy() const { return m_session.busy(); }
+    bool busy() const { return m_link.busy(); }
     /// Selects the port whose data (system location, or virtualPortId()) is `id`; false when it is not listed.
     bool selectPort(const QString &id);
 
@@ -84,13 +86,15 @@ private:
     void stopVirtualBoard();
     void appendConsole(const QByteArray &bytes, bool outgoing);
     void consoleNote(const QString &text);
+    void consoleText(const QString &text, const QTextCharFormat &format);
+    void closeEchoPair();
     void onProgress(int confirmed, int total, const QString &field);
     void onPushFinished(const device::Pic18PushResult &r);
     void onReadFinished(const device::Pic18ReadResult &r);
     void showResult(bool good, const QString &headline, const QStringList &redLines, const QString &detail);
     QString confirmationText(const device::Pic18Config &c) const;
 
-    device::Pic18Session m_session;
+    device::Pic18Link m_link;
     std::unique_ptr<device::Pic18VirtualDevice> m_board;
     std::unique_ptr<QTemporaryDir> m_linkDir;
     VirtualOptions m_virtual;
@@ -101,10 +105,17 @@ private:
     bool m_portVirtual = false;
     QElapsedTimer m_clock;
     bool m_consoleAfterCr = false;
+    /// The characters sent and their echoes, on two aligned lines ("→ " and "← ") that grow as they arrive.
+    bool m_pairOpen = false;
+    bool m_afterPair = false; ///< the text after a pair starts on a new line already
+    int m_pairSent = 0;
+    int m_pairEchoed = 0;
+    QTextCursor m_sentCursor;
+    QTextCursor m_echoCursor;
     device::Pic18Config m_design; ///< what the last read is compared with
     bool m_haveDesign = false;
 
-    QComboBox *m_ports = nullptr;
+    PortCombo *m_ports = nullptr;
     QLabel *m_steps = nullptr;
     QPushButton *m_push = nullptr;
     QPushButton *m_read = nullptr;
