@@ -21,3 +21,6 @@ if(TARGET rehab_widgets)
   rehab_add_benchmark(bench_telemetry LIBS rehab_widgets Qt6::Test) # 50 Hz telemetry in the Device view for 10 minutes
   rehab_add_benchmark(bench_wheelchair_tab LIBS rehab_widgets Qt6::Test) # speed-loop marker drag -> marker, step, metrics
 endif()
+if(TARGET rehab_widgets)
+  rehab_add_benchmark(bench_device_link LIBS rehab_widgets Qt6::Test) # event-loop lag while pushing and with telemetry
+endif()

@@ -151,7 +151,7 @@ int live(double seconds, const QString &flashDir)
     panel->setVirtualOptions(o);
     panel->selectPort(widgets::DspPanel::virtualPortId());
     panel->connectChair();
-    if (!panel->isConnected()) {
+    if (!QTest::qWaitFor([&] { return panel->isConnected(); }, 10000)) { // the link answers from its own thread
         std::fprintf(stderr, "not connected to the virtual chair\n");
         return 1;
     }
@@ -181,6 +181,7 @@ int live(double seconds, const QString &flashDir)
     const int sentBefore = panel->virtualChair()->status().telemetrySent;
     const double rss0 = rssMiB();
     panel->setTelemetry(true);
+    QTest::qWaitFor([&] { return panel->telemetryOn(); }, 5000);
     const double cpu0 = threadCpuS();
     QElapsedTimer clock;
     clock.start();
