@@ -140,7 +140,6 @@ void DspEngine::retryOrFail(const QString &problem, qint64 nowMs)
 
 void DspEngine::onBytes(QByteArrayView bytes, qint64 nowMs)
 {
-    m_lastByteMs = nowMs;
     for (const auto &ev : m_decoder.feed(bytes))
         if (ev.frame) // a damaged answer: the request is sent again on its timeout
             onFrame(*ev.frame, nowMs);
@@ -148,8 +147,8 @@ void DspEngine::onBytes(QByteArrayView bytes, qint64 nowMs)
 
 void DspEngine::onTick(qint64 nowMs)
 {
-    if (m_decoder.buffered() > 0 && nowMs - m_lastByteMs > m_opt.interByteMs)
-        m_decoder.discardPartial();
+    // No inter-byte discard on the host: a starved process may tick before it has read the rest of a frame that is
+    // already waiting in the port; the decoder resynchronises on the next start byte anyway.
     if (m_waiting && nowMs >= m_deadlineMs)
         retryOrFail(tr("no answer within %1 ms").arg(m_opt.replyMs), nowMs);
 }

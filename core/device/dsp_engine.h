@@ -17,13 +17,11 @@ namespace rehab::device {
 struct DspTimeouts {
     static constexpr int ReplyMs = dsp::ReplyTimeoutMs;         ///< a request without its answer this long is sent again
     static constexpr int MaxRetries = dsp::MaxRetries;          ///< tries after the first, same sequence number
-    static constexpr int InterByteMs = dsp::InterByteTimeoutMs; ///< a partial answer older than this is dropped
 };
 
 struct DspEngineOptions {
     int replyMs = DspTimeouts::ReplyMs;
     int maxRetries = DspTimeouts::MaxRetries;
-    int interByteMs = DspTimeouts::InterByteMs;
 };
 
 /// One parameter of a push: what was sent, what the device now holds, and whether that is what was meant.
@@ -127,7 +125,6 @@ private:
 
     DspEngineOptions m_opt;
     dsp::FrameDecoder m_decoder;
-    qint64 m_lastByteMs = 0;
     QByteArray m_out;
     std::vector<dsp::TelemetrySample> m_telemetry;
     std::optional<DspOpResult> m_done;

@@ -162,8 +162,6 @@ void DspLinkWorker::afterEngine()
         if (!m_link->write(out))
             m_engine.onLinkLost(m_link->lastError(), m_clock.elapsed());
     }
-    for (const TelemetrySample &s : m_engine.takeTelemetry())
-        emit telemetryReceived(s);
     if (m_engine.busy() && m_engine.op() == DspRequest::Op::Push && m_engine.pushDone() != m_lastProgress) {
         m_lastProgress = m_engine.pushDone();
         emit progress(m_lastProgress, DspEngine::pushTotal());
@@ -179,8 +177,11 @@ void DspLinkWorker::afterEngine()
         }
     }
     m_inAfterEngine = false;
+    // The answer first: telemetry that came after TELEMETRY's ACK belongs to the recording it starts.
     if (r)
         emit opFinished(*r);
+    for (const TelemetrySample &s : m_engine.takeTelemetry())
+        emit telemetryReceived(s);
 }
 
 // --- DspLink ------------------------------------------------------------------------------------------------
