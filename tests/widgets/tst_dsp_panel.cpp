@@ -114,6 +114,8 @@ private slots:
     void initTestCase()
     {
         test::isolateSettings();
+        // Settings and data of this process only: other test programs clear the shared ones while this one runs.
+        QCoreApplication::setApplicationName(QStringLiteral("%1-%2").arg(QLatin1String("tst_dsp_panel")).arg(QCoreApplication::applicationPid()));
         QVERIFY(m_dir.isValid());
     }
 
@@ -439,7 +441,7 @@ private slots:
         const QFontMetrics fm(table->font());
         for (int row = 0; row < table->rowCount(); ++row) {
             const QTableWidgetItem *name = table->item(row, 0);
-            const QRect cell = table->visualItemRect(name).adjusted(3, 1, -3, -1);
+            const QRect cell = table->visualItemRect(name).adjusted(3, 0, -3, 0); // the delegate's text margins
             const QRect need = fm.boundingRect(QRect(0, 0, cell.width(), 10000), Qt::TextWordWrap, name->text());
             QVERIFY2(need.width() <= cell.width() && need.height() <= cell.height(),
                      qPrintable(QStringLiteral("%1: needs %2x%3, the cell is %4x%5")

@@ -430,46 +430,34 @@ void Pic18Panel::onProgress(int confirmed, int total, const QString &field)
 
 void Pic18Panel::appendConsole(const QByteArray &bytes, bool outgoing)
 {
-    QTextCharFormat sentFormat;
-    sentFormat.setForeground(QColor(0x15, 0x5d, 0xc0));
-    sentFormat.setFontWeight(QFont::Bold);
     if (outgoing) {
-        // What is sent goes on its own line; the echoes line up under it.
+        // What is sent goes on its own line; the echoes line up under it. Both lines are the end of the document
+        // while the pair is open, and are rewritten as characters arrive.
         if (!m_pairOpen) {
             QTextCursor end(m_console->document());
             end.movePosition(QTextCursor::End);
             if (!m_console->document()->isEmpty() && !m_console->toPlainText().endsWith(QLatin1Char('\n')))
                 end.insertText(QStringLiteral("\n"));
-            end.insertText(QStringLiteral("\u2192 "), sentFormat);
-            m_sentCursor = end;
-            end.insertText(QStringLiteral("\n"));
-            end.insertText(QStringLiteral("\u2190 "), QTextCharFormat());
-            m_echoCursor = end;
-            end.insertText(QStringLiteral("\n"));
+            m_pairStart = end;
+            m_pairStart.setKeepPositionOnInsert(true);
             m_pairOpen = true;
-            m_pairSent = 0;
-            m_pairEchoed = 0;
+            m_pairSentText.clear();
+            m_pairEchoText.clear();
             m_consoleAfterCr = false;
         }
-        QString sent;
         for (char c : bytes)
             if (c != '\r' && c != '\n')
-                sent += QChar(QLatin1Char(c));
-        m_sentCursor.insertText(sent, sentFormat);
-        m_pairSent += int(sent.size());
-        m_console->verticalScrollBar()->setValue(m_console->verticalScrollBar()->maximum());
+                m_pairSentText += QChar(QLatin1Char(c));
+        renderEchoPair();
         return;
     }
     qsizetype from = 0;
     if (m_pairOpen) {
-        QString echoes;
-        while (from < bytes.size() && m_pairEchoed < m_pairSent && bytes[from] != '\r' && bytes[from] != '\n') {
-            echoes += QChar(QLatin1Char(bytes[from]));
+        while (from < bytes.size() && m_pairEchoText.size() < m_pairSentText.size() && bytes[from] != '\r' && bytes[from] != '\n') {
+            m_pairEchoText += QChar(QLatin1Char(bytes[from]));
             ++from;
-            ++m_pairEchoed;
         }
-        if (!echoes.isEmpty())
-            m_echoCursor.insertText(echoes, QTextCharFormat());
+        renderEchoPair();
         if (from == bytes.size())
             return;
         closeEchoPair();
@@ -508,16 +496,30 @@ void Pic18Panel::consoleText(const QString &text, const QTextCharFormat &format)
     m_console->verticalScrollBar()->setValue(m_console->verticalScrollBar()->maximum());
 }
 
+void Pic18Panel::renderEchoPair()
+{
+    QTextCharFormat sentFormat;
+    sentFormat.setForeground(QColor(0x15, 0x5d, 0xc0));
+    sentFormat.setFontWeight(QFont::Bold);
+    QTextCursor c(m_pairStart);
+    c.movePosition(QTextCursor::End, QTextCursor::KeepAnchor);
+    c.removeSelectedText();
+    c.insertText(QStringLiteral("\u2192 ") + m_pairSentText, sentFormat);
+    c.insertText(QStringLiteral("\n\u2190 ") + m_pairEchoText + QStringLiteral("\n"), QTextCharFormat());
+    m_console->verticalScrollBar()->setValue(m_console->verticalScrollBar()->maximum());
+}
+
 void Pic18Panel::closeEchoPair()
 {
     m_pairOpen = false;
-    m_sentCursor = QTextCursor();
-    m_echoCursor = QTextCursor();
+    m_pairStart = QTextCursor();
     m_afterPair = true;
 }
 
 void Pic18Panel::consoleNote(const QString &text)
 {
+    if (m_pairOpen)
+        closeEchoPair();
     QTextCursor cursor(m_console->document());
     cursor.movePosition(QTextCursor::End);
     QTextCharFormat format;

@@ -88,6 +88,7 @@ private:
     void consoleNote(const QString &text);
     void consoleText(const QString &text, const QTextCharFormat &format);
     void closeEchoPair();
+    void renderEchoPair();
     void onProgress(int confirmed, int total, const QString &field);
     void onPushFinished(const device::Pic18PushResult &r);
     void onReadFinished(const device::Pic18ReadResult &r);
@@ -108,10 +109,9 @@ private:
     /// The characters sent and their echoes, on two aligned lines ("→ " and "← ") that grow as they arrive.
     bool m_pairOpen = false;
     bool m_afterPair = false; ///< the text after a pair starts on a new line already
-    int m_pairSent = 0;
-    int m_pairEchoed = 0;
-    QTextCursor m_sentCursor;
-    QTextCursor m_echoCursor;
+    QString m_pairSentText;
+    QString m_pairEchoText;
+    QTextCursor m_pairStart; ///< where the pair's two lines begin
     device::Pic18Config m_design; ///< what the last read is compared with
     bool m_haveDesign = false;
 

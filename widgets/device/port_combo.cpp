@@ -18,7 +18,7 @@ PortCombo::PortCombo(const QString &settingsKey, const QString &devsimDevice, QW
 {
     setEditable(true);
     setInsertPolicy(QComboBox::NoInsert);
-    setMinimumContentsLength(28);
+    setMinimumContentsLength(20);
     setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     lineEdit()->setPlaceholderText(tr("a port, e.g. /dev/ttyUSB0, or a devsim link"));
 }

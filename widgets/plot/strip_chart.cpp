@@ -28,8 +28,15 @@ StripChart::StripChart(QWidget *parent)
     m_plot->legend->setFont(legendFont);
     m_plot->legend->setBrush(QColor(255, 255, 255, 220));
     m_plot->legend->setRowSpacing(0);
-    m_plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst); // one row: the least height taken from the data
-    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignLeft | Qt::AlignTop);
+    // The legend sits in a row of its own above the axes, on one line: it never covers the data, however short the
+    // plot gets (the frames console open below it).
+    m_plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    m_plot->legend->setBorderPen(Qt::NoPen);
+    m_plot->axisRect()->insetLayout()->take(m_plot->legend);
+    m_plot->plotLayout()->insertRow(0);
+    m_plot->plotLayout()->addElement(0, 0, m_plot->legend);
+    m_plot->plotLayout()->setRowStretchFactor(0, 0.001);
+    m_plot->plotLayout()->setRowSpacing(0);
     m_plot->setMinimumHeight(130);
 }
 
@@ -93,18 +100,9 @@ void StripChart::redraw(double end, double widthS)
             }
         }
     }
-    // Room above the data for the legend in the top-left corner, as tall as the legend is on screen: a short plot
-    // (the console open below it) needs a larger share of its height for the same legend.
     const double span = hi - lo;
-    double top = 0.35 * span;
-    const double rectH = m_plot->axisRect()->rect().height();
-    const double legendH = m_plot->legend->outerRect().height() + 4.0;
-    if (rectH > 0.0 && legendH > 4.0) {
-        const double r = std::min(0.6, legendH / rectH);
-        top = std::max(top, r * 1.06 * span / (1.0 - r));
-    }
     m_plot->xAxis->setRange(end - widthS, end);
-    m_plot->yAxis->setRange(lo - 0.06 * span, hi + top);
+    m_plot->yAxis->setRange(lo - 0.06 * span, hi + 0.06 * span);
     m_plot->replot(QCustomPlot::rpQueuedRefresh);
 }
 
