@@ -431,15 +431,9 @@ void Pic18Panel::onProgress(int confirmed, int total, const QString &field)
 void Pic18Panel::appendConsole(const QByteArray &bytes, bool outgoing)
 {
     if (outgoing) {
-        // What is sent goes on its own line; the echoes line up under it. Both lines are the end of the document
-        // while the pair is open, and are rewritten as characters arrive.
+        // What is sent goes on its own line and the echoes line up under it: the pair is written once the board
+        // answers with something other than an echo (the next prompt), or the exchange ends.
         if (!m_pairOpen) {
-            QTextCursor end(m_console->document());
-            end.movePosition(QTextCursor::End);
-            if (!m_console->document()->isEmpty() && !m_console->toPlainText().endsWith(QLatin1Char('\n')))
-                end.insertText(QStringLiteral("\n"));
-            m_pairStart = end;
-            m_pairStart.setKeepPositionOnInsert(true);
             m_pairOpen = true;
             m_pairSentText.clear();
             m_pairEchoText.clear();
@@ -448,7 +442,6 @@ void Pic18Panel::appendConsole(const QByteArray &bytes, bool outgoing)
         for (char c : bytes)
             if (c != '\r' && c != '\n')
                 m_pairSentText += QChar(QLatin1Char(c));
-        renderEchoPair();
         return;
     }
     qsizetype from = 0;
@@ -457,7 +450,6 @@ void Pic18Panel::appendConsole(const QByteArray &bytes, bool outgoing)
             m_pairEchoText += QChar(QLatin1Char(bytes[from]));
             ++from;
         }
-        renderEchoPair();
         if (from == bytes.size())
             return;
         closeEchoPair();
@@ -496,23 +488,21 @@ void Pic18Panel::consoleText(const QString &text, const QTextCharFormat &format)
     m_console->verticalScrollBar()->setValue(m_console->verticalScrollBar()->maximum());
 }
 
-void Pic18Panel::renderEchoPair()
+void Pic18Panel::closeEchoPair()
 {
+    if (!m_pairOpen)
+        return;
+    m_pairOpen = false;
     QTextCharFormat sentFormat;
     sentFormat.setForeground(QColor(0x15, 0x5d, 0xc0));
     sentFormat.setFontWeight(QFont::Bold);
-    QTextCursor c(m_pairStart);
-    c.movePosition(QTextCursor::End, QTextCursor::KeepAnchor);
-    c.removeSelectedText();
-    c.insertText(QStringLiteral("\u2192 ") + m_pairSentText, sentFormat);
-    c.insertText(QStringLiteral("\n\u2190 ") + m_pairEchoText + QStringLiteral("\n"), QTextCharFormat());
+    QTextCursor end(m_console->document());
+    end.movePosition(QTextCursor::End);
+    if (!m_console->document()->isEmpty() && !m_console->toPlainText().endsWith(QLatin1Char('\n')))
+        end.insertText(QStringLiteral("\n"));
+    end.insertText(QStringLiteral("\u2192 ") + m_pairSentText, sentFormat);
+    end.insertText(QStringLiteral("\n\u2190 ") + m_pairEchoText + QStringLiteral("\n"), QTextCharFormat());
     m_console->verticalScrollBar()->setValue(m_console->verticalScrollBar()->maximum());
-}
-
-void Pic18Panel::closeEchoPair()
-{
-    m_pairOpen = false;
-    m_pairStart = QTextCursor();
     m_afterPair = true;
 }
 
@@ -532,6 +522,7 @@ void Pic18Panel::consoleNote(const QString &text)
 
 void Pic18Panel::onPushFinished(const Pic18PushResult &r)
 {
+    closeEchoPair();
     const qint64 elapsedMs = m_clock.elapsed();
     stopVirtualBoard();
     setBusy(false, {});
@@ -588,6 +579,7 @@ void Pic18Panel::onPushFinished(const Pic18PushResult &r)
 
 void Pic18Panel::onReadFinished(const Pic18ReadResult &r)
 {
+    closeEchoPair();
     stopVirtualBoard();
     setBusy(false, {});
     if (!r.ok()) {

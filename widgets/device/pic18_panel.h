@@ -8,7 +8,6 @@
 
 #include <QElapsedTimer>
 #include <QTemporaryDir>
-#include <QTextCursor>
 #include <QWidget>
 
 #include <functional>
@@ -88,7 +87,6 @@ private:
     void consoleNote(const QString &text);
     void consoleText(const QString &text, const QTextCharFormat &format);
     void closeEchoPair();
-    void renderEchoPair();
     void onProgress(int confirmed, int total, const QString &field);
     void onPushFinished(const device::Pic18PushResult &r);
     void onReadFinished(const device::Pic18ReadResult &r);
@@ -106,12 +104,11 @@ private:
     bool m_portVirtual = false;
     QElapsedTimer m_clock;
     bool m_consoleAfterCr = false;
-    /// The characters sent and their echoes, on two aligned lines ("→ " and "← ") that grow as they arrive.
+    /// The characters sent and their echoes, written as two aligned lines ("→ " and "← ") when the field ends.
     bool m_pairOpen = false;
     bool m_afterPair = false; ///< the text after a pair starts on a new line already
     QString m_pairSentText;
     QString m_pairEchoText;
-    QTextCursor m_pairStart; ///< where the pair's two lines begin
     device::Pic18Config m_design; ///< what the last read is compared with
     bool m_haveDesign = false;
 
