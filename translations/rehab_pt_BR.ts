@@ -243,10 +243,45 @@
     </message>
 </context>
 <context>
-    <name>rehab::device::DspSession</name>
+    <name>rehab::device::DevsimRegistry</name>
     <message>
-        <source>No identity from the chair on %1: %2</source>
-        <translation>Nenhuma identificação da cadeira em %1: %2</translation>
+        <source>Cannot create %1.</source>
+        <translation>Não é possível criar %1.</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2.</source>
+        <translation>Não é possível gravar %1: %2.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::device::DspEngine</name>
+    <message>
+        <source>there is no parameter %1</source>
+        <translation>não existe o parâmetro %1</translation>
+    </message>
+    <message>
+        <source>The configuration has %1 values; the chair has %2 parameters.</source>
+        <translation>A configuração tem %1 valores; a cadeira tem %2 parâmetros.</translation>
+    </message>
+    <message>
+        <source>no answer</source>
+        <translation>sem resposta</translation>
+    </message>
+    <message>
+        <source>%1 after %2 tries; check the cable and that the chair is powered, then try again.</source>
+        <translation>%1 após %2 tentativas; verifique o cabo e se a cadeira está ligada, e tente de novo.</translation>
+    </message>
+    <message>
+        <source>no answer within %1 ms</source>
+        <translation>sem resposta em %1 ms</translation>
+    </message>
+    <message>
+        <source>the chair reported a damaged frame (%1)</source>
+        <translation>a cadeira relatou um quadro danificado (%1)</translation>
+    </message>
+    <message>
+        <source>the chair refused the request: %1</source>
+        <translation>a cadeira recusou o pedido: %1</translation>
     </message>
     <message>
         <source>The chair's IDENTITY answer is malformed (%1 bytes); is this a wheelchair DSP?</source>
@@ -261,52 +296,8 @@
         <translation>A cadeira tem %1 parâmetros; esta bancada conhece %2. Atualize o firmware ou a bancada.</translation>
     </message>
     <message>
-        <source>the port is not open</source>
-        <translation>a porta não está aberta</translation>
-    </message>
-    <message>
-        <source>no answer</source>
-        <translation>sem resposta</translation>
-    </message>
-    <message>
-        <source>writing to the port failed: %1</source>
-        <translation>a escrita na porta falhou: %1</translation>
-    </message>
-    <message>
-        <source>the link failed: %1</source>
-        <translation>o enlace falhou: %1</translation>
-    </message>
-    <message>
-        <source>the port closed</source>
-        <translation>a porta foi fechada</translation>
-    </message>
-    <message>
-        <source>the chair reported a damaged frame (%1)</source>
-        <translation>a cadeira relatou um quadro danificado (%1)</translation>
-    </message>
-    <message>
-        <source>the chair refused the request: %1</source>
-        <translation>a cadeira recusou o pedido: %1</translation>
-    </message>
-    <message>
-        <source>no answer within %1 ms</source>
-        <translation>sem resposta em %1 ms</translation>
-    </message>
-    <message>
-        <source>%1 after %2 tries; check the cable and that the chair is powered, then try again.</source>
-        <translation>%1 após %2 tentativas; verifique o cabo e se a cadeira está ligada, e tente de novo.</translation>
-    </message>
-    <message>
         <source>the chair's answer for parameter %1 is malformed</source>
         <translation>a resposta da cadeira para o parâmetro %1 está malformada</translation>
-    </message>
-    <message>
-        <source>there is no parameter %1</source>
-        <translation>não existe o parâmetro %1</translation>
-    </message>
-    <message>
-        <source>Reading %1: %2</source>
-        <translation>Lendo %1: %2</translation>
     </message>
     <message>
         <source>the COMMITTED answer is malformed</source>
@@ -317,20 +308,28 @@
         <translation>a resposta HASH está malformada</translation>
     </message>
     <message>
-        <source>The configuration has %1 values; the chair has %2 parameters.</source>
-        <translation>A configuração tem %1 valores; a cadeira tem %2 parâmetros.</translation>
-    </message>
-    <message>
-        <source>Writing %1 failed: %2 Nothing was committed: the chair's flash still holds its previous set.</source>
-        <translation>A escrita de %1 falhou: %2 Nada foi gravado: a flash da cadeira ainda guarda o conjunto anterior.</translation>
-    </message>
-    <message>
         <source>%1: sent %2, the chair holds %3 (%4)</source>
         <translation>%1: enviado %2, a cadeira guarda %3 (%4)</translation>
     </message>
     <message>
         <source>The chair did not take every value, so nothing was committed: %1. Fix the configuration and push again.</source>
         <translation>A cadeira não aceitou todos os valores, então nada foi gravado: %1. Corrija a configuração e envie de novo.</translation>
+    </message>
+    <message>
+        <source>Committed, but the chair's set does not match what was sent: expected hash %1, flash %2, RAM %3. Push again.</source>
+        <translation>Gravado, mas o conjunto da cadeira não confere com o enviado: hash esperado %1, flash %2, RAM %3. Envie de novo.</translation>
+    </message>
+    <message>
+        <source>No identity from the chair on %1: %2</source>
+        <translation>Nenhuma identificação da cadeira em %1: %2</translation>
+    </message>
+    <message>
+        <source>Reading %1: %2</source>
+        <translation>Lendo %1: %2</translation>
+    </message>
+    <message>
+        <source>Writing %1 failed: %2 Nothing was committed: the chair's flash still holds its previous set.</source>
+        <translation>A escrita de %1 falhou: %2 Nada foi gravado: a flash da cadeira ainda guarda o conjunto anterior.</translation>
     </message>
     <message>
         <source>Commit failed: %1 The values are in the chair's RAM only and are lost at power-off.</source>
@@ -341,8 +340,59 @@
         <translation>Gravado, mas a releitura falhou: %1 Leia a cadeira de novo para verificar.</translation>
     </message>
     <message>
-        <source>Committed, but the chair's set does not match what was sent: expected hash %1, flash %2, RAM %3. Push again.</source>
-        <translation>Gravado, mas o conjunto da cadeira não confere com o enviado: hash esperado %1, flash %2, RAM %3. Envie de novo.</translation>
+        <source>the link failed: %1</source>
+        <translation>o enlace falhou: %1</translation>
+    </message>
+    <message>
+        <source>the port closed</source>
+        <translation>a porta foi fechada</translation>
+    </message>
+    <message>
+        <source>Cancelled. %1</source>
+        <translation>Cancelado. %1</translation>
+    </message>
+    <message>
+        <source>Nothing was changed on the chair.</source>
+        <translation>Nada foi alterado na cadeira.</translation>
+    </message>
+    <message>
+        <source>The chair holds the pushed set in RAM and in flash (hash %1): verified.</source>
+        <translation>A cadeira guarda o conjunto enviado na RAM e na flash (hash %1): verificado.</translation>
+    </message>
+    <message>
+        <source>Committed to flash (hash %1), but not verified: read the chair to check what it holds.</source>
+        <translation>Gravado na flash (hash %1), mas não verificado: leia a cadeira para conferir o que ela guarda.</translation>
+    </message>
+    <message>
+        <source>All %1 values are in the chair's RAM; the commit was sent but not confirmed, so its flash holds either the previous set or the new one: read the chair before driving it.</source>
+        <translation>Os %1 valores estão na RAM da cadeira; a gravação foi pedida mas não confirmada, então a flash guarda o conjunto anterior ou o novo: leia a cadeira antes de conduzi-la.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 values confirmed in the chair's RAM (the next one may have been taken too); nothing was committed: its flash still holds its previous set, which it loads again at power-off.</source>
+        <translation>%1 de %2 valores confirmados na RAM da cadeira (o seguinte pode ter sido aceito também); nada foi gravado: a flash ainda guarda o conjunto anterior, que a cadeira carrega de novo ao ligar.</translation>
+    </message>
+    <message>
+        <source>One parameter may have changed in the chair's RAM; nothing was committed.</source>
+        <translation>Um parâmetro pode ter mudado na RAM da cadeira; nada foi gravado.</translation>
+    </message>
+    <message>
+        <source>A commit was sent: its flash holds either the previous set or the one in RAM; read the chair.</source>
+        <translation>Uma gravação foi pedida: a flash guarda o conjunto anterior ou o da RAM; leia a cadeira.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::device::DspLinkWorker</name>
+    <message>
+        <source>the port was closed</source>
+        <translation>a porta foi fechada</translation>
+    </message>
+    <message>
+        <source>the link is busy with another request</source>
+        <translation>a conexão está ocupada com outro pedido</translation>
+    </message>
+    <message>
+        <source>the port is not open</source>
+        <translation>a porta não está aberta</translation>
     </message>
 </context>
 <context>
@@ -861,7 +911,7 @@
     </message>
     <message>
         <source>Cannot write %1: %2.</source>
-        <translation>Não foi possível gravar %1: %2.</translation>
+        <translation>Não é possível gravar %1: %2.</translation>
     </message>
     <message>
         <source>Cannot save %1: %2.</source>
@@ -3112,10 +3162,6 @@
         <translation>%1 (%2, %3)</translation>
     </message>
     <message>
-        <source>The serial port of the chair's DSP, or the virtual wheelchair to try everything without hardware.</source>
-        <translation>A porta serial do DSP da cadeira, ou a cadeira de rodas virtual para experimentar tudo sem hardware.</translation>
-    </message>
-    <message>
         <source>Re&amp;fresh</source>
         <translation>A&amp;tualizar</translation>
     </message>
@@ -3538,6 +3584,46 @@
     <message>
         <source>&lt;- TELEMETRY_DATA frames: %1</source>
         <translation>&lt;- quadros TELEMETRY_DATA: %1</translation>
+    </message>
+    <message>
+        <source>The serial port of the chair's DSP, or the virtual wheelchair to try everything without hardware. Any path can be typed in: the link of a running "rehabctl devsim wheelchair", or /dev/ttyUSB0.</source>
+        <translation>A porta serial do DSP da cadeira, ou a cadeira de rodas virtual para experimentar tudo sem hardware. Qualquer caminho pode ser digitado: o link de um "rehabctl devsim wheelchair" em execução, ou /dev/ttyUSB0.</translation>
+    </message>
+    <message>
+        <source>The window was closed during the push (%1). %2</source>
+        <translation>A janela foi fechada durante o envio (%1). %2</translation>
+    </message>
+    <message>
+        <source>Writing %1 parameters and reading each one back... (%2 of %3 answers)</source>
+        <translation>Escrevendo %1 parâmetros e lendo cada um de volta... (%2 de %3 respostas)</translation>
+    </message>
+    <message>
+        <source>The audit log could not be written: %1</source>
+        <translation>O registro de auditoria não pôde ser gravado: %1</translation>
+    </message>
+    <message>
+        <source>Connected to the virtual wheelchair.</source>
+        <translation>Conectado à cadeira de rodas virtual.</translation>
+    </message>
+    <message>
+        <source>Which port?</source>
+        <translation>Qual porta?</translation>
+    </message>
+    <message>
+        <source>Choose a port from the list or type its path.</source>
+        <translation>Escolha uma porta da lista ou digite o caminho dela.</translation>
+    </message>
+    <message>
+        <source>Connecting to the virtual wheelchair...</source>
+        <translation>Conectando à cadeira de rodas virtual...</translation>
+    </message>
+    <message>
+        <source>Not connected to the virtual wheelchair.</source>
+        <translation>Não conectado à cadeira de rodas virtual.</translation>
+    </message>
+    <message>
+        <source>Verified.</source>
+        <translation>Verificado.</translation>
     </message>
 </context>
 <context>
@@ -4858,10 +4944,6 @@
         <translation>O período de amostragem não pode ser ajustado no temporizador da placa: %1</translation>
     </message>
     <message>
-        <source>The serial port of the stimulator, or the virtual stimulator to try everything without hardware.</source>
-        <translation>A porta serial do estimulador, ou o estimulador virtual para experimentar tudo sem hardware.</translation>
-    </message>
-    <message>
         <source>Re&amp;fresh</source>
         <translation>A&amp;tualizar</translation>
     </message>
@@ -5080,6 +5162,33 @@
     <message>
         <source>The board holds:</source>
         <translation>A placa guarda:</translation>
+    </message>
+    <message>
+        <source>The serial port of the stimulator, or the virtual stimulator to try everything without hardware. Any path can be typed in: the link of a running "rehabctl devsim pic18f4520", or /dev/ttyUSB0.</source>
+        <translation>A porta serial do estimulador, ou o estimulador virtual para experimentar tudo sem hardware. Qualquer caminho pode ser digitado: o link de um "rehabctl devsim pic18f4520" em execução, ou /dev/ttyUSB0.</translation>
+    </message>
+    <message>
+        <source>The window was closed during the push. %1</source>
+        <translation>A janela foi fechada durante o envio. %1</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::PortCombo</name>
+    <message>
+        <source>a port, e.g. /dev/ttyUSB0, or a devsim link</source>
+        <translation>uma porta, p. ex. /dev/ttyUSB0, ou um link do devsim</translation>
+    </message>
+    <message>
+        <source>%1 (rehabctl devsim, %2)</source>
+        <translation>%1 (rehabctl devsim, %2)</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1 (used recently)</source>
+        <translation>%1 (usada recentemente)</translation>
     </message>
 </context>
 <context>
