@@ -16,6 +16,7 @@
 class QLabel;
 class QPlainTextEdit;
 class QProgressBar;
+class QTextCharFormat;
 class QPushButton;
 
 namespace rehab::widgets {
