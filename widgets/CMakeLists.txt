@@ -32,6 +32,7 @@ add_library(rehab_widgets STATIC
   plot/strip_chart.cpp
   device/dsp_panel.cpp
   spin_box.cpp
+  device/port_combo.cpp
 )
 target_link_libraries(rehab_widgets
   PUBLIC rehab_core rehab_virtual Qt6::Widgets Qt6::PrintSupport Qt6::Svg QCustomPlotQt6::QCustomPlotQt6

@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "wheelchair_device_command.h"
 
+#include "core/device/devsim_registry.h"
 #include "virtual/pic18_device.h"
 #include "core/eenm/patient.h"
 
@@ -126,6 +127,8 @@ int runPic18(const QStringList &args)
                  params.powerUpWhenOpened || params.resetOnOpen ? " after a client opens the link" : "",
                  params.resetOnOpen ? ", and again at every new open" : "", qint64(QCoreApplication::applicationPid()));
     std::fflush(stdout);
+    // The window's port list shows the links of running devsims (removed again on exit).
+    const auto announced = announceDevsimLink({QStringLiteral("pic18f4520"), params.linkPath, device.slaveName(), QCoreApplication::applicationPid()});
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     std::signal(SIGUSR1, onReset);
@@ -141,6 +144,8 @@ int runPic18(const QStringList &args)
     });
     poll.start(20);
     QCoreApplication::exec();
+    if (announced)
+        withdrawDevsimLink(*announced);
     const Pic18DeviceStatus st = device.status();
     device.stop();
     std::fprintf(stdout, "Virtual PIC18F4520 off (%d configuration characters stored%s).\n", st.configCharsStored,

@@ -10,7 +10,10 @@ target_sources(rehab_core PRIVATE
   audit_log.cpp
   crc16.cpp
   dsp_protocol.cpp
+  dsp_engine.cpp
   dsp_session.cpp
+  link_worker.cpp
+  devsim_registry.cpp
   dsp_monitor.cpp
 )
 # serial_link.h exposes QSerialPort's enums in SerialSettings.
