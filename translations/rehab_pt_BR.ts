@@ -230,6 +230,122 @@
         <source>Cannot read the flow script %1: %2.</source>
         <translation>Não foi possível ler o roteiro de fluxo %1: %2.</translation>
     </message>
+    <message>
+        <source>%1 = %L2 is outside %3: accepted %L4 .. %L5%6. Nothing was sent.</source>
+        <translation>%1 = %L2 está fora d%3: aceito %L4 .. %L5%6. Nada foi enviado.</translation>
+    </message>
+    <message>
+        <source>%1 = %L2 cannot be held by the PIC's 32-bit float: accepted 0 or %L3 .. %L4 in magnitude. Nothing was sent.</source>
+        <translation>%1 = %L2 não cabe no float de 32 bits do PIC: aceito 0 ou %L3 .. %L4 em módulo. Nada foi enviado.</translation>
+    </message>
+    <message>
+        <source>%1 = %L2: the firmware computes %3 = %L4 in its 32-bit float instead of %L5 (more than %L6 % off), another controller: accepted %1 = 0 or %L7 .. %L8. Nothing was sent.</source>
+        <translation>%1 = %L2: o firmware calcula %3 = %L4 no seu float de 32 bits em vez de %L5 (mais de %L6 % de diferença), outro controlador: aceito %1 = 0 ou %L7 .. %L8. Nada foi enviado.</translation>
+    </message>
+    <message>
+        <source>The clock %L1 MHz is outside what the PIC18F4520 runs at: accepted above 0 and up to %L2 MHz. Nothing was sent.</source>
+        <translation>O clock de %L1 MHz está fora do que o PIC18F4520 suporta: aceito acima de 0 e até %L2 MHz. Nada foi enviado.</translation>
+    </message>
+    <message>
+        <source>what Timer 0 gives at %L1 MHz with time for the control law</source>
+        <translation>o que o Timer 0 fornece a %L1 MHz com tempo para a lei de controle</translation>
+    </message>
+    <message>
+        <source>the range of the design</source>
+        <translation>a faixa do projeto</translation>
+    </message>
+    <message>
+        <source>the firmware's A/D range</source>
+        <translation>a faixa do A/D do firmware</translation>
+    </message>
+    <message>
+        <source> For TS = %L1 s use N = %2 and T0CON %3.</source>
+        <translation> Para TS = %L1 s use N = %2 e T0CON %3.</translation>
+    </message>
+    <message>
+        <source>N = %1 with T0CON %2 gives a sampling period of %L3 s at %L4 MHz, but TS = %L5 s: accepted within one timer count (%L6 s) of TS.%7 Nothing was sent.</source>
+        <translation>N = %1 com T0CON %2 dá um período de amostragem de %L3 s a %L4 MHz, mas TS = %L5 s: aceito a até uma contagem do timer (%L6 s) de TS.%7 Nada foi enviado.</translation>
+    </message>
+    <message>
+        <source>Cannot open %1: no such port. Check the cable and the port name (rehabctl device ports, or ls /dev/ttyUSB*).</source>
+        <translation>Não foi possível abrir %1: a porta não existe. Verifique o cabo e o nome da porta (rehabctl device ports, ou ls /dev/ttyUSB*).</translation>
+    </message>
+    <message>
+        <source>Cannot open %1.</source>
+        <translation>Não foi possível abrir %1.</translation>
+    </message>
+    <message>
+        <source>as sent</source>
+        <translation>como enviado</translation>
+    </message>
+    <message>
+        <source>DIFFERENT</source>
+        <translation>DIFERENTE</translation>
+    </message>
+    <message>
+        <source>NOT STORED: the firmware runs its default</source>
+        <translation>NÃO GRAVADO: o firmware usa seu padrão</translation>
+    </message>
+    <message>
+        <source>sent %1</source>
+        <translation>enviado %1</translation>
+    </message>
+    <message>
+        <source>holds %1</source>
+        <translation>contém %1</translation>
+    </message>
+    <message>
+        <source>No boot readout within %1 s: what the board holds is not known. %2</source>
+        <translation>Nenhuma leitura de inicialização em %1 s: não se sabe o que a placa contém. %2</translation>
+    </message>
+    <message>
+        <source>What the board holds is not known; if SW1 was at config, set it to normal and read it with rehabctl device read.</source>
+        <translation>Não se sabe o que a placa contém; se SW1 estava em configuração, coloque-a em normal e leia com rehabctl device read.</translation>
+    </message>
+    <message>
+        <source>blank</source>
+        <translation>apagado</translation>
+    </message>
+    <message>
+        <source>not a format-%1 record of %2 parameters</source>
+        <translation>não é um registro no formato %1 de %2 parâmetros</translation>
+    </message>
+    <message>
+        <source>its CRC-32 does not match (a torn or damaged record)</source>
+        <translation>seu CRC-32 não confere (registro incompleto ou danificado)</translation>
+    </message>
+    <message>
+        <source>entry %1 is not parameter %2</source>
+        <translation>a entrada %1 não é o parâmetro %2</translation>
+    </message>
+    <message>
+        <source>no flash file yet</source>
+        <translation>ainda não há arquivo de flash</translation>
+    </message>
+    <message>
+        <source>sector %1: %2</source>
+        <translation>setor %1: %2</translation>
+    </message>
+    <message>
+        <source>no valid record (%1)</source>
+        <translation>nenhum registro válido (%1)</translation>
+    </message>
+    <message>
+        <source>Cannot open the flash file %1: %2.</source>
+        <translation>Não foi possível abrir o arquivo de flash %1: %2.</translation>
+    </message>
+    <message>
+        <source>Cannot write the flash file %1: %2.</source>
+        <translation>Não foi possível gravar o arquivo de flash %1: %2.</translation>
+    </message>
+    <message>
+        <source>power cut while programming the flash</source>
+        <translation>falta de energia durante a gravação da flash</translation>
+    </message>
+    <message>
+        <source>the flash does not read back what was programmed</source>
+        <translation>a leitura da flash não confere com o que foi gravado</translation>
+    </message>
 </context>
 <context>
     <name>rehab::device::AuditLog</name>
@@ -243,10 +359,45 @@
     </message>
 </context>
 <context>
-    <name>rehab::device::DspSession</name>
+    <name>rehab::device::DevsimRegistry</name>
     <message>
-        <source>No identity from the chair on %1: %2</source>
-        <translation>Nenhuma identificação da cadeira em %1: %2</translation>
+        <source>Cannot create %1.</source>
+        <translation>Não é possível criar %1.</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2.</source>
+        <translation>Não é possível gravar %1: %2.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::device::DspEngine</name>
+    <message>
+        <source>there is no parameter %1</source>
+        <translation>não existe o parâmetro %1</translation>
+    </message>
+    <message>
+        <source>The configuration has %1 values; the chair has %2 parameters.</source>
+        <translation>A configuração tem %1 valores; a cadeira tem %2 parâmetros.</translation>
+    </message>
+    <message>
+        <source>no answer</source>
+        <translation>sem resposta</translation>
+    </message>
+    <message>
+        <source>%1 after %2 tries; check the cable and that the chair is powered, then try again.</source>
+        <translation>%1 após %2 tentativas; verifique o cabo e se a cadeira está ligada, e tente de novo.</translation>
+    </message>
+    <message>
+        <source>no answer within %1 ms</source>
+        <translation>sem resposta em %1 ms</translation>
+    </message>
+    <message>
+        <source>the chair reported a damaged frame (%1)</source>
+        <translation>a cadeira relatou um quadro danificado (%1)</translation>
+    </message>
+    <message>
+        <source>the chair refused the request: %1</source>
+        <translation>a cadeira recusou o pedido: %1</translation>
     </message>
     <message>
         <source>The chair's IDENTITY answer is malformed (%1 bytes); is this a wheelchair DSP?</source>
@@ -261,52 +412,8 @@
         <translation>A cadeira tem %1 parâmetros; esta bancada conhece %2. Atualize o firmware ou a bancada.</translation>
     </message>
     <message>
-        <source>the port is not open</source>
-        <translation>a porta não está aberta</translation>
-    </message>
-    <message>
-        <source>no answer</source>
-        <translation>sem resposta</translation>
-    </message>
-    <message>
-        <source>writing to the port failed: %1</source>
-        <translation>a escrita na porta falhou: %1</translation>
-    </message>
-    <message>
-        <source>the link failed: %1</source>
-        <translation>o enlace falhou: %1</translation>
-    </message>
-    <message>
-        <source>the port closed</source>
-        <translation>a porta foi fechada</translation>
-    </message>
-    <message>
-        <source>the chair reported a damaged frame (%1)</source>
-        <translation>a cadeira relatou um quadro danificado (%1)</translation>
-    </message>
-    <message>
-        <source>the chair refused the request: %1</source>
-        <translation>a cadeira recusou o pedido: %1</translation>
-    </message>
-    <message>
-        <source>no answer within %1 ms</source>
-        <translation>sem resposta em %1 ms</translation>
-    </message>
-    <message>
-        <source>%1 after %2 tries; check the cable and that the chair is powered, then try again.</source>
-        <translation>%1 após %2 tentativas; verifique o cabo e se a cadeira está ligada, e tente de novo.</translation>
-    </message>
-    <message>
         <source>the chair's answer for parameter %1 is malformed</source>
         <translation>a resposta da cadeira para o parâmetro %1 está malformada</translation>
-    </message>
-    <message>
-        <source>there is no parameter %1</source>
-        <translation>não existe o parâmetro %1</translation>
-    </message>
-    <message>
-        <source>Reading %1: %2</source>
-        <translation>Lendo %1: %2</translation>
     </message>
     <message>
         <source>the COMMITTED answer is malformed</source>
@@ -317,20 +424,28 @@
         <translation>a resposta HASH está malformada</translation>
     </message>
     <message>
-        <source>The configuration has %1 values; the chair has %2 parameters.</source>
-        <translation>A configuração tem %1 valores; a cadeira tem %2 parâmetros.</translation>
-    </message>
-    <message>
-        <source>Writing %1 failed: %2 Nothing was committed: the chair's flash still holds its previous set.</source>
-        <translation>A escrita de %1 falhou: %2 Nada foi gravado: a flash da cadeira ainda guarda o conjunto anterior.</translation>
-    </message>
-    <message>
         <source>%1: sent %2, the chair holds %3 (%4)</source>
         <translation>%1: enviado %2, a cadeira guarda %3 (%4)</translation>
     </message>
     <message>
         <source>The chair did not take every value, so nothing was committed: %1. Fix the configuration and push again.</source>
         <translation>A cadeira não aceitou todos os valores, então nada foi gravado: %1. Corrija a configuração e envie de novo.</translation>
+    </message>
+    <message>
+        <source>Committed, but the chair's set does not match what was sent: expected hash %1, flash %2, RAM %3. Push again.</source>
+        <translation>Gravado, mas o conjunto da cadeira não confere com o enviado: hash esperado %1, flash %2, RAM %3. Envie de novo.</translation>
+    </message>
+    <message>
+        <source>No identity from the chair on %1: %2</source>
+        <translation>Nenhuma identificação da cadeira em %1: %2</translation>
+    </message>
+    <message>
+        <source>Reading %1: %2</source>
+        <translation>Lendo %1: %2</translation>
+    </message>
+    <message>
+        <source>Writing %1 failed: %2 Nothing was committed: the chair's flash still holds its previous set.</source>
+        <translation>A escrita de %1 falhou: %2 Nada foi gravado: a flash da cadeira ainda guarda o conjunto anterior.</translation>
     </message>
     <message>
         <source>Commit failed: %1 The values are in the chair's RAM only and are lost at power-off.</source>
@@ -341,8 +456,59 @@
         <translation>Gravado, mas a releitura falhou: %1 Leia a cadeira de novo para verificar.</translation>
     </message>
     <message>
-        <source>Committed, but the chair's set does not match what was sent: expected hash %1, flash %2, RAM %3. Push again.</source>
-        <translation>Gravado, mas o conjunto da cadeira não confere com o enviado: hash esperado %1, flash %2, RAM %3. Envie de novo.</translation>
+        <source>the link failed: %1</source>
+        <translation>o enlace falhou: %1</translation>
+    </message>
+    <message>
+        <source>the port closed</source>
+        <translation>a porta foi fechada</translation>
+    </message>
+    <message>
+        <source>Cancelled. %1</source>
+        <translation>Cancelado. %1</translation>
+    </message>
+    <message>
+        <source>Nothing was changed on the chair.</source>
+        <translation>Nada foi alterado na cadeira.</translation>
+    </message>
+    <message>
+        <source>The chair holds the pushed set in RAM and in flash (hash %1): verified.</source>
+        <translation>A cadeira guarda o conjunto enviado na RAM e na flash (hash %1): verificado.</translation>
+    </message>
+    <message>
+        <source>Committed to flash (hash %1), but not verified: read the chair to check what it holds.</source>
+        <translation>Gravado na flash (hash %1), mas não verificado: leia a cadeira para conferir o que ela guarda.</translation>
+    </message>
+    <message>
+        <source>All %1 values are in the chair's RAM; the commit was sent but not confirmed, so its flash holds either the previous set or the new one: read the chair before driving it.</source>
+        <translation>Os %1 valores estão na RAM da cadeira; a gravação foi pedida mas não confirmada, então a flash guarda o conjunto anterior ou o novo: leia a cadeira antes de conduzi-la.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 values confirmed in the chair's RAM (the next one may have been taken too); nothing was committed: its flash still holds its previous set, which it loads again at power-off.</source>
+        <translation>%1 de %2 valores confirmados na RAM da cadeira (o seguinte pode ter sido aceito também); nada foi gravado: a flash ainda guarda o conjunto anterior, que a cadeira carrega de novo ao ligar.</translation>
+    </message>
+    <message>
+        <source>One parameter may have changed in the chair's RAM; nothing was committed.</source>
+        <translation>Um parâmetro pode ter mudado na RAM da cadeira; nada foi gravado.</translation>
+    </message>
+    <message>
+        <source>A commit was sent: its flash holds either the previous set or the one in RAM; read the chair.</source>
+        <translation>Uma gravação foi pedida: a flash guarda o conjunto anterior ou o da RAM; leia a cadeira.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::device::DspLinkWorker</name>
+    <message>
+        <source>the port was closed</source>
+        <translation>a porta foi fechada</translation>
+    </message>
+    <message>
+        <source>the link is busy with another request</source>
+        <translation>a conexão está ocupada com outro pedido</translation>
+    </message>
+    <message>
+        <source>the port is not open</source>
+        <translation>a porta não está aberta</translation>
     </message>
 </context>
 <context>
@@ -354,10 +520,6 @@
     <message>
         <source>The board cancelled the configuration (it did not receive a `C`). Reset the board with SW1 at config and push again.</source>
         <translation>A placa cancelou a configuração (não recebeu um `C`). Reinicie a placa com a SW1 em configuração e envie novamente.</translation>
-    </message>
-    <message>
-        <source>Echo mismatch at %1 character %2 of %3: sent '%4', the board echoed '%5' (what it stored in EEPROM).</source>
-        <translation>Eco diferente em %1, caractere %2 de %3: enviado '%4', a placa ecoou '%5' (o que ela gravou na EEPROM).</translation>
     </message>
     <message>
         <source>All 62 characters were echoed, but the board's readout cannot be read: %1</source>
@@ -447,6 +609,14 @@
         <source>The board waits for the remaining characters; after a reset it runs this partial configuration completed with old values or defaults.</source>
         <translation>A placa espera os caracteres restantes; após reiniciar, ela executa esta configuração parcial completada com valores antigos ou padrão.</translation>
     </message>
+    <message>
+        <source>Echo mismatch at %1 character %2 of %3: sent '%4', the board echoed '%5', which is what it stored in EEPROM; the push stopped there.</source>
+        <translation>Eco diferente em %1, caractere %2 de %3: enviado '%4', a placa ecoou '%5', que é o que ela gravou na EEPROM; o envio parou aí.</translation>
+    </message>
+    <message>
+        <source>%1 is partly written (%2 of %3 characters confirmed, then character %4 stored as '%5' instead of '%6'; the rest of it is what the EEPROM held before)</source>
+        <translation>%1 está escrito em parte (%2 de %3 caracteres confirmados, depois o caractere %4 gravado como '%5' em vez de '%6'; o restante é o que a EEPROM tinha antes)</translation>
+    </message>
 </context>
 <context>
     <name>rehab::device::Pic18ReadEngine</name>
@@ -534,26 +704,6 @@
 </context>
 <context>
     <name>rehab::device::WheelchairVirtualDevice</name>
-    <message>
-        <source>no flash file yet</source>
-        <translation>ainda não há arquivo de flash</translation>
-    </message>
-    <message>
-        <source>the flash file is not a format-%1 image of %2 parameters</source>
-        <translation>o arquivo de flash não é uma imagem no formato %1 de %2 parâmetros</translation>
-    </message>
-    <message>
-        <source>the flash file's CRC-32 does not match</source>
-        <translation>o CRC-32 do arquivo de flash não confere</translation>
-    </message>
-    <message>
-        <source>the flash file's entry %1 is not parameter %2</source>
-        <translation>a entrada %1 do arquivo de flash não é o parâmetro %2</translation>
-    </message>
-    <message>
-        <source>Cannot write the flash file %1: %2.</source>
-        <translation>Não foi possível gravar o arquivo de flash %1: %2.</translation>
-    </message>
     <message>
         <source>Give the path where the virtual chair's link is created.</source>
         <translation>Informe o caminho onde o enlace da cadeira virtual é criado.</translation>
@@ -809,10 +959,6 @@
         <translation>Fadiga: a fração final deve estar em (0, 1], e o tempo de fadiga e a duração devem ser positivos.</translation>
     </message>
     <message>
-        <source>This simulation does not model the D/A, but the controller asks for %1 V at t = %2 s, beyond the D/A range %3 .. %4 V: on the stimulator that output would wrap around. Simulate with the firmware preset to see what the device would do, and soften the design or widen the D/A range.</source>
-        <translation>Esta simulação não modela o D/A, mas o controlador pede %1 V em t = %2 s, além da faixa do D/A de %3 .. %4 V: no estimulador essa saída daria a volta. Simule com a predefinição do firmware para ver o que o dispositivo faria, e suavize o projeto ou amplie a faixa do D/A.</translation>
-    </message>
-    <message>
         <source>The %1 range must be positive with its upper end at or above its lower end (got %L2 .. %L3).</source>
         <translation>A faixa de %1 deve ser positiva, com o limite superior maior ou igual ao inferior (recebido %L2 .. %L3).</translation>
     </message>
@@ -831,6 +977,66 @@
     <message>
         <source>The force drops behind the setpoint as the muscle tires: worst error %L1 V at t = %L2 s, beyond the %L3 V band. Consider a faster design, or shorter sessions.</source>
         <translation>A força fica abaixo da referência à medida que o músculo se cansa: pior erro %L1 V em t = %L2 s, além da faixa de %L3 V. Considere um projeto mais rápido, ou sessões mais curtas.</translation>
+    </message>
+    <message>
+        <source>DANGER: as the PIC18F4520 firmware runs these gains, the controller asks for %L1 V, outside the D/A range %L2 .. %L3 V, and the firmware's code wraps around (first at t = %L4 s, %5 samples in all): the stimulator output jumps to the opposite end. Lower the gains or ask for a longer settling time.</source>
+        <translation>PERIGO: como o firmware do PIC18F4520 executa estes ganhos, o controlador pede %L1 V, fora da faixa do D/A %L2 .. %L3 V, e o código do firmware dá a volta (primeiro em t = %L4 s, %5 amostras ao todo): a saída do estimulador salta para o extremo oposto. Reduza os ganhos ou peça um tempo de estabelecimento maior.</translation>
+    </message>
+    <message>
+        <source>The firmware does not know the clinical output limit: it asks for up to %L1 V, above the %L2 V you allow (first at t = %L3 s, %4 samples in all). Only the stimulator's own limit holds the stimulus there, and meanwhile the integral winds up. Lower the gains or ask for a longer settling time.</source>
+        <translation>O firmware não conhece o limite clínico de saída: ele pede até %L1 V, acima dos %L2 V que você permite (primeiro em t = %L3 s, %4 amostras ao todo). Só o limite do próprio estimulador segura o estímulo ali, e enquanto isso a integral acumula. Reduza os ganhos ou peça um tempo de estabelecimento maior.</translation>
+    </message>
+    <message>
+        <source>As the firmware runs these gains, the force signal leaves the A/D range %L1 .. %L2 V for %3 samples: the controller no longer sees the force.</source>
+        <translation>Como o firmware executa estes ganhos, o sinal de força sai da faixa do A/D %L1 .. %L2 V por %3 amostras: o controlador deixa de ver a força.</translation>
+    </message>
+    <message>
+        <source>As the PIC18F4520 firmware runs these gains, the loop is unstable: the force grows without bound. Do not use these gains.</source>
+        <translation>Como o firmware do PIC18F4520 executa estes ganhos, a malha é instável: a força cresce sem limite. Não use estes ganhos.</translation>
+    </message>
+    <message>
+        <source>%1 = %L2 cannot be written in the firmware's %3 characters (a positive number as %.4e with a three-digit exponent): it cannot be sent to the stimulator.</source>
+        <translation>%1 = %L2 não pode ser escrito nos %3 caracteres do firmware (um número positivo no formato %.4e com expoente de três dígitos): não pode ser enviado ao estimulador.</translation>
+    </message>
+    <message>
+        <source>%1 = %L2 is beyond what the firmware's 32-bit float holds (about 1.2e-38 .. 3.4e38): the stimulator would run with %L3.</source>
+        <translation>%1 = %L2 está além do que o float de 32 bits do firmware comporta (cerca de 1,2e-38 .. 3,4e38): o estimulador funcionaria com %L3.</translation>
+    </message>
+    <message>
+        <source>That is the kick of the derivative on the error at the step, which the design assumes; the firmware takes the derivative on the measurement.</source>
+        <translation>É o pico da derivada sobre o erro no degrau, que o projeto supõe; o firmware calcula a derivada sobre a medida.</translation>
+    </message>
+    <message>
+        <source>The firmware's own run of these gains stays inside the range.</source>
+        <translation>A execução destes ganhos pelo próprio firmware fica dentro da faixa.</translation>
+    </message>
+    <message>
+        <source>As the PIC18F4520 firmware runs these gains, the controller asks for %L1 .. %L2 V.</source>
+        <translation>Como o firmware do PIC18F4520 executa estes ganhos, o controlador pede %L1 .. %L2 V.</translation>
+    </message>
+    <message>
+        <source>This simulation does not model the D/A: its controller asks for %L1 V at t = %L2 s, beyond the D/A range %L3 .. %L4 V.</source>
+        <translation>Esta simulação não modela o D/A: seu controlador pede %L1 V em t = %L2 s, além da faixa do D/A %L3 .. %L4 V.</translation>
+    </message>
+    <message>
+        <source>The firmware's loop could not be simulated (%1): nothing says what the stimulator would do.</source>
+        <translation>A malha do firmware não pôde ser simulada (%1): nada indica o que o estimulador faria.</translation>
+    </message>
+    <message>
+        <source>The firmware's loop could not be simulated for this plant: nothing says what the stimulator would do.</source>
+        <translation>A malha do firmware não pôde ser simulada para esta planta: nada indica o que o estimulador faria.</translation>
+    </message>
+    <message>
+        <source>β = %1 N·s is outside the range of measured patients (%2 to %3 N·s, Law &amp; Shields 2006); check the value and its unit.</source>
+        <translation>β = %1 N·s está fora da faixa dos pacientes medidos (%2 a %3 N·s, Law &amp; Shields 2006); confira o valor e sua unidade.</translation>
+    </message>
+    <message>
+        <source>ξ = %1 is outside the range of measured patients (%2 to %3, Law &amp; Shields 2006); check the value.</source>
+        <translation>ξ = %1 está fora da faixa dos pacientes medidos (%2 a %3, Law &amp; Shields 2006); confira o valor.</translation>
+    </message>
+    <message>
+        <source>ωn = %1 rad/s is outside the range of measured patients (%2 to %3 rad/s, Law &amp; Shields 2006); check the value and its unit (rad/s, not Hz).</source>
+        <translation>ωn = %1 rad/s está fora da faixa dos pacientes medidos (%2 a %3 rad/s, Law &amp; Shields 2006); confira o valor e sua unidade (rad/s, não Hz).</translation>
     </message>
 </context>
 <context>
@@ -861,7 +1067,7 @@
     </message>
     <message>
         <source>Cannot write %1: %2.</source>
-        <translation>Não foi possível gravar %1: %2.</translation>
+        <translation>Não é possível gravar %1: %2.</translation>
     </message>
     <message>
         <source>Cannot save %1: %2.</source>
@@ -1457,10 +1663,6 @@
         <translation>Tempo de subida: da primeira passagem por %1 % à primeira passagem por %2 % do caminho entre o início e y_f, interpolado entre amostras.</translation>
     </message>
     <message>
-        <source>Settling time: the first instant after which every sample stays within ±%1 % of y_f (relative to the change from the start to y_f).</source>
-        <translation>Tempo de estabelecimento: o primeiro instante a partir do qual todas as amostras ficam dentro de ±%1 % de y_f (relativo à variação entre o início e y_f).</translation>
-    </message>
-    <message>
         <source>Overshoot: (peak − y_f) / (y_f − start) × 100 %, and 0 when the peak does not exceed y_f.</source>
         <translation>Sobressinal: (pico − y_f) / (y_f − início) × 100 %, e 0 quando o pico não passa de y_f.</translation>
     </message>
@@ -1499,10 +1701,6 @@
     <message>
         <source>Setpoint</source>
         <translation>Referência</translation>
-    </message>
-    <message>
-        <source>y(t): %1</source>
-        <translation>y(t): %1</translation>
     </message>
     <message>
         <source>Rise time %1 s</source>
@@ -1953,10 +2151,6 @@
         <translation>Limite de sobressinal %1 %</translation>
     </message>
     <message>
-        <source>Settling-time limit %1 s</source>
-        <translation>Limite do tempo de estabelecimento %1 s</translation>
-    </message>
-    <message>
         <source>Setpoint r(t)</source>
         <translation>Referência r(t)</translation>
     </message>
@@ -2079,10 +2273,6 @@
     <message>
         <source>Worst patient</source>
         <translation>Pior paciente</translation>
-    </message>
-    <message>
-        <source>%1: settling %2 s, overshoot %3 %</source>
-        <translation>%1: estabelecimento %2 s, sobressinal %3 %</translation>
     </message>
     <message>
         <source>Figure 3. Envelope (min .. max) of the force y(t) over the family, with the nominal patient, the worst patient and a few others.</source>
@@ -2780,6 +2970,130 @@
         <source>sensor unit</source>
         <translation>unidade do sensor</translation>
     </message>
+    <message>
+        <source>A value cannot be sent to the stimulator as the firmware reads it.</source>
+        <translation>Um valor não pode ser enviado ao estimulador do modo como o firmware o lê.</translation>
+    </message>
+    <message>
+        <source>The firmware would ask for more stimulus than you allow.</source>
+        <translation>O firmware pediria mais estímulo do que você permite.</translation>
+    </message>
+    <message>
+        <source>What the stimulator would do could not be checked.</source>
+        <translation>Não foi possível verificar o que o estimulador faria.</translation>
+    </message>
+    <message>
+        <source>This simulation asks for more than the D/A can give; see what the stimulator does.</source>
+        <translation>Esta simulação pede mais do que o D/A pode dar; veja o que o estimulador faz.</translation>
+    </message>
+    <message>
+        <source>Do not send: the design could not be checked.</source>
+        <translation>Não envie: o projeto não pôde ser verificado.</translation>
+    </message>
+    <message>
+        <source>The design can be sent to the stimulator.</source>
+        <translation>O projeto pode ser enviado ao estimulador.</translation>
+    </message>
+    <message>
+        <source>As the PIC18F4520 firmware runs these gains (10-bit converters, 32-bit float, derivative on the measurement, the gains as read from their 11 characters, Timer 0's period), every device check passes: D/A range, clinical output limit, the values sent, Timer 0.</source>
+        <translation>Como o firmware do PIC18F4520 executa estes ganhos (conversores de 10 bits, float de 32 bits, derivada sobre a medida, os ganhos como lidos de seus 11 caracteres, o período do Timer 0), todas as verificações do dispositivo passam: faixa do D/A, limite clínico de saída, os valores enviados, Timer 0.</translation>
+    </message>
+    <message>
+        <source>Do not send this design to the stimulator.</source>
+        <translation>Não envie este projeto ao estimulador.</translation>
+    </message>
+    <message>
+        <source>As the PIC18F4520 firmware runs these gains, the device checks listed below fail, whatever simulation preset is shown.</source>
+        <translation>Como o firmware do PIC18F4520 executa estes ganhos, as verificações do dispositivo listadas abaixo falham, qualquer que seja a predefinição de simulação exibida.</translation>
+    </message>
+    <message>
+        <source>ideal</source>
+        <translation>ideal</translation>
+    </message>
+    <message>
+        <source>firmware (PIC18F4520)</source>
+        <translation>firmware (PIC18F4520)</translation>
+    </message>
+    <message>
+        <source>custom</source>
+        <translation>personalizada</translation>
+    </message>
+    <message>
+        <source>Settling time: the first instant after which every sample stays within ±%1 % of y_f (relative to the change from the start to y_f); when that is true for less than the last %2 % of the simulated time, the response is still on its way and reads "not settled".</source>
+        <translation>Tempo de estabelecimento: o primeiro instante a partir do qual todas as amostras ficam dentro de ±%1 % de y_f (relativo à variação entre o início e y_f); quando isso vale por menos que os últimos %2 % do tempo simulado, a resposta ainda está a caminho e aparece como "não estabelecido".</translation>
+    </message>
+    <message>
+        <source>Press Run to simulate the current design on a family of patients around this one.</source>
+        <translation>Clique em Simular para simular o projeto atual em uma família de pacientes em torno deste.</translation>
+    </message>
+    <message>
+        <source>Each patient of the family will be a dot here: its settling time and overshoot.</source>
+        <translation>Cada paciente da família será um ponto aqui: seu tempo de estabelecimento e seu sobressinal.</translation>
+    </message>
+    <message>
+        <source>Not settled within %1 s (%2), drawn at the end</source>
+        <translation>Não estabelecidos em %1 s (%2), desenhados no fim</translation>
+    </message>
+    <message>
+        <source>Requested settling time te = %1 s</source>
+        <translation>Tempo de estabelecimento pedido te = %1 s</translation>
+    </message>
+    <message>
+        <source>Accepted up to %1 s (te + %2 % tolerance)</source>
+        <translation>Aceito até %1 s (te + %2 % de tolerância)</translation>
+    </message>
+    <message>
+        <source>Fastest %1 s</source>
+        <translation>Mais rápido %1 s</translation>
+    </message>
+    <message>
+        <source>Slowest settled %1 s</source>
+        <translation>Mais lento estabelecido %1 s</translation>
+    </message>
+    <message>
+        <source>Press Run to simulate the current design while the muscle tires.</source>
+        <translation>Clique em Simular para simular o projeto atual enquanto o músculo se cansa.</translation>
+    </message>
+    <message>
+        <source>As the stimulator runs it (firmware preset), for comparison</source>
+        <translation>Como o estimulador a executa (predefinição firmware), para comparação</translation>
+    </message>
+    <message>
+        <source>Ideal loop (as the design assumes), for comparison</source>
+        <translation>Malha ideal (como o projeto supõe), para comparação</translation>
+    </message>
+    <message>
+        <source>y(t), %1 simulation: %2</source>
+        <translation>y(t), simulação %1: %2</translation>
+    </message>
+    <message>
+        <source>u(t): PID output, %1 simulation</source>
+        <translation>u(t): saída do PID, simulação %1</translation>
+    </message>
+    <message>
+        <source>Largest u %1 V at t = %2 s</source>
+        <translation>Maior u %1 V em t = %2 s</translation>
+    </message>
+    <message>
+        <source>%1: settling time %2, overshoot %3 %</source>
+        <translation>%1: tempo de estabelecimento %2, sobressinal %3 %</translation>
+    </message>
+    <message>
+        <source>The recovery file is damaged (%1 at byte %2).</source>
+        <translation>O arquivo de recuperação está danificado (%1 no byte %2).</translation>
+    </message>
+    <message>
+        <source>This is not a recovery file of Rehab Control Workbench.</source>
+        <translation>Este não é um arquivo de recuperação do Rehab Control Workbench.</translation>
+    </message>
+    <message>
+        <source>The recovery file has format version %1; this version reads %2.</source>
+        <translation>O arquivo de recuperação tem a versão de formato %1; esta versão lê a %2.</translation>
+    </message>
+    <message>
+        <source>The chair in the recovery file cannot be read: %1</source>
+        <translation>A cadeira no arquivo de recuperação não pode ser lida: %1</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets::ChairPanel</name>
@@ -3059,6 +3373,53 @@
         <source>Cannot identify the motor</source>
         <translation>Não foi possível identificar o motor</translation>
     </message>
+    <message>
+        <source>Left motor's gain K m</source>
+        <translation>Ganho K m do motor esquerdo</translation>
+    </message>
+    <message>
+        <source>Right motor's gain K m</source>
+        <translation>Ganho K m do motor direito</translation>
+    </message>
+    <message>
+        <source>Left motor's time constant T</source>
+        <translation>Constante de tempo T do motor esquerdo</translation>
+    </message>
+    <message>
+        <source>Right motor's time constant T</source>
+        <translation>Constante de tempo T do motor direito</translation>
+    </message>
+    <message>
+        <source>%1 Not used: the chair keeps the last valid value.</source>
+        <translation>%1 Não usado: a cadeira mantém o último valor válido.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::CheckedSpinBox</name>
+    <message>
+        <source>%1 to %2%3</source>
+        <translation>%1 a %2%3</translation>
+    </message>
+    <message>
+        <source>%1 is empty; enter %2.</source>
+        <translation>%1: campo vazio; digite um valor de %2.</translation>
+    </message>
+    <message>
+        <source>%1: "%2" is not a number; enter %3.</source>
+        <translation>%1: "%2" não é um número; digite um valor de %3.</translation>
+    </message>
+    <message>
+        <source>%1: %2 is outside the accepted range, %3.</source>
+        <translation>%1: %2 está fora da faixa aceita, de %3.</translation>
+    </message>
+    <message>
+        <source>%1: %2 is not a whole number; enter %3.</source>
+        <translation>%1: %2 não é um número inteiro; digite um valor de %3.</translation>
+    </message>
+    <message>
+        <source>%1: %2 has more than %3 decimals.</source>
+        <translation>%1: %2 tem mais de %3 casas decimais.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets::DspPanel</name>
@@ -3205,10 +3566,6 @@
     <message>
         <source>%1 (%2, %3)</source>
         <translation>%1 (%2, %3)</translation>
-    </message>
-    <message>
-        <source>The serial port of the chair's DSP, or the virtual wheelchair to try everything without hardware.</source>
-        <translation>A porta serial do DSP da cadeira, ou a cadeira de rodas virtual para experimentar tudo sem hardware.</translation>
     </message>
     <message>
         <source>Re&amp;fresh</source>
@@ -3646,6 +4003,34 @@
         <source>Connected to the virtual wheelchair.</source>
         <translation>Conectado à cadeira de rodas virtual.</translation>
     </message>
+    <message>
+        <source>The serial port of the chair's DSP, or the virtual wheelchair to try everything without hardware. Any path can be typed in: the link of a running "rehabctl devsim wheelchair", or /dev/ttyUSB0.</source>
+        <translation>A porta serial do DSP da cadeira, ou a cadeira de rodas virtual para experimentar tudo sem hardware. Qualquer caminho pode ser digitado: o link de um "rehabctl devsim wheelchair" em execução, ou /dev/ttyUSB0.</translation>
+    </message>
+    <message>
+        <source>The window was closed during the push (%1). %2</source>
+        <translation>A janela foi fechada durante o envio (%1). %2</translation>
+    </message>
+    <message>
+        <source>Writing %1 parameters and reading each one back... (%2 of %3 answers)</source>
+        <translation>Escrevendo %1 parâmetros e lendo cada um de volta... (%2 de %3 respostas)</translation>
+    </message>
+    <message>
+        <source>The audit log could not be written: %1</source>
+        <translation>O registro de auditoria não pôde ser gravado: %1</translation>
+    </message>
+    <message>
+        <source>Which port?</source>
+        <translation>Qual porta?</translation>
+    </message>
+    <message>
+        <source>Choose a port from the list or type its path.</source>
+        <translation>Escolha uma porta da lista ou digite o caminho dela.</translation>
+    </message>
+    <message>
+        <source>Verified.</source>
+        <translation>Verificado.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets::EenmTab</name>
@@ -3732,6 +4117,30 @@
     <message>
         <source>Stimulator</source>
         <translation>Estimulador</translation>
+    </message>
+    <message>
+        <source>Fix the fields marked in red first: the last valid design is not what the fields show.</source>
+        <translation>Corrija primeiro os campos marcados em vermelho: o último projeto válido não é o que os campos mostram.</translation>
+    </message>
+    <message>
+        <source>Not designed: these entries cannot be used.</source>
+        <translation>Não projetado: estes valores não podem ser usados.</translation>
+    </message>
+    <message>
+        <source>The gains, results and plots are still those of the last valid entries.</source>
+        <translation>Os ganhos, resultados e gráficos ainda são os dos últimos valores válidos.</translation>
+    </message>
+    <message>
+        <source>The patient cannot be saved: %1</source>
+        <translation>O paciente não pode ser salvo: %1</translation>
+    </message>
+    <message>
+        <source>No export of values that are not shown: fix the fields marked in red first.</source>
+        <translation>Nenhuma exportação de valores que não estão na tela: corrija primeiro os campos marcados em vermelho.</translation>
+    </message>
+    <message>
+        <source>No report of values that are not shown: fix the fields marked in red first.</source>
+        <translation>Nenhum relatório de valores que não estão na tela: corrija primeiro os campos marcados em vermelho.</translation>
     </message>
 </context>
 <context>
@@ -4333,6 +4742,34 @@
         <source>Opened %1: an older patient file with the patient only; the specifications and the simulation are the defaults. Check them, then save to keep them with the patient.</source>
         <translation>Aberto %1: um arquivo de paciente antigo, só com o paciente; as especificações e a simulação são as padrão. Confira-as e salve para guardá-las com o paciente.</translation>
     </message>
+    <message>
+        <source>the patient %1 (%2), changed and not saved</source>
+        <translation>o paciente %1 (%2), alterado e não salvo</translation>
+    </message>
+    <message>
+        <source>the chair %1, changed and not saved</source>
+        <translation>a cadeira %1, alterada e não salva</translation>
+    </message>
+    <message>
+        <source>Restore the unsaved work?</source>
+        <translation>Restaurar o trabalho não salvo?</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Rehab Control Workbench did not close properly. A copy of the work that was not saved was kept at %1:&lt;/p&gt;&lt;ul&gt;%2&lt;/ul&gt;&lt;p&gt;Restore it? It is not written to its files until you save it.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;O Rehab Control Workbench não foi fechado corretamente. Uma cópia do trabalho não salvo foi guardada em %1:&lt;/p&gt;&lt;ul&gt;%2&lt;/ul&gt;&lt;p&gt;Restaurá-la? Ela não é gravada nos arquivos até que você a salve.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&amp;Restore</source>
+        <translation>&amp;Restaurar</translation>
+    </message>
+    <message>
+        <source>The unsaved work was restored: save the patient and the chair to keep it.</source>
+        <translation>O trabalho não salvo foi restaurado: salve o paciente e a cadeira para mantê-lo.</translation>
+    </message>
+    <message>
+        <source>Cannot restore the unsaved work</source>
+        <translation>Não foi possível restaurar o trabalho não salvo</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets::MotionView</name>
@@ -4561,14 +4998,6 @@
         <translation>Roda direita</translation>
     </message>
     <message>
-        <source>Linear motion: %1</source>
-        <translation>Movimento linear: %1</translation>
-    </message>
-    <message>
-        <source>Angular motion: %1</source>
-        <translation>Movimento angular: %1</translation>
-    </message>
-    <message>
         <source>m/s</source>
         <translation>m/s</translation>
     </message>
@@ -4687,6 +5116,14 @@
     <message>
         <source>Simulated motion responses saved to %1.</source>
         <translation>Respostas de movimento simuladas salvas em %1.</translation>
+    </message>
+    <message>
+        <source>Linear motion</source>
+        <translation>Movimento linear</translation>
+    </message>
+    <message>
+        <source>Angular motion</source>
+        <translation>Movimento angular</translation>
     </message>
 </context>
 <context>
@@ -4925,6 +5362,10 @@
         <source>Fit β, ξ and ωn to a recorded force response to a stimulation step (CSV: time, stimulus, force).</source>
         <translation>Ajusta β, ξ e ωn a uma resposta de força registrada a um degrau de estimulação (CSV: tempo, estímulo, força).</translation>
     </message>
+    <message>
+        <source>%1 (modified)</source>
+        <translation>%1 (modificado)</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets::Pic18Panel</name>
@@ -4967,10 +5408,6 @@
     <message>
         <source>The sampling time cannot be set on the board's timer: %1</source>
         <translation>O período de amostragem não pode ser ajustado no temporizador da placa: %1</translation>
-    </message>
-    <message>
-        <source>The serial port of the stimulator, or the virtual stimulator to try everything without hardware.</source>
-        <translation>A porta serial do estimulador, ou o estimulador virtual para experimentar tudo sem hardware.</translation>
     </message>
     <message>
         <source>Re&amp;fresh</source>
@@ -5191,6 +5628,33 @@
     <message>
         <source>The board holds:</source>
         <translation>A placa guarda:</translation>
+    </message>
+    <message>
+        <source>The serial port of the stimulator, or the virtual stimulator to try everything without hardware. Any path can be typed in: the link of a running "rehabctl devsim pic18f4520", or /dev/ttyUSB0.</source>
+        <translation>A porta serial do estimulador, ou o estimulador virtual para experimentar tudo sem hardware. Qualquer caminho pode ser digitado: o link de um "rehabctl devsim pic18f4520" em execução, ou /dev/ttyUSB0.</translation>
+    </message>
+    <message>
+        <source>The window was closed during the push. %1</source>
+        <translation>A janela foi fechada durante o envio. %1</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::PortCombo</name>
+    <message>
+        <source>a port, e.g. /dev/ttyUSB0, or a devsim link</source>
+        <translation>uma porta, p. ex. /dev/ttyUSB0, ou um link do devsim</translation>
+    </message>
+    <message>
+        <source>%1 (rehabctl devsim, %2)</source>
+        <translation>%1 (rehabctl devsim, %2)</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1 (used recently)</source>
+        <translation>%1 (usada recentemente)</translation>
     </message>
 </context>
 <context>
@@ -5608,12 +6072,27 @@
         <translation>Saída de pico [V]:</translation>
     </message>
     <message>
-        <source>Worst patient: %1 (settling %2 s, overshoot %3 %)</source>
-        <translation>Pior paciente: %1 (estabelecimento %2 s, sobressinal %3 %)</translation>
-    </message>
-    <message>
         <source>Robustness: %1 % of %2 patients meet the specification.</source>
         <translation>Robustez: %1 % de %2 pacientes atendem à especificação.</translation>
+    </message>
+    <message>
+        <source>Worst patient: %1 (settling time %2, overshoot %3 %)</source>
+        <translation>Pior paciente: %1 (tempo de estabelecimento %2, sobressinal %3 %)</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::SessionRecovery</name>
+    <message>
+        <source>Cannot read the recovery file %1: %2.</source>
+        <translation>Não foi possível ler o arquivo de recuperação %1: %2.</translation>
+    </message>
+    <message>
+        <source>The recovery file %1 is too large.</source>
+        <translation>O arquivo de recuperação %1 é grande demais.</translation>
+    </message>
+    <message>
+        <source>The recovery copy cannot be written to %1: %2</source>
+        <translation>A cópia de recuperação não pode ser gravada em %1: %2</translation>
     </message>
 </context>
 <context>
@@ -6168,6 +6647,30 @@
     <message>
         <source>Settling &amp;band:</source>
         <translation>&amp;Faixa de estabelecimento:</translation>
+    </message>
+    <message>
+        <source>A/D resolution</source>
+        <translation>Resolução do A/D</translation>
+    </message>
+    <message>
+        <source>A/D lowest voltage</source>
+        <translation>Tensão mínima do A/D</translation>
+    </message>
+    <message>
+        <source>A/D highest voltage</source>
+        <translation>Tensão máxima do A/D</translation>
+    </message>
+    <message>
+        <source>D/A resolution</source>
+        <translation>Resolução do D/A</translation>
+    </message>
+    <message>
+        <source>D/A lowest voltage</source>
+        <translation>Tensão mínima do D/A</translation>
+    </message>
+    <message>
+        <source>D/A highest voltage</source>
+        <translation>Tensão máxima do D/A</translation>
     </message>
 </context>
 <context>
