@@ -120,6 +120,10 @@ int runPic18(const QStringList &args)
         std::fprintf(stderr, "rehabctl: %s\n", qPrintable(*e));
         return ExitFailure;
     }
+    // The handlers first: the line below tells a script it may send SIGUSR1 now.
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    std::signal(SIGUSR1, onReset);
     std::fprintf(stdout, "Virtual PIC18F4520 on %s (%s), EEPROM %s, SW1 at %s, time scale %g; power-up in %d ms%s%s; "
                          "kill -USR1 %lld resets it.\n",
                  qPrintable(params.linkPath), qPrintable(device.slaveName()), qPrintable(params.eepromPath), qPrintable(mode),
@@ -129,9 +133,6 @@ int runPic18(const QStringList &args)
     std::fflush(stdout);
     // The window's port list shows the links of running devsims (removed again on exit).
     const auto announced = announceDevsimLink({QStringLiteral("pic18f4520"), params.linkPath, device.slaveName(), QCoreApplication::applicationPid()});
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
-    std::signal(SIGUSR1, onReset);
     const bool once = p.isSet(QStringLiteral("once"));
     QTimer poll;
     int rc = ExitOk;

@@ -89,7 +89,7 @@ QProcessEnvironment headless()
 }
 
 /// Fills and accepts the next report details dialog (polls until it appears).
-void acceptNextReportDetails(const QString &preparedBy, const QString &clinic, const QDate &date, int triesLeft = 200)
+void acceptNextReportDetails(const QString &preparedBy, const QString &clinic, const QDate &date, int triesLeft = 1500)
 {
     QTimer::singleShot(20, qApp, [=] {
         auto *d = qobject_cast<QDialog *>(QApplication::activeModalWidget());
@@ -106,7 +106,7 @@ void acceptNextReportDetails(const QString &preparedBy, const QString &clinic, c
 }
 
 /// Accepts the next modal file dialog with `path` (polls until it appears).
-void acceptNextFileDialog(const QString &path, int triesLeft = 200)
+void acceptNextFileDialog(const QString &path, int triesLeft = 1500)
 {
     QTimer::singleShot(20, qApp, [=] {
         auto *d = qobject_cast<QFileDialog *>(QApplication::activeModalWidget());

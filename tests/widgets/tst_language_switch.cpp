@@ -151,7 +151,7 @@ private slots:
             QTRY_VERIFY_WITH_TIMEOUT(dsp->isConnected(), RunMs);
             if (telemetry) {
                 QTest::mouseClick(child<QPushButton>(dsp, QStringLiteral("telemetryButton")), Qt::LeftButton);
-                QVERIFY(dsp->telemetryOn());
+                QTRY_VERIFY_WITH_TIMEOUT(dsp->telemetryOn(), RunMs);
                 QTRY_VERIFY_WITH_TIMEOUT(dsp->recorder().stats(1e9).received > 5, RunMs);
             }
         }
@@ -244,14 +244,21 @@ private slots:
             auto *dsp = child<widgets::DspPanel>(&w, QStringLiteral("dspPanel"));
             cv->setCurrentWidget(dsp);
             QTRY_VERIFY(dsp->isVisible());
-            QVERIFY(!dsp->isConnected()); // a rebuilt view starts disconnected
+            // the link is handed to the rebuilt view: a chair connected before the switches still is
+            QCOMPARE(dsp->isConnected(), connected);
+            if (connected) {
+                QTest::mouseClick(child<QPushButton>(dsp, QStringLiteral("disconnectButton")), Qt::LeftButton);
+                QTRY_VERIFY_WITH_TIMEOUT(!dsp->isConnected(), RunMs);
+            }
             QVERIFY(dsp->selectPort(widgets::DspPanel::virtualPortId()));
             QTest::mouseClick(child<QPushButton>(dsp, QStringLiteral("connectButton")), Qt::LeftButton);
             QTRY_VERIFY_WITH_TIMEOUT(dsp->isConnected(), RunMs);
             QTest::mouseClick(child<QPushButton>(dsp, QStringLiteral("telemetryButton")), Qt::LeftButton);
-            QTRY_VERIFY_WITH_TIMEOUT(dsp->recorder().stats(1e9).received > 5, RunMs);
+            QTRY_VERIFY_WITH_TIMEOUT(dsp->telemetryOn(), RunMs); // answered: the panel is no longer busy
+            const long long before = dsp->recorder().stats(1e9).received; // it keeps the samples of before
+            QTRY_VERIFY_WITH_TIMEOUT(dsp->recorder().stats(1e9).received > before + 5, RunMs);
             QTest::mouseClick(child<QPushButton>(dsp, QStringLiteral("disconnectButton")), Qt::LeftButton);
-            QVERIFY(!dsp->isConnected());
+            QTRY_VERIFY_WITH_TIMEOUT(!dsp->isConnected(), RunMs);
         }
         // Once more both ways after all that, with the Device view used: still alive.
         switchTo(w, QStringLiteral("pt_BR"), QStringLiteral("&Arquivo"));

@@ -36,8 +36,9 @@ private slots:
         fill(p);
         QCOMPARE(p.series().size(), std::size_t(4));
         QCOMPARE(p.series()[3].y.size(), std::size_t(20001));
-        QCOMPARE(p.xMin(), 0.0);
-        QCOMPARE(p.xMax(), 20.0);
+        // the data's 0..20 s with 1.5 % on each side, so that the t = 0 spike is not drawn under the y axis
+        QCOMPARE(p.xMin(), -0.3);
+        QCOMPARE(p.xMax(), 20.3);
         QVERIFY(p.yMax() > 3.0); // the spike is in view
         QCOMPARE(p.markers().size(), std::size_t(1));
         p.clear();

@@ -423,7 +423,7 @@ private slots:
             const RobustnessRun *run = view->currentRun();
             QVERIFY(run && run->result.worst);
             // "Pior: β 24,66, ξ 0,649, ωn 14,4": the symbols and decimal commas, in the legend and the summary
-            const QRegularExpression name(QStringLiteral("β \\d+(,\\d+)?, ξ \\d+(,\\d+)?, ωn \\d+(,\\d+)?"));
+            const QRegularExpression name(QStringLiteral("β \\d+(,\\d+)?( N·s)?, ξ \\d+(,\\d+)?, ωn \\d+(,\\d+)?( rad/s)?"));
             const PlotSeriesData *worst = seriesNamed(*view->envelopePlot(), QStringLiteral("Pior: "));
             QVERIFY(worst);
             QVERIFY2(name.match(worst->name).hasMatch(), qPrintable(worst->name));

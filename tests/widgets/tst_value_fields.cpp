@@ -193,9 +193,9 @@ private slots:
         auto *derivative = child<QComboBox>(&tab, "derivativeCombo");
         derivative->setFocus();
         QTRY_VERIFY(derivative->hasFocus());
-        QCOMPARE(derivative->currentIndex(), 0);
-        wheel(derivative, -1);
-        QCOMPARE(derivative->currentIndex(), 1);
+        const int before = derivative->currentIndex(); // the firmware preset's: on the measurement
+        wheel(derivative, before == 0 ? -1 : 1);
+        QCOMPARE(derivative->currentIndex(), before == 0 ? 1 : 0);
     }
 
     void wheelOverUnfocusedChairFieldScrollsThePanel()

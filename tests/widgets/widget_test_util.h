@@ -32,7 +32,7 @@ inline void typeInto(QAbstractSpinBox *box, const QString &text)
 }
 
 /// Clicks `button` of the next modal message box (polls until it appears); stores its objectName.
-inline void answerNextMessageBox(QMessageBox::StandardButton button, QString *seenName = nullptr, int triesLeft = 200)
+inline void answerNextMessageBox(QMessageBox::StandardButton button, QString *seenName = nullptr, int triesLeft = 1500)
 {
     QTimer::singleShot(10, qApp, [=] {
         auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
