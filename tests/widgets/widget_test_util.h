@@ -14,12 +14,13 @@
 
 namespace rehab::test {
 
-/// Settings go to a throw-away place (~/.qttest) and start empty.
+/// Settings and data go to a throw-away place (~/.qttest) of this process alone, so that the tests ctest runs side
+/// by side do not clear or overwrite each other's settings; they start empty.
 inline void isolateSettings()
 {
     QStandardPaths::setTestModeEnabled(true);
     QCoreApplication::setOrganizationName(QStringLiteral("rehab-workbench-tests"));
-    QCoreApplication::setApplicationName(QStringLiteral("widget-tests"));
+    QCoreApplication::setApplicationName(QStringLiteral("widget-tests-%1").arg(QCoreApplication::applicationPid()));
 }
 
 /// Replaces the text of a spin box by typing, as a user would.
