@@ -279,7 +279,8 @@ private slots:
                      && result.contains(QLatin1String("Nothing was committed")),
                  qPrintable(result));
         QTRY_VERIFY(!panel.isConnected());
-        QVERIFY(text(&panel, "resultLabel").contains(QLatin1String("Connect again")));
+        // the push's result and the lost link arrive from the link's thread in either order
+        QTRY_VERIFY(text(&panel, "resultLabel").contains(QLatin1String("Connect again")));
         QVERIFY(child<QPushButton>(&panel, "connectButton")->isEnabled());
         QVERIFY(!QFile::exists(panel.virtualFlashPath()));
     }
@@ -442,18 +443,23 @@ private slots:
         auto *table = child<QTableWidget>(&panel, "pushResultsTable");
         QVERIFY(table->isVisible());
         const QFontMetrics fm(table->font());
-        for (int row = 0; row < table->rowCount(); ++row) {
-            const QTableWidgetItem *name = table->item(row, 0);
-            const QRect cell = table->visualItemRect(name).adjusted(3, 0, -3, 0); // the delegate's text margins
-            const QRect need = fm.boundingRect(QRect(0, 0, cell.width(), 10000), Qt::TextWordWrap, name->text());
-            QVERIFY2(need.width() <= cell.width() && need.height() <= cell.height(),
-                     qPrintable(QStringLiteral("%1: needs %2x%3, the cell is %4x%5")
-                                    .arg(name->text())
-                                    .arg(need.width())
-                                    .arg(need.height())
-                                    .arg(cell.width())
-                                    .arg(cell.height())));
-        }
+        // the first clipped name, or nothing; the rows take their wrapped height once the columns have their widths
+        const auto clipped = [&]() -> QString {
+            for (int row = 0; row < table->rowCount(); ++row) {
+                const QTableWidgetItem *name = table->item(row, 0);
+                const QRect cell = table->visualItemRect(name).adjusted(3, 0, -3, 0); // the delegate's text margins
+                const QRect need = fm.boundingRect(QRect(0, 0, cell.width(), 10000), Qt::TextWordWrap, name->text());
+                if (need.width() > cell.width() || need.height() > cell.height())
+                    return QStringLiteral("%1: needs %2x%3, the cell is %4x%5")
+                        .arg(name->text())
+                        .arg(need.width())
+                        .arg(need.height())
+                        .arg(cell.width())
+                        .arg(cell.height());
+            }
+            return QString();
+        };
+        QTRY_VERIFY2(clipped().isEmpty(), qPrintable(clipped()));
     }
 
     void isTheDeviceViewOfTheWheelchairTab()
