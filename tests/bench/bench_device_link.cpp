@@ -132,19 +132,22 @@ int main(int argc, char **argv)
         panel.push();
     });
     pushing = false;
-    QTest::qWaitFor([&] { return !panel.busy(); }, 5000);
+    if (!QTest::qWaitFor([&] { return !panel.busy(); }, 5000))
+        std::printf("   the last push did not end within 5 s\n");
     line("pushing (back to back)", push, idle);
     std::printf("   %d pushes, %d verified, median %.1f ms each\n", pushes, verified, percentile(pushMs, 0.5));
 
     panel.setTelemetry(true);
-    QTest::qWaitFor([&] { return panel.telemetryOn(); }, 5000);
+    if (!QTest::qWaitFor([&] { return panel.telemetryOn(); }, 5000))
+        std::printf("   the telemetry did not start within 5 s\n");
     const long long before = panel.recorder().stats(1e300).received;
     const Lag telemetry = measure(seconds, {});
     const long long got = panel.recorder().stats(1e300).received - before;
     line("telemetry 50 Hz, plots at 25 fps", telemetry, idle);
     std::printf("   %lld samples in %.0f s (%.1f per second)\n", got, seconds, double(got) / seconds);
     panel.setTelemetry(false);
-    QTest::qWaitFor([&] { return !panel.busy(); }, 5000);
+    if (!QTest::qWaitFor([&] { return !panel.busy(); }, 5000))
+        std::printf("   the telemetry did not stop within 5 s\n");
     panel.disconnectChair();
     const bool ok = push.p95 <= GoalP95Ms && push.max <= GoalMaxMs && telemetry.p95 <= GoalP95Ms && telemetry.max <= GoalMaxMs;
     std::printf("%s\n", ok ? "GOAL MET: p95 <= 5 ms and max <= 16 ms while pushing and with telemetry"
