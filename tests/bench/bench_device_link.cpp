@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Event-loop lag of the window while the chair's link works on its own thread: idle, pushing, and with 50 Hz telemetry.
 // build/bin/bench_device_link [seconds per phase]   (default 10). Offscreen, the Device view at 1600x1000.
+#include "tests/bench/bench_util.h"
 #include "core/device/dsp_protocol.h"
 #include "widgets/device/dsp_panel.h"
 #include "widgets/translations.h"
@@ -20,25 +21,13 @@
 #include <vector>
 
 using namespace rehab;
+using rehab::bench::loadAverage;
+using rehab::bench::percentile;
 
 namespace {
 constexpr int LagTimerMs = 5;
 constexpr double GoalP95Ms = 5.0;
 constexpr double GoalMaxMs = 16.0;
-
-double percentile(std::vector<double> v, double p)
-{
-    if (v.empty())
-        return 0.0;
-    std::sort(v.begin(), v.end());
-    return v[std::min(v.size() - 1, std::size_t(p * double(v.size() - 1) + 0.5))];
-}
-
-QByteArray loadAverage()
-{
-    QFile f(QStringLiteral("/proc/loadavg"));
-    return f.open(QIODevice::ReadOnly) ? f.readAll().split(' ').first() : QByteArray("?");
-}
 
 struct Lag {
     double p50 = 0, p95 = 0, max = 0;

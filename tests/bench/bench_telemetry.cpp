@@ -2,6 +2,7 @@
 // Live telemetry in the Device view: 50 Hz from the virtual chair for minutes, and 10 minutes of samples fed at full speed.
 // build/bin/bench_telemetry [seconds | --short] [--accelerated-only | --live-only]   (default 600 s; --short is 30 s).
 // Offscreen, 1600x1000.
+#include "tests/bench/bench_util.h"
 #include "core/device/dsp_protocol.h"
 #include "widgets/device/dsp_panel.h"
 #include "widgets/plot/strip_chart.h"
@@ -27,18 +28,12 @@
 #include <sys/resource.h>
 
 using namespace rehab;
+using rehab::bench::loadAverage;
+using rehab::bench::percentile;
 using namespace rehab::device;
 
 namespace {
 constexpr int LagTimerMs = 10;
-
-double percentile(std::vector<double> v, double p)
-{
-    if (v.empty())
-        return 0.0;
-    std::sort(v.begin(), v.end());
-    return v[std::min(v.size() - 1, std::size_t(p * double(v.size() - 1) + 0.5))];
-}
 
 double rssMiB()
 {
@@ -57,12 +52,6 @@ double threadCpuS()
     rusage u{};
     getrusage(RUSAGE_THREAD, &u);
     return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
-}
-
-QByteArray loadAverage()
-{
-    QFile f(QStringLiteral("/proc/loadavg"));
-    return f.open(QIODevice::ReadOnly) ? f.readAll().split(' ').first() : QByteArray("?");
 }
 
 void costLine(const char *what, const std::vector<double> &ms)
@@ -181,7 +170,8 @@ int live(double seconds, const QString &flashDir)
     const int sentBefore = panel->virtualChair()->status().telemetrySent;
     const double rss0 = rssMiB();
     panel->setTelemetry(true);
-    QTest::qWaitFor([&] { return panel->telemetryOn(); }, 5000);
+    if (!QTest::qWaitFor([&] { return panel->telemetryOn(); }, 5000))
+        std::printf("   the telemetry did not start within 5 s\n");
     const double cpu0 = threadCpuS();
     QElapsedTimer clock;
     clock.start();
