@@ -19,7 +19,6 @@
 #include <QSettings>
 #include <QDir>
 #include <QFile>
-#include <QFileDialog>
 #include <QImage>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -96,6 +95,8 @@ void acceptNextReportDetails(const QString &preparedBy, const QString &clinic, c
         if (!d || d->objectName() != QLatin1String("reportDetailsDialog")) {
             if (triesLeft > 0)
                 acceptNextReportDetails(preparedBy, clinic, date, triesLeft - 1);
+            else
+                test::closeModalGivingUp("report details dialog");
             return;
         }
         d->findChild<QLineEdit *>(QStringLiteral("preparedByEdit"))->setText(preparedBy);
@@ -105,20 +106,6 @@ void acceptNextReportDetails(const QString &preparedBy, const QString &clinic, c
     });
 }
 
-/// Accepts the next modal file dialog with `path` (polls until it appears).
-void acceptNextFileDialog(const QString &path, int triesLeft = 1500)
-{
-    QTimer::singleShot(20, qApp, [=] {
-        auto *d = qobject_cast<QFileDialog *>(QApplication::activeModalWidget());
-        if (!d) {
-            if (triesLeft > 0)
-                acceptNextFileDialog(path, triesLeft - 1);
-            return;
-        }
-        d->selectFile(path);
-        static_cast<QDialog *>(d)->accept(); // QFileDialog::accept, through the public QDialog slot
-    });
-}
 } // namespace
 
 class TestChairReport : public QObject {
@@ -282,7 +269,7 @@ private slots:
         const QString pdf = dir.filePath(QStringLiteral("menu.pdf"));
         acceptNextReportDetails(QStringLiteral("Eng. Paulo Lima"), QStringLiteral("Oficina de Tecnologia Assistiva"),
                                 QDate(2026, 11, 30));
-        acceptNextFileDialog(pdf);
+        test::acceptNextFileDialog(pdf);
         action->trigger();
         QVERIFY(QFile::exists(pdf));
         const QString text = pdfText(pdf);

@@ -41,18 +41,11 @@ namespace {
 constexpr int OpMs = 10000; ///< a push takes well under a second; generous for ASan on a shared machine
 
 /// Clicks `button` of the next modal message box and keeps its name and text.
-void answerNextBox(QMessageBox::StandardButton button, QString *name, QString *text, int triesLeft = 300)
+void answerNextBox(QMessageBox::StandardButton button, QString *name, QString *text)
 {
-    QTimer::singleShot(10, qApp, [=] {
-        auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
-        if (!box) {
-            if (triesLeft > 0)
-                answerNextBox(button, name, text, triesLeft - 1);
-            return;
-        }
+    rehab::test::answerNextMessageBox(button, [=](QMessageBox *box) {
         *name = box->objectName();
         *text = box->text();
-        box->button(button)->click();
     });
 }
 } // namespace

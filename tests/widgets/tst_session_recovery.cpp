@@ -54,6 +54,8 @@ void answerBoxes(QList<QMessageBox::StandardButton> buttons, QStringList *names,
         if (!box || box == previous) {
             if (triesLeft > 0)
                 answerBoxes(buttons, names, previous, triesLeft - 1);
+            else
+                test::closeModalGivingUp("message box");
             return;
         }
         names->append(box->objectName());
@@ -440,22 +442,12 @@ private slots:
         w.sessionRecovery()->setPath(file);
         QString seenTitle, seenText, seenButton;
         QImage boxImage;
-        std::function<void(int)> poll = [&](int triesLeft) {
-            QTimer::singleShot(10, qApp, [&, triesLeft] {
-                auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
-                if (!box) {
-                    if (triesLeft > 0)
-                        poll(triesLeft - 1);
-                    return;
-                }
-                seenTitle = box->windowTitle();
-                seenText = box->text();
-                seenButton = box->button(QMessageBox::Yes)->text();
-                boxImage = box->grab().toImage();
-                box->button(QMessageBox::Discard)->click();
-            });
-        };
-        poll(500);
+        test::answerNextMessageBox(QMessageBox::Discard, [&](QMessageBox *box) {
+            seenTitle = box->windowTitle();
+            seenText = box->text();
+            seenButton = box->button(QMessageBox::Yes)->text();
+            boxImage = box->grab().toImage();
+        });
         QVERIFY(!w.startSessionRecovery());
         QCOMPARE(seenTitle, title);
         QCOMPARE(seenButton, restore);

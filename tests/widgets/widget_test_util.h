@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Helpers for the widget tests: isolated settings, typing into spin boxes, answering message boxes.
+// Helpers for the widget tests: isolated settings, typing into spin boxes, answering message boxes and file dialogs.
 #pragma once
 
 #include <QAbstractButton>
 #include <QAbstractSpinBox>
 #include <QApplication>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QStandardPaths>
 #include <QTest>
@@ -32,19 +35,68 @@ inline void typeInto(QAbstractSpinBox *box, const QString &text)
     QTest::keyClicks(box, text);
 }
 
-/// Clicks `button` of the next modal message box (polls until it appears); stores its objectName.
-inline void answerNextMessageBox(QMessageBox::StandardButton button, QString *seenName = nullptr, int triesLeft = 1500)
+/// Ends a wait for a dialog that did not come, or did not take the answer: whatever modal window is open is
+/// rejected, so that the test goes on to fail on what it checks instead of waiting for ctest's timeout.
+inline void closeModalGivingUp(const char *expected)
+{
+    qWarning("gave up waiting to answer a %s", expected);
+    if (auto *d = qobject_cast<QDialog *>(QApplication::activeModalWidget()))
+        d->reject();
+}
+
+/// Clicks `button` of the next modal message box (polls until it appears); `look` sees the box first.
+inline void answerNextMessageBox(QMessageBox::StandardButton button, std::function<void(QMessageBox *)> look,
+                                 int triesLeft = 1500)
 {
     QTimer::singleShot(10, qApp, [=] {
         auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
         if (!box) {
             if (triesLeft > 0)
-                answerNextMessageBox(button, seenName, triesLeft - 1);
+                answerNextMessageBox(button, look, triesLeft - 1);
+            else
+                closeModalGivingUp("message box");
             return;
         }
+        if (look)
+            look(box);
+        box->button(button)->click();
+    });
+}
+
+/// Clicks `button` of the next modal message box (polls until it appears); stores its objectName.
+inline void answerNextMessageBox(QMessageBox::StandardButton button, QString *seenName = nullptr)
+{
+    answerNextMessageBox(button, [seenName](QMessageBox *box) {
         if (seenName)
             *seenName = box->objectName();
-        box->button(button)->click();
+    });
+}
+
+/// Accepts the next modal file dialog with `path` (polls until it appears). The name is typed into the dialog's
+/// name field, as a user would: QFileDialog::selectFile leaves that field alone while it has the focus, and then the
+/// dialog only opens the folder (seen in CI, where the dialog's window was active when the answer came).
+inline void acceptNextFileDialog(const QString &path, int triesLeft = 1500)
+{
+    QTimer::singleShot(20, qApp, [=] {
+        auto *d = qobject_cast<QFileDialog *>(QApplication::activeModalWidget());
+        if (!d) {
+            if (triesLeft > 0)
+                acceptNextFileDialog(path, triesLeft - 1);
+            else
+                closeModalGivingUp("file dialog");
+            return;
+        }
+        const QFileInfo file(path);
+        d->setDirectory(file.absolutePath());
+        auto *name = d->findChild<QLineEdit *>(QStringLiteral("fileNameEdit"));
+        if (!name) {
+            closeModalGivingUp("file dialog (it has no name field)");
+            return;
+        }
+        name->setText(file.fileName());
+        static_cast<QDialog *>(d)->accept(); // QFileDialog::accept, through the public QDialog slot
+        if (d->isVisible())
+            closeModalGivingUp("file dialog (it did not take the name)");
     });
 }
 
