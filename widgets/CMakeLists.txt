@@ -31,6 +31,7 @@ add_library(rehab_widgets STATIC
   translations.cpp
   plot/strip_chart.cpp
   device/dsp_panel.cpp
+  device/frame_console.cpp
   spin_box.cpp
   device/port_combo.cpp
 )

@@ -257,6 +257,8 @@ private slots:
         QVERIFY(redraws > 10);
         click(&panel, "telemetryButton");
         QTRY_VERIFY(!panel.telemetryOn() && !panel.busy());
+        // The hidden console keeps the lines; they are laid out when it is opened.
+        QTest::mouseClick(child<QToolButton>(&panel, "consoleToggle"), Qt::LeftButton);
         QVERIFY(child<QPlainTextEdit>(&panel, "deviceConsole")->toPlainText().contains(QLatin1String("TELEMETRY_DATA frames")));
     }
 

@@ -4,6 +4,7 @@
 
 #include "core/device/audit_log.h"
 #include "core/io/chair_file.h"
+#include "widgets/device/frame_console.h"
 #include "widgets/device/port_combo.h"
 #include "widgets/plot/strip_chart.h"
 #include "widgets/wheelchair/chair_document.h"
@@ -11,7 +12,6 @@
 #include <QComboBox>
 #include <QDir>
 #include <QFileInfo>
-#include <QFontDatabase>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -19,7 +19,7 @@
 #include <QLabel>
 #include <QLocale>
 #include <QMessageBox>
-#include <QPlainTextEdit>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QScrollBar>
 #include <QStackedWidget>
@@ -29,6 +29,7 @@
 #include <QVBoxLayout>
 
 #include <cmath>
+#include <vector>
 
 namespace rehab::widgets {
 
@@ -37,6 +38,7 @@ using namespace rehab::device::dsp;
 
 namespace {
 constexpr int ConsoleMaxBlocks = 3000;
+constexpr int ProgressRedrawMs = 40;
 const char *const GoodColor = "#1b7a1b";
 const char *const BadColor = "#b00020";
 const QColor DiffBackground(255, 224, 224);
@@ -139,6 +141,36 @@ QTableWidget *paramTableWidget(const QStringList &headers, QWidget *parent)
     return t;
 }
 
+/// Fills a parameter table with its rows and cells measured once, at the end. While a header section follows its
+/// contents, every cell set re-measures every row (text layout of each wrapped name): 27 rows x 4 cells held the GUI
+/// thread ~100 ms at the end of each push. The sections are fixed while the table is filled.
+class TableRefill {
+public:
+    explicit TableRefill(QTableWidget *table) : m_table(table)
+    {
+        QHeaderView *h = m_table->horizontalHeader();
+        for (int c = 0; c < h->count(); ++c)
+            m_columnModes.push_back(h->sectionResizeMode(c));
+        for (int c = 0; c < h->count(); ++c)
+            if (m_columnModes[std::size_t(c)] == QHeaderView::ResizeToContents)
+                h->setSectionResizeMode(c, QHeaderView::Fixed);
+        m_table->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    }
+    ~TableRefill()
+    {
+        QHeaderView *h = m_table->horizontalHeader();
+        for (int c = 0; c < h->count(); ++c)
+            h->setSectionResizeMode(c, m_columnModes[std::size_t(c)]);
+        m_table->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    }
+    TableRefill(const TableRefill &) = delete;
+    TableRefill &operator=(const TableRefill &) = delete;
+
+private:
+    QTableWidget *m_table;
+    std::vector<QHeaderView::ResizeMode> m_columnModes;
+};
+
 /// "left speed loop Kp (left_kp, V/(rad/s))": the words, the protocol's key and the unit.
 QString paramLabel(const ParamSpec &p)
 {
@@ -211,6 +243,13 @@ DspPanel::DspPanel(ChairDocument *document, QWidget *parent)
     m_useChair->setToolTip(tr("Replace the workbench's parameters by the values read from the chair."));
     connect(m_useChair, &QPushButton::clicked, this, &DspPanel::useChairValues);
 
+    m_progress = new QProgressBar(this);
+    m_progress->setObjectName(QStringLiteral("pushProgress"));
+    m_progress->setFormat(tr("%v of %m answers"));
+    QSizePolicy keepRow = m_progress->sizePolicy();
+    keepRow.setRetainSizeWhenHidden(true); // shown and hidden with each push: the row keeps its layout
+    m_progress->setSizePolicy(keepRow);
+    m_progress->setVisible(false);
     m_result = new QLabel(this);
     m_result->setObjectName(QStringLiteral("resultLabel"));
     m_result->setWordWrap(true);
@@ -234,6 +273,7 @@ DspPanel::DspPanel(ChairDocument *document, QWidget *parent)
     auto *pb = new QHBoxLayout;
     pb->addWidget(m_push);
     pb->addWidget(m_read);
+    pb->addWidget(m_progress, 1);
     pv->addLayout(pb);
     pv->addWidget(m_result);
     pv->addWidget(m_hashes);
@@ -351,12 +391,8 @@ DspPanel::DspPanel(ChairDocument *document, QWidget *parent)
     m_consoleToggle->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
     m_consoleToggle->setArrowType(Qt::RightArrow);
     m_consoleToggle->setAutoRaise(true);
-    m_console = new QPlainTextEdit(this);
+    m_console = new FrameConsole(ConsoleMaxBlocks, this);
     m_console->setObjectName(QStringLiteral("deviceConsole"));
-    m_console->setReadOnly(true);
-    m_console->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
-    m_console->setMaximumBlockCount(ConsoleMaxBlocks);
-    m_console->setLineWrapMode(QPlainTextEdit::NoWrap);
     m_console->setMinimumHeight(140);
     m_console->setMaximumHeight(220); // the plots keep most of the height
     m_console->setVisible(false);
@@ -415,12 +451,13 @@ void DspPanel::attachLink(std::unique_ptr<DspLink> link)
     connect(m_link.get(), &DspLink::exchanged, this, &DspPanel::onExchanged);
     connect(m_link.get(), &DspLink::opFinished, this, &DspPanel::onOpFinished);
     connect(m_link.get(), &DspLink::progress, this, [this](int done, int total) {
-        if (m_busy && m_pushing)
-            m_result->setText(tr("Writing %1 parameters and reading each one back... (%2 of %3 answers)")
-                                  .arg(paramTable().size())
-                                  .arg(done)
-                                  .arg(total)
-                                  .toHtmlEscaped());
+        // A bar, not the result's words (a new text re-lays the panel out), and redrawn at most every
+        // ProgressRedrawMs: QProgressBar repaints at once on each value, and a push has ~56 answers in ~25 ms.
+        if (m_busy && m_pushing && (done == total || !m_progressShown.isValid() || m_progressShown.elapsed() >= ProgressRedrawMs)) {
+            m_progress->setMaximum(total);
+            m_progress->setValue(done);
+            m_progressShown.start();
+        }
         emit pushProgress(done, total);
     });
     connect(m_link.get(), &DspLink::linkFailed, this, [this] {
@@ -627,7 +664,7 @@ void DspPanel::connectChair()
 {
     if (m_busy || m_link->isOpen())
         return;
-    m_console->clear();
+    m_console->clearLines();
     m_consoleDecoder = FrameDecoder{};
     m_unshownTelemetryFrames = 0;
     m_deviceValues.reset();
@@ -662,6 +699,9 @@ void DspPanel::connectChair()
 
 void DspPanel::onOpFinished(const DspOpResult &r)
 {
+    if (m_console->isVisible())
+        m_console->flush(); // the operation's frames, before its outcome
+    m_progress->setVisible(false);
     setBusy(false);
     switch (r.op) {
     case DspRequest::Op::Hello:
@@ -834,6 +874,10 @@ void DspPanel::push()
     if (!m_link->start(q))
         return;
     m_pushing = config;
+    m_progress->setRange(0, 0);
+    m_progress->setValue(0);
+    m_progress->setVisible(true);
+    m_progressShown.invalidate();
     setBusy(true);
     m_result->setText(tr("Writing %1 parameters and reading each one back...").arg(paramTable().size()).toHtmlEscaped());
 }
@@ -861,6 +905,7 @@ void DspPanel::onPushFinished(const DspPushResult &r)
 void DspPanel::showPushResult(const DspPushResult &r)
 {
     m_tables->setCurrentWidget(m_pushTable);
+    const TableRefill refill(m_pushTable);
     m_pushTable->setRowCount(int(r.checks.size()));
     for (int row = 0; row < int(r.checks.size()); ++row) {
         const DspParamCheck &c = r.checks[std::size_t(row)];
@@ -925,6 +970,7 @@ void DspPanel::showComparison()
     if (!m_deviceValues || !m_document)
         return;
     const ParamComparison c = compareParamSets(io::chairConfigOf(m_document->setup()).values, *m_deviceValues);
+    const TableRefill refill(m_compareTable);
     m_compareTable->setRowCount(int(c.rows.size()));
     for (int row = 0; row < int(c.rows.size()); ++row) {
         const ParamComparisonRow &r = c.rows[std::size_t(row)];
@@ -1119,8 +1165,7 @@ void DspPanel::flushTelemetryCount()
 
 void DspPanel::consoleLine(const QString &text, bool outgoing)
 {
-    m_console->appendHtml(QStringLiteral("<span style='color:%1'>%2</span>")
-                              .arg(outgoing ? QStringLiteral("#155dc0") : QStringLiteral("#202020"), text.toHtmlEscaped()));
+    m_console->addLine(text, outgoing);
 }
 
 } // namespace rehab::widgets

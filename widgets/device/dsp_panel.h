@@ -20,7 +20,7 @@
 
 class QComboBox;
 class QLabel;
-class QPlainTextEdit;
+class QProgressBar;
 class QPushButton;
 class QStackedWidget;
 class QTableWidget;
@@ -30,6 +30,7 @@ class QGroupBox;
 namespace rehab::widgets {
 
 class ChairDocument;
+class FrameConsole;
 class PortCombo;
 class StripChart;
 
@@ -165,6 +166,8 @@ private:
     QPushButton *m_read = nullptr;
     QPushButton *m_useChair = nullptr;
     QLabel *m_result = nullptr;
+    QProgressBar *m_progress = nullptr;
+    QElapsedTimer m_progressShown; ///< since the bar was last redrawn
     QLabel *m_hashes = nullptr;
     QStackedWidget *m_tables = nullptr;
     QTableWidget *m_pushTable = nullptr;
@@ -183,7 +186,7 @@ private:
     QPushButton *m_sip = nullptr;
     QLabel *m_flowHeld = nullptr;
     QToolButton *m_consoleToggle = nullptr;
-    QPlainTextEdit *m_console = nullptr;
+    FrameConsole *m_console = nullptr;
 };
 
 } // namespace rehab::widgets
