@@ -82,8 +82,10 @@ ChairFileResult chairFromJson(const QByteArray &json)
             r.error = tr("The chair file's parameter \"%1\" is not a number.").arg(it.key());
             return r;
         }
+        // Compared as the chair holds them: the value and the limits as float32 (f32(1.2) = 1.20000005 is inside).
         const double v = it.value().toDouble();
-        if (v < spec->minValue || v > spec->maxValue) {
+        const double held = representable(spec->type, v);
+        if (held < paramMin(*spec) || held > paramMax(*spec)) {
             r.error = tr("The chair file's %1 = %2 is outside %3 .. %4 %5.")
                           .arg(it.key())
                           .arg(v)
@@ -92,7 +94,7 @@ ChairFileResult chairFromJson(const QByteArray &json)
                           .arg(QLatin1String(spec->unit));
             return r;
         }
-        c.values[std::size_t(spec - paramTable().data())] = representable(spec->type, v);
+        c.values[std::size_t(spec - paramTable().data())] = held;
     }
     for (const ParamSpec &p : paramTable())
         if (!params.contains(QLatin1String(p.key)))

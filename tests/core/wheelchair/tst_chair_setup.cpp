@@ -3,6 +3,8 @@
 #include "core/io/chair_file.h"
 #include "core/wheelchair/chair_setup.h"
 
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -125,6 +127,41 @@ private slots:
         const auto badKind = io::chairFromJson(
             R"({"format":"rehab-workbench/chair","version":2,"motors":{"right":{"gain_rad_s_per_v":3,"time_constant_s":0.1,"controller":"lqr"}}})");
         QVERIFY(!badKind.config);
+    }
+
+    /// The limits are float32 values, as the chair holds them: the float nearest 1.2 m (1.20000005) and the float
+    /// nearest 0.01 are inside, a file written from what the chair holds at its limits reads back; the next float
+    /// above a limit is outside.
+    void chairFileLimitsAreTheDevicesFloats_data()
+    {
+        QTest::addColumn<QString>("key");
+        QTest::addColumn<double>("value");
+        QTest::addColumn<bool>("accepted");
+        QTest::newRow("track width f32(1.2)") << QStringLiteral("track_width_m") << double(1.2f) << true;
+        QTest::newRow("track width 1.2") << QStringLiteral("track_width_m") << 1.2 << true;
+        QTest::newRow("track width next float") << QStringLiteral("track_width_m") << double(std::nextafter(1.2f, 2.0f)) << false;
+        QTest::newRow("threshold f32(0.01)") << QStringLiteral("sp_threshold") << double(0.01f) << true;
+        QTest::newRow("threshold previous float") << QStringLiteral("sp_threshold") << double(std::nextafter(0.01f, 0.0f)) << false;
+        QTest::newRow("threshold f32(0.95)") << QStringLiteral("sp_threshold") << double(0.95f) << true;
+    }
+
+    void chairFileLimitsAreTheDevicesFloats()
+    {
+        QFETCH(QString, key);
+        QFETCH(double, value);
+        QFETCH(bool, accepted);
+        QJsonObject params{{key, value}};
+        if (key == QLatin1String("sp_threshold"))
+            params.insert(QStringLiteral("sp_hysteresis"), 0.005); // below any threshold tried
+        const QJsonObject file{{QStringLiteral("format"), QStringLiteral("rehab-workbench/chair")},
+                               {QStringLiteral("version"), 2},
+                               {QStringLiteral("parameters"), params}};
+        const auto r = io::chairFromJson(QJsonDocument(file).toJson());
+        QCOMPARE(bool(r.config), accepted);
+        if (accepted)
+            QCOMPARE(device::dsp::paramValue(r.config->values, qPrintable(key)), double(float(value))); // as the chair holds it
+        else
+            QVERIFY2(r.error.contains(key), qPrintable(r.error));
     }
 };
 
