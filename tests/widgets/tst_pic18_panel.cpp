@@ -9,6 +9,7 @@
 
 #include <QComboBox>
 #include <QElapsedTimer>
+#include <QDir>
 #include <QFile>
 #include <QGuiApplication>
 #include <QImage>
@@ -274,6 +275,7 @@ private slots:
         setUp(panel, makePic18Config({1e-3, 3.1725e-3, 3.5784e-2, 1.686e-4, 1.0, 10000, QStringLiteral("08")}), FastScale,
               *parsePic18DeviceFault(fault));
         QSignalSpy finished(&panel, &Pic18Panel::pushFinished);
+        QSignalSpy read(&panel, &Pic18Panel::readFinished);
         clickPushAndConfirm(panel, nullptr);
         QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, FastPushMs);
         const QString text = result(panel);
@@ -284,6 +286,21 @@ private slots:
         QVERIFY(!text.contains(QLatin1String("TS (sampling time): not confirmed")));
         QVERIFY(progress(panel) < 62);
         QVERIFY(progress(panel) > 10);
+        // Then the board's boot readout is read back (the virtual board is reset with SW1 at normal) and the result
+        // says, field by field, what it now holds, under the fault.
+        QTRY_COMPARE_WITH_TIMEOUT(read.count(), 1, FastPushMs);
+        QVERIFY(read.at(0).at(0).value<Pic18ReadResult>().ok());
+        const QString held = result(panel);
+        QVERIFY2(held.contains(QLatin1String("partial configuration")), qPrintable(held));
+        QVERIFY2(held.contains(QLatin1String("The board now holds (its boot readout), field by field:")), qPrintable(held));
+        QVERIFY2(held.contains(QLatin1String("<b>TS</b>")) && held.contains(QLatin1String("as sent")), qPrintable(held));
+        QVERIFY2(held.contains(QLatin1String("DIFFERENT")) || held.contains(QLatin1String("not stored")), qPrintable(held));
+        if (qEnvironmentVariableIsSet("REHAB_GRAB_DIR")) {
+            panel.resize(1280, 800);
+            panel.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&panel));
+            panel.grab().save(QDir(qEnvironmentVariable("REHAB_GRAB_DIR")).filePath(QStringLiteral("pic18_fault_%1.png").arg(QString::fromLatin1(QTest::currentDataTag()).replace(QLatin1Char(' '), QLatin1Char('_')))));
+        }
         QVERIFY(child<QPushButton>(&panel, "pushButton")->isEnabled());
     }
 

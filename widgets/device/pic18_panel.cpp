@@ -3,6 +3,7 @@
 #include "widgets/device/pic18_panel.h"
 
 #include "core/device/audit_log.h"
+#include "core/device/pic18_readback.h"
 #include "widgets/device/port_combo.h"
 
 #include <QColor>
@@ -23,6 +24,7 @@
 #include <QStandardPaths>
 #include <QTextCharFormat>
 #include <QTextCursor>
+#include <QTimer>
 #include <QVBoxLayout>
 
 namespace rehab::widgets {
@@ -384,12 +386,32 @@ void Pic18Panel::readConfiguration()
         if (m_haveDesign)
             m_design = *request.config.config;
     }
+    m_faultHtml.clear();
     m_console->clear();
     m_consoleAfterCr = false;
     m_pairOpen = false;
     m_afterPair = false;
     m_progress->setValue(0);
     m_field->clear();
+    startRead(virtualSelected() ? tr("Waiting for the virtual stimulator's readout...")
+                                : tr("Waiting for the board's readout: set SW1 to normal and reset the board now."));
+}
+
+void Pic18Panel::readBackAfterFault()
+{
+    if (m_link.busy())
+        return;
+    const QString what =
+        m_portVirtual ? tr("Reading back what the virtual stimulator now holds (it is reset with SW1 at normal)...")
+                      : tr("To see what the board now holds: disconnect the electrodes, set SW1 to normal and reset the "
+                           "board within %1 s; its boot readout is read back (Cancel skips this).")
+                            .arg(Pic18Timeouts::PromptWaitMs / 1000);
+    consoleNote(tr("Reading the board's boot readout back after the fault."));
+    startRead(what);
+}
+
+void Pic18Panel::startRead(const QString &waitingText)
+{
     QString port = selectedPortName();
     int timeoutMs = Pic18Timeouts::PromptWaitMs;
     if (virtualSelected()) {
@@ -400,8 +422,9 @@ void Pic18Panel::readConfiguration()
     }
     m_port = port;
     m_portVirtual = virtualSelected();
-    setBusy(true, virtualSelected() ? tr("Waiting for the virtual stimulator's readout...")
-                                    : tr("Waiting for the board's readout: set SW1 to normal and reset the board now."));
+    setBusy(true, waitingText);
+    if (!m_faultHtml.isEmpty()) // the fault stays on screen above what is being done about it
+        m_result->setText(m_faultHtml + QStringLiteral("<p>%1</p>").arg(waitingText.toHtmlEscaped()));
     SerialSettings settings;
     settings.portName = port;
     m_clock.start();
@@ -575,6 +598,11 @@ void Pic18Panel::onPushFinished(const Pic18PushResult &r)
         emit statusMessage(tr("The audit log could not be written: %1").arg(*e));
     emit statusMessage(r.verified() ? tr("Configuration verified.") : tr("Configuration NOT verified."));
     emit pushFinished(r);
+    // A fault after characters reached the board: the EEPROM may hold anything; say field by field what it holds.
+    if (r.outcome == Pic18PushResult::Outcome::Failed && r.confirmedChars > 0) {
+        m_faultHtml = m_result->text();
+        QTimer::singleShot(0, this, &Pic18Panel::readBackAfterFault);
+    }
 }
 
 void Pic18Panel::onReadFinished(const Pic18ReadResult &r)
@@ -582,7 +610,10 @@ void Pic18Panel::onReadFinished(const Pic18ReadResult &r)
     closeEchoPair();
     stopVirtualBoard();
     setBusy(false, {});
-    if (!r.ok()) {
+    const bool afterFault = !m_faultHtml.isEmpty();
+    if (afterFault) {
+        showHeldAfterFault(r);
+    } else if (!r.ok()) {
         showResult(false, tr("The board's configuration could not be read."), {}, r.error);
     } else {
         const Pic18Readout &readout = *r.readout;
@@ -616,12 +647,44 @@ void Pic18Panel::onReadFinished(const Pic18ReadResult &r)
     entry.action = QStringLiteral("read");
     entry.port = m_port;
     entry.result = r.ok() ? QStringLiteral("read") : QStringLiteral("read-failed");
+    entry.details.insert(QStringLiteral("afterFault"), afterFault);
     entry.message = r.ok() ? describeConfig(r.readout->effective()) : r.error;
     if (r.ok())
         entry.values = r.readout->effective();
     if (auto e = appendAuditEntry(entry))
         emit statusMessage(tr("The audit log could not be written: %1").arg(*e));
     emit readFinished(r);
+}
+
+void Pic18Panel::showHeldAfterFault(const Pic18ReadResult &r)
+{
+    QString html = m_faultHtml;
+    m_faultHtml.clear();
+    if (!r.ok()) {
+        html += QStringLiteral("<p>%1</p>")
+                    .arg(colored(BadColor,
+                                 tr("What the board holds could not be read back: %1 Read it with \"Read configuration\" "
+                                    "before the board is used.")
+                                     .arg(r.error),
+                                 true));
+        m_result->setText(html);
+        return;
+    }
+    QString rows;
+    for (const Pic18FieldHeld &h : compareHeldWithSent(m_design, *r.readout)) {
+        const QString status = h.asSent   ? colored(GoodColor, tr("as sent"))
+                               : h.stored ? colored(BadColor, tr("DIFFERENT"), true)
+                                          : colored(BadColor, tr("not stored: the firmware runs its default"), true);
+        rows += QStringLiteral("<tr><td><b>%1</b></td><td style='font-family:monospace'>%2</td>"
+                               "<td style='font-family:monospace'>%3</td><td>%4</td></tr>")
+                    .arg(fieldName(h.field), QString::fromLatin1(h.sent).toHtmlEscaped(),
+                         printableValue(h.held).toHtmlEscaped(), status);
+    }
+    html += QStringLiteral("<p><b>%1</b></p><table cellspacing='4'><tr><th></th><th align='left'>%2</th>"
+                           "<th align='left'>%3</th><th></th></tr>%4</table>")
+                .arg(tr("The board now holds (its boot readout), field by field:").toHtmlEscaped(),
+                     tr("sent").toHtmlEscaped(), tr("holds").toHtmlEscaped(), rows);
+    m_result->setText(html);
 }
 
 void Pic18Panel::showResult(bool good, const QString &headline, const QStringList &redLines, const QString &detail)

@@ -91,6 +91,10 @@ private:
     void onProgress(int confirmed, int total, const QString &field);
     void onPushFinished(const device::Pic18PushResult &r);
     void onReadFinished(const device::Pic18ReadResult &r);
+    /// After a push that broke off with characters stored: the boot readout, compared field by field with what was sent.
+    void readBackAfterFault();
+    void startRead(const QString &waitingText);
+    void showHeldAfterFault(const device::Pic18ReadResult &r);
     void showResult(bool good, const QString &headline, const QStringList &redLines, const QString &detail);
     QString confirmationText(const device::Pic18Config &c) const;
 
@@ -112,6 +116,7 @@ private:
     QString m_pairEchoText;
     device::Pic18Config m_design; ///< what the last read is compared with
     bool m_haveDesign = false;
+    QString m_faultHtml; ///< the fault's result while its read-back runs (empty otherwise)
 
     PortCombo *m_ports = nullptr;
     QLabel *m_steps = nullptr;
