@@ -7,8 +7,10 @@
 #include "core/io/chair_file.h"
 #include "widgets/device/dsp_panel.h"
 #include "widgets/plot/strip_chart.h"
+#include "widgets/spin_box.h"
 #include "widgets/translations.h"
 #include "widgets/wheelchair/chair_document.h"
+#include "widgets/wheelchair/chair_panel.h"
 #include "widgets/wheelchair/wheelchair_tab.h"
 
 #include <QComboBox>
@@ -455,6 +457,40 @@ private slots:
             return QString();
         };
         QTRY_VERIFY2(clipped().isEmpty(), qPrintable(clipped()));
+    }
+
+    /// A red field in the chair panel (an entry out of range, kept and not used) blocks the push: the chair must not
+    /// get the last valid value while the screen shows something else.
+    void wrongEntryInTheChairPanelBlocksThePush()
+    {
+        ChairDocument doc;
+        widgets::ChairPanel chairPanel(&doc);
+        DspPanel panel(&doc);
+        connectVirtual(panel);
+        auto *radius = child<widgets::CheckedSpinBox>(&chairPanel, "wheelRadiusSpin");
+        chairPanel.show();
+        test::typeInto(radius, QStringLiteral("9"));
+        QVERIFY(!radius->isAcceptable());
+        QVERIFY(!doc.wrongEntries().isEmpty());
+        const auto before = WheelchairVirtualDevice::readFlashFile(panel.virtualFlashPath());
+        bool asked = false;
+        panel.setConfirmation([&](const QString &, const QString &) { return asked = true; });
+        click(&panel, "pushButton");
+        QVERIFY(!asked);
+        QVERIFY(!panel.busy());
+        QVERIFY(!panel.lastPush().has_value());
+        const QString result = text(&panel, "resultLabel");
+        QVERIFY2(result.contains(QLatin1String("wrong entry")) && result.contains(QLatin1String("Nothing was sent")), qPrintable(result));
+        QVERIFY2(result.contains(radius->fieldName()), qPrintable(result));
+        QCOMPARE(WheelchairVirtualDevice::readFlashFile(panel.virtualFlashPath()), before);
+        // Corrected, it goes.
+        test::typeInto(radius, QLocale().toString(0.2));
+        QVERIFY(radius->isAcceptable());
+        QVERIFY(doc.wrongEntries().isEmpty());
+        click(&panel, "pushButton");
+        QTRY_VERIFY_WITH_TIMEOUT(panel.lastPush().has_value(), OpMs);
+        QVERIFY(asked);
+        QVERIFY2(panel.lastPush()->verified, qPrintable(panel.lastPush()->error));
     }
 
     void isTheDeviceViewOfTheWheelchairTab()

@@ -841,6 +841,11 @@ void DspPanel::push()
 {
     if (m_busy || !m_link->isOpen() || !m_document)
         return;
+    if (const QStringList wrong = m_document->wrongEntries(); !wrong.isEmpty()) {
+        showResult(false, tr("These parameters cannot be pushed: a field holds a wrong entry."),
+                   tr("%1 Nothing was sent. Correct the red fields, then push again.").arg(wrong.join(QLatin1Char(' '))));
+        return;
+    }
     if (const auto invalid = wheelchair::validateChairSetup(m_document->setup())) {
         showResult(false, tr("These parameters cannot be pushed."), tr("%1 Nothing was sent.").arg(*invalid));
         return;

@@ -77,4 +77,32 @@ std::optional<QString> ChairDocument::save(const QString &path)
     return std::nullopt;
 }
 
+void ChairDocument::setWrongEntries(const QObject *view, const QStringList &problems)
+{
+    const auto it = m_wrongEntries.find(view);
+    const QStringList before = it == m_wrongEntries.end() ? QStringList() : it->second;
+    if (before == problems)
+        return;
+    if (problems.isEmpty()) {
+        m_wrongEntries.erase(view);
+    } else {
+        if (m_watchedViews.insert(view).second) // a view that goes away takes its entries with it
+            connect(view, &QObject::destroyed, this, [this, view] {
+                m_watchedViews.erase(view);
+                if (m_wrongEntries.erase(view) > 0)
+                    emit wrongEntriesChanged();
+            });
+        m_wrongEntries[view] = problems;
+    }
+    emit wrongEntriesChanged();
+}
+
+QStringList ChairDocument::wrongEntries() const
+{
+    QStringList all;
+    for (const auto &[view, problems] : m_wrongEntries)
+        all << problems;
+    return all;
+}
+
 } // namespace rehab::widgets

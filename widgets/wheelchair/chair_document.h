@@ -6,8 +6,11 @@
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
 
+#include <map>
 #include <optional>
+#include <set>
 
 namespace rehab::widgets {
 
@@ -29,6 +32,12 @@ public:
     QString path() const { return m_path; }
     void setPath(const QString &path);
 
+    /// The wrong entries a view holds (one line each, naming the field and the accepted range): the document keeps
+    /// the last valid values meanwhile, and nothing is sent to the chair while any view holds one. Replaces what
+    /// `view` reported before; an empty list clears it.
+    void setWrongEntries(const QObject *view, const QStringList &problems);
+    QStringList wrongEntries() const;
+
     void newChair(); ///< the default chair, no file, not modified
     std::optional<QString> open(const QString &path); ///< the error, or nullopt (then not modified)
     std::optional<QString> save(const QString &path); ///< the error, or nullopt (then not modified)
@@ -38,11 +47,14 @@ signals:
     void loopChanged(rehab::wheelchair::MotorSide side);
     void modifiedChanged(bool modified);
     void pathChanged(const QString &path);
+    void wrongEntriesChanged();
 
 private:
     wheelchair::ChairSetup m_setup = wheelchair::defaultChairSetup();
     QString m_path;
     bool m_modified = false;
+    std::map<const QObject *, QStringList> m_wrongEntries;
+    std::set<const QObject *> m_watchedViews;
 };
 
 } // namespace rehab::widgets

@@ -254,10 +254,13 @@ void ChairPanel::updateStatus()
     const ChairSetup &s = m_document->setup();
     for (MotorSide side : {MotorSide::Left, MotorSide::Right})
         fields(side).poleForm->setText(motorPoleFormText(s.motor(side)));
-    QStringList lines;
+    QStringList lines, wrong;
     for (const CheckedSpinBox *f : allFields())
-        if (const auto e = f->problem())
+        if (const auto e = f->problem()) {
             lines << tr("%1 Not used: the chair keeps the last valid value.").arg(*e);
+            wrong << *e;
+        }
+    m_document->setWrongEntries(this, wrong);
     if (const auto problem = validateChairSetup(s))
         lines << tr("Cannot simulate or send these values: %1").arg(*problem);
     m_problem->setText(lines.join(QLatin1Char('\n')));
