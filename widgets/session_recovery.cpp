@@ -34,6 +34,7 @@ using namespace rehab::eenm;
 
 namespace {
 constexpr qint64 MaxSessionFileBytes = 4 << 20;
+constexpr int MaxRecoveryFiles = 16; ///< windows open at once, each with its own file
 
 QString tr(const char *text)
 {
@@ -212,32 +213,98 @@ std::optional<SessionSnapshot> sessionFromJson(const QByteArray &json, QString *
 
 SessionRecovery::SessionRecovery(QObject *parent)
     : QObject(parent)
-    , m_path(defaultPath())
+    , m_family(defaultPath())
+    , m_path(m_family)
 {
     m_timer.setSingleShot(true);
     m_timer.setInterval(AutosaveIntervalMs);
     connect(&m_timer, &QTimer::timeout, this, [this] { saveNow(); });
 }
 
+SessionRecovery::~SessionRecovery() = default; // the lock is released; a file with unsaved work stays
+
 QString SessionRecovery::defaultPath()
 {
     return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath(QStringLiteral("session-recovery.json"));
 }
 
-std::optional<SessionSnapshot> SessionRecovery::pending(QString *error) const
+void SessionRecovery::setPath(const QString &path)
 {
-    QFile f(m_path);
-    if (!f.exists())
-        return std::nullopt;
+    release();
+    m_family = path;
+    m_path = path;
+}
+
+QString SessionRecovery::familyFile(int n) const
+{
+    if (n <= 1)
+        return m_family;
+    const QFileInfo first(m_family);
+    return first.dir().filePath(QStringLiteral("%1-%2.%3").arg(first.completeBaseName()).arg(n).arg(first.suffix()));
+}
+
+bool SessionRecovery::claim(const QString &file)
+{
+    QDir().mkpath(QFileInfo(file).absolutePath());
+    auto lock = std::make_unique<QLockFile>(file + QStringLiteral(".lock"));
+    lock->setStaleLockTime(0); // stale only when its process is gone, however old
+    if (!lock->tryLock(0))
+        return false;
+    m_lock = std::move(lock);
+    m_path = file;
+    return true;
+}
+
+void SessionRecovery::release()
+{
+    m_lock.reset();
+}
+
+namespace {
+std::optional<SessionSnapshot> readSessionFile(const QString &path, QString *error)
+{
+    QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) {
-        fail(error, tr("Cannot read the recovery file %1: %2.").arg(QDir::toNativeSeparators(m_path), f.errorString()));
+        fail(error, SessionRecovery::tr("Cannot read the recovery file %1: %2.").arg(QDir::toNativeSeparators(path), f.errorString()));
         return std::nullopt;
     }
     if (f.size() > MaxSessionFileBytes) {
-        fail(error, tr("The recovery file %1 is too large.").arg(QDir::toNativeSeparators(m_path)));
+        fail(error, SessionRecovery::tr("The recovery file %1 is too large.").arg(QDir::toNativeSeparators(path)));
         return std::nullopt;
     }
     return sessionFromJson(f.readAll(), error);
+}
+} // namespace
+
+std::optional<SessionSnapshot> SessionRecovery::pending(QString *error)
+{
+    if (m_lock) // this window's own file
+        return QFile::exists(m_path) ? readSessionFile(m_path, error) : std::nullopt;
+    // The files of windows that are gone: the newest is taken over (its lock kept), the others wait for later.
+    std::optional<SessionSnapshot> newest;
+    QString newestError;
+    for (int n = 1; n <= MaxRecoveryFiles; ++n) {
+        const QString file = familyFile(n);
+        if (!QFile::exists(file))
+            continue;
+        auto lock = std::make_unique<QLockFile>(file + QStringLiteral(".lock"));
+        lock->setStaleLockTime(0);
+        if (!lock->tryLock(0))
+            continue; // its window is open
+        QString e;
+        std::optional<SessionSnapshot> s = readSessionFile(file, &e);
+        if (s && newest && s->savedAt <= newest->savedAt)
+            continue;
+        if (!s && (newest || m_lock))
+            continue; // a readable file comes first; an unreadable one is reported when it is the only one
+        m_lock = std::move(lock);
+        m_path = file;
+        newest = std::move(s);
+        newestError = e;
+    }
+    if (!newest && !newestError.isEmpty())
+        fail(error, newestError);
+    return newest;
 }
 
 void SessionRecovery::setPendingAside()
@@ -254,6 +321,15 @@ void SessionRecovery::setPendingAside()
 
 void SessionRecovery::start()
 {
+    for (int n = 1; !m_lock && n <= MaxRecoveryFiles; ++n) {
+        const QString file = familyFile(n);
+        if (claim(file) && QFile::exists(file)) { // a file nobody offered (pending() was not asked): not ours to overwrite
+            release();
+            continue;
+        }
+    }
+    if (!m_lock)
+        qCWarning(lcSession) << "no free recovery file next to" << m_family << "; writing to" << m_path << "unlocked";
     m_started = true;
     qCInfo(lcSession) << "autosaving to" << m_path << "every" << m_timer.interval() << "ms after a change";
 }
@@ -303,6 +379,7 @@ void SessionRecovery::finish()
     if (m_started)
         QFile::remove(m_path);
     m_started = false;
+    release();
 }
 
 #ifdef Q_OS_UNIX

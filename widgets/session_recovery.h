@@ -7,12 +7,14 @@
 
 #include <QByteArray>
 #include <QDateTime>
+#include <QLockFile>
 #include <QLoggingCategory>
 #include <QObject>
 #include <QString>
 #include <QTimer>
 
 #include <functional>
+#include <memory>
 #include <optional>
 
 Q_DECLARE_LOGGING_CATEGORY(lcSession)
@@ -44,26 +46,35 @@ std::optional<SessionSnapshot> sessionFromJson(const QByteArray &json, QString *
 
 /// Writes the snapshot its source gives to a recovery file (QSaveFile) a few seconds after something changed, and
 /// removes the file when nothing is left unsaved or the window closes cleanly. Nothing is written until start().
+/// Each open window owns one recovery file, held by a lock file beside it (QLockFile: "<file>.lock"): a second
+/// workbench writes session-recovery-2.json, and a file is offered back only when the window that wrote it is gone.
 class SessionRecovery : public QObject {
     Q_OBJECT
+
 public:
     static constexpr int AutosaveIntervalMs = 5000;
 
     explicit SessionRecovery(QObject *parent = nullptr);
+    ~SessionRecovery() override;
 
-    /// session-recovery.json in the user's data folder (QStandardPaths::AppDataLocation).
+    /// session-recovery.json in the user's data folder (QStandardPaths::AppDataLocation): the first window's file;
+    /// the next ones add -2, -3, ... to the name.
     static QString defaultPath();
+    /// This window's file (once claimed), else the first of the family.
     QString path() const { return m_path; }
-    void setPath(const QString &path) { m_path = path; }
+    /// The first file of the family (the others are named after it); releases the file held so far.
+    void setPath(const QString &path);
     void setIntervalMs(int ms) { m_timer.setInterval(ms); }
     int intervalMs() const { return m_timer.interval(); }
     void setSource(std::function<SessionSnapshot()> source) { m_source = std::move(source); }
 
-    /// The file a previous run left, if any (unreadable ones are reported through error).
-    std::optional<SessionSnapshot> pending(QString *error = nullptr) const;
-    /// Moves the previous run's file aside (session-recovery.discarded.json), so one mistaken "discard" is not final.
+    /// Once this window holds a file: what it holds. Before: the newest file a window that is gone left (a crash, a
+    /// kill), which this window then takes over; files of windows still open are left alone. Unreadable ones are
+    /// reported through error.
+    std::optional<SessionSnapshot> pending(QString *error = nullptr);
+    /// Moves the file taken over aside (<name>.discarded.json), so one mistaken "discard" is not final.
     void setPendingAside();
-    /// From now on changes are autosaved.
+    /// From now on changes are autosaved (to the file taken over, else to the first free one of the family).
     void start();
     bool isStarted() const { return m_started; }
     /// Something changed: written at most intervalMs() later (one write however many changes come).
@@ -71,7 +82,7 @@ public:
     bool savePending() const { return m_timer.isActive(); }
     /// Writes (or removes, when nothing is unsaved) now; the error, if any. Does nothing before start().
     std::optional<QString> saveNow();
-    /// A clean exit: the file is removed and nothing more is written.
+    /// A clean exit: the file is removed, its lock released, and nothing more is written.
     void finish();
 
 signals:
@@ -79,7 +90,15 @@ signals:
     void failed(const QString &error);
 
 private:
+    /// The n-th file of the family: n = 1 is the family's own name, then <name>-n.json.
+    QString familyFile(int n) const;
+    /// Locks `file` for this window (a lock left by a process that is gone is taken over).
+    bool claim(const QString &file);
+    void release();
+
+    QString m_family; ///< the first file's path
     QString m_path;
+    std::unique_ptr<QLockFile> m_lock; ///< held while this window owns m_path
     QTimer m_timer;
     std::function<SessionSnapshot()> m_source;
     bool m_started = false;

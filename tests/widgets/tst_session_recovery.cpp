@@ -13,10 +13,12 @@
 
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QLineEdit>
 #include <QPainter>
 #include <QProcess>
+#include <QScopeGuard>
 #include <QSettings>
 #include <QPointer>
 #include <QTemporaryDir>
@@ -324,6 +326,57 @@ private slots:
         w.sessionRecovery()->finish(); // no prompts at the end of the test
         w.eenmTab()->setModified(false);
         w.wheelchairTab()->document()->setModified(false);
+    }
+
+    /// Two workbenches open at once: each writes its own file, neither offers the other's work while it is open,
+    /// and when the second one dies its work is offered to the next window, the first one still open.
+    void twoWorkbenchesKeepTheirOwnFiles()
+    {
+        // QLockFile takes a lock whose process runs under another name than the application's for stale: the
+        // workbench's name is its program's; here, the test program's for the time of this test.
+        const QString appName = QCoreApplication::applicationName();
+        QCoreApplication::setApplicationName(QFileInfo(QCoreApplication::applicationFilePath()).fileName());
+        const auto restoreName = qScopeGuard([&] { QCoreApplication::setApplicationName(appName); });
+        const QString path = freshPath();
+        const QString second = QFileInfo(path).dir().filePath(QStringLiteral("session-recovery-2.json"));
+
+        MainWindow first;
+        startRecovery(first, path);
+        editBoth(first);
+        QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(path), 5000);
+        const QByteArray firstsFile = readAll(path);
+
+        QString secondSeenBy;
+        {
+            MainWindow other;
+            other.sessionRecovery()->setPath(path);
+            other.sessionRecovery()->setIntervalMs(FastAutosaveMs);
+            QVERIFY(!other.sessionRecovery()->pending().has_value()); // the first window is open: not offered
+            QVERIFY(!other.startSessionRecovery());
+            QCOMPARE(other.sessionRecovery()->path(), second);
+            other.eenmTab()->findChild<QDoubleSpinBox *>(QStringLiteral("betaSpin"))->setValue(31.0);
+            QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(second), 5000);
+            QCOMPARE(readAll(path), firstsFile); // the first window's file untouched
+        } // the second window dies without a close: its file stays, its lock goes
+
+        MainWindow next;
+        next.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&next));
+        next.sessionRecovery()->setPath(path);
+        test::answerNextMessageBox(QMessageBox::Yes, &secondSeenBy);
+        QVERIFY(next.startSessionRecovery());
+        QCOMPARE(secondSeenBy, QStringLiteral("sessionRecoveryBox"));
+        QCOMPARE(next.sessionSnapshot().study.patient.beta, 31.0); // the second window's work, not the first's
+        QCOMPARE(next.sessionRecovery()->path(), second);
+        QCOMPARE(readAll(path), firstsFile);
+
+        for (MainWindow *w : {&first, &next}) { // no prompts at the end of the test
+            w->sessionRecovery()->finish();
+            w->eenmTab()->setModified(false);
+            w->wheelchairTab()->document()->setModified(false);
+        }
+        QVERIFY(!QFile::exists(path));
+        QVERIFY(!QFile::exists(second));
     }
 
     void sigtermSavesAtOnce()
