@@ -10,4 +10,5 @@ target_sources(rehab_core PRIVATE
   routh.cpp
   jury.cpp
   stability_region.cpp
+  margins.cpp
 )
