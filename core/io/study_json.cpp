@@ -91,6 +91,11 @@ QJsonObject metricsObject(const StepMetrics &m)
             {QStringLiteral("settled"), m.settled}};
 }
 
+QJsonValue optionalNumber(const std::optional<double> &v)
+{
+    return v ? jsonNumber(*v) : QJsonValue(QJsonValue::Null);
+}
+
 /// The same keys in `design` and `simulate`: the warnings with their severities and the device verdict.
 void insertVerdict(QJsonObject &o, const StudyResult &r)
 {
@@ -107,6 +112,7 @@ void insertVerdict(QJsonObject &o, const StudyResult &r)
         device.insert(QStringLiteral("u"), jsonRange(r.device.uRange));
     }
     o.insert(QStringLiteral("device"), device);
+    o.insert(QStringLiteral("margins"), marginsToJson(r.margins));
 }
 } // namespace
 
@@ -283,6 +289,21 @@ QJsonObject simulationToJson(const StudyResult &r)
     o.insert(QStringLiteral("events"), events);
     insertVerdict(o, r);
     return o;
+}
+
+QJsonObject marginsToJson(const control::StabilityMargins &m)
+{
+    return {{QStringLiteral("stable"), m.stable},
+            {QStringLiteral("unstablePoles"), m.unstablePoles},
+            {QStringLiteral("gainMargin"), optionalNumber(m.gainMargin)},
+            {QStringLiteral("gainMarginDb"), optionalNumber(m.gainMarginDb)},
+            {QStringLiteral("phaseCrossoverRadS"), optionalNumber(m.phaseCrossoverRadS)},
+            {QStringLiteral("phaseMarginDeg"), optionalNumber(m.phaseMarginDeg)},
+            {QStringLiteral("gainCrossoverRadS"), optionalNumber(m.gainCrossoverRadS)},
+            {QStringLiteral("delayMarginS"), optionalNumber(m.delayMarginS)},
+            {QStringLiteral("sensitivityPeak"), jsonNumber(m.sensitivityPeak)},
+            {QStringLiteral("modulusMargin"), jsonNumber(m.modulusMargin)},
+            {QStringLiteral("bandwidthRadS"), optionalNumber(m.bandwidthRadS)}};
 }
 
 } // namespace rehab::io

@@ -26,6 +26,9 @@ QString studySpecSha256(const eenm::StudySpec &spec);
 
 QJsonObject designToJson(const eenm::StudyResult &r);     ///< gains, timer, sizing, warnings
 QJsonObject simulationToJson(const eenm::StudyResult &r); ///< metrics, ranges, events, warnings
+/// stable, unstablePoles, gainMargin, gainMarginDb, phaseCrossoverRadS, phaseMarginDeg, gainCrossoverRadS,
+/// delayMarginS, sensitivityPeak, modulusMargin, bandwidthRadS (null when it does not exist).
+QJsonObject marginsToJson(const control::StabilityMargins &m);
 
 /// The fields as the firmware receives them ("TS", "Kp", "Ki", "Kd", "Y", "N", "T0CON"); absent when a value
 /// cannot be represented.

@@ -31,6 +31,9 @@ private slots:
     void configurationDigestCoversEveryInput();
     void configurationDigestIgnoresTheLanguage_data();
     void configurationDigestIgnoresTheLanguage();
+    void marginsOfTheGainsSent_data();
+    void marginsOfTheGainsSent();
+    void marginRulesNameWhatIsWrong();
 };
 
 namespace {
@@ -395,6 +398,85 @@ void TestEenmStudy::configurationDigestIgnoresTheLanguage()
     QVERIFY(rehab::io::studySpecSha256(translated) != english);
     s.patient.id = QStringLiteral("HC-2031");
     QVERIFY(rehab::io::studySpecSha256(s) != english);
+}
+
+void TestEenmStudy::marginsOfTheGainsSent_data()
+{
+    // Expected values: tests/data/control/make_margins.py's margins() on the same loops (SciPy grid and brentq).
+    QTest::addColumn<bool>("override");
+    QTest::addColumn<double>("kp");
+    QTest::addColumn<double>("ki");
+    QTest::addColumn<int>("unstablePoles");
+    QTest::addColumn<double>("phaseMarginDeg");
+    QTest::addColumn<double>("gainMargin");
+    QTest::addColumn<QStringList>("codes");
+    QTest::newRow("the design") << false << 0.0 << 0.0 << 0 << 89.934294539698456 << 1746.9142431836083 << QStringList();
+    QTest::newRow("hand-tuned, oscillating") << true << 0.2 << 1.0 << 0 << 24.65 << 23.589508178738015
+                                              << QStringList{QStringLiteral("phase-margin"), QStringLiteral("sensitivity-peak")};
+    QTest::newRow("unstable") << true << 0.02 << 3.0 << 2 << -33.35 << 0.2501149914450849 << QStringList{QStringLiteral("unstable-loop")};
+}
+
+void TestEenmStudy::marginsOfTheGainsSent()
+{
+    QFETCH(bool, override);
+    QFETCH(double, kp);
+    QFETCH(double, ki);
+    QFETCH(int, unstablePoles);
+    QFETCH(double, phaseMarginDeg);
+    QFETCH(double, gainMargin);
+    QFETCH(QStringList, codes);
+    StudySpec s = specFor("avg", 4.0);
+    s.simulation.durationS = 1.0;
+    if (override)
+        s.simulation.gainsOverride = PidGains{kp, ki, 0.0};
+    const StudyResult r = runStudy(s);
+    QVERIFY2(r.ok(), qPrintable(r.error));
+    QCOMPARE(r.margins.unstablePoles, unstablePoles);
+    QCOMPARE(r.margins.stable, unstablePoles == 0);
+    QVERIFY(r.margins.phaseMarginDeg && r.margins.gainMargin);
+    QVERIFY2(std::abs(*r.margins.phaseMarginDeg - phaseMarginDeg) < 0.01, qPrintable(QString::number(*r.margins.phaseMarginDeg, 'g', 17)));
+    QVERIFY2(std::abs(*r.margins.gainMargin / gainMargin - 1.0) < 1e-9, qPrintable(QString::number(*r.margins.gainMargin, 'g', 17)));
+    for (const char *code : {"unstable-loop", "gain-margin", "phase-margin", "sensitivity-peak"})
+        QCOMPARE(find(r.warnings, code) != nullptr, codes.contains(QLatin1String(code)));
+    if (unstablePoles > 0) {
+        QCOMPARE(find(r.warnings, "unstable-loop")->severity, Severity::Danger);
+        QVERIFY(!r.canBeSent());
+    }
+    // In the JSON of design and simulate.
+    const QJsonObject m = rehab::io::designToJson(r).value(QStringLiteral("margins")).toObject();
+    QCOMPARE(m.value(QStringLiteral("phaseMarginDeg")).toDouble(), *r.margins.phaseMarginDeg);
+    QCOMPARE(m.value(QStringLiteral("gainMargin")).toDouble(), *r.margins.gainMargin);
+    QCOMPARE(m.value(QStringLiteral("stable")).toBool(), r.margins.stable);
+    for (const char *key : {"gainMarginDb", "phaseCrossoverRadS", "gainCrossoverRadS", "delayMarginS", "sensitivityPeak",
+                            "modulusMargin", "bandwidthRadS", "unstablePoles"})
+        QVERIFY2(m.contains(QLatin1String(key)), key);
+    QCOMPARE(rehab::io::simulationToJson(r).value(QStringLiteral("margins")).toObject(), m);
+}
+
+void TestEenmStudy::marginRulesNameWhatIsWrong()
+{
+    StabilityMargins m;
+    m.stable = true;
+    m.gainMargin = 1.8;
+    m.gainMarginDb = 20.0 * std::log10(1.8);
+    m.phaseMarginDeg = 29.9;
+    m.sensitivityPeak = 2.01;
+    m.sensitivityPeakRadS = 12.0;
+    std::vector<Diagnostic> f = marginFindings(m);
+    QCOMPARE(int(f.size()), 3);
+    QVERIFY(f[0].message.contains(QLatin1String("5.1 dB")) && f[0].message.contains(QLatin1String("6 dB")));
+    QVERIFY(f[1].message.contains(QLatin1String("29.9 deg")) && f[1].message.contains(QLatin1String("30 deg")));
+    QVERIFY(f[2].message.contains(QLatin1String("2.01")) && f[2].message.contains(QLatin1String("12 rad/s")));
+    m.gainMarginDb = 6.0;
+    m.phaseMarginDeg = 30.0;
+    m.sensitivityPeak = 2.0;
+    QVERIFY(marginFindings(m).empty()); // the limits themselves pass
+    m.stable = false;
+    m.unstablePoles = 2;
+    f = marginFindings(m);
+    QCOMPARE(int(f.size()), 1);
+    QCOMPARE(f[0].code, QStringLiteral("unstable-loop"));
+    QCOMPARE(f[0].severity, Severity::Danger);
 }
 
 QTEST_GUILESS_MAIN(TestEenmStudy)
