@@ -2,6 +2,7 @@
 // `rehabctl device push|read`: configure the PIC18F4520 stimulator over a serial port, verified, and read it back.
 #include "cli_common.h"
 #include "commands.h"
+#include "registry.h"
 #include "study_options.h"
 #include "wheelchair_device_command.h"
 
@@ -24,14 +25,6 @@ namespace rehab::cli {
 using namespace rehab::device;
 
 namespace {
-QCommandLineOption opt(const char *name, const char *help, const char *valueName = nullptr)
-{
-    QCommandLineOption o{QString::fromLatin1(name), QString::fromLatin1(help)};
-    if (valueName)
-        o.setValueName(QLatin1String(valueName));
-    return o;
-}
-
 QJsonObject configJson(const Pic18Config &c)
 {
     QJsonObject o;
@@ -176,28 +169,42 @@ Pic18Config configFromOptions(const QCommandLineParser &p, QString &patient)
     return *c.config;
 }
 
-int runPush(const QStringList &args)
+Option boardPortOption()
 {
-    QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral("Push a PID configuration to the PIC18F4520 stimulator and verify it."));
-    addDesignOptions(p);
-    p.addOptions({
-        opt("port", "Serial port of the board, or the link of a virtual board.", "path"),
-        opt("kp", "Kp to send instead of the design's.", "K"),
-        opt("ki", "Ki to send instead of the design's.", "K"),
-        opt("kd", "Kd to send instead of the design's.", "K"),
-        opt("y", "Setpoint Y to send (default 1).", "value"),
-        opt("increments", "Timer 0 increments N to send instead of the ones computed from --ts and --clock-mhz.", "N"),
-        opt("t0con", "T0CON code to send (08 without prescaler, 00 .. 07 for 2 .. 256).", "code"),
-        opt("wait", "How long to wait for the board's prompt [s] (default 60).", "seconds"),
-        opt("no-send-c", "Never send `C` when the prompt was missed; only answer the prompt."),
-        opt("time-scale", "Scale every timeout (for a virtual board faster than real time).", "factor"),
-        opt("audit-log", "Audit log file (default: device-audit.jsonl in the user's data folder).", "file"),
-        opt("dry-run", "Show what would be sent, and send nothing."),
-        opt("readback-wait", "After a failed push, how long to wait for the board's boot readout [s] (default 60; 0: "
-            "do not read back).", "seconds"),
-    });
-    parseOrThrow(p, args);
+    return opt("port", "Serial port of the board, or the link of a virtual board.", "path").unit("path").def("required").range("a serial port or a devsim link");
+}
+
+Option pic18DeviceOption()
+{
+    return opt("device", "The device: pic18f4520 (the stimulator) or wheelchair (the chair's DSP).", "name", "pic18f4520")
+        .unit("none")
+        .range("pic18f4520|wheelchair");
+}
+
+Options pushOptions()
+{
+    Options o{pic18DeviceOption()};
+    o << designOptions();
+    o << Options{
+        boardPortOption(),
+        opt("kp", "Kp to send instead of the design's; give --ki and --kd with it.", "K").unit("none").def("the design's").range("what the firmware's 11 characters hold"),
+        opt("ki", "Ki to send instead of the design's.", "K").unit("1/s").def("the design's").range("what the firmware's 11 characters hold"),
+        opt("kd", "Kd to send instead of the design's.", "K").unit("s").def("the design's").range("what the firmware's 11 characters hold"),
+        opt("y", "Setpoint Y to send.", "value").unit("V of force signal").def("1").range("what the firmware's 11 characters hold"),
+        opt("increments", "Timer 0 increments N to send instead of the ones computed from --ts and --clock-mhz; give --t0con with it.", "N").unit("increments").def("computed").range("1 to 65536"),
+        opt("t0con", "T0CON code to send (08 without prescaler, 00 .. 07 for 2 .. 256).", "code").unit("none").def("computed").range("00 to 08"),
+        opt("wait", "How long to wait for the board's prompt.", "seconds").unit("s").def("60").range("above 0, at most 3600"),
+        flag("no-send-c", "Never send `C` when the prompt was missed; only answer the prompt."),
+        opt("time-scale", "Scale every timeout (for a virtual board faster than real time).", "factor").unit("none").def("1").range("above 0, at most 100"),
+        opt("audit-log", "Audit log file.", "file").unit("path").def("device-audit.jsonl in the user's data folder").range("a writable file"),
+        flag("dry-run", "Show what would be sent, and send nothing."),
+        opt("readback-wait", "After a failed push, how long to wait for the board's boot readout (0: do not read back).", "seconds").unit("s").def("60").range("0 to 3600"),
+    };
+    return o;
+}
+
+int runPush(const QCommandLineParser &p)
+{
     QString patient;
     const Pic18Config config = configFromOptions(p, patient);
     const bool json = p.isSet(QStringLiteral("json"));
@@ -307,16 +314,15 @@ int runPush(const QStringList &args)
     return result.verified() ? ExitOk : ExitFailure;
 }
 
-int runRead(const QStringList &args)
+Options readOptions()
 {
-    QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral("Wait for the PIC18F4520's boot readout and print its configuration."));
-    p.addOptions({
-        opt("port", "Serial port of the board, or the link of a virtual board.", "path"),
-        opt("wait", "How long to wait for the readout [s] (default 60).", "seconds"),
-        opt("json", "Print JSON instead of text."),
-    });
-    parseOrThrow(p, args);
+    return {pic18DeviceOption(), boardPortOption(),
+            opt("wait", "How long to wait for the readout.", "seconds").unit("s").def("60").range("above 0, at most 3600"),
+            flag("json", "Print JSON instead of text.")};
+}
+
+int runRead(const QCommandLineParser &p)
+{
     const SerialSettings settings = portSettings(p);
     const int waitMs = waitMsOption(p);
     const bool json = p.isSet(QStringLiteral("json"));
@@ -345,12 +351,8 @@ int runRead(const QStringList &args)
     return r.ok() ? ExitOk : ExitFailure;
 }
 
-int runPorts(const QStringList &args)
+int runPorts(const QCommandLineParser &p)
 {
-    QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral("List the serial ports of this computer (give one as --port)."));
-    p.addOptions({opt("json", "Print JSON instead of text.")});
-    parseOrThrow(p, args);
     QJsonArray ports;
     const auto infos = QSerialPortInfo::availablePorts();
     for (const QSerialPortInfo &info : infos) {
@@ -367,40 +369,36 @@ int runPorts(const QStringList &args)
                                   "is not listed: give its path as --port."));
     return ExitOk;
 }
+
+/// Each command prints every error itself, once, on stderr; the link's own log of it would repeat it
+/// (QT_LOGGING_RULES="rehab.device.warning=true" shows it again).
+template <int (*Run)(const QCommandLineParser &)> int quietLink(const QCommandLineParser &p)
+{
+    QLoggingCategory::setFilterRules(QStringLiteral("rehab.device.warning=false"));
+    return Run(p);
+}
 } // namespace
 
-int runDeviceCommand(const QStringList &args)
+std::vector<Command> deviceCommands()
 {
-    // Each command prints every error itself, once, on stderr; the link's own log of it would repeat it
-    // (QT_LOGGING_RULES="rehab.device.warning=true" shows it again).
-    QLoggingCategory::setFilterRules(QStringLiteral("rehab.device.warning=false"));
-    const QString sub = args.size() > 1 ? args[1] : QString();
-    QStringList rest = QStringList{QStringLiteral("rehabctl device ") + sub} + args.mid(2);
-    // --device NAME (default pic18f4520): the wheelchair DSP has its own protocol.
-    for (qsizetype i = 1; i < rest.size(); ++i) {
-        const bool inl = rest[i].startsWith(QLatin1String("--device="));
-        if (rest[i] != QLatin1String("--device") && !inl)
-            continue;
-        const QString name = inl ? rest[i].mid(9) : (i + 1 < rest.size() ? rest[i + 1] : QString());
-        if (name == QLatin1String("wheelchair")) {
-            if (sub == QLatin1String("push"))
-                return runWheelchairDevicePush(rest);
-            if (sub == QLatin1String("read"))
-                return runWheelchairDeviceRead(rest);
-            break;
-        }
-        if (name != QLatin1String("pic18f4520"))
-            throw UsageError(QStringLiteral("--device: unknown device \"%1\"; use pic18f4520 or wheelchair").arg(name));
-        rest.remove(i, inl ? 1 : 2);
-        break;
-    }
-    if (sub == QLatin1String("push"))
-        return runPush(rest);
-    if (sub == QLatin1String("read"))
-        return runRead(rest);
-    if (sub == QLatin1String("ports"))
-        return runPorts(rest);
-    throw UsageError(QStringLiteral("device: unknown command \"%1\"; use push, read or ports").arg(sub));
+    const QString g = QStringLiteral("device");
+    const QString dev = QStringLiteral("device");
+    const QString pic = QStringLiteral("pic18f4520");
+    const QString chair = QStringLiteral("wheelchair");
+    return {
+        {g, QStringLiteral("push"), QStringLiteral("Push a PID configuration to the PIC18F4520 stimulator and verify it."), pushOptions(),
+         QStringLiteral("rehabctl device push --preset avg --port /dev/ttyUSB0"), quietLink<runPush>, dev, pic},
+        {g, QStringLiteral("push"),
+         QStringLiteral("Push a chair configuration to the wheelchair DSP, read each value back, commit and verify the parameter-set hash."),
+         wheelchairDevicePushOptions(), QStringLiteral("rehabctl device push --device wheelchair --port /dev/ttyUSB0 --config chair.json"),
+         quietLink<runWheelchairDevicePush>, dev, chair},
+        {g, QStringLiteral("read"), QStringLiteral("Wait for the PIC18F4520's boot readout and print its configuration."), readOptions(),
+         QStringLiteral("rehabctl device read --port /dev/ttyUSB0 --json"), quietLink<runRead>, dev, pic},
+        {g, QStringLiteral("read"), QStringLiteral("Read the wheelchair DSP's identity, parameters and hashes."), wheelchairDeviceReadOptions(),
+         QStringLiteral("rehabctl device read --device wheelchair --port /dev/ttyUSB0"), quietLink<runWheelchairDeviceRead>, dev, chair},
+        {g, QStringLiteral("ports"), QStringLiteral("List the serial ports of this computer (give one as --port)."),
+         Options{flag("json", "Print JSON instead of text.")}, QStringLiteral("rehabctl device ports --json"), quietLink<runPorts>},
+    };
 }
 
 } // namespace rehab::cli

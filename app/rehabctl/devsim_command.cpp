@@ -2,6 +2,7 @@
 // `rehabctl devsim pic18f4520`: the virtual stimulator on a pseudo-terminal, until interrupted.
 #include "cli_common.h"
 #include "commands.h"
+#include "registry.h"
 #include "wheelchair_device_command.h"
 
 #include "core/device/devsim_registry.h"
@@ -34,39 +35,30 @@ extern "C" void onReset(int)
     g_resetPressed = true;
 }
 
-QCommandLineOption opt(const char *name, const char *help, const char *valueName = nullptr, const char *def = nullptr)
+Options pic18Options()
 {
-    QCommandLineOption o{QString::fromLatin1(name), QString::fromLatin1(help)};
-    if (valueName)
-        o.setValueName(QLatin1String(valueName));
-    if (def)
-        o.setDefaultValue(QLatin1String(def));
-    return o;
+    return {
+        opt("link", "Path of the link to the pseudo-terminal, to give as --port to the client.", "path").unit("path").def("required").range("a path the user may create"),
+        opt("eeprom", "File holding the board's EEPROM (256 bytes; created erased).", "file").unit("path").def("required").range("a writable file"),
+        opt("mode", "Switch SW1 at power-up: config or normal.", "config|normal", "normal").unit("none").range("config|normal"),
+        opt("fault", "Inject a fault at configuration character N: drop:N, corrupt:N, stop:N, disconnect:N.", "kind:N").unit("characters").def("none").range("drop|corrupt|stop|disconnect : N from 0 to 61"),
+        opt("time-scale", "1 for real time; 0.1 runs every delay and the baud rate 10 times faster.", "factor", "1").unit("none").range("above 0"),
+        opt("power-up-delay-ms", "Delay before the firmware starts, so that a client can open the link first.", "ms", "1000").unit("ms").range("0 to 600000"),
+        flag("boot-on-open", "Count the power-up delay from the moment a client opens the link."),
+        flag("reset-on-open", "Every new open of the link resets the board, as its reset button (SIGUSR1 does the same)."),
+        flag("once", "Exit after the boot readout (config mode: after the configuration and its readout)."),
+        opt("preset", "Patient preset for the plant in normal mode.", "name", "avg").unit("none").range("avg|p1|p2|p3|p4"),
+        opt("beta", "Plant static gain beta; give --xi and --wn with it.", "B").unit("N.s").def("the preset's").range("above 0"),
+        opt("xi", "Plant damping ratio xi.", "X").unit("none").def("the preset's").range("above 0"),
+        opt("wn", "Plant natural frequency wn.", "W").unit("rad/s").def("the preset's").range("above 0"),
+        opt("clock-mhz", "Board clock (Timer 0 period).", "MHz", "40").unit("MHz").range("above 0"),
+        opt("duration", "Response computed when the control loop starts.", "seconds", "10").unit("s").range("above 0"),
+        opt("trace", "Write the response (t, r, y, u, e) to this CSV file.", "file").unit("path").def("none").range("a writable file"),
+    };
 }
 
-int runPic18(const QStringList &args)
+int runPic18(const QCommandLineParser &p)
 {
-    QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral("Run a virtual PIC18F4520 stimulator (thesis appendix F) on a pseudo-terminal."));
-    p.addOptions({
-        opt("link", "Path of the link to the pseudo-terminal, to give as --port to the client.", "path"),
-        opt("eeprom", "File holding the board's EEPROM (256 bytes; created erased).", "file"),
-        opt("mode", "Switch SW1 at power-up: config or normal.", "config|normal", "normal"),
-        opt("fault", "Inject a fault at configuration character N (0 .. 61): drop:N, corrupt:N, stop:N, disconnect:N.", "kind:N"),
-        opt("time-scale", "1 for real time; 0.1 runs every delay and the baud rate 10 times faster.", "factor", "1"),
-        opt("power-up-delay-ms", "Delay before the firmware starts, so that a client can open the link first.", "ms", "1000"),
-        opt("boot-on-open", "Count the power-up delay from the moment a client opens the link."),
-        opt("reset-on-open", "Every new open of the link resets the board, as its reset button (SIGUSR1 does the same)."),
-        opt("once", "Exit after the boot readout (config mode: after the configuration and its readout)."),
-        opt("preset", "Patient preset for the plant in normal mode: avg, p1 .. p4.", "name", "avg"),
-        opt("beta", "Plant static gain beta [N.s].", "B"),
-        opt("xi", "Plant damping ratio xi.", "X"),
-        opt("wn", "Plant natural frequency wn [rad/s].", "W"),
-        opt("clock-mhz", "Board clock [MHz] (Timer 0 period).", "MHz", "40"),
-        opt("duration", "Response computed when the control loop starts [s].", "seconds", "10"),
-        opt("trace", "Write the response (t, r, y, u, e) to this CSV file.", "file"),
-    });
-    parseOrThrow(p, args);
     Pic18DeviceParams params;
     params.linkPath = p.value(QStringLiteral("link"));
     params.eepromPath = p.value(QStringLiteral("eeprom"));
@@ -155,15 +147,17 @@ int runPic18(const QStringList &args)
 }
 } // namespace
 
-int runDevsimCommand(const QStringList &args)
+std::vector<Command> devsimCommands()
 {
-    const QString sub = args.size() > 1 ? args[1] : QString();
-    const QStringList rest = QStringList{QStringLiteral("rehabctl devsim ") + sub} + args.mid(2);
-    if (sub == QLatin1String("pic18f4520"))
-        return runPic18(rest);
-    if (sub == QLatin1String("wheelchair"))
-        return runWheelchairDevsim(rest);
-    throw UsageError(QStringLiteral("devsim: unknown device \"%1\"; use pic18f4520 or wheelchair").arg(sub));
+    const QString g = QStringLiteral("devsim");
+    return {
+        {g, QStringLiteral("pic18f4520"), QStringLiteral("Run a virtual PIC18F4520 stimulator (thesis appendix F) on a pseudo-terminal."),
+         pic18Options(), QStringLiteral("rehabctl devsim pic18f4520 --link /tmp/pic --eeprom /tmp/pic.eeprom --mode config --time-scale 0.1"),
+         runPic18},
+        {g, QStringLiteral("wheelchair"), QStringLiteral("Run a virtual wheelchair DSP (docs/dsp-protocol.md) on a pseudo-terminal."),
+         wheelchairDevsimOptions(), QStringLiteral("rehabctl devsim wheelchair --link /tmp/chair --flash /tmp/chair.flash --run-for 60"),
+         runWheelchairDevsim},
+    };
 }
 
 } // namespace rehab::cli

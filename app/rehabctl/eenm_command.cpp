@@ -2,6 +2,7 @@
 // `rehabctl eenm design|simulate`: the stimulator's PID design and the simulated digital loop.
 #include "cli_common.h"
 #include "commands.h"
+#include "registry.h"
 #include "study_options.h"
 
 #include "core/eenm/firmware_format.h"
@@ -102,17 +103,8 @@ void printWarnings(const StudyResult &r)
                             : QStringLiteral("Device check (firmware preset): FAILED, do not send this design."));
 }
 
-int runDesign(const QStringList &args)
+int runDesign(const QCommandLineParser &p)
 {
-    QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral("Design the stimulator's PID for a patient."));
-    addDesignOptions(p);
-    p.addOption({QStringLiteral("save-patient"),
-                 QStringLiteral("Write the session (patient, specifications, method and the patient file's simulation "
-                                "options) to this patient file (version %1).")
-                     .arg(io::PatientFileVersion),
-                 QStringLiteral("file")});
-    parseOrThrow(p, args);
     const StudySpec session = studySpecFromOptions(p, false);
     // the design's own check runs the loop the design assumes, whatever the session simulates
     StudySpec spec = session;
@@ -141,13 +133,8 @@ int runDesign(const QStringList &args)
     return ExitOk;
 }
 
-int runSimulate(const QStringList &args)
+int runSimulate(const QCommandLineParser &p)
 {
-    QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral("Simulate the stimulator's digital loop."));
-    addDesignOptions(p);
-    addSimulationOptions(p);
-    parseOrThrow(p, args);
     const StudySpec spec = studySpecFromOptions(p, true);
     const StudyResult r = runStudyOrThrow(spec);
     if (p.isSet(QStringLiteral("csv"))) {
@@ -171,21 +158,27 @@ int runSimulate(const QStringList &args)
 }
 } // namespace
 
-int runEenmCommand(const QStringList &args)
+std::vector<Command> eenmCommands()
 {
-    const QString sub = args.size() > 1 ? args[1] : QString();
-    const QStringList rest = QStringList{QStringLiteral("rehabctl eenm ") + sub} + args.mid(2);
-    if (sub == QLatin1String("design"))
-        return runDesign(rest);
-    if (sub == QLatin1String("simulate"))
-        return runSimulate(rest);
-    if (sub == QLatin1String("robustness"))
-        return runRobustnessCommand(rest);
-    if (sub == QLatin1String("fatigue"))
-        return runFatigueCommand(rest);
-    if (sub == QLatin1String("identify"))
-        return runIdentifyCommand(rest);
-    throw UsageError(QStringLiteral("eenm: unknown command \"%1\"; use design, simulate, robustness, fatigue or identify").arg(sub));
+    const QString g = QStringLiteral("eenm");
+    Options design = designOptions();
+    design.push_back(opt("save-patient", "Write the session (patient, specifications, method and the patient file's simulation "
+                                         "options) to this patient file (version 2).", "file")
+                         .unit("path").def("none").range("a writable file"));
+    Options simulate = designOptions();
+    simulate << simulationOptions();
+    return {
+        {g, QStringLiteral("design"), QStringLiteral("Design the stimulator's PID for a patient."), design,
+         QStringLiteral("rehabctl eenm design --preset p1 --settling 4 --ts 0.001 --json"), runDesign},
+        {g, QStringLiteral("simulate"), QStringLiteral("Simulate the stimulator's digital loop."), simulate,
+         QStringLiteral("rehabctl eenm simulate --preset avg --firmware --duration 10 --csv trace.csv"), runSimulate},
+        {g, QStringLiteral("robustness"), QStringLiteral("Evaluate one design over a family of patients."), robustnessOptions(),
+         QStringLiteral("rehabctl eenm robustness --preset avg --beta-range 20% --samples 200 --json"), runRobustnessCommand},
+        {g, QStringLiteral("fatigue"), QStringLiteral("Hold a force while the muscle tires."), fatigueOptions(),
+         QStringLiteral("rehabctl eenm fatigue --preset avg --profile exponential --final-fraction 0.6 --duration 120"), runFatigueCommand},
+        {g, QStringLiteral("identify"), QStringLiteral("Fit the patient's muscle model to a recorded step (CSV: time, stimulus, force)."),
+         identifyOptions(), QStringLiteral("rehabctl eenm identify --csv step.csv --save-patient fitted.json"), runIdentifyCommand},
+    };
 }
 
 } // namespace rehab::cli

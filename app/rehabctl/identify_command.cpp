@@ -2,6 +2,7 @@
 // `rehabctl eenm identify`: beta, xi and wn of the muscle model from a recorded stimulation step.
 #include "cli_common.h"
 #include "commands.h"
+#include "registry.h"
 
 #include "core/eenm/patient_identification.h"
 #include "core/io/csv.h"
@@ -11,18 +12,19 @@ namespace rehab::cli {
 
 using namespace rehab::eenm;
 
-int runIdentifyCommand(const QStringList &args)
+Options identifyOptions()
 {
-    QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral("Fit the patient's muscle model to a recorded step (CSV: time, stimulus, force)."));
-    p.addOptions({
-        {QStringLiteral("csv"), QStringLiteral("The recording: columns time [s], stimulus [V], force."), QStringLiteral("file")},
-        {QStringLiteral("save-patient"), QStringLiteral("Write the fitted patient to this patient file."), QStringLiteral("file")},
-        {QStringLiteral("name"), QStringLiteral("Name for the saved patient."), QStringLiteral("name")},
-        {QStringLiteral("residuals"), QStringLiteral("Write t, force, model, residual to this CSV."), QStringLiteral("file")},
-        {QStringLiteral("json"), QStringLiteral("Print JSON instead of text.")},
-    });
-    parseOrThrow(p, args);
+    return {
+        opt("csv", "The recording: columns time [s], stimulus [V], force.", "file").unit("path").def("required").range("a CSV of 3 columns"),
+        opt("save-patient", "Write the fitted patient to this patient file.", "file").unit("path").def("none").range("a writable file"),
+        opt("name", "Name for the saved patient.", "name").unit("text").def("the fit's name").range("any text"),
+        opt("residuals", "Write t, force, model, residual to this CSV.", "file").unit("path").def("none").range("a writable file"),
+        flag("json", "Print JSON instead of text."),
+    };
+}
+
+int runIdentifyCommand(const QCommandLineParser &p)
+{
     if (!p.isSet(QStringLiteral("csv")))
         throw UsageError(QStringLiteral("--csv FILE is required (columns: time, stimulus, force)"));
     const io::CsvReadResult csv = io::readCsvFile(p.value(QStringLiteral("csv")), 3);

@@ -2,6 +2,7 @@
 // `rehabctl report`: the EENM-PID study's or the wheelchair's PDF report, rendered offscreen (no display needed).
 #include "cli_common.h"
 #include "commands.h"
+#include "registry.h"
 #include "study_options.h"
 
 #include "core/io/chair_file.h"
@@ -69,35 +70,10 @@ int writeChairReportFromFile(const QCommandLineParser &p, const QString &out)
     printLine(QStringLiteral("report written to %1").arg(QDir::toNativeSeparators(QFileInfo(out).absoluteFilePath())));
     return ExitOk;
 }
-} // namespace
-
-int runReportCommand(const QStringList &args)
+int runReportCommand(const QCommandLineParser &p)
 {
     if (!qobject_cast<QApplication *>(QCoreApplication::instance()))
         throw UsageError(QStringLiteral("report needs the GUI libraries; run it through rehabctl's main"));
-    QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral("Write the EENM-PID report (PDF, A4) for a patient and a design, or with "
-                                               "--chair the wheelchair report of a chair file."));
-    p.addHelpOption();
-    addDesignOptions(p);
-    addSimulationOptions(p);
-    p.addOption({QStringLiteral("chair"),
-                 QStringLiteral("Write the wheelchair report of this chair file (rehab-workbench/chair JSON) instead; "
-                                "the patient, design and simulation options do not apply."),
-                 QStringLiteral("file.json")});
-    p.addOption({QStringLiteral("out"), QStringLiteral("The PDF file to write."), QStringLiteral("file.pdf")});
-    p.addOption({QStringLiteral("prepared-by"), QStringLiteral("Who prepared the report (above the signature line)."),
-                 QStringLiteral("name")});
-    p.addOption({QStringLiteral("clinic"), QStringLiteral("The clinic or service."), QStringLiteral("name")});
-    p.addOption({QStringLiteral("session-date"), QStringLiteral("Date of the session (default: today)."),
-                 QStringLiteral("YYYY-MM-DD")});
-    p.addOption({QStringLiteral("lang"), QStringLiteral("Language of the report: en or pt_BR (default: the system's)."),
-                 QStringLiteral("code")});
-    parseOrThrow(p, args);
-    if (p.isSet(QStringLiteral("help"))) {
-        std::fputs(qPrintable(p.helpText()), stdout);
-        return ExitOk;
-    }
     if (!p.isSet(QStringLiteral("out")))
         throw UsageError(QStringLiteral("report: give the PDF to write with --out FILE.pdf"));
     const QString out = p.value(QStringLiteral("out"));
@@ -118,6 +94,32 @@ int runReportCommand(const QStringList &args)
     return ExitOk;
 }
 
+Options reportOptions()
+{
+    Options o = designOptions();
+    o << simulationOptions();
+    o << Options{
+        opt("chair", "Write the wheelchair report of this chair file (rehab-workbench/chair JSON) instead; the patient, "
+                     "design and simulation options do not apply.", "file.json").unit("path").def("none (the EENM-PID report)").range("a chair file"),
+        opt("out", "The PDF file to write.", "file.pdf").unit("path").def("required").range("a writable file ending in .pdf"),
+        opt("prepared-by", "Who prepared the report (above the signature line).", "name").unit("text").def("none").range("1 to 120 characters"),
+        opt("clinic", "The clinic or service.", "name").unit("text").def("none").range("1 to 120 characters"),
+        opt("session-date", "Date of the session.", "YYYY-MM-DD").unit("date").def("today").range("a valid ISO date"),
+        opt("lang", "Language of the report.", "code").unit("none").def("the system's").range("en|pt_BR"),
+    };
+    return o;
+}
+} // namespace
+
+std::vector<Command> reportCommands()
+{
+    Command c{QStringLiteral("report"), QString(),
+              QStringLiteral("Write the EENM-PID report (PDF, A4) for a patient and a design, or with --chair the wheelchair report of a chair file."),
+              reportOptions(), QStringLiteral("rehabctl report --preset avg --firmware --out report.pdf --lang pt_BR"), runReportCommand};
+    c.needsGui = true;
+    return {c};
+}
+
 int runReportMain(int argc, char **argv)
 {
     // Reports are drawn with the GUI libraries; without a display, draw them offscreen.
@@ -128,7 +130,7 @@ int runReportMain(int argc, char **argv)
     QCoreApplication::setApplicationName(QStringLiteral("rehabctl"));
     QCoreApplication::setApplicationVersion(QStringLiteral(REHAB_VERSION));
     try {
-        return runReportCommand(QCoreApplication::arguments().mid(1));
+        return dispatch(QCoreApplication::arguments().mid(1));
     } catch (const UsageError &e) {
         std::fprintf(stderr, "rehabctl: %s\n", e.what());
         return ExitUsage;

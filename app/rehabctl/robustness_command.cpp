@@ -2,6 +2,7 @@
 // `rehabctl eenm robustness|fatigue`: one design over a family of patients, and a tiring muscle.
 #include "cli_common.h"
 #include "commands.h"
+#include "registry.h"
 #include "study_options.h"
 
 #include "core/eenm/robustness.h"
@@ -51,21 +52,23 @@ QJsonArray verdictToJson(const std::vector<Diagnostic> &v)
 }
 } // namespace
 
-int runRobustnessCommand(const QStringList &args)
+Options robustnessOptions()
 {
-    QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral("Evaluate one design over a family of patients."));
-    addDesignOptions(p);
-    addSimulationOptions(p);
-    p.addOptions({
-        {QStringLiteral("beta-range"), QStringLiteral("beta range: LO:HI or P% around the patient (default 20%)."), QStringLiteral("range")},
-        {QStringLiteral("xi-range"), QStringLiteral("xi range: LO:HI or P% (default 20%)."), QStringLiteral("range")},
-        {QStringLiteral("wn-range"), QStringLiteral("wn range: LO:HI or P% (default 20%)."), QStringLiteral("range")},
-        {QStringLiteral("samples"), QStringLiteral("Monte Carlo plants (default 200)."), QStringLiteral("N")},
-        {QStringLiteral("grid"), QStringLiteral("Grid of N points per parameter instead of Monte Carlo."), QStringLiteral("N")},
-        {QStringLiteral("seed"), QStringLiteral("Monte Carlo seed (default 1)."), QStringLiteral("seed")},
-    });
-    parseOrThrow(p, args);
+    Options o = designOptions();
+    o << simulationOptions();
+    o << Options{
+        opt("beta-range", "beta range: LO:HI, or P% around the patient's beta.", "range").unit("N.s, or %").def("20%").range("0 < LO < HI, or 0 <= P < 100"),
+        opt("xi-range", "xi range: LO:HI, or P% around the patient's xi.", "range").unit("none, or %").def("20%").range("0 < LO < HI, or 0 <= P < 100"),
+        opt("wn-range", "wn range: LO:HI, or P% around the patient's wn.", "range").unit("rad/s, or %").def("20%").range("0 < LO < HI, or 0 <= P < 100"),
+        opt("samples", "Monte Carlo plants.", "N").unit("plants").def("200").range("1 to 100000"),
+        opt("grid", "Grid of N points per parameter instead of Monte Carlo.", "N").unit("points").def("none (Monte Carlo)").range("1 to 46"),
+        opt("seed", "Monte Carlo seed.", "seed").unit("none").def("1").range("0 to 2147483647"),
+    };
+    return o;
+}
+
+int runRobustnessCommand(const QCommandLineParser &p)
+{
     RobustnessSpec spec;
     spec.nominal = studySpecFromOptions(p, true);
     const Patient &n = spec.nominal.patient;
@@ -133,19 +136,21 @@ int runRobustnessCommand(const QStringList &args)
     return ExitOk;
 }
 
-int runFatigueCommand(const QStringList &args)
+Options fatigueOptions()
 {
-    QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral("Hold a force while the muscle tires."));
-    addDesignOptions(p);
-    addSimulationOptions(p);
-    p.addOptions({
-        {QStringLiteral("profile"), QStringLiteral("Fatigue profile: linear or exponential (default)."), QStringLiteral("profile")},
-        {QStringLiteral("final-fraction"), QStringLiteral("beta falls to this fraction (default 0.6)."), QStringLiteral("fraction")},
-        {QStringLiteral("fatigue-time"), QStringLiteral("Linear: time to reach it; exponential: time constant [s] (default 60)."), QStringLiteral("seconds")},
-        {QStringLiteral("steps"), QStringLiteral("Setpoint steps \"t:value,t:value\"."), QStringLiteral("list")},
-    });
-    parseOrThrow(p, args);
+    Options o = designOptions();
+    o << simulationOptions();
+    o << Options{
+        opt("profile", "Fatigue profile: how beta falls.", "profile").unit("none").def("exponential").range("linear|exponential"),
+        opt("final-fraction", "beta falls to this fraction of the patient's.", "fraction").unit("none").def("0.6").range("above 0, at most 1"),
+        opt("fatigue-time", "Linear: time to reach the final fraction; exponential: its time constant.", "seconds").unit("s").def("60").range("above 0"),
+        opt("steps", "Setpoint steps \"t:value,t:value\".", "list").unit("s:V").def("none (one step)").range("t >= 0, finite values"),
+    };
+    return o;
+}
+
+int runFatigueCommand(const QCommandLineParser &p)
+{
     FatigueSpec f;
     f.nominal = studySpecFromOptions(p, true);
     f.durationS = p.isSet(QStringLiteral("duration")) ? f.nominal.simulation.durationS : 120.0;

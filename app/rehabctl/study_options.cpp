@@ -3,6 +3,7 @@
 #include "study_options.h"
 
 #include "cli_common.h"
+#include "registry.h"
 #include "core/io/patient_file.h"
 
 #include <QStringList>
@@ -13,16 +14,6 @@ using namespace rehab::eenm;
 using namespace rehab::control;
 
 namespace {
-QCommandLineOption opt(const char *name, const char *help, const char *valueName = nullptr, const char *def = nullptr)
-{
-    QCommandLineOption o{QString::fromLatin1(name), QString::fromLatin1(help)};
-    if (valueName)
-        o.setValueName(QLatin1String(valueName));
-    if (def)
-        o.setDefaultValue(QLatin1String(def));
-    return o;
-}
-
 void requirePositive(const char *name, double v)
 {
     if (!(v > 0.0))
@@ -66,56 +57,57 @@ void applyConverterOptions(const QCommandLineParser &p, const char *prefix, Conv
 }
 } // namespace
 
-void addDesignOptions(QCommandLineParser &p)
+Options designOptions()
 {
-    p.addOptions({
-        opt("preset", "Patient preset: avg, p1, p2, p3, p4 (thesis table 4.1).", "name"),
-        opt("beta", "Static gain beta [N.s].", "B"),
-        opt("xi", "Damping ratio xi.", "X"),
-        opt("wn", "Natural frequency wn [rad/s].", "W"),
+    return {
+        opt("preset", "Patient preset (thesis table 4.1); without --preset, --patient or --beta/--xi/--wn the average "
+                      "patient (avg) is used, and said so on stderr.", "name").unit("none").def("avg").range("avg|p1|p2|p3|p4"),
+        opt("beta", "Static gain beta of the muscle model; give --xi and --wn with it.", "B").unit("N.s").def("the preset's").range("above 0"),
+        opt("xi", "Damping ratio xi; give --beta and --wn with it.", "X").unit("none").def("the preset's").range("above 0"),
+        opt("wn", "Natural frequency wn; give --beta and --xi with it.", "W").unit("rad/s").def("the preset's").range("above 0"),
         opt("patient", "Patient file (JSON): the patient and, in a version 2 file, the specifications and simulation "
-                        "options of the session; the options given here override them.", "file"),
-        opt("ts", "Sampling time [s].", "seconds", "0.001"),
-        opt("settling", "Desired settling time [s].", "seconds", "4"),
-        opt("clock-mhz", "Microcontroller clock [MHz].", "MHz", "40"),
-        opt("method", "Design method: zplane (pole-zero cancellation) or analog (pole placement).", "method", "zplane"),
-        opt("alpha", "Analog method: weight of the third pole.", "alpha", "5"),
-        opt("overshoot", "Analog method: allowed overshoot [%].", "pct", "0"),
-        opt("psi", "z-plane method: damping factor psi of the EENM-PID program.", "psi", "1"),
-        opt("precision", "Output precision for converter sizing, as a fraction of the setpoint.", "fraction", "0.01"),
-        opt("json", "Print JSON instead of text."),
-    });
+                        "options of the session; the options given here override them.", "file").unit("path").def("none").range("a readable patient file, version 1 or 2"),
+        opt("ts", "Sampling time.", "seconds", "0.001").unit("s").range("above 0"),
+        opt("settling", "Desired settling time.", "seconds", "4").unit("s").range("above 0"),
+        opt("clock-mhz", "Microcontroller clock.", "MHz", "40").unit("MHz").range("above 0"),
+        opt("method", "Design method: zplane (pole-zero cancellation) or analog (pole placement).", "method", "zplane").unit("none").range("zplane|analog"),
+        opt("alpha", "Analog method: weight of the third pole.", "alpha", "5").unit("none").range("above 0"),
+        opt("overshoot", "Analog method: allowed overshoot.", "pct", "0").unit("%").range("0 to below 100"),
+        opt("psi", "z-plane method: damping factor psi of the EENM-PID program.", "psi", "1").unit("none").range("above 0"),
+        opt("precision", "Output precision for converter sizing, as a fraction of the setpoint.", "fraction", "0.01").unit("none").range("above 0"),
+        flag("json", "Print JSON instead of text."),
+    };
 }
 
-void addSimulationOptions(QCommandLineParser &p)
+Options simulationOptions()
 {
-    p.addOptions({
-        opt("kp", "Override Kp.", "K"),
-        opt("ki", "Override Ki.", "K"),
-        opt("kd", "Override Kd.", "K"),
-        opt("duration", "Simulated time [s].", "seconds", "10"),
-        opt("setpoint", "Reference step [V of force signal].", "value", "1"),
-        opt("derivative", "Derivative on the error or on the measurement.", "error|measurement"),
-        opt("arithmetic", "Controller arithmetic.", "double|float32"),
-        opt("adc-bits", "A/D bits.", "N"),
-        opt("adc-range", "A/D range [V].", "LO:HI"),
-        opt("adc-offset", "A/D code the firmware subtracts (default: the code of 0 V).", "code"),
-        opt("adc-overflow", "A/D out of range: clamp or wrap.", "clamp|wrap"),
-        opt("adc-rounding", "A/D rounding.", "floor|nearest|toward-zero"),
-        opt("dac-bits", "D/A bits.", "N"),
-        opt("dac-range", "D/A range [V].", "LO:HI"),
-        opt("dac-offset", "D/A code the firmware adds (default: the code of 0 V).", "code"),
-        opt("dac-overflow", "D/A out of range: wrap (as the firmware) or clamp.", "wrap|clamp"),
-        opt("dac-rounding", "D/A rounding.", "toward-zero|floor|nearest"),
-        opt("firmware", "Simulate the PIC18F4520 program: 10-bit converters as the firmware scales them, float32, "
-                        "derivative on the measurement, gains as parsed from their 11 characters."),
-        opt("ideal", "No quantization, double arithmetic, derivative on the error (the default)."),
-        opt("settling-band", "Settling band as a fraction of the final value.", "fraction", "0.02"),
-        opt("output-limit", "Largest stimulus the clinician allows [V].", "V"),
+    return {
+        opt("kp", "Override Kp.", "K").unit("none").def("the design's").range("finite"),
+        opt("ki", "Override Ki.", "K").unit("1/s").def("the design's").range("finite"),
+        opt("kd", "Override Kd.", "K").unit("s").def("the design's").range("finite"),
+        opt("duration", "Simulated time.", "seconds", "10").unit("s").range("above 0"),
+        opt("setpoint", "Reference step.", "value", "1").unit("V of force signal").range("finite"),
+        opt("derivative", "Derivative on the error or on the measurement.", "error|measurement").unit("none").def("error (measurement with --firmware)").range("error|measurement"),
+        opt("arithmetic", "Controller arithmetic.", "double|float32").unit("none").def("double (float32 with --firmware)").range("double|float32"),
+        opt("adc-bits", "A/D bits.", "N").unit("bits").def("10 once an option of this converter is given").range("1 to 24"),
+        opt("adc-range", "A/D range.", "LO:HI").unit("V").def("-0.1:1.1 once an A/D option is given").range("LO < HI"),
+        opt("adc-offset", "A/D code the firmware subtracts.", "code").unit("codes").def("the code of 0 V").range("-16777216 to 16777216"),
+        opt("adc-overflow", "A/D out of range: clamp or wrap.", "clamp|wrap").unit("none").def("clamp").range("clamp|wrap"),
+        opt("adc-rounding", "A/D rounding.", "floor|nearest|toward-zero").unit("none").def("floor").range("floor|nearest|toward-zero"),
+        opt("dac-bits", "D/A bits.", "N").unit("bits").def("10 once an option of this converter is given").range("1 to 24"),
+        opt("dac-range", "D/A range.", "LO:HI").unit("V").def("-0.1:0.1 once a D/A option is given").range("LO < HI"),
+        opt("dac-offset", "D/A code the firmware adds.", "code").unit("codes").def("the code of 0 V").range("-16777216 to 16777216"),
+        opt("dac-overflow", "D/A out of range: wrap (as the firmware) or clamp.", "wrap|clamp").unit("none").def("clamp").range("wrap|clamp"),
+        opt("dac-rounding", "D/A rounding.", "toward-zero|floor|nearest").unit("none").def("floor").range("toward-zero|floor|nearest"),
+        flag("firmware", "Simulate the PIC18F4520 program: 10-bit converters as the firmware scales them, float32, "
+                         "derivative on the measurement, gains as parsed from their 11 characters."),
+        flag("ideal", "No quantization, double arithmetic, derivative on the error (the default)."),
+        opt("settling-band", "Settling band as a fraction of the final value.", "fraction", "0.02").unit("none").range("above 0 and below 1"),
+        opt("output-limit", "Largest stimulus the clinician allows.", "V").unit("V").def("none").range("above 0"),
         opt("anti-windup", "With --output-limit: none, conditional or back-calculation (the firmware preset has none "
-                           "and the limit acts after the D/A).", "mode"),
-        opt("csv", "Write the trace t,r,y,u,e to this CSV file.", "file"),
-    });
+                           "and the limit acts after the D/A).", "mode").unit("none").def("none").range("none|conditional|back-calculation"),
+        opt("csv", "Write the trace t,r,y,u,e to this CSV file.", "file").unit("path").def("none").range("a writable file"),
+    };
 }
 
 StudySpec studySpecFromOptions(const QCommandLineParser &p, bool withSim)

@@ -4,16 +4,18 @@
 
 #include "core/eenm/eenm_study.h"
 
+#include "registry.h"
+
 #include <QCommandLineParser>
 
 namespace rehab::cli {
 
 /// --preset, --beta/--xi/--wn, --patient, --ts, --settling, --clock-mhz, --method, --alpha, --overshoot, --psi,
 /// --precision.
-void addDesignOptions(QCommandLineParser &p);
+Options designOptions();
 /// --kp/--ki/--kd, --duration, --setpoint, --derivative, --arithmetic, converters, --firmware, --ideal,
 /// --settling-band.
-void addSimulationOptions(QCommandLineParser &p);
+Options simulationOptions();
 
 /// Builds the study from the options; throws UsageError naming the bad field.
 eenm::StudySpec studySpecFromOptions(const QCommandLineParser &p, bool withSimulationOptions);

@@ -139,19 +139,6 @@ private:
     QElapsedTimer m_clock;
 };
 
-QCommandLineOption opt(const char *name, const char *help, const char *valueName = nullptr)
-{
-    QCommandLineOption o{QString::fromLatin1(name), QString::fromLatin1(help)};
-    if (valueName)
-        o.setValueName(QLatin1String(valueName));
-    return o;
-}
-
-QCommandLineOption deviceOption()
-{
-    return opt("device", "The device: wheelchair here (pic18f4520 is the default of the command).", "name");
-}
-
 QString hex8(std::uint32_t v)
 {
     return QStringLiteral("%1").arg(v, 8, 16, QLatin1Char('0'));
@@ -176,22 +163,23 @@ QJsonObject identityJson(const IdentityInfo &i)
 }
 } // namespace
 
-int runWheelchairDevsim(const QStringList &args)
+Options wheelchairDevsimOptions()
 {
-    QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral("Run a virtual wheelchair DSP (docs/dsp-protocol.md) on a pseudo-terminal."));
-    p.addOptions({
-        opt("link", "Path of the link to the pseudo-terminal, to give as --port to the client.", "path"),
-        opt("flash", "File holding the DSP's parameter flash (written only by COMMIT).", "file"),
-        opt("flow-script", "Flow sensor script: lines \"time_s flow\" or \"time_s command\".", "file"),
-        opt("fault", "Inject a fault at received frame N (from 0): drop:N, corrupt:N, stop:N, disconnect:N.", "kind:N"),
-        opt("serial", "Serial number the chair reports (default VWC-0001).", "text"),
-        opt("run-for", "Exit after this many seconds (default: until interrupted).", "seconds"),
-        opt("keys", "Drive the flow sensor from the keyboard (needs a terminal on standard input): p puff and s sip "
-                    "on/off, f/b/l/r/x the exact pulse of forward/backward/left/right/stop; it overrides the flow script "
-                    "while a key holds it."),
-    });
-    parseOrThrow(p, args);
+    return {
+        opt("link", "Path of the link to the pseudo-terminal, to give as --port to the client.", "path").unit("path").def("required").range("a path the user may create"),
+        opt("flash", "File holding the DSP's parameter flash (written only by COMMIT).", "file").unit("path").def("none (the flash lives in memory)").range("a writable file"),
+        opt("flow-script", "Flow sensor script: lines \"time_s flow\" or \"time_s command\".", "file").unit("path").def("none").range("a readable script"),
+        opt("fault", "Inject a fault at received frame N (from 0): drop:N, corrupt:N, stop:N, disconnect:N.", "kind:N").unit("frames").def("none").range("drop|corrupt|stop|disconnect : N >= 0"),
+        opt("serial", "Serial number the chair reports.", "text").unit("text").def("VWC-0001").range("up to 16 characters"),
+        opt("run-for", "Exit after this many seconds.", "seconds").unit("s").def("0 (until interrupted)").range("0 or above"),
+        flag("keys", "Drive the flow sensor from the keyboard (needs a terminal on standard input): p puff and s sip "
+                     "on/off, f/b/l/r/x the exact pulse of forward/backward/left/right/stop; it overrides the flow script "
+                     "while a key holds it."),
+    };
+}
+
+int runWheelchairDevsim(const QCommandLineParser &p)
+{
     const bool keys = p.isSet(QStringLiteral("keys"));
     if (keys && !::isatty(STDIN_FILENO))
         throw UsageError(QStringLiteral("--keys needs a terminal on standard input (run it in a terminal, not through a pipe "
@@ -280,14 +268,32 @@ int runWheelchairDevsim(const QStringList &args)
     return ExitOk;
 }
 
-int runWheelchairDevicePush(const QStringList &args)
+static Option deviceOption()
 {
-    QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral("Push a chair configuration to the wheelchair DSP, read each value back, commit and "
-                                               "verify the parameter-set hash."));
-    p.addOptions({deviceOption(), opt("port", "Serial port of the chair, or the link of a virtual chair.", "path"),
-                  opt("config", "Chair configuration file (rehab-workbench/chair JSON).", "file"), opt("json", "Print JSON instead of text.")});
-    parseOrThrow(p, args);
+    return opt("device", "The device: wheelchair here (pic18f4520 is the default of the command).", "name", "pic18f4520")
+        .unit("none")
+        .range("pic18f4520|wheelchair");
+}
+
+static Option chairPortOption()
+{
+    return opt("port", "Serial port of the chair, or the link of a virtual chair.", "path").unit("path").def("required").range("a serial port or a devsim link");
+}
+
+Options wheelchairDevicePushOptions()
+{
+    return {deviceOption(), chairPortOption(),
+            opt("config", "Chair configuration file (rehab-workbench/chair JSON).", "file").unit("path").def("required").range("a chair file"),
+            flag("json", "Print JSON instead of text.")};
+}
+
+Options wheelchairDeviceReadOptions()
+{
+    return {deviceOption(), chairPortOption(), flag("json", "Print JSON instead of text.")};
+}
+
+int runWheelchairDevicePush(const QCommandLineParser &p)
+{
     const QString port = portOrThrow(p);
     if (p.value(QStringLiteral("config")).isEmpty())
         throw UsageError(QStringLiteral("--config FILE is required: a chair configuration (rehab-workbench/chair JSON)"));
@@ -344,13 +350,8 @@ int runWheelchairDevicePush(const QStringList &args)
     return r.verified ? ExitOk : ExitFailure;
 }
 
-int runWheelchairDeviceRead(const QStringList &args)
+int runWheelchairDeviceRead(const QCommandLineParser &p)
 {
-    QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral("Read the wheelchair DSP's identity, parameters and hashes."));
-    p.addOptions({deviceOption(), opt("port", "Serial port of the chair, or the link of a virtual chair.", "path"),
-                  opt("json", "Print JSON instead of text.")});
-    parseOrThrow(p, args);
     const QString port = portOrThrow(p);
     const bool json = p.isSet(QStringLiteral("json"));
     DspSession session;

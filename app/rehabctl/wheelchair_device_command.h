@@ -2,12 +2,15 @@
 // The wheelchair DSP's commands, reached through `device ... --device wheelchair` and `devsim wheelchair`.
 #pragma once
 
-#include <QStringList>
+#include "registry.h"
 
 namespace rehab::cli {
 
-int runWheelchairDevsim(const QStringList &args);      ///< args[0] is the command path
-int runWheelchairDevicePush(const QStringList &args);
-int runWheelchairDeviceRead(const QStringList &args);
+Options wheelchairDevsimOptions();
+Options wheelchairDevicePushOptions();
+Options wheelchairDeviceReadOptions();
+int runWheelchairDevsim(const QCommandLineParser &p);
+int runWheelchairDevicePush(const QCommandLineParser &p);
+int runWheelchairDeviceRead(const QCommandLineParser &p);
 
 } // namespace rehab::cli
