@@ -49,7 +49,8 @@ std::optional<int> optionalInt(const QCommandLineParser &p, const QString &name,
     return v;
 }
 
-std::optional<std::pair<double, double>> optionalRange(const QCommandLineParser &p, const QString &name)
+std::optional<std::pair<double, double>> optionalRange(const QCommandLineParser &p, const QString &name, const QString &unit,
+                                                       const QString &example)
 {
     if (!p.isSet(name))
         return std::nullopt;
@@ -59,7 +60,8 @@ std::optional<std::pair<double, double>> optionalRange(const QCommandLineParser 
     const double lo = parts.size() == 2 ? parts[0].toDouble(&ok1) : 0.0;
     const double hi = parts.size() == 2 ? parts[1].toDouble(&ok2) : 0.0;
     if (!ok1 || !ok2 || !std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo))
-        throw UsageError(QStringLiteral("--%1: \"%2\" must be LO:HI in volts with LO < HI, e.g. -0.1:1.1").arg(name, text));
+        throw UsageError(QStringLiteral("--%1: \"%2\" must be LO:HI%3 with LO < HI, e.g. %4")
+                             .arg(name, text, unit.isEmpty() ? QString() : QStringLiteral(" in ") + unit, example));
     return std::make_pair(lo, hi);
 }
 

@@ -33,8 +33,9 @@ void parseOrThrow(QCommandLineParser &parser, const QStringList &args);
 std::optional<double> optionalDouble(const QCommandLineParser &p, const QString &name);
 double doubleOption(const QCommandLineParser &p, const QString &name, double fallback);
 std::optional<int> optionalInt(const QCommandLineParser &p, const QString &name, int min, int max);
-/// "LO:HI" with LO < HI.
-std::optional<std::pair<double, double>> optionalRange(const QCommandLineParser &p, const QString &name);
+/// "LO:HI" with LO < HI; unit ("V", "N.s") and example ("-0.1:1.1") word the error.
+std::optional<std::pair<double, double>> optionalRange(const QCommandLineParser &p, const QString &name, const QString &unit,
+                                                       const QString &example);
 /// One of the allowed words; throws listing them.
 std::optional<QString> optionalChoice(const QCommandLineParser &p, const QString &name, const QStringList &allowed);
 

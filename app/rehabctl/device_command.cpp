@@ -166,6 +166,8 @@ Pic18Config configFromOptions(const QCommandLineParser &p, QString &patient)
     const Pic18ConfigResult c = makePic18Config(v, spec.clockMHz);
     if (!c.config)
         throw UsageError(c.error);
+    if (!explicitGains)
+        noteAveragePatient(p);
     return *c.config;
 }
 

@@ -113,6 +113,7 @@ int runDesign(const QCommandLineParser &p)
     spec.simulation.setpoint = session.simulation.setpoint;
     spec.simulation.metrics = session.simulation.metrics;
     const StudyResult r = runStudyOrThrow(spec);
+    noteAveragePatient(p);
     if (p.isSet(QStringLiteral("save-patient"))) {
         const QString path = p.value(QStringLiteral("save-patient"));
         if (path.trimmed().isEmpty())
@@ -137,6 +138,7 @@ int runSimulate(const QCommandLineParser &p)
 {
     const StudySpec spec = studySpecFromOptions(p, true);
     const StudyResult r = runStudyOrThrow(spec);
+    noteAveragePatient(p);
     if (p.isSet(QStringLiteral("csv"))) {
         const auto &t = r.loop->trace;
         if (auto e = io::writeCsvFile(p.value(QStringLiteral("csv")),

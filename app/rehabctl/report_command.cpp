@@ -14,8 +14,10 @@
 #include <QDate>
 #include <QDir>
 #include <QFileInfo>
+#include <QTemporaryDir>
 
 #include <cstdio>
+#include <optional>
 #include <cstdlib>
 #include <cstring>
 #include <utility>
@@ -77,6 +79,9 @@ int runReportCommand(const QCommandLineParser &p)
     if (!p.isSet(QStringLiteral("out")))
         throw UsageError(QStringLiteral("report: give the PDF to write with --out FILE.pdf"));
     const QString out = p.value(QStringLiteral("out"));
+    if (!out.endsWith(QLatin1String(".pdf"), Qt::CaseInsensitive))
+        throw UsageError(QStringLiteral("--out: \"%1\" must end in .pdf: the report is a PDF, and a PDF under another name "
+                                        "opens in the wrong program").arg(out));
     const auto lang = optionalChoice(p, QStringLiteral("lang"), widgets::availableLanguages());
     widgets::installTranslations(widgets::resolveLanguage(lang.value_or(QString())));
 
@@ -84,6 +89,7 @@ int runReportCommand(const QCommandLineParser &p)
         return writeChairReportFromFile(p, out);
     const eenm::StudySpec spec = studySpecFromOptions(p, true);
     const eenm::StudyResult result = runStudyOrThrow(spec);
+    noteAveragePatient(p);
     widgets::ReportOptions options;
     options.clinician = clinicianFromOptions(p);
     if (auto e = widgets::writeEenmReport(out, spec, result, options)) {
@@ -126,6 +132,14 @@ int runReportMain(int argc, char **argv)
     const bool noDisplay = qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
     if (noDisplay && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
+    // Without XDG_RUNTIME_DIR, QStandardPaths warns on every call; a private one (0700, removed on exit) keeps stderr
+    // for the report's own messages.
+    std::optional<QTemporaryDir> runtimeDir;
+    if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
+        runtimeDir.emplace(QDir::tempPath() + QStringLiteral("/rehabctl-runtime-XXXXXX"));
+        if (runtimeDir->isValid())
+            qputenv("XDG_RUNTIME_DIR", QFile::encodeName(runtimeDir->path()));
+    }
     QApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("rehabctl"));
     QCoreApplication::setApplicationVersion(QStringLiteral(REHAB_VERSION));

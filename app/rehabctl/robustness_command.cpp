@@ -11,17 +11,20 @@
 
 #include <QJsonArray>
 
+#include <cmath>
+
 namespace rehab::cli {
 
 using namespace rehab::eenm;
 
 namespace {
 /// "LO:HI" absolute, or "P%" around the nominal value.
-ParameterRange rangeOption(const QCommandLineParser &p, const QString &name, double nominal, double defaultPct)
+ParameterRange rangeOption(const QCommandLineParser &p, const QString &name, double nominal, double defaultPct, const QString &unit)
 {
     if (!p.isSet(name))
         return {nominal * (1 - defaultPct / 100), nominal * (1 + defaultPct / 100)};
     const QString v = p.value(name).trimmed();
+    const QString example = QStringLiteral("%1:%2").arg(nominal * 0.8, 0, 'g', 3).arg(nominal * 1.2, 0, 'g', 3);
     if (v.endsWith(QLatin1Char('%'))) {
         bool ok = false;
         const double pct = v.chopped(1).toDouble(&ok);
@@ -29,10 +32,14 @@ ParameterRange rangeOption(const QCommandLineParser &p, const QString &name, dou
             throw UsageError(QStringLiteral("--%1: \"%2\" must be a percentage from 0 to below 100, e.g. 20%").arg(name, v));
         return {nominal * (1 - pct / 100), nominal * (1 + pct / 100)};
     }
-    const auto r = optionalRange(p, name);
-    if (r->first <= 0.0)
-        throw UsageError(QStringLiteral("--%1: the range must stay above 0 (got %2)").arg(name, v));
-    return {r->first, r->second};
+    const QStringList parts = v.split(QLatin1Char(':'));
+    bool ok1 = false, ok2 = false;
+    const double lo = parts.size() == 2 ? parts[0].toDouble(&ok1) : 0.0;
+    const double hi = parts.size() == 2 ? parts[1].toDouble(&ok2) : 0.0;
+    if (!ok1 || !ok2 || !std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo) || !(lo > 0.0))
+        throw UsageError(QStringLiteral("--%1: \"%2\" must be LO:HI%3 with 0 < LO < HI, or P% around the patient's value, e.g. %4 or 20%")
+                             .arg(name, v, unit.isEmpty() ? QString() : QStringLiteral(" in ") + unit, example));
+    return {lo, hi};
 }
 
 QJsonObject distributionToJson(const Distribution &d)
@@ -72,9 +79,9 @@ int runRobustnessCommand(const QCommandLineParser &p)
     RobustnessSpec spec;
     spec.nominal = studySpecFromOptions(p, true);
     const Patient &n = spec.nominal.patient;
-    spec.beta = rangeOption(p, QStringLiteral("beta-range"), n.beta, 20);
-    spec.xi = rangeOption(p, QStringLiteral("xi-range"), n.xi, 20);
-    spec.wn = rangeOption(p, QStringLiteral("wn-range"), n.wnRadS, 20);
+    spec.beta = rangeOption(p, QStringLiteral("beta-range"), n.beta, 20, QStringLiteral("N.s"));
+    spec.xi = rangeOption(p, QStringLiteral("xi-range"), n.xi, 20, QString());
+    spec.wn = rangeOption(p, QStringLiteral("wn-range"), n.wnRadS, 20, QStringLiteral("rad/s"));
     if (p.isSet(QStringLiteral("grid")) && p.isSet(QStringLiteral("samples")))
         throw UsageError(QStringLiteral("--grid and --samples exclude each other"));
     if (const auto g = optionalInt(p, QStringLiteral("grid"), 1, 46)) {
@@ -87,6 +94,7 @@ int runRobustnessCommand(const QCommandLineParser &p)
     const RobustnessResult r = runRobustness(spec);
     if (!r.ok())
         throw UsageError(r.error);
+    noteAveragePatient(p);
 
     if (p.isSet(QStringLiteral("csv"))) {
         std::vector<double> beta, xi, wn, settling, overshoot, sse, peakU, meets;
@@ -173,6 +181,7 @@ int runFatigueCommand(const QCommandLineParser &p)
     const FatigueResult r = runFatigue(f);
     if (!r.ok())
         throw UsageError(r.error);
+    noteAveragePatient(p);
     if (p.isSet(QStringLiteral("csv"))) {
         const auto &t = r.loop.trace;
         if (auto e = io::writeCsvFile(p.value(QStringLiteral("csv")), {"t", "r", "y", "u", "e", "betaFraction"},

@@ -8,6 +8,8 @@
 
 #include <QStringList>
 
+#include <cstdio>
+
 namespace rehab::cli {
 
 using namespace rehab::eenm;
@@ -25,7 +27,7 @@ void applyConverterOptions(const QCommandLineParser &p, const char *prefix, Conv
 {
     const QString pre = QLatin1String(prefix);
     const auto bits = optionalInt(p, pre + QStringLiteral("-bits"), 1, 24);
-    const auto range = optionalRange(p, pre + QStringLiteral("-range"));
+    const auto range = optionalRange(p, pre + QStringLiteral("-range"), QStringLiteral("V"), QStringLiteral("-0.1:1.1"));
     const auto offset = optionalInt(p, pre + QStringLiteral("-offset"), -(1 << 24), 1 << 24);
     const auto overflow = optionalChoice(p, pre + QStringLiteral("-overflow"), {QStringLiteral("wrap"), QStringLiteral("clamp")});
     const auto rounding = optionalChoice(p, pre + QStringLiteral("-rounding"),
@@ -224,6 +226,14 @@ StudySpec studySpecFromOptions(const QCommandLineParser &p, bool withSim)
         o.gainsOverride = PidGains{kp.value_or(g.kp), ki.value_or(g.ki), kd.value_or(g.kd)};
     }
     return s;
+}
+
+void noteAveragePatient(const QCommandLineParser &p)
+{
+    for (const char *name : {"preset", "patient", "beta", "xi", "wn"})
+        if (p.isSet(QLatin1String(name)))
+            return;
+    std::fputs("rehabctl: note: no --preset, --patient or --beta/--xi/--wn given: using the average patient (--preset avg)\n", stderr);
 }
 
 StudyResult runStudyOrThrow(const StudySpec &spec)

@@ -20,6 +20,10 @@ Options simulationOptions();
 /// Builds the study from the options; throws UsageError naming the bad field.
 eenm::StudySpec studySpecFromOptions(const QCommandLineParser &p, bool withSimulationOptions);
 
+/// Without --preset, --patient or --beta/--xi/--wn the average patient is used: says so on stderr. Called once the
+/// command's input is checked, so that a usage error stays one line.
+void noteAveragePatient(const QCommandLineParser &p);
+
 /// Runs the study and throws UsageError for the failures the user must fix (bad values, negative gains).
 eenm::StudyResult runStudyOrThrow(const eenm::StudySpec &spec);
 

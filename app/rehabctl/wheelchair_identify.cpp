@@ -4,6 +4,8 @@
 
 #include "core/wheelchair/motor_identification.h"
 
+#include <cstdio>
+
 namespace rehab::cli {
 
 using namespace rehab::control;
@@ -67,6 +69,13 @@ int runIdentify(const QCommandLineParser &p)
                       .arg(f.stepTimeS));
         for (const QString &s : f.warnings)
             printLine(QStringLiteral("Warning: %1").arg(s));
+    }
+    if (f.nrmsePercent > PoorFitNrmsePercent) {
+        std::fprintf(stderr,
+                     "rehabctl: the fit is poor (NRMSE %.1f %%, above %.0f %%): the record does not look like a first-order "
+                     "motor's voltage step; check the columns (time, voltage, speed), the step and the noise\n",
+                     f.nrmsePercent, PoorFitNrmsePercent);
+        return ExitFailure;
     }
     return ExitOk;
 }

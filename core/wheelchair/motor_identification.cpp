@@ -264,7 +264,7 @@ IdentificationResult identifyFirstOrder(const std::vector<double> &t, const std:
                                  .arg(ts));
     if (params.cutoffHz > 0.0 && 1.0 / (2.0 * std::numbers::pi * f.timeConstantS) > 0.3 * params.cutoffHz)
         f.warnings.push_back(tr("The motor's bandwidth is close to the filter cut-off (%1 Hz): raise the cut-off.").arg(params.cutoffHz));
-    if (f.nrmsePercent > 20.0)
+    if (f.nrmsePercent > PoorFitNrmsePercent)
         f.warnings.push_back(tr("The fit is poor (NRMSE %1 %): the motor may not be first order, or the record is noisy.")
                                  .arg(f.nrmsePercent, 0, 'f', 1));
     r.fit = std::move(f);

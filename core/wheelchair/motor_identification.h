@@ -11,6 +11,9 @@
 
 namespace rehab::wheelchair {
 
+/// Above this NRMSE [%] the first-order fit is poor: rehabctl refuses it (exit 1).
+constexpr double PoorFitNrmsePercent = 20.0;
+
 struct IdentificationParams {
     /// Cut-off of the 2nd-order Butterworth low-pass applied to both input and output (the same
     /// causal filter on both keeps the input-output relation of the model); 0 disables it.
@@ -36,7 +39,8 @@ struct FirstOrderFit {
     double restInputV = 0.0;
     double restOutput = 0.0;
     /// Normalized RMS error of the simulated model against the (filtered) measurement:
-    /// 100 ||y - y_model|| / ||y - mean(y)|| [%]; lower is better. fitPercent = 100 - nrmsePercent.
+    /// 100 ||y - y_model|| / ||y - mean(y)|| [%]; lower is better (above PoorFitNrmsePercent the fit is poor).
+    /// fitPercent = 100 - nrmsePercent.
     double nrmsePercent = 0.0;
     double fitPercent = 0.0;
     std::vector<double> t;

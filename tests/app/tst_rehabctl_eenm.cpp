@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The `rehabctl eenm` contract: JSON keys, CSV columns, and one clear line with exit code 2 on bad input.
+#include "../support/cli_harness.h"
+
 #include <QtTest>
 
 #include <QJsonArray>
@@ -30,24 +32,16 @@ private slots:
     void identify();
 
 private:
-    struct Run {
-        int code;
-        QByteArray out;
-        QByteArray err;
-    };
+    using Run = rehab::test::CliRun;
     static Run rehabctl(const QStringList &args, const QString &lcAll = QString())
     {
-        QProcess p;
+        QProcessEnvironment env;
         if (!lcAll.isEmpty()) {
-            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+            env = QProcessEnvironment::systemEnvironment();
             env.insert(QStringLiteral("LC_ALL"), lcAll);
             env.insert(QStringLiteral("LANG"), lcAll);
-            p.setProcessEnvironment(env);
         }
-        p.start(QStringLiteral(REHAB_BIN_DIR "/rehabctl"), args);
-        if (!p.waitForFinished(60000))
-            return {-1, {}, "timeout"};
-        return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2, p.readAllStandardOutput(), p.readAllStandardError()};
+        return rehab::test::runRehabctl(args, 60000, env);
     }
     static QJsonObject json(const QByteArray &b)
     {
@@ -60,7 +54,7 @@ private:
 void TestRehabctlEenm::designJson()
 {
     const Run r = rehabctl({"eenm", "design", "--preset", "avg", "--settling", "3", "--json"});
-    QCOMPARE(r.code, 0);
+    QCOMPARE(r.exitCode, 0);
     const QJsonObject o = json(r.out);
     const QJsonObject g = o.value("gains").toObject();
     QCOMPARE_LT(std::abs(g.value("Kp").toDouble() - 4.7605e-3), 4.7605e-3 * 5e-4);
@@ -88,10 +82,10 @@ void TestRehabctlEenm::designJson()
 void TestRehabctlEenm::designByParameters()
 {
     const Run r = rehabctl({"eenm", "design", "--beta", "32.1", "--xi", "0.65", "--wn", "14.5", "--json"});
-    QCOMPARE(r.code, 0);
+    QCOMPARE(r.exitCode, 0);
     QCOMPARE_LT(std::abs(json(r.out).value("gains").toObject().value("Kd").toDouble() - 1.6861e-4), 1.6861e-4 * 5e-4);
     const Run slow = rehabctl({"eenm", "design", "--preset", "p1", "--ts", "0.1", "--clock-mhz", "40", "--json"});
-    QCOMPARE(slow.code, 0);
+    QCOMPARE(slow.exitCode, 0);
     const QJsonObject t = json(slow.out).value("timer").toObject();
     QCOMPARE(t.value("prescaler").toInt(), 16);
     QCOMPARE(t.value("t0con").toString(), QStringLiteral("03"));
@@ -103,7 +97,7 @@ void TestRehabctlEenm::simulateJsonAndCsv()
     QTemporaryDir dir;
     const QString csv = dir.filePath("trace.csv");
     const Run r = rehabctl({"eenm", "simulate", "--preset", "p4", "--settling-band", "0.01", "--duration", "8", "--csv", csv, "--json"});
-    QCOMPARE(r.code, 0);
+    QCOMPARE(r.exitCode, 0);
     const QJsonObject o = json(r.out);
     const QJsonObject m = o.value("metrics").toObject();
     for (const char *k : {"riseTime", "settlingTime", "overshootPct", "peak", "peakTime", "steadyStateError"})
@@ -123,17 +117,17 @@ void TestRehabctlEenm::simulateJsonAndCsv()
 void TestRehabctlEenm::firmwareAndIdeal()
 {
     const Run fw = rehabctl({"eenm", "simulate", "--preset", "avg", "--settling", "3", "--firmware", "--derivative", "error", "--json"});
-    QCOMPARE(fw.code, 0);
+    QCOMPARE(fw.exitCode, 0);
     const QJsonObject o = json(fw.out);
     const QJsonArray events = o.value("events").toArray();
     QVERIFY(!events.isEmpty());
     QCOMPARE(events.first().toObject().value("kind").toString(), QStringLiteral("dac-wrap"));
     QVERIFY(o.value("warningCodes").toArray().contains(QStringLiteral("dac-wrap")));
     const Run ideal = rehabctl({"eenm", "simulate", "--preset", "avg", "--ideal", "--json"});
-    QCOMPARE(ideal.code, 0);
+    QCOMPARE(ideal.exitCode, 0);
     QVERIFY(json(ideal.out).value("events").toArray().isEmpty());
     const Run override = rehabctl({"eenm", "simulate", "--preset", "avg", "--kp", "0.01", "--ki", "0", "--kd", "0", "--json"});
-    QCOMPARE(override.code, 0);
+    QCOMPARE(override.exitCode, 0);
     // Proportional only: steady-state error 1/(1 + 30.5 * 0.01)
     QCOMPARE_LT(std::abs(json(override.out).value("metrics").toObject().value("steadyStateError").toDouble() - 1.0 / 1.305), 1e-3);
 }
@@ -159,7 +153,7 @@ void TestRehabctlEenm::deviceVerdictInJson()
     QFETCH(QStringList, args);
     QFETCH(bool, canBeSent);
     const Run r = rehabctl(args);
-    QCOMPARE(r.code, 0);
+    QCOMPARE(r.exitCode, 0);
     const QJsonObject o = json(r.out);
     for (const char *k : {"warnings", "warningCodes", "diagnostics", "canBeSent", "device"})
         QVERIFY2(o.contains(QLatin1String(k)), k);
@@ -191,7 +185,7 @@ void TestRehabctlEenm::notSettledIsNullWithAFlag()
 {
     // a tiny integral gain: the force still creeps up at 10 s, 70 % short of the setpoint; before, "9.8 s"
     const Run r = rehabctl({"eenm", "simulate", "--preset", "avg", "--kp", "0.001", "--ki", "0.001", "--kd", "0", "--json"});
-    QCOMPARE(r.code, 0);
+    QCOMPARE(r.exitCode, 0);
     const QJsonObject m = json(r.out).value("metrics").toObject();
     QVERIFY(m.contains(QStringLiteral("settlingTime")));
     QVERIFY2(m.value("settlingTime").isNull(), qPrintable(QString::number(m.value("settlingTime").toDouble())));
@@ -199,7 +193,7 @@ void TestRehabctlEenm::notSettledIsNullWithAFlag()
     QCOMPARE_GT(m.value("steadyStateError").toDouble(), 0.6);
     QVERIFY(json(r.out).value("warningCodes").toArray().contains(QStringLiteral("not-settled")));
     const Run text = rehabctl({"eenm", "simulate", "--preset", "avg", "--kp", "0.001", "--ki", "0.001", "--kd", "0"});
-    QCOMPARE(text.code, 0);
+    QCOMPARE(text.exitCode, 0);
     QVERIFY2(text.out.contains("Settling time (2 % band) = not settled"), text.out.constData());
 }
 
@@ -212,7 +206,7 @@ void TestRehabctlEenm::patientFile()
     f.write(R"({"format":"rehab-workbench/patient","version":1,"patient":{"name":"X","beta":27,"xi":0.63,"wnRadS":15.8}})");
     f.close();
     const Run r = rehabctl({"eenm", "design", "--patient", path, "--json"});
-    QCOMPARE(r.code, 0);
+    QCOMPARE(r.exitCode, 0);
     QCOMPARE_LT(std::abs(json(r.out).value("gains").toObject().value("Kp").toDouble() - 3.3503e-3), 3.3503e-3 * 5e-4);
 }
 
@@ -237,7 +231,7 @@ void TestRehabctlEenm::sessionFileIsTheSpecification()
     const QString path = dir.filePath("maria.json");
     const Run saved = rehabctl({"eenm", "design", "--preset", "p4", "--settling", "3", "--ts", "0.002", "--clock-mhz", "20",
                                 "--psi", "1.2", "--save-patient", path});
-    QVERIFY2(saved.code == 0, saved.err.constData());
+    QVERIFY2(saved.exitCode == 0, saved.err.constData());
     QFile f(path);
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QJsonObject file = json(f.readAll());
@@ -245,7 +239,7 @@ void TestRehabctlEenm::sessionFileIsTheSpecification()
     QCOMPARE(file.value("specifications").toObject().value("settlingTimeS").toDouble(), 3.0);
 
     const Run r = rehabctl(QStringList{"eenm", "design", "--patient", path, "--json"} + overrides);
-    QVERIFY2(r.code == 0, r.err.constData());
+    QVERIFY2(r.exitCode == 0, r.err.constData());
     const QJsonObject spec = json(r.out).value("spec").toObject();
     const QJsonObject design = spec.value("design").toObject();
     QCOMPARE(design.value("settlingTimeS").toDouble(), settlingS);
@@ -257,7 +251,7 @@ void TestRehabctlEenm::sessionFileIsTheSpecification()
     QStringList explicitArgs{"eenm", "design", "--preset", "p4", "--psi", "1.2", "--json", "--settling",
                              QString::number(settlingS), "--ts", QString::number(tsS), "--clock-mhz", QString::number(clockMHz)};
     const Run same = rehabctl(explicitArgs);
-    QCOMPARE(same.code, 0);
+    QCOMPARE(same.exitCode, 0);
     QCOMPARE(json(r.out).value("gains").toObject(), json(same.out).value("gains").toObject());
 }
 
@@ -282,7 +276,7 @@ void TestRehabctlEenm::sessionFileSimulation()
     QFETCH(double, band);
     QTemporaryDir dir;
     const QString path = dir.filePath("session.json");
-    QCOMPARE(rehabctl({"eenm", "design", "--preset", "p2", "--settling", "3", "--save-patient", path}).code, 0);
+    QCOMPARE(rehabctl({"eenm", "design", "--preset", "p2", "--settling", "3", "--save-patient", path}).exitCode, 0);
     // the session's simulation as the workbench saves it: derivative on the measurement, 6 s, 1 % band
     QFile f(path);
     QVERIFY(f.open(QIODevice::ReadOnly));
@@ -298,7 +292,7 @@ void TestRehabctlEenm::sessionFileSimulation()
     f.close();
 
     const Run r = rehabctl(QStringList{"eenm", "simulate", "--patient", path, "--json"} + overrides);
-    QVERIFY2(r.code == 0, r.err.constData());
+    QVERIFY2(r.exitCode == 0, r.err.constData());
     const QJsonObject spec = json(r.out).value("spec").toObject();
     QCOMPARE(spec.value("design").toObject().value("settlingTimeS").toDouble(), 3.0);
     QCOMPARE(spec.value("simulation").toObject().value("derivative").toString(), derivative);
@@ -307,7 +301,7 @@ void TestRehabctlEenm::sessionFileSimulation()
 
     // saving again from the file keeps its simulation options
     const QString again = dir.filePath("again.json");
-    QCOMPARE(rehabctl({"eenm", "design", "--patient", path, "--settling", "4", "--save-patient", again}).code, 0);
+    QCOMPARE(rehabctl({"eenm", "design", "--patient", path, "--settling", "4", "--save-patient", again}).exitCode, 0);
     QFile g(again);
     QVERIFY(g.open(QIODevice::ReadOnly));
     const QJsonObject copy = json(g.readAll());
@@ -345,7 +339,7 @@ void TestRehabctlEenm::badInput()
     QFETCH(QStringList, args);
     QFETCH(QString, mentions);
     const Run r = rehabctl(args);
-    QCOMPARE(r.code, 2);
+    QCOMPARE(r.exitCode, 2);
     QVERIFY(r.out.isEmpty());
     const QString err = QString::fromUtf8(r.err).trimmed();
     QVERIFY2(!err.contains(QLatin1Char('\n')), qPrintable(err));
@@ -356,7 +350,7 @@ void TestRehabctlEenm::badInput()
 void TestRehabctlEenm::textOutput()
 {
     const Run r = rehabctl({"eenm", "simulate", "--preset", "avg", "--firmware"});
-    QCOMPARE(r.code, 0);
+    QCOMPARE(r.exitCode, 0);
     QVERIFY(r.out.contains("Kp = 3.5"));
     QVERIFY(r.out.contains("Settling time"));
     QVERIFY(r.out.contains("T0CON code 08"));
@@ -366,20 +360,20 @@ void TestRehabctlEenm::robustnessAndFatigue()
 {
     const QStringList args{"eenm", "robustness", "--preset", "p2", "--samples", "30", "--seed", "5", "--beta-range", "25:35", "--json"};
     const Run a = rehabctl(args);
-    QCOMPARE(a.code, 0);
+    QCOMPARE(a.exitCode, 0);
     QCOMPARE(a.out, rehabctl(args).out); // same seed, same family
     const QJsonObject o = json(a.out);
     QCOMPARE(o.value("plants").toInt(), 30);
     QVERIFY(o.value("settlingTime").toObject().contains("p95"));
     QVERIFY(o.value("worst").toObject().value("patient").toObject().value("beta").toDouble() >= 25.0);
     const Run grid = rehabctl({"eenm", "robustness", "--grid", "2", "--xi-range", "10%", "--json"});
-    QCOMPARE(grid.code, 0);
+    QCOMPARE(grid.exitCode, 0);
     QCOMPARE(json(grid.out).value("plants").toInt(), 8);
-    QCOMPARE(rehabctl({"eenm", "robustness", "--beta-range", "-1:3"}).code, 2);
-    QCOMPARE(rehabctl({"eenm", "robustness", "--grid", "3", "--samples", "3"}).code, 2);
+    QCOMPARE(rehabctl({"eenm", "robustness", "--beta-range", "-1:3"}).exitCode, 2);
+    QCOMPARE(rehabctl({"eenm", "robustness", "--grid", "3", "--samples", "3"}).exitCode, 2);
     // the verdict's numbers are written with '.' even when the system speaks Portuguese
     const Run pt = rehabctl(args, QStringLiteral("pt_BR.UTF-8"));
-    QCOMPARE(pt.code, 0);
+    QCOMPARE(pt.exitCode, 0);
     QString share;
     for (const QJsonValue v : json(pt.out).value("verdict").toArray())
         if (v.toObject().value("code").toString() == QLatin1String("family-share"))
@@ -388,10 +382,10 @@ void TestRehabctlEenm::robustnessAndFatigue()
 
     // The firmware ignores the clinician's limit: the integrator winds up until the D/A wraps around.
     const Run fw = rehabctl({"eenm", "fatigue", "--firmware", "--output-limit", "0.04", "--json"});
-    QCOMPARE(fw.code, 1);
+    QCOMPARE(fw.exitCode, 1);
     QCOMPARE(json(fw.out).value("holdsForce").toBool(), false);
     const Run aw = rehabctl({"eenm", "fatigue", "--output-limit", "0.06", "--anti-windup", "conditional", "--final-fraction", "0.7", "--json"});
-    QCOMPARE(aw.code, 0);
+    QCOMPARE(aw.exitCode, 0);
     QVERIFY(json(aw.out).value("holdsForce").toBool());
 }
 
@@ -400,7 +394,7 @@ void TestRehabctlEenm::identify()
     // A recording made by the simulator itself: patient 3 stimulated by the ideal loop, sampled at 1 ms.
     QTemporaryDir dir;
     const QString trace = dir.filePath("trace.csv");
-    QCOMPARE(rehabctl({"eenm", "simulate", "--preset", "p3", "--duration", "3", "--csv", trace}).code, 0);
+    QCOMPARE(rehabctl({"eenm", "simulate", "--preset", "p3", "--duration", "3", "--csv", trace}).exitCode, 0);
     QFile in(trace);
     QVERIFY(in.open(QIODevice::ReadOnly));
     QByteArray rec = "time,stimulus,force\n";
@@ -416,15 +410,15 @@ void TestRehabctlEenm::identify()
     out.close();
     const QString saved = dir.filePath("identified.json");
     const Run r = rehabctl({"eenm", "identify", "--csv", recording, "--save-patient", saved, "--json"});
-    QCOMPARE(r.code, 0);
+    QCOMPARE(r.exitCode, 0);
     const QJsonObject o = json(r.out);
     QCOMPARE_LT(std::abs(o.value("beta").toDouble() / 27.0 - 1), 1e-3);
     QCOMPARE_LT(std::abs(o.value("xi").toDouble() / 0.63 - 1), 1e-3);
     QCOMPARE_LT(std::abs(o.value("wn").toDouble() / 15.8 - 1), 1e-3);
     QCOMPARE_LT(o.value("nrmse").toDouble(), 0.1);
-    QCOMPARE(rehabctl({"eenm", "design", "--patient", saved}).code, 0);
-    QCOMPARE(rehabctl({"eenm", "identify", "--csv", trace}).code, 2); // the u column is not a step: refused
-    QCOMPARE(rehabctl({"eenm", "identify"}).code, 2);
+    QCOMPARE(rehabctl({"eenm", "design", "--patient", saved}).exitCode, 0);
+    QCOMPARE(rehabctl({"eenm", "identify", "--csv", trace}).exitCode, 2); // the u column is not a step: refused
+    QCOMPARE(rehabctl({"eenm", "identify"}).exitCode, 2);
 }
 
 QTEST_GUILESS_MAIN(TestRehabctlEenm)

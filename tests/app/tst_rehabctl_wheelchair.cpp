@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // End-to-end tests of `rehabctl wheelchair`: runs the built binary, checks its JSON, CSV output and bad-input handling.
+#include "../support/cli_harness.h"
 #include "core/io/csv.h"
 #include "core/wheelchair/motor_model.h"
 
@@ -14,26 +15,11 @@
 #include <random>
 
 namespace {
-struct Run {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
+using Run = rehab::test::CliRun;
 
 Run rehabctl(const QStringList &args)
 {
-    QProcess p;
-    p.start(QStringLiteral(REHAB_BIN_DIR "/rehabctl"), QStringList{QStringLiteral("wheelchair")} + args);
-    Run r;
-    if (!p.waitForFinished(60000)) {
-        p.kill();
-        p.waitForFinished();
-        return r;
-    }
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return rehab::test::runRehabctl(QStringList{QStringLiteral("wheelchair")} + args);
 }
 
 QJsonObject json(const Run &r)

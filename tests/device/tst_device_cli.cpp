@@ -5,6 +5,8 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include "../support/cli_harness.h"
+
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
@@ -12,76 +14,10 @@
 #include <csignal>
 
 namespace {
-const QString Rehabctl = QStringLiteral(REHAB_BIN_DIR "/rehabctl");
-
-struct Run {
-    int exitCode = -1;
-    QByteArray out, err;
-    QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
-};
-
-Run run(const QStringList &args, int timeoutMs = 30000)
-{
-    QProcess p;
-    p.start(Rehabctl, args);
-    Run r;
-    if (!p.waitForFinished(timeoutMs)) {
-        p.kill();
-        p.waitForFinished();
-    }
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
-}
-
-/// A devsim process; the link exists once it has printed its first line.
-struct Devsim {
-    QProcess p;
-    bool start(const QStringList &args, const QString &link)
-    {
-        p.start(Rehabctl, QStringList{QStringLiteral("devsim"), QStringLiteral("pic18f4520")} + args);
-        if (!p.waitForStarted(5000))
-            return false;
-        for (int i = 0; i < 100 && !QFileInfo(link).isSymLink(); ++i)
-            QTest::qWait(20);
-        return QFileInfo(link).isSymLink();
-    }
-    void stop()
-    {
-        if (p.state() != QProcess::NotRunning) {
-            p.terminate();
-            if (!p.waitForFinished(3000))
-                p.kill();
-            p.waitForFinished();
-        }
-    }
-    ~Devsim() { stop(); }
-};
-
-/// A rehabctl run in the background, its output collected while the test drives the virtual boards.
-struct Background {
-    QProcess p;
-    QByteArray out, err;
-    explicit Background(const QStringList &args) { p.start(Rehabctl, args); }
-    bool errContains(const char *s)
-    {
-        err += p.readAllStandardError();
-        out += p.readAllStandardOutput();
-        return err.contains(s);
-    }
-    int finish(int timeoutMs = 30000)
-    {
-        if (!p.waitForFinished(timeoutMs))
-            p.kill();
-        p.waitForFinished();
-        out += p.readAllStandardOutput();
-        err += p.readAllStandardError();
-        return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    }
-    QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
-    ~Background() { finish(1000); }
-};
+using Run = rehab::test::CliRun;
+using rehab::test::Background;
+using rehab::test::Devsim;
+using rehab::test::runRehabctl;
 
 const QByteArray ResetRequest = "set SW1 to normal and reset the board within";
 const QStringList FastBoard{"--time-scale", "0.2", "--boot-on-open", "--power-up-delay-ms", "100"};
@@ -102,7 +38,7 @@ private slots:
             QVERIFY(sim.start({"--link", link, "--eeprom", eeprom, "--mode", "config", "--time-scale", "0.2", "--boot-on-open",
                                "--power-up-delay-ms", "100", "--once"},
                               link));
-            const Run push = run({"device", "push", "--port", link, "--preset", "p4", "--json", "--time-scale", "0.2",
+            const Run push = runRehabctl({"device", "push", "--port", link, "--preset", "p4", "--json", "--time-scale", "0.2",
                                   "--audit-log", audit});
             QVERIFY2(push.exitCode == 0, push.out.constData());
             const QJsonObject o = push.json();
@@ -121,7 +57,7 @@ private slots:
 
         Devsim sim;
         QVERIFY(sim.start({"--link", link, "--eeprom", eeprom, "--time-scale", "0.2", "--boot-on-open", "--power-up-delay-ms", "100"}, link));
-        const Run read = run({"device", "read", "--port", link, "--json", "--wait", "5"});
+        const Run read = runRehabctl({"device", "read", "--port", link, "--json", "--wait", "5"});
         QVERIFY2(read.exitCode == 0, read.out.constData());
         const QJsonObject fields = read.json().value(QStringLiteral("fields")).toObject();
         QCOMPARE(fields.value(QStringLiteral("Kd")).toObject().value(QStringLiteral("value")).toString(), QStringLiteral("1.6860e-004"));
@@ -146,9 +82,9 @@ private slots:
                            "--power-up-delay-ms", "100"},
                           link));
         const QStringList common{"--json", "--time-scale", "0.2", "--wait", "10", "--audit-log", m_dir.filePath(QStringLiteral("r.jsonl"))};
-        const Run first = run(QStringList{"device", "push", "--port", link, "--preset", "p4"} + common);
+        const Run first = runRehabctl(QStringList{"device", "push", "--port", link, "--preset", "p4"} + common);
         QVERIFY2(first.exitCode == 0, first.out.constData());
-        const Run second = run(QStringList{"device", "push", "--port", link, "--preset", "p1"} + common);
+        const Run second = runRehabctl(QStringList{"device", "push", "--port", link, "--preset", "p1"} + common);
         QVERIFY2(second.exitCode == 0, second.out.constData());
         QCOMPARE(second.json().value(QStringLiteral("result")).toString(), QStringLiteral("verified"));
         QCOMPARE(second.json().value(QStringLiteral("patient")).toString(), QStringLiteral("p1"));
@@ -258,7 +194,7 @@ private slots:
                                       "--fault", "stop:14"}
                               + FastBoard,
                           link));
-        const Run push = run({"device", "push", "--port", link, "--kp", "4.7605e-3", "--ki", "5.0198e-2", "--kd", "2.3969e-4",
+        const Run push = runRehabctl({"device", "push", "--port", link, "--kp", "4.7605e-3", "--ki", "5.0198e-2", "--kd", "2.3969e-4",
                               "--json", "--time-scale", "0.2", "--readback-wait", "1.5", "--audit-log",
                               m_dir.filePath(QStringLiteral("d.jsonl"))});
         QCOMPARE(push.exitCode, 1);
@@ -296,7 +232,7 @@ private slots:
     {
         QFETCH(QStringList, args);
         QFETCH(QStringList, mentions);
-        const Run push = run(QStringList{"device", "push", "--port", m_dir.filePath(QStringLiteral("nothing-here"))} + args);
+        const Run push = runRehabctl(QStringList{"device", "push", "--port", m_dir.filePath(QStringLiteral("nothing-here"))} + args);
         QCOMPARE(push.exitCode, 2);
         const QString err = QString::fromUtf8(push.err);
         for (const QString &m : mentions)
@@ -308,7 +244,7 @@ private slots:
 
     void acceptedDryRun()
     {
-        const Run push = run({"device", "push", "--dry-run", "--kp", "2", "--ki", "20", "--kd", "0.1", "--y", "1.0992"});
+        const Run push = runRehabctl({"device", "push", "--dry-run", "--kp", "2", "--ki", "20", "--kd", "0.1", "--y", "1.0992"});
         QVERIFY2(push.exitCode == 0, push.err.constData());
         QVERIFY2(push.out.contains("Kp = 2.0000e-000, Ki = 2.0000e+001, Kd = 1.0000e-001, Y = 1.0992e-000"), push.out.constData());
     }
@@ -325,7 +261,7 @@ private slots:
     {
         QFETCH(QStringList, args);
         const QString port = m_dir.filePath(QStringLiteral("no-such-dir/ttyXYZ"));
-        const Run r = run(QStringList{"device"} + args + QStringList{"--port", port});
+        const Run r = runRehabctl(QStringList{"device"} + args + QStringList{"--port", port});
         QCOMPARE(r.exitCode, 1);
         const QString expected = QStringLiteral("Cannot open %1: no such port. Check the cable and the port name (rehabctl "
                                                 "device ports, or ls /dev/ttyUSB*).")
@@ -343,7 +279,7 @@ private slots:
 
     void portsListsWhatExists()
     {
-        const Run r = run({"device", "ports", "--json"});
+        const Run r = runRehabctl({"device", "ports", "--json"});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(r.json().value(QStringLiteral("ports")).isArray());
         for (const QJsonValue &v : r.json().value(QStringLiteral("ports")).toArray())
@@ -352,7 +288,7 @@ private slots:
 
     void negativeGainRefusedBeforeSending()
     {
-        const Run push = run({"device", "push", "--port", m_dir.filePath(QStringLiteral("nothing-here")), "--kp", "-1e-3", "--ki",
+        const Run push = runRehabctl({"device", "push", "--port", m_dir.filePath(QStringLiteral("nothing-here")), "--kp", "-1e-3", "--ki",
                               "1e-2", "--kd", "1e-4"});
         QCOMPARE(push.exitCode, 2);
         QVERIFY2(push.err.contains("negative") && push.err.contains("Nothing was sent"), push.err.constData());
@@ -360,7 +296,7 @@ private slots:
 
     void badFaultIsAUsageError()
     {
-        const Run r = run({"devsim", "pic18f4520", "--link", m_dir.filePath(QStringLiteral("x")), "--eeprom",
+        const Run r = runRehabctl({"devsim", "pic18f4520", "--link", m_dir.filePath(QStringLiteral("x")), "--eeprom",
                            m_dir.filePath(QStringLiteral("x.eeprom")), "--fault", "melt:3"});
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains("drop:N"));

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // End to end through the command line: `rehabctl devsim wheelchair`, `rehabctl device push|read --device wheelchair`.
+#include "../support/cli_harness.h"
 #include "core/device/dsp_protocol.h"
 #include "core/io/chair_file.h"
 
@@ -14,53 +15,16 @@
 using namespace rehab::device::dsp;
 
 namespace {
-const QString Rehabctl = QStringLiteral(REHAB_BIN_DIR "/rehabctl");
+using Run = rehab::test::CliRun;
+using rehab::test::runRehabctl;
 
-struct Run {
-    int exitCode = -1;
-    QByteArray out, err;
-    QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
-};
-
-Run run(const QStringList &args, int timeoutMs = 20000)
-{
-    QProcess p;
-    p.start(Rehabctl, args);
-    Run r;
-    if (!p.waitForFinished(timeoutMs)) {
-        p.kill();
-        p.waitForFinished();
-    }
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
-}
-
-struct Devsim {
-    QProcess p;
-    bool start(const QStringList &args, const QString &link)
+/// The virtual chair on LINK: `rehabctl devsim wheelchair --link LINK ARGS...`.
+struct ChairSim : rehab::test::Devsim {
+    ChairSim()
+        : Devsim(QStringLiteral("wheelchair"))
     {
-        QFile::remove(link);
-        p.start(Rehabctl, QStringList{QStringLiteral("devsim"), QStringLiteral("wheelchair"), QStringLiteral("--link"), link} + args);
-        if (!p.waitForStarted(5000))
-            return false;
-        for (int i = 0; i < 150 && !QFileInfo(link).isSymLink(); ++i)
-            QTest::qWait(20);
-        return QFileInfo(link).isSymLink();
     }
-    bool stop()
-    {
-        p.terminate();
-        return p.waitForFinished(5000) && p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0;
-    }
-    ~Devsim()
-    {
-        if (p.state() != QProcess::NotRunning) {
-            p.kill();
-            p.waitForFinished();
-        }
-    }
+    bool start(const QStringList &args, const QString &link) { return Devsim::start(QStringList{QStringLiteral("--link"), link} + args, link); }
 };
 } // namespace
 
@@ -81,9 +45,9 @@ private slots:
         c.values[3] = double(0.125f); // left Kp
         QVERIFY(!rehab::io::writeChairFile(config, c));
         {
-            Devsim sim;
+            ChairSim sim;
             QVERIFY(sim.start({QStringLiteral("--flash"), flash}, link));
-            const Run push = run({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--port"), link,
+            const Run push = runRehabctl({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--port"), link,
                                   QStringLiteral("--device"), QStringLiteral("wheelchair"), QStringLiteral("--config"), config,
                                   QStringLiteral("--json")});
             QVERIFY2(push.exitCode == 0, push.out.constData());
@@ -91,9 +55,9 @@ private slots:
             qInfo("rehabctl device push: %g ms", push.json().value(QStringLiteral("elapsedMs")).toDouble());
             QVERIFY(sim.stop());
         }
-        Devsim again;
+        ChairSim again;
         QVERIFY(again.start({QStringLiteral("--flash"), flash}, link));
-        const Run read = run({QStringLiteral("device"), QStringLiteral("read"), QStringLiteral("--port"), link, QStringLiteral("--device"),
+        const Run read = runRehabctl({QStringLiteral("device"), QStringLiteral("read"), QStringLiteral("--port"), link, QStringLiteral("--device"),
                               QStringLiteral("wheelchair"), QStringLiteral("--json")});
         QVERIFY2(read.exitCode == 0, read.out.constData());
         const QJsonObject o = read.json();
@@ -111,9 +75,9 @@ private slots:
         const QString flash = m_dir.filePath(QStringLiteral("flash2.bin"));
         const QString config = m_dir.filePath(QStringLiteral("chair2.json"));
         QVERIFY(!rehab::io::writeChairFile(config, rehab::io::ChairConfig{}));
-        Devsim sim;
+        ChairSim sim;
         QVERIFY(sim.start({QStringLiteral("--flash"), flash, QStringLiteral("--fault"), QStringLiteral("stop:3")}, link));
-        const Run push = run({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--port"), link, QStringLiteral("--device"),
+        const Run push = runRehabctl({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--port"), link, QStringLiteral("--device"),
                               QStringLiteral("wheelchair"), QStringLiteral("--config"), config});
         QCOMPARE(push.exitCode, 1);
         QVERIFY2(push.out.contains("no answer") && push.out.contains("Nothing was committed"), push.out.constData());
@@ -122,8 +86,8 @@ private slots:
 
     void usageErrors()
     {
-        QCOMPARE(run({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--device"), QStringLiteral("toaster")}).exitCode, 2);
-        QCOMPARE(run({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--device"), QStringLiteral("wheelchair"),
+        QCOMPARE(runRehabctl({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--device"), QStringLiteral("toaster")}).exitCode, 2);
+        QCOMPARE(runRehabctl({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--device"), QStringLiteral("wheelchair"),
                       QStringLiteral("--port"), QStringLiteral("/nonexistent")})
                      .exitCode,
                  2); // no --config
@@ -132,11 +96,11 @@ private slots:
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write(R"({"format":"rehab-workbench/chair","version":7,"parameters":{}})");
         f.close();
-        const Run r = run({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--device"), QStringLiteral("wheelchair"),
+        const Run r = runRehabctl({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--device"), QStringLiteral("wheelchair"),
                            QStringLiteral("--port"), QStringLiteral("/nonexistent"), QStringLiteral("--config"), newer});
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains("version 7"));
-        QCOMPARE(run({QStringLiteral("devsim"), QStringLiteral("wheelchair"), QStringLiteral("--link"), m_dir.filePath(QStringLiteral("x")),
+        QCOMPARE(runRehabctl({QStringLiteral("devsim"), QStringLiteral("wheelchair"), QStringLiteral("--link"), m_dir.filePath(QStringLiteral("x")),
                       QStringLiteral("--fault"), QStringLiteral("boom")})
                      .exitCode,
                  2);
@@ -146,7 +110,7 @@ private slots:
     {
         // QProcess gives the command a pipe on stdin, never a terminal.
         const QString link = m_dir.filePath(QStringLiteral("chair-keys"));
-        const Run r = run({QStringLiteral("devsim"), QStringLiteral("wheelchair"), QStringLiteral("--link"), link, QStringLiteral("--keys")});
+        const Run r = runRehabctl({QStringLiteral("devsim"), QStringLiteral("wheelchair"), QStringLiteral("--link"), link, QStringLiteral("--keys")});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("--keys needs a terminal on standard input") && r.err.contains("--flow-script"), r.err.constData());
         QVERIFY(!QFileInfo(link).isSymLink()); // refused before the chair started
