@@ -305,7 +305,8 @@ QString workbenchManPage(const QString &version, const QString &date)
                         "display it writes the EENM\\-PID report of the average patient to the current folder.\n");
     m += QStringLiteral(".SH OPTIONS\n.TP\n.BI \"\\-\\-lang \" code\nInterface language: en or pt_BR (default: the last one "
                         "chosen, or the system's).\n.TP\n.BI \"\\-\\-patient \" file\nPatient file to open.\n.TP\n"
-                        ".B \\-h, \\-\\-help\nShow the options.\n.TP\n.B \\-\\-version\nShow the version.\n");
+                        ".B \\-h, \\-\\-help\nShow the options.\n.TP\n.B \\-\\-help\\-all\nShow the options and Qt's own "
+                        "(\\fB\\-platform\\fR, \\fB\\-style\\fR, ...).\n.TP\n.B \\-v, \\-\\-version\nShow the version.\n");
     m += QStringLiteral(".SH \"EXIT STATUS\"\n0 on success, 1 when the headless report cannot be written, 2 for a bad "
                         "\\fB\\-\\-lang\\fR.\n");
     m += QStringLiteral(".SH \"SEE ALSO\"\n.BR rehabctl (1)\n");
@@ -446,7 +447,11 @@ int dispatch(const QStringList &args)
     }
     QCommandLineParser p;
     configure(p, chosen->options);
-    parseOrThrow(p, QStringList{chosen->path()} + rest);
+    try {
+        parseOrThrow(p, QStringList{chosen->path()} + rest);
+    } catch (const UsageError &e) {
+        throw UsageError(QStringLiteral("%1 (%2 --help lists the options)").arg(e.message(), chosen->path()));
+    }
     return chosen->run(p);
 }
 

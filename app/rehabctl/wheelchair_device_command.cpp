@@ -268,6 +268,12 @@ int runWheelchairDevsim(const QCommandLineParser &p)
     return ExitOk;
 }
 
+/// A diagnostic: one line on stderr, as every rehabctl error.
+static void printError(const QString &s)
+{
+    std::fprintf(stderr, "rehabctl: %s\n", qPrintable(s));
+}
+
 static Option deviceOption()
 {
     return opt("device", "The device: wheelchair here (pic18f4520 is the default of the command).", "name", "pic18f4520")
@@ -308,7 +314,7 @@ int runWheelchairDevicePush(const QCommandLineParser &p)
     if (auto e = session.open(port)) {
         out.insert(QStringLiteral("verified"), false);
         out.insert(QStringLiteral("error"), *e);
-        json ? printJson(out) : printLine(*e);
+        json ? printJson(out) : printError(*e);
         return ExitFailure;
     }
     if (!json)
@@ -345,7 +351,7 @@ int runWheelchairDevicePush(const QCommandLineParser &p)
                       .arg(ms / 1000.0, 0, 'f', 2)
                       .arg(r.retries));
     } else {
-        printLine(r.error);
+        printError(r.error);
     }
     return r.verified ? ExitOk : ExitFailure;
 }
@@ -368,7 +374,7 @@ int runWheelchairDeviceRead(const QCommandLineParser &p)
     out.insert(QStringLiteral("ok"), bool(h));
     if (!h) {
         out.insert(QStringLiteral("error"), error);
-        json ? printJson(out) : printLine(error);
+        json ? printJson(out) : printError(error);
         return ExitFailure;
     }
     out.insert(QStringLiteral("identity"), identityJson(session.identity()));

@@ -2,4 +2,4 @@
 # Tests of the executables' contracts (run build/bin/... with QProcess).
 rehab_add_test(tst_rehabctl_eenm DEPENDS rehabctl)
 rehab_add_test(tst_rehabctl_wheelchair LABELS app wheelchair DEPENDS rehabctl)
-rehab_add_test(tst_rehabctl_registry LABELS app TIMEOUT 300 DEPENDS rehabctl)
+rehab_add_test(tst_rehabctl_registry LABELS app TIMEOUT 300 DEPENDS rehabctl rehab-workbench)

@@ -158,6 +158,24 @@ private slots:
             QVERIFY2(man.contains(".SS \"rehabctl " + QString(c).replace(QLatin1Char('-'), QStringLiteral("\\-")).toUtf8()), qPrintable(c));
     }
 
+    void workbenchManPageHasItsOptions()
+    {
+        QProcess w;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+        w.setProcessEnvironment(env);
+        w.start(QStringLiteral(REHAB_BIN_DIR "/rehab-workbench"), {QStringLiteral("--help")});
+        QVERIFY(w.waitForFinished(30000));
+        QCOMPARE(w.exitCode(), 0);
+        const QStringList options = helpOptions(w.readAllStandardOutput());
+        QVERIFY(options.contains(QStringLiteral("lang")) && options.contains(QStringLiteral("patient")));
+        QFile f(docsDir() + QStringLiteral("/man/man1/rehab-workbench.1"));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray man = f.readAll();
+        for (const QString &o : options)
+            QVERIFY2(man.contains("\\-\\-" + QString(o).replace(QLatin1Char('-'), QStringLiteral("\\-")).toUtf8()), qPrintable(o));
+    }
+
     void completionFromTheTable_data() { commandHelp_data(); }
     void completionFromTheTable()
     {

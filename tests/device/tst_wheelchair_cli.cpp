@@ -80,7 +80,9 @@ private slots:
         const Run push = runRehabctl({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--port"), link, QStringLiteral("--device"),
                               QStringLiteral("wheelchair"), QStringLiteral("--config"), config});
         QCOMPARE(push.exitCode, 1);
-        QVERIFY2(push.out.contains("no answer") && push.out.contains("Nothing was committed"), push.out.constData());
+        // a diagnostic: on stderr, and nothing on stdout but the chair's identity line
+        QVERIFY2(push.err.contains("no answer") && push.err.contains("Nothing was committed"), push.err.constData());
+        QVERIFY(!push.out.contains("no answer"));
         QVERIFY(!QFile::exists(flash));
     }
 
