@@ -86,7 +86,7 @@ Command wheelchairIdentifyCommand()
 {
     Options o = Options{
         opt("csv", "Recorded step: columns time [s], input voltage [V], wheel speed.", "FILE").unit("path").def("required").range("a CSV of 3 columns"),
-        opt("cutoff-hz", "Low-pass cut-off applied to both signals (0: none).", "HZ").unit("Hz").def("50").range("0, or above 0 and below half the sampling rate"),
+        opt("cutoff-hz", "Low-pass cut-off applied to both signals (0: none).", "HZ").unit("Hz").def("50").range("0 (none), or below 0.45 times the sampling rate"),
         opt("residuals", "Write t, measured (filtered), model, residual to this CSV.", "FILE").unit("path").def("none").range("a writable file"),
         flag("json", "Print JSON."),
     };
