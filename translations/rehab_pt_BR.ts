@@ -4012,10 +4012,6 @@
         <translation>A janela foi fechada durante o envio (%1). %2</translation>
     </message>
     <message>
-        <source>Writing %1 parameters and reading each one back... (%2 of %3 answers)</source>
-        <translation>Escrevendo %1 parâmetros e lendo cada um de volta... (%2 de %3 respostas)</translation>
-    </message>
-    <message>
         <source>The audit log could not be written: %1</source>
         <translation>O registro de auditoria não pôde ser gravado: %1</translation>
     </message>
@@ -4030,6 +4026,10 @@
     <message>
         <source>Verified.</source>
         <translation>Verificado.</translation>
+    </message>
+    <message>
+        <source>%v of %m answers</source>
+        <translation type="unfinished" />
     </message>
 </context>
 <context>
