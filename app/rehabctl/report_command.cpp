@@ -2,6 +2,7 @@
 // `rehabctl report`: the EENM-PID study's or the wheelchair's PDF report, rendered offscreen (no display needed).
 #include "cli_common.h"
 #include "commands.h"
+#include "registry.h"
 #include "study_options.h"
 
 #include "core/io/chair_file.h"
@@ -13,8 +14,10 @@
 #include <QDate>
 #include <QDir>
 #include <QFileInfo>
+#include <QTemporaryDir>
 
 #include <cstdio>
+#include <optional>
 #include <cstdlib>
 #include <cstring>
 #include <utility>
@@ -69,38 +72,16 @@ int writeChairReportFromFile(const QCommandLineParser &p, const QString &out)
     printLine(QStringLiteral("report written to %1").arg(QDir::toNativeSeparators(QFileInfo(out).absoluteFilePath())));
     return ExitOk;
 }
-} // namespace
-
-int runReportCommand(const QStringList &args)
+int runReportCommand(const QCommandLineParser &p)
 {
     if (!qobject_cast<QApplication *>(QCoreApplication::instance()))
         throw UsageError(QStringLiteral("report needs the GUI libraries; run it through rehabctl's main"));
-    QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral("Write the EENM-PID report (PDF, A4) for a patient and a design, or with "
-                                               "--chair the wheelchair report of a chair file."));
-    p.addHelpOption();
-    addDesignOptions(p);
-    addSimulationOptions(p);
-    p.addOption({QStringLiteral("chair"),
-                 QStringLiteral("Write the wheelchair report of this chair file (rehab-workbench/chair JSON) instead; "
-                                "the patient, design and simulation options do not apply."),
-                 QStringLiteral("file.json")});
-    p.addOption({QStringLiteral("out"), QStringLiteral("The PDF file to write."), QStringLiteral("file.pdf")});
-    p.addOption({QStringLiteral("prepared-by"), QStringLiteral("Who prepared the report (above the signature line)."),
-                 QStringLiteral("name")});
-    p.addOption({QStringLiteral("clinic"), QStringLiteral("The clinic or service."), QStringLiteral("name")});
-    p.addOption({QStringLiteral("session-date"), QStringLiteral("Date of the session (default: today)."),
-                 QStringLiteral("YYYY-MM-DD")});
-    p.addOption({QStringLiteral("lang"), QStringLiteral("Language of the report: en or pt_BR (default: the system's)."),
-                 QStringLiteral("code")});
-    parseOrThrow(p, args);
-    if (p.isSet(QStringLiteral("help"))) {
-        std::fputs(qPrintable(p.helpText()), stdout);
-        return ExitOk;
-    }
     if (!p.isSet(QStringLiteral("out")))
         throw UsageError(QStringLiteral("report: give the PDF to write with --out FILE.pdf"));
     const QString out = p.value(QStringLiteral("out"));
+    if (!out.endsWith(QLatin1String(".pdf"), Qt::CaseInsensitive))
+        throw UsageError(QStringLiteral("--out: \"%1\" must end in .pdf: the report is a PDF, and a PDF under another name "
+                                        "opens in the wrong program").arg(out));
     const auto lang = optionalChoice(p, QStringLiteral("lang"), widgets::availableLanguages());
     widgets::installTranslations(widgets::resolveLanguage(lang.value_or(QString())));
 
@@ -108,6 +89,7 @@ int runReportCommand(const QStringList &args)
         return writeChairReportFromFile(p, out);
     const eenm::StudySpec spec = studySpecFromOptions(p, true);
     const eenm::StudyResult result = runStudyOrThrow(spec);
+    noteAveragePatient(p);
     widgets::ReportOptions options;
     options.clinician = clinicianFromOptions(p);
     if (auto e = widgets::writeEenmReport(out, spec, result, options)) {
@@ -118,17 +100,51 @@ int runReportCommand(const QStringList &args)
     return ExitOk;
 }
 
+Options reportOptions()
+{
+    Options o = designOptions();
+    o << simulationOptions();
+    o << Options{
+        opt("chair", "Write the wheelchair report of this chair file (rehab-workbench/chair JSON) instead; the patient, "
+                     "design and simulation options do not apply.", "file.json").unit("path").def("none (the EENM-PID report)").range("a chair file"),
+        opt("out", "The PDF file to write.", "file.pdf").unit("path").def("required").range("a writable file ending in .pdf"),
+        opt("prepared-by", "Who prepared the report (above the signature line).", "name").unit("text").def("none").range("1 to 120 characters"),
+        opt("clinic", "The clinic or service.", "name").unit("text").def("none").range("1 to 120 characters"),
+        opt("session-date", "Date of the session.", "YYYY-MM-DD").unit("date").def("today").range("a valid ISO date"),
+        opt("lang", "Language of the report.", "code").unit("none").def("the system's").range("en|pt_BR"),
+    };
+    return o;
+}
+} // namespace
+
+std::vector<Command> reportCommands()
+{
+    Command c{QStringLiteral("report"), QString(),
+              QStringLiteral("Write the EENM-PID report (PDF, A4) for a patient and a design, or with --chair the wheelchair report of a chair file."),
+              reportOptions(), QStringLiteral("rehabctl report --preset avg --firmware --out report.pdf --lang pt_BR"), runReportCommand};
+    c.needsGui = true;
+    return {c};
+}
+
 int runReportMain(int argc, char **argv)
 {
     // Reports are drawn with the GUI libraries; without a display, draw them offscreen.
     const bool noDisplay = qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
     if (noDisplay && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
+    // Without XDG_RUNTIME_DIR, QStandardPaths warns on every call; a private one (0700, removed on exit) keeps stderr
+    // for the report's own messages.
+    std::optional<QTemporaryDir> runtimeDir;
+    if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
+        runtimeDir.emplace(QDir::tempPath() + QStringLiteral("/rehabctl-runtime-XXXXXX"));
+        if (runtimeDir->isValid())
+            qputenv("XDG_RUNTIME_DIR", QFile::encodeName(runtimeDir->path()));
+    }
     QApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("rehabctl"));
     QCoreApplication::setApplicationVersion(QStringLiteral(REHAB_VERSION));
     try {
-        return runReportCommand(QCoreApplication::arguments().mid(1));
+        return dispatch(QCoreApplication::arguments().mid(1));
     } catch (const UsageError &e) {
         std::fprintf(stderr, "rehabctl: %s\n", e.what());
         return ExitUsage;

@@ -2,6 +2,7 @@
 // `rehabctl eenm robustness|fatigue`: one design over a family of patients, and a tiring muscle.
 #include "cli_common.h"
 #include "commands.h"
+#include "registry.h"
 #include "study_options.h"
 
 #include "core/eenm/robustness.h"
@@ -10,17 +11,20 @@
 
 #include <QJsonArray>
 
+#include <cmath>
+
 namespace rehab::cli {
 
 using namespace rehab::eenm;
 
 namespace {
 /// "LO:HI" absolute, or "P%" around the nominal value.
-ParameterRange rangeOption(const QCommandLineParser &p, const QString &name, double nominal, double defaultPct)
+ParameterRange rangeOption(const QCommandLineParser &p, const QString &name, double nominal, double defaultPct, const QString &unit)
 {
     if (!p.isSet(name))
         return {nominal * (1 - defaultPct / 100), nominal * (1 + defaultPct / 100)};
     const QString v = p.value(name).trimmed();
+    const QString example = QStringLiteral("%1:%2").arg(nominal * 0.8, 0, 'g', 3).arg(nominal * 1.2, 0, 'g', 3);
     if (v.endsWith(QLatin1Char('%'))) {
         bool ok = false;
         const double pct = v.chopped(1).toDouble(&ok);
@@ -28,10 +32,14 @@ ParameterRange rangeOption(const QCommandLineParser &p, const QString &name, dou
             throw UsageError(QStringLiteral("--%1: \"%2\" must be a percentage from 0 to below 100, e.g. 20%").arg(name, v));
         return {nominal * (1 - pct / 100), nominal * (1 + pct / 100)};
     }
-    const auto r = optionalRange(p, name);
-    if (r->first <= 0.0)
-        throw UsageError(QStringLiteral("--%1: the range must stay above 0 (got %2)").arg(name, v));
-    return {r->first, r->second};
+    const QStringList parts = v.split(QLatin1Char(':'));
+    bool ok1 = false, ok2 = false;
+    const double lo = parts.size() == 2 ? parts[0].toDouble(&ok1) : 0.0;
+    const double hi = parts.size() == 2 ? parts[1].toDouble(&ok2) : 0.0;
+    if (!ok1 || !ok2 || !std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo) || !(lo > 0.0))
+        throw UsageError(QStringLiteral("--%1: \"%2\" must be LO:HI%3 with 0 < LO < HI, or P% around the patient's value, e.g. %4 or 20%")
+                             .arg(name, v, unit.isEmpty() ? QString() : QStringLiteral(" in ") + unit, example));
+    return {lo, hi};
 }
 
 QJsonObject distributionToJson(const Distribution &d)
@@ -51,27 +59,29 @@ QJsonArray verdictToJson(const std::vector<Diagnostic> &v)
 }
 } // namespace
 
-int runRobustnessCommand(const QStringList &args)
+Options robustnessOptions()
 {
-    QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral("Evaluate one design over a family of patients."));
-    addDesignOptions(p);
-    addSimulationOptions(p);
-    p.addOptions({
-        {QStringLiteral("beta-range"), QStringLiteral("beta range: LO:HI or P% around the patient (default 20%)."), QStringLiteral("range")},
-        {QStringLiteral("xi-range"), QStringLiteral("xi range: LO:HI or P% (default 20%)."), QStringLiteral("range")},
-        {QStringLiteral("wn-range"), QStringLiteral("wn range: LO:HI or P% (default 20%)."), QStringLiteral("range")},
-        {QStringLiteral("samples"), QStringLiteral("Monte Carlo plants (default 200)."), QStringLiteral("N")},
-        {QStringLiteral("grid"), QStringLiteral("Grid of N points per parameter instead of Monte Carlo."), QStringLiteral("N")},
-        {QStringLiteral("seed"), QStringLiteral("Monte Carlo seed (default 1)."), QStringLiteral("seed")},
-    });
-    parseOrThrow(p, args);
+    Options o = designOptions();
+    o << simulationOptions();
+    o << Options{
+        opt("beta-range", "beta range: LO:HI, or P% around the patient's beta.", "range").unit("N.s, or %").def("20%").range("0 < LO < HI, or 0 <= P < 100"),
+        opt("xi-range", "xi range: LO:HI, or P% around the patient's xi.", "range").unit("none, or %").def("20%").range("0 < LO < HI, or 0 <= P < 100"),
+        opt("wn-range", "wn range: LO:HI, or P% around the patient's wn.", "range").unit("rad/s, or %").def("20%").range("0 < LO < HI, or 0 <= P < 100"),
+        opt("samples", "Monte Carlo plants.", "N").unit("plants").def("200").range("1 to 100000"),
+        opt("grid", "Grid of N points per parameter instead of Monte Carlo.", "N").unit("points").def("none (Monte Carlo)").range("1 to 46"),
+        opt("seed", "Monte Carlo seed.", "seed").unit("none").def("1").range("0 to 2147483647"),
+    };
+    return o;
+}
+
+int runRobustnessCommand(const QCommandLineParser &p)
+{
     RobustnessSpec spec;
     spec.nominal = studySpecFromOptions(p, true);
     const Patient &n = spec.nominal.patient;
-    spec.beta = rangeOption(p, QStringLiteral("beta-range"), n.beta, 20);
-    spec.xi = rangeOption(p, QStringLiteral("xi-range"), n.xi, 20);
-    spec.wn = rangeOption(p, QStringLiteral("wn-range"), n.wnRadS, 20);
+    spec.beta = rangeOption(p, QStringLiteral("beta-range"), n.beta, 20, QStringLiteral("N.s"));
+    spec.xi = rangeOption(p, QStringLiteral("xi-range"), n.xi, 20, QString());
+    spec.wn = rangeOption(p, QStringLiteral("wn-range"), n.wnRadS, 20, QStringLiteral("rad/s"));
     if (p.isSet(QStringLiteral("grid")) && p.isSet(QStringLiteral("samples")))
         throw UsageError(QStringLiteral("--grid and --samples exclude each other"));
     if (const auto g = optionalInt(p, QStringLiteral("grid"), 1, 46)) {
@@ -84,6 +94,7 @@ int runRobustnessCommand(const QStringList &args)
     const RobustnessResult r = runRobustness(spec);
     if (!r.ok())
         throw UsageError(r.error);
+    noteAveragePatient(p);
 
     if (p.isSet(QStringLiteral("csv"))) {
         std::vector<double> beta, xi, wn, settling, overshoot, sse, peakU, meets;
@@ -133,19 +144,21 @@ int runRobustnessCommand(const QStringList &args)
     return ExitOk;
 }
 
-int runFatigueCommand(const QStringList &args)
+Options fatigueOptions()
 {
-    QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral("Hold a force while the muscle tires."));
-    addDesignOptions(p);
-    addSimulationOptions(p);
-    p.addOptions({
-        {QStringLiteral("profile"), QStringLiteral("Fatigue profile: linear or exponential (default)."), QStringLiteral("profile")},
-        {QStringLiteral("final-fraction"), QStringLiteral("beta falls to this fraction (default 0.6)."), QStringLiteral("fraction")},
-        {QStringLiteral("fatigue-time"), QStringLiteral("Linear: time to reach it; exponential: time constant [s] (default 60)."), QStringLiteral("seconds")},
-        {QStringLiteral("steps"), QStringLiteral("Setpoint steps \"t:value,t:value\"."), QStringLiteral("list")},
-    });
-    parseOrThrow(p, args);
+    Options o = designOptions();
+    o << simulationOptions();
+    o << Options{
+        opt("profile", "Fatigue profile: how beta falls.", "profile").unit("none").def("exponential").range("linear|exponential"),
+        opt("final-fraction", "beta falls to this fraction of the patient's.", "fraction").unit("none").def("0.6").range("above 0, at most 1"),
+        opt("fatigue-time", "Linear: time to reach the final fraction; exponential: its time constant.", "seconds").unit("s").def("60").range("above 0"),
+        opt("steps", "Setpoint steps \"t:value,t:value\".", "list").unit("s:V").def("none (one step)").range("t >= 0, finite values"),
+    };
+    return o;
+}
+
+int runFatigueCommand(const QCommandLineParser &p)
+{
     FatigueSpec f;
     f.nominal = studySpecFromOptions(p, true);
     f.durationS = p.isSet(QStringLiteral("duration")) ? f.nominal.simulation.durationS : 120.0;
@@ -168,6 +181,7 @@ int runFatigueCommand(const QStringList &args)
     const FatigueResult r = runFatigue(f);
     if (!r.ok())
         throw UsageError(r.error);
+    noteAveragePatient(p);
     if (p.isSet(QStringLiteral("csv"))) {
         const auto &t = r.loop.trace;
         if (auto e = io::writeCsvFile(p.value(QStringLiteral("csv")), {"t", "r", "y", "u", "e", "betaFraction"},
