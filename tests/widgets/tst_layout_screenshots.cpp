@@ -67,21 +67,15 @@ const ViewSpec Views[] = {
     {"chair.deviceFrames", 1, "wheelchairViews", 3, "frames"},
 };
 
-/// Views other engineers are restructuring while this test was written (issue 6, "not yours"): their findings are
-/// printed as warnings instead of failing. Remove an entry once its view is fixed; the test then guards it too.
+/// Views that cannot pass yet: their findings are printed as warnings instead of failing. Each entry names the
+/// widget and what it needs; remove it once its view is fixed, and the test guards it too.
 const char *const KnownFailures[] = {
-    "eenm.robustness",   // empty panes show 0..5 axes and empty legends; the hint squeezed (robustness_view)
-    "eenm.fatigue",      // the same pane (robustness_view)
-    "eenm.stimulator",   // the exchange log and parameter names (widgets/device/pic18_panel)
-    "chair.device",      // parameter names clipped (widgets/device/dsp_panel)
-    "chair.deviceFrames", // the telemetry legend over the data once "Frames exchanged" is open (dsp_panel)
+    "", // none: every view of both tabs passes at 1280x800 and 1920x1080 in en and pt_BR
 };
 
-// Only at 1280x800, found once every branch of the trust and device-link work was merged: the window needs 812 px
-// of height (800 px available), and on the step view the legend beside the ideal overlay covers the ideal curve
-// near t = 0 and makes the force plot's minimum width 811 px (577 px given). At 1920x1080 these views are checked.
+// Only at 1280x800.
 const char *const KnownFailuresAt1280x800[] = {
-    "eenm.step", "chair.speedLoops", "chair.motion", "chair.motionMeasured", "chair.sipPuff", "chair.sipPuffLive",
+    "", // none
 };
 
 bool isKnownFailure(const QString &key, QSize size)
@@ -449,6 +443,25 @@ private:
         QCPLegend *legend = plot->legend;
         if (!legend || !legend->visible() || legend->itemCount() == 0 || !plot->axisRect())
             return;
+        // Every entry whole and inside the plot: a legend row wider than the plot cuts its last entries off.
+        for (int i = 0; i < legend->itemCount(); ++i) {
+            QCPAbstractLegendItem *item = legend->item(i);
+            if (!item)
+                continue; // an empty cell of a wrapped legend
+            const QRect r = item->outerRect();
+            const int need = item->minimumOuterSizeHint().width();
+            auto *pi = qobject_cast<QCPPlottableLegendItem *>(item);
+            const QString name = pi ? pi->plottable()->name() : QStringLiteral("#%1").arg(i);
+            if (r.width() + Slack < need || r.right() > plot->width() + Slack || r.left() < -Slack
+                || r.bottom() > plot->height() + Slack || r.top() < -Slack) {
+                findings << QStringLiteral("%1: the legend entry \"%2\" is cut off (%3 px of %4 shown, at x %5..%6 in a "
+                                           "plot %7 px wide)")
+                                .arg(plotName, name)
+                                .arg(qMax(0, qMin(r.right(), plot->width()) - qMax(r.left(), 0)))
+                                .arg(need).arg(r.left()).arg(r.right()).arg(plot->width());
+                return;
+            }
+        }
         if (legend->layout() != plot->axisRect()->insetLayout())
             return; // outside the axis rect: it covers nothing
         const QRectF box = QRectF(legend->outerRect()).adjusted(1, 1, -1, -1);
@@ -510,6 +523,19 @@ private:
         return t0 <= t1;
     }
 };
+
+/// For REHAB_LAYOUT_DEBUG: the widgets whose minimum width (or height) is near the window's, the chain that makes it.
+void dumpMinimumSizes(const QWidget *w, int depth = 0)
+{
+    if (depth > 14 || !w->isVisibleTo(w->window()))
+        return;
+    const QSize m = w->minimumSizeHint(), mn = w->minimumSize();
+    if (m.width() >= 150 || mn.width() >= 150 || m.height() >= 300)
+        qInfo("%*s%s min hint %dx%d min %dx%d", depth * 2, "", qPrintable(describe(w)), m.width(), m.height(), mn.width(), mn.height());
+    for (const QObject *o : w->children())
+        if (auto *c = qobject_cast<const QWidget *>(o); c && !c->isWindow())
+            dumpMinimumSizes(c, depth + 1);
+}
 
 void settle()
 {
@@ -573,6 +599,40 @@ private slots:
         m_window.reset();
         installTranslations(QStringLiteral("en"));
         QLocale::setDefault(QLocale::c());
+    }
+
+    /// The window fits a 1280x800 screen with room for a taskbar: Qt would otherwise make it larger than the screen.
+    void windowFitsSmallScreen_data()
+    {
+        QTest::addColumn<QString>("language");
+        QTest::newRow("en") << QStringLiteral("en");
+        QTest::newRow("pt_BR") << QStringLiteral("pt_BR");
+    }
+
+    void windowFitsSmallScreen()
+    {
+        QFETCH(QString, language);
+        MainWindow *w = windowIn(language);
+        QVERIFY(w);
+        w->resize(1280, 760);
+        // every view of both tabs shown once, as a user would, so that each has laid out its content
+        for (const ViewSpec &spec : Views) {
+            w->tabs()->setCurrentIndex(spec.mainTab);
+            w->findChild<QTabWidget *>(QLatin1String(spec.innerTabs))->setCurrentIndex(spec.innerIndex);
+            settle();
+        }
+        if (qEnvironmentVariableIsSet("REHAB_LAYOUT_DEBUG"))
+            for (const ViewSpec &spec : Views) {
+                w->tabs()->setCurrentIndex(spec.mainTab);
+                w->findChild<QTabWidget *>(QLatin1String(spec.innerTabs))->setCurrentIndex(spec.innerIndex);
+                settle();
+                qInfo("== %s", spec.key);
+                dumpMinimumSizes(w);
+            }
+        const QSize hint = w->minimumSizeHint();
+        QVERIFY2(hint.width() <= 1280, qPrintable(QStringLiteral("the window needs %1 px of width").arg(hint.width())));
+        QVERIFY2(hint.height() <= 760, qPrintable(QStringLiteral("the window needs %1 px of height").arg(hint.height())));
+        QCOMPARE(w->size(), QSize(1280, 760));
     }
 
     void everyViewFits_data()

@@ -530,14 +530,15 @@ private slots:
             QSignalSpy doneF(fv, &FatigueView::finished);
             fv->run();
             QVERIFY(doneF.wait(30000) || doneF.count() == 1);
-            // the plots get most of the window; the settings stay a compact block above them
+            // the plots get most of the window; the settings stay a compact block above them (four rows of two
+            // fields: with three fields a row the view needed 599 px and the window more than a 1280 px screen)
             views->setCurrentIndex(1);
             QTest::qWait(50);
             const QSize envelope = child<ResponsePlot>(rv, "robustnessEnvelopePlot")->size();
             const QSize scatter = child<ResponsePlot>(rv, "robustnessScatterPlot")->size();
-            QVERIFY2(envelope.width() >= rv->width() * 9 / 10 && envelope.height() >= 280,
+            QVERIFY2(envelope.width() >= rv->width() * 9 / 10 && envelope.height() >= 250,
                      qPrintable(QStringLiteral("envelope %1 x %2").arg(envelope.width()).arg(envelope.height())));
-            QVERIFY2(scatter.width() >= rv->width() * 9 / 10 && scatter.height() >= 230,
+            QVERIFY2(scatter.width() >= rv->width() * 9 / 10 && scatter.height() >= 200,
                      qPrintable(QStringLiteral("scatter %1 x %2").arg(scatter.width()).arg(scatter.height())));
             QVERIFY(child<QWidget>(rv, "robustnessRunButton")->geometry().bottom() < rv->height() / 5);
             views->setCurrentIndex(2);

@@ -175,10 +175,13 @@ Pic18Panel::Pic18Panel(QWidget *parent)
     rv->addWidget(m_progress);
     rv->addWidget(m_field);
     rv->addWidget(m_result);
-    auto *consoleBox = new QGroupBox(tr("What was exchanged (blue: sent by this computer; black: the board's texts "
-                                        "and echoes)"),
-                                     this);
+    // the colour key below the title, wrapped: as the title it made the panel 559 px wide
+    auto *consoleBox = new QGroupBox(tr("What was exchanged"), this);
     auto *cv = new QVBoxLayout(consoleBox);
+    auto *consoleKey = new QLabel(tr("Blue: sent by this computer; black: the board's texts and echoes."), consoleBox);
+    consoleKey->setObjectName(QStringLiteral("consoleKeyLabel"));
+    consoleKey->setWordWrap(true);
+    cv->addWidget(consoleKey);
     cv->addWidget(m_console);
 
     auto *layout = new QVBoxLayout(this);

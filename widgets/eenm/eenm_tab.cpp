@@ -19,6 +19,7 @@
 #include <QFileInfo>
 #include <QLocale>
 #include <QMessageBox>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -28,12 +29,15 @@
 #include <QTabWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace rehab::widgets {
 
 using namespace rehab::eenm;
 
 namespace {
-constexpr int ComboFirstShowSlackPx = 12;
+constexpr int ComboFirstShowSlackPx = 6;
+constexpr int RightColumnMinPx = 340;
 }
 
 EenmTab::EenmTab(QWidget *parent)
@@ -85,12 +89,14 @@ EenmTab::EenmTab(QWidget *parent)
     reset->setToolTip(tr("Show all the data again (Ctrl+0, or double-click a plot)."));
     connect(reset, &QPushButton::clicked, this, &EenmTab::resetZoom);
 
-    auto *buttons = new QHBoxLayout;
-    buttons->addWidget(design);
-    buttons->addWidget(m_compareButton);
-    buttons->addWidget(clearCompare);
-    buttons->addStretch(1);
-    buttons->addWidget(reset);
+    // two rows: on one row the four buttons made the step view 531 px wide in pt_BR, and the window wider than a
+    // 1280 px screen
+    auto *buttons = new QGridLayout;
+    buttons->addWidget(design, 0, 0);
+    buttons->addWidget(m_compareButton, 0, 1);
+    buttons->addWidget(clearCompare, 1, 1);
+    buttons->addWidget(reset, 1, 3);
+    buttons->setColumnStretch(2, 1);
 
     m_staleLabel = new QLabel(this);
     m_staleLabel->setObjectName(QStringLiteral("staleLabel"));
@@ -142,7 +148,12 @@ EenmTab::EenmTab(QWidget *parent)
     rightScroll->setWidget(m_results);
     rightScroll->setWidgetResizable(true);
     rightScroll->setFrameShape(QFrame::NoFrame);
-    rightScroll->setMinimumWidth(340); // the gains with their Copy buttons and the metrics without scrolling
+    // the gains with their Copy buttons and the metrics without scrolling sideways, plus the vertical scroll bar
+    m_results->ensurePolished();
+    // (at least RightColumnMinPx: the implementation's names, "Timer 0 increments N", on one or two lines)
+    rightScroll->setMinimumWidth(std::max(RightColumnMinPx, m_results->minimumSizeHint().width()
+                                                                + rightScroll->verticalScrollBar()->sizeHint().width()
+                                                                + ComboFirstShowSlackPx));
 
     auto *split = new QSplitter(Qt::Horizontal, this);
     split->setObjectName(QStringLiteral("eenmSplitter"));

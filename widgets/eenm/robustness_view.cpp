@@ -154,18 +154,19 @@ RobustnessView::RobustnessView(QWidget *parent)
     m_status = new QLabel(this);
     m_status->setObjectName(QStringLiteral("robustnessStatus"));
     m_status->setWordWrap(true);
-    // two rows of label and field pairs (the ranges, then how the family is drawn), the status below
+    // rows of two label and field pairs (the ranges, then how the family is drawn), the status below: three pairs
+    // a row made the view 599 px wide in pt_BR
     addField(grid, 0, 0, tr("β range:"), m_beta);
     addField(grid, 0, 1, tr("ξ range:"), m_xi);
-    addField(grid, 0, 2, tr("ωn range:"), m_wn);
-    addField(grid, 1, 0, tr("Sampling:"), m_sampling);
-    addField(grid, 1, 1, tr("Patients:"), m_samples);
-    addField(grid, 1, 2, tr("Seed:"), m_seed);
-    addField(grid, 2, 2, tr("Grid points:"), m_grid);
-    grid->addWidget(m_runButton, 2, 0, 1, 2);
+    addField(grid, 1, 0, tr("ωn range:"), m_wn);
+    addField(grid, 1, 1, tr("Sampling:"), m_sampling);
+    addField(grid, 2, 0, tr("Patients:"), m_samples);
+    addField(grid, 2, 1, tr("Seed:"), m_seed);
+    addField(grid, 3, 1, tr("Grid points:"), m_grid);
+    grid->addWidget(m_runButton, 3, 0, 1, 2);
     // the hint on a row of its own across the whole box, not squeezed into the last column
-    grid->addWidget(m_status, 3, 0, 1, 7);
-    grid->setColumnStretch(6, 1);
+    grid->addWidget(m_status, 4, 0, 1, 5);
+    grid->setColumnStretch(4, 1);
 
     m_summary = new QLabel(this);
     m_summary->setObjectName(QStringLiteral("robustnessSummary"));
@@ -368,14 +369,15 @@ FatigueView::FatigueView(QWidget *parent)
     m_status = new QLabel(this);
     m_status->setObjectName(QStringLiteral("fatigueStatus"));
     m_status->setWordWrap(true);
+    // two pairs a row (three made the view 618 px wide in pt_BR)
     addField(grid, 0, 0, tr("Profile:"), m_profile);
     addField(grid, 0, 1, tr("Final β:"), m_final);
-    addField(grid, 0, 2, tr("Fatigue time:"), m_time);
-    addField(grid, 1, 0, tr("Setpoint steps:"), m_steps, 2);
-    addField(grid, 1, 2, tr("Session:"), m_duration);
-    grid->addWidget(m_runButton, 2, 0, 1, 2);
-    grid->addWidget(m_status, 3, 0, 1, 7);
-    grid->setColumnStretch(6, 1);
+    addField(grid, 1, 0, tr("Fatigue time:"), m_time);
+    addField(grid, 1, 1, tr("Session:"), m_duration);
+    addField(grid, 2, 0, tr("Setpoint steps:"), m_steps, 2);
+    grid->addWidget(m_runButton, 3, 0, 1, 2);
+    grid->addWidget(m_status, 4, 0, 1, 5);
+    grid->setColumnStretch(4, 1);
     m_verdict = verdictBox(this, "fatigueVerdict");
 
     m_force = new ResponsePlot(this);

@@ -57,6 +57,8 @@ void fillForcePlot(ResponsePlot &plot, const eenm::StudySpec &spec, const eenm::
 {
     plot.clear();
     plot.setAxisLabels(tr("Time [s]"), tr("Force signal y [V]"));
+    // Above the axes, as the controller's: in a corner its long entries covered the curves near t = 0.
+    plot.setLegendAbove(3);
     const double tEnd = spec.simulation.durationS;
     if (r.loop) {
         const control::LoopTrace &tr_ = r.loop->trace;

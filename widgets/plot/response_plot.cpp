@@ -19,6 +19,8 @@
 namespace rehab::widgets {
 
 namespace {
+/// Three stacked plots, a verdict and the settings above them fit the fatigue view of a 1280x800 screen.
+constexpr int MinimumPlotHeightPx = 120;
 Qt::PenStyle penStyle(ResponsePlot::Style s)
 {
     switch (s) {
@@ -66,6 +68,92 @@ void decimate(const std::vector<double> &x, const std::vector<double> &y, QVecto
         dy.push_back(y[n - 1]);
     }
 }
+
+/// Keeps a legend above the axes as many entries a line as the plot's width holds, down to one a line: no entry is
+/// cut off, and the legend never makes the plot (and the window) wider than the screen. A child of the QCustomPlot,
+/// watching its resizes.
+class LegendColumnFitter : public QObject {
+public:
+    LegendColumnFitter(QCustomPlot *plot, int maxColumns)
+        : QObject(plot)
+        , m_plot(plot)
+        , m_maxColumns(maxColumns)
+    {
+        setObjectName(QStringLiteral("legendColumnFitter"));
+        plot->installEventFilter(this);
+    }
+
+    void setMaxColumns(int columns) { m_maxColumns = std::max(1, columns); }
+
+    /// `widthPx`: the width the plot is drawn at (its own when shown; an export's or a report's otherwise).
+    void fit(int widthPx)
+    {
+        QCPLegend *legend = m_plot->legend;
+        const int count = int(entryWidths().size());
+        int columns = std::max(1, std::min(m_maxColumns, count));
+        while (columns > 1 && widthFor(columns) > widthPx)
+            --columns;
+        // the plot may become as narrow as the one-entry-a-line legend needs, not as its widest row
+        m_plot->setMinimumWidth(std::max(MinimumPlotWidthPx, count > 0 ? widthFor(1) : 0));
+        if (legend->wrap() != columns || legend->fillOrder() != QCPLayoutGrid::foColumnsFirst) {
+            legend->setWrap(columns);
+            legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
+            m_plot->replot(QCustomPlot::rpQueuedReplot);
+        }
+    }
+
+    static LegendColumnFitter *of(const QCustomPlot *plot)
+    {
+        return plot->findChild<LegendColumnFitter *>(QStringLiteral("legendColumnFitter"), Qt::FindDirectChildrenOnly);
+    }
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override
+    {
+        if (watched == m_plot && event->type() == QEvent::Resize)
+            fit(m_plot->width());
+        return QObject::eventFilter(watched, event);
+    }
+
+private:
+    static constexpr int MinimumPlotWidthPx = 200;
+
+    /// The entries' widths in their order (the legend's grid has empty cells after its last entry).
+    std::vector<int> entryWidths() const
+    {
+        std::vector<int> widths;
+        for (int i = 0; i < m_plot->legend->itemCount(); ++i)
+            if (QCPAbstractLegendItem *item = m_plot->legend->item(i))
+                widths.push_back(item->minimumOuterSizeHint().width());
+        return widths;
+    }
+
+    int widthFor(int columns) const
+    {
+        const QCPLegend *legend = m_plot->legend;
+        const std::vector<int> entries = entryWidths();
+        std::vector<int> widths(std::size_t(columns), 0);
+        for (std::size_t i = 0; i < entries.size(); ++i) {
+            int &w = widths[i % std::size_t(columns)];
+            w = std::max(w, entries[i]);
+        }
+        int total = legend->margins().left() + legend->margins().right() + (columns - 1) * legend->columnSpacing();
+        for (int w : widths)
+            total += w;
+        return total;
+    }
+
+    QCustomPlot *m_plot;
+    int m_maxColumns;
+};
+
+/// Fits a legend above the axes to `widthPx`, or to what the plot shows when `widthPx` is 0.
+void fitLegendColumns(QCustomPlot *plot, const QWidget *owner, int widthPx = 0)
+{
+    if (LegendColumnFitter *fitter = LegendColumnFitter::of(plot))
+        // a plot drawn for a report is never shown: its layout has not sized the QCustomPlot
+        fitter->fit(widthPx > 0 ? widthPx : owner->isVisible() ? plot->width() : owner->width());
+}
 } // namespace
 
 ResponsePlot::ResponsePlot(QWidget *parent)
@@ -84,7 +172,7 @@ ResponsePlot::ResponsePlot(QWidget *parent)
     m_plot->legend->setFont(legendFont);
     m_plot->legend->setBrush(QColor(255, 255, 255, 220));
     m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignRight | Qt::AlignBottom);
-    m_plot->setMinimumHeight(160);
+    m_plot->setMinimumHeight(MinimumPlotHeightPx);
     connect(m_plot, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent *) { resetView(); });
     setToolTip(tr("Drag to pan, wheel to zoom, double-click to reset the view."));
 }
@@ -123,12 +211,19 @@ void ResponsePlot::setLegendAbove(int columns)
         grid->setRowStretchFactor(0, 0.001);
         grid->setRowSpacing(0);
     }
-    m_plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
-    m_plot->legend->setWrap(std::max(1, columns));
     m_plot->legend->setBorderPen(Qt::NoPen);
     m_plot->legend->setBrush(Qt::NoBrush);
-    m_plot->legend->setMargins(QMargins(6, 2, 6, 0));
+    m_plot->legend->setMargins(QMargins(3, 2, 3, 0));
+    m_plot->legend->setWrap(std::max(1, columns));
+    m_plot->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    // at most `columns` entries a line, fewer when the plot is narrow
+    if (LegendColumnFitter *fitter = LegendColumnFitter::of(m_plot))
+        fitter->setMaxColumns(columns);
+    else
+        new LegendColumnFitter(m_plot, std::max(1, columns));
+    fitLegendColumns(m_plot, this);
 }
+
 
 void ResponsePlot::clear()
 {
@@ -273,6 +368,7 @@ void ResponsePlot::hideFromLegend(const QString &name)
 
 void ResponsePlot::finish()
 {
+    fitLegendColumns(m_plot, this);
     resetView();
 }
 
@@ -371,6 +467,7 @@ double ResponsePlot::yMax() const { return m_plot->yAxis->range().upper; }
 std::optional<QString> ResponsePlot::exportTo(const QString &path, int widthPx, int heightPx)
 {
     const QString ext = QFileInfo(path).suffix().toLower();
+    fitLegendColumns(m_plot, this, widthPx);
     bool ok = false;
     if (ext == QLatin1String("png")) {
         ok = m_plot->savePng(path, widthPx, heightPx, 2.0);
@@ -389,8 +486,10 @@ std::optional<QString> ResponsePlot::exportTo(const QString &path, int widthPx, 
             ok = painter.end();
         }
     } else {
+        fitLegendColumns(m_plot, this);
         return tr("Unknown image type \"%1\": use a file name ending in .png, .svg or .pdf.").arg(ext);
     }
+    fitLegendColumns(m_plot, this); // back to what the screen shows
     if (!ok)
         return tr("Could not write the plot to %1; check that the folder exists and is writable.").arg(path);
     return std::nullopt;
@@ -416,8 +515,10 @@ void ResponsePlot::renderTo(QPainter *painter, double x, double y, int w, int h)
     if (!recorder.begin(&picture))
         return;
     recorder.setMode(QCPPainter::pmVectorized);
+    fitLegendColumns(m_plot, this, w);
     m_plot->toPainter(&recorder, w, h);
     recorder.end();
+    fitLegendColumns(m_plot, this); // back to what the screen shows
     painter->drawPicture(QPointF(x, y), picture);
 }
 

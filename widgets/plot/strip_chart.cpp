@@ -12,6 +12,19 @@
 
 namespace rehab::widgets {
 
+namespace {
+void showAxes(QCustomPlot *plot, bool on)
+{
+    plot->xAxis->setVisible(on);
+    plot->yAxis->setVisible(on);
+    plot->yAxis2->setVisible(on && plot->property("rightAxis").toBool());
+    plot->legend->setVisible(on);
+    for (int i = 0; i < plot->itemCount(); ++i)
+        if (plot->item(i)->objectName() == QLatin1String("placeholder"))
+            plot->item(i)->setVisible(!on);
+}
+} // namespace
+
 StripChart::StripChart(QWidget *parent)
     : QWidget(parent)
     , m_plot(new QCustomPlot(this))
@@ -38,6 +51,16 @@ StripChart::StripChart(QWidget *parent)
     m_plot->plotLayout()->setRowStretchFactor(0, 0.001);
     m_plot->plotLayout()->setRowSpacing(0);
     m_plot->setMinimumHeight(130);
+    // no data yet (not connected): no axes that mean nothing and no legend of empty lines, a hint instead
+    auto *waiting = new QCPItemText(m_plot);
+    waiting->setObjectName(QStringLiteral("placeholder"));
+    waiting->position->setType(QCPItemPosition::ptAxisRectRatio);
+    waiting->position->setCoords(0.5, 0.5);
+    waiting->setPositionAlignment(Qt::AlignCenter);
+    waiting->setText(tr("No telemetry yet"));
+    waiting->setColor(QColor(0x60, 0x60, 0x60));
+    waiting->setClipToAxisRect(false);
+    showAxes(m_plot, false);
 }
 
 StripChart::~StripChart() = default;
@@ -53,7 +76,8 @@ void StripChart::setRightAxis(const QString &label, const std::vector<std::pair<
     auto ticker = QSharedPointer<QCPAxisTickerText>::create();
     for (const auto &[value, text] : ticks)
         ticker->addTick(value, text);
-    m_plot->yAxis2->setVisible(true);
+    m_plot->setProperty("rightAxis", true); // shown with the other axes once there are data
+    m_plot->yAxis2->setVisible(m_plot->xAxis->visible());
     m_plot->yAxis2->setTicker(ticker);
     m_plot->yAxis2->setLabel(label);
     m_plot->yAxis2->setRange(lo, hi);
@@ -100,6 +124,11 @@ void StripChart::redraw(double end, double widthS)
             }
         }
     }
+    bool any = false;
+    for (const QCPGraph *g : m_graphs)
+        any = any || g->dataCount() > 0;
+    if (any != m_plot->xAxis->visible())
+        showAxes(m_plot, any);
     const double span = hi - lo;
     m_plot->xAxis->setRange(end - widthS, end);
     m_plot->yAxis->setRange(lo - 0.06 * span, hi + 0.06 * span);

@@ -18,6 +18,7 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QStyle>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -394,6 +395,23 @@ void MotionView::showMetrics()
         for (int row = 0; row < rows.size(); ++row)
             m_metrics->setItem(row, col, cell(rows[row]));
     }
+    // The stretched columns never narrower than their longest value ("max |W| 0.00107 rad/s"): the comparison
+    // beside the table, once a recording is imported, takes the rest of the row.
+    const int margin = m_metrics->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, m_metrics) + 1;
+    int columns = 0;
+    for (int col = 0; col < m_metrics->columnCount(); ++col) {
+        int widest = 0;
+        const QHeaderView *header = m_metrics->horizontalHeader();
+        const QString title = m_metrics->model()->headerData(col, Qt::Horizontal).toString();
+        for (const QString &line : title.split(QLatin1Char('\n')))
+            widest = std::max(widest, header->fontMetrics().horizontalAdvance(line)
+                                          + 2 * header->style()->pixelMetric(QStyle::PM_HeaderMargin, nullptr, header));
+        for (int row = 0; row < m_metrics->rowCount(); ++row)
+            if (const QTableWidgetItem *item = m_metrics->item(row, col))
+                widest = std::max(widest, m_metrics->fontMetrics().horizontalAdvance(item->text()) + 2 * margin + 2);
+        columns += widest;
+    }
+    m_metrics->setMinimumWidth(columns + m_metrics->verticalHeader()->sizeHint().width() + 2 * m_metrics->frameWidth());
 }
 
 void MotionView::showComparison()
