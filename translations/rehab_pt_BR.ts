@@ -4012,10 +4012,6 @@
         <translation>A janela foi fechada durante o envio (%1). %2</translation>
     </message>
     <message>
-        <source>Writing %1 parameters and reading each one back... (%2 of %3 answers)</source>
-        <translation>Escrevendo %1 parâmetros e lendo cada um de volta... (%2 de %3 respostas)</translation>
-    </message>
-    <message>
         <source>The audit log could not be written: %1</source>
         <translation>O registro de auditoria não pôde ser gravado: %1</translation>
     </message>
@@ -4030,6 +4026,10 @@
     <message>
         <source>Verified.</source>
         <translation>Verificado.</translation>
+    </message>
+    <message>
+        <source>%v of %m answers</source>
+        <translation>%v de %m respostas</translation>
     </message>
 </context>
 <context>
@@ -5462,10 +5462,6 @@
         <translation>Resultado</translation>
     </message>
     <message>
-        <source>What was exchanged (blue: sent by this computer; black: the board's texts and echoes)</source>
-        <translation>O que foi trocado (azul: enviado por este computador; preto: textos e ecos da placa)</translation>
-    </message>
-    <message>
         <source>Virtual stimulator (no hardware needed)</source>
         <translation>Estimulador virtual (sem hardware)</translation>
     </message>
@@ -5636,6 +5632,14 @@
     <message>
         <source>The window was closed during the push. %1</source>
         <translation>A janela foi fechada durante o envio. %1</translation>
+    </message>
+    <message>
+        <source>What was exchanged</source>
+        <translation>O que foi trocado</translation>
+    </message>
+    <message>
+        <source>Blue: sent by this computer; black: the board's texts and echoes.</source>
+        <translation>Azul: enviado por este computador; preto: textos e ecos da placa.</translation>
     </message>
 </context>
 <context>
@@ -6978,6 +6982,13 @@
     <message>
         <source>%1 %2</source>
         <translation>%1 %2</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::StripChart</name>
+    <message>
+        <source>No telemetry yet</source>
+        <translation>Ainda sem telemetria</translation>
     </message>
 </context>
 <context>
