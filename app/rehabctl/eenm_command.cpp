@@ -10,6 +10,8 @@
 #include "core/io/patient_file.h"
 #include "core/io/study_json.h"
 
+#include <QJsonArray>
+
 #include <cmath>
 
 namespace rehab::cli {
@@ -158,6 +160,71 @@ int runSimulate(const QCommandLineParser &p)
     }
     return ExitOk;
 }
+/// The gains whose margins are asked for: the design's, each overridden by --kp, --ki, --kd.
+control::PidGains marginGains(const QCommandLineParser &p, const PidDesign &d)
+{
+    control::PidGains g = d.gains;
+    if (const auto kp = optionalDouble(p, QStringLiteral("kp")))
+        g.kp = *kp;
+    if (const auto ki = optionalDouble(p, QStringLiteral("ki")))
+        g.ki = *ki;
+    if (const auto kd = optionalDouble(p, QStringLiteral("kd")))
+        g.kd = *kd;
+    for (const double k : {g.kp, g.ki, g.kd})
+        if (!std::isfinite(k))
+            throw UsageError(QStringLiteral("--kp, --ki and --kd must be finite numbers"));
+    return g;
+}
+
+QString optionalText(const std::optional<double> &v, const QString &unit, int digits = 6)
+{
+    return v ? QString::number(*v, 'g', digits) + unit : QStringLiteral("none");
+}
+
+int runMargins(const QCommandLineParser &p)
+{
+    const StudySpec spec = studySpecFromOptions(p, false);
+    const DesignResult design = designPid(spec.patient, spec.design);
+    if (!design.design)
+        throw UsageError(design.error);
+    noteAveragePatient(p);
+    const control::PidGains g = marginGains(p, *design.design);
+    const double ts = spec.design.samplingTimeS;
+    const control::StabilityMargins m = control::discreteMargins(digitalPid(g, ts).series(design.design->plantDiscrete));
+    const std::vector<Diagnostic> findings = marginFindings(m);
+    if (p.isSet(QStringLiteral("json"))) {
+        QJsonObject o = io::marginsToJson(m);
+        o.insert(QStringLiteral("kp"), g.kp);
+        o.insert(QStringLiteral("ki"), g.ki);
+        o.insert(QStringLiteral("kd"), g.kd);
+        o.insert(QStringLiteral("ts"), ts);
+        QJsonArray f;
+        for (const Diagnostic &d : findings)
+            f.append(QJsonObject{{QStringLiteral("code"), d.code}, {QStringLiteral("severity"), severityKey(d.severity)},
+                                 {QStringLiteral("message"), d.message}});
+        o.insert(QStringLiteral("findings"), f);
+        printJson(o);
+        return ExitOk;
+    }
+    printLine(QStringLiteral("Loop: the firmware's PID (Kp %1, Ki %2, Kd %3) on the ZOH plant at Ts = %4 s, broken at the plant input")
+                  .arg(sci(g.kp), sci(g.ki), sci(g.kd))
+                  .arg(ts));
+    printLine(m.stable ? QStringLiteral("Closed loop: stable")
+                       : QStringLiteral("Closed loop: UNSTABLE (%1 poles on or outside the unit circle)").arg(m.unstablePoles));
+    printLine(QStringLiteral("Gain margin = %1 (%2) at %3")
+                  .arg(optionalText(m.gainMargin, QString()), optionalText(m.gainMarginDb, QStringLiteral(" dB"), 4),
+                       optionalText(m.phaseCrossoverRadS, QStringLiteral(" rad/s"))));
+    printLine(QStringLiteral("Phase margin = %1 at %2").arg(optionalText(m.phaseMarginDeg, QStringLiteral(" deg"), 5),
+                                                            optionalText(m.gainCrossoverRadS, QStringLiteral(" rad/s"))));
+    printLine(QStringLiteral("Delay margin = %1").arg(optionalText(m.delayMarginS, QStringLiteral(" s"))));
+    printLine(QStringLiteral("Sensitivity peak Ms = %1 at %2 rad/s (modulus margin %3)")
+                  .arg(QString::number(m.sensitivityPeak, 'g', 6), QString::number(m.sensitivityPeakRadS, 'g', 6),
+                       QString::number(m.modulusMargin, 'g', 6)));
+    printLine(QStringLiteral("Closed-loop bandwidth = %1").arg(optionalText(m.bandwidthRadS, QStringLiteral(" rad/s"))));
+    for (const Diagnostic &d : findings)
+        printLine(QStringLiteral("%1: %2").arg(d.severity == Severity::Danger ? QStringLiteral("Danger") : QStringLiteral("Warning"), d.message));
+    return ExitOk;
+}
 } // namespace
 
 std::vector<Command> eenmCommands()
@@ -169,11 +236,18 @@ std::vector<Command> eenmCommands()
                          .unit("path").def("none").range("a writable file"));
     Options simulate = designOptions();
     simulate << simulationOptions();
+    Options margins = designOptions();
+    for (const Option &o : simulationOptions())
+        if (o.name == QLatin1String("kp") || o.name == QLatin1String("ki") || o.name == QLatin1String("kd"))
+            margins.push_back(o);
     return {
         {g, QStringLiteral("design"), QStringLiteral("Design the stimulator's PID for a patient."), design,
          QStringLiteral("rehabctl eenm design --preset p1 --settling 4 --ts 0.001 --json"), runDesign},
         {g, QStringLiteral("simulate"), QStringLiteral("Simulate the stimulator's digital loop."), simulate,
          QStringLiteral("rehabctl eenm simulate --preset avg --firmware --duration 10 --csv trace.csv"), runSimulate},
+        {g, QStringLiteral("margins"),
+         QStringLiteral("Stability margins of the digital loop: gain, phase and delay margins, sensitivity peak, bandwidth."),
+         margins, QStringLiteral("rehabctl eenm margins --preset p1 --kp 0.2 --ki 1 --json"), runMargins},
         {g, QStringLiteral("robustness"), QStringLiteral("Evaluate one design over a family of patients."), robustnessOptions(),
          QStringLiteral("rehabctl eenm robustness --preset avg --beta-range 20% --samples 200 --json"), runRobustnessCommand},
         {g, QStringLiteral("fatigue"), QStringLiteral("Hold a force while the muscle tires."), fatigueOptions(),

@@ -30,6 +30,7 @@ private slots:
     void textOutput();
     void robustnessAndFatigue();
     void identify();
+    void margins();
 
 private:
     using Run = rehab::test::CliRun;
@@ -419,6 +420,42 @@ void TestRehabctlEenm::identify()
     QCOMPARE(rehabctl({"eenm", "design", "--patient", saved}).exitCode, 0);
     QCOMPARE(rehabctl({"eenm", "identify", "--csv", trace}).exitCode, 2); // the u column is not a step: refused
     QCOMPARE(rehabctl({"eenm", "identify"}).exitCode, 2);
+}
+
+/// `eenm margins`: the keys of the issue, the design's margins (as tst_margins checks them against SciPy), and the
+/// findings of hand-tuned gains.
+void TestRehabctlEenm::margins()
+{
+    const Run designed = rehabctl({QStringLiteral("eenm"), QStringLiteral("margins"), QStringLiteral("--preset"), QStringLiteral("avg"),
+                                   QStringLiteral("--json")});
+    QCOMPARE(designed.exitCode, 0);
+    const QJsonObject d = designed.json();
+    for (const char *key : {"gainMargin", "gainMarginDb", "phaseMarginDeg", "gainCrossoverRadS", "phaseCrossoverRadS",
+                            "delayMarginS", "sensitivityPeak", "bandwidthRadS", "stable", "kp", "ki", "kd", "ts", "findings"})
+        QVERIFY2(d.contains(QLatin1String(key)), key);
+    QVERIFY(d.value(QStringLiteral("stable")).toBool());
+    QVERIFY(std::abs(d.value(QStringLiteral("phaseMarginDeg")).toDouble() - 89.9342945) < 1e-5);
+    QVERIFY(d.value(QStringLiteral("findings")).toArray().isEmpty());
+
+    const Run tuned = rehabctl({QStringLiteral("eenm"), QStringLiteral("margins"), QStringLiteral("--preset"), QStringLiteral("avg"),
+                                QStringLiteral("--kp"), QStringLiteral("0.2"), QStringLiteral("--ki"), QStringLiteral("1"),
+                                QStringLiteral("--kd"), QStringLiteral("0"), QStringLiteral("--json")});
+    QCOMPARE(tuned.exitCode, 0);
+    const QJsonObject t = tuned.json();
+    QCOMPARE(t.value(QStringLiteral("kp")).toDouble(), 0.2);
+    QVERIFY(std::abs(t.value(QStringLiteral("phaseMarginDeg")).toDouble() - 24.65) < 0.01);
+    QStringList codes;
+    for (const QJsonValue &f : t.value(QStringLiteral("findings")).toArray())
+        codes << f.toObject().value(QStringLiteral("code")).toString();
+    QCOMPARE(codes, QStringList({QStringLiteral("phase-margin"), QStringLiteral("sensitivity-peak")}));
+
+    const Run text = rehabctl({QStringLiteral("eenm"), QStringLiteral("margins"), QStringLiteral("--preset"), QStringLiteral("avg"),
+                               QStringLiteral("--kp"), QStringLiteral("0.02"), QStringLiteral("--ki"), QStringLiteral("3")});
+    QCOMPARE(text.exitCode, 0);
+    QVERIFY2(text.out.contains("UNSTABLE (2 poles") && text.out.contains("Danger:"), text.out.constData());
+    const Run bad = rehabctl({QStringLiteral("eenm"), QStringLiteral("margins"), QStringLiteral("--preset"), QStringLiteral("avg"),
+                              QStringLiteral("--kp"), QStringLiteral("nan")});
+    QCOMPARE(bad.exitCode, 2);
 }
 
 QTEST_GUILESS_MAIN(TestRehabctlEenm)
