@@ -25,6 +25,17 @@ endif()
 option(REHAB_WERROR "Treat warnings as errors" ON)
 option(REHAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(REHAB_BUILD_GUI "Build the widgets library and rehab-workbench" ON)
+option(REHAB_UNITY_BUILD "Compile the libraries' sources in unity groups (one translation unit per group)" ON)
+
+# rehab_unity_group(<target> <group> <source>...): with REHAB_UNITY_BUILD, these sources of <target> (relative to the
+# calling folder) compile as one translation unit. Sources in no group compile alone, as do sources with their own
+# compile options. Files of one group must not define the same helper names (anonymous namespaces, statics).
+function(rehab_unity_group target group)
+  if(REHAB_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+    set_source_files_properties(${ARGN} TARGET_DIRECTORY ${target} PROPERTIES UNITY_GROUP ${target}_${group})
+  endif()
+endfunction()
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort Test)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -45,6 +56,10 @@ if(REHAB_SANITIZE)
 endif()
 target_compile_definitions(rehab_build_flags INTERFACE
   REHAB_VERSION="${PROJECT_VERSION}")
+# RelWithDebInfo with line tables only (-g1): enough for backtraces and perf, and Eigen's templates no longer cost a
+# third of a file's compile time and most of its object size (state_space.cpp: 33 s and 24 MB with -g, 20 s and 3 MB).
+set(REHAB_DEBUG_INFO -g1 CACHE STRING "Debug-info option added to RelWithDebInfo builds (-g for full debug info)")
+target_compile_options(rehab_build_flags INTERFACE $<$<CONFIG:RelWithDebInfo>:${REHAB_DEBUG_INFO}>)
 
 # Link with lld when the compiler can: a test runner links in a third of ld.bfd's CPU time (0.5 s against 1.4 s).
 include(CheckLinkerFlag)

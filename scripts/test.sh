@@ -16,8 +16,11 @@ echo "== tests: normal build"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
 echo "== tests: AddressSanitizer + UndefinedBehaviorSanitizer build"
-# -g1: line tables are enough for the sanitizers' stack traces and build faster than full debug info
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-g1 -DREHAB_SANITIZE=ON
+# -g1: line tables are enough for the sanitizers' stack traces and build faster than full debug info.
+# Ninja for a new folder (see bootstrap.sh); an existing one keeps its generator.
+gen=()
+[ -f build-asan/CMakeCache.txt ] || gen=(-G Ninja)
+cmake -S . -B build-asan "${gen[@]}" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-g1 -DREHAB_SANITIZE=ON
 cmake --build build-asan -j"$jobs"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0

@@ -8,6 +8,14 @@ add_library(rehab_test_runner STATIC support/test_runner.cpp)
 target_include_directories(rehab_test_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rehab_test_runner PRIVATE rehab_build_flags)
 
+# Seconds each long test took (ASan build, -j2, the slowest of the two builds): ctest -j starts the costliest first
+# when it has no timings of its own yet (a clean clone), so a long test does not start last and run alone.
+set(REHAB_TEST_COSTS
+  tst_session_recovery=39 tst_language_switch=39 tst_robustness_view=36 tst_chair_report=32 tst_main_window=26
+  tst_value_fields=21 tst_rehabctl_eenm=21 tst_pic18_panel=19 tst_pic18_device=15 tst_device_cli=15 tst_dsp_panel=15
+  tst_chair_files=13 tst_speed_loop_view=12 tst_wheelchair_device=11 tst_layout_screenshots=10 tst_routh=10
+  tst_stability_region=10)
+
 # rehab_add_test(<name> [LIBS lib...] [LABELS label...] [TIMEOUT s] [DEPENDS target...]): <name>.cpp of the calling
 # folder joins that folder's runner, tst_<folder> (tests/core/control -> tst_core_control): one executable and one
 # link per folder instead of one per file. ctest runs `tst_<folder> <name>`, which runs that file's QTEST_MAIN.
@@ -40,9 +48,16 @@ function(rehab_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 120)
   endif()
+  set(cost 1)
+  foreach(entry IN LISTS REHAB_TEST_COSTS)
+    if(entry MATCHES "^${name}=([0-9]+)$")
+      set(cost ${CMAKE_MATCH_1})
+    endif()
+  endforeach()
   set_tests_properties(${name} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C.UTF-8"
     TIMEOUT ${T_TIMEOUT}
+    COST ${cost}
     LABELS "${T_LABELS}")
 endfunction()
 
