@@ -10,5 +10,3 @@ add_library(rehab_virtual STATIC
   wheelchair_device.cpp
 )
 target_link_libraries(rehab_virtual PUBLIC rehab_core PRIVATE rehab_build_flags)
-rehab_unity_group(rehab_virtual pic18 pty_link.cpp board_runner.cpp pic18_device.cpp chair_flash.cpp flow_script.cpp)
-rehab_unity_group(rehab_virtual chair chair_drive.cpp wheelchair_device.cpp)

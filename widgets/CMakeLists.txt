@@ -39,18 +39,18 @@ target_link_libraries(rehab_widgets
   PUBLIC rehab_core rehab_virtual Qt6::Widgets Qt6::PrintSupport Qt6::Svg QCustomPlotQt6::QCustomPlotQt6
   PRIVATE rehab_build_flags)
 # Unity groups: the Qt Widgets and QCustomPlot headers parsed once per group instead of once per file. Files that
-# define the same helper names (e.g. pic18_panel and dsp_panel) sit in different groups.
+# define the same helper names (e.g. pic18_panel and dsp_panel, or their own tr()) sit in different groups.
 rehab_unity_group(rehab_widgets eenm eenm/patient_panel.cpp eenm/spec_panel.cpp eenm/results_panel.cpp eenm/eenm_tab.cpp
-  eenm/clinician_words.cpp eenm/study_plots.cpp eenm/output_limit_editor.cpp)
+  eenm/clinician_words.cpp eenm/output_limit_editor.cpp)
 rehab_unity_group(rehab_widgets plots eenm/robustness_plots.cpp eenm/robustness_view.cpp eenm/identify_dialog.cpp
   plot/response_plot.cpp plot/region_plot.cpp plot/strip_chart.cpp)
-rehab_unity_group(rehab_widgets report report/eenm_report.cpp report/report_layout.cpp report/report_details_dialog.cpp
-  report/chair_report.cpp wheelchair/wheelchair_tab.cpp)
+rehab_unity_group(rehab_widgets report report/eenm_report.cpp report/report_details_dialog.cpp wheelchair/wheelchair_tab.cpp)
 rehab_unity_group(rehab_widgets chair wheelchair/chair_panel.cpp wheelchair/motion_view.cpp wheelchair/floor_plan_view.cpp
-  wheelchair/motor_identify_dialog.cpp)
-rehab_unity_group(rehab_widgets chair_b wheelchair/speed_loop_view.cpp wheelchair/chair_document.cpp device/dsp_panel.cpp)
+  wheelchair/motor_identify_dialog.cpp report/report_layout.cpp)
+rehab_unity_group(rehab_widgets chair_b wheelchair/speed_loop_view.cpp wheelchair/chair_document.cpp device/dsp_panel.cpp
+  eenm/study_plots.cpp)
 rehab_unity_group(rehab_widgets device device/pic18_panel.cpp device/frame_console.cpp device/port_combo.cpp spin_box.cpp
-  translations.cpp wheelchair/sip_puff_view.cpp)
+  translations.cpp wheelchair/sip_puff_view.cpp report/chair_report.cpp)
 rehab_unity_group(rehab_widgets main main_window.cpp session_recovery.cpp)
 
 qt_add_resources(rehab_widgets rehab_widgets_icons

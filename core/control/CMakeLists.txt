@@ -11,10 +11,10 @@ target_sources(rehab_core PRIVATE
   jury.cpp
   stability_region.cpp
 )
-# Eigen's eigenvalue solver is instantiated once for the three files that use it.
+# Eigen's eigenvalue solver is instantiated once for the three files that use it. (The rest of rehab_core is not in
+# unity groups: nearly every file defines its own tr() helper for lupdate's contexts, and its compile time is Eigen's
+# code generation, not header parsing.)
 rehab_unity_group(rehab_core eigen polynomial.cpp state_space.cpp routh.cpp)
-rehab_unity_group(rehab_core control_sim discretize.cpp loop_simulator.cpp)
-rehab_unity_group(rehab_core control transfer_function.cpp step_metrics.cpp jury.cpp stability_region.cpp)
 if(REHAB_SANITIZE)
   # The sanitizer build is -O0, where Eigen's solver is ~30x slower: tst_routh and tst_stability_region (roots of
   # thousands of polynomials) took 116 s and 90 s. -O1 for the root finding and the region sweeps keeps them checked

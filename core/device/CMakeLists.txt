@@ -18,7 +18,3 @@ target_sources(rehab_core PRIVATE
 )
 # serial_link.h exposes QSerialPort's enums in SerialSettings.
 target_link_libraries(rehab_core PUBLIC Qt6::SerialPort)
-rehab_unity_group(rehab_core device_pic18
-  pic18_config.cpp pic18_protocol.cpp serial_link.cpp pic18_session.cpp pic18_readback.cpp audit_log.cpp crc16.cpp)
-rehab_unity_group(rehab_core device_dsp
-  readout_parser.cpp dsp_protocol.cpp dsp_engine.cpp dsp_session.cpp link_worker.cpp devsim_registry.cpp dsp_monitor.cpp)

@@ -10,5 +10,3 @@ target_sources(rehab_core PRIVATE
   robustness.cpp
   patient_identification.cpp
 )
-rehab_unity_group(rehab_core eenm_a patient.cpp pid_design.cpp pic_timer.cpp sizing.cpp)
-rehab_unity_group(rehab_core eenm_b firmware_format.cpp eenm_study.cpp robustness.cpp patient_identification.cpp)

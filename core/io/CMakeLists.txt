@@ -7,4 +7,3 @@ target_sources(rehab_core PRIVATE
   chair_file.cpp
 )
 target_sources(rehab_core PRIVATE flow_recording.cpp)
-rehab_unity_group(rehab_core io patient_file.cpp csv.cpp study_json.cpp chair_file.cpp flow_recording.cpp)

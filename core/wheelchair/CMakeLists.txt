@@ -13,7 +13,3 @@ target_sources(rehab_core PRIVATE
   motion_recording.cpp
 )
 target_sources(rehab_core PRIVATE flow_synthesis.cpp)
-rehab_unity_group(rehab_core wheelchair_a kinematics.cpp motor_model.cpp drive_command.cpp motor_identification.cpp
-  sip_puff_decoder.cpp)
-rehab_unity_group(rehab_core wheelchair_b drive_simulator.cpp motor_loop.cpp chair_setup.cpp motion_response.cpp
-  motion_recording.cpp flow_synthesis.cpp)
