@@ -13,8 +13,8 @@ target_link_libraries(rehab_test_runner PRIVATE rehab_build_flags)
 set(REHAB_TEST_COSTS
   tst_session_recovery=39 tst_language_switch=39 tst_robustness_view=36 tst_chair_report=32 tst_main_window=26
   tst_value_fields=21 tst_rehabctl_eenm=21 tst_pic18_panel=19 tst_pic18_device=15 tst_device_cli=15 tst_dsp_panel=15
-  tst_chair_files=13 tst_speed_loop_view=12 tst_wheelchair_device=11 tst_layout_screenshots=10 tst_routh=10
-  tst_stability_region=10)
+  tst_chair_files=13 tst_speed_loop_view=12 tst_wheelchair_device=11 tst_layout_screenshots=10 tst_routh=16
+  tst_stability_region=14)
 
 # rehab_add_test(<name> [LIBS lib...] [LABELS label...] [TIMEOUT s] [DEPENDS target...]): <name>.cpp of the calling
 # folder joins that folder's runner, tst_<folder> (tests/core/control -> tst_core_control): one executable and one

@@ -16,9 +16,9 @@ target_sources(rehab_core PRIVATE
 # code generation, not header parsing.)
 rehab_unity_group(rehab_core eigen polynomial.cpp state_space.cpp routh.cpp)
 if(REHAB_SANITIZE)
-  # The sanitizer build is -O0, where Eigen's solver is ~30x slower: tst_routh and tst_stability_region (roots of
-  # thousands of polynomials) took 116 s and 90 s. -O1 for the root finding and the region sweeps keeps them checked
-  # by the sanitizers and fast. (These files then compile alone: they have their own options.)
+  # The sanitizer build is -O0, where Eigen's eigenvalue solver is slow: tst_routh (roots of 68 000 polynomials) took
+  # 132 s of CPU, 5.5 s with these four files at -O1, still under both sanitizers; tst_stability_region 90 s -> 4.7 s.
+  # Compiling them at -O1 costs about 100 s of CPU more (routh.cpp 116 s). They compile alone (own options).
   set_source_files_properties(polynomial.cpp routh.cpp jury.cpp stability_region.cpp TARGET_DIRECTORY rehab_core
     PROPERTIES COMPILE_OPTIONS -O1)
 endif()
