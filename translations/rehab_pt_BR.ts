@@ -1038,6 +1038,22 @@
         <source>ωn = %1 rad/s is outside the range of measured patients (%2 to %3 rad/s, Law &amp; Shields 2006); check the value and its unit (rad/s, not Hz).</source>
         <translation>ωn = %1 rad/s está fora da faixa dos pacientes medidos (%2 a %3 rad/s, Law &amp; Shields 2006); confira o valor e sua unidade (rad/s, não Hz).</translation>
     </message>
+    <message>
+        <source>The digital loop is unstable with these gains (closed-loop poles on or outside the unit circle: %1). Do not use them.</source>
+        <translation>A malha digital é instável com estes ganhos (polos de malha fechada sobre ou fora do círculo unitário: %1). Não os use.</translation>
+    </message>
+    <message>
+        <source>Gain margin %1 dB (below %2 dB): a patient whose gain is %3 times larger makes the loop unstable.</source>
+        <translation>Margem de ganho de %1 dB (abaixo de %2 dB): um paciente com ganho %3 vezes maior torna a malha instável.</translation>
+    </message>
+    <message>
+        <source>Phase margin %1 deg (below %2 deg): the response oscillates, and little extra delay makes the loop unstable.</source>
+        <translation>Margem de fase de %1 graus (abaixo de %2 graus): a resposta oscila, e pouco atraso a mais torna a malha instável.</translation>
+    </message>
+    <message>
+        <source>Sensitivity peak %1 (above %2): disturbances near %3 rad/s are amplified and the loop is close to unstable.</source>
+        <translation>Pico de sensibilidade %1 (acima de %2): perturbações perto de %3 rad/s são amplificadas e a malha está perto da instabilidade.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::io</name>
@@ -4029,7 +4045,15 @@
     </message>
     <message>
         <source>%v of %m answers</source>
-        <translation type="unfinished" />
+        <translation>%v de %m respostas</translation>
+    </message>
+    <message>
+        <source>These parameters cannot be pushed: a field holds a wrong entry.</source>
+        <translation>Estes parâmetros não podem ser enviados: um campo tem um valor inválido.</translation>
+    </message>
+    <message>
+        <source>%1 Nothing was sent. Correct the red fields, then push again.</source>
+        <translation>%1 Nada foi enviado. Corrija os campos em vermelho e envie de novo.</translation>
     </message>
 </context>
 <context>
@@ -5462,10 +5486,6 @@
         <translation>Resultado</translation>
     </message>
     <message>
-        <source>What was exchanged (blue: sent by this computer; black: the board's texts and echoes)</source>
-        <translation>O que foi trocado (azul: enviado por este computador; preto: textos e ecos da placa)</translation>
-    </message>
-    <message>
         <source>Virtual stimulator (no hardware needed)</source>
         <translation>Estimulador virtual (sem hardware)</translation>
     </message>
@@ -5636,6 +5656,54 @@
     <message>
         <source>The window was closed during the push. %1</source>
         <translation>A janela foi fechada durante o envio. %1</translation>
+    </message>
+    <message>
+        <source>What was exchanged</source>
+        <translation>O que foi trocado</translation>
+    </message>
+    <message>
+        <source>Blue: sent by this computer; black: the board's texts and echoes.</source>
+        <translation>Azul: enviado por este computador; preto: textos e ecos da placa.</translation>
+    </message>
+    <message>
+        <source>Reading back what the virtual stimulator now holds (it is reset with SW1 at normal)...</source>
+        <translation>Lendo o que o estimulador virtual guarda agora (ele é reiniciado com SW1 em normal)...</translation>
+    </message>
+    <message>
+        <source>To see what the board now holds: disconnect the electrodes, set SW1 to normal and reset the board within %1 s; its boot readout is read back (Cancel skips this).</source>
+        <translation>Para ver o que a placa guarda agora: desconecte os eletrodos, coloque SW1 em normal e reinicie a placa em até %1 s; a leitura da inicialização é lida de volta (Cancelar pula esta etapa).</translation>
+    </message>
+    <message>
+        <source>Reading the board's boot readout back after the fault.</source>
+        <translation>Lendo de volta a leitura de inicialização da placa após a falha.</translation>
+    </message>
+    <message>
+        <source>What the board holds could not be read back: %1 Read it with "Read configuration" before the board is used.</source>
+        <translation>Não foi possível ler de volta o que a placa guarda: %1 Leia com "Ler configuração" antes de usar a placa.</translation>
+    </message>
+    <message>
+        <source>as sent</source>
+        <translation>como enviado</translation>
+    </message>
+    <message>
+        <source>DIFFERENT</source>
+        <translation>DIFERENTE</translation>
+    </message>
+    <message>
+        <source>not stored: the firmware runs its default</source>
+        <translation>não gravado: o firmware usa o seu padrão</translation>
+    </message>
+    <message>
+        <source>The board now holds (its boot readout), field by field:</source>
+        <translation>A placa guarda agora (leitura da inicialização), campo a campo:</translation>
+    </message>
+    <message>
+        <source>sent</source>
+        <translation>enviado</translation>
+    </message>
+    <message>
+        <source>holds</source>
+        <translation>guarda</translation>
     </message>
 </context>
 <context>
@@ -6978,6 +7046,13 @@
     <message>
         <source>%1 %2</source>
         <translation>%1 %2</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::StripChart</name>
+    <message>
+        <source>No telemetry yet</source>
+        <translation>Ainda sem telemetria</translation>
     </message>
 </context>
 <context>
