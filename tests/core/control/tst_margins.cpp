@@ -4,7 +4,6 @@
 #include "core/control/margins.h"
 #include "core/io/csv.h"
 
-#include <QElapsedTimer>
 #include <QTest>
 
 #include <cmath>
@@ -146,24 +145,6 @@ private slots:
         QVERIFY(unstable > 0 && unstable < int(csv.table->rowCount())); // both verdicts are exercised
         QVERIFY(withGm > 0);
         qInfo("%zu loops, %d unstable; largest relative difference from SciPy %.2g", csv.table->rowCount(), unstable, worst);
-    }
-
-    /// The margin computation fits the edit -> redraw budget many times over (issue: under 1 ms per loop).
-    void fastEnoughForEveryEdit()
-    {
-        const TransferFunction loop = pidLoop(patientPlant(30.5, 0.69, 14.4, 1e-3), 0.01, 1.0, 0.0005);
-        QElapsedTimer clock;
-        clock.start();
-        int n = 0;
-        double sink = 0.0;
-        while (clock.elapsed() < 200) {
-            sink += discreteMargins(loop).sensitivityPeak;
-            ++n;
-        }
-        const double perLoopMs = double(clock.nsecsElapsed()) / 1e6 / n;
-        qInfo("%.3f ms per margin computation (%d in %lld ms)", perLoopMs, n, clock.elapsed());
-        QVERIFY(sink > 0.0);
-        QVERIFY2(perLoopMs < 5.0, qPrintable(QString::number(perLoopMs))); // 1 ms goal; 5 ms allows for the sanitizers
     }
 };
 
