@@ -6,7 +6,23 @@ set(REHAB_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # The runner's main and the registry every test file joins (tests/support/test_runner.h).
 add_library(rehab_test_runner STATIC support/test_runner.cpp)
 target_include_directories(rehab_test_runner PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rehab_test_runner PRIVATE rehab_build_flags)
+target_link_libraries(rehab_test_runner PRIVATE rehab_core Qt6::Test rehab_build_flags)
+
+# rehab_test_flags(<target>): what every runner's files are compiled with. Qt6::Test defines QT_TESTCASE_BUILDDIR and
+# QT_TESTCASE_SOURCEDIR as the target's own folders, which would make each runner's precompiled header its own (GCC
+# refuses a PCH when a macro defined at its making is defined differently): no test uses QFINDTESTDATA (the data
+# folder is REHAB_TEST_DATA_DIR), so they are undefined (FLAGS come after DEFINES on the compiler's command line).
+function(rehab_test_flags target)
+  target_compile_definitions(${target} PRIVATE
+    REHAB_TEST_DATA_DIR="${REHAB_TEST_DATA_DIR}"
+    REHAB_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+    REHAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(${target} PRIVATE -UQT_TESTCASE_BUILDDIR -UQT_TESTCASE_SOURCEDIR)
+endfunction()
+# One precompiled header (test_main.h and REHAB_PCH_CORE) made with the runner library and reused by every runner
+# that sets no headers of its own: one 17 s CPU compile per build instead of one per runner.
+rehab_test_flags(rehab_test_runner)
+rehab_precompile(rehab_test_runner support/test_main.h ${REHAB_PCH_CORE})
 
 # Seconds each long test took (ASan build, -j2, the slowest of the two builds): ctest -j starts the costliest first
 # when it has no timings of its own yet (a clean clone), so a long test does not start last and run alone.
@@ -28,21 +44,17 @@ function(rehab_add_test name)
   if(NOT TARGET ${runner})
     add_executable(${runner})
     target_link_libraries(${runner} PRIVATE rehab_test_runner rehab_core Qt6::Test rehab_build_flags)
-    target_compile_definitions(${runner} PRIVATE
-      REHAB_TEST_DATA_DIR="${REHAB_TEST_DATA_DIR}"
-      REHAB_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-      REHAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    rehab_test_flags(${runner})
     # Every file of the runner starts with test_main.h (its QTEST_MAIN registers the file's test instead of defining
-    # main), precompiled once per runner with REHAB_PCH_CORE, unless the folder sets REHAB_RUNNER_PCH OFF (a runner of
-    # a few files spends more on the precompiled header than it saves).
-    set(pch ${REHAB_PCH})
-    if(DEFINED REHAB_RUNNER_PCH AND NOT REHAB_RUNNER_PCH)
-      set(pch OFF)
-    endif()
-    if(pch)
-      target_precompile_headers(${runner} PRIVATE ${REHAB_TESTS_DIR}/support/test_main.h ${REHAB_PCH_CORE})
-    else()
+    # main). A folder whose files all parse more (tests/widgets: Qt Widgets, QCustomPlot) sets REHAB_RUNNER_PCH_HEADERS
+    # and gets a precompiled header of its own with them; the others reuse the runner library's.
+    if(NOT REHAB_PCH)
       target_compile_options(${runner} PRIVATE -include ${REHAB_TESTS_DIR}/support/test_main.h)
+    elseif(REHAB_RUNNER_PCH_HEADERS)
+      target_precompile_headers(${runner} PRIVATE ${REHAB_TESTS_DIR}/support/test_main.h ${REHAB_PCH_CORE}
+                                ${REHAB_RUNNER_PCH_HEADERS})
+    else()
+      target_precompile_headers(${runner} REUSE_FROM rehab_test_runner)
     endif()
   endif()
   target_sources(${runner} PRIVATE ${name}.cpp)

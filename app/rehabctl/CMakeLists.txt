@@ -24,7 +24,11 @@ add_executable(rehabctl
   wheelchair_device_command.cpp
 )
 target_link_libraries(rehabctl PRIVATE rehab_core rehab_virtual rehab_build_flags)
-rehab_precompile(rehabctl ${REHAB_PCH_CORE})
+# The library's precompiled header, not one of its own (9 s of CPU): the same headers, made with a subset of these
+# defines (GCC refuses it, and -Werror fails the build, if a define it was made with differs here).
+if(REHAB_PCH)
+  target_precompile_headers(rehabctl REUSE_FROM rehab_core)
+endif()
 string(TIMESTAMP REHAB_MAN_DATE "%Y-%m-%d" UTC) # honours SOURCE_DATE_EPOCH
 target_compile_definitions(rehabctl PRIVATE REHAB_MAN_DATE="${REHAB_MAN_DATE}")
 if(TARGET rehab_widgets)

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Widget tests (offscreen): the EENM-PID tab, the main window, the plot, the report, the translations.
+set(REHAB_RUNNER_PCH_HEADERS <QtWidgets> <qcustomplot.h>) # every file here parses them: a PCH of its own
 rehab_add_test(tst_response_plot LIBS rehab_widgets LABELS widgets)
 rehab_add_test(tst_eenm_tab LIBS rehab_widgets LABELS widgets)
 rehab_add_test(tst_main_window LIBS rehab_widgets LABELS widgets)
@@ -21,4 +22,3 @@ rehab_add_test(tst_value_fields LIBS rehab_widgets LABELS widgets)
 rehab_add_test(tst_layout_screenshots LIBS rehab_widgets LABELS widgets TIMEOUT 180)
 rehab_add_test(tst_frequency_view LIBS rehab_widgets LABELS widgets)
 rehab_add_test(tst_timing_view LIBS rehab_widgets LABELS widgets)
-rehab_precompile(tst_widgets <QtWidgets> <qcustomplot.h>) # after test_main.h and REHAB_PCH_CORE
