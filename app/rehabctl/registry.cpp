@@ -48,10 +48,11 @@ const std::vector<Group> &groupTable()
     static const std::vector<Group> groups = [] {
         std::vector<Group> all = {
         {QStringLiteral("eenm"), QStringLiteral("the stimulator's PID: design, simulate, robustness, fatigue, timing, identify")},
+        {QStringLiteral("control"), QStringLiteral("any loop given as a plant: stability (the exact stable Kp set), region (over a grid of Ki and Kd)")},
         {QStringLiteral("device"), QStringLiteral("the boards on a serial port: push, read (the PIC18F4520 stimulator, or the wheelchair DSP with --device wheelchair), ports")},
         {QStringLiteral("devsim"), QStringLiteral("virtual devices on a pseudo-terminal: pic18f4520, wheelchair")},
         {QStringLiteral("report"), QStringLiteral("the EENM-PID PDF report, or the chair's with --chair FILE.json")},
-        {QStringLiteral("wheelchair"), QStringLiteral("the chair: stability, region, identify, decode, simulate, margins, budget")},
+        {QStringLiteral("wheelchair"), QStringLiteral("the chair: identify, decode, simulate, margins, budget; stability and region (aliases of control)")},
         };
         std::erase_if(all, [](const Group &g) {
             return std::none_of(commandTable().begin(), commandTable().end(), [&g](const Command &c) { return c.group == g.name; });
@@ -65,7 +66,7 @@ const std::vector<Command> &commandTable()
 {
     static const std::vector<Command> table = [] {
         std::vector<Command> all;
-        for (auto part : {eenmCommands(), deviceCommands(), devsimCommands(), reportCommands(), wheelchairCommands()})
+        for (auto part : {eenmCommands(), controlCommands(), deviceCommands(), devsimCommands(), reportCommands(), wheelchairCommands()})
             all.insert(all.end(), part.begin(), part.end());
         return all;
     }();

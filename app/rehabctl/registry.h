@@ -36,7 +36,7 @@ using Options = std::vector<Option>;
 Options &operator<<(Options &to, const Options &more);
 
 struct Command {
-    QString group;   ///< "eenm", "device", "devsim", "report", "wheelchair"
+    QString group;   ///< "eenm", "control", "device", "devsim", "report", "wheelchair"
     QString name;    ///< empty for a group that is its own command (report)
     QString summary; ///< one line
     Options options;
@@ -81,5 +81,6 @@ std::vector<Command> deviceCommands();
 std::vector<Command> devsimCommands();
 std::vector<Command> reportCommands();
 std::vector<Command> wheelchairCommands();
+std::vector<Command> controlCommands();
 
 } // namespace rehab::cli

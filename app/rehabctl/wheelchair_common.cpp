@@ -191,9 +191,24 @@ QJsonArray rejectedJson(const DecodeResult &r)
     return a;
 }
 
+std::vector<Command> controlCommands()
+{
+    return {controlStabilityCommand(), controlRegionCommand()};
+}
+
+namespace {
+/// The same command under the wheelchair group, where it was first: the old command lines keep working.
+Command wheelchairAlias(Command c)
+{
+    c.summary = QStringLiteral("Alias of rehabctl control %1: %2").arg(c.name, c.summary);
+    c.group = QStringLiteral("wheelchair");
+    return c;
+}
+} // namespace
+
 std::vector<Command> wheelchairCommands()
 {
-    return {wheelchairStabilityCommand(), wheelchairRegionCommand(), wheelchairIdentifyCommand(), wheelchairDecodeCommand(),
+    return {wheelchairAlias(controlStabilityCommand()), wheelchairAlias(controlRegionCommand()), wheelchairIdentifyCommand(), wheelchairDecodeCommand(),
             wheelchairSimulateCommand(), wheelchairMarginsCommand(), wheelchairBudgetCommand()};
 }
 

@@ -36,8 +36,8 @@ wheelchair::DecodeResult decodeFile(const QString &path, const wheelchair::SipPu
 QJsonArray commandsJson(const wheelchair::DecodeResult &r);
 QJsonArray rejectedJson(const wheelchair::DecodeResult &r);
 
-Command wheelchairStabilityCommand();
-Command wheelchairRegionCommand();
+Command controlStabilityCommand();
+Command controlRegionCommand();
 Command wheelchairIdentifyCommand();
 Command wheelchairDecodeCommand();
 Command wheelchairSimulateCommand();

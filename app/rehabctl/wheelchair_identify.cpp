@@ -2,7 +2,7 @@
 // `rehabctl wheelchair identify`: a motor K / (T s + 1) from a recorded voltage step.
 #include "wheelchair_common.h"
 
-#include "core/wheelchair/motor_identification.h"
+#include "core/io/motor_step_csv.h"
 
 #include <cstdio>
 
@@ -20,7 +20,7 @@ int runIdentify(const QCommandLineParser &p)
     IdentificationParams params;
     params.cutoffHz = doubleOption(p, QStringLiteral("cutoff-hz"), 50.0);
     const io::CsvTable table = readTable(path, 3, "time [s], input voltage [V], wheel speed");
-    const IdentificationResult r = identifyFirstOrder(table, params);
+    const IdentificationResult r = io::identifyMotorStep(table, params);
     if (!r.fit)
         throw UsageError(QStringLiteral("%1: %2").arg(path, r.error));
     const FirstOrderFit &f = *r.fit;

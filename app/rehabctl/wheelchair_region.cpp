@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `rehabctl wheelchair region`: the stable Kp intervals over a grid of Ki (and Kd).
+// `rehabctl control region` (alias `rehabctl wheelchair region`): the stable Kp intervals over a grid of Ki (and Kd).
 #include "wheelchair_common.h"
 
 #include <cmath>
@@ -77,7 +77,7 @@ int runRegion(const QCommandLineParser &p)
 
 } // namespace
 
-Command wheelchairRegionCommand()
+Command controlRegionCommand()
 {
     Options o = plantOptionList();
     o << Options{
@@ -87,8 +87,8 @@ Command wheelchairRegionCommand()
         opt("csv", "Write the rows (ki, kd, intervals, kp_lo, kp_hi; inf for an unbounded end, nan when none).", "FILE").unit("path").def("required").range("a writable file"),
         flag("json", "Print a JSON summary."),
     };
-    return {QStringLiteral("wheelchair"), QStringLiteral("region"), QStringLiteral("Stability region: the stable Kp intervals over a grid of Ki (and Kd)."), o,
-            QStringLiteral("rehabctl wheelchair region --num \"1\" --den \"1 3 3 1\" --controller pi --ki 0:2:200 --csv region.csv"), runRegion};
+    return {QStringLiteral("control"), QStringLiteral("region"), QStringLiteral("Stability region: the stable Kp intervals over a grid of Ki (and Kd)."), o,
+            QStringLiteral("rehabctl control region --num \"1\" --den \"1 3 3 1\" --controller pi --ki 0:2:200 --csv region.csv"), runRegion};
 }
 
 } // namespace rehab::cli

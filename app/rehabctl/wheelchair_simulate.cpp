@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `rehabctl wheelchair simulate`: the chair driven by commands or a flow recording.
+// `rehabctl wheelchair simulate`: the chair driven by commands or a flow recording, with the distance after each stop.
 #include "wheelchair_common.h"
 
-#include "core/wheelchair/drive_simulator.h"
+#include "core/wheelchair/chair_study.h"
 
 namespace rehab::cli {
 
@@ -24,44 +24,66 @@ std::optional<PidGains> gainsOption(const QCommandLineParser &p)
     return PidGains{*kp, *ki, kd.value_or(0.0)};
 }
 
+QJsonObject poseJson(const Pose &pose)
+{
+    return QJsonObject{{QStringLiteral("x"), pose.xM}, {QStringLiteral("y"), pose.yM}, {QStringLiteral("heading"), pose.headingRad}};
+}
+
 int runSimulate(const QCommandLineParser &p)
 {
     const bool hasCommands = p.isSet(QStringLiteral("commands"));
     const bool hasFlow = p.isSet(QStringLiteral("flow"));
     if (hasCommands == hasFlow)
         throw UsageError(QStringLiteral("give exactly one of --commands \"forward@0,left@3,stop@5\" or --flow FILE"));
-    DriveSimParams params;
-    std::vector<TimedCommand> commands;
-    std::optional<DecodeResult> decoded;
-    double defaultDuration = 0.0;
+    // The example chair (the paper's motors) with the options given: one chair study, its drive only.
+    ChairStudySpec spec;
+    spec.loops = false;
+    spec.regions = false;
+    spec.motionCommands.clear();
+    ChairSetup &setup = spec.setup;
+    const QString flowPath = p.value(QStringLiteral("flow"));
     if (hasCommands) {
         const CommandListResult c = parseCommandList(p.value(QStringLiteral("commands")));
         if (!c.error.isEmpty())
             throw UsageError(QStringLiteral("--commands: %1").arg(c.error));
-        commands = c.commands;
-        defaultDuration = commands.back().tS + 5.0;
+        spec.commands = c.commands;
     } else {
-        const QString path = p.value(QStringLiteral("flow"));
-        decoded = decodeFile(path, decoderParams(p));
-        commands = decoded->timedCommands();
-        const io::CsvTable table = readTable(path, 2, "time [s], flow");
-        defaultDuration = table.columns[0].back() + 2.0;
+        setup.sipPuff = decoderParams(p);
+        const io::CsvTable table = readTable(flowPath, 2, "time [s], flow");
+        spec.flowTimeS = table.columns[0];
+        spec.flow = table.columns[1];
     }
-    params.durationS = doubleOption(p, QStringLiteral("duration"), defaultDuration);
-    params.samplingTimeS = doubleOption(p, QStringLiteral("ts"), params.samplingTimeS);
-    params.speeds.cruiseSpeedMS = doubleOption(p, QStringLiteral("cruise"), params.speeds.cruiseSpeedMS);
-    params.speeds.reverseSpeedMS = doubleOption(p, QStringLiteral("reverse"), params.speeds.reverseSpeedMS);
-    params.speeds.turnRateRadS = doubleOption(p, QStringLiteral("turn-rate"), params.speeds.turnRateRadS);
-    params.speeds.turnWhileMoving = p.isSet(QStringLiteral("turn-while-moving"));
-    params.leftGains = params.rightGains = gainsOption(p);
-    if (const auto d = optionalDouble(p, QStringLiteral("delay-s")); d && params.samplingTimeS > 0.0) {
-        if (const auto e = computationDelayProblem(*d, params.samplingTimeS))
+    spec.driveDurationS = optionalDouble(p, QStringLiteral("duration"));
+    const double ts = doubleOption(p, QStringLiteral("ts"), setup.leftLoop.samplingTimeS);
+    setup.speeds.cruiseSpeedMS = doubleOption(p, QStringLiteral("cruise"), setup.speeds.cruiseSpeedMS);
+    setup.speeds.reverseSpeedMS = doubleOption(p, QStringLiteral("reverse"), setup.speeds.reverseSpeedMS);
+    setup.speeds.turnRateRadS = doubleOption(p, QStringLiteral("turn-rate"), setup.speeds.turnRateRadS);
+    setup.speeds.turnWhileMoving = p.isSet(QStringLiteral("turn-while-moving"));
+    const std::optional<PidGains> gains = gainsOption(p);
+    for (const MotorSide side : {MotorSide::Left, MotorSide::Right}) {
+        MotorLoopSetup &loop = setup.loop(side);
+        loop.samplingTimeS = ts;
+        loop.gains = gains.value_or(ts > 0.0 ? defaultSpeedGains(setup.motor(side), ts) : PidGains{});
+        loop.controller = loop.gains.kd != 0.0 ? ControllerKind::PID : ControllerKind::PI;
+    }
+    if (const auto d = optionalDouble(p, QStringLiteral("delay-s")); d && ts > 0.0) {
+        if (const auto e = computationDelayProblem(*d, ts))
             throw UsageError(QStringLiteral("--delay-s: %1").arg(*e));
-        params.leftComputationDelayS = params.rightComputationDelayS = *d;
+        setup.leftLoop.computationDelayS = setup.rightLoop.computationDelayS = *d;
     }
-    const DriveSimResult r = simulateDrive(params, commands);
+    spec.accelerationMS2 = optionalDouble(p, QStringLiteral("accel-mps2"));
+    spec.decelerationMS2 = optionalDouble(p, QStringLiteral("decel-mps2"));
+    spec.tremorDampingPercent = doubleOption(p, QStringLiteral("tremor-damping"), 0.0);
+    const ChairStudyResult study = runChairStudy(spec);
+    if (!study.ok())
+        throw UsageError(study.error);
+    if (study.decoded && !study.decoded->error.isEmpty())
+        throw UsageError(QStringLiteral("%1: %2").arg(flowPath, study.decoded->error));
+    const DriveSimResult &r = *study.drive;
     if (!r.error.isEmpty())
         throw UsageError(r.error);
+    const DriveSimParams params = driveParamsFor(spec, study.driveDurationS);
+    const double durationS = study.driveDurationS;
     if (p.isSet(QStringLiteral("csv"))) {
         std::vector<std::vector<double>> cols(14);
         for (const DriveSample &s : r.trace) {
@@ -88,9 +110,25 @@ int runSimulate(const QCommandLineParser &p)
                                                           {QStringLiteral("y"), r.finalPose.yM},
                                                           {QStringLiteral("heading"), r.finalPose.headingRad}});
         o.insert(QStringLiteral("distanceM"), r.distanceM);
-        o.insert(QStringLiteral("durationS"), params.durationS);
+        o.insert(QStringLiteral("durationS"), durationS);
         o.insert(QStringLiteral("samplingTimeS"), params.samplingTimeS);
         o.insert(QStringLiteral("delayS"), params.leftComputationDelayS);
+        o.insert(QStringLiteral("accelerationMS2"), params.accelerationMS2.value_or(params.chair.maxAccelerationMS2));
+        o.insert(QStringLiteral("decelerationMS2"),
+                 params.decelerationMS2.value_or(params.accelerationMS2.value_or(params.chair.maxAccelerationMS2)));
+        o.insert(QStringLiteral("tremorDampingPercent"), params.tremorDampingPercent);
+        QJsonArray stops;
+        for (const StopDistance &st : r.stops)
+            stops.append(QJsonObject{{QStringLiteral("t"), st.commandTimeS},
+                                     {QStringLiteral("speedMS"), st.speedAtCommandMS},
+                                     {QStringLiteral("stoppingDistanceM"), st.stoppingDistanceM},
+                                     {QStringLiteral("stoppingTimeS"), st.stoppingTimeS},
+                                     {QStringLiteral("standstillTimeS"), st.standstillTimeS},
+                                     {QStringLiteral("reached"), st.reached},
+                                     {QStringLiteral("poseAtCommand"), poseJson(st.poseAtCommand)},
+                                     {QStringLiteral("poseAtStandstill"), poseJson(st.poseAtStandstill)}});
+        o.insert(QStringLiteral("stops"), stops);
+        o.insert(QStringLiteral("standstill"), QStringLiteral("both drive wheels below 1 mm/s at the rim, and their references"));
         o.insert(QStringLiteral("samples"), static_cast<qint64>(r.trace.size()));
         QJsonArray cmds;
         for (const TimedCommand &c : r.commands)
@@ -103,20 +141,31 @@ int runSimulate(const QCommandLineParser &p)
         o.insert(QStringLiteral("saturatedS"), QJsonObject{{QStringLiteral("left"), r.leftSaturatedS}, {QStringLiteral("right"), r.rightSaturatedS}});
         o.insert(QStringLiteral("frame"), QStringLiteral("x along the initial heading, y to the left, heading counterclockwise; "
                                                          "the paper's W = R/D (wl - wr) is positive for a right turn"));
-        if (decoded)
-            o.insert(QStringLiteral("rejected"), rejectedJson(*decoded));
+        if (study.decoded)
+            o.insert(QStringLiteral("rejected"), rejectedJson(*study.decoded));
         if (p.isSet(QStringLiteral("csv")))
             o.insert(QStringLiteral("csv"), p.value(QStringLiteral("csv")));
         printJson(o);
     } else {
         printLine(QStringLiteral("%1 commands over %2 s: final x = %3 m, y = %4 m, heading = %5 rad, path %6 m")
                       .arg(r.commands.size())
-                      .arg(params.durationS)
+                      .arg(durationS)
                       .arg(r.finalPose.xM, 0, 'f', 3)
                       .arg(r.finalPose.yM, 0, 'f', 3)
                       .arg(r.finalPose.headingRad, 0, 'f', 3)
                       .arg(r.distanceM, 0, 'f', 3));
         printLine(QStringLiteral("PWM at its limit: left %1 s, right %2 s").arg(r.leftSaturatedS).arg(r.rightSaturatedS));
+        for (const StopDistance &st : r.stops)
+            printLine(st.reached ? QStringLiteral("stop at %1 s from %2 m/s: %3 m to standstill in %4 s")
+                                       .arg(st.commandTimeS)
+                                       .arg(st.speedAtCommandMS, 0, 'f', 3)
+                                       .arg(st.stoppingDistanceM, 0, 'f', 3)
+                                       .arg(st.stoppingTimeS, 0, 'f', 3)
+                                 : QStringLiteral("stop at %1 s from %2 m/s: %3 m, still moving after %4 s (a later command or the end)")
+                                       .arg(st.commandTimeS)
+                                       .arg(st.speedAtCommandMS, 0, 'f', 3)
+                                       .arg(st.stoppingDistanceM, 0, 'f', 3)
+                                       .arg(st.stoppingTimeS, 0, 'f', 3));
     }
     return ExitOk;
 }
@@ -141,12 +190,21 @@ Command wheelchairSimulateCommand()
             .unit("s")
             .def("0")
             .range("0 to 10 sampling periods (0 to 0.01 s at the default --ts)"),
+        opt("accel-mps2", "The ramp on the V reference while the speed grows.", "A").unit("m/s^2").def("0.6 (the chair's ramp)").range("above 0, at most 5"),
+        opt("decel-mps2", "The ramp on the V reference while the speed shrinks (after stop, or a slower command).", "A")
+            .unit("m/s^2")
+            .def("the acceleration")
+            .range("above 0, at most 5"),
+        opt("tremor-damping", "A first-order low-pass on the command before the ramps, time constant PCT % of 1 s (stronger damping, longer stopping distance).", "PCT")
+            .unit("%")
+            .def("0")
+            .range("0 to 100"),
         opt("csv", "Write the trajectory (t, x, y, heading, v_ref, w_ref, v, w, wheel speeds, voltages).", "FILE").unit("path").def("none").range("a writable file"),
     };
     o << decoderOptions();
     o << Options{flag("json", "Print JSON.")};
     return {QStringLiteral("wheelchair"), QStringLiteral("simulate"), QStringLiteral("Simulate the chair driven by commands or a flow recording."), o,
-            QStringLiteral("rehabctl wheelchair simulate --commands \"forward@0,left@3,stop@5\" --delay-s 0.0002 --csv drive.csv"), runSimulate};
+            QStringLiteral("rehabctl wheelchair simulate --commands \"forward@0,stop@4\" --decel-mps2 0.8 --tremor-damping 20 --json"), runSimulate};
 }
 
 } // namespace rehab::cli

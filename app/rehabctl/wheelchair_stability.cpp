@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `rehabctl wheelchair stability`: the exact set of stabilizing Kp of a speed loop.
+// `rehabctl control stability` (alias `rehabctl wheelchair stability`): the exact set of stabilizing Kp of a loop.
 #include "wheelchair_common.h"
 
 #include <cmath>
@@ -71,7 +71,7 @@ int runStability(const QCommandLineParser &p)
 
 } // namespace
 
-Command wheelchairStabilityCommand()
+Command controlStabilityCommand()
 {
     Options o = plantOptionList();
     o << Options{
@@ -80,8 +80,8 @@ Command wheelchairStabilityCommand()
         opt("kd", "Fixed derivative gain (pid).", "K").unit("s").def("0").range("finite"),
         flag("json", "Print JSON."),
     };
-    return {QStringLiteral("wheelchair"), QStringLiteral("stability"), QStringLiteral("Exact set of stabilizing Kp (Routh-Hurwitz with the gain as a parameter)."), o,
-            QStringLiteral("rehabctl wheelchair stability --num \"1\" --den \"1 3 3 1\" --controller pi --ki 0.5 --json"), runStability};
+    return {QStringLiteral("control"), QStringLiteral("stability"), QStringLiteral("Exact set of stabilizing Kp (Routh-Hurwitz with the gain as a parameter)."), o,
+            QStringLiteral("rehabctl control stability --num \"1\" --den \"1 3 3 1\" --controller pi --ki 0.5 --json"), runStability};
 }
 
 } // namespace rehab::cli

@@ -6,4 +6,4 @@ target_sources(rehab_core PRIVATE
   study_json.cpp
   chair_file.cpp
 )
-target_sources(rehab_core PRIVATE flow_recording.cpp)
+target_sources(rehab_core PRIVATE flow_recording.cpp motion_recording_csv.cpp motor_step_csv.cpp)

@@ -14,4 +14,4 @@ target_sources(rehab_core PRIVATE
   motion_response.cpp
   motion_recording.cpp
 )
-target_sources(rehab_core PRIVATE flow_synthesis.cpp)
+target_sources(rehab_core PRIVATE flow_synthesis.cpp chair_study.cpp)

@@ -23,6 +23,20 @@ double rampTowards(double current, double target, double maxStep)
     return current + std::clamp(target - current, -maxStep, maxStep);
 }
 
+/// The faster drive wheel's ground speed [m/s].
+double rimSpeedMS(const ChairGeometry &g, const WheelSpeeds &w)
+{
+    return std::max(std::abs(w.leftRadS), std::abs(w.rightRadS)) * g.wheelRadiusM;
+}
+
+/// The V ramp: at the deceleration while |V| shrinks (towards 0, a slower command or across 0 to reverse), at the
+/// acceleration while it grows. The period that crosses 0 takes the deceleration's step whole.
+double rampSpeed(double current, double target, double accelStep, double decelStep)
+{
+    const bool shrinking = current != 0.0 && (current > 0.0) != (target > current);
+    return rampTowards(current, target, shrinking ? decelStep : accelStep);
+}
+
 } // namespace
 
 control::PidGains defaultSpeedGains(const MotorModel &m, double ts, double settlingTimeS)
@@ -58,6 +72,11 @@ std::optional<QString> validateDriveSimParams(const DriveSimParams &p)
     for (const double d : {p.leftComputationDelayS, p.rightComputationDelayS})
         if (auto e = control::computationDelayProblem(d, p.samplingTimeS))
             return e;
+    for (const auto &a : {p.accelerationMS2, p.decelerationMS2})
+        if (a && !(*a > 0.0 && *a <= MaxRampMS2))
+            return tr("The acceleration and deceleration must be above 0 and at most %1 m/s².").arg(MaxRampMS2);
+    if (!(p.tremorDampingPercent >= 0.0 && p.tremorDampingPercent <= 100.0))
+        return tr("The tremor damping must be between 0 and 100 %.");
     return std::nullopt;
 }
 
@@ -81,22 +100,56 @@ DriveSimResult simulateDrive(const DriveSimParams &p, const std::vector<TimedCom
 
     const std::size_t steps = static_cast<std::size_t>(std::llround(p.durationS / ts));
     const std::size_t every = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(p.recordEveryS / ts)));
+    const double accel = p.accelerationMS2.value_or(c.maxAccelerationMS2);
+    const double decel = p.decelerationMS2.value_or(accel);
+    const double tremorTau = p.tremorDampingPercent / 100.0 * TremorDampingFullScaleS;
+    const double tremorAlpha = tremorTau > 0.0 ? 1.0 - std::exp(-ts / tremorTau) : 1.0; // exact for a held command
     std::size_t next = 0;
-    BodySpeed target, ref;
+    BodySpeed target, damped, ref;
     Pose pose;
+    std::optional<StopDistance> stop; // the stop being measured
+    const auto endStop = [&](double t, bool reached) {
+        stop->standstillTimeS = t;
+        stop->stoppingTimeS = t - stop->commandTimeS;
+        stop->poseAtStandstill = pose;
+        stop->reached = reached;
+        r.stops.push_back(*stop);
+        stop.reset();
+    };
     for (std::size_t k = 0; k <= steps; ++k) {
         const double t = static_cast<double>(k) * ts;
+        const WheelSpeeds wheel{leftMotor.speed() / c.gearRatio, rightMotor.speed() / c.gearRatio};
+        const BodySpeed measured = forwardKinematics(c.geometry, wheel);
+        // Standstill: both wheels, and the reference they follow, below 1 mm/s at the rim (ref is the last period's).
+        const bool still = rimSpeedMS(c.geometry, wheel) < StandstillSpeedMS
+                           && rimSpeedMS(c.geometry, inverseKinematics(c.geometry, ref)) < StandstillSpeedMS;
+        if (stop && still)
+            endStop(t, true);
         while (next < commands.size() && commands[next].tS <= t + 1e-12) {
+            if (stop)
+                endStop(t, false); // a later command ends the stop before standstill
             target = setPointFor(commands[next].command, p.speeds, target);
+            if (commands[next].command == DriveCommand::Stop) {
+                stop = StopDistance{};
+                stop->commandTimeS = t;
+                stop->speedAtCommandMS = measured.vMS;
+                stop->poseAtCommand = pose;
+                if (still)
+                    endStop(t, true); // already standing
+            }
             ++next;
         }
         const BodySpeed limited{std::clamp(target.vMS, -c.maxSpeedMS, c.maxSpeedMS),
                                 std::clamp(target.wRadS, -c.maxTurnRateRadS, c.maxTurnRateRadS)};
-        ref.vMS = rampTowards(ref.vMS, limited.vMS, c.maxAccelerationMS2 * ts);
-        ref.wRadS = rampTowards(ref.wRadS, limited.wRadS, c.maxAngularAccelerationRadS2 * ts);
+        if (tremorTau > 0.0) {
+            damped.vMS += tremorAlpha * (limited.vMS - damped.vMS);
+            damped.wRadS += tremorAlpha * (limited.wRadS - damped.wRadS);
+        } else {
+            damped = limited;
+        }
+        ref.vMS = rampSpeed(ref.vMS, damped.vMS, accel * ts, decel * ts);
+        ref.wRadS = rampTowards(ref.wRadS, damped.wRadS, c.maxAngularAccelerationRadS2 * ts);
         const WheelSpeeds wheelRef = inverseKinematics(c.geometry, ref);
-        const WheelSpeeds wheel{leftMotor.speed() / c.gearRatio, rightMotor.speed() / c.gearRatio};
-        const BodySpeed measured = forwardKinematics(c.geometry, wheel);
         const auto [ul, satL] = left.update(wheelRef.leftRadS * c.gearRatio, leftMotor.speed());
         const auto [ur, satR] = right.update(wheelRef.rightRadS * c.gearRatio, rightMotor.speed());
         if (k % every == 0 || k == steps)
@@ -113,11 +166,15 @@ DriveSimResult simulateDrive(const DriveSimParams &p, const std::vector<TimedCom
         const BodySpeed mean{0.5 * (measured.vMS + b2.vMS), 0.5 * (measured.wRadS + b2.wRadS)};
         pose = integratePose(pose, mean, ts);
         r.distanceM += std::abs(mean.vMS) * ts;
+        if (stop)
+            stop->stoppingDistanceM += std::abs(mean.vMS) * ts;
         if (!std::isfinite(pose.xM) || !std::isfinite(pose.yM)) {
             r.error = tr("The simulation diverged at t = %1 s: the speed-loop gains are unstable.").arg(t);
             return r;
         }
     }
+    if (stop)
+        endStop(static_cast<double>(steps) * ts, false); // the run ended before standstill
     r.finalPose = pose;
     return r;
 }

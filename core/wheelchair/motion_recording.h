@@ -2,7 +2,6 @@
 // A measured motion recording (CSV) of the chair, and how far the simulated motion response is from it.
 #pragma once
 
-#include "core/io/csv.h"
 #include "core/wheelchair/drive_command.h"
 #include "core/wheelchair/kinematics.h"
 #include "core/wheelchair/motion_response.h"
@@ -54,8 +53,10 @@ struct MotionRecordingResult {
 
 constexpr int MinMotionRecordingSamples = 10;
 
-MotionRecordingResult motionRecordingFromTable(const io::CsvTable &table, const ChairGeometry &geometry);
-MotionRecordingResult readMotionRecording(const QString &path, const ChairGeometry &geometry);
+/// The recording from its columns (t, and v, w or the wheel speeds; the v/wFromWheels flags say which are derived):
+/// the derived speeds by forward kinematics, a check that the chair moves, and the command it answers.
+/// io::motionRecordingFromTable reads the columns from a CSV table.
+MotionRecordingResult completeMotionRecording(MotionRecording recording, const ChairGeometry &geometry);
 
 /// One signal, measured against the simulation linearly interpolated at the measured times.
 struct SignalComparison {
@@ -81,11 +82,5 @@ struct MotionComparison {
 /// Compares the recording with a simulated response of the same command (the caller chooses it, usually
 /// recording.command); the simulation's t must be increasing.
 MotionComparison compareMotion(const MotionRecording &recording, const MotionStepResult &simulated);
-
-/// The simulated linear and angular responses side by side, columns "t" then "linear_v_ref", "linear_v",
-/// "linear_w", "linear_wl", "linear_wr", "linear_ul", "linear_ur" and the same with "angular_" (w_ref in
-/// place of v_ref); both responses must have the same t. Atomic.
-std::optional<QString> writeMotionResponsesCsv(const QString &path, const MotionStepResult &linear,
-                                               const MotionStepResult &angular);
 
 } // namespace rehab::wheelchair

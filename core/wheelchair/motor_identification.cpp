@@ -271,14 +271,4 @@ IdentificationResult identifyFirstOrder(const std::vector<double> &t, const std:
     return r;
 }
 
-IdentificationResult identifyFirstOrder(const io::CsvTable &table, const IdentificationParams &params)
-{
-    if (table.columns.size() < 3) {
-        IdentificationResult r;
-        r.error = tr("The CSV needs three columns: time [s], input voltage [V], wheel speed.");
-        return r;
-    }
-    return identifyFirstOrder(table.columns[0], table.columns[1], table.columns[2], params);
-}
-
 } // namespace rehab::wheelchair

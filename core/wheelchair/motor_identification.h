@@ -2,8 +2,6 @@
 // First-order motor identification from a recorded voltage step: low-pass filter, ARX least squares, output-error refinement.
 #pragma once
 
-#include "core/io/csv.h"
-
 #include <QString>
 
 #include <optional>
@@ -57,9 +55,6 @@ struct IdentificationResult {
 
 IdentificationResult identifyFirstOrder(const std::vector<double> &timeS, const std::vector<double> &inputV,
                                         const std::vector<double> &output, const IdentificationParams &params = {});
-
-/// From a CSV table with the columns time [s], input voltage [V], wheel speed (in this order).
-IdentificationResult identifyFirstOrder(const io::CsvTable &table, const IdentificationParams &params = {});
 
 /// The causal 2nd-order Butterworth low-pass (bilinear, prewarped), started at rest on the first sample.
 std::vector<double> butterworthLowPass(const std::vector<double> &x, double cutoffHz, double samplingTimeS);

@@ -15,6 +15,7 @@ using rehab::test::runRehabctl;
 namespace {
 /// Every command a user can give (the device variants are one command each for help).
 const QStringList Expected{"eenm design",        "eenm simulate",  "eenm margins", "eenm budget", "eenm robustness",     "eenm fatigue",        "eenm timing",         "eenm identify",
+                           "control stability",  "control region",
                            "device push",        "device read",    "device ports",        "devsim pic18f4520",   "devsim wheelchair",
                            "report",             "wheelchair stability", "wheelchair region", "wheelchair identify", "wheelchair decode",
                            "wheelchair simulate", "wheelchair margins", "wheelchair budget"};
@@ -109,7 +110,8 @@ private slots:
         QTest::addColumn<QString>("group");
         QTest::addColumn<QStringList>("commands");
         QTest::newRow("eenm") << "eenm" << QStringList{"design", "simulate", "robustness", "fatigue", "timing", "identify"};
-        QTest::newRow("device") << "device" << QStringList{"push --device pic18f4520", "push --device wheelchair", "read --device wheelchair", "ports"};
+        QTest::newRow("control") << "control" << QStringList{"stability", "region"};
+        QTest::newRow("device") << "device << QStringList{"push --device pic18f4520", "push --device wheelchair", "read --device wheelchair", "ports"};
         QTest::newRow("devsim") << "devsim" << QStringList{"pic18f4520", "wheelchair"};
         QTest::newRow("wheelchair") << "wheelchair" << QStringList{"stability", "region", "identify", "decode", "simulate", "budget"};
     }

@@ -12,8 +12,10 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <tuple>
 
 namespace {
 using Run = rehab::test::CliRun;
@@ -50,6 +52,47 @@ private slots:
         QCOMPARE(iv.size(), 1);
         QCOMPARE(iv[0].toArray()[0].toDouble(), -1.0);
         QVERIFY(std::abs(iv[0].toArray()[1].toDouble() - 8.0) < 1e-12);
+    }
+
+    /// `control stability|region` are the commands; the `wheelchair` names are aliases that print the same bytes.
+    void controlCommandsAndTheirWheelchairAliases_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        const QStringList plant{"--num", "31.59", "--den", "0.09911 1"};
+        QTest::newRow("stability continuous") << QStringList{"stability"} + plant + QStringList{"--controller", "pi", "--ki", "0.8", "--json"};
+        QTest::newRow("stability digital")
+            << QStringList{"stability"} + plant + QStringList{"--controller", "pi", "--ki", "0.8", "--ts", "0.001", "--json"};
+        QTest::newRow("stability text") << QStringList{"stability"} + plant + QStringList{"--controller", "p"};
+        QTest::newRow("region") << QStringList{"region"} + plant
+                                       + QStringList{"--controller", "pi", "--ki", "0:4:9", "--ts", "0.001", "--csv", "@", "--json"};
+        QTest::newRow("bad input") << QStringList{"stability"} + plant + QStringList{"--controller", "pd"};
+    }
+    void controlCommandsAndTheirWheelchairAliases()
+    {
+        QFETCH(QStringList, args);
+        const auto run = [&](const QString &group) {
+            QStringList a = args;
+            const QString csv = dir.filePath(group + QStringLiteral("_region.csv"));
+            a.replaceInStrings(QStringLiteral("@"), csv);
+            Run r = rehab::test::runRehabctl(QStringList{group} + a);
+            QFile f(csv);
+            const QByteArray rows = f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+            return std::make_tuple(r.exitCode, r.out.replace(csv.toUtf8(), "FILE"), r.err.replace(csv.toUtf8(), "FILE"), rows);
+        };
+        const auto [controlCode, controlOut, controlErr, controlCsv] = run(QStringLiteral("control"));
+        const auto [aliasCode, aliasOut, aliasErr, aliasCsv] = run(QStringLiteral("wheelchair"));
+        QCOMPARE(controlCode, aliasCode);
+        QCOMPARE(controlOut, aliasOut);
+        QCOMPARE(controlErr, aliasErr);
+        QCOMPARE(controlCsv, aliasCsv);
+        if (QTest::currentDataTag() == QLatin1String("bad input"))
+            QCOMPARE(controlCode, 2);
+        else
+            QCOMPARE(controlCode, 0);
+        if (args.contains(QStringLiteral("--csv")))
+            QVERIFY(controlCsv.count('\n') >= 10); // the header and 9 Ki rows
+        else if (args.contains(QStringLiteral("--json")))
+            QVERIFY(!QJsonDocument::fromJson(controlOut).object().value(QStringLiteral("kpIntervals")).toArray().isEmpty());
     }
 
     /// The margins agree with the exact stable Kp set: for a P loop the gain margin is the distance to the upper Kp
@@ -267,6 +310,89 @@ private slots:
             QVERIFY2(fromPrompt > 1e-3, qPrintable(QString::number(fromPrompt, 'g', 3))); // the wheels lag
         else
             QCOMPARE(fromPrompt, 0.0);
+    }
+
+    /// `simulate --decel-mps2 --accel-mps2 --tremor-damping --json`: one `stoppingDistanceM` (and its time) per stop,
+    /// the core's, and the CSV's x, y at the stop and at standstill give it back.
+    void simulateStoppingDistances_data()
+    {
+        QTest::addColumn<QStringList>("options");
+        QTest::addColumn<double>("decel");
+        QTest::addColumn<double>("accel");
+        QTest::addColumn<double>("tremor");
+        QTest::newRow("the chair's ramp") << QStringList{} << 0.6 << 0.6 << 0.0;
+        QTest::newRow("hard braking") << QStringList{"--decel-mps2", "1.5"} << 1.5 << 0.6 << 0.0;
+        QTest::newRow("soft start, damping") << QStringList{"--accel-mps2", "0.3", "--decel-mps2", "0.8", "--tremor-damping", "25"}
+                                             << 0.8 << 0.3 << 25.0;
+    }
+    void simulateStoppingDistances()
+    {
+        QFETCH(QStringList, options);
+        QFETCH(double, decel);
+        QFETCH(double, accel);
+        QFETCH(double, tremor);
+        const QString csv = dir.filePath(QStringLiteral("stops_%1.csv").arg(QTest::currentDataTag()).replace(QLatin1Char(' '), QLatin1Char('_')));
+        const Run r = rehabctl(QStringList{"simulate", "--commands", "forward@0,stop@5,backward@8,stop@11", "--ts", "0.001", "--csv", csv, "--json"}
+                               + options);
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject o = json(r);
+        QCOMPARE(o.value(QStringLiteral("decelerationMS2")).toDouble(), decel);
+        QCOMPARE(o.value(QStringLiteral("accelerationMS2")).toDouble(), accel);
+        QCOMPARE(o.value(QStringLiteral("tremorDampingPercent")).toDouble(), tremor);
+        const QJsonArray stops = o.value(QStringLiteral("stops")).toArray();
+        QCOMPARE(stops.size(), 2);
+
+        rehab::wheelchair::DriveSimParams p;
+        p.durationS = 16.0;
+        p.accelerationMS2 = accel;
+        p.decelerationMS2 = decel;
+        p.tremorDampingPercent = tremor;
+        const rehab::wheelchair::DriveSimResult core = rehab::wheelchair::simulateDrive(
+            p, rehab::wheelchair::parseCommandList(QStringLiteral("forward@0,stop@5,backward@8,stop@11")).commands);
+        QCOMPARE(core.stops.size(), std::size_t(2));
+        const rehab::io::CsvReadResult t = rehab::io::readCsvFile(csv, 14);
+        QVERIFY2(t.table, qPrintable(t.error));
+        const std::vector<double> &ct = t.table->columns[0], &cx = t.table->columns[1], &cy = t.table->columns[2];
+        const auto rowAt = [&](double when) {
+            return std::size_t(std::lower_bound(ct.begin(), ct.end(), when - 1e-9) - ct.begin());
+        };
+        for (qsizetype i = 0; i < 2; ++i) {
+            const QJsonObject s = stops[i].toObject();
+            const rehab::wheelchair::StopDistance &c = core.stops[std::size_t(i)];
+            QCOMPARE(s.value(QStringLiteral("stoppingDistanceM")).toDouble(), c.stoppingDistanceM);
+            QCOMPARE(s.value(QStringLiteral("stoppingTimeS")).toDouble(), c.stoppingTimeS);
+            QVERIFY(s.value(QStringLiteral("reached")).toBool());
+            QVERIFY(c.stoppingDistanceM > 0.05);
+            // The CSV (every 10 ms): its row at the command and the last row (standing since) span the distance, up to
+            // what the chair creeps after standstill (below 1 mm/s, decaying) .
+            const std::size_t from = rowAt(c.commandTimeS);
+            const std::size_t to = i == 0 ? rowAt(8.0) : ct.size() - 1;
+            QCOMPARE(ct[from], c.commandTimeS);
+            const double span = std::hypot(cx[to] - cx[from], cy[to] - cy[from]);
+            QVERIFY2(std::abs(span - c.stoppingDistanceM) < 1e-3,
+                     qPrintable(QStringLiteral("CSV %1 m, JSON %2 m").arg(span, 0, 'g', 9).arg(c.stoppingDistanceM, 0, 'g', 9)));
+        }
+        // Harder braking stops shorter than the chair's ramp.
+        if (decel > 0.6 && tremor == 0.0)
+            QVERIFY(stops[0].toObject().value(QStringLiteral("stoppingDistanceM")).toDouble() < 0.3);
+    }
+
+    void simulateRefusesBadRamps_data()
+    {
+        QTest::addColumn<QStringList>("options");
+        QTest::addColumn<QString>("field");
+        QTest::newRow("zero deceleration") << QStringList{"--decel-mps2", "0"} << "deceleration";
+        QTest::newRow("acceleration too high") << QStringList{"--accel-mps2", "9"} << "at most 5";
+        QTest::newRow("damping above 100") << QStringList{"--tremor-damping", "120"} << "tremor damping";
+        QTest::newRow("damping not a number") << QStringList{"--tremor-damping", "lots"} << "--tremor-damping";
+    }
+    void simulateRefusesBadRamps()
+    {
+        QFETCH(QStringList, options);
+        QFETCH(QString, field);
+        const Run r = rehabctl(QStringList{"simulate", "--commands", "forward@0,stop@2"} + options);
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(QString::fromUtf8(r.err).contains(field), r.err.constData());
     }
 
     void simulateRefusesABadDelay_data()

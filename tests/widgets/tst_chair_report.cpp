@@ -7,6 +7,7 @@
 #include "widgets/main_window.h"
 #include "core/wheelchair/speed_loop_margins.h"
 #include "widgets/plot/frequency_view.h"
+#include "core/wheelchair/chair_study.h"
 #include "widgets/report/chair_report.h"
 #include "widgets/report/report_details_dialog.h"
 #include "widgets/translations.h"
@@ -116,6 +117,43 @@ class TestChairReport : public QObject {
 private slots:
     void initTestCase() { test::isolateSettings(); }
     void init() { widgets::installTranslations(QStringLiteral("en")); }
+
+    /// The stopping distances of the chair study's braking test, forward and in reverse, with their times; with a
+    /// limit the report says whether the chair is within it.
+    void reportHasTheStoppingDistance_data()
+    {
+        QTest::addColumn<double>("limit"); // 0: none given
+        QTest::addColumn<QString>("verdict");
+        QTest::newRow("no limit") << 0.0 << QString();
+        QTest::newRow("within 1 m") << 1.0 << QStringLiteral("Within the allowed braking distance of 1 m.");
+        QTest::newRow("over 10 cm") << 0.1 << QStringLiteral("Over the allowed braking distance of 0.1 m:");
+    }
+    void reportHasTheStoppingDistance()
+    {
+        QFETCH(double, limit);
+        QFETCH(QString, verdict);
+        QTemporaryDir dir;
+        const QString pdf = dir.filePath(QStringLiteral("stops.pdf"));
+        const wheelchair::ChairSetup s = testChair();
+        widgets::ChairReportOptions o;
+        if (limit > 0.0)
+            o.brakingLimitM = limit;
+        QCOMPARE(widgets::writeChairReport(pdf, s, o), std::nullopt);
+        const QString text = pdfText(pdf).simplified();
+        const wheelchair::BrakingCheckResult b = wheelchair::brakingCheck(s, wheelchair::setupBrakingSpec(s));
+        QVERIFY(b.ok());
+        QVERIFY2(text.contains(QStringLiteral("Stopping distance")), qPrintable(text.right(3000)));
+        for (const wheelchair::StopDistance *d : {&b.forward, &b.reverse}) {
+            const QString row = QStringLiteral("%1 m/s %2 m %3 s")
+                                    .arg(QLocale().toString(std::abs(d->speedAtCommandMS), 'g', 3),
+                                         QLocale().toString(d->stoppingDistanceM, 'g', 3), QLocale().toString(d->stoppingTimeS, 'g', 3));
+            QVERIFY2(text.contains(row), qPrintable(row));
+        }
+        if (verdict.isEmpty())
+            QVERIFY(!text.contains(QStringLiteral("allowed braking distance")));
+        else
+            QVERIFY2(text.contains(verdict), qPrintable(verdict));
+    }
 
     void reportHasTheChairAndRenders()
     {

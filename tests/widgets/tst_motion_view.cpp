@@ -123,6 +123,31 @@ private slots:
         QVERIFY(view.linear().crossMotionPeak > 2.0 * before);
     }
 
+    /// Under the plots: the stopping distance and time after "stop" from the cruise and reverse speeds, the chair
+    /// study's braking test of the setup; a harder ramp stops shorter, and the label follows it.
+    void showsTheStoppingDistance()
+    {
+        ChairDocument doc;
+        MotionView view(&doc);
+        auto *label = child<QLabel>(&view, "motionStoppingDistance");
+        QVERIFY(view.braking() && view.braking()->ok());
+        const wheelchair::BrakingCheckResult expected =
+            wheelchair::brakingCheck(doc.setup(), wheelchair::setupBrakingSpec(doc.setup()));
+        QCOMPARE(view.braking()->forward.stoppingDistanceM, expected.forward.stoppingDistanceM);
+        QCOMPARE(view.braking()->reverse.stoppingDistanceM, expected.reverse.stoppingDistanceM);
+        const auto shown = [](double v) { return QLocale().toString(v, 'g', 3); };
+        QVERIFY2(label->text().contains(shown(expected.forward.stoppingDistanceM)), qPrintable(label->text()));
+        QVERIFY2(label->text().contains(shown(expected.reverse.stoppingDistanceM)), qPrintable(label->text()));
+        QVERIFY(label->text().contains(shown(expected.forward.stoppingTimeS)));
+        // 0.6 m/s at 0.6 m/s2: 0.3 m of ramp and about 24 mm of loop lag.
+        QVERIFY(expected.forward.stoppingDistanceM > 0.3 && expected.forward.stoppingDistanceM < 0.35);
+        wheelchair::ChairSetup s = doc.setup();
+        s.chair.maxAccelerationMS2 = 1.2;
+        doc.setSetup(s);
+        QTRY_VERIFY(view.braking() && view.braking()->forward.stoppingDistanceM < 0.2);
+        QVERIFY(label->text().contains(shown(view.braking()->forward.stoppingDistanceM)));
+    }
+
     void importsAndComparesTheExample()
     {
         ChairDocument doc;

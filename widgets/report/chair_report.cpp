@@ -2,12 +2,9 @@
 // The wheelchair report: chair, motors, speed loops with their stability regions and steps, motion, decoder, DSP set.
 #include "widgets/report/chair_report.h"
 
-#include "core/control/stability_region.h"
 #include "core/device/dsp_protocol.h"
 #include "core/io/chair_file.h"
-#include "core/wheelchair/dsp_budget.h"
-#include "core/wheelchair/motion_response.h"
-#include "core/wheelchair/speed_loop_margins.h"
+#include "core/wheelchair/chair_study.h"
 #include "widgets/eenm/clinician_words.h"
 #include "widgets/plot/frequency_view.h"
 #include "widgets/plot/response_plot.h"
@@ -112,20 +109,6 @@ QString kpSetText(const GainSet &s)
     return parts.join(tr(" or "));
 }
 
-/// The finite bound of the interval holding kp nearest to it (NaN when kp is in no interval or both ends are open).
-double nearestBoundary(const GainSet &s, double kp)
-{
-    for (const GainInterval &i : s.intervals)
-        if (i.contains(kp)) {
-            const double below = std::isfinite(i.lo) ? kp - i.lo : std::numeric_limits<double>::infinity();
-            const double above = std::isfinite(i.hi) ? i.hi - kp : std::numeric_limits<double>::infinity();
-            if (!std::isfinite(below) && !std::isfinite(above))
-                return std::numeric_limits<double>::quiet_NaN();
-            return below <= above ? i.lo : i.hi;
-        }
-    return std::numeric_limits<double>::quiet_NaN();
-}
-
 QString paramUnitText(const char *unit)
 {
     const QLatin1String u(unit);
@@ -147,122 +130,7 @@ QString paramValueText(const device::dsp::ParamSpec &p, double v)
 
 // --- the stability-region figure --------------------------------------------------------------------------------
 
-/// One panel of the figure: both regions over a Kp x Ki window.
-struct RegionView {
-    control::RegionMap continuous;
-    control::RegionMap digital;
-    double kpLo = 0, kpHi = 1, kiLo = 0, kiHi = 1;
-};
-
-struct RegionFigure {
-    RegionView whole; ///< the whole digital region
-    RegionView near;  ///< around the current gains
-    double kp = 0, ki = 0;
-    QString error;
-};
-
-/// The Ki above which no Kp stabilizes the digital loop (infinity when there is none below 1e12, NaN when
-/// no Ki tried is stable): the top of the figure shows the whole digital region.
-double digitalKiLimit(const control::PreparedPlant &plant, ControllerKind kind, double kd, double ts, double ki)
-{
-    auto stable = [&](double k) { return !control::stableKpSet(plant, {kind, k, kd, ts}).kp.empty(); };
-    double lo = 0, hi = 0;
-    const double probe = ki > 0.0 ? ki : 1.0;
-    if (stable(probe)) {
-        lo = probe;
-        hi = 2 * probe;
-        while (stable(hi)) {
-            lo = hi;
-            hi *= 2;
-            if (hi > 1e12)
-                return std::numeric_limits<double>::infinity();
-        }
-    } else {
-        hi = probe;
-        lo = probe / 2;
-        while (!stable(lo)) {
-            hi = lo;
-            lo /= 2;
-            if (lo < probe * 1e-9)
-                return std::numeric_limits<double>::quiet_NaN();
-        }
-    }
-    for (int i = 0; i < 40; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (stable(mid) ? lo : hi) = mid;
-    }
-    return hi;
-}
-
-/// Both maps over kiLo .. kiHi (rows Ki rows) at the loop's Kd.
-std::optional<QString> fillMaps(RegionView &v, const control::TransferFunction &plant, const MotorLoopSetup &loop,
-                                int rows)
-{
-    control::RegionMapSpec spec;
-    spec.controller = loop.controller;
-    spec.kiValues = control::linearGrid(v.kiLo, v.kiHi, rows);
-    spec.kd = loop.effectiveGains().kd;
-    spec.samplingTimeS = 0.0;
-    v.continuous = control::stabilityRegionMap(plant, spec);
-    spec.samplingTimeS = loop.samplingTimeS;
-    v.digital = control::stabilityRegionMap(plant, spec);
-    if (!v.continuous.error.isEmpty())
-        return v.continuous.error;
-    if (!v.digital.error.isEmpty())
-        return v.digital.error;
-    return std::nullopt;
-}
-
-RegionFigure regionFigure(const MotorModel &motor, const MotorLoopSetup &loop)
-{
-    RegionFigure f;
-    const control::PidGains g = loop.effectiveGains();
-    f.kp = g.kp;
-    f.ki = g.ki;
-    const control::TransferFunction plant = motor.transferFunction();
-    const control::PreparedPlant digitalPlant = control::preparePlant(plant, loop.samplingTimeS);
-    if (!digitalPlant.error.isEmpty()) {
-        f.error = digitalPlant.error;
-        return f;
-    }
-    const double kiLimit = digitalKiLimit(digitalPlant, loop.controller, g.kd, loop.samplingTimeS, g.ki);
-    const double kiTop = std::isfinite(kiLimit) ? 1.12 * kiLimit : 3.0 * std::max(g.ki, 1.0);
-    RegionView &w = f.whole;
-    w.kiLo = 0.0;
-    w.kiHi = std::max(kiTop, 1.25 * g.ki);
-    if (auto e = fillMaps(w, plant, loop, 161)) {
-        f.error = *e;
-        return f;
-    }
-    // Kp: the digital region's finite bounds, the continuous lower bound, zero and the current Kp, with a margin.
-    double lo = std::min(0.0, g.kp), hi = std::max(0.0, g.kp);
-    bool finiteTop = false;
-    for (const control::RegionMap *m : {&w.digital, &w.continuous})
-        for (const GainSet &set : m->rowSets)
-            for (const GainInterval &i : set.intervals) {
-                if (std::isfinite(i.lo))
-                    lo = std::min(lo, i.lo);
-                if (std::isfinite(i.hi) && m == &w.digital) {
-                    hi = std::max(hi, i.hi);
-                    finiteTop = true;
-                }
-            }
-    if (!finiteTop)
-        hi = std::max(3.0 * std::abs(g.kp), 1.0);
-    const double span = hi - lo > 0 ? hi - lo : 1.0;
-    w.kpLo = lo - 0.06 * span;
-    w.kpHi = hi + 0.08 * span;
-
-    RegionView &n = f.near;
-    const double kpHalf = g.kp != 0.0 ? 1.6 * std::abs(g.kp) : 1.0;
-    n.kpLo = g.kp - kpHalf;
-    n.kpHi = g.kp + kpHalf;
-    n.kiLo = 0.0;
-    n.kiHi = g.ki > 0.0 ? 2.5 * g.ki : 1.0;
-    if (auto e = fillMaps(n, plant, loop, 121))
-        f.error = *e;
-    return f;
-}
+using RegionView = RegionWindow;
 
 /// Tick values at a 1-2-2.5-5 step covering lo .. hi with about `count` intervals, and the decimals they need.
 std::pair<std::vector<double>, int> ticks(double lo, double hi, int count)
@@ -421,7 +289,7 @@ void drawRegionPanel(QPainter &p, const QRectF &area, const QFont &body, const R
 }
 
 /// Two panels side by side (the whole digital region, and around the current gains) over one legend row.
-void drawRegionFigure(QPainter &p, const QRectF &area, const QFont &body, const RegionFigure &f, double samplingTimeS)
+void drawRegionFigure(QPainter &p, const QRectF &area, const QFont &body, const SpeedLoopRegion &f, double samplingTimeS)
 {
     QFont small = body;
     small.setPointSizeF(8);
@@ -514,11 +382,15 @@ QList<QPair<QString, QString>> metricRows(const control::StepMetrics &m, const c
     };
 }
 
+/// The motion responses the report shows, in the study's order.
+constexpr DriveCommand ReportMotions[] = {DriveCommand::Forward, DriveCommand::Right};
+
 /// What every section writes into and the running figure number.
 struct ReportContext {
     PageFlow &flow;
     const ChairSetup &s;
     const ChairReportOptions &o;
+    const ChairStudyResult &study;
     int figure;
 };
 
@@ -587,12 +459,11 @@ void loopSection(ReportContext &c, MotorSide side)
     PageFlow &flow = c.flow;
     const ChairSetup &s = c.s;
     const MotorLoopSetup &l = s.loop(side);
-    const MotorModel &motor = s.motor(side);
-    const control::PidGains g = l.effectiveGains();
+    const LoopStudy &ls = c.study.loop(side);
+    const control::PidGains g = ls.gains;
     flow.heading(loopTitle(side));
-    const control::TransferFunction plant = motor.transferFunction();
-    const control::KpSetResult cont = control::stableKpSet(plant, l.family(false));
-    const control::KpSetResult dig = control::stableKpSet(plant, l.family(true));
+    const control::KpSetResult &cont = ls.continuousKp;
+    const control::KpSetResult &dig = ls.digitalKp;
     QList<QPair<QString, QString>> rows = {
         {tr("Controller"), controllerName(l.controller)},
         {tr("Kp"), withUnit(g.kp, tr("V/(rad/s)"), 6)},
@@ -604,8 +475,8 @@ void loopSection(ReportContext &c, MotorSide side)
     rows.append({tr("Sampling period Ts"), tr("%1 ms").arg(num(l.samplingTimeS * 1000.0))});
     rows.append({tr("Computation delay"), tr("%1 µs").arg(num(l.computationDelayS * 1e6))});
     // The DSP's own time for this law on both motors (docs/dsp-protocol.md, section 11); the delay above stays as entered.
-    const wheelchair::DspBudget budget = wheelchair::dspSpeedLoopBudget({l.controller});
-    const wheelchair::DspBudgetFit budgetFit = wheelchair::dspSpeedLoopFit(budget, l.samplingTimeS);
+    const wheelchair::DspBudget &budget = ls.budget;
+    const wheelchair::DspBudgetFit &budgetFit = ls.budgetFit;
     if (budget.ok())
         rows.append({tr("DSP speed-loop interrupt (both motors, this law)"),
                      tr("%1 µs, %2 % of Ts").arg(num(budget.totalUs, 3), num(100.0 * (1.0 - budgetFit.idleFraction), 2))});
@@ -622,7 +493,7 @@ void loopSection(ReportContext &c, MotorSide side)
         flow.paragraph(dig.warning, QColor(0x80, 0x50, 0x00), true);
     if (dig.error.isEmpty()) {
         if (dig.kp.contains(g.kp)) {
-            const double boundary = nearestBoundary(dig.kp, g.kp);
+            const double boundary = ls.nearestDigitalBoundaryKp;
             flow.paragraph(std::isfinite(boundary)
                                ? tr("The digital loop is stable with Kp = %1; the nearest stability boundary is at "
                                     "Kp = %2.")
@@ -636,8 +507,7 @@ void loopSection(ReportContext &c, MotorSide side)
     }
 
     // How far from unstable, with the computation delay (the stable Kp sets above are without it)
-    const SpeedLoopMarginsResult margins = speedLoopMargins(
-        motor, l, side == MotorSide::Left ? control::LoopSubject::LeftMotorSpeedLoop : control::LoopSubject::RightMotorSpeedLoop);
+    const SpeedLoopMarginsResult &margins = ls.margins;
     flow.ensure(200);
     flow.paragraph(tr("Margins of L(z) = C(z) G(z), the loop broken at the motor input, with a computation delay of %1 µs:")
                        .arg(num(l.computationDelayS * 1e6)));
@@ -663,8 +533,8 @@ void loopSection(ReportContext &c, MotorSide side)
         flow.paragraph(tr("The (Kp, Ki) stability region is drawn for PI and PID loops; this loop is P, its stable "
                           "Kp set is given above."),
                        Grey, true);
-    } else {
-        const RegionFigure f = regionFigure(motor, l);
+    } else if (ls.region) {
+        const SpeedLoopRegion &f = *ls.region;
         if (!f.error.isEmpty()) {
             flow.paragraph(tr("No stability region: %1").arg(f.error), Danger);
         } else {
@@ -680,11 +550,8 @@ void loopSection(ReportContext &c, MotorSide side)
         }
     }
 
-    MotorStepSpec step;
-    step.stepRadS = cruiseShaftSpeedRadS(s);
-    step.durationS = c.o.motorStepDurationS;
-    step.pwmLimitV = s.chair.pwmLimitV;
-    const MotorStepResult r = simulateMotorStep(motor, l, step);
+    const MotorStepSpec &step = ls.stepSpec;
+    const MotorStepResult &r = ls.step;
     flow.ensure(330); // the heading, the step's description and the speed plot stay together
     flow.heading(side == MotorSide::Left ? tr("Left motor step response") : tr("Right motor step response"));
     if (!r.error.isEmpty()) {
@@ -727,14 +594,13 @@ void loopSection(ReportContext &c, MotorSide side)
         flow.paragraph(tr("The response grows without bound: these gains make the loop unstable."), Danger);
 }
 
-void motionSection(ReportContext &c, DriveCommand command)
+void motionSection(ReportContext &c, std::size_t index)
 {
     PageFlow &flow = c.flow;
-    const ChairSetup &s = c.s;
+    const DriveCommand command = ReportMotions[index];
     MotionStepSpec spec;
-    spec.command = command;
     spec.durationS = c.o.motionDurationS;
-    const MotionStepResult r = simulateMotionStep(s, spec);
+    const MotionStepResult &r = c.study.motions.at(index);
     const bool angular = command == DriveCommand::Left || command == DriveCommand::Right;
     flow.heading(angular ? tr("Angular response to “%1”").arg(commandText(command))
                          : tr("Linear response to “%1”").arg(commandText(command)));
@@ -773,6 +639,41 @@ void motionSection(ReportContext &c, DriveCommand command)
                                          "simulated.")
                                           .arg(commandText(command))),
               230);
+}
+
+void brakingSection(ReportContext &c)
+{
+    PageFlow &flow = c.flow;
+    if (!c.study.braking)
+        return;
+    const BrakingCheckResult &b = *c.study.braking;
+    flow.ensure(160);
+    flow.heading(tr("Stopping distance"));
+    if (!b.ok()) {
+        flow.paragraph(b.error, Danger);
+        return;
+    }
+    flow.paragraph(tr("After “stop” from the command speed, at the chair's deceleration ramp of %1 m/s² on the V "
+                      "reference, both speed loops and motors simulated: the path from the command to standstill (both "
+                      "wheels below 1 mm/s).")
+                       .arg(num(c.s.chair.maxAccelerationMS2)));
+    const auto row = [&](const QString &name, const StopDistance &d) {
+        return QStringList{name, withUnit(std::abs(d.speedAtCommandMS), tr("m/s"), 3), withUnit(d.stoppingDistanceM, tr("m"), 3),
+                           withUnit(d.stoppingTimeS, tr("s"), 3)};
+    };
+    flow.grid({tr("Direction"), tr("Speed at “stop”"), tr("Stopping distance"), tr("Time to standstill")},
+              {row(tr("forward"), b.forward), row(tr("reverse"), b.reverse)}, {0.25, 0.25, 0.25, 0.25});
+    if (c.o.brakingLimitM) {
+        if (b.overLimit())
+            flow.paragraph(tr("Over the allowed braking distance of %1 m: %2 m.").arg(num(*c.o.brakingLimitM), num(b.worstDistanceM, 3)),
+                           Danger);
+        else
+            flow.paragraph(tr("Within the allowed braking distance of %1 m.").arg(num(*c.o.brakingLimitM)),
+                           QColor(0x20, 0x60, 0x20));
+    }
+    flow.paragraph(tr("The power-chair manuals ask for a braking-distance test on the chair after every change of the "
+                      "deceleration; this is the simulated value to compare with."),
+                   Grey, true);
 }
 
 void sipPuffSection(ReportContext &c)
@@ -849,6 +750,15 @@ std::optional<QString> writeChairReport(const QString &pdfPath, const ChairSetup
     if (auto e = validateChairSetup(setup))
         return tr("Cannot write the chair report: %1").arg(*e);
     const QString version = options.softwareVersion.isEmpty() ? QStringLiteral(REHAB_VERSION) : options.softwareVersion;
+    ChairStudySpec studySpec;
+    studySpec.setup = setup;
+    studySpec.motorStepDurationS = options.motorStepDurationS;
+    studySpec.motionDurationS = options.motionDurationS;
+    studySpec.motionCommands.assign(std::begin(ReportMotions), std::end(ReportMotions));
+    studySpec.braking = setupBrakingSpec(setup, options.brakingLimitM);
+    const ChairStudyResult study = runChairStudy(studySpec);
+    if (!study.ok())
+        return tr("Cannot write the chair report: %1").arg(study.error);
     const io::ChairConfig config = io::chairConfigOf(setup);
     const QString hash = QStringLiteral("0x")
         + QString::number(device::dsp::paramSetHash(config.values), 16).toUpper().rightJustified(8, QLatin1Char('0'));
@@ -865,13 +775,14 @@ std::optional<QString> writeChairReport(const QString &pdfPath, const ChairSetup
                                                "Rehab Control Workbench %3")
                                                 .arg(name, when, version));
         flow.clinicianTable(options.clinician, options.generatedAt.date());
-        ReportContext c{flow, setup, options, 0};
+        ReportContext c{flow, setup, options, study, 0};
         chairSection(c);
         motorsSection(c);
         loopSection(c, MotorSide::Left);
         loopSection(c, MotorSide::Right);
-        motionSection(c, DriveCommand::Forward);
-        motionSection(c, DriveCommand::Right);
+        motionSection(c, 0);
+        motionSection(c, 1);
+        brakingSection(c);
         sipPuffSection(c);
         dspSetSection(c, config, hash);
         conventionsSection(c);

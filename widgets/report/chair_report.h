@@ -18,6 +18,7 @@ struct ChairReportOptions {
     QString chairFilePath;   ///< shown in the configuration section when given
     double motorStepDurationS = 1.0;
     double motionDurationS = 4.0;
+    std::optional<double> brakingLimitM; ///< the clinician's largest allowed stopping distance; nullopt: not judged
     ClinicianFields clinician; ///< prepared by, clinic, session date, for the signature block
 };
 

@@ -2,6 +2,8 @@
 // The wheelchair tab's "Motion" view: simulated V(t) and W(t) from rest (the paper's figures 12 and 13), a measured overlay.
 #include "widgets/wheelchair/motion_view.h"
 
+#include "core/io/motion_recording_csv.h"
+
 #include "widgets/eenm/clinician_words.h"
 #include "widgets/plot/response_plot.h"
 #include "widgets/spin_box.h"
@@ -237,6 +239,14 @@ MotionView::MotionView(ChairDocument *document, QWidget *parent)
     mv->addWidget(m_comparisonTable);
     mv->addStretch(1);
 
+    m_stopping = new QLabel(this);
+    m_stopping->setObjectName(QStringLiteral("motionStoppingDistance"));
+    m_stopping->setWordWrap(true);
+    m_stopping->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_stopping->setToolTip(tr("From the cruise speed forward and the reverse speed backward, “stop” at the chair's "
+                              "ramp on the V reference, both speed loops and motors simulated: the path from the "
+                              "command to standstill (both wheels below 1 mm/s)."));
+
     auto *bottom = new QHBoxLayout;
     // The comparison as wide as its columns ("0.0101 m/s at 3.08 s"), the metrics take the rest.
     m_comparisonTable->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
@@ -250,6 +260,7 @@ MotionView::MotionView(ChairDocument *document, QWidget *parent)
     layout->addWidget(m_error);
     layout->addLayout(plots, 1);
     layout->addLayout(bottom);
+    layout->addWidget(m_stopping);
 
     m_debounce.setSingleShot(true);
     m_debounce.setInterval(DebounceMs);
@@ -270,13 +281,25 @@ void MotionView::recomputeNow()
 {
     m_debounce.stop();
     const ChairSetup &setup = m_document->setup();
-    MotionStepSpec spec;
-    spec.durationS = m_duration->value();
-    spec.recordEveryS = spec.durationS / 4000.0;
-    spec.command = DriveCommand(m_linearCommand->currentData().toInt());
-    m_linear = simulateMotionStep(setup, spec);
-    spec.command = DriveCommand(m_turnCommand->currentData().toInt());
-    m_angular = simulateMotionStep(setup, spec);
+    ChairStudySpec spec;
+    spec.setup = setup;
+    spec.loops = false;
+    spec.motionDurationS = m_duration->value();
+    spec.motionRecordEveryS = spec.motionDurationS / 4000.0;
+    spec.motionCommands = {DriveCommand(m_linearCommand->currentData().toInt()),
+                           DriveCommand(m_turnCommand->currentData().toInt())};
+    spec.braking = setupBrakingSpec(setup); // the view shows the distances; the limit belongs to a profile
+    const ChairStudyResult study = runChairStudy(spec);
+    if (study.ok()) {
+        m_linear = study.motions.at(0);
+        m_angular = study.motions.at(1);
+        m_braking = study.braking;
+    } else {
+        m_linear = m_angular = MotionStepResult{};
+        m_linear.error = m_angular.error = study.error;
+        m_braking.reset();
+    }
+    showStopping();
     rederiveRecording();
     m_simulationErrors.clear();
     if (!m_linear.error.isEmpty())
@@ -289,6 +312,26 @@ void MotionView::recomputeNow()
     showMetrics();
     showComparison();
     emit recomputed();
+}
+
+void MotionView::showStopping()
+{
+    if (!m_braking) {
+        m_stopping->clear();
+        return;
+    }
+    const BrakingCheckResult &b = *m_braking;
+    if (!b.ok()) {
+        m_stopping->setText(b.error);
+        return;
+    }
+    m_stopping->setText(tr("<b>Stopping distance</b> after “stop” at %1: %2 in %3 from %4 forward, %5 in %6 from %7 in "
+                           "reverse.")
+                            .arg(numberText(m_document->setup().chair.maxAccelerationMS2, tr("m/s²"), 3),
+                                 numberText(b.forward.stoppingDistanceM, tr("m"), 3), numberText(b.forward.stoppingTimeS, tr("s"), 3),
+                                 numberText(std::abs(b.forward.speedAtCommandMS), tr("m/s"), 3),
+                                 numberText(b.reverse.stoppingDistanceM, tr("m"), 3), numberText(b.reverse.stoppingTimeS, tr("s"), 3),
+                                 numberText(std::abs(b.reverse.speedAtCommandMS), tr("m/s"), 3)));
 }
 
 void MotionView::showErrors()
@@ -306,7 +349,7 @@ void MotionView::rederiveRecording()
     m_recordingError.clear();
     if (!m_measuredTable)
         return;
-    MotionRecordingResult r = motionRecordingFromTable(*m_measuredTable, m_document->setup().chair.geometry);
+    MotionRecordingResult r = io::motionRecordingFromTable(*m_measuredTable, m_document->setup().chair.geometry);
     if (!r.recording) {
         m_recording.reset();
         m_recordingError = r.error;
@@ -487,7 +530,7 @@ std::optional<QString> MotionView::importMeasured(const QString &path)
     const io::CsvReadResult csv = io::readCsvFile(path, 2);
     if (!csv.table)
         return tr("%1 cannot be read: %2").arg(name, csv.error);
-    const MotionRecordingResult r = motionRecordingFromTable(*csv.table, m_document->setup().chair.geometry);
+    const MotionRecordingResult r = io::motionRecordingFromTable(*csv.table, m_document->setup().chair.geometry);
     if (!r.recording)
         return tr("%1 is not a usable motion recording: %2").arg(name, r.error);
     m_measuredTable = *csv.table;
@@ -527,7 +570,7 @@ std::optional<QString> MotionView::exportCsv(const QString &path)
         return tr("Nothing was exported: %1").arg(*e);
     if (m_debounce.isActive())
         recomputeNow();
-    return writeMotionResponsesCsv(path, m_linear, m_angular);
+    return io::writeMotionResponsesCsv(path, m_linear, m_angular);
 }
 
 void MotionView::importInteractive()

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/io/csv.h"
+#include "core/wheelchair/chair_study.h"
 #include "core/wheelchair/motion_recording.h"
 #include "core/wheelchair/motion_response.h"
 
@@ -45,6 +46,8 @@ public:
     bool hasMeasured() const { return m_recording.has_value(); }
     const wheelchair::MotionStepResult &linear() const { return m_linear; }
     const wheelchair::MotionStepResult &angular() const { return m_angular; }
+    /// The stopping distances from the cruise and reverse speeds at the chair's ramp (the study's braking test).
+    const std::optional<wheelchair::BrakingCheckResult> &braking() const { return m_braking; }
     const std::optional<wheelchair::MotionComparison> &comparison() const { return m_comparison; }
     ResponsePlot *linearPlot() const { return m_linearPlot; }
     ResponsePlot *angularPlot() const { return m_angularPlot; }
@@ -64,6 +67,7 @@ private:
     void showMetrics();
     void showComparison();
     void showErrors(); ///< the simulation's errors and a wrong duration
+    void showStopping();
     void rederiveRecording();
 
     ChairDocument *m_document = nullptr;
@@ -81,9 +85,11 @@ private:
     QLabel *m_error = nullptr;
     QLabel *m_comparisonCaption = nullptr;
     QTableWidget *m_comparisonTable = nullptr;
+    QLabel *m_stopping = nullptr;
     QTimer m_debounce;
     wheelchair::MotionStepResult m_linear;
     wheelchair::MotionStepResult m_angular;
+    std::optional<wheelchair::BrakingCheckResult> m_braking;
     std::optional<io::CsvTable> m_measuredTable; ///< kept to derive V and W again when the geometry changes
     QString m_measuredName;
     std::optional<wheelchair::MotionRecording> m_recording;

@@ -3,6 +3,7 @@
 #include "widgets/wheelchair/motor_identify_dialog.h"
 
 #include "core/io/csv.h"
+#include "core/io/motor_step_csv.h"
 #include "widgets/eenm/clinician_words.h"
 #include "widgets/plot/response_plot.h"
 
@@ -90,7 +91,7 @@ std::optional<QString> MotorIdentifyDialog::load(const QString &path)
     m_timeS = t.columns[0];
     m_voltageV = t.columns[1];
     m_speedRadS = t.columns[2];
-    m_result = identifyFirstOrder(t);
+    m_result = io::identifyMotorStep(t);
 
     m_speedPlot->clear();
     m_speedPlot->setAxisLabels(tr("Time [s]"), tr("Speed [rad/s]"));

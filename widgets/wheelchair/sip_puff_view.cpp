@@ -3,6 +3,7 @@
 #include "widgets/wheelchair/sip_puff_view.h"
 
 #include "core/wheelchair/chair_setup.h"
+#include "core/wheelchair/chair_study.h"
 #include "widgets/plot/response_plot.h"
 #include "widgets/spin_box.h"
 #include "widgets/wheelchair/chair_document.h"
@@ -474,14 +475,22 @@ void SipPuffView::decodeAndSimulate()
     m_drive = {};
     showError(m_driveError, QString());
     if (m_recording.tS.size() >= 2) {
-        m_decoded = decodeSipPuff(m_recording.tS, m_recording.flow, setup.sipPuff);
+        ChairStudySpec spec; // the decoder and the trajectory of the chair study
+        spec.setup = setup;
+        spec.loops = false;
+        spec.motionCommands.clear();
+        spec.flowTimeS = m_recording.tS;
+        spec.flow = m_recording.flow;
+        spec.driveDurationS = std::max(m_recording.tS.back(), 0.1);
+        const ChairStudyResult study = runChairStudy(spec);
+        if (study.decoded)
+            m_decoded = *study.decoded;
         if (!m_decoded.error.isEmpty())
             showError(m_sourceError, m_decoded.error);
-        if (auto e = validateChairSetup(setup)) {
-            showError(m_driveError, tr("No trajectory: %1").arg(*e));
+        if (!study.ok()) {
+            showError(m_driveError, tr("No trajectory: %1").arg(study.error));
         } else {
-            const double durationS = m_recording.tS.back();
-            m_drive = simulateDrive(driveSimParams(setup, std::max(durationS, 0.1)), m_decoded.timedCommands());
+            m_drive = *study.drive;
             if (!m_drive.error.isEmpty())
                 showError(m_driveError, tr("No trajectory: %1").arg(m_drive.error));
         }

@@ -5,7 +5,9 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 using namespace rehab::wheelchair;
 
@@ -104,6 +106,186 @@ private slots:
         bad.durationS = 20.0;
         const DriveSimResult diverged = simulateDrive(bad, {{0.0, DriveCommand::Forward}});
         QVERIFY(!diverged.error.isEmpty() || diverged.leftSaturatedS > 5.0);
+    }
+
+    /// The stopping distance is the trajectory's own: from the pose at the stop command to the pose at standstill.
+    void stoppingDistanceIsTheTrajectorys_data()
+    {
+        QTest::addColumn<QString>("commands");
+        QTest::addColumn<double>("decel");
+        QTest::addColumn<double>("tremor");
+        QTest::newRow("forward, chair's ramp") << "forward@0,stop@4" << 0.0 << 0.0;
+        QTest::newRow("forward, hard braking") << "forward@0,stop@4" << 2.0 << 0.0;
+        QTest::newRow("backward, tremor damping") << "backward@0,stop@4" << 0.0 << 30.0;
+        QTest::newRow("two stops") << "forward@0,stop@3,backward@6,stop@9" << 1.0 << 10.0;
+    }
+    void stoppingDistanceIsTheTrajectorys()
+    {
+        QFETCH(QString, commands);
+        QFETCH(double, decel);
+        QFETCH(double, tremor);
+        DriveSimParams p;
+        p.durationS = 14.0;
+        p.recordEveryS = 0.0; // every period: the poses at the command and at standstill are samples
+        if (decel > 0.0)
+            p.decelerationMS2 = decel;
+        p.tremorDampingPercent = tremor;
+        const CommandListResult cmds = parseCommandList(commands);
+        const DriveSimResult r = simulateDrive(p, cmds.commands);
+        QVERIFY2(r.error.isEmpty(), qPrintable(r.error));
+        const auto stopsGiven = std::count_if(cmds.commands.begin(), cmds.commands.end(),
+                                              [](const TimedCommand &c) { return c.command == DriveCommand::Stop; });
+        QCOMPARE(qsizetype(r.stops.size()), qsizetype(stopsGiven));
+        const auto sampleAt = [&](double t) {
+            return *std::min_element(r.trace.begin(), r.trace.end(), [t](const DriveSample &a, const DriveSample &b) {
+                return std::abs(a.tS - t) < std::abs(b.tS - t);
+            });
+        };
+        for (const StopDistance &s : r.stops) {
+            QVERIFY(s.reached);
+            const DriveSample from = sampleAt(s.commandTimeS), to = sampleAt(s.standstillTimeS);
+            QCOMPARE(from.pose.xM, s.poseAtCommand.xM);
+            QCOMPARE(to.pose.xM, s.poseAtStandstill.xM);
+            QCOMPARE(s.speedAtCommandMS, from.measured.vMS);
+            // A straight stop: the path is the displacement, but for the heading the two unequal loops turn the chair by
+            // (a few mrad): a path of length L whose heading stays within dTheta of the start has a chord of at least
+            // L cos(dTheta) >= L (1 - dTheta^2 / 2); the chord is never longer than the path.
+            double dTheta = 0.0;
+            for (const DriveSample &x : r.trace)
+                if (x.tS >= s.commandTimeS && x.tS <= s.standstillTimeS)
+                    dTheta = std::max(dTheta, std::abs(x.pose.headingRad - from.pose.headingRad));
+            QVERIFY(dTheta < 0.01);
+            const double displacement = std::hypot(to.pose.xM - from.pose.xM, to.pose.yM - from.pose.yM);
+            QVERIFY2(displacement <= s.stoppingDistanceM + 1e-12
+                         && displacement >= s.stoppingDistanceM * (1.0 - dTheta * dTheta / 2.0) - 1e-12,
+                     qPrintable(QStringLiteral("%1 against %2, heading within %3 rad")
+                                    .arg(displacement, 0, 'g', 12)
+                                    .arg(s.stoppingDistanceM, 0, 'g', 12)
+                                    .arg(dTheta, 0, 'g', 3)));
+            QVERIFY(s.stoppingDistanceM > 0.01);
+            QCOMPARE(s.stoppingTimeS, s.standstillTimeS - s.commandTimeS);
+            // Standstill: both wheels below 1 mm/s there, and not yet one period before.
+            QVERIFY(std::max(std::abs(to.wheel.leftRadS), std::abs(to.wheel.rightRadS)) * p.chair.geometry.wheelRadiusM < StandstillSpeedMS);
+            const DriveSample before = sampleAt(s.standstillTimeS - p.samplingTimeS);
+            QVERIFY(std::max(std::abs(before.wheel.leftRadS), std::abs(before.wheel.rightRadS)) * p.chair.geometry.wheelRadiusM
+                        >= StandstillSpeedMS
+                    || std::abs(before.reference.vMS) >= StandstillSpeedMS);
+        }
+    }
+
+    /// From a steady speed v0, "stop" ramps the reference down at a: the reference travels v0^2 / (2 a), and each wheel's
+    /// PI loop lags it by 1 / Kv, Kv = Km Ki (the velocity constant of a type-1 loop: lim (z - 1)/Ts C(z) G(z) = Ki Km,
+    /// with G's DC gain Km). The lag of the error is the whole extra distance: the sum of (v - r) Ts over the stop is
+    /// v0 / Kv, V being the mean of the wheels. What remains is the period the ramp starts in (at most v0 Ts) and the
+    /// tail after standstill (below 1 mm/s, decaying with the loops' poles at 4/0.25 s = 16 /s: under 1 mm/s x 1/16 s).
+    void pureDecelerationRampIsVSquaredOverTwoA_data()
+    {
+        QTest::addColumn<double>("v0");
+        QTest::addColumn<double>("a");
+        QTest::newRow("0.6 m/s at 0.6 m/s2") << 0.6 << 0.6;
+        QTest::newRow("0.6 m/s at 2 m/s2") << 0.6 << 2.0;
+        QTest::newRow("1.2 m/s at 0.4 m/s2") << 1.2 << 0.4;
+        QTest::newRow("0.3 m/s at 1 m/s2") << 0.3 << 1.0;
+    }
+    void pureDecelerationRampIsVSquaredOverTwoA()
+    {
+        QFETCH(double, v0);
+        QFETCH(double, a);
+        DriveSimParams p;
+        p.speeds.cruiseSpeedMS = v0;
+        p.decelerationMS2 = a;
+        p.durationS = 5.0 + v0 / a + 3.0;
+        const DriveSimResult r = simulateDrive(p, {{0.0, DriveCommand::Forward}, {5.0, DriveCommand::Stop}});
+        QVERIFY2(r.error.isEmpty(), qPrintable(r.error));
+        QCOMPARE(r.stops.size(), std::size_t(1));
+        const StopDistance &s = r.stops.front();
+        QVERIFY(s.reached);
+        QVERIFY(std::abs(s.speedAtCommandMS - v0) < 1e-6); // steady before the stop
+        QCOMPARE(r.leftSaturatedS + r.rightSaturatedS, 0.0); // linear loops: the lag argument holds
+        const double kvLeft = p.chair.left.gainRadSPerV * r.leftGains.ki;
+        const double kvRight = p.chair.right.gainRadSPerV * r.rightGains.ki;
+        const double lagS = 0.5 * (1.0 / kvLeft + 1.0 / kvRight);
+        const double ramp = v0 * v0 / (2.0 * a);
+        QVERIFY(s.stoppingDistanceM > ramp); // never shorter than the reference's own ramp
+        const double tolerance = v0 * p.samplingTimeS + StandstillSpeedMS / 16.0;
+        QVERIFY2(std::abs(s.stoppingDistanceM - (ramp + v0 * lagS)) <= tolerance,
+                 qPrintable(QStringLiteral("distance %1 m, v0^2/(2a) %2 m, lag %3 m, tolerance %4 m")
+                                .arg(s.stoppingDistanceM, 0, 'g', 8)
+                                .arg(ramp, 0, 'g', 8)
+                                .arg(v0 * lagS, 0, 'g', 8)
+                                .arg(tolerance, 0, 'g', 3)));
+        // The time: the ramp v0 / a and the loops' settling into the 1 mm/s band after it.
+        QVERIFY(s.stoppingTimeS > v0 / a && s.stoppingTimeS < v0 / a + 1.0);
+    }
+
+    /// Harder braking stops shorter; tremor damping stops longer, by at most v0 tau (a first-order lag's mean delay).
+    void decelerationAndTremorDamping()
+    {
+        const auto stopFrom = [](std::optional<double> decel, double tremor) {
+            DriveSimParams p;
+            p.durationS = 12.0;
+            p.decelerationMS2 = decel;
+            p.tremorDampingPercent = tremor;
+            const DriveSimResult r = simulateDrive(p, {{0.0, DriveCommand::Forward}, {5.0, DriveCommand::Stop}});
+            return r.stops.empty() ? StopDistance{} : r.stops.front();
+        };
+        const StopDistance base = stopFrom(std::nullopt, 0.0);
+        const StopDistance same = stopFrom(0.6, 0.0); // the chair's ramp, given
+        QCOMPARE(same.stoppingDistanceM, base.stoppingDistanceM);
+        QVERIFY(stopFrom(1.2, 0.0).stoppingDistanceM < base.stoppingDistanceM);
+        QVERIFY(stopFrom(0.3, 0.0).stoppingDistanceM > base.stoppingDistanceM);
+        double previous = base.stoppingDistanceM;
+        for (const double pct : {10.0, 40.0, 100.0}) {
+            const StopDistance d = stopFrom(std::nullopt, pct);
+            QVERIFY(d.reached);
+            QVERIFY2(d.stoppingDistanceM > previous, qPrintable(QString::number(pct)));
+            QVERIFY(d.stoppingDistanceM <= base.stoppingDistanceM + 0.6 * pct / 100.0 * TremorDampingFullScaleS + 1e-3);
+            previous = d.stoppingDistanceM;
+        }
+    }
+
+    void stopsThatDoNotReachStandstill()
+    {
+        DriveSimParams p;
+        p.durationS = 6.2;
+        const DriveSimResult r = simulateDrive(p, parseCommandList(QStringLiteral("stop@0,forward@1,stop@3,forward@3.2,stop@6")).commands);
+        QVERIFY(r.error.isEmpty());
+        QCOMPARE(r.stops.size(), std::size_t(3));
+        QVERIFY(r.stops[0].reached); // standing already: 0 m at once
+        QCOMPARE(r.stops[0].stoppingDistanceM, 0.0);
+        QCOMPARE(r.stops[0].stoppingTimeS, 0.0);
+        QVERIFY(!r.stops[1].reached); // "forward" again after 0.2 s
+        QVERIFY(std::abs(r.stops[1].stoppingTimeS - 0.2) < 1e-9);
+        QVERIFY(r.stops[1].stoppingDistanceM > 0.05);
+        QVERIFY(!r.stops[2].reached); // the run ends 0.2 s after it
+        QVERIFY(std::abs(r.stops[2].standstillTimeS - 6.2) < 1e-9);
+    }
+
+    void rampAndDampingOptionsAreChecked_data()
+    {
+        QTest::addColumn<double>("accel");
+        QTest::addColumn<double>("decel");
+        QTest::addColumn<double>("tremor");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("zero deceleration") << 0.6 << 0.0 << 0.0 << "deceleration";
+        QTest::newRow("negative acceleration") << -1.0 << 0.6 << 0.0 << "acceleration";
+        QTest::newRow("deceleration too high") << 0.6 << 5.5 << 0.0 << "at most 5";
+        QTest::newRow("damping above 100 %") << 0.6 << 0.6 << 101.0 << "tremor damping";
+        QTest::newRow("damping NaN") << 0.6 << 0.6 << std::nan("") << "tremor damping";
+    }
+    void rampAndDampingOptionsAreChecked()
+    {
+        QFETCH(double, accel);
+        QFETCH(double, decel);
+        QFETCH(double, tremor);
+        QFETCH(QString, message);
+        DriveSimParams p;
+        p.accelerationMS2 = accel;
+        p.decelerationMS2 = decel;
+        p.tremorDampingPercent = tremor;
+        const auto e = validateDriveSimParams(p);
+        QVERIFY(e.has_value());
+        QVERIFY2(e->contains(message), qPrintable(*e));
     }
 };
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Measured motion recordings: accepted columns, refused files, and the comparison with the simulated response.
+#include "core/io/motion_recording_csv.h"
 #include "core/wheelchair/motion_recording.h"
 
 #include <QTemporaryDir>
@@ -18,7 +19,7 @@ MotionRecordingResult fromText(const QString &text, const ChairGeometry &g = {})
     const io::CsvReadResult csv = io::parseCsv(text);
     if (!csv.table)
         return {std::nullopt, csv.error};
-    return motionRecordingFromTable(*csv.table, g);
+    return rehab::io::motionRecordingFromTable(*csv.table, g);
 }
 
 /// n rows "t,a,b" with a = fa(t), b = fb(t) every dt.
@@ -144,10 +145,10 @@ private slots:
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write("t,v\n0,0\n0.1,abc\n");
         f.close();
-        const auto r = readMotionRecording(path, {});
+        const auto r = rehab::io::readMotionRecording(path, {});
         QVERIFY(!r.recording);
         QVERIFY2(r.error.startsWith(QStringLiteral("broken.csv: ")), qPrintable(r.error));
-        QVERIFY(!readMotionRecording(dir.filePath(QStringLiteral("missing.csv")), {}).recording);
+        QVERIFY(!rehab::io::readMotionRecording(dir.filePath(QStringLiteral("missing.csv")), {}).recording);
     }
 
     void comparisonOfTheSimulationWithItself()
@@ -225,7 +226,7 @@ private slots:
     void exampleRecording()
     {
         const ChairSetup s = defaultChairSetup();
-        const auto r = readMotionRecording(ExamplePath, s.chair.geometry);
+        const auto r = rehab::io::readMotionRecording(ExamplePath, s.chair.geometry);
         QVERIFY2(r.recording, qPrintable(r.error));
         const MotionRecording &m = *r.recording;
         QCOMPARE(m.command, DriveCommand::Forward);
@@ -250,7 +251,7 @@ private slots:
         const MotionStepResult ang = simulateMotionStep(s, {DriveCommand::Left, 2.0, 0.01, {}});
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("motion.csv"));
-        QVERIFY(!writeMotionResponsesCsv(path, lin, ang));
+        QVERIFY(!rehab::io::writeMotionResponsesCsv(path, lin, ang));
         const io::CsvReadResult back = io::readCsvFile(path);
         QVERIFY2(back.table, qPrintable(back.error));
         QCOMPARE(back.table->header.size(), 15);
@@ -259,7 +260,7 @@ private slots:
         QCOMPARE(back.table->columns[9].back(), ang.wRadS.back());
         QCOMPARE(back.table->columns[2][50], lin.vMS[50]);
         const MotionStepResult shorter = simulateMotionStep(s, {DriveCommand::Left, 1.0, 0.01, {}});
-        QVERIFY(writeMotionResponsesCsv(path, lin, shorter).has_value());
+        QVERIFY(rehab::io::writeMotionResponsesCsv(path, lin, shorter).has_value());
     }
 };
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Tests of the first-order identification: recovery from simulated noisy steps, the filter, and the refusals.
+#include "core/io/motor_step_csv.h"
 #include "core/wheelchair/motor_identification.h"
 #include "core/wheelchair/motor_model.h"
 
@@ -133,7 +134,7 @@ private slots:
         // Too few CSV columns.
         rehab::io::CsvTable table;
         table.columns = {good.t, good.u};
-        QVERIFY(identifyFirstOrder(table).error.contains(QStringLiteral("three columns")));
+        QVERIFY(rehab::io::identifyMotorStep(table).error.contains(QStringLiteral("three columns")));
     }
 
     void shortRecordWarns()
