@@ -202,6 +202,7 @@ Command wheelchairAlias(Command c)
 {
     c.summary = QStringLiteral("Alias of rehabctl control %1: %2").arg(c.name, c.summary);
     c.group = QStringLiteral("wheelchair");
+    c.example.replace(QStringLiteral("rehabctl control "), QStringLiteral("rehabctl wheelchair "));
     return c;
 }
 } // namespace

@@ -111,7 +111,7 @@ private slots:
         QTest::addColumn<QStringList>("commands");
         QTest::newRow("eenm") << "eenm" << QStringList{"design", "simulate", "robustness", "fatigue", "timing", "identify"};
         QTest::newRow("control") << "control" << QStringList{"stability", "region"};
-        QTest::newRow("device") << "device << QStringList{"push --device pic18f4520", "push --device wheelchair", "read --device wheelchair", "ports"};
+        QTest::newRow("device") << "device" << QStringList{"push --device pic18f4520", "push --device wheelchair", "read --device wheelchair", "ports"};
         QTest::newRow("devsim") << "devsim" << QStringList{"pic18f4520", "wheelchair"};
         QTest::newRow("wheelchair") << "wheelchair" << QStringList{"stability", "region", "identify", "decode", "simulate", "budget"};
     }

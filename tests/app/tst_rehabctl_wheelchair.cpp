@@ -362,7 +362,7 @@ private slots:
             QCOMPARE(s.value(QStringLiteral("stoppingDistanceM")).toDouble(), c.stoppingDistanceM);
             QCOMPARE(s.value(QStringLiteral("stoppingTimeS")).toDouble(), c.stoppingTimeS);
             QVERIFY(s.value(QStringLiteral("reached")).toBool());
-            QVERIFY(c.stoppingDistanceM > 0.05);
+            QVERIFY(c.stoppingDistanceM > c.speedAtCommandMS * c.speedAtCommandMS / (2.0 * decel)); // the ramp's own
             // The CSV (every 10 ms): its row at the command and the last row (standing since) span the distance, up to
             // what the chair creeps after standstill (below 1 mm/s, decaying) .
             const std::size_t from = rowAt(c.commandTimeS);

@@ -164,12 +164,18 @@ private slots:
                                     .arg(dTheta, 0, 'g', 3)));
             QVERIFY(s.stoppingDistanceM > 0.01);
             QCOMPARE(s.stoppingTimeS, s.standstillTimeS - s.commandTimeS);
-            // Standstill: both wheels below 1 mm/s there, and not yet one period before.
-            QVERIFY(std::max(std::abs(to.wheel.leftRadS), std::abs(to.wheel.rightRadS)) * p.chair.geometry.wheelRadiusM < StandstillSpeedMS);
-            const DriveSample before = sampleAt(s.standstillTimeS - p.samplingTimeS);
-            QVERIFY(std::max(std::abs(before.wheel.leftRadS), std::abs(before.wheel.rightRadS)) * p.chair.geometry.wheelRadiusM
-                        >= StandstillSpeedMS
-                    || std::abs(before.reference.vMS) >= StandstillSpeedMS);
+            // Standstill at period k: both wheels below 1 mm/s at the rim, and the references they followed over the
+            // period before (computed at k - 1); one period earlier that was not yet so.
+            const auto k = std::size_t(std::llround(s.standstillTimeS / p.samplingTimeS));
+            QVERIFY(k >= 2 && k < r.trace.size());
+            const auto rim = [&](const WheelSpeeds &w) {
+                return std::max(std::abs(w.leftRadS), std::abs(w.rightRadS)) * p.chair.geometry.wheelRadiusM;
+            };
+            const auto still = [&](std::size_t i) {
+                return rim(r.trace[i].wheel) < StandstillSpeedMS && rim(r.trace[i - 1].wheelReference) < StandstillSpeedMS;
+            };
+            QVERIFY(still(k));
+            QVERIFY(!still(k - 1));
         }
     }
 
