@@ -1505,6 +1505,14 @@
         <source>The chair file's computation delay of motor "%1": %2</source>
         <translation>O atraso de computação do motor "%1" no arquivo da cadeira: %2</translation>
     </message>
+    <message>
+        <source>There is no simulated response to export; fix the chair's parameters first.</source>
+        <translation>Não há resposta simulada para exportar; corrija primeiro os parâmetros da cadeira.</translation>
+    </message>
+    <message>
+        <source>The linear and angular responses were simulated over different times; simulate them again.</source>
+        <translation>As respostas linear e angular foram simuladas em tempos diferentes; simule-as de novo.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::io::FieldReader</name>
@@ -1630,10 +1638,6 @@
     <message>
         <source>The fit is poor (NRMSE %1 %): the motor may not be first order, or the record is noisy.</source>
         <translation>O ajuste é ruim (NRMSE %1 %): o motor pode não ser de primeira ordem, ou o registro tem muito ruído.</translation>
-    </message>
-    <message>
-        <source>The CSV needs three columns: time [s], input voltage [V], wheel speed.</source>
-        <translation>O CSV precisa de três colunas: tempo [s], tensão de entrada [V], velocidade da roda.</translation>
     </message>
     <message>
         <source>The wheel radius must be positive (in metres, e.g. 0.17).</source>
@@ -1768,40 +1772,8 @@
         <translation>O registro duraria %1 s; mantenha-o abaixo de %2 s.</translation>
     </message>
     <message>
-        <source>Name the columns in the first line: t [s] and v [m/s], w [rad/s] or the wheel speeds wl, wr [rad/s], e.g. "t,v,w" or "t,wl,wr".</source>
-        <translation>Dê nome às colunas na primeira linha: t [s] e v [m/s], w [rad/s] ou as velocidades das rodas wl, wr [rad/s], por exemplo "t,v,w" ou "t,wl,wr".</translation>
-    </message>
-    <message>
-        <source>The recording has no header row. %1</source>
-        <translation>A gravação não tem linha de cabeçalho. %1</translation>
-    </message>
-    <message>
-        <source>The header names %1 columns but the data rows have %2; give every column a name.</source>
-        <translation>O cabeçalho nomeia %1 colunas, mas as linhas de dados têm %2; dê nome a todas as colunas.</translation>
-    </message>
-    <message>
-        <source>The recording has two columns for "%1" (columns %2 and %3); keep one.</source>
-        <translation>A gravação tem duas colunas para "%1" (colunas %2 e %3); mantenha uma.</translation>
-    </message>
-    <message>
-        <source>The recording has no time column. %1</source>
-        <translation>A gravação não tem coluna de tempo. %1</translation>
-    </message>
-    <message>
-        <source>The recording gives only one wheel speed (%1); give both wl and wr, or v and w.</source>
-        <translation>A gravação traz a velocidade de uma roda só (%1); dê wl e wr, ou v e w.</translation>
-    </message>
-    <message>
-        <source>The recording has a time column but no speed. %1</source>
-        <translation>A gravação tem coluna de tempo, mas nenhuma velocidade. %1</translation>
-    </message>
-    <message>
         <source>The recording has %1 samples; at least %2 are needed.</source>
         <translation>A gravação tem %1 amostras; são necessárias pelo menos %2.</translation>
-    </message>
-    <message>
-        <source>The time does not increase at data row %1 (t = %2 s after %3 s): the rows must be in time order, without repeated times.</source>
-        <translation>O tempo não aumenta na linha de dados %1 (t = %2 s depois de %3 s): as linhas devem estar em ordem de tempo, sem tempos repetidos.</translation>
     </message>
     <message>
         <source>The wheel speeds need the chair's wheel radius and track width; set them first.</source>
@@ -1822,14 +1794,6 @@
     <message>
         <source>The recording (%1 .. %2 s) and the simulation (%3 .. %4 s) share %5 samples; at least %6 are needed: lengthen the simulated duration, or check that t is in seconds from the command.</source>
         <translation>A gravação (%1 .. %2 s) e a simulação (%3 .. %4 s) têm %5 amostras em comum; são necessárias pelo menos %6: aumente a duração simulada ou verifique se t está em segundos a partir do comando.</translation>
-    </message>
-    <message>
-        <source>There is no simulated response to export; fix the chair's parameters first.</source>
-        <translation>Não há resposta simulada para exportar; corrija primeiro os parâmetros da cadeira.</translation>
-    </message>
-    <message>
-        <source>The linear and angular responses were simulated over different times; simulate them again.</source>
-        <translation>As respostas linear e angular foram simuladas em tempos diferentes; simule-as de novo.</translation>
     </message>
     <message>
         <source>Choose a moving command (forward, backward, left or right) for the motion response.</source>
@@ -1938,6 +1902,49 @@
     <message>
         <source>The DSP's speed-loop interrupt takes %1 us of the %2 us sampling period (up to %3 us): only %4 % is left for the sip-and-puff decoder and the serial link. Raise Ts to at least %5 us.</source>
         <translation>A interrupção das malhas de velocidade do DSP ocupa %1 µs dos %2 µs do período de amostragem (até %3 µs): só %4 % fica para o decodificador sopro-e-sucção e a comunicação serial. Aumente Ts para pelo menos %5 µs.</translation>
+    </message>
+    <message>
+        <source>The braking test gave no stop.</source>
+        <translation>O teste de frenagem não deu nenhuma parada.</translation>
+    </message>
+    <message>
+        <source>The top speeds must be above 0 and at most 10 m/s.</source>
+        <translation>As velocidades máximas devem ser maiores que 0 e no máximo 10 m/s.</translation>
+    </message>
+    <message>
+        <source>The acceleration and deceleration must be above 0 and at most %1 m/s².</source>
+        <translation>A aceleração e a desaceleração devem ser maiores que 0 e no máximo %1 m/s².</translation>
+    </message>
+    <message>
+        <source>The braking-distance limit must be above 0 m.</source>
+        <translation>O limite da distância de frenagem deve ser maior que 0 m.</translation>
+    </message>
+    <message>
+        <source>The chair did not come to a standstill in the braking test: check the speed-loop gains.</source>
+        <translation>A cadeira não chegou a parar no teste de frenagem: verifique os ganhos das malhas de velocidade.</translation>
+    </message>
+    <message>
+        <source>The tremor damping must be between 0 and 100 %.</source>
+        <translation>O amortecimento de tremor deve estar entre 0 e 100 %.</translation>
+    </message>
+    <message>
+        <source>Every column of the recording must have one value per time.</source>
+        <translation>Cada coluna da gravação deve ter um valor por instante.</translation>
+    </message>
+    <message>
+        <source>The recording gives only one wheel speed; give both wl and wr, or v and w.</source>
+        <translation>A gravação traz a velocidade de uma roda só; dê wl e wr, ou v e w.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::wheelchair::BrakingCheckResult</name>
+    <message>
+        <source>The chair needs %1 m to stop from its top forward speed of %2 m/s, more than the %3 m allowed. Push this profile anyway?</source>
+        <translation>A cadeira precisa de %1 m para parar a partir da velocidade máxima para frente de %2 m/s, mais que os %3 m permitidos. Enviar este perfil mesmo assim?</translation>
+    </message>
+    <message>
+        <source>The chair needs %1 m to stop from its top reverse speed of %2 m/s, more than the %3 m allowed. Push this profile anyway?</source>
+        <translation>A cadeira precisa de %1 m para parar a partir da velocidade máxima em marcha à ré de %2 m/s, mais que os %3 m permitidos. Enviar este perfil mesmo assim?</translation>
     </message>
 </context>
 <context>
@@ -3913,6 +3920,42 @@
     <message>
         <source>%1 µs: overrun, the routine takes up to %2 periods</source>
         <translation>%1 µs: estouro, a rotina leva até %2 períodos</translation>
+    </message>
+    <message>
+        <source>Stopping distance</source>
+        <translation>Distância de parada</translation>
+    </message>
+    <message>
+        <source>After “stop” from the command speed, at the chair's deceleration ramp of %1 m/s² on the V reference, both speed loops and motors simulated: the path from the command to standstill (both wheels below 1 mm/s).</source>
+        <translation>Após “parar” a partir da velocidade do comando, com a rampa de desaceleração da cadeira de %1 m/s² na referência de V, as duas malhas de velocidade e os motores simulados: o percurso do comando até a parada (as duas rodas abaixo de 1 mm/s).</translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation>Sentido</translation>
+    </message>
+    <message>
+        <source>Speed at “stop”</source>
+        <translation>Velocidade ao “parar”</translation>
+    </message>
+    <message>
+        <source>Time to standstill</source>
+        <translation>Tempo até parar</translation>
+    </message>
+    <message>
+        <source>reverse</source>
+        <translation>ré</translation>
+    </message>
+    <message>
+        <source>Over the allowed braking distance of %1 m: %2 m.</source>
+        <translation>Acima da distância de frenagem permitida de %1 m: %2 m.</translation>
+    </message>
+    <message>
+        <source>Within the allowed braking distance of %1 m.</source>
+        <translation>Dentro da distância de frenagem permitida de %1 m.</translation>
+    </message>
+    <message>
+        <source>The power-chair manuals ask for a braking-distance test on the chair after every change of the deceleration; this is the simulated value to compare with.</source>
+        <translation>Os manuais de cadeiras motorizadas pedem um teste de distância de frenagem na cadeira após cada mudança da desaceleração; este é o valor simulado para comparar.</translation>
     </message>
 </context>
 <context>
@@ -6007,6 +6050,22 @@
     <message>
         <source>Nothing was exported: %1</source>
         <translation>Nada foi exportado: %1</translation>
+    </message>
+    <message>
+        <source>From the cruise speed forward and the reverse speed backward, “stop” at the chair's ramp on the V reference, both speed loops and motors simulated: the path from the command to standstill (both wheels below 1 mm/s).</source>
+        <translation>A partir da velocidade de cruzeiro para frente e da velocidade de ré para trás, “parar” com a rampa da cadeira na referência de V, as duas malhas de velocidade e os motores simulados: o percurso do comando até a parada (as duas rodas abaixo de 1 mm/s).</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Stopping distance&lt;/b&gt; after “stop” at %1: %2 in %3 from %4 forward, %5 in %6 from %7 in reverse.</source>
+        <translation>&lt;b&gt;Distância de parada&lt;/b&gt; após “parar” a %1: %2 em %3 a partir de %4 para frente, %5 em %6 a partir de %7 em ré.</translation>
+    </message>
+    <message>
+        <source>m/s²</source>
+        <translation>m/s²</translation>
+    </message>
+    <message>
+        <source>m</source>
+        <translation>m</translation>
     </message>
 </context>
 <context>
@@ -8193,6 +8252,49 @@
     <message>
         <source>The %1 range must be positive with its upper end at or above its lower end (got %L2 .. %L3).</source>
         <translation>A faixa de %1 deve ser positiva, com o limite superior maior ou igual ao inferior (recebido %L2 .. %L3).</translation>
+    </message>
+</context>
+<context>
+    <name>wheelchair</name>
+    <message>
+        <source>Name the columns in the first line: t [s] and v [m/s], w [rad/s] or the wheel speeds wl, wr [rad/s], e.g. "t,v,w" or "t,wl,wr".</source>
+        <translation>Dê nome às colunas na primeira linha: t [s] e v [m/s], w [rad/s] ou as velocidades das rodas wl, wr [rad/s], por exemplo "t,v,w" ou "t,wl,wr".</translation>
+    </message>
+    <message>
+        <source>The recording has no header row. %1</source>
+        <translation>A gravação não tem linha de cabeçalho. %1</translation>
+    </message>
+    <message>
+        <source>The header names %1 columns but the data rows have %2; give every column a name.</source>
+        <translation>O cabeçalho nomeia %1 colunas, mas as linhas de dados têm %2; dê nome a todas as colunas.</translation>
+    </message>
+    <message>
+        <source>The recording has two columns for "%1" (columns %2 and %3); keep one.</source>
+        <translation>A gravação tem duas colunas para "%1" (colunas %2 e %3); mantenha uma.</translation>
+    </message>
+    <message>
+        <source>The recording has no time column. %1</source>
+        <translation>A gravação não tem coluna de tempo. %1</translation>
+    </message>
+    <message>
+        <source>The recording gives only one wheel speed (%1); give both wl and wr, or v and w.</source>
+        <translation>A gravação traz a velocidade de uma roda só (%1); dê wl e wr, ou v e w.</translation>
+    </message>
+    <message>
+        <source>The recording has a time column but no speed. %1</source>
+        <translation>A gravação tem coluna de tempo, mas nenhuma velocidade. %1</translation>
+    </message>
+    <message>
+        <source>The recording has %1 samples; at least %2 are needed.</source>
+        <translation>A gravação tem %1 amostras; são necessárias pelo menos %2.</translation>
+    </message>
+    <message>
+        <source>The time does not increase at data row %1 (t = %2 s after %3 s): the rows must be in time order, without repeated times.</source>
+        <translation>O tempo não aumenta na linha de dados %1 (t = %2 s depois de %3 s): as linhas devem estar em ordem de tempo, sem tempos repetidos.</translation>
+    </message>
+    <message>
+        <source>The CSV needs three columns: time [s], input voltage [V], wheel speed.</source>
+        <translation>O CSV precisa de três colunas: tempo [s], tensão de entrada [V], velocidade da roda.</translation>
     </message>
 </context>
 </TS>
