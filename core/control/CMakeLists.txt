@@ -6,6 +6,7 @@ target_sources(rehab_core PRIVATE
   state_space.cpp
   discretize.cpp
   loop_simulator.cpp
+  loop_lanes.cpp
   step_metrics.cpp
   routh.cpp
   jury.cpp

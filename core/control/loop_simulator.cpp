@@ -3,6 +3,7 @@
 #include "core/control/loop_simulator.h"
 
 #include "core/control/discretize.h"
+#include "core/control/loop_lanes.h"
 
 #include <QCoreApplication>
 
@@ -217,53 +218,10 @@ private:
     bool diverged_ = false;
 };
 
-/// Up to this many plants run side by side in one thread: their loops are independent chains of dependent
-/// operations, so the processor overlaps them (one loop alone waits on its divisions and conversions).
-constexpr int BatchLanes = 8;
-
-/// Keeps what the batch needs of each lane: y and u (metrics, ranges, envelope), where it diverged, and the
-/// numbers of samples in D/A wrap-around and in saturation (what the events would add up to).
-class BatchSink {
-public:
-    BatchSink(std::size_t count, bool dacWraps)
-        : count_(count), dacWraps_(dacWraps), y_(count * BatchLanes), u_(count * BatchLanes)
-    {
-    }
-    void start()
-    {
-        end_.fill(count_);
-        dacWrap_.fill(0);
-        saturation_.fill(0);
-    }
-    void diverged(int lane, std::size_t k) { end_[lane] = k; }
-    void adc(int, double, bool, double) {}
-    void limit(int, double, bool, double) {}
-    void dac(int lane, double, bool overflowed, double)
-    {
-        (dacWraps_ ? dacWrap_ : saturation_)[lane] += overflowed ? 1 : 0;
-    }
-    void saturation(int lane, double, bool clamped, double) { saturation_[lane] += clamped ? 1 : 0; }
-    void sample(int lane, std::size_t k, double, double, double y, double u, double, double)
-    {
-        y_[static_cast<std::size_t>(lane) * count_ + k] = y;
-        u_[static_cast<std::size_t>(lane) * count_ + k] = u;
-    }
-
-    std::size_t end(int lane) const { return end_[lane]; }
-    const double *y(int lane) const { return y_.data() + static_cast<std::size_t>(lane) * count_; }
-    const double *u(int lane) const { return u_.data() + static_cast<std::size_t>(lane) * count_; }
-    std::size_t dacWrapSamples(int lane) const { return dacWrap_[lane]; }
-    std::size_t saturationSamples(int lane) const { return saturation_[lane]; }
-
-private:
-    std::size_t count_;
-    bool dacWraps_;
-    std::vector<double> y_, u_;
-    std::array<std::size_t, BatchLanes> end_{}, dacWrap_{}, saturation_{};
-};
-
 /// The loop in the controller's arithmetic `Real`, in the firmware's order of operations, for `Lanes` plants of
-/// the same order side by side (each lane computes exactly what it would alone). Order > 0 fixes the plant order
+/// the same order side by side (each lane computes exactly what it would alone). The batch runs its own copy of
+/// this loop in SIMD lanes (loop_lanes.cpp): a change of an operation here must be made there too, and
+/// batchMatchesSingleRunsBitForBit says when they differ. Order > 0 fixes the plant order
 /// at compile time (the muscle model is 2), 0 takes it from the plants. A lane that diverges is reported to the
 /// sink and computes nothing that is kept; with one lane the loop stops there.
 template <typename Real, int Order, int Lanes, typename Sink>
@@ -724,23 +682,11 @@ std::vector<BatchOutcome> simulateBatch(const std::vector<StateSpace> &plants, c
     for (LoopEnvelope &e : partial)
         initEnvelope(e, samples);
     auto work = [&](std::size_t begin, std::size_t end, unsigned worker) {
-        BatchSink sink(samples, config.dac.overflow == Overflow::Wrap); // reused by every group of this thread
-        std::array<FlatPlant, BatchLanes> flat;
-        const FlatPlant *lanes[BatchLanes];
-        auto take = [&](std::size_t first, int count) {
-            for (int l = 0; l < count; ++l) {
-                BatchOutcome &o = out[first + static_cast<std::size_t>(l)];
-                const std::size_t n = sink.end(l);
-                o.diverged = n < samples;
-                o.metrics = computeStepMetrics(t.data(), sink.y(l), n, config.setpoint, metricsSpec);
-                o.y = rangeOf(sink.y(l), n);
-                o.u = rangeOf(sink.u(l), n);
-                if (envelope && !o.diverged)
-                    widenEnvelope(partial[worker], sink.y(l), sink.u(l), n);
-                o.dacWrapSamples = sink.dacWrapSamples(l);
-                o.saturationSamples = sink.saturationSamples(l);
-            }
-        };
+        // Groups of up to eight consecutive plants of one order run in the SIMD lanes of one kernel call; a group
+        // of fewer is padded with copies of its last plant, whose lanes are not kept.
+        detail::LaneBlock block;
+        detail::LaneOutput lanes; // reused by every group of this thread
+        std::vector<double> y(samples), u(samples);
         std::size_t i = begin;
         while (i < end) {
             if (plants[i].order() > MaxPlantOrder) {
@@ -748,31 +694,35 @@ std::vector<BatchOutcome> simulateBatch(const std::vector<StateSpace> &plants, c
                 ++i;
                 continue;
             }
-            std::size_t group = 1; // the next plants of the same order, side by side
-            while (group < BatchLanes && i + group < end && plants[i + group].order() == plants[i].order())
+            std::size_t group = 1;
+            while (group < std::size_t{detail::LaneCount} && i + group < end
+                   && plants[i + group].order() == plants[i].order())
                 ++group;
-            if (group == BatchLanes) {
-                for (int l = 0; l < BatchLanes; ++l) {
-                    flat[l] = FlatPlant(plants[i + static_cast<std::size_t>(l)]);
-                    lanes[l] = &flat[l];
+            for (int l = 0; l < detail::LaneCount; ++l)
+                block.set(l, plants[i + std::min(static_cast<std::size_t>(l), group - 1)]);
+            detail::runLaneBlock(block, config, lanes);
+            for (std::size_t l = 0; l < group; ++l) {
+                BatchOutcome &o = out[i + l];
+                const std::size_t n = lanes.end[l];
+                for (std::size_t k = 0; k < n; ++k) {
+                    y[k] = lanes.y[k * detail::LaneCount + l];
+                    u[k] = lanes.u[k * detail::LaneCount + l];
                 }
-                sink.start();
-                run<BatchLanes>(lanes, config, sink);
-                take(i, BatchLanes);
-            } else {
-                for (std::size_t j = 0; j < group; ++j) {
-                    flat[0] = FlatPlant(plants[i + j]);
-                    lanes[0] = &flat[0];
-                    sink.start();
-                    run<1>(lanes, config, sink);
-                    take(i + j, 1);
-                }
+                o.diverged = n < samples;
+                o.metrics = computeStepMetrics(t.data(), y.data(), n, config.setpoint, metricsSpec);
+                o.y = rangeOf(y.data(), n);
+                o.u = rangeOf(u.data(), n);
+                if (envelope && !o.diverged)
+                    widenEnvelope(partial[worker], y.data(), u.data(), n);
+                o.dacWrapSamples = lanes.dacWrap[l];
+                o.saturationSamples = lanes.saturation[l];
             }
             i += group;
         }
     };
     std::vector<std::thread> pool;
-    const std::size_t chunk = (plants.size() + threads - 1) / threads;
+    const std::size_t lanes = detail::LaneCount; // whole groups per thread: no padded group in the middle
+    const std::size_t chunk = ((plants.size() + threads - 1) / threads + lanes - 1) / lanes * lanes;
     for (unsigned w = 1; w < threads; ++w) {
         const std::size_t begin = std::min(plants.size(), w * chunk);
         pool.emplace_back(work, begin, std::min(plants.size(), begin + chunk), w);

@@ -126,12 +126,53 @@ StepMetrics computeStepMetrics(const std::vector<double> &t, const std::vector<d
 StepMetrics computeStepMetrics(const double *t, const double *y, std::size_t n, double setpoint,
                                const StepMetricsSpec &spec)
 {
-    StepMetricsAccumulator acc(setpoint, spec);
-    for (std::size_t i = 0; i < n; ++i)
-        acc.first(y[i]);
-    for (std::size_t i = 0; i < n; ++i)
-        acc.second(t[i], y[i]);
-    return acc.result();
+    // What StepMetricsAccumulator computes from its two passes, with the same operations on the same samples, found
+    // by searches instead of one pass of every test per sample: the peak is the first largest sample, a crossing the
+    // first sample at or past its level (interpolated from the one before), the settling the sample after the last
+    // one outside the band (searched from the end). tst_step_metrics compares the two bit for bit.
+    StepMetrics m;
+    if (n < 2 || !std::all_of(y, y + n, [](double v) { return std::isfinite(v); }))
+        return m;
+    const double y0 = y[0];
+    const double yf = y[n - 1];
+    m.finalValue = yf;
+    m.steadyStateError = setpoint - yf;
+    const double span = yf - y0;
+    const double band = spec.settlingBand * std::abs(span);
+    const std::size_t peakAt = static_cast<std::size_t>(
+        (span >= 0 ? std::max_element(y, y + n) : std::min_element(y, y + n)) - y);
+    m.peak = y[peakAt];
+    m.peakTimeS = t[peakAt];
+    if (span == 0.0)
+        return m;
+    m.overshootPct = std::max(0.0, (m.peak - yf) / span * 100.0);
+    const auto crossing = [&](double level) {
+        const double sign = level >= y0 ? 1.0 : -1.0;
+        std::size_t i = 0;
+        while (i < n && sign * (y[i] - level) < 0.0)
+            ++i;
+        if (i == n)
+            return std::numeric_limits<double>::quiet_NaN();
+        if (i == 0)
+            return t[0];
+        const double dy = y[i] - y[i - 1];
+        const double frac = dy != 0.0 ? (level - y[i - 1]) / dy : 0.0;
+        return t[i - 1] + std::clamp(frac, 0.0, 1.0) * (t[i] - t[i - 1]);
+    };
+    const double low = crossing(y0 + spec.riseLow * span);
+    const double high = crossing(y0 + spec.riseHigh * span);
+    if (std::isfinite(low) && std::isfinite(high))
+        m.riseTimeS = high - low;
+    std::size_t firstInside = n; // after the last sample outside the band; 0 when none is
+    while (firstInside > 0 && !(std::abs(y[firstInside - 1] - yf) > band))
+        --firstInside;
+    const double tailS = firstInside < n ? t[n - 1] - t[firstInside] : 0.0;
+    const double recordS = t[n - 1] - t[0];
+    if (firstInside < n - 1 && tailS >= MinSettledTailFraction * recordS) {
+        m.settled = true;
+        m.settlingTimeS = t[firstInside];
+    }
+    return m;
 }
 
 } // namespace rehab::control

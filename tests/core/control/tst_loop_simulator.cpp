@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The digital loop on hand-computed sequences: PID law, derivative modes, float32, events, batch.
 #include "core/control/loop_simulator.h"
+#include "core/control/loop_lanes.h"
 #include "core/control/discretize.h"
 #include "core/eenm/eenm_study.h"
 
@@ -26,6 +27,10 @@ private slots:
     void batchMatchesSingleRunsBitForBit_data();
     void batchMatchesSingleRunsBitForBit();
     void batchLaneKeepsEverySample();
+    void everyLaneMatchesTheSingleRun_data();
+    void everyLaneMatchesTheSingleRun();
+    void laneKernelKeepsEverySampleOfEveryLane_data() { everyLaneMatchesTheSingleRun_data(); }
+    void laneKernelKeepsEverySampleOfEveryLane();
     void invalidConfig();
     void antiWindupShortensRecovery();
     void fatigueNeedsMoreStimulus();
@@ -227,56 +232,18 @@ static LoopConfig firmwareLike()
     return c;
 }
 
-void TestLoopSimulator::batchMatchesSingleRunsBitForBit_data()
+/// Runs `plants` in a batch and each alone; every outcome (metrics, ranges, event counts) must be the single run's bit
+/// for bit, and the envelope that of the single traces. Counts the plants that diverged, wrapped, saturated.
+static void compareBatchWithSingleRuns(const std::vector<StateSpace> &plants, const LoopConfig &c,
+                                       const StepMetricsSpec &spec, unsigned threads, int &diverged, int &wrapping,
+                                       int &saturating)
 {
-    QTest::addColumn<int>("variant");
-    QTest::newRow("firmware preset, D/A wraps") << 0;
-    QTest::newRow("firmware preset, actuator limit") << 1;
-    QTest::newRow("double, no converters, some unstable") << 2;
-    QTest::newRow("output limit, back-calculation, profiles") << 3;
-    QTest::newRow("clamping converters, rounding to nearest") << 4;
-}
-
-void TestLoopSimulator::batchMatchesSingleRunsBitForBit()
-{
-    // The batch runs plants side by side and keeps only y and u; each plant's outcome must be exactly what
-    // simulateLoop() gives it alone: every metric, range and event count, bit for bit, and the envelope.
-    QFETCH(int, variant);
-    const std::vector<StateSpace> plants = randomFamily(301, 7u + unsigned(variant));
-    LoopConfig c = firmwareLike();
-    c.gains = {2e-2, 0.3, 1e-3}; // strong enough that part of the family wraps the D/A
-    if (variant == 1)
-        c.actuatorMaxV = 0.05;
-    if (variant == 2) {
-        c = LoopConfig{};
-        c.durationS = 2.0;
-        c.gains = {0.5, 0.5, 0.1}; // the derivative kick makes the most sensitive plants diverge
-    }
-    if (variant == 3) {
-        c.gains = {4e-3, 4e-2, 2e-4};
-        c.dac.enabled = false;
-        c.outputLimitMaxV = 0.03;
-        c.outputLimitMinV = 0.0;
-        c.antiWindup = AntiWindup::BackCalculation;
-        c.setpointProfile = {1.0, 1.0, 1.0, 0.5};
-        c.setpointProfile.resize(1200, 1.2);
-        for (std::size_t k = 0; k < c.sampleCount(); ++k)
-            c.plantInputGain.push_back(1.0 - 0.2 * double(k) / double(c.sampleCount()));
-    }
-    if (variant == 4) {
-        c.adc.rounding = Rounding::Nearest;
-        c.dac.rounding = Rounding::Nearest;
-        c.dac.overflow = Overflow::Clamp;
-        c.derivative = DerivativeOn::Error;
-    }
-    const StepMetricsSpec spec{0.05, 0.1, 0.9};
     LoopEnvelope envelope;
-    const auto batch = simulateBatch(plants, c, spec, 2, &envelope);
+    const auto batch = simulateBatch(plants, c, spec, threads, &envelope);
     QCOMPARE(batch.size(), plants.size());
 
     const std::size_t n = c.sampleCount();
     std::vector<double> yMin(n, HUGE_VAL), yMax(n, -HUGE_VAL), uMin(n, HUGE_VAL), uMax(n, -HUGE_VAL);
-    int diverged = 0, wrapping = 0, saturating = 0;
     for (std::size_t i = 0; i < plants.size(); ++i) {
         const LoopResult single = simulateLoop(plants[i], c);
         const StepMetrics m = computeStepMetrics(single.trace.t, single.trace.y, c.setpoint, spec);
@@ -320,6 +287,55 @@ void TestLoopSimulator::batchMatchesSingleRunsBitForBit()
         QVERIFY2(envelope.yMin[k] == yMin[k] && envelope.yMax[k] == yMax[k], QByteArray::number(qulonglong(k)));
         QVERIFY2(envelope.uMin[k] == uMin[k] && envelope.uMax[k] == uMax[k], QByteArray::number(qulonglong(k)));
     }
+}
+
+void TestLoopSimulator::batchMatchesSingleRunsBitForBit_data()
+{
+    QTest::addColumn<int>("variant");
+    QTest::newRow("firmware preset, D/A wraps") << 0;
+    QTest::newRow("firmware preset, actuator limit") << 1;
+    QTest::newRow("double, no converters, some unstable") << 2;
+    QTest::newRow("output limit, back-calculation, profiles") << 3;
+    QTest::newRow("clamping converters, rounding to nearest") << 4;
+}
+
+void TestLoopSimulator::batchMatchesSingleRunsBitForBit()
+{
+    // The batch runs plants side by side and keeps only y and u; each plant's outcome must be exactly what
+    // simulateLoop() gives it alone: every metric, range and event count, bit for bit, and the envelope.
+    QFETCH(int, variant);
+    const std::vector<StateSpace> plants = randomFamily(301, 7u + unsigned(variant));
+    LoopConfig c = firmwareLike();
+    c.gains = {2e-2, 0.3, 1e-3}; // strong enough that part of the family wraps the D/A
+    if (variant == 1)
+        c.actuatorMaxV = 0.05;
+    if (variant == 2) {
+        c = LoopConfig{};
+        c.durationS = 2.0;
+        c.gains = {0.5, 0.5, 0.1}; // the derivative kick makes the most sensitive plants diverge
+    }
+    if (variant == 3) {
+        c.gains = {4e-3, 4e-2, 2e-4};
+        c.dac.enabled = false;
+        c.outputLimitMaxV = 0.03;
+        c.outputLimitMinV = 0.0;
+        c.antiWindup = AntiWindup::BackCalculation;
+        c.setpointProfile = {1.0, 1.0, 1.0, 0.5};
+        c.setpointProfile.resize(1200, 1.2);
+        for (std::size_t k = 0; k < c.sampleCount(); ++k)
+            c.plantInputGain.push_back(1.0 - 0.2 * double(k) / double(c.sampleCount()));
+    }
+    if (variant == 4) {
+        c.adc.rounding = Rounding::Nearest;
+        c.dac.rounding = Rounding::Nearest;
+        c.dac.overflow = Overflow::Clamp;
+        c.derivative = DerivativeOn::Error;
+    }
+    const StepMetricsSpec spec{0.05, 0.1, 0.9};
+    int diverged = 0, wrapping = 0, saturating = 0;
+    compareBatchWithSingleRuns(plants, c, spec, 2, diverged, wrapping, saturating);
+    if (QTest::currentTestFailed())
+        return;
     qInfo("%d plants: %d diverged, %d wrap the D/A, %d saturate", int(plants.size()), diverged, wrapping, saturating);
     // the family exercises what the variant is about
     if (variant == 0)
@@ -328,6 +344,182 @@ void TestLoopSimulator::batchMatchesSingleRunsBitForBit()
         QVERIFY(saturating > 0);
     if (variant == 2)
         QVERIFY(diverged > 0 && diverged < int(plants.size()));
+}
+
+void TestLoopSimulator::everyLaneMatchesTheSingleRun_data()
+{
+    QTest::addColumn<int>("variant");
+    QTest::addColumn<int>("plants");
+    const char *names[] = {
+        "firmware preset (float, A/D, D/A wraps)",
+        "float, output limit, conditional integration",
+        "float, output limit, back-calculation, exponential fatigue, setpoint steps",
+        "float, linear fatigue, actuator saturation",
+        "double, no converters, some diverge",
+        "double, clamping converters to nearest, output limit, conditional integration",
+        "float, 12-bit A/D and 8-bit D/A to nearest, clamped, derivative on error",
+        "firmware preset, computation delay (third-order plants)",
+        "float, 31-bit D/A (codes beyond the 32-bit lanes)",
+    };
+    for (int variant = 0; variant < int(std::size(names)); ++variant)
+        for (int plants : {1, 7, 8, 9, 17})
+            QTest::addRow("%s, %d plants", names[variant], plants) << variant << plants;
+}
+
+/// The configuration and the random plants of row `variant` of the lane tests (see everyLaneMatchesTheSingleRun_data).
+static void laneVariant(int variant, int plants, LoopConfig &c, std::vector<StateSpace> &family)
+{
+    c = firmwareLike();
+    c.gains = {0.12, 0.3, 1e-3}; // Kp e(0) beyond the D/A's 0.1 V: the first samples wrap
+    family = randomFamily(plants, 100u * unsigned(variant) + unsigned(plants));
+    const std::size_t n = c.sampleCount();
+    const auto fatigue = [&](bool exponential) {
+        for (std::size_t k = 0; k < n; ++k) {
+            const double t = double(k) * 1e-3;
+            c.plantInputGain.push_back(exponential ? 0.6 + 0.4 * std::exp(-t / 0.7) : 1.0 - 0.4 * std::min(1.0, t / 1.5));
+        }
+    };
+    switch (variant) {
+    case 1:
+        c.gains = {4e-3, 4e-2, 2e-4};
+        c.outputLimitMinV = 0.0;
+        c.outputLimitMaxV = 0.02;
+        c.antiWindup = AntiWindup::ConditionalIntegration;
+        break;
+    case 2:
+        c.gains = {4e-3, 4e-2, 2e-4};
+        c.outputLimitMinV = -0.01;
+        c.outputLimitMaxV = 0.025;
+        c.antiWindup = AntiWindup::BackCalculation;
+        fatigue(true);
+        c.setpointProfile.assign(n, 1.0);
+        for (std::size_t k = n / 3; k < n; ++k)
+            c.setpointProfile[k] = k < 2 * n / 3 ? 0.4 : 1.3;
+        break;
+    case 3:
+        c.gains = {4e-3, 4e-2, 2e-4};
+        c.actuatorMinV = -0.02;
+        c.actuatorMaxV = 0.03;
+        fatigue(false);
+        break;
+    case 4:
+        c = LoopConfig{};
+        c.durationS = 2.0;
+        c.gains = {0.5, 0.5, 0.1};
+        family.front().b *= 1000.0; // a muscle a thousand times as strong: the loop diverges
+        break;
+    case 5:
+        c.arithmetic = Arithmetic::Double;
+        c.adc.rounding = Rounding::Nearest;
+        c.dac.rounding = Rounding::Nearest;
+        c.dac.overflow = Overflow::Clamp;
+        c.adc.overflow = Overflow::Clamp;
+        c.outputLimitMaxV = 0.15; // beyond the D/A's 0.1 V: the converter clamps first
+        c.antiWindup = AntiWindup::ConditionalIntegration;
+        break;
+    case 6:
+        c.derivative = DerivativeOn::Error;
+        c.adc.bits = 12;
+        c.adc.rounding = Rounding::Nearest;
+        c.dac.bits = 8;
+        c.dac.codeOffset = 127;
+        c.dac.rounding = Rounding::Nearest;
+        c.dac.overflow = Overflow::Clamp;
+        break;
+    case 7: {
+        c.computationDelayS = 0.37e-3;
+        family.clear();
+        const rehab::eenm::Patient p = *rehab::eenm::presetPatient(QStringLiteral("avg"));
+        std::mt19937 rng{static_cast<unsigned>(plants)};
+        std::uniform_real_distribution<double> spread(0.5, 2.0);
+        for (int i = 0; i < plants; ++i) {
+            rehab::eenm::Patient q = p;
+            q.beta *= spread(rng);
+            q.xi *= spread(rng);
+            q.wnRadS *= spread(rng);
+            family.push_back(*loopPlant(rehab::eenm::plantTransferFunction(q), c));
+        }
+        Q_ASSERT(family.front().order() == 3);
+        break;
+    }
+    case 8:
+        c.dac.bits = 31;
+        c.dac.lowV = -0.1;
+        c.dac.highV = 0.1;
+        c.dac.codeOffset = 1 << 30;
+        break;
+    default: break;
+    }
+}
+
+void TestLoopSimulator::everyLaneMatchesTheSingleRun()
+{
+    // The batch's SIMD lanes (eight plants a kernel call, groups padded) against the single simulation, bit for bit,
+    // for every preset, anti-windup mode, limit, wrap and fatigue profile, and batch sizes around the lane width.
+    QFETCH(int, variant);
+    QFETCH(int, plants);
+    LoopConfig c;
+    std::vector<StateSpace> family;
+    laneVariant(variant, plants, c, family);
+    if (variant == 7)
+        QCOMPARE(family.front().order(), 3);
+    QVERIFY(!validateLoopConfig(c));
+    int diverged = 0, wrapping = 0, saturating = 0;
+    compareBatchWithSingleRuns(family, c, {0.02, 0.1, 0.9}, unsigned(plants % 2 + 1), diverged, wrapping, saturating);
+    if (QTest::currentTestFailed())
+        return;
+    if (variant == 0 || variant == 7)
+        QVERIFY(wrapping > 0);
+    if (plants == 17 && (variant == 3 || variant == 5 || variant == 6))
+        QVERIFY(saturating > 0);
+    if (plants >= 7 && variant == 4)
+        QVERIFY(diverged > 0 && diverged < plants);
+}
+
+void TestLoopSimulator::laneKernelKeepsEverySampleOfEveryLane()
+{
+    // The kernel itself, eight plants a call (a family of fewer padded with its last plant): y and u of every lane at
+    // every sample, where it diverged, and its event counts, against the single simulation's trace and events.
+    QFETCH(int, variant);
+    QFETCH(int, plants);
+    LoopConfig c;
+    std::vector<StateSpace> family;
+    laneVariant(variant, plants, c, family);
+    const std::size_t n = c.sampleCount();
+    rehab::control::detail::LaneBlock block;
+    rehab::control::detail::LaneOutput out;
+    for (std::size_t first = 0; first < family.size(); first += rehab::control::detail::LaneCount) {
+        const std::size_t group = std::min<std::size_t>(rehab::control::detail::LaneCount, family.size() - first);
+        if (std::any_of(family.begin() + long(first), family.begin() + long(first + group),
+                        [&](const StateSpace &p) { return p.order() != family[first].order(); }))
+            continue; // the kernel takes plants of one order (the batch splits its groups there)
+        for (int l = 0; l < rehab::control::detail::LaneCount; ++l)
+            block.set(l, family[first + std::min<std::size_t>(std::size_t(l), group - 1)]);
+        rehab::control::detail::runLaneBlock(block, c, out);
+        for (std::size_t l = 0; l < std::size_t(rehab::control::detail::LaneCount); ++l) {
+            const LoopResult single = simulateLoop(family[first + std::min(l, group - 1)], c);
+            const QByteArray where = QByteArray::number(qulonglong(first + l));
+            QCOMPARE(out.end[l], single.diverged ? single.samples : n);
+            for (std::size_t k = 0; k < out.end[l]; ++k) {
+                if (!sameBits(out.y[k * rehab::control::detail::LaneCount + l], single.trace.y[k])
+                    || !sameBits(out.u[k * rehab::control::detail::LaneCount + l], single.trace.u[k]))
+                    QFAIL(qPrintable(QStringLiteral("plant %1, sample %2: y %3 u %4, alone y %5 u %6")
+                                         .arg(QString::fromLatin1(where)).arg(k)
+                                         .arg(out.y[k * rehab::control::detail::LaneCount + l], 0, 'g', 17)
+                                         .arg(out.u[k * rehab::control::detail::LaneCount + l], 0, 'g', 17)
+                                         .arg(single.trace.y[k], 0, 'g', 17).arg(single.trace.u[k], 0, 'g', 17)));
+            }
+            std::size_t wrap = 0, saturation = 0;
+            for (const LoopEvent &e : single.events) {
+                if (e.kind == LoopEvent::Kind::DacWrap)
+                    wrap += e.samples;
+                else if (e.kind == LoopEvent::Kind::ActuatorSaturation || e.kind == LoopEvent::Kind::DacClamp)
+                    saturation += e.samples;
+            }
+            QVERIFY2(out.dacWrap[l] == wrap, where);
+            QVERIFY2(out.saturation[l] == saturation, where);
+        }
+    }
 }
 
 void TestLoopSimulator::batchLaneKeepsEverySample()

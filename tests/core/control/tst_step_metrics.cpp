@@ -4,8 +4,11 @@
 
 #include <QtTest>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <functional>
+#include <random>
 
 using namespace rehab::control;
 
@@ -18,6 +21,8 @@ private slots:
     void stillCreepingIsNotSettled_data();
     void stillCreepingIsNotSettled();
     void degenerate();
+    void arraysEqualTheAccumulatorBitForBit_data();
+    void arraysEqualTheAccumulatorBitForBit();
 };
 
 static void sampleResponse(double dt, double duration, const std::function<double(double)> &f, std::vector<double> &t,
@@ -118,3 +123,75 @@ void TestStepMetrics::degenerate()
 
 QTEST_GUILESS_MAIN(TestStepMetrics)
 #include "tst_step_metrics.moc"
+
+void TestStepMetrics::arraysEqualTheAccumulatorBitForBit_data()
+{
+    QTest::addColumn<int>("shape");
+    QTest::addColumn<int>("samples");
+    QTest::newRow("underdamped, noisy") << 0 << 3001;
+    QTest::newRow("decreasing step") << 1 << 2000;
+    QTest::newRow("still outside the band at the end") << 2 << 1500;
+    QTest::newRow("flat with plateaus: ties for the peak, dy = 0 at a crossing") << 3 << 800;
+    QTest::newRow("flat: no step at all") << 4 << 500;
+    QTest::newRow("a NaN") << 5 << 400;
+    QTest::newRow("two samples") << 0 << 2;
+    QTest::newRow("one sample") << 0 << 1;
+}
+
+void TestStepMetrics::arraysEqualTheAccumulatorBitForBit()
+{
+    // computeStepMetrics over arrays searches where the accumulator tests every sample: the same numbers, bit for bit,
+    // on random responses of every shape (a streamed run's metrics must equal a stored run's).
+    QFETCH(int, shape);
+    QFETCH(int, samples);
+    const auto same = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); };
+    std::mt19937 rng(17u + unsigned(shape));
+    std::uniform_real_distribution<double> noise(-1e-3, 1e-3), spread(0.5, 2.0);
+    int settled = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+        const double wn = 5.0 * spread(rng), xi = 0.3 * spread(rng), gain = spread(rng);
+        std::vector<double> t, y;
+        for (int k = 0; k < samples; ++k) {
+            const double s = k * 1e-3;
+            const double wd = wn * std::sqrt(1.0 - xi * xi);
+            double v = gain * (1.0 - std::exp(-xi * wn * s) * std::cos(wd * s)) + noise(rng);
+            if (shape == 1)
+                v = -v;
+            if (shape == 2)
+                v += 0.2 * std::sin(3.0 * s) + (k == samples - 2 ? 0.5 : 0.0); // the sample before the last is out
+            if (shape == 3)
+                v = std::round(v * 8.0) / 8.0;
+            if (shape == 4)
+                v = 1.0;
+            if (shape == 5 && k == samples / 2)
+                v = std::nan("");
+            t.push_back(s);
+            y.push_back(v);
+        }
+        const StepMetricsSpec spec{0.02 * spread(rng), 0.1, 0.9};
+        StepMetricsAccumulator acc(gain, spec);
+        for (double v : y)
+            acc.first(v);
+        for (std::size_t k = 0; k < y.size(); ++k)
+            acc.second(t[k], y[k]);
+        const StepMetrics a = acc.result();
+        const StepMetrics m = computeStepMetrics(t, y, gain, spec);
+        const QByteArray where = QByteArray::number(trial);
+        QVERIFY2(same(a.riseTimeS, m.riseTimeS), where);
+        QVERIFY2(same(a.settlingTimeS, m.settlingTimeS), where);
+        QVERIFY2(same(a.overshootPct, m.overshootPct), where);
+        QVERIFY2(same(a.peak, m.peak), where);
+        QVERIFY2(same(a.peakTimeS, m.peakTimeS), where);
+        QVERIFY2(same(a.steadyStateError, m.steadyStateError), where);
+        QVERIFY2(same(a.finalValue, m.finalValue), where);
+        QVERIFY2(a.settled == m.settled, where);
+        if (shape == 2 && samples > 2)
+            QVERIFY2(!m.settled, where);
+        settled += m.settled ? 1 : 0;
+    }
+    // the rows reach the branches they are about
+    if ((shape == 0 || shape == 3) && samples > 2)
+        QVERIFY(settled > 0);
+    if (shape >= 4 || samples < 3)
+        QCOMPARE(settled, 0);
+}

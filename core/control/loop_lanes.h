@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The batch's loop kernel: eight plants of one order in SIMD lanes, each lane bit for bit the single simulation.
+#pragma once
+
+#include "core/control/loop_simulator.h"
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace rehab::control::detail {
+
+/// Plants side by side in one kernel call (8 floats or 2 x 4 doubles: one AVX2 register of each).
+constexpr int LaneCount = 8;
+/// The largest plant order a lane block holds (as simulateLoop's).
+constexpr int LaneMaxOrder = 16;
+
+/// Eight discretized plants of one order, structure of arrays: coefficient [i] of lane l is at [i][l].
+struct LaneBlock {
+    int n = 0;
+    alignas(64) double a[LaneMaxOrder * LaneMaxOrder][LaneCount];
+    alignas(64) double b[LaneMaxOrder][LaneCount];
+    alignas(64) double c[LaneMaxOrder][LaneCount];
+    alignas(64) double d[LaneCount];
+
+    /// Lane `lane` takes `plant` (its order must be n, at most LaneMaxOrder).
+    void set(int lane, const StateSpace &plant);
+};
+
+/// What the kernel keeps of each lane: y and u per sample, interleaved ([k * LaneCount + lane]), where it diverged
+/// (the sample count when it did not) and its numbers of samples in D/A wrap-around and in saturation (D/A clamp
+/// and actuator), as the events of the single simulation would add them up.
+struct LaneOutput {
+    std::vector<double> y, u; ///< sized sampleCount * LaneCount by the kernel
+    std::array<std::size_t, LaneCount> end{}, dacWrap{}, saturation{};
+};
+
+/// Which code the kernel was built for on this processor ("avx2" or "default").
+const char *laneKernelTarget();
+
+/// Runs the loop of `config` (validated) on the eight plants of `block`.
+void runLaneBlock(const LaneBlock &block, const LoopConfig &config, LaneOutput &out);
+
+} // namespace rehab::control::detail
