@@ -27,29 +27,33 @@ constexpr double DivergenceLimit = 1e12; // as loop_simulator.cpp
 /// Anything else (a lane running away, a converter of more bits) takes the scalar functions of quantizer.h.
 constexpr int FastBits = 29;
 
-using D8 = double __attribute__((vector_size(64)));
-using L8 = std::int64_t __attribute__((vector_size(64))); // masks of double comparisons
-using F8 = float __attribute__((vector_size(32)));
-using I8 = std::int32_t __attribute__((vector_size(32))); // masks of float comparisons, and codes
+/// Four lanes a register set: 4 doubles fill an AVX2 register (a wider vector type has no machine mode there and
+/// would live in memory); the kernel runs two such halves of the block side by side, two independent chains.
+constexpr int Half = 4;
+static_assert(LaneCount == 2 * Half);
+using D4 = double __attribute__((vector_size(32)));
+using L4 = std::int64_t __attribute__((vector_size(32))); // masks of double comparisons
+using F4 = float __attribute__((vector_size(16)));
+using I4 = std::int32_t __attribute__((vector_size(16))); // masks of float comparisons, and codes
 
 template <typename Real>
 struct Lanes;
 template <>
 struct Lanes<float> {
-    using V = F8;
-    using M = I8;
+    using V = F4;
+    using M = I4;
 };
 template <>
 struct Lanes<double> {
-    using V = D8;
-    using M = L8;
+    using V = D4;
+    using M = L4;
 };
 
 template <typename V, typename S>
 [[gnu::always_inline]] inline V splat(S s)
 {
     V v;
-    for (int l = 0; l < LaneCount; ++l)
+    for (int l = 0; l < Half; ++l)
         v[l] = s;
     return v;
 }
@@ -58,7 +62,7 @@ template <typename M>
 [[gnu::always_inline]] inline bool anySet(const M &m)
 {
     auto r = m[0];
-    for (int l = 1; l < LaneCount; ++l)
+    for (int l = 1; l < Half; ++l)
         r |= m[l];
     return r != 0;
 }
@@ -67,7 +71,7 @@ template <typename M>
 [[gnu::always_inline]] inline bool allSet(const M &m)
 {
     auto r = m[0];
-    for (int l = 1; l < LaneCount; ++l)
+    for (int l = 1; l < Half; ++l)
         r &= m[l];
     return r != 0;
 }
@@ -100,204 +104,247 @@ struct Codes {
 
 /// fitCode(roundToCode(scaled, rounding) + offset, ...) in every lane, when every scaled value is below 2^FastBits
 /// in magnitude (or NaN, whose code roundToCode makes 0); false, with nothing written, otherwise.
-[[gnu::always_inline]] inline bool codesInLanes(const D8 &scaled, const Codes &c, std::int32_t offset, I8 &code, I8 &overflowed)
+[[gnu::always_inline]] inline bool codesInLanes(const D4 &scaled, const Codes &c, std::int32_t offset, I4 &code,
+                                                I4 &overflowed)
 {
-    const D8 s = scaled == scaled ? scaled : splat<D8>(0.0);
+    const D4 s = scaled == scaled ? scaled : splat<D4>(0.0);
     constexpr double Bound = double(1 << FastBits);
     if (!allSet((s < Bound) & (s > -Bound)))
         return false;
-    const I8 truncated = __builtin_convertvector(s, I8); // toward zero, exact: |s| < 2^29
-    I8 raw = truncated;
+    const I4 truncated = __builtin_convertvector(s, I4); // toward zero, exact: |s| < 2^29
+    I4 raw = truncated;
     if (c.rounding == Rounding::Floor) {
-        raw = truncated + __builtin_convertvector(s < __builtin_convertvector(truncated, D8), I8); // -1 where below
+        raw = truncated + __builtin_convertvector(s < __builtin_convertvector(truncated, D4), I4); // -1 where below
     } else if (c.rounding == Rounding::Nearest) {
-        const D8 fraction = s - __builtin_convertvector(truncated, D8); // exact
-        raw = truncated - __builtin_convertvector(fraction >= 0.5, I8) + __builtin_convertvector(fraction <= -0.5, I8);
+        const D4 fraction = s - __builtin_convertvector(truncated, D4); // exact
+        raw = truncated - __builtin_convertvector(fraction >= 0.5, I4) + __builtin_convertvector(fraction <= -0.5, I4);
     }
     raw = raw + offset;
     const std::int32_t count = static_cast<std::int32_t>(c.codeCount);
     overflowed = (raw < 0) | (raw >= count);
     if (c.overflow == Overflow::Clamp)
-        code = raw < 0 ? splat<I8>(0) : (raw >= count ? splat<I8>(count - 1) : raw);
+        code = raw < 0 ? splat<I4>(0) : (raw >= count ? splat<I4>(count - 1) : raw);
     else
         code = raw & (count - 1);
     return true;
 }
 
+/// The constants of the loop, exactly as runLanes() computes them.
+template <typename Real>
+struct Constants {
+    Real ts, kp, ki, kd, kdOverTs, setpoint;
+    bool onMeasurement;
+    Codes adc, dac;
+    Real adcScale, dacCodes, dacRange;
+    bool limited;
+    Real limitMin, limitMax;
+    AntiWindup antiWindup;
+    Real trackingGain;
+    const double *profile;
+    std::size_t profileLast;
+    bool hasProfile;
+    const double *inputGain;
+    std::size_t inputGainLast;
+    bool hasInputGain;
+    bool saturates;
+    double uMin, uMax;
+    bool dacWraps;
+
+    explicit Constants(const LoopConfig &cfg)
+        : ts(static_cast<Real>(cfg.samplingTimeS)), kp(static_cast<Real>(cfg.gains.kp)),
+          ki(static_cast<Real>(cfg.gains.ki)), kd(static_cast<Real>(cfg.gains.kd)), kdOverTs(kd / ts),
+          setpoint(static_cast<Real>(cfg.setpoint)), onMeasurement(cfg.derivative == DerivativeOn::Measurement),
+          adc(cfg.adc), dac(cfg.dac),
+          adcScale(static_cast<Real>(cfg.adc.rangeV()) / static_cast<Real>(cfg.adc.codeCount())),
+          dacCodes(static_cast<Real>(cfg.dac.codeCount())), dacRange(static_cast<Real>(cfg.dac.rangeV())),
+          limited(cfg.outputLimitMinV || cfg.outputLimitMaxV),
+          limitMin(static_cast<Real>(cfg.outputLimitMinV.value_or(-HUGE_VAL))),
+          limitMax(static_cast<Real>(cfg.outputLimitMaxV.value_or(HUGE_VAL))), antiWindup(cfg.antiWindup),
+          trackingGain(static_cast<Real>(cfg.samplingTimeS / effectiveTrackingTime(cfg))),
+          profile(cfg.setpointProfile.data()),
+          profileLast(cfg.setpointProfile.empty() ? 0 : cfg.setpointProfile.size() - 1),
+          hasProfile(!cfg.setpointProfile.empty()), inputGain(cfg.plantInputGain.data()),
+          inputGainLast(cfg.plantInputGain.empty() ? 0 : cfg.plantInputGain.size() - 1),
+          hasInputGain(!cfg.plantInputGain.empty()), saturates(cfg.actuatorMinV || cfg.actuatorMaxV),
+          uMin(cfg.actuatorMinV.value_or(-HUGE_VAL)), uMax(cfg.actuatorMaxV.value_or(HUGE_VAL)),
+          dacWraps(cfg.dac.overflow == Overflow::Wrap)
+    {
+    }
+};
+
+/// Four lanes of the block: their plants and their state.
+template <typename Real, int Order>
+struct Quad {
+    static constexpr int Width = Order > 0 ? Order : LaneMaxOrder;
+    using R4 = typename Lanes<Real>::V;
+    D4 a[Width * Width], b[Width], c[Width], d;
+    D4 x[Width];
+    D4 applied;
+    R4 sensor, error, integral;
+    L4 alive, dacWrapCount, saturationCount;
+    int first; ///< the block's lane of this quad's lane 0
+};
+
+template <typename Real, int Order>
+[[gnu::always_inline]] inline void loadQuad(Quad<Real, Order> &q, const LaneBlock &p, int n, int first)
+{
+    using R4 = typename Quad<Real, Order>::R4;
+    q.first = first;
+    for (int i = 0; i < n; ++i) {
+        std::memcpy(&q.b[i], &p.b[i][first], sizeof(D4));
+        std::memcpy(&q.c[i], &p.c[i][first], sizeof(D4));
+        for (int j = 0; j < n; ++j)
+            std::memcpy(&q.a[i * n + j], &p.a[i * n + j][first], sizeof(D4));
+        q.x[i] = splat<D4>(0.0);
+    }
+    std::memcpy(&q.d, &p.d[first], sizeof(D4));
+    q.applied = splat<D4>(0.0);
+    q.sensor = q.error = q.integral = splat<R4>(Real(0));
+    q.alive = splat<L4>(std::int64_t{-1});
+    q.dacWrapCount = q.saturationCount = splat<L4>(std::int64_t{0});
+}
+
+/// Sample k of four lanes: runLanes()'s loop body, operation for operation. False when every lane has diverged.
+template <typename Real, int Order>
+[[gnu::always_inline]] inline bool stepQuad(Quad<Real, Order> &q, const Constants<Real> &K, int n, std::size_t k,
+                                            LaneOutput &out)
+{
+    using R4 = typename Lanes<Real>::V;
+    using RM = typename Lanes<Real>::M;
+    constexpr int Width = Quad<Real, Order>::Width;
+
+    D4 y = q.d * q.applied;
+    for (int i = 0; i < n; ++i)
+        y += q.c[i] * q.x[i];
+    const D4 magnitude = y < 0.0 ? -y : y;
+    const L4 diverging = q.alive & ~(magnitude < DivergenceLimit); // NaN diverges
+    if (anySet(diverging)) [[unlikely]] {
+        for (int l = 0; l < Half; ++l) {
+            if (!diverging[l])
+                continue;
+            out.end[static_cast<std::size_t>(q.first + l)] = k;
+            for (int i = 0; i < n; ++i)
+                q.x[i][l] = 0.0; // what the lane computes from here on is thrown away; keep it finite
+            q.applied[l] = 0.0;
+            q.integral[l] = 0;
+            y[l] = 0.0;
+        }
+        q.alive &= ~diverging;
+    }
+
+    // A/D: the hardware converts, the firmware rescales the code.
+    const R4 sensorPrev = q.sensor;
+    if (K.adc.enabled) {
+        const D4 scaled = (y - K.adc.lowV) / K.adc.lsbV;
+        I4 code = splat<I4>(0), overflowed = splat<I4>(0);
+        if (K.adc.fast && codesInLanes(scaled, K.adc, 0, code, overflowed)) [[likely]] {
+            q.sensor = __builtin_convertvector(code - static_cast<std::int32_t>(K.adc.codeOffset), R4) * K.adcScale;
+        } else {
+            for (int l = 0; l < Half; ++l) {
+                const CodeResult r = fitCode(roundToCode(scaled[l], K.adc.rounding), K.adc.codeCount, K.adc.overflow);
+                q.sensor[l] = static_cast<Real>(r.code - K.adc.codeOffset) * K.adcScale;
+            }
+        }
+    } else {
+        q.sensor = __builtin_convertvector(y, R4);
+    }
+
+    // The PID law (thesis eqs. 2.9-2.14), operand order as in the firmware listing.
+    const Real reference = K.hasProfile ? static_cast<Real>(K.profile[std::min(k, K.profileLast)]) : K.setpoint;
+    const R4 errorPrev = q.error;
+    q.error = reference - q.sensor;
+    const R4 derivative =
+        K.onMeasurement ? K.kdOverTs * (sensorPrev - q.sensor) : K.kdOverTs * (q.error - errorPrev);
+    const R4 integralBefore = q.integral;
+    q.integral = q.integral + K.ki * q.error * K.ts;
+    const R4 proportional = K.kp * q.error;
+    R4 u = proportional + q.integral + derivative;
+    if (K.limited) {
+        const R4 held = clampLanes(u, splat<R4>(K.limitMin), splat<R4>(K.limitMax));
+        const RM differs = held != u;
+        if (K.antiWindup == AntiWindup::ConditionalIntegration)
+            q.integral = (differs & ((u > held) == (q.error > Real(0)))) ? integralBefore : q.integral;
+        else if (K.antiWindup == AntiWindup::BackCalculation)
+            q.integral = differs ? q.integral + (held - u) * K.trackingGain : q.integral;
+        u = held;
+    }
+
+    // D/A: the firmware scales and truncates; codes out of range wrap (or are clamped).
+    D4 output;
+    if (K.dac.enabled) {
+        const R4 scaledR = u * K.dacCodes / K.dacRange;
+        const D4 scaled = __builtin_convertvector(scaledR, D4);
+        I4 code = splat<I4>(0), overflowed = splat<I4>(0);
+        L4 over = splat<L4>(std::int64_t{0});
+        if (K.dac.fast && codesInLanes(scaled, K.dac, static_cast<std::int32_t>(K.dac.codeOffset), code, overflowed))
+            [[likely]] {
+            output = K.dac.lowV + __builtin_convertvector(code, D4) * K.dac.lsbV;
+            over = __builtin_convertvector(overflowed, L4);
+        } else {
+            for (int l = 0; l < Half; ++l) {
+                const CodeResult r = fitCode(roundToCode(scaled[l], K.dac.rounding) + K.dac.codeOffset,
+                                             K.dac.codeCount, K.dac.overflow);
+                over[l] = r.overflowed ? -1 : 0;
+                output[l] = K.dac.lowV + static_cast<double>(r.code) * K.dac.lsbV;
+            }
+        }
+        if (K.dacWraps)
+            q.dacWrapCount -= over & q.alive;
+        else
+            q.saturationCount -= over & q.alive;
+    } else {
+        output = __builtin_convertvector(u, D4);
+    }
+    if (K.saturates) {
+        const D4 clamped = clampLanes(output, splat<D4>(K.uMin), splat<D4>(K.uMax));
+        q.saturationCount -= (clamped != output) & q.alive;
+        output = clamped;
+    }
+    q.applied = output;
+    const D4 uOut = __builtin_convertvector(u, D4);
+    for (int l = 0; l < Half; ++l) { // each lane's samples in a row of their own, as the metrics read them
+        out.y[static_cast<std::size_t>(q.first + l) * out.count + k] = y[l];
+        out.u[static_cast<std::size_t>(q.first + l) * out.count + k] = uOut[l];
+    }
+
+    const D4 input = K.hasInputGain ? output * K.inputGain[std::min(k, K.inputGainLast)] : output;
+    D4 next[Width];
+    for (int i = 0; i < n; ++i) {
+        D4 acc = q.b[i] * input;
+        for (int j = 0; j < n; ++j)
+            acc += q.a[i * n + j] * q.x[j];
+        next[i] = acc;
+    }
+    for (int i = 0; i < n; ++i)
+        q.x[i] = next[i];
+    return anySet(q.alive);
+}
+
 template <typename Real, int Order>
 [[gnu::always_inline]] inline void kernel(const LaneBlock &p, const LoopConfig &cfg, LaneOutput &out)
 {
-    using R8 = typename Lanes<Real>::V;
-    using RM = typename Lanes<Real>::M;
-    constexpr int Width = Order > 0 ? Order : LaneMaxOrder;
     const int n = Order > 0 ? Order : p.n;
     const std::size_t count = cfg.sampleCount();
-
-    // The constants exactly as runLanes() computes them.
-    const Real ts = static_cast<Real>(cfg.samplingTimeS);
-    const Real kp = static_cast<Real>(cfg.gains.kp);
-    const Real ki = static_cast<Real>(cfg.gains.ki);
-    const Real kd = static_cast<Real>(cfg.gains.kd);
-    const Real kdOverTs = kd / ts;
-    const Real setpoint = static_cast<Real>(cfg.setpoint);
-    const bool onMeasurement = cfg.derivative == DerivativeOn::Measurement;
-    const Codes adc(cfg.adc);
-    const Codes dac(cfg.dac);
-    const Real adcScale = static_cast<Real>(cfg.adc.rangeV()) / static_cast<Real>(cfg.adc.codeCount());
-    const Real dacCodes = static_cast<Real>(cfg.dac.codeCount());
-    const Real dacRange = static_cast<Real>(cfg.dac.rangeV());
-    const bool limited = cfg.outputLimitMinV || cfg.outputLimitMaxV;
-    const Real limitMin = static_cast<Real>(cfg.outputLimitMinV.value_or(-HUGE_VAL));
-    const Real limitMax = static_cast<Real>(cfg.outputLimitMaxV.value_or(HUGE_VAL));
-    const AntiWindup antiWindup = cfg.antiWindup;
-    const Real trackingGain = static_cast<Real>(cfg.samplingTimeS / effectiveTrackingTime(cfg));
-    const double *const profile = cfg.setpointProfile.data();
-    const std::size_t profileLast = cfg.setpointProfile.empty() ? 0 : cfg.setpointProfile.size() - 1;
-    const bool hasProfile = !cfg.setpointProfile.empty();
-    const double *const inputGain = cfg.plantInputGain.data();
-    const std::size_t inputGainLast = cfg.plantInputGain.empty() ? 0 : cfg.plantInputGain.size() - 1;
-    const bool hasInputGain = !cfg.plantInputGain.empty();
-    const bool saturates = cfg.actuatorMinV || cfg.actuatorMaxV;
-    const D8 uMin = splat<D8>(cfg.actuatorMinV.value_or(-HUGE_VAL));
-    const D8 uMax = splat<D8>(cfg.actuatorMaxV.value_or(HUGE_VAL));
-    const bool dacWraps = cfg.dac.overflow == Overflow::Wrap;
-
-    const D8 adcLow = splat<D8>(adc.lowV), adcLsb = splat<D8>(adc.lsbV);
-    const D8 dacLow = splat<D8>(dac.lowV), dacLsb = splat<D8>(dac.lsbV);
-    const std::int32_t adcOffset = static_cast<std::int32_t>(adc.codeOffset);
-    const std::int32_t dacOffset = static_cast<std::int32_t>(dac.codeOffset);
-
-    // The plants in registers (or the stack, for the larger orders).
-    D8 a[Width * Width], b[Width], c[Width];
-    for (int i = 0; i < n; ++i) {
-        std::memcpy(&b[i], p.b[i], sizeof(D8));
-        std::memcpy(&c[i], p.c[i], sizeof(D8));
-        for (int j = 0; j < n; ++j)
-            std::memcpy(&a[i * n + j], p.a[i * n + j], sizeof(D8));
-    }
-    D8 d;
-    std::memcpy(&d, p.d, sizeof(D8));
-
+    const Constants<Real> K(cfg);
+    out.count = count;
     out.y.resize(count * LaneCount);
     out.u.resize(count * LaneCount);
     out.end.fill(count);
-    L8 dacWrapCount = splat<L8>(std::int64_t{0});
-    L8 saturationCount = splat<L8>(std::int64_t{0});
-
-    D8 x[Width];
-    for (int i = 0; i < Width; ++i)
-        x[i] = splat<D8>(0.0);
-    D8 applied = splat<D8>(0.0);
-    R8 sensor = splat<R8>(Real(0)), error = splat<R8>(Real(0)), integral = splat<R8>(Real(0));
-    L8 alive = splat<L8>(std::int64_t{-1});
-
+    // Two quads side by side: their chains of dependent operations (divisions, conversions) overlap.
+    Quad<Real, Order> lo, hi;
+    loadQuad(lo, p, n, 0);
+    loadQuad(hi, p, n, Half);
     for (std::size_t k = 0; k < count; ++k) {
-        D8 y = d * applied;
-        for (int i = 0; i < n; ++i)
-            y += c[i] * x[i];
-        const D8 magnitude = y < 0.0 ? -y : y;
-        const L8 diverging = alive & ~(magnitude < DivergenceLimit); // NaN diverges
-        if (anySet(diverging)) [[unlikely]] {
-            for (int l = 0; l < LaneCount; ++l) {
-                if (!diverging[l])
-                    continue;
-                out.end[static_cast<std::size_t>(l)] = k;
-                for (int i = 0; i < n; ++i)
-                    x[i][l] = 0.0; // what the lane computes from here on is thrown away; keep it finite
-                applied[l] = 0.0;
-                integral[l] = 0;
-                y[l] = 0.0;
-            }
-            alive &= ~diverging;
-            if (!anySet(alive))
-                break;
-        }
-
-        // A/D: the hardware converts, the firmware rescales the code.
-        const R8 sensorPrev = sensor;
-        if (adc.enabled) {
-            const D8 scaled = (y - adcLow) / adcLsb;
-            I8 code = splat<I8>(0), overflowed = splat<I8>(0);
-            if (adc.fast && codesInLanes(scaled, adc, 0, code, overflowed)) [[likely]] {
-                sensor = __builtin_convertvector(code - adcOffset, R8) * adcScale;
-            } else {
-                for (int l = 0; l < LaneCount; ++l) {
-                    const CodeResult r = fitCode(roundToCode(scaled[l], adc.rounding), adc.codeCount, adc.overflow);
-                    sensor[l] = static_cast<Real>(r.code - adc.codeOffset) * adcScale;
-                }
-            }
-        } else {
-            sensor = __builtin_convertvector(y, R8);
-        }
-
-        // The PID law (thesis eqs. 2.9-2.14), operand order as in the firmware listing.
-        const R8 reference = splat<R8>(hasProfile ? static_cast<Real>(profile[std::min(k, profileLast)]) : setpoint);
-        const R8 errorPrev = error;
-        error = reference - sensor;
-        const R8 derivative = onMeasurement ? kdOverTs * (sensorPrev - sensor) : kdOverTs * (error - errorPrev);
-        const R8 integralBefore = integral;
-        integral = integral + ki * error * ts;
-        const R8 proportional = kp * error;
-        R8 u = proportional + integral + derivative;
-        if (limited) {
-            const R8 held = clampLanes(u, splat<R8>(limitMin), splat<R8>(limitMax));
-            const RM differs = held != u;
-            if (antiWindup == AntiWindup::ConditionalIntegration)
-                integral = (differs & ((u > held) == (error > Real(0)))) ? integralBefore : integral;
-            else if (antiWindup == AntiWindup::BackCalculation)
-                integral = differs ? integral + (held - u) * trackingGain : integral;
-            u = held;
-        }
-
-        // D/A: the firmware scales and truncates; codes out of range wrap (or are clamped).
-        D8 output;
-        if (dac.enabled) {
-            const R8 scaledR = u * dacCodes / dacRange;
-            const D8 scaled = __builtin_convertvector(scaledR, D8);
-            I8 code = splat<I8>(0), overflowed = splat<I8>(0);
-            L8 over = splat<L8>(std::int64_t{0});
-            if (dac.fast && codesInLanes(scaled, dac, dacOffset, code, overflowed)) [[likely]] {
-                output = dacLow + __builtin_convertvector(code, D8) * dacLsb;
-                over = __builtin_convertvector(overflowed, L8);
-            } else {
-                for (int l = 0; l < LaneCount; ++l) {
-                    const CodeResult r = fitCode(roundToCode(scaled[l], dac.rounding) + dac.codeOffset, dac.codeCount,
-                                                 dac.overflow);
-                    over[l] = r.overflowed ? -1 : 0;
-                    output[l] = dac.lowV + static_cast<double>(r.code) * dac.lsbV;
-                }
-            }
-            if (dacWraps)
-                dacWrapCount -= over & alive;
-            else
-                saturationCount -= over & alive;
-        } else {
-            output = __builtin_convertvector(u, D8);
-        }
-        if (saturates) {
-            const D8 clamped = clampLanes(output, uMin, uMax);
-            saturationCount -= (clamped != output) & alive;
-            output = clamped;
-        }
-        applied = output;
-        const D8 uOut = __builtin_convertvector(u, D8);
-        std::memcpy(&out.y[k * LaneCount], &y, sizeof(D8));
-        std::memcpy(&out.u[k * LaneCount], &uOut, sizeof(D8));
-
-        const D8 input = hasInputGain ? output * inputGain[std::min(k, inputGainLast)] : output;
-        D8 next[Width];
-        for (int i = 0; i < n; ++i) {
-            D8 acc = b[i] * input;
-            for (int j = 0; j < n; ++j)
-                acc += a[i * n + j] * x[j];
-            next[i] = acc;
-        }
-        for (int i = 0; i < n; ++i)
-            x[i] = next[i];
+        const bool loAlive = stepQuad(lo, K, n, k, out);
+        const bool hiAlive = stepQuad(hi, K, n, k, out);
+        if (!loAlive && !hiAlive) [[unlikely]]
+            break;
     }
-    for (int l = 0; l < LaneCount; ++l) {
-        out.dacWrap[static_cast<std::size_t>(l)] = static_cast<std::size_t>(dacWrapCount[l]);
-        out.saturation[static_cast<std::size_t>(l)] = static_cast<std::size_t>(saturationCount[l]);
+    for (int l = 0; l < Half; ++l) {
+        out.dacWrap[static_cast<std::size_t>(l)] = static_cast<std::size_t>(lo.dacWrapCount[l]);
+        out.saturation[static_cast<std::size_t>(l)] = static_cast<std::size_t>(lo.saturationCount[l]);
+        out.dacWrap[static_cast<std::size_t>(Half + l)] = static_cast<std::size_t>(hi.dacWrapCount[l]);
+        out.saturation[static_cast<std::size_t>(Half + l)] = static_cast<std::size_t>(hi.saturationCount[l]);
     }
 }
 

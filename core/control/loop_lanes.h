@@ -27,12 +27,16 @@ struct LaneBlock {
     void set(int lane, const StateSpace &plant);
 };
 
-/// What the kernel keeps of each lane: y and u per sample, interleaved ([k * LaneCount + lane]), where it diverged
-/// (the sample count when it did not) and its numbers of samples in D/A wrap-around and in saturation (D/A clamp
-/// and actuator), as the events of the single simulation would add them up.
+/// What the kernel keeps of each lane: y and u per sample (lane after lane: y(lane)[k]), where it diverged (the
+/// sample count when it did not) and its numbers of samples in D/A wrap-around and in saturation (D/A clamp and
+/// actuator), as the events of the single simulation would add them up.
 struct LaneOutput {
-    std::vector<double> y, u; ///< sized sampleCount * LaneCount by the kernel
+    std::size_t count = 0;    ///< samples per lane
+    std::vector<double> y, u; ///< sized count * LaneCount by the kernel
     std::array<std::size_t, LaneCount> end{}, dacWrap{}, saturation{};
+
+    const double *yOf(int lane) const { return y.data() + static_cast<std::size_t>(lane) * count; }
+    const double *uOf(int lane) const { return u.data() + static_cast<std::size_t>(lane) * count; }
 };
 
 /// Which code the kernel was built for on this processor ("avx2" or "default").

@@ -650,13 +650,21 @@ void initEnvelope(LoopEnvelope &e, std::size_t n)
     e.uMax.assign(n, -HUGE_VAL);
 }
 
-void widenEnvelope(LoopEnvelope &e, const double *y, const double *u, std::size_t n)
+/// Widens the envelope by `plants` responses of n samples each (y[p][k], u[p][k]), plant after plant at each sample.
+void widenEnvelope(LoopEnvelope &e, const double *const *y, const double *const *u, std::size_t plants, std::size_t n)
 {
     for (std::size_t k = 0; k < n && k < e.yMin.size(); ++k) {
-        e.yMin[k] = std::min(e.yMin[k], y[k]);
-        e.yMax[k] = std::max(e.yMax[k], y[k]);
-        e.uMin[k] = std::min(e.uMin[k], u[k]);
-        e.uMax[k] = std::max(e.uMax[k], u[k]);
+        double yLo = e.yMin[k], yHi = e.yMax[k], uLo = e.uMin[k], uHi = e.uMax[k];
+        for (std::size_t p = 0; p < plants; ++p) {
+            yLo = std::min(yLo, y[p][k]);
+            yHi = std::max(yHi, y[p][k]);
+            uLo = std::min(uLo, u[p][k]);
+            uHi = std::max(uHi, u[p][k]);
+        }
+        e.yMin[k] = yLo;
+        e.yMax[k] = yHi;
+        e.uMin[k] = uLo;
+        e.uMax[k] = uHi;
     }
 }
 } // namespace
@@ -686,7 +694,6 @@ std::vector<BatchOutcome> simulateBatch(const std::vector<StateSpace> &plants, c
         // of fewer is padded with copies of its last plant, whose lanes are not kept.
         detail::LaneBlock block;
         detail::LaneOutput lanes; // reused by every group of this thread
-        std::vector<double> y(samples), u(samples);
         std::size_t i = begin;
         while (i < end) {
             if (plants[i].order() > MaxPlantOrder) {
@@ -701,22 +708,25 @@ std::vector<BatchOutcome> simulateBatch(const std::vector<StateSpace> &plants, c
             for (int l = 0; l < detail::LaneCount; ++l)
                 block.set(l, plants[i + std::min(static_cast<std::size_t>(l), group - 1)]);
             detail::runLaneBlock(block, config, lanes);
+            std::array<const double *, detail::LaneCount> keptY{}, keptU{};
+            std::size_t kept = 0;
             for (std::size_t l = 0; l < group; ++l) {
+                const int lane = static_cast<int>(l);
                 BatchOutcome &o = out[i + l];
                 const std::size_t n = lanes.end[l];
-                for (std::size_t k = 0; k < n; ++k) {
-                    y[k] = lanes.y[k * detail::LaneCount + l];
-                    u[k] = lanes.u[k * detail::LaneCount + l];
-                }
                 o.diverged = n < samples;
-                o.metrics = computeStepMetrics(t.data(), y.data(), n, config.setpoint, metricsSpec);
-                o.y = rangeOf(y.data(), n);
-                o.u = rangeOf(u.data(), n);
-                if (envelope && !o.diverged)
-                    widenEnvelope(partial[worker], y.data(), u.data(), n);
+                o.metrics = computeStepMetrics(t.data(), lanes.yOf(lane), n, config.setpoint, metricsSpec);
+                o.y = rangeOf(lanes.yOf(lane), n);
+                o.u = rangeOf(lanes.uOf(lane), n);
                 o.dacWrapSamples = lanes.dacWrap[l];
                 o.saturationSamples = lanes.saturation[l];
+                if (!o.diverged) {
+                    keptY[kept] = lanes.yOf(lane);
+                    keptU[kept++] = lanes.uOf(lane);
+                }
             }
+            if (envelope) // sample by sample over the plants, in their order: the lanes' rows read side by side
+                widenEnvelope(partial[worker], keptY.data(), keptU.data(), kept, samples);
             i += group;
         }
     };

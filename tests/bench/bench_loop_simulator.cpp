@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Loop-simulator throughput: firmware preset and ideal loop on one core, the batch on all cores,
-// and the ratio to SciPy's dlsim on the same ideal loop, measured in the same run.
+// Loop-simulator throughput against a plain C-style loop of the same steps timed in the same run: the single loop, the
+// batch (SIMD lanes) on one and on all threads, the whole `rehabctl eenm robustness` process, and SciPy's dlsim.
 #include "core/control/discretize.h"
 #include "core/control/loop_simulator.h"
+#include "core/control/loop_lanes.h"
 #include "core/eenm/eenm_study.h"
+#include "core/eenm/robustness.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -12,16 +14,31 @@
 #include <QJsonObject>
 #include <QProcess>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <random>
+#include <thread>
 
 using namespace rehab::control;
 using namespace rehab::eenm;
 using Clock = std::chrono::steady_clock;
 
 namespace {
+/// The processor's model name, as /proc/cpuinfo has it.
+QByteArray cpuModel()
+{
+    QFile f(QStringLiteral("/proc/cpuinfo"));
+    if (!f.open(QIODevice::ReadOnly))
+        return "?";
+    for (const QByteArray &line : f.readAll().split('\n'))
+        if (line.startsWith("model name"))
+            return line.mid(line.indexOf(':') + 1).trimmed();
+    return "?";
+}
+
 double secondsSince(Clock::time_point t0)
 {
     return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -32,6 +49,80 @@ double secondsSince(Clock::time_point t0)
 double cpuSecondsSince(std::clock_t c0)
 {
     return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+}
+
+/// The baseline: the loop of `cfg` written as one would in plain C, one plant after the other, no traces, no events,
+/// no metrics (the converters' modes of the firmware preset, or none). Returns a checksum so that nothing is elided.
+template <typename Real>
+double plainLoop(const std::vector<StateSpace> &plants, const LoopConfig &cfg)
+{
+    const std::size_t count = cfg.sampleCount();
+    const Real ts = Real(cfg.samplingTimeS), kp = Real(cfg.gains.kp), ki = Real(cfg.gains.ki);
+    const Real kdts = Real(cfg.gains.kd) / ts, r = Real(cfg.setpoint);
+    const bool conv = cfg.adc.enabled && cfg.dac.enabled, onMeasurement = cfg.derivative == DerivativeOn::Measurement;
+    const double adcLow = cfg.adc.lowV, adcLsb = cfg.adc.lsbV(), dacLow = cfg.dac.lowV, dacLsb = cfg.dac.lsbV();
+    const long adcMax = long(cfg.adc.codeCount()) - 1, adcOffset = cfg.adc.codeOffset;
+    const long dacMask = long(cfg.dac.codeCount()) - 1, dacOffset = cfg.dac.codeOffset;
+    const Real adcScale = Real(cfg.adc.rangeV()) / Real(cfg.adc.codeCount());
+    const Real dacCodes = Real(cfg.dac.codeCount()), dacRange = Real(cfg.dac.rangeV());
+    double checksum = 0.0;
+    for (const StateSpace &ss : plants) {
+        const int n = ss.order();
+        double a[16 * 16], b[16], c[16], x[16] = {}, next[16];
+        for (int i = 0; i < n; ++i) {
+            b[i] = ss.b(i);
+            c[i] = ss.c(i);
+            for (int j = 0; j < n; ++j)
+                a[i * n + j] = ss.a(i, j);
+        }
+        Real integral = 0, prevSensor = 0, prevError = 0;
+        for (std::size_t k = 0; k < count; ++k) {
+            double y = 0.0;
+            for (int i = 0; i < n; ++i)
+                y += c[i] * x[i];
+            Real sensor;
+            if (conv) {
+                long code = long(std::floor((y - adcLow) / adcLsb));
+                code = code < 0 ? 0 : (code > adcMax ? adcMax : code);
+                sensor = Real(code - adcOffset) * adcScale;
+            } else {
+                sensor = Real(y);
+            }
+            const Real e = r - sensor;
+            integral += ki * e * ts;
+            const Real d = onMeasurement ? kdts * (prevSensor - sensor) : kdts * (e - prevError);
+            prevSensor = sensor;
+            prevError = e;
+            const Real u = kp * e + integral + d;
+            double applied = double(u);
+            if (conv)
+                applied = dacLow + double(((long(double(u * dacCodes / dacRange)) + dacOffset) & dacMask)) * dacLsb;
+            for (int i = 0; i < n; ++i) {
+                double acc = b[i] * applied;
+                for (int j = 0; j < n; ++j)
+                    acc += a[i * n + j] * x[j];
+                next[i] = acc;
+            }
+            std::copy(next, next + n, x);
+            checksum += y;
+        }
+    }
+    return checksum;
+}
+
+/// Best of three runs of the plain loop over `plants` [s].
+double plainSeconds(const std::vector<StateSpace> &plants, const LoopConfig &cfg)
+{
+    double best = HUGE_VAL;
+    for (int i = 0; i < 3; ++i) {
+        const auto t0 = Clock::now();
+        const double sum = cfg.arithmetic == Arithmetic::Float32 ? plainLoop<float>(plants, cfg)
+                                                                 : plainLoop<double>(plants, cfg);
+        best = std::min(best, secondsSince(t0));
+        if (sum == 1.2345) // never: keeps the checksum alive
+            std::printf("!");
+    }
+    return best;
 }
 
 /// Best of `repeats` runs of one long loop (2 million steps, recorded); returns loop steps per second.
@@ -67,12 +158,15 @@ int main(int argc, char **argv)
     spec.simulation.durationS = 2000.0;
     const LoopConfig firmware = loopConfigFor(spec, gains, 1e-3);
 
+    std::printf("machine: %s; batch kernel: %s, %d lanes; %u threads\n", cpuModel().constData(), detail::laneKernelTarget(),
+                detail::LaneCount, std::max(1u, std::thread::hardware_concurrency()));
     const double idealRate = stepsPerSecond(plant, ideal, 5);
     const double firmwareRate = stepsPerSecond(plant, firmware, 5);
     std::printf("ideal loop, one core:     %.1f M steps/s\n", idealRate / 1e6);
     std::printf("firmware loop, one core:  %.1f M steps/s (target >= 20)\n", firmwareRate / 1e6);
 
-    // Batch: 10,000 patients x 10 s at 1 ms, firmware preset, one thread and all threads.
+    // Batch: 10,000 patients x 10 s at 1 ms, firmware preset and ideal loop, against the plain C loop of the same
+    // steps timed just before (ratio = time / plain loop's time: below 1 is faster than the plain loop).
     std::mt19937 rng(42);
     std::uniform_real_distribution<double> spread(0.7, 1.3);
     std::vector<StateSpace> plants;
@@ -87,7 +181,8 @@ int main(int argc, char **argv)
     for (const auto &[name, base] : {std::pair{"firmware", firmware}, std::pair{"ideal", ideal}}) {
         LoopConfig batchCfg = base;
         batchCfg.durationS = 10.0;
-        // one plant at a time through the traced path, as a single simulation runs it: the reference for the batch
+        const double plain = plainSeconds(plants, batchCfg);
+        // one plant at a time through the traced path, as a single simulation runs it
         auto t0 = Clock::now();
         auto c0 = std::clock();
         LoopTrace trace;
@@ -98,23 +193,72 @@ int main(int argc, char **argv)
         }
         const double perPlant = secondsSince(t0);
         const double perPlantCpu = cpuSecondsSince(c0);
-        t0 = Clock::now();
-        c0 = std::clock();
-        simulateBatch(plants, batchCfg, {}, 1);
-        const double oneThread = secondsSince(t0);
-        const double oneThreadCpu = cpuSecondsSince(c0);
-        t0 = Clock::now();
-        c0 = std::clock();
-        simulateBatch(plants, batchCfg, {}, 0);
-        const double allThreads = secondsSince(t0);
-        const double allThreadsCpu = cpuSecondsSince(c0);
-        std::printf("batch 10000 x 10 s at 1 ms, %s loop (with metrics): 1 thread %.2f s (%.1f M steps/s), all "
-                    "threads %.2f s (%.1f M steps/s), speed-up %.2f\n",
-                    name, oneThread, steps / oneThread / 1e6, allThreads, steps / allThreads / 1e6,
-                    oneThread / allThreads);
-        std::printf("  processor time: per-plant traced path %.2f s, batch 1 thread %.2f s (%.2fx faster), all threads "
-                    "%.2f s; per-plant path wall %.2f s\n",
-                    perPlantCpu, oneThreadCpu, perPlantCpu / oneThreadCpu, allThreadsCpu, perPlant);
+        double oneThread = HUGE_VAL, allThreads = HUGE_VAL, oneThreadCpu = 0.0, allThreadsCpu = 0.0;
+        for (int i = 0; i < 3; ++i) {
+            t0 = Clock::now();
+            c0 = std::clock();
+            simulateBatch(plants, batchCfg, {}, 1);
+            if (secondsSince(t0) < oneThread) {
+                oneThread = secondsSince(t0);
+                oneThreadCpu = cpuSecondsSince(c0);
+            }
+            t0 = Clock::now();
+            c0 = std::clock();
+            simulateBatch(plants, batchCfg, {}, 0);
+            if (secondsSince(t0) < allThreads) {
+                allThreads = secondsSince(t0);
+                allThreadsCpu = cpuSecondsSince(c0);
+            }
+        }
+        std::printf("%s loop, 10000 x 10 s at 1 ms (best of 3, wall):\n", name);
+        std::printf("  plain C loop (baseline)        %6.2f s  %6.1f M steps/s  ratio 1.00\n", plain, steps / plain / 1e6);
+        std::printf("  single loop, plant by plant    %6.2f s  %6.1f M steps/s  ratio %.2f (processor %.2f s)\n", perPlant,
+                    steps / perPlant / 1e6, perPlant / plain, perPlantCpu);
+        std::printf("  batch, 1 thread (with metrics) %6.2f s  %6.1f M steps/s  ratio %.3f (processor %.2f s)\n",
+                    oneThread, steps / oneThread / 1e6, oneThread / plain, oneThreadCpu);
+        std::printf("  batch, all threads             %6.2f s  %6.1f M steps/s  ratio %.3f (processor %.2f s; %.2fx "
+                    "the 1-thread batch)\n",
+                    allThreads, steps / allThreads / 1e6, allThreads / plain, allThreadsCpu, oneThread / allThreads);
+    }
+
+    // The whole process of the command against the plain loop of the same 1,000 plants (the study's family,
+    // third order with the interrupt's computation delay), timed in this run.
+    const QString rehabctl = QCoreApplication::applicationDirPath() + QStringLiteral("/rehabctl");
+    if (QFile::exists(rehabctl)) {
+        const QStringList args{QStringLiteral("eenm"), QStringLiteral("robustness"), QStringLiteral("--preset"),
+                               QStringLiteral("avg"), QStringLiteral("--firmware"), QStringLiteral("--samples"),
+                               QStringLiteral("1000"), QStringLiteral("--seed"), QStringLiteral("1"),
+                               QStringLiteral("--json")};
+        double process = HUGE_VAL;
+        for (int i = 0; i < 3; ++i) {
+            QProcess run;
+            const auto t0 = Clock::now();
+            run.start(rehabctl, args);
+            run.waitForFinished(120000);
+            process = std::min(process, secondsSince(t0));
+        }
+        StudySpec nominal;
+        nominal.patient = *presetPatient(QStringLiteral("avg"));
+        nominal.simulation = firmwareSimulation();
+        RobustnessSpec rs = robustnessAroundNominal(nominal, 20, 20, 20);
+        rs.samples = 1000;
+        rs.seed = 1;
+        auto t0 = Clock::now();
+        const RobustnessResult r = runRobustness(rs);
+        const double inProcess = secondsSince(t0);
+        const StudyResult study = runStudy(nominal);
+        const LoopConfig cfg = loopConfigFor(nominal, r.gains, study.timer.config ? study.timer.config->actualTsS : 0.0);
+        std::vector<StateSpace> family;
+        for (const FamilyMember &m : r.members)
+            family.push_back(*loopPlant(plantTransferFunction(m.patient), cfg));
+        const double plain = plainSeconds(family, cfg);
+        std::printf("rehabctl eenm robustness --preset avg --firmware --samples 1000 --seed 1 --json (%zu plants of "
+                    "order %d):\n  whole process %.3f s (best of 3), runRobustness in this process %.3f s; plain C loop "
+                    "of the same %.1f M steps %.3f s -> process ratio %.3f (goal <= 0.15), in-process ratio %.3f\n",
+                    family.size(), family.empty() ? 0 : family.front().order(), process, inProcess,
+                    double(family.size()) * double(cfg.sampleCount()) / 1e6, plain, process / plain, inProcess / plain);
+    } else {
+        std::printf("rehabctl not built next to this benchmark: no whole-process figure\n");
     }
 
     // SciPy's dlsim on the same ideal closed loop (tests/bench/make_scipy_baseline.py), timed now, on this machine.

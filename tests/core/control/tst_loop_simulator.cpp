@@ -501,12 +501,12 @@ void TestLoopSimulator::laneKernelKeepsEverySampleOfEveryLane()
             const QByteArray where = QByteArray::number(qulonglong(first + l));
             QCOMPARE(out.end[l], single.diverged ? single.samples : n);
             for (std::size_t k = 0; k < out.end[l]; ++k) {
-                if (!sameBits(out.y[k * rehab::control::detail::LaneCount + l], single.trace.y[k])
-                    || !sameBits(out.u[k * rehab::control::detail::LaneCount + l], single.trace.u[k]))
+                if (!sameBits(out.yOf(int(l))[k], single.trace.y[k])
+                    || !sameBits(out.uOf(int(l))[k], single.trace.u[k]))
                     QFAIL(qPrintable(QStringLiteral("plant %1, sample %2: y %3 u %4, alone y %5 u %6")
                                          .arg(QString::fromLatin1(where)).arg(k)
-                                         .arg(out.y[k * rehab::control::detail::LaneCount + l], 0, 'g', 17)
-                                         .arg(out.u[k * rehab::control::detail::LaneCount + l], 0, 'g', 17)
+                                         .arg(out.yOf(int(l))[k], 0, 'g', 17)
+                                         .arg(out.uOf(int(l))[k], 0, 'g', 17)
                                          .arg(single.trace.y[k], 0, 'g', 17).arg(single.trace.u[k], 0, 'g', 17)));
             }
             std::size_t wrap = 0, saturation = 0;
