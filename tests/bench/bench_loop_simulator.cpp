@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <ctime>
 #include <random>
+#include <sys/resource.h>
 #include <thread>
 
 using namespace rehab::control;
@@ -27,6 +28,13 @@ using namespace rehab::eenm;
 using Clock = std::chrono::steady_clock;
 
 namespace {
+/// The one-minute load average (a shared machine: the wall-clock ratios mean little when it is above the cores).
+QByteArray loadAverage()
+{
+    QFile f(QStringLiteral("/proc/loadavg"));
+    return f.open(QIODevice::ReadOnly) ? f.readAll().split(' ').first() : QByteArray("?");
+}
+
 /// The processor's model name, as /proc/cpuinfo has it.
 QByteArray cpuModel()
 {
@@ -110,19 +118,52 @@ double plainLoop(const std::vector<StateSpace> &plants, const LoopConfig &cfg)
     return checksum;
 }
 
-/// Best of three runs of the plain loop over `plants` [s].
-double plainSeconds(const std::vector<StateSpace> &plants, const LoopConfig &cfg)
+/// Wall-clock and processor seconds of one measured run (the best of several: the one of least wall time).
+struct Timing {
+    double wall = HUGE_VAL;
+    double cpu = 0.0;
+};
+
+/// Best of three runs of `fn`.
+template <typename Fn>
+Timing bestOf3(Fn &&fn)
 {
-    double best = HUGE_VAL;
+    Timing best;
     for (int i = 0; i < 3; ++i) {
         const auto t0 = Clock::now();
-        const double sum = cfg.arithmetic == Arithmetic::Float32 ? plainLoop<float>(plants, cfg)
-                                                                 : plainLoop<double>(plants, cfg);
-        best = std::min(best, secondsSince(t0));
-        if (sum == 1.2345) // never: keeps the checksum alive
-            std::printf("!");
+        const auto c0 = std::clock();
+        fn();
+        const double wall = secondsSince(t0);
+        if (wall < best.wall)
+            best = {wall, cpuSecondsSince(c0)};
     }
     return best;
+}
+
+/// Best of three runs of the plain loop over `plants`.
+Timing plainSeconds(const std::vector<StateSpace> &plants, const LoopConfig &cfg)
+{
+    return bestOf3([&] {
+        const double sum = cfg.arithmetic == Arithmetic::Float32 ? plainLoop<float>(plants, cfg)
+                                                                 : plainLoop<double>(plants, cfg);
+        if (sum == 1.2345) // never: keeps the checksum alive
+            std::printf("!");
+    });
+}
+
+/// Processor seconds of the finished child processes so far (user + system).
+double childCpuSeconds()
+{
+    rusage u{};
+    getrusage(RUSAGE_CHILDREN, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
+}
+
+/// One line of a table: wall and processor time, and both ratios to the baseline.
+void row(const char *name, const Timing &t, const Timing &base, double steps)
+{
+    std::printf("  %-32s %7.3f s wall %7.3f s processor %7.1f M steps/s  ratio %.3f wall, %.3f processor\n", name,
+                t.wall, t.cpu, steps / t.wall / 1e6, t.wall / base.wall, t.cpu / base.cpu);
 }
 
 /// Best of `repeats` runs of one long loop (2 million steps, recorded); returns loop steps per second.
@@ -181,44 +222,30 @@ int main(int argc, char **argv)
     for (const auto &[name, base] : {std::pair{"firmware", firmware}, std::pair{"ideal", ideal}}) {
         LoopConfig batchCfg = base;
         batchCfg.durationS = 10.0;
-        const double plain = plainSeconds(plants, batchCfg);
+        const Timing plain = plainSeconds(plants, batchCfg);
         // one plant at a time through the traced path, as a single simulation runs it
-        auto t0 = Clock::now();
-        auto c0 = std::clock();
-        LoopTrace trace;
-        std::vector<LoopEvent> events;
-        for (const StateSpace &p : plants) {
-            simulateLoopInto(p, batchCfg, trace, &events);
-            computeStepMetrics(trace.t, trace.y, batchCfg.setpoint);
-        }
-        const double perPlant = secondsSince(t0);
-        const double perPlantCpu = cpuSecondsSince(c0);
-        double oneThread = HUGE_VAL, allThreads = HUGE_VAL, oneThreadCpu = 0.0, allThreadsCpu = 0.0;
-        for (int i = 0; i < 3; ++i) {
-            t0 = Clock::now();
-            c0 = std::clock();
-            simulateBatch(plants, batchCfg, {}, 1);
-            if (secondsSince(t0) < oneThread) {
-                oneThread = secondsSince(t0);
-                oneThreadCpu = cpuSecondsSince(c0);
+        Timing perPlant;
+        {
+            const auto t0 = Clock::now();
+            const auto c0 = std::clock();
+            LoopTrace trace;
+            std::vector<LoopEvent> events;
+            for (const StateSpace &p : plants) {
+                simulateLoopInto(p, batchCfg, trace, &events);
+                computeStepMetrics(trace.t, trace.y, batchCfg.setpoint);
             }
-            t0 = Clock::now();
-            c0 = std::clock();
-            simulateBatch(plants, batchCfg, {}, 0);
-            if (secondsSince(t0) < allThreads) {
-                allThreads = secondsSince(t0);
-                allThreadsCpu = cpuSecondsSince(c0);
-            }
+            perPlant = {secondsSince(t0), cpuSecondsSince(c0)};
         }
-        std::printf("%s loop, 10000 x 10 s at 1 ms (best of 3, wall):\n", name);
-        std::printf("  plain C loop (baseline)        %6.2f s  %6.1f M steps/s  ratio 1.00\n", plain, steps / plain / 1e6);
-        std::printf("  single loop, plant by plant    %6.2f s  %6.1f M steps/s  ratio %.2f (processor %.2f s)\n", perPlant,
-                    steps / perPlant / 1e6, perPlant / plain, perPlantCpu);
-        std::printf("  batch, 1 thread (with metrics) %6.2f s  %6.1f M steps/s  ratio %.3f (processor %.2f s)\n",
-                    oneThread, steps / oneThread / 1e6, oneThread / plain, oneThreadCpu);
-        std::printf("  batch, all threads             %6.2f s  %6.1f M steps/s  ratio %.3f (processor %.2f s; %.2fx "
-                    "the 1-thread batch)\n",
-                    allThreads, steps / allThreads / 1e6, allThreads / plain, allThreadsCpu, oneThread / allThreads);
+        const Timing oneThread = bestOf3([&] { simulateBatch(plants, batchCfg, {}, 1); });
+        const Timing allThreads = bestOf3([&] { simulateBatch(plants, batchCfg, {}, 0); });
+        std::printf("%s loop, 10000 x 10 s at 1 ms (best of 3; ratio = time / the plain loop's, below 1 is faster):\n",
+                    name);
+        row("plain C loop (baseline)", plain, plain, steps);
+        row("single loop, plant by plant", perPlant, plain, steps);
+        row("batch, 1 thread (with metrics)", oneThread, plain, steps);
+        row("batch, all threads", allThreads, plain, steps);
+        std::printf("  all threads / 1 thread: %.2fx faster (wall); load average now %s\n", oneThread.wall / allThreads.wall,
+                    loadAverage().constData());
     }
 
     // The whole process of the command against the plain loop of the same 1,000 plants (the study's family,
@@ -229,13 +256,15 @@ int main(int argc, char **argv)
                                QStringLiteral("avg"), QStringLiteral("--firmware"), QStringLiteral("--samples"),
                                QStringLiteral("1000"), QStringLiteral("--seed"), QStringLiteral("1"),
                                QStringLiteral("--json")};
-        double process = HUGE_VAL;
+        Timing process;
         for (int i = 0; i < 3; ++i) {
             QProcess run;
+            const double c0 = childCpuSeconds();
             const auto t0 = Clock::now();
             run.start(rehabctl, args);
             run.waitForFinished(120000);
-            process = std::min(process, secondsSince(t0));
+            if (secondsSince(t0) < process.wall)
+                process = {secondsSince(t0), childCpuSeconds() - c0};
         }
         StudySpec nominal;
         nominal.patient = *presetPatient(QStringLiteral("avg"));
@@ -243,20 +272,21 @@ int main(int argc, char **argv)
         RobustnessSpec rs = robustnessAroundNominal(nominal, 20, 20, 20);
         rs.samples = 1000;
         rs.seed = 1;
-        auto t0 = Clock::now();
-        const RobustnessResult r = runRobustness(rs);
-        const double inProcess = secondsSince(t0);
+        RobustnessResult r;
+        const Timing inProcess = bestOf3([&] { r = runRobustness(rs); });
         const StudyResult study = runStudy(nominal);
         const LoopConfig cfg = loopConfigFor(nominal, r.gains, study.timer.config ? study.timer.config->actualTsS : 0.0);
         std::vector<StateSpace> family;
         for (const FamilyMember &m : r.members)
             family.push_back(*loopPlant(plantTransferFunction(m.patient), cfg));
-        const double plain = plainSeconds(family, cfg);
+        const Timing plain = plainSeconds(family, cfg);
+        const double familySteps = double(family.size()) * double(cfg.sampleCount());
         std::printf("rehabctl eenm robustness --preset avg --firmware --samples 1000 --seed 1 --json (%zu plants of "
-                    "order %d):\n  whole process %.3f s (best of 3), runRobustness in this process %.3f s; plain C loop "
-                    "of the same %.1f M steps %.3f s -> process ratio %.3f (goal <= 0.15), in-process ratio %.3f\n",
-                    family.size(), family.empty() ? 0 : family.front().order(), process, inProcess,
-                    double(family.size()) * double(cfg.sampleCount()) / 1e6, plain, process / plain, inProcess / plain);
+                    "order %d; goal: the whole process at most 0.15 of the plain loop):\n",
+                    family.size(), family.empty() ? 0 : family.front().order());
+        row("plain C loop (baseline)", plain, plain, familySteps);
+        row("whole rehabctl process", process, plain, familySteps);
+        row("runRobustness in this process", inProcess, plain, familySteps);
     } else {
         std::printf("rehabctl not built next to this benchmark: no whole-process figure\n");
     }
