@@ -23,8 +23,9 @@ namespace rehab::control::detail {
 
 namespace {
 constexpr double DivergenceLimit = 1e12; // as loop_simulator.cpp
-/// Codes computed in 32-bit lanes: converters up to this many bits, scaled values below 2^FastBits in magnitude.
-/// Anything else (a lane running away, a converter of more bits) takes the scalar functions of quantizer.h.
+/// Codes computed in 32-bit lanes: converters up to this many bits and offsets below 2^FastBits in magnitude.
+/// Anything else (a converter of more bits, a wrapping converter fed a lane running away) takes the scalar
+/// functions of quantizer.h.
 constexpr int FastBits = 29;
 
 /// Four lanes a register set: 4 doubles fill an AVX2 register (a wider vector type has no machine mode there and
@@ -58,22 +59,13 @@ template <typename V, typename S>
     return v;
 }
 
+/// Whether any lane of a mask is set: two shuffles and two ORs, then one lane read.
 template <typename M>
 [[gnu::always_inline]] inline bool anySet(const M &m)
 {
-    auto r = m[0];
-    for (int l = 1; l < Half; ++l)
-        r |= m[l];
-    return r != 0;
-}
-
-template <typename M>
-[[gnu::always_inline]] inline bool allSet(const M &m)
-{
-    auto r = m[0];
-    for (int l = 1; l < Half; ++l)
-        r &= m[l];
-    return r != 0;
+    M r = m | __builtin_shufflevector(m, m, 2, 3, 0, 1);
+    r |= __builtin_shufflevector(r, r, 1, 0, 3, 2);
+    return r[0] != 0;
 }
 
 /// std::clamp(v, lo, hi) lane by lane: v < lo ? lo : (hi < v ? hi : v) (a NaN stays).
@@ -102,16 +94,20 @@ struct Codes {
     }
 };
 
-/// fitCode(roundToCode(scaled, rounding) + offset, ...) in every lane, when every scaled value is below 2^FastBits
-/// in magnitude (or NaN, whose code roundToCode makes 0); false, with nothing written, otherwise.
+/// fitCode(roundToCode(scaled, rounding) + offset, ...) in every lane, in 32-bit lanes; false, with nothing written,
+/// when a wrapping converter meets a value of 2^30 codes or more in magnitude (its low bits need the whole code).
+/// A clamping converter needs no such check: beyond +/-2^30 every code is out of range on the same side (the
+/// offset and the code count are below 2^29), so the value is clamped there first. A NaN gives code 0, as in
+/// roundToCode.
 [[gnu::always_inline]] inline bool codesInLanes(const D4 &scaled, const Codes &c, std::int32_t offset, I4 &code,
                                                 I4 &overflowed)
 {
-    const D4 s = scaled == scaled ? scaled : splat<D4>(0.0);
-    constexpr double Bound = double(1 << FastBits);
-    if (!allSet((s < Bound) & (s > -Bound)))
+    constexpr double Bound = double(1 << (FastBits + 1));
+    const D4 finite = scaled == scaled ? scaled : splat<D4>(0.0);
+    if (c.overflow == Overflow::Wrap && anySet((finite >= Bound) | (finite <= -Bound))) [[unlikely]]
         return false;
-    const I4 truncated = __builtin_convertvector(s, I4); // toward zero, exact: |s| < 2^29
+    const D4 s = clampLanes(finite, splat<D4>(-Bound), splat<D4>(Bound));
+    const I4 truncated = __builtin_convertvector(s, I4); // toward zero, exact: |s| <= 2^30
     I4 raw = truncated;
     if (c.rounding == Rounding::Floor) {
         raw = truncated + __builtin_convertvector(s < __builtin_convertvector(truncated, D4), I4); // -1 where below
@@ -119,7 +115,7 @@ struct Codes {
         const D4 fraction = s - __builtin_convertvector(truncated, D4); // exact
         raw = truncated - __builtin_convertvector(fraction >= 0.5, I4) + __builtin_convertvector(fraction <= -0.5, I4);
     }
-    raw = raw + offset;
+    raw = raw + offset; // |raw| < 2^30 + 2^29
     const std::int32_t count = static_cast<std::int32_t>(c.codeCount);
     overflowed = (raw < 0) | (raw >= count);
     if (c.overflow == Overflow::Clamp)
@@ -182,6 +178,7 @@ struct Quad {
     D4 applied;
     R4 sensor, error, integral;
     L4 alive, dacWrapCount, saturationCount;
+    bool anyAlive;
     int first; ///< the block's lane of this quad's lane 0
 };
 
@@ -201,6 +198,7 @@ template <typename Real, int Order>
     q.applied = splat<D4>(0.0);
     q.sensor = q.error = q.integral = splat<R4>(Real(0));
     q.alive = splat<L4>(std::int64_t{-1});
+    q.anyAlive = true;
     q.dacWrapCount = q.saturationCount = splat<L4>(std::int64_t{0});
 }
 
@@ -230,6 +228,7 @@ template <typename Real, int Order>
             y[l] = 0.0;
         }
         q.alive &= ~diverging;
+        q.anyAlive = anySet(q.alive);
     }
 
     // A/D: the hardware converts, the firmware rescales the code.
@@ -317,7 +316,7 @@ template <typename Real, int Order>
     }
     for (int i = 0; i < n; ++i)
         q.x[i] = next[i];
-    return anySet(q.alive);
+    return q.anyAlive;
 }
 
 template <typename Real, int Order>
