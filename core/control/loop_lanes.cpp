@@ -5,7 +5,7 @@
 // precision (the plant in double, the controller in float or double): GCC's vector extensions map them one to one
 // onto packed instructions, no operation is fused (the project builds with -ffp-contract=off, and the AVX2 clone
 // does not enable FMA), and a branch of the scalar loop becomes a select under a mask. The kernel is compiled
-// twice (target_clones): AVX2, and the baseline x86-64 (SSE2) chosen at run time.
+// twice: for AVX2, and for the baseline x86-64 (SSE2), chosen at run time.
 #include "core/control/loop_lanes.h"
 
 #include "core/control/quantizer.h"
@@ -359,16 +359,21 @@ template <typename Real>
     }
 }
 
-__attribute__((target_clones("avx2", "default"))) void runFloat(const LaneBlock &block, const LoopConfig &config,
-                                                                 LaneOutput &out)
+// The kernel for AVX2 and for the baseline x86-64; runLaneBlock picks one at run time (both are tested).
+__attribute__((target("avx2"))) void runAvx2(const LaneBlock &block, const LoopConfig &config, LaneOutput &out)
 {
-    byOrder<float>(block, config, out);
+    if (config.arithmetic == Arithmetic::Float32)
+        byOrder<float>(block, config, out);
+    else
+        byOrder<double>(block, config, out);
 }
 
-__attribute__((target_clones("avx2", "default"))) void runDouble(const LaneBlock &block, const LoopConfig &config,
-                                                                  LaneOutput &out)
+void runBaseline(const LaneBlock &block, const LoopConfig &config, LaneOutput &out)
 {
-    byOrder<double>(block, config, out);
+    if (config.arithmetic == Arithmetic::Float32)
+        byOrder<float>(block, config, out);
+    else
+        byOrder<double>(block, config, out);
 }
 } // namespace
 
@@ -385,17 +390,22 @@ void LaneBlock::set(int lane, const StateSpace &plant)
     d[l] = plant.d;
 }
 
-const char *laneKernelTarget()
+bool laneKernelHasAvx2()
 {
-    return __builtin_cpu_supports("avx2") ? "avx2" : "default";
+    return __builtin_cpu_supports("avx2");
 }
 
-void runLaneBlock(const LaneBlock &block, const LoopConfig &config, LaneOutput &out)
+const char *laneKernelTarget()
 {
-    if (config.arithmetic == Arithmetic::Float32)
-        runFloat(block, config, out);
+    return laneKernelHasAvx2() ? "avx2" : "baseline x86-64";
+}
+
+void runLaneBlock(const LaneBlock &block, const LoopConfig &config, LaneOutput &out, LaneKernel kernel)
+{
+    if (kernel == LaneKernel::Avx2 || (kernel == LaneKernel::Best && laneKernelHasAvx2()))
+        runAvx2(block, config, out);
     else
-        runDouble(block, config, out);
+        runBaseline(block, config, out);
 }
 
 } // namespace rehab::control::detail

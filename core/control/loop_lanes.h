@@ -39,10 +39,16 @@ struct LaneOutput {
     const double *uOf(int lane) const { return u.data() + static_cast<std::size_t>(lane) * count; }
 };
 
-/// Which code the kernel was built for on this processor ("avx2" or "default").
+/// Whether this processor runs the AVX2 kernel.
+bool laneKernelHasAvx2();
+/// The kernel runLaneBlock picks on this processor ("avx2" or "baseline x86-64").
 const char *laneKernelTarget();
 
+/// The kernel's builds: the best this processor runs, or one of them (Avx2 only where laneKernelHasAvx2()).
+enum class LaneKernel { Best, Avx2, Baseline };
+
 /// Runs the loop of `config` (validated) on the eight plants of `block`.
-void runLaneBlock(const LaneBlock &block, const LoopConfig &config, LaneOutput &out);
+void runLaneBlock(const LaneBlock &block, const LoopConfig &config, LaneOutput &out,
+                  LaneKernel kernel = LaneKernel::Best);
 
 } // namespace rehab::control::detail

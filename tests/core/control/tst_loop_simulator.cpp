@@ -29,7 +29,7 @@ private slots:
     void batchLaneKeepsEverySample();
     void everyLaneMatchesTheSingleRun_data();
     void everyLaneMatchesTheSingleRun();
-    void laneKernelKeepsEverySampleOfEveryLane_data() { everyLaneMatchesTheSingleRun_data(); }
+    void laneKernelKeepsEverySampleOfEveryLane_data();
     void laneKernelKeepsEverySampleOfEveryLane();
     void invalidConfig();
     void antiWindupShortensRecovery();
@@ -476,6 +476,11 @@ void TestLoopSimulator::everyLaneMatchesTheSingleRun()
         QVERIFY(diverged > 0 && diverged < plants);
 }
 
+void TestLoopSimulator::laneKernelKeepsEverySampleOfEveryLane_data()
+{
+    everyLaneMatchesTheSingleRun_data();
+}
+
 void TestLoopSimulator::laneKernelKeepsEverySampleOfEveryLane()
 {
     // The kernel itself, eight plants a call (a family of fewer padded with its last plant): y and u of every lane at
@@ -495,7 +500,15 @@ void TestLoopSimulator::laneKernelKeepsEverySampleOfEveryLane()
             continue; // the kernel takes plants of one order (the batch splits its groups there)
         for (int l = 0; l < rehab::control::detail::LaneCount; ++l)
             block.set(l, family[first + std::min<std::size_t>(std::size_t(l), group - 1)]);
+        // both builds of the kernel: the AVX2 one (where the processor has it) and the baseline x86-64 one
+        rehab::control::detail::LaneOutput baseline;
+        rehab::control::detail::runLaneBlock(block, c, baseline, rehab::control::detail::LaneKernel::Baseline);
         rehab::control::detail::runLaneBlock(block, c, out);
+        QVERIFY(baseline.end == out.end && baseline.dacWrap == out.dacWrap && baseline.saturation == out.saturation);
+        for (int l = 0; l < rehab::control::detail::LaneCount; ++l)
+            for (std::size_t k = 0; k < out.end[std::size_t(l)]; ++k)
+                if (!sameBits(baseline.yOf(l)[k], out.yOf(l)[k]) || !sameBits(baseline.uOf(l)[k], out.uOf(l)[k]))
+                    QFAIL(qPrintable(QStringLiteral("the baseline kernel differs: lane %1, sample %2").arg(l).arg(k)));
         for (std::size_t l = 0; l < std::size_t(rehab::control::detail::LaneCount); ++l) {
             const LoopResult single = simulateLoop(family[first + std::min(l, group - 1)], c);
             const QByteArray where = QByteArray::number(qulonglong(first + l));
