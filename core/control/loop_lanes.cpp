@@ -68,6 +68,34 @@ template <typename M>
     return r[0] != 0;
 }
 
+// Widening conversions written lane by lane: GCC 12 turns these into one vcvtps2pd / vcvtdq2pd / vpmovsxdq, while
+// __builtin_convertvector to a wider vector goes through two halves and the stack.
+[[gnu::always_inline]] inline D4 widen(const F4 &v)
+{
+    return D4{double(v[0]), double(v[1]), double(v[2]), double(v[3])};
+}
+[[gnu::always_inline]] inline D4 widen(const D4 &v)
+{
+    return v;
+}
+[[gnu::always_inline]] inline D4 widen(const I4 &v)
+{
+    return D4{double(v[0]), double(v[1]), double(v[2]), double(v[3])};
+}
+[[gnu::always_inline]] inline L4 widenMask(const I4 &m)
+{
+    return L4{m[0], m[1], m[2], m[3]};
+}
+/// A code (int32 lanes) in the controller's arithmetic: exact conversions, rounded as static_cast<Real>(int64).
+template <typename R4>
+[[gnu::always_inline]] inline R4 toReal(const I4 &v)
+{
+    if constexpr (sizeof(R4) == sizeof(F4))
+        return __builtin_convertvector(v, F4);
+    else
+        return widen(v);
+}
+
 /// std::clamp(v, lo, hi) lane by lane: v < lo ? lo : (hi < v ? hi : v) (a NaN stays).
 template <typename V>
 [[gnu::always_inline]] inline V clampLanes(const V &v, const V &lo, const V &hi)
@@ -109,11 +137,14 @@ struct Codes {
     const D4 s = clampLanes(finite, splat<D4>(-Bound), splat<D4>(Bound));
     const I4 truncated = __builtin_convertvector(s, I4); // toward zero, exact: |s| <= 2^30
     I4 raw = truncated;
+    // roundToCode's adjustments of the truncated code, made on its (exact) double and converted back
     if (c.rounding == Rounding::Floor) {
-        raw = truncated + __builtin_convertvector(s < __builtin_convertvector(truncated, D4), I4); // -1 where below
+        const D4 t = widen(truncated);
+        raw = __builtin_convertvector(s < t ? t - 1.0 : t, I4);
     } else if (c.rounding == Rounding::Nearest) {
-        const D4 fraction = s - __builtin_convertvector(truncated, D4); // exact
-        raw = truncated - __builtin_convertvector(fraction >= 0.5, I4) + __builtin_convertvector(fraction <= -0.5, I4);
+        const D4 t = widen(truncated);
+        const D4 fraction = s - t; // exact; halves go away from zero
+        raw = __builtin_convertvector(fraction >= 0.5 ? t + 1.0 : (fraction <= -0.5 ? t - 1.0 : t), I4);
     }
     raw = raw + offset; // |raw| < 2^30 + 2^29
     const std::int32_t count = static_cast<std::int32_t>(c.codeCount);
@@ -237,7 +268,7 @@ template <typename Real, int Order>
         const D4 scaled = (y - K.adc.lowV) / K.adc.lsbV;
         I4 code = splat<I4>(0), overflowed = splat<I4>(0);
         if (K.adc.fast && codesInLanes(scaled, K.adc, 0, code, overflowed)) [[likely]] {
-            q.sensor = __builtin_convertvector(code - static_cast<std::int32_t>(K.adc.codeOffset), R4) * K.adcScale;
+            q.sensor = toReal<R4>(code - static_cast<std::int32_t>(K.adc.codeOffset)) * K.adcScale;
         } else {
             for (int l = 0; l < Half; ++l) {
                 const CodeResult r = fitCode(roundToCode(scaled[l], K.adc.rounding), K.adc.codeCount, K.adc.overflow);
@@ -272,13 +303,13 @@ template <typename Real, int Order>
     D4 output;
     if (K.dac.enabled) {
         const R4 scaledR = u * K.dacCodes / K.dacRange;
-        const D4 scaled = __builtin_convertvector(scaledR, D4);
+        const D4 scaled = widen(scaledR);
         I4 code = splat<I4>(0), overflowed = splat<I4>(0);
         L4 over = splat<L4>(std::int64_t{0});
         if (K.dac.fast && codesInLanes(scaled, K.dac, static_cast<std::int32_t>(K.dac.codeOffset), code, overflowed))
             [[likely]] {
-            output = K.dac.lowV + __builtin_convertvector(code, D4) * K.dac.lsbV;
-            over = __builtin_convertvector(overflowed, L4);
+            output = K.dac.lowV + widen(code) * K.dac.lsbV;
+            over = widenMask(overflowed);
         } else {
             for (int l = 0; l < Half; ++l) {
                 const CodeResult r = fitCode(roundToCode(scaled[l], K.dac.rounding) + K.dac.codeOffset,
@@ -292,7 +323,7 @@ template <typename Real, int Order>
         else
             q.saturationCount -= over & q.alive;
     } else {
-        output = __builtin_convertvector(u, D4);
+        output = widen(u);
     }
     if (K.saturates) {
         const D4 clamped = clampLanes(output, splat<D4>(K.uMin), splat<D4>(K.uMax));
@@ -300,7 +331,7 @@ template <typename Real, int Order>
         output = clamped;
     }
     q.applied = output;
-    const D4 uOut = __builtin_convertvector(u, D4);
+    const D4 uOut = widen(u);
     for (int l = 0; l < Half; ++l) { // each lane's samples in a row of their own, as the metrics read them
         out.y[static_cast<std::size_t>(q.first + l) * out.count + k] = y[l];
         out.u[static_cast<std::size_t>(q.first + l) * out.count + k] = uOut[l];
