@@ -390,7 +390,10 @@ template <typename Real>
     }
 }
 
-// The kernel for AVX2 and for the baseline x86-64; runLaneBlock picks one at run time (both are tested).
+// The kernel for AVX2 and for the baseline x86-64; runLaneBlock picks one at run time (both are tested). Elsewhere
+// (not x86) the baseline build is the only one, with the target's own vector width.
+#if defined(__x86_64__) || defined(__i386__)
+#define REHAB_LANES_HAVE_AVX2 1
 __attribute__((target("avx2"))) void runAvx2(const LaneBlock &block, const LoopConfig &config, LaneOutput &out)
 {
     if (config.arithmetic == Arithmetic::Float32)
@@ -398,6 +401,7 @@ __attribute__((target("avx2"))) void runAvx2(const LaneBlock &block, const LoopC
     else
         byOrder<double>(block, config, out);
 }
+#endif
 
 void runBaseline(const LaneBlock &block, const LoopConfig &config, LaneOutput &out)
 {
@@ -423,20 +427,31 @@ void LaneBlock::set(int lane, const StateSpace &plant)
 
 bool laneKernelHasAvx2()
 {
+#ifdef REHAB_LANES_HAVE_AVX2
     return __builtin_cpu_supports("avx2");
+#else
+    return false;
+#endif
 }
 
 const char *laneKernelTarget()
 {
+#ifdef REHAB_LANES_HAVE_AVX2
     return laneKernelHasAvx2() ? "avx2" : "baseline x86-64";
+#else
+    return "baseline";
+#endif
 }
 
 void runLaneBlock(const LaneBlock &block, const LoopConfig &config, LaneOutput &out, LaneKernel kernel)
 {
-    if (kernel == LaneKernel::Avx2 || (kernel == LaneKernel::Best && laneKernelHasAvx2()))
+#ifdef REHAB_LANES_HAVE_AVX2
+    if (kernel == LaneKernel::Avx2 || (kernel == LaneKernel::Best && laneKernelHasAvx2())) {
         runAvx2(block, config, out);
-    else
-        runBaseline(block, config, out);
+        return;
+    }
+#endif
+    runBaseline(block, config, out);
 }
 
 } // namespace rehab::control::detail
