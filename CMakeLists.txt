@@ -28,7 +28,7 @@ endif()
 option(REHAB_WERROR "Treat warnings as errors" ON)
 option(REHAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(REHAB_BUILD_GUI "Build the widgets library and rehab-workbench" ON)
-option(REHAB_UNITY_BUILD "Compile the libraries' sources in unity groups (one translation unit per group)" ON)
+option(REHAB_UNITY_BUILD "Compile the libraries' sources in unity groups and the test runners' files four to a translation unit" ON)
 
 # rehab_unity_group(<target> <group> <source>...): with REHAB_UNITY_BUILD, these sources of <target> (relative to the
 # calling folder) compile as one translation unit. Sources in no group compile alone, as do sources with their own

@@ -44,6 +44,15 @@ function(rehab_add_test name)
   if(NOT TARGET ${runner})
     add_executable(${runner})
     target_link_libraries(${runner} PRIVATE rehab_test_runner rehab_core Qt6::Test rehab_build_flags)
+    # With REHAB_UNITY_BUILD, four files per translation unit: the precompiled header's load and the instantiations
+    # every test makes (QTest's comparisons, Qt's containers) once per four files (four widget test files: 23.6 s of
+    # CPU alone, 10.3 s together). A file's helpers in an anonymous namespace must not repeat another file's names
+    # (shared ones go to a header: tests/widgets/widget_test_util.h); -Wsubobject-linkage, meant for headers included
+    # by many files, would flag each test class that keeps an anonymous-namespace type, as every file is included once.
+    if(REHAB_UNITY_BUILD)
+      set_target_properties(${runner} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+      target_compile_options(${runner} PRIVATE -Wno-subobject-linkage)
+    endif()
     rehab_test_flags(${runner})
     # Every file of the runner starts with test_main.h (its QTEST_MAIN registers the file's test instead of defining
     # main). A folder whose files all parse more (tests/widgets: Qt Widgets, QCustomPlot) sets REHAB_RUNNER_PCH_HEADERS

@@ -12,9 +12,13 @@
 // one precompiled header serves every file of a runner (GCC refuses a PCH when a macro it uses is defined
 // differently).
 #undef QTEST_MAIN_WRAPPER
-#define QTEST_MAIN_WRAPPER(TestObject, ...)                                                                          \
+#define QTEST_MAIN_WRAPPER(TestObject, ...) REHAB_TEST_MAIN(TestObject, __COUNTER__ __VA_OPT__(, ) __VA_ARGS__)
+// The names carry __COUNTER__ (expanded first, through REHAB_TEST_MAIN): the files of a runner may be compiled as one
+// translation unit (the unity build), and each needs its own.
+#define REHAB_TEST_MAIN(TestObject, id, ...) REHAB_TEST_MAIN_(TestObject, id __VA_OPT__(, ) __VA_ARGS__)
+#define REHAB_TEST_MAIN_(TestObject, id, ...)                                                                        \
     namespace {                                                                                                      \
-    int rehabTestMain(int argc, char *argv[])                                                                        \
+    int rehabTestMain##id(int argc, char *argv[])                                                                    \
     {                                                                                                                \
         TESTLIB_SELFCOVERAGE_START(#TestObject)                                                                      \
         QT_PREPEND_NAMESPACE(QTest::Internal::callInitMain)<TestObject>();                                           \
@@ -23,5 +27,5 @@
         QTEST_SET_MAIN_SOURCE_PATH                                                                                   \
         return QTest::qExec(&tc, argc, argv);                                                                        \
     }                                                                                                                \
-    [[maybe_unused]] const bool rehabTestRegistered = rehab::test::registerTestMain(__FILE__, &rehabTestMain);      \
+    [[maybe_unused]] const bool rehabTestRegistered##id = rehab::test::registerTestMain(__FILE__, &rehabTestMain##id); \
     }

@@ -27,20 +27,13 @@
 #include <cmath>
 
 using namespace rehab;
+using rehab::test::child;
 using rehab::wheelchair::MotorSide;
 using rehab::widgets::ChairDocument;
 using rehab::widgets::ChairPanel;
 using rehab::widgets::MotorIdentifyDialog;
 
 namespace {
-template <typename T>
-T *child(QObject *w, const char *name)
-{
-    T *c = w->findChild<T *>(QLatin1String(name));
-    if (!c)
-        qFatal("no child %s", name);
-    return c;
-}
 
 /// A voltage step into K m / (T s + 1), sampled exactly (ZOH) at 1 ms, with a deterministic ±2 % disturbance.
 QString writeStep(const QDir &dir, const char *name, double gain, double timeConstantS, double stepV)

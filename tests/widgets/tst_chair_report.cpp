@@ -30,35 +30,11 @@
 #include <functional>
 
 using namespace rehab;
+using rehab::test::runProgram;
+using rehab::test::pdfText;
+using rehab::test::pageCount;
 
 namespace {
-QString run(const QString &program, const QStringList &args, int *exitCode = nullptr)
-{
-    QProcess p;
-    p.start(program, args);
-    if (!p.waitForFinished(60000))
-        qFatal("%s did not finish", qPrintable(program));
-    if (exitCode)
-        *exitCode = p.exitCode();
-    return QString::fromUtf8(p.readAllStandardOutput() + p.readAllStandardError());
-}
-
-QString pdfText(const QString &pdf)
-{
-    // one line of words, with the ligatures (fi, ff, fl) the PDF fonts use spelled out
-    return run(QStringLiteral("pdftotext"), {pdf, QStringLiteral("-")})
-        .replace(QChar(0xFB00), QStringLiteral("ff"))
-        .replace(QChar(0xFB01), QStringLiteral("fi"))
-        .replace(QChar(0xFB02), QStringLiteral("fl"))
-        .simplified();
-}
-
-int pageCount(const QString &pdf)
-{
-    const QString info = run(QStringLiteral("pdfinfo"), {pdf});
-    const QRegularExpressionMatch m = QRegularExpression(QStringLiteral("Pages:\\s+(\\d+)")).match(info);
-    return m.hasMatch() ? m.captured(1).toInt() : -1;
-}
 
 wheelchair::ChairSetup testChair()
 {
@@ -193,7 +169,7 @@ private slots:
         QVERIFY2(pages >= 4 && pages <= 12, qPrintable(QString::number(pages)));
         QVERIFY(text.contains(QStringLiteral("Page %1").arg(pages)));
         int code = -1;
-        run(QStringLiteral("pdftoppm"), {QStringLiteral("-r"), QStringLiteral("40"), QStringLiteral("-png"), pdf,
+        runProgram(QStringLiteral("pdftoppm"), {QStringLiteral("-r"), QStringLiteral("40"), QStringLiteral("-png"), pdf,
                                          dir.filePath(QStringLiteral("page"))},
             &code);
         QCOMPARE(code, 0);
@@ -254,7 +230,7 @@ private slots:
         QTemporaryDir dir;
         const QString pdf = dir.filePath(QStringLiteral("chair.pdf"));
         QCOMPARE(widgets::writeChairReport(pdf, testChair()), std::nullopt);
-        const QString images = run(QStringLiteral("pdfimages"), {QStringLiteral("-list"), pdf});
+        const QString images = runProgram(QStringLiteral("pdfimages"), {QStringLiteral("-list"), pdf});
         QCOMPARE(images.split(QLatin1Char('\n'), Qt::SkipEmptyParts).size(), 2); // the two header lines only
         const QString text = pdfText(pdf);
         QVERIFY(text.contains(QStringLiteral("Shaft speed ω [rad/s]"))); // axis labels are text

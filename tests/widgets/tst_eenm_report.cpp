@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The PDF report, rendered offscreen: pdftotext finds the patient, gains and digest; pdftoppm renders every page.
+#include "widget_test_util.h"
+
 #include "core/eenm/firmware_format.h"
 #include "core/io/patient_file.h"
 #include "core/io/study_json.h"
@@ -17,24 +19,11 @@
 #include <QtTest>
 
 using namespace rehab;
+using rehab::test::runProgram;
+using rehab::test::pdfText;
+using rehab::test::pageCount;
 
 namespace {
-QString run(const QString &program, const QStringList &args, int *exitCode = nullptr)
-{
-    QProcess p;
-    p.start(program, args);
-    if (!p.waitForFinished(60000))
-        qFatal("%s did not finish", qPrintable(program));
-    if (exitCode)
-        *exitCode = p.exitCode();
-    return QString::fromUtf8(p.readAllStandardOutput() + p.readAllStandardError());
-}
-
-QString pdfText(const QString &pdf)
-{
-    // one line of words: a phrase is found wherever the page wrapped it
-    return run(QStringLiteral("pdftotext"), {pdf, QStringLiteral("-")}).simplified();
-}
 
 /// The configuration's SHA-256 as the report prints it (two halves of 32 hex digits).
 QString printedSha(const QString &text)
@@ -79,15 +68,9 @@ QList<double> contentDepths(const QString &pdf, const QString &dir)
 /// The raster images of the PDF (pdfimages -list prints two header lines first).
 int pdfImagesCount(const QString &pdf)
 {
-    return int(run(QStringLiteral("pdfimages"), {QStringLiteral("-list"), pdf}).split(QLatin1Char('\n'), Qt::SkipEmptyParts).size()) - 2;
+    return int(runProgram(QStringLiteral("pdfimages"), {QStringLiteral("-list"), pdf}).split(QLatin1Char('\n'), Qt::SkipEmptyParts).size()) - 2;
 }
 
-int pageCount(const QString &pdf)
-{
-    const QString info = run(QStringLiteral("pdfinfo"), {pdf});
-    const QRegularExpressionMatch m = QRegularExpression(QStringLiteral("Pages:\\s+(\\d+)")).match(info);
-    return m.hasMatch() ? m.captured(1).toInt() : -1;
-}
 } // namespace
 
 class TestEenmReport : public QObject {
@@ -134,7 +117,7 @@ private slots:
         const int pages = pageCount(pdf);
         QVERIFY(pages >= 2 && pages <= 5);
         int code = -1;
-        run(QStringLiteral("pdftoppm"), {QStringLiteral("-r"), QStringLiteral("50"), QStringLiteral("-png"), pdf,
+        runProgram(QStringLiteral("pdftoppm"), {QStringLiteral("-r"), QStringLiteral("50"), QStringLiteral("-png"), pdf,
                                          dir.filePath(QStringLiteral("page"))},
             &code);
         QCOMPARE(code, 0);
@@ -191,7 +174,7 @@ private slots:
         const eenm::StudySpec spec = patient4();
         QCOMPARE(widgets::writeEenmReport(pdf, spec, eenm::runStudy(spec)), std::nullopt);
         // pdfimages lists raster images: the plots must not be among them
-        const QString images = run(QStringLiteral("pdfimages"), {QStringLiteral("-list"), pdf});
+        const QString images = runProgram(QStringLiteral("pdfimages"), {QStringLiteral("-list"), pdf});
         QCOMPARE(images.split(QLatin1Char('\n'), Qt::SkipEmptyParts).size(), 2); // the two header lines only
         const QString text = pdfText(pdf);
         QVERIFY(text.contains(QStringLiteral("Force signal y [V]"))); // the axis label is text, not pixels

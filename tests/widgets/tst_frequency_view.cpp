@@ -16,6 +16,7 @@
 #include <cmath>
 
 using namespace rehab;
+using rehab::test::seriesStarting;
 using rehab::widgets::EenmTab;
 using rehab::widgets::FrequencyView;
 using rehab::widgets::ResponsePlot;
@@ -27,14 +28,6 @@ QStringList expectedValues(const control::StabilityMargins &m)
     for (const widgets::MarginRow &r : widgets::marginRows(m))
         out << r.code + QLatin1Char('=') + r.value;
     return out;
-}
-
-const widgets::PlotSeriesData *seriesStarting(const ResponsePlot &p, const QString &prefix)
-{
-    for (const widgets::PlotSeriesData &s : p.series())
-        if (s.name.startsWith(prefix))
-            return &s;
-    return nullptr;
 }
 
 /// The loop k / (z - a) at Ts = 0.01 s.

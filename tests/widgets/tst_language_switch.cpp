@@ -30,19 +30,11 @@
 #include <QtTest>
 
 using namespace rehab;
+using rehab::test::child;
 using rehab::widgets::MainWindow;
 
 namespace {
 constexpr int RunMs = 20000; ///< a robustness or fatigue run, a connection: well under a second, generous for ASan
-
-template <typename T>
-T *child(const QObject *parent, const QString &name)
-{
-    T *c = parent->findChild<T *>(name);
-    if (!c)
-        qFatal("no child %s", qPrintable(name));
-    return c;
-}
 
 QTabWidget *eenmViews(MainWindow &w) { return child<QTabWidget>(w.eenmTab(), QStringLiteral("eenmViews")); }
 QTabWidget *chairViews(MainWindow &w) { return w.wheelchairTab()->views(); }

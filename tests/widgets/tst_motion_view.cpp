@@ -24,31 +24,16 @@
 #include <cmath>
 
 using namespace rehab;
+using rehab::test::child;
+using rehab::test::seriesStarting;
 using namespace rehab::widgets;
 
 namespace {
 const QString ExamplePath = QStringLiteral(REHAB_TEST_DATA_DIR "/../../resources/examples/chair_forward_measured.csv");
 
-template <typename T>
-T *child(QObject *parent, const char *name)
-{
-    T *w = parent->findChild<T *>(QLatin1String(name));
-    if (!w)
-        qFatal("no child %s", name);
-    return w;
-}
-
-const PlotSeriesData *seriesNamed(const ResponsePlot *plot, const QString &prefix)
-{
-    for (const PlotSeriesData &s : plot->series())
-        if (s.name.startsWith(prefix))
-            return &s;
-    return nullptr;
-}
-
 double lastOf(const ResponsePlot *plot, const QString &prefix)
 {
-    const PlotSeriesData *s = seriesNamed(plot, prefix);
+    const PlotSeriesData *s = seriesStarting(plot, prefix);
     return s && !s->y.empty() ? s->y.back() : std::nan("");
 }
 
@@ -83,7 +68,7 @@ private slots:
         const wheelchair::ChairSetup &s = doc.setup();
         QVERIFY(std::abs(lastOf(view.linearPlot(), QStringLiteral("V(t)")) - s.speeds.cruiseSpeedMS) < 1e-3);
         QVERIFY(std::abs(lastOf(view.angularPlot(), QStringLiteral("W(t)")) - s.speeds.turnRateRadS) < 1e-3);
-        QVERIFY(seriesNamed(view.linearPlot(), QStringLiteral("V reference")));
+        QVERIFY(seriesStarting(view.linearPlot(), QStringLiteral("V reference")));
         auto *metrics = child<QTableWidget>(&view, "motionMetrics");
         QVERIFY2(metrics->item(0, 0)->text().contains(QLocale().toString(s.speeds.cruiseSpeedMS)),
                  qPrintable(metrics->item(0, 0)->text()));
@@ -159,7 +144,7 @@ private slots:
         QVERIFY2(!e, qPrintable(e.value_or(QString())));
         QVERIFY(view.hasMeasured());
         QCOMPARE(child<QComboBox>(&view, "motionLinearCommand")->currentIndex(), 0);
-        const PlotSeriesData *measured = seriesNamed(view.linearPlot(), QStringLiteral("Measured: chair_forward_measured.csv"));
+        const PlotSeriesData *measured = seriesStarting(view.linearPlot(), QStringLiteral("Measured: chair_forward_measured.csv"));
         QVERIFY(measured);
         QCOMPARE(measured->x.size(), std::size_t(201));
         QVERIFY(std::abs(measured->y.back() - 0.6) < 0.02);
@@ -185,7 +170,7 @@ private slots:
         QVERIFY(clear->isEnabled());
         clear->click();
         QVERIFY(!view.hasMeasured());
-        QVERIFY(!seriesNamed(view.linearPlot(), QStringLiteral("Measured")));
+        QVERIFY(!seriesStarting(view.linearPlot(), QStringLiteral("Measured")));
         QVERIFY(table->isHidden());
         QVERIFY(!clear->isEnabled());
     }

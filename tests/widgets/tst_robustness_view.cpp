@@ -32,38 +32,12 @@
 #include <random>
 
 using namespace rehab;
+using rehab::test::child;
+using rehab::test::seriesStarting;
+using rehab::test::pdfText;
 using namespace rehab::widgets;
 
 namespace {
-template <typename T>
-T *child(QWidget *w, const char *name)
-{
-    T *c = w->findChild<T *>(QLatin1String(name));
-    if (!c)
-        qFatal("no child %s", name);
-    return c;
-}
-
-const PlotSeriesData *seriesNamed(const ResponsePlot &plot, const QString &prefix)
-{
-    for (const PlotSeriesData &s : plot.series())
-        if (s.name.startsWith(prefix))
-            return &s;
-    return nullptr;
-}
-
-QString pdfText(const QString &pdf)
-{
-    QProcess p;
-    p.start(QStringLiteral("pdftotext"), {pdf, QStringLiteral("-")});
-    if (!p.waitForFinished(60000))
-        qFatal("pdftotext did not finish");
-    // one line of words, without the typographic ligatures (ﬁ, ﬂ) the PDF fonts use
-    return QString::fromUtf8(p.readAllStandardOutput())
-        .replace(QChar(0xFB01), QStringLiteral("fi"))
-        .replace(QChar(0xFB02), QStringLiteral("fl"))
-        .simplified();
-}
 
 /// A recorded stimulation step of a known patient with 1 % noise (time, stimulus, force).
 QString writeRecording(const QString &dir, const eenm::Patient &p)
@@ -275,8 +249,8 @@ private slots:
         QCOMPARE(run->result.settlingTimeS.min, leftmost);
         // the requested settling time and the accepted limit are both drawn and explained
         const double te = tab.studySpec().design.settlingTimeS;
-        const PlotSeriesData *requested = seriesNamed(scatter, QStringLiteral("Requested settling time te = "));
-        const PlotSeriesData *accepted = seriesNamed(scatter, QStringLiteral("Accepted up to "));
+        const PlotSeriesData *requested = seriesStarting(scatter, QStringLiteral("Requested settling time te = "));
+        const PlotSeriesData *accepted = seriesStarting(scatter, QStringLiteral("Accepted up to "));
         QVERIFY(requested && accepted);
         QCOMPARE(requested->x.front(), te);
         QCOMPARE(accepted->x.front(), te * 1.1);
@@ -330,16 +304,16 @@ private slots:
         QVERIFY(direct.ok());
         QCOMPARE(run->result.worstTrackingError, direct.worstTrackingError);
         QCOMPARE(run->result.holdsForce, direct.holdsForce);
-        const PlotSeriesData *y = seriesNamed(*view->forcePlot(), QStringLiteral("Force y(t)"));
+        const PlotSeriesData *y = seriesStarting(*view->forcePlot(), QStringLiteral("Force y(t)"));
         QVERIFY(y);
         QVERIFY(y->y == direct.loop.trace.y);
-        const PlotSeriesData *r = seriesNamed(*view->forcePlot(), QStringLiteral("Setpoint r(t)"));
+        const PlotSeriesData *r = seriesStarting(*view->forcePlot(), QStringLiteral("Setpoint r(t)"));
         QVERIFY(r);
         QCOMPARE(r->y.back(), 0.8);
-        const PlotSeriesData *beta = seriesNamed(*view->betaPlot(), QStringLiteral("Muscle gain fraction"));
+        const PlotSeriesData *beta = seriesStarting(*view->betaPlot(), QStringLiteral("Muscle gain fraction"));
         QVERIFY(beta);
         QCOMPARE(beta->y.back(), 0.5);
-        QVERIFY(seriesNamed(*view->stimulusPlot(), QStringLiteral("u(t)")));
+        QVERIFY(seriesStarting(*view->stimulusPlot(), QStringLiteral("u(t)")));
         QVERIFY(!child<QTextBrowser>(view, "fatigueVerdict")->toPlainText().isEmpty());
 
         // a step that cannot be read is refused in words, nothing runs
@@ -369,8 +343,8 @@ private slots:
         bool shown = false;
         QVERIFY(!tab.identifyFromRecording(path, [&](IdentifyDialog &d) {
             shown = true;
-            const PlotSeriesData *fit = seriesNamed(*d.plot(), QStringLiteral("Fitted model"));
-            const PlotSeriesData *data = seriesNamed(*d.plot(), QStringLiteral("Recorded force"));
+            const PlotSeriesData *fit = seriesStarting(*d.plot(), QStringLiteral("Fitted model"));
+            const PlotSeriesData *data = seriesStarting(*d.plot(), QStringLiteral("Recorded force"));
             if (!fit || !data || fit->y != d.identification().model || data->y != d.recording().force)
                 qFatal("the dialog does not show the data and the fit");
             if (!d.applyButton()->isEnabled())
@@ -423,7 +397,7 @@ private slots:
             QVERIFY(run && run->result.worst);
             // "Pior: β 24,66, ξ 0,649, ωn 14,4": the symbols and decimal commas, in the legend and the summary
             const QRegularExpression name(QStringLiteral("β \\d+(,\\d+)?( N·s)?, ξ \\d+(,\\d+)?, ωn \\d+(,\\d+)?( rad/s)?"));
-            const PlotSeriesData *worst = seriesNamed(*view->envelopePlot(), QStringLiteral("Pior: "));
+            const PlotSeriesData *worst = seriesStarting(*view->envelopePlot(), QStringLiteral("Pior: "));
             QVERIFY(worst);
             QVERIFY2(name.match(worst->name).hasMatch(), qPrintable(worst->name));
             QVERIFY2(worst->name.contains(QLatin1Char(',')) && !worst->name.contains(QStringLiteral("beta")),

@@ -27,18 +27,11 @@
 #include <cmath>
 
 using namespace rehab;
+using rehab::test::child;
 using namespace rehab::widgets;
 using namespace rehab::wheelchair;
 
 namespace {
-template <typename T>
-T *child(QWidget &w, const char *name)
-{
-    auto *c = w.findChild<T *>(QString::fromLatin1(name));
-    if (!c)
-        qFatal("no child %s", name);
-    return c;
-}
 
 /// 100 Hz, a 1 s puff at 1 s (forward) and a 0.15 s puff at 4 s (too short), 20 ms edges, height 0.5.
 io::FlowRecording recordingWithGlitch()

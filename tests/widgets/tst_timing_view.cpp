@@ -14,17 +14,11 @@
 #include <QtTest>
 
 using namespace rehab;
+using rehab::test::seriesStarting;
 using rehab::widgets::EenmTab;
 using rehab::widgets::TimingView;
 
 namespace {
-const widgets::PlotSeriesData *seriesStarting(const widgets::ResponsePlot &p, const QString &prefix)
-{
-    for (const widgets::PlotSeriesData &s : p.series())
-        if (s.name.startsWith(prefix))
-            return &s;
-    return nullptr;
-}
 
 QTabWidget *views(EenmTab &tab)
 {

@@ -35,17 +35,10 @@
 #include <memory>
 
 using namespace rehab;
+using rehab::test::child;
 using rehab::widgets::EenmTab;
 
 namespace {
-template <typename T>
-T *child(QObject *w, const char *name)
-{
-    T *c = w->findChild<T *>(QLatin1String(name));
-    if (!c)
-        qFatal("no child %s", name);
-    return c;
-}
 
 /// Turns of the wheel over `w` (negative: towards the user, "down"), as Qt delivers them to a widget.
 void wheel(QWidget *w, int ticks)

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Helpers for the widget tests: isolated settings, typing into spin boxes, answering message boxes and file dialogs.
+// Helpers for the widget tests: isolated settings, typing into spin boxes, answering message boxes and file dialogs,
+// finding a child widget and a plot's series, a report's text.
 #pragma once
 
 #include <QAbstractButton>
@@ -9,13 +10,77 @@
 #include <QFileInfo>
 #include <QLineEdit>
 #include <QMessageBox>
+#include <QProcess>
+#include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTest>
 #include <QTimer>
 
+#include "widgets/plot/response_plot.h"
+
 #include <functional>
 
 namespace rehab::test {
+
+/// The child of `parent` named `name`, of type T; stops the test program when there is none (a renamed widget).
+template <typename T>
+T *child(const QObject *parent, const QString &name)
+{
+    T *c = parent->findChild<T *>(name);
+    if (!c)
+        qFatal("no child %s", qPrintable(name));
+    return c;
+}
+template <typename T>
+T *child(const QObject &parent, const QString &name)
+{
+    return child<T>(&parent, name);
+}
+
+/// The first series of `plot` whose legend name starts with `prefix`, or null.
+inline const widgets::PlotSeriesData *seriesStarting(const widgets::ResponsePlot &plot, const QString &prefix)
+{
+    for (const widgets::PlotSeriesData &s : plot.series())
+        if (s.name.startsWith(prefix))
+            return &s;
+    return nullptr;
+}
+inline const widgets::PlotSeriesData *seriesStarting(const widgets::ResponsePlot *plot, const QString &prefix)
+{
+    return seriesStarting(*plot, prefix);
+}
+
+/// What `program` printed (standard output, then error); its exit code in *exitCode. Stops the test program when it
+/// does not finish within a minute.
+inline QString runProgram(const QString &program, const QStringList &args, int *exitCode = nullptr)
+{
+    QProcess p;
+    p.start(program, args);
+    if (!p.waitForFinished(60000))
+        qFatal("%s did not finish", qPrintable(program));
+    if (exitCode)
+        *exitCode = p.exitCode();
+    return QString::fromUtf8(p.readAllStandardOutput() + p.readAllStandardError());
+}
+
+/// A PDF's text as one line of words (a phrase is found wherever the page wrapped it), with the ligatures the PDF
+/// fonts use (ff, fi, fl) spelled out.
+inline QString pdfText(const QString &pdf)
+{
+    return runProgram(QStringLiteral("pdftotext"), {pdf, QStringLiteral("-")})
+        .replace(QChar(0xFB00), QStringLiteral("ff"))
+        .replace(QChar(0xFB01), QStringLiteral("fi"))
+        .replace(QChar(0xFB02), QStringLiteral("fl"))
+        .simplified();
+}
+
+/// A PDF's number of pages (pdfinfo), -1 when it has none.
+inline int pageCount(const QString &pdf)
+{
+    const QString info = runProgram(QStringLiteral("pdfinfo"), {pdf});
+    const QRegularExpressionMatch m = QRegularExpression(QStringLiteral("Pages:\\s+(\\d+)")).match(info);
+    return m.hasMatch() ? m.captured(1).toInt() : -1;
+}
 
 /// Settings and data go to a throw-away place (~/.qttest) of this process alone, so that the tests ctest runs side
 /// by side do not clear or overwrite each other's settings; they start empty.

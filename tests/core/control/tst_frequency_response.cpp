@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Frequency response of discrete loops: closed forms, the unwrapped phase, and the points at the margin frequencies.
+#include "tests/core/control/pid_loop.h"
 #include "core/control/frequency_response.h"
 #include "core/control/margins.h"
 #include "core/io/csv.h"
@@ -13,7 +14,8 @@
 using namespace rehab::control;
 
 namespace {
-constexpr double Pi = std::numbers::pi;
+using rehab::test::Pi;
+using rehab::test::pidLoop;
 constexpr double DegPerRad = 180.0 / Pi;
 
 /// k / (z - a)^order
@@ -25,15 +27,6 @@ TransferFunction lag(double k, double a, int order, double ts)
     return TransferFunction::discrete(Polynomial::fromDescending({k}), den, ts);
 }
 
-/// L(z) = C(z) G(z) with the firmware's PID law Kp + Ki Ts / (1 - z^-1) + (Kd / Ts)(1 - z^-1).
-TransferFunction pidLoop(const TransferFunction &plant, double kp, double ki, double kd)
-{
-    const double ts = plant.samplingTimeS;
-    const auto c = TransferFunction::discrete(
-        Polynomial::fromDescending({kp + ki * ts + kd / ts, -(kp + 2.0 * kd / ts), kd / ts}),
-        Polynomial::fromDescending({1.0, -1.0, 0.0}), ts);
-    return c.series(plant);
-}
 
 /// The distance of a phase [deg] to -180 deg, modulo 360.
 double offMinus180(double deg)

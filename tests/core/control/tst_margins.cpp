@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Stability margins of digital loops: closed forms, and SciPy's grid-and-brentq reference on PID loops of patients.
+#include "tests/core/control/pid_loop.h"
 #include "core/control/discretize.h"
 #include "core/control/margins.h"
 #include "core/io/csv.h"
@@ -12,7 +13,8 @@
 using namespace rehab::control;
 
 namespace {
-constexpr double Pi = std::numbers::pi;
+using rehab::test::Pi;
+using rehab::test::pidLoop;
 
 bool near(double mine, double ref, double relative)
 {
@@ -27,15 +29,6 @@ TransferFunction patientPlant(double beta, double xi, double wn, double ts)
                    ts);
 }
 
-/// L(z) = C(z) G(z) with the firmware's PID law Kp + Ki Ts / (1 - z^-1) + (Kd / Ts)(1 - z^-1).
-TransferFunction pidLoop(const TransferFunction &plant, double kp, double ki, double kd)
-{
-    const double ts = plant.samplingTimeS;
-    const auto c = TransferFunction::discrete(
-        Polynomial::fromDescending({kp + ki * ts + kd / ts, -(kp + 2.0 * kd / ts), kd / ts}),
-        Polynomial::fromDescending({1.0, -1.0, 0.0}), ts);
-    return c.series(plant);
-}
 } // namespace
 
 class TestMargins : public QObject {
