@@ -11,6 +11,9 @@ target_sources(rehab_core PRIVATE
   robustness.cpp
   timing_study.cpp
   patient_identification.cpp
+  stimulation.cpp
+  recruitment_identification.cpp
+  pulse_simulation.cpp
 )
 if(REHAB_SANITIZE)
   # Instantiates Eigen::EigenSolver<MatrixXd> as core/control's -O1 files do: the same level, so that whichever copy
