@@ -10,6 +10,7 @@ add_executable(rehabctl
   robustness_command.cpp
   timing_command.cpp
   identify_command.cpp
+  stimulation_command.cpp
   device_command.cpp
   devsim_command.cpp
   wheelchair_common.cpp

@@ -12,10 +12,14 @@ Options robustnessOptions();
 Options fatigueOptions();
 Options timingOptions();
 Options identifyOptions();
+Options stimulationOptions();
+Options recruitmentOptions();
 int runRobustnessCommand(const QCommandLineParser &p); ///< eenm robustness
 int runFatigueCommand(const QCommandLineParser &p);    ///< eenm fatigue
 int runTimingCommand(const QCommandLineParser &p);     ///< eenm timing
 int runIdentifyCommand(const QCommandLineParser &p);   ///< eenm identify
+int runStimulationCommand(const QCommandLineParser &p); ///< eenm stimulation
+int runRecruitmentCommand(const QCommandLineParser &p); ///< eenm recruitment
 int runReportMain(int argc, char **argv);              ///< creates the (offscreen when headless) QApplication, runs report
 
 } // namespace rehab::cli

@@ -330,6 +330,15 @@ std::vector<Command> eenmCommands()
          runTimingCommand},
         {g, QStringLiteral("identify"), QStringLiteral("Fit the patient's muscle model to a recorded step (CSV: time, stimulus, force)."),
          identifyOptions(), QStringLiteral("rehabctl eenm identify --csv step.csv --save-patient fitted.json"), runIdentifyCommand},
+        {g, QStringLiteral("stimulation"),
+         QStringLiteral("Pulses on the skin: the modulation law, the recruitment curve, the safety envelope's margins and the "
+                        "pulse-level loop with and without linearization; exit 2 when a limit is exceeded."),
+         stimulationOptions(), QStringLiteral("rehabctl eenm stimulation --preset avg --modulation pw --max-charge-uc 20 --json"),
+         runStimulationCommand},
+        {g, QStringLiteral("recruitment"),
+         QStringLiteral("Fit the recruitment curve (threshold, saturation, plateau force) to an isometric recording (CSV: time, "
+                        "pulse width, force)."),
+         recruitmentOptions(), QStringLiteral("rehabctl eenm recruitment --csv recruitment_ramp.csv --json"), runRecruitmentCommand},
     };
 }
 

@@ -47,7 +47,7 @@ const std::vector<Group> &groupTable()
 {
     static const std::vector<Group> groups = [] {
         std::vector<Group> all = {
-        {QStringLiteral("eenm"), QStringLiteral("the stimulator's PID: design, simulate, robustness, fatigue, timing, identify")},
+        {QStringLiteral("eenm"), QStringLiteral("the stimulator's PID: design, simulate, robustness, fatigue, timing, identify, stimulation, recruitment")},
         {QStringLiteral("device"), QStringLiteral("the boards on a serial port: push, read (the PIC18F4520 stimulator, or the wheelchair DSP with --device wheelchair), ports")},
         {QStringLiteral("devsim"), QStringLiteral("virtual devices on a pseudo-terminal: pic18f4520, wheelchair")},
         {QStringLiteral("report"), QStringLiteral("the EENM-PID PDF report, or the chair's with --chair FILE.json")},

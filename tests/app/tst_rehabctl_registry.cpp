@@ -14,7 +14,7 @@ using rehab::test::runRehabctl;
 
 namespace {
 /// Every command a user can give (the device variants are one command each for help).
-const QStringList Expected{"eenm design",        "eenm simulate",  "eenm margins", "eenm budget", "eenm robustness",     "eenm fatigue",        "eenm timing",         "eenm identify",
+const QStringList Expected{"eenm design",        "eenm simulate",  "eenm margins", "eenm budget", "eenm robustness",     "eenm fatigue",        "eenm timing",         "eenm identify", "eenm stimulation", "eenm recruitment",
                            "device push",        "device read",    "device ports",        "devsim pic18f4520",   "devsim wheelchair",
                            "report",             "wheelchair stability", "wheelchair region", "wheelchair identify", "wheelchair decode",
                            "wheelchair simulate", "wheelchair margins", "wheelchair budget"};
