@@ -20,6 +20,7 @@ rehab_add_benchmark(bench_stability_region) # 400 x 400 PID region map
 rehab_add_benchmark(bench_margins) # one margin computation of the digital loop
 rehab_add_benchmark(bench_timing_study) # the timing study of the average patient, against one plain study
 rehab_add_benchmark(bench_frequency_response) # the Frequency view's Bode and Nyquist data, against the margins
+rehab_add_benchmark(bench_pulse_simulation) # the pulse-level loop of 10 s at 40 Hz / 1 kHz, against the linear loop
 rehab_add_benchmark(bench_long_csv) # eenm simulate --csv of 3.6 M samples: streamed vs stored, peak RSS, throughput
 if(TARGET rehab_widgets)
   rehab_add_benchmark(bench_telemetry LIBS rehab_widgets Qt6::Test) # 50 Hz telemetry in the Device view for 10 minutes
