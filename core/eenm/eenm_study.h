@@ -11,6 +11,7 @@
 #include "core/eenm/pic_timer.h"
 #include "core/eenm/pid_design.h"
 #include "core/eenm/sizing.h"
+#include "core/eenm/stimulation.h"
 
 #include <optional>
 #include <vector>
@@ -71,6 +72,9 @@ struct StudySpec {
     double clockMHz = 40.0;
     double precisionFraction = 0.01; ///< output precision wanted, as a fraction of the setpoint (thesis: 1 %)
     SimulationOptions simulation = idealSimulation();
+    /// The stimulator, recruitment curve and safety envelope of the patient file (absent in files without them);
+    /// not used by runStudy.
+    std::optional<StimulationSettings> stimulation;
 };
 
 /// What the stimulator will do with a design, whatever preset the user looks at: the firmware (PIC18F4520)

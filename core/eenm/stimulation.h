@@ -158,6 +158,13 @@ private:
     bool m_stopped = false;
 };
 
+/// What a patient file keeps of the stimulation: the stimulator's law, the patient's recruitment curve and limits.
+struct StimulationSettings {
+    StimulatorSpec stimulator;
+    RecruitmentCurve recruitment;
+    SafetyEnvelope envelope;
+};
+
 /// The envelope's slew limit for the stimulator's modulated parameter.
 double slewStepFor(const StimulatorSpec &s, const SafetyEnvelope &e);
 

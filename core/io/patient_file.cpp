@@ -244,6 +244,104 @@ QString readSession(const QJsonObject &root, StudySpec &s)
 }
 } // namespace
 
+namespace {
+QJsonObject stimulationToJson(const StimulationSettings &st)
+{
+    const StimulatorSpec &m = st.stimulator;
+    const RecruitmentCurve &c = st.recruitment;
+    const SafetyEnvelope &e = st.envelope;
+    return {{QStringLiteral("stimulator"),
+             QJsonObject{{QStringLiteral("modulation"), modulationKey(m.modulation)},
+                         {QStringLiteral("inputRangeV"), QJsonArray{m.inputMinV, m.inputMaxV}},
+                         {QStringLiteral("pulseWidthRangeUs"), QJsonArray{m.pulseWidthMinUs, m.pulseWidthMaxUs}},
+                         {QStringLiteral("currentRangeMa"), QJsonArray{m.currentMinMa, m.currentMaxMa}},
+                         {QStringLiteral("frequencyRangeHz"), QJsonArray{m.frequencyMinHz, m.frequencyMaxHz}},
+                         {QStringLiteral("pulseWidthUs"), m.pulseWidthUs},
+                         {QStringLiteral("currentMa"), m.currentMa},
+                         {QStringLiteral("frequencyHz"), m.frequencyHz},
+                         {QStringLiteral("biphasic"), m.biphasic},
+                         {QStringLiteral("interphaseGapUs"), m.interphaseGapUs}}},
+            {QStringLiteral("recruitment"),
+             QJsonObject{{QStringLiteral("shape"), recruitmentShapeKey(c.shape)},
+                         {QStringLiteral("thresholdUc"), c.thresholdUc},
+                         {QStringLiteral("saturationUc"), c.saturationUc},
+                         {QStringLiteral("maxForceN"), c.maxForceN}}},
+            {QStringLiteral("envelope"),
+             QJsonObject{{QStringLiteral("maxPulseWidthUs"), e.maxPulseWidthUs},
+                         {QStringLiteral("maxCurrentMa"), e.maxCurrentMa},
+                         {QStringLiteral("maxFrequencyHz"), e.maxFrequencyHz},
+                         {QStringLiteral("maxChargePerPhaseUc"), e.maxChargePerPhaseUc},
+                         {QStringLiteral("electrodeAreaCm2"), e.electrodeAreaCm2},
+                         {QStringLiteral("maxChargeDensityUcPerCm2"), e.maxChargeDensityUcPerCm2},
+                         {QStringLiteral("maxEnergyPerPulseMj"), e.maxEnergyPerPulseMj},
+                         {QStringLiteral("loadOhm"), e.loadOhm},
+                         {QStringLiteral("maxPulseWidthStepUs"), e.maxPulseWidthStepUs},
+                         {QStringLiteral("maxCurrentStepMa"), e.maxCurrentStepMa},
+                         {QStringLiteral("maxFrequencyStepHz"), e.maxFrequencyStepHz},
+                         {QStringLiteral("setBy"), e.setBy}}}};
+}
+
+/// The optional "stimulation" object of a version 2 file; the error names the first bad field.
+QString readStimulation(const QJsonObject &o, StimulationSettings &st)
+{
+    QString error;
+    FieldReader top(o, QStringLiteral("stimulation"), error);
+    const QJsonObject sm = top.object("stimulator");
+    const QJsonObject rc = top.object("recruitment");
+    const QJsonObject en = top.object("envelope");
+    if (!error.isEmpty())
+        return error;
+    const auto pair = [&](const QJsonObject &obj, const char *key, const QString &path, double &lo, double &hi) {
+        const QJsonArray a = obj.value(QLatin1String(key)).toArray();
+        if (a.size() != 2 || !a[0].isDouble() || !a[1].isDouble()) {
+            if (error.isEmpty())
+                error = tr("The patient file has no valid \"%1.%2\" (expected [low, high]).").arg(path, QLatin1String(key));
+            return;
+        }
+        lo = a[0].toDouble();
+        hi = a[1].toDouble();
+    };
+    StimulatorSpec &m = st.stimulator;
+    FieldReader f(sm, QStringLiteral("stimulation.stimulator"), error);
+    m.modulation = Modulation(f.choice("modulation", {"pw", "amplitude", "frequency"}));
+    pair(sm, "inputRangeV", QStringLiteral("stimulation.stimulator"), m.inputMinV, m.inputMaxV);
+    pair(sm, "pulseWidthRangeUs", QStringLiteral("stimulation.stimulator"), m.pulseWidthMinUs, m.pulseWidthMaxUs);
+    pair(sm, "currentRangeMa", QStringLiteral("stimulation.stimulator"), m.currentMinMa, m.currentMaxMa);
+    pair(sm, "frequencyRangeHz", QStringLiteral("stimulation.stimulator"), m.frequencyMinHz, m.frequencyMaxHz);
+    m.pulseWidthUs = f.number("pulseWidthUs");
+    m.currentMa = f.number("currentMa");
+    m.frequencyHz = f.number("frequencyHz");
+    m.biphasic = f.boolean("biphasic");
+    m.interphaseGapUs = f.number("interphaseGapUs");
+    RecruitmentCurve &c = st.recruitment;
+    FieldReader g(rc, QStringLiteral("stimulation.recruitment"), error);
+    c.shape = g.choice("shape", {"linear", "sigmoid"}) == 1 ? RecruitmentCurve::Shape::Sigmoid : RecruitmentCurve::Shape::PiecewiseLinear;
+    c.thresholdUc = g.number("thresholdUc");
+    c.saturationUc = g.number("saturationUc");
+    c.maxForceN = g.number("maxForceN");
+    SafetyEnvelope &e = st.envelope;
+    FieldReader h(en, QStringLiteral("stimulation.envelope"), error);
+    e.maxPulseWidthUs = h.number("maxPulseWidthUs");
+    e.maxCurrentMa = h.number("maxCurrentMa");
+    e.maxFrequencyHz = h.number("maxFrequencyHz");
+    e.maxChargePerPhaseUc = h.number("maxChargePerPhaseUc");
+    e.electrodeAreaCm2 = h.number("electrodeAreaCm2");
+    e.maxChargeDensityUcPerCm2 = h.number("maxChargeDensityUcPerCm2");
+    e.maxEnergyPerPulseMj = h.number("maxEnergyPerPulseMj");
+    e.loadOhm = h.number("loadOhm");
+    e.maxPulseWidthStepUs = h.number("maxPulseWidthStepUs");
+    e.maxCurrentStepMa = h.number("maxCurrentStepMa");
+    e.maxFrequencyStepHz = h.number("maxFrequencyStepHz");
+    e.setBy = en.value(QStringLiteral("setBy")).toString();
+    if (!error.isEmpty())
+        return error;
+    for (const auto &problem : {validateStimulator(m), validateRecruitment(c), validateEnvelope(e)})
+        if (problem)
+            return tr("The patient file's stimulation settings are invalid: %1").arg(*problem);
+    return {};
+}
+} // namespace
+
 QByteArray patientToJson(const StudySpec &s)
 {
     const Patient &p = s.patient;
@@ -255,6 +353,8 @@ QByteArray patientToJson(const StudySpec &s)
                      {QStringLiteral("patient"), patient},
                      {QStringLiteral("specifications"), specificationsToJson(s)},
                      {QStringLiteral("simulation"), simulationOptionsToJson(s.simulation)}};
+    if (s.stimulation) // an optional section of version 2: files without it open as before
+        root.insert(QStringLiteral("stimulation"), stimulationToJson(*s.stimulation));
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
@@ -305,6 +405,13 @@ PatientFileResult patientFromJson(const QByteArray &json)
         const QString e = readSession(root, r.session);
         if (!e.isEmpty())
             return fail(e);
+        if (root.contains(QStringLiteral("stimulation"))) {
+            StimulationSettings st;
+            const QString se = readStimulation(root.value(QStringLiteral("stimulation")).toObject(), st);
+            if (!se.isEmpty())
+                return fail(se);
+            r.session.stimulation = st;
+        }
     }
     r.session.patient = p;
     r.patient = p;

@@ -72,6 +72,10 @@ private slots:
     void sessionRoundTrip_data();
     void sessionRoundTrip();
     void versionOneStillOpens();
+    void stimulationLimitsRoundTrip();
+    void versionTwoWithoutStimulationOpens();
+    void badStimulationRefused_data();
+    void badStimulationRefused();
     void interruptDelayFlag();
     void refusals_data();
     void refusals();
@@ -207,6 +211,90 @@ void TestPatientFile::versionOneStillOpens()
     StudySpec defaults;
     defaults.patient = *r.patient;
     compareSessions(r.session, defaults);
+}
+
+void TestPatientFile::stimulationLimitsRoundTrip()
+{
+    StudySpec s;
+    s.patient = *presetPatient(QStringLiteral("p2"));
+    StimulationSettings st;
+    st.stimulator.modulation = Modulation::Amplitude;
+    st.stimulator.pulseWidthUs = 250.0;
+    st.stimulator.currentMinMa = 5.0;
+    st.stimulator.currentMaxMa = 60.0;
+    st.stimulator.biphasic = false;
+    st.recruitment.shape = RecruitmentCurve::Shape::Sigmoid;
+    st.recruitment.thresholdUc = 3.5;
+    st.recruitment.saturationUc = 12.25;
+    st.recruitment.maxForceN = 21.5;
+    st.envelope.maxCurrentMa = 60.0;
+    st.envelope.maxChargePerPhaseUc = 15.0;
+    st.envelope.electrodeAreaCm2 = 16.0;
+    st.envelope.maxChargeDensityUcPerCm2 = 0.9;
+    st.envelope.maxCurrentStepMa = 2.5;
+    st.envelope.setBy = QStringLiteral("Dra. Ana Lúcia Prado, CREFITO-3 12345");
+    s.stimulation = st;
+    const PatientFileResult r = patientFromJson(patientToJson(s));
+    QVERIFY2(r.patient, qPrintable(r.error));
+    compareSessions(r.session, s);
+    QVERIFY(r.session.stimulation);
+    const StimulationSettings &g = *r.session.stimulation;
+    QCOMPARE(g.stimulator.modulation, Modulation::Amplitude);
+    QCOMPARE(g.stimulator.pulseWidthUs, 250.0);
+    QCOMPARE(g.stimulator.currentMinMa, 5.0);
+    QCOMPARE(g.stimulator.currentMaxMa, 60.0);
+    QCOMPARE(g.stimulator.biphasic, false);
+    QCOMPARE(g.recruitment.shape, RecruitmentCurve::Shape::Sigmoid);
+    QCOMPARE(g.recruitment.thresholdUc, 3.5);
+    QCOMPARE(g.recruitment.saturationUc, 12.25);
+    QCOMPARE(g.recruitment.maxForceN, 21.5);
+    QCOMPARE(g.envelope.maxCurrentMa, 60.0);
+    QCOMPARE(g.envelope.maxChargePerPhaseUc, 15.0);
+    QCOMPARE(g.envelope.electrodeAreaCm2, 16.0);
+    QCOMPARE(g.envelope.maxChargeDensityUcPerCm2, 0.9);
+    QCOMPARE(g.envelope.maxCurrentStepMa, 2.5);
+    QCOMPARE(g.envelope.maxEnergyPerPulseMj, 300.0);
+    QCOMPARE(g.envelope.setBy, st.envelope.setBy);
+}
+
+void TestPatientFile::versionTwoWithoutStimulationOpens()
+{
+    StudySpec s;
+    s.patient = *presetPatient(QStringLiteral("p1"));
+    const QByteArray json = patientToJson(s);
+    QVERIFY(!json.contains("stimulation")); // nothing written when there is nothing to keep
+    const PatientFileResult r = patientFromJson(json);
+    QVERIFY2(r.patient, qPrintable(r.error));
+    QCOMPARE(r.version, 2);
+    QVERIFY(!r.session.stimulation);
+}
+
+void TestPatientFile::badStimulationRefused_data()
+{
+    QTest::addColumn<QByteArray>("from");
+    QTest::addColumn<QByteArray>("to");
+    QTest::addColumn<QString>("mentions");
+    QTest::newRow("unknown modulation") << QByteArray(R"("modulation": "pw")") << QByteArray(R"("modulation": "burst")")
+                                        << "stimulation.stimulator.modulation";
+    QTest::newRow("limit not a number") << QByteArray(R"("maxEnergyPerPulseMj": 300)") << QByteArray(R"("maxEnergyPerPulseMj": "high")")
+                                        << "stimulation.envelope.maxEnergyPerPulseMj";
+    QTest::newRow("zero limit") << QByteArray(R"("maxCurrentMa": 130)") << QByteArray(R"("maxCurrentMa": 0)") << "safety envelope";
+    QTest::newRow("saturation below threshold") << QByteArray(R"("saturationUc": 16)") << QByteArray(R"("saturationUc": 2)")
+                                                << "recruitment curve";
+}
+
+void TestPatientFile::badStimulationRefused()
+{
+    QFETCH(QByteArray, from);
+    QFETCH(QByteArray, to);
+    QFETCH(QString, mentions);
+    StudySpec s;
+    s.stimulation = StimulationSettings{};
+    QByteArray json = patientToJson(s);
+    QVERIFY2(json.contains(from), json.constData());
+    const PatientFileResult r = patientFromJson(json.replace(from, to));
+    QVERIFY(!r.patient);
+    QVERIFY2(r.error.contains(mentions), qPrintable(r.error));
 }
 
 void TestPatientFile::refusals_data()
