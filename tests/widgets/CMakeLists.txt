@@ -21,4 +21,5 @@ rehab_add_test(tst_value_fields LIBS rehab_widgets LABELS widgets)
 rehab_add_test(tst_layout_screenshots LIBS rehab_widgets LABELS widgets TIMEOUT 180)
 rehab_add_test(tst_frequency_view LIBS rehab_widgets LABELS widgets)
 rehab_add_test(tst_timing_view LIBS rehab_widgets LABELS widgets)
+rehab_add_test(tst_stimulation_view LIBS rehab_widgets LABELS widgets)
 rehab_precompile(tst_widgets <QtWidgets> <qcustomplot.h>) # after test_main.h and REHAB_PCH_CORE

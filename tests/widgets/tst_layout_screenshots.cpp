@@ -62,6 +62,7 @@ const ViewSpec Views[] = {
     {"eenm.frequency", 0, "eenmViews", 3},
     {"eenm.timing", 0, "eenmViews", 4},
     {"eenm.stimulator", 0, "eenmViews", 5},
+    {"eenm.stimulation", 0, "eenmViews", 5, "pulses"}, // the Stimulator view's Stimulation tab
     {"chair.speedLoops", 1, "wheelchairViews", 0},
     {"chair.speedLoopsFrequency", 1, "wheelchairViews", 0, "frequency"}, // scrolled to the left motor's Bode
     {"chair.motion", 1, "wheelchairViews", 1},
@@ -84,6 +85,8 @@ const PlotRoom PlotRooms[] = {
     {"eenm.step", "controlPlot", 160}, // the issue: its legend above took three rows, and it kept about 90 px
     {"eenm.timing", "timingSettlingPlot", 100},
     {"eenm.timing", "timingMarginPlot", 100},
+    {"eenm.stimulation", "stimForcePlot", 100},
+    {"eenm.stimulation", "stimPulsePlot", 60},
 };
 
 /// Views that cannot pass yet: their findings are printed as warnings instead of failing. Each entry names the
@@ -708,6 +711,8 @@ private slots:
         QToolButton *frames = w->findChild<QToolButton *>(QStringLiteral("consoleToggle"));
         if (state == "live")
             driveLive(sipPuff);
+        if (auto *stimulator = w->findChild<QTabWidget *>(QStringLiteral("stimulatorViews")))
+            stimulator->setCurrentIndex(state == "pulses" ? 1 : 0);
         if (state == "frames") {
             QVERIFY(frames);
             frames->setChecked(true);

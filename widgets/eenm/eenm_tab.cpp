@@ -10,6 +10,7 @@
 #include "widgets/eenm/patient_panel.h"
 #include "widgets/eenm/results_panel.h"
 #include "widgets/eenm/robustness_view.h"
+#include "widgets/eenm/stimulation_view.h"
 #include "widgets/eenm/timing_view.h"
 #include "widgets/eenm/spec_panel.h"
 #include "widgets/plot/response_plot.h"
@@ -155,7 +156,16 @@ EenmTab::EenmTab(QWidget *parent)
         return pic18RequestForStudy(m_lastSpec, m_result);
     });
     connect(device, &Pic18Panel::statusMessage, this, &EenmTab::statusMessage);
-    views->addTab(device, tr("Stimulator"));
+    // the stimulator: the device, and the pulses it gives the patient inside the safety envelope (a seventh view
+    // would not fit the tab bar at 1280 px)
+    auto *stimulator = new QTabWidget(this);
+    stimulator->setObjectName(QStringLiteral("stimulatorViews"));
+    stimulator->setDocumentMode(true);
+    stimulator->addTab(device, tr("Device"));
+    m_stimulation = new StimulationView(this); // pulses on the skin: modulation, recruitment, the safety envelope
+    m_stimulation->setObjectName(QStringLiteral("stimulationView"));
+    stimulator->addTab(m_stimulation, tr("Stimulation"));
+    views->addTab(stimulator, tr("Stimulator"));
 
     auto *rightScroll = new QScrollArea(this);
     rightScroll->setWidget(m_results);
@@ -201,6 +211,8 @@ StudySpec EenmTab::studySpec() const
 {
     StudySpec s = m_spec->spec();
     s.patient = m_patient->patient();
+    if (m_stimulation && m_stimulation->hasSettings())
+        s.stimulation = m_stimulation->settings();
     return s;
 }
 
@@ -208,6 +220,8 @@ void EenmTab::setStudySpec(const StudySpec &spec)
 {
     m_patient->setPatient(spec.patient);
     m_spec->setSpec(spec);
+    if (spec.stimulation)
+        m_stimulation->setSettings(*spec.stimulation);
     designNow();
 }
 
@@ -262,6 +276,7 @@ void EenmTab::designNow()
     m_robustness->nominalChanged(m_lastSpec);
     m_fatigue->nominalChanged(m_lastSpec);
     m_timing->nominalChanged(m_lastSpec);
+    m_stimulation->nominalChanged(m_lastSpec);
     setStale(false);
     redraw();
     const double ms = double(clock.nsecsElapsed()) / 1e6;
@@ -334,6 +349,8 @@ std::optional<QString> EenmTab::openPatient(const QString &path)
         return file.error;
     m_patient->setPatient(file.session.patient);
     m_spec->setSpec(file.session);
+    if (file.session.stimulation) // the patient's limits and who set them
+        m_stimulation->setSettings(*file.session.stimulation);
     m_openedVersion = file.version;
     m_path = path;
     emit patientPathChanged(m_path);

@@ -25,6 +25,7 @@ class RobustnessView;
 class FatigueView;
 class FrequencyView;
 class TimingView;
+class StimulationView;
 class IdentifyDialog;
 
 class EenmTab : public QWidget {
@@ -71,6 +72,7 @@ public:
     FatigueView *fatigueView() const { return m_fatigue; }
     FrequencyView *frequencyView() const { return m_frequency; }
     TimingView *timingView() const { return m_timing; }
+    StimulationView *stimulationView() const { return m_stimulation; }
     /// Fits the patient to a recording (time, stimulus, force) and applies beta, xi, wn only if confirm says so
     /// (by default the dialog's answer). Returns the error, if any.
     std::optional<QString> identifyFromRecording(const QString &path,
@@ -105,6 +107,7 @@ private:
     FatigueView *m_fatigue = nullptr;
     FrequencyView *m_frequency = nullptr;
     TimingView *m_timing = nullptr;
+    StimulationView *m_stimulation = nullptr;
     QTimer m_debounce;
     eenm::StudySpec m_lastSpec;
     eenm::StudyResult m_result;
