@@ -213,7 +213,9 @@ private slots:
         }
         {
             auto *pic = child<widgets::Pic18Panel>(w.eenmTab(), QStringLiteral("pic18Panel"));
-            ev->setCurrentWidget(pic);
+            auto *stimulator = child<QTabWidget>(w.eenmTab(), QStringLiteral("stimulatorViews"));
+            ev->setCurrentWidget(stimulator);
+            stimulator->setCurrentWidget(pic);
             QTRY_VERIFY(pic->isVisible());
             auto *ports = child<QComboBox>(pic, QStringLiteral("portCombo"));
             ports->clear();

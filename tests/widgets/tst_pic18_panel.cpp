@@ -402,10 +402,15 @@ private slots:
     void tabSendsItsOwnDesign()
     {
         EenmTab tab;
+        tab.resize(1280, 800); // laid out, so that the click lands on the button inside the nested Stimulator view
+        tab.show();
         auto *views = child<QTabWidget>(&tab, "eenmViews");
+        views->setCurrentIndex(5);
         QCOMPARE(views->count(), 6); // step response, robustness, fatigue, frequency, timing, stimulator
         auto *panel = child<Pic18Panel>(&tab, "pic18Panel");
-        QCOMPARE(views->indexOf(panel), 5);
+        auto *stimulator = child<QTabWidget>(&tab, "stimulatorViews"); // the device, then the Stimulation view
+        QCOMPARE(views->indexOf(stimulator), 5);
+        QCOMPARE(stimulator->indexOf(panel), 0);
         const Pic18PushRequest r = widgets::pic18RequestForStudy(tab.studySpec(), tab.result());
         QVERIFY2(r.config.config, qPrintable(r.config.error));
         const Pic18Config &c = *r.config.config;
