@@ -19,7 +19,7 @@ namespace rehab::eenm {
 namespace {
 QString tr(const char *text)
 {
-    return QCoreApplication::translate("rehab::eenm::Stimulation", text);
+    return QCoreApplication::translate("rehab::eenm", text);
 }
 
 constexpr double Nan = std::numeric_limits<double>::quiet_NaN();

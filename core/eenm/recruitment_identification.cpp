@@ -17,7 +17,7 @@ namespace rehab::eenm {
 namespace {
 QString tr(const char *text)
 {
-    return QCoreApplication::translate("rehab::eenm::Recruitment", text);
+    return QCoreApplication::translate("rehab::eenm", text);
 }
 
 constexpr std::size_t MinSamples = 50;

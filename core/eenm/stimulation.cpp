@@ -3,6 +3,7 @@
 #include "core/eenm/stimulation.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +13,7 @@ namespace rehab::eenm {
 namespace {
 QString tr(const char *s)
 {
-    return QCoreApplication::translate("rehab::eenm::Stimulation", s);
+    return QCoreApplication::translate("rehab::eenm", s);
 }
 
 bool positive(double v)
@@ -20,9 +21,17 @@ bool positive(double v)
     return std::isfinite(v) && v > 0.0;
 }
 
+/// In the user's language (the default locale: decimal comma in pt_BR), without group separators.
+QLocale numberLocale()
+{
+    QLocale loc;
+    loc.setNumberOptions(QLocale::OmitGroupSeparator);
+    return loc;
+}
+
 QString number(double v)
 {
-    return QString::number(v, 'g', 4);
+    return numberLocale().toString(v, 'g', 4);
 }
 
 double modulatedMaxPulseWidth(const StimulatorSpec &s)
@@ -69,9 +78,9 @@ std::optional<QString> validateStimulator(const StimulatorSpec &s)
     const struct {
         double lo, hi;
         const char *what;
-    } ranges[] = {{s.pulseWidthMinUs, s.pulseWidthMaxUs, QT_TRANSLATE_NOOP("rehab::eenm::Stimulation", "pulse width range [us]")},
-                  {s.currentMinMa, s.currentMaxMa, QT_TRANSLATE_NOOP("rehab::eenm::Stimulation", "current range [mA]")},
-                  {s.frequencyMinHz, s.frequencyMaxHz, QT_TRANSLATE_NOOP("rehab::eenm::Stimulation", "frequency range [Hz]")}};
+    } ranges[] = {{s.pulseWidthMinUs, s.pulseWidthMaxUs, QT_TRANSLATE_NOOP("rehab::eenm", "pulse width range [us]")},
+                  {s.currentMinMa, s.currentMaxMa, QT_TRANSLATE_NOOP("rehab::eenm", "current range [mA]")},
+                  {s.frequencyMinHz, s.frequencyMaxHz, QT_TRANSLATE_NOOP("rehab::eenm", "frequency range [Hz]")}};
     for (const auto &r : ranges)
         if (!positive(r.lo) || !positive(r.hi) || r.hi < r.lo)
             return tr("the %1 must be above 0 with its maximum at or above its minimum (%2 .. %3)")
@@ -233,9 +242,9 @@ QStringList EnvelopeCheck::violations() const
 {
     QStringList out;
     for (const LimitMargin &m : exceeded)
-        out << tr("%1 %2 %3 exceeds its limit of %4 %3 by %5 %3 (%6 %)")
+        out << QCoreApplication::translate("rehab::eenm", "%1 %2 %3 exceeds its limit of %4 %3 by %5 %3 (%6 %)")
                    .arg(limitName(m.key), number(m.value), m.unit, number(m.limit), number(-m.margin),
-                        QString::number(-m.marginPct, 'f', 1));
+                        numberLocale().toString(-m.marginPct, 'f', 1));
     return out;
 }
 

@@ -4,6 +4,7 @@
 #include "core/io/patient_file.h"
 #include "core/io/study_json.h"
 #include "widgets/eenm/robustness_plots.h"
+#include "widgets/eenm/stimulation_view.h"
 #include "widgets/eenm/timing_view.h"
 #include "widgets/plot/frequency_view.h"
 #include "widgets/report/eenm_report.h"
@@ -318,8 +319,21 @@ private slots:
         options.robustness = &robustness;
         options.fatigue = &tiring;
         options.timing = &timing;
+        eenm::StimulationSettings stimulation;
+        stimulation.envelope.maxChargePerPhaseUc = 15.0; // the law's largest pulse, 20 uC, is refused
+        stimulation.envelope.setBy = QStringLiteral("Dra. Ana Prado");
+        spec.stimulation = stimulation;
+        const widgets::StimulationRun pulses = widgets::computeStimulationRun(spec, stimulation);
+        options.stimulation = &pulses;
         QCOMPARE(widgets::writeEenmReport(pdf, spec, eenm::runStudy(spec), options), std::nullopt);
         const QString text = pdfText(pdf);
+        // the stimulation section: who set the limits, every limit's margin, the refusal in words
+        QVERIFY2(text.contains(QStringLiteral("Dra. Ana Prado")), qPrintable(text));
+        QVERIFY2(text.contains(lang == QLatin1String("en") ? QStringLiteral("charge per phase 20 uC exceeds its limit of 15 uC")
+                                                           : QStringLiteral("carga por fase de 20 uC excede o limite de 15 uC")),
+                 qPrintable(text));
+        QVERIFY2(text.contains(lang == QLatin1String("en") ? QStringLiteral("recruitment curve") : QStringLiteral("curva de recrutamento")),
+                 qPrintable(text));
         QVERIFY(text.contains(lang == QLatin1String("en") ? QStringLiteral("Worst patient") : QStringLiteral("Pior paciente")));
         // the timing section, with the largest delay and the jitter runs
         QVERIFY2(text.contains(lang == QLatin1String("en") ? QStringLiteral("Largest delay that keeps it")

@@ -418,7 +418,13 @@ std::optional<QString> EenmTab::exportReport(const QString &path, const Clinicia
     options.robustness = m_robustness->currentRun();
     options.fatigue = m_fatigue->currentRun();
     options.timing = m_timing->currentRun(); // only a run of the study shown, never a greyed one
-    return writeEenmReport(path, m_lastSpec, m_result, options);
+    StudySpec spec = m_lastSpec;
+    if (m_stimulation->hasSettings()) { // the settings the view shows now, with the run they gave
+        m_stimulation->recompute();
+        spec.stimulation = m_stimulation->settings();
+        options.stimulation = &m_stimulation->currentRun();
+    }
+    return writeEenmReport(path, spec, m_result, options);
 }
 
 std::optional<QString> EenmTab::identifyFromRecording(const QString &path,

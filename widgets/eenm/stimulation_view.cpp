@@ -55,6 +55,39 @@ StimulationRun computeStimulationRun(const StudySpec &study, const StimulationSe
     return run;
 }
 
+void fillRecruitmentPlot(ResponsePlot &plot, const StimulationSettings &s)
+{
+    plot.clear();
+    std::vector<double> pw, force;
+    for (int i = 0; i <= 200; ++i) {
+        const double w = s.stimulator.pulseWidthMaxUs * i / 200.0;
+        pw.push_back(w);
+        force.push_back(s.recruitment.maxForceN * s.recruitment.activation(s.stimulator.currentMa * w * 1e-3));
+    }
+    plot.addSeries(StimulationView::tr("Recruitment curve"), pw, force, QColor(0x1f, 0x77, 0xb4));
+    const double th = s.recruitment.thresholdUc * 1e3 / s.stimulator.currentMa;
+    const double sat = s.recruitment.saturationUc * 1e3 / s.stimulator.currentMa;
+    plot.addSeries(StimulationView::tr("Threshold and saturation"), {th, sat}, {0.0, s.recruitment.maxForceN},
+                   QColor(0xd6, 0x27, 0x28), ResponsePlot::Style::Points, 6.0);
+    plot.finish();
+}
+
+bool fillStimulationForcePlot(ResponsePlot &plot, const StimulationRun &run, bool lin, double setpoint)
+{
+    plot.clear();
+    const std::optional<PulseSimulationResult> &shown = lin ? run.linearized : run.direct;
+    const std::optional<PulseSimulationResult> &other = lin ? run.direct : run.linearized;
+    if (!(shown && shown->ok() && other && other->ok()))
+        return false;
+    plot.addSeries(lin ? StimulationView::tr("Force, linearized") : StimulationView::tr("Force, without linearization"),
+                   shown->loop.t, shown->loop.y, QColor(0x1f, 0x77, 0xb4));
+    plot.addSeries(lin ? StimulationView::tr("Force, without linearization") : StimulationView::tr("Force, linearized"),
+                   other->loop.t, other->loop.y, QColor(0x99, 0x99, 0x99), ResponsePlot::Style::Dashed);
+    plot.addLevel(StimulationView::tr("Setpoint"), setpoint, 0.0, shown->loop.t.back(), QColor(0x2c, 0xa0, 0x2c));
+    plot.finish();
+    return true;
+}
+
 StimulationView::StimulationView(QWidget *parent)
     : QWidget(parent)
 {
@@ -319,32 +352,13 @@ void StimulationView::showRun()
     }
 
     const StimulationSettings s = settings();
-    m_recruitment->clear();
-    {
-        std::vector<double> pw, force;
-        for (int i = 0; i <= 200; ++i) {
-            const double w = s.stimulator.pulseWidthMaxUs * i / 200.0;
-            pw.push_back(w);
-            force.push_back(s.recruitment.maxForceN * s.recruitment.activation(s.stimulator.currentMa * w * 1e-3));
-        }
-        m_recruitment->addSeries(tr("Recruitment curve"), pw, force, QColor(0x1f, 0x77, 0xb4));
-        const double th = s.recruitment.thresholdUc * 1e3 / s.stimulator.currentMa;
-        const double sat = s.recruitment.saturationUc * 1e3 / s.stimulator.currentMa;
-        m_recruitment->addSeries(tr("Threshold and saturation"), {th, sat}, {0.0, s.recruitment.maxForceN},
-                                 QColor(0xd6, 0x27, 0x28), ResponsePlot::Style::Points, 6.0);
-    }
-    m_recruitment->finish();
-    m_force->clear();
+    fillRecruitmentPlot(*m_recruitment, s);
     m_pulses->clear();
     const bool lin = m_linearize->isChecked();
     const std::optional<PulseSimulationResult> &shown = lin ? m_run.linearized : m_run.direct;
     const std::optional<PulseSimulationResult> &other = lin ? m_run.direct : m_run.linearized;
     if (shown && shown->ok() && other && other->ok()) {
-        m_force->addSeries(lin ? tr("Force, linearized") : tr("Force, without linearization"), shown->loop.t, shown->loop.y,
-                           QColor(0x1f, 0x77, 0xb4));
-        m_force->addSeries(lin ? tr("Force, without linearization") : tr("Force, linearized"), other->loop.t, other->loop.y,
-                           QColor(0x99, 0x99, 0x99), ResponsePlot::Style::Dashed);
-        m_force->addLevel(tr("Setpoint"), m_spec.simulation.setpoint, 0.0, shown->loop.t.back(), QColor(0x2c, 0xa0, 0x2c));
+        fillStimulationForcePlot(*m_force, m_run, lin, m_spec.simulation.setpoint);
         const bool pwMode = s.stimulator.modulation == Modulation::PulseWidth;
         const bool ampMode = s.stimulator.modulation == Modulation::Amplitude;
         const std::vector<double> &value = pwMode ? shown->pulses.pulseWidthUs : ampMode ? shown->pulses.currentMa : shown->pulses.frequencyHz;
@@ -356,10 +370,12 @@ void StimulationView::showRun()
                                QColor(0xd6, 0x27, 0x28));
         m_force->setPlaceholder(QString());
     } else {
+        m_force->clear();
         m_force->setPlaceholder(tr("No simulation: the stimulation is refused or cannot run."));
         m_pulses->setPlaceholder(tr("No pulses."));
     }
-    m_force->finish();
+    if (!(shown && shown->ok() && other && other->ok()))
+        m_force->finish();
     m_pulses->finish();
 }
 

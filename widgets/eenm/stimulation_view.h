@@ -32,6 +32,11 @@ struct StimulationRun {
 /// Pure (no widgets): designs the study's PID, checks the law and simulates both loops (a few ms: no worker thread).
 StimulationRun computeStimulationRun(const eenm::StudySpec &study, const eenm::StimulationSettings &settings);
 
+/// The recruitment curve as force against pulse width at the fixed current, with its threshold and saturation.
+void fillRecruitmentPlot(ResponsePlot &plot, const eenm::StimulationSettings &settings);
+/// The force of both loops (the chosen one first, solid) with the setpoint; false when there is nothing to draw.
+bool fillStimulationForcePlot(ResponsePlot &plot, const StimulationRun &run, bool linearizedFirst, double setpoint);
+
 class StimulationView : public QWidget {
     Q_OBJECT
 public:

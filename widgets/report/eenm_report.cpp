@@ -8,6 +8,7 @@
 #include "widgets/plot/frequency_view.h"
 #include "widgets/eenm/robustness_plots.h"
 #include "widgets/eenm/study_plots.h"
+#include "widgets/eenm/stimulation_view.h"
 #include "widgets/eenm/timing_view.h"
 #include "widgets/plot/response_plot.h"
 #include "widgets/report/report_layout.h"
@@ -97,6 +98,47 @@ void robustnessSection(PageFlow &flow, const RobustnessRun &run)
                            "patient, the worst patient and a few others."),
               280);
     verdictParagraphs(flow, r.verdict);
+}
+
+void stimulationSection(PageFlow &flow, const eenm::StimulationSettings &st, const StimulationRun &run)
+{
+    QLocale loc;
+    loc.setNumberOptions(QLocale::OmitGroupSeparator);
+    const auto n = [&loc](double v) { return loc.toString(v, 'g', 4); };
+    const auto unit = [](QString u) {
+        return u.replace(QStringLiteral("uC"), QStringLiteral("µC")).replace(QStringLiteral("us"), QStringLiteral("µs")).replace(QStringLiteral("cm2"), QStringLiteral("cm²"));
+    };
+    flow.heading(tr("Stimulation"));
+    flow.paragraph(tr("How the controller's output becomes pulses on the skin: the stimulator's modulation law, the "
+                      "patient's recruitment curve, and every pulse checked against the patient's safety envelope "
+                      "(a pulse outside a limit is refused, never clamped)."));
+    const eenm::StimulatorSpec &m = st.stimulator;
+    const QString law = m.modulation == eenm::Modulation::PulseWidth  ? tr("pulse width, %1 .. %2 µs").arg(n(m.pulseWidthMinUs), n(m.pulseWidthMaxUs))
+                        : m.modulation == eenm::Modulation::Amplitude ? tr("current, %1 .. %2 mA").arg(n(m.currentMinMa), n(m.currentMaxMa))
+                                                                      : tr("frequency, %1 .. %2 Hz").arg(n(m.frequencyMinHz), n(m.frequencyMaxHz));
+    QList<QPair<QString, QString>> rows = {
+        {tr("Modulated by the D/A voltage"), law},
+        {tr("Fixed pulse"), (m.biphasic ? tr("%1 µs, %2 mA, %3 Hz, biphasic with a %4 µs gap") : tr("%1 µs, %2 mA, %3 Hz, monophasic"))
+                                .arg(n(m.pulseWidthUs), n(m.currentMa), n(m.frequencyHz), n(m.interphaseGapUs))},
+        {tr("Recruitment curve"), tr("threshold %1 µs, saturation %2 µs at %3 mA, plateau force %4 N")
+                                      .arg(n(st.recruitment.thresholdUc * 1e3 / m.currentMa), n(st.recruitment.saturationUc * 1e3 / m.currentMa),
+                                           n(m.currentMa), n(st.recruitment.maxForceN))},
+        {tr("Limits set by"), st.envelope.setBy.isEmpty() ? tr("(not entered)") : st.envelope.setBy},
+    };
+    for (const eenm::LimitMargin &l : run.law.margins)
+        rows.append({eenm::limitName(l.key), tr("largest pulse %1 %2 of %3 %2: margin %4 %").arg(n(l.value), unit(l.unit), n(l.limit), loc.toString(l.marginPct, 'f', 1))});
+    rows.append({tr("Safety envelope"), run.law.within() ? tr("within every limit") : tr("REFUSED: %1").arg(run.law.violations().join(QStringLiteral("; ")))});
+    if (run.linearized && run.linearized->ok() && run.direct && run.direct->ok()) {
+        rows.append({tr("Settling time, linearized"), settlingText(run.linearized->metrics)});
+        rows.append({tr("Settling time, without linearization"), settlingText(run.direct->metrics)});
+    }
+    flow.table(rows);
+    ResponsePlot curve;
+    curve.resize(int(flow.width()), 200);
+    curve.setAxisLabels(tr("Pulse width [µs]"), tr("Force [N]"));
+    curve.setLegendCorner(Qt::AlignRight | Qt::AlignBottom);
+    fillRecruitmentPlot(curve, st);
+    flow.plot(curve, tr("The patient's recruitment curve: force against pulse width at the fixed current, with its threshold and saturation."), 200);
 }
 
 void timingSection(PageFlow &flow, const TimingRun &run)
@@ -388,6 +430,8 @@ std::optional<QString> writeEenmReport(const QString &pdfPath, const StudySpec &
             fatigueSection(flow, *options.fatigue);
         if (options.timing && options.timing->result.ok())
             timingSection(flow, *options.timing);
+        if (options.stimulation && spec.stimulation)
+            stimulationSection(flow, *spec.stimulation, *options.stimulation);
 
         flow.heading(tr("Configuration"));
         flow.table({{tr("Software version"), version},

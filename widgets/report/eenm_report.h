@@ -15,6 +15,7 @@ namespace rehab::widgets {
 struct RobustnessRun;
 struct FatigueRun;
 struct TimingRun;
+struct StimulationRun;
 
 struct ReportOptions {
     QDateTime generatedAt = QDateTime::currentDateTime();
@@ -22,6 +23,9 @@ struct ReportOptions {
     const RobustnessRun *robustness = nullptr; ///< a "Robustness" section when given
     const FatigueRun *fatigue = nullptr;       ///< a "Fatigue" section when given
     const TimingRun *timing = nullptr;         ///< a "Timing" section when given
+    /// A "Stimulation" section (the spec's stimulation settings, the envelope check, the recruitment curve) when
+    /// given with spec.stimulation set.
+    const StimulationRun *stimulation = nullptr;
     ClinicianFields clinician;                 ///< prepared by, clinic, session date, for the signature block
 };
 
