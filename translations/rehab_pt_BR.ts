@@ -1318,6 +1318,134 @@
         <source>With a delay drawn each sample between %1 and %2 µs, %3 % of %4 runs meet the specification; %5, the overshoot at most %6 %.</source>
         <translation>Com um atraso sorteado a cada amostra entre %1 e %2 µs, %3 % de %4 simulações atendem à especificação; %5, o sobressinal no máximo %6 %.</translation>
     </message>
+    <message>
+        <source>the sampling time and the duration must be above 0 s</source>
+        <translation>o tempo de amostragem e a duração devem ser maiores que 0 s</translation>
+    </message>
+    <message>
+        <source>the duration is more than 10 million sampling periods</source>
+        <translation>a duração passa de 10 milhões de períodos de amostragem</translation>
+    </message>
+    <message>
+        <source>the setpoint must be a number</source>
+        <translation>a referência deve ser um número</translation>
+    </message>
+    <message>
+        <source>the gains must be finite</source>
+        <translation>os ganhos devem ser finitos</translation>
+    </message>
+    <message>
+        <source>in frequency modulation the fixed pulse (%1 us at %2 mA) must be above the recruitment threshold</source>
+        <translation>na modulação em frequência o pulso fixo (%1 us a %2 mA) deve estar acima do limiar de recrutamento</translation>
+    </message>
+    <message>
+        <source>the muscle model cannot be realized</source>
+        <translation>o modelo do músculo não pode ser realizado</translation>
+    </message>
+    <message>
+        <source>The recording has %1 samples; at least %2 are needed to fit the recruitment curve.</source>
+        <translation>A gravação tem %1 amostras; são necessárias pelo menos %2 para ajustar a curva de recrutamento.</translation>
+    </message>
+    <message>
+        <source>Row %1 has a negative or non-numeric pulse width or force.</source>
+        <translation>A linha %1 tem largura de pulso ou força negativa ou não numérica.</translation>
+    </message>
+    <message>
+        <source>The force never rises above the noise (at most %1 N, noise %2 N): the pulse width never reached the recruitment threshold. The largest pulse width was %3 us; record up to a larger one, within the patient's limits.</source>
+        <translation>A força nunca sobe acima do ruído (no máximo %1 N, ruído %2 N): a largura de pulso nunca atingiu o limiar de recrutamento. A maior largura de pulso foi %3 us; grave até uma maior, dentro dos limites do paciente.</translation>
+    </message>
+    <message>
+        <source>The recording starts above the recruitment threshold: the muscle already gives force at the smallest pulse width, %1 us, so the threshold cannot be placed. Start the ramp from a pulse width that gives no force.</source>
+        <translation>A gravação começa acima do limiar de recrutamento: o músculo já produz força na menor largura de pulso, %1 us, e o limiar não pode ser situado. Comece a rampa de uma largura de pulso que não produza força.</translation>
+    </message>
+    <message>
+        <source>The force never reaches its plateau: it still grows at the largest pulse width, %1 us (the fit would put saturation at %2 us). Continue the ramp to a larger pulse width, within the patient's limits, and hold it.</source>
+        <translation>A força nunca atinge o platô: ainda cresce na maior largura de pulso, %1 us (o ajuste poria a saturação em %2 us). Continue a rampa até uma largura de pulso maior, dentro dos limites do paciente, e mantenha-a.</translation>
+    </message>
+    <message>
+        <source>the stimulator's input range must have its maximum above its minimum (%1 .. %2 V)</source>
+        <translation>a faixa de entrada do estimulador deve ter o máximo acima do mínimo (%1 .. %2 V)</translation>
+    </message>
+    <message>
+        <source>pulse width range [us]</source>
+        <translation>faixa de largura de pulso [us]</translation>
+    </message>
+    <message>
+        <source>current range [mA]</source>
+        <translation>faixa de corrente [mA]</translation>
+    </message>
+    <message>
+        <source>frequency range [Hz]</source>
+        <translation>faixa de frequência [Hz]</translation>
+    </message>
+    <message>
+        <source>the %1 must be above 0 with its maximum at or above its minimum (%2 .. %3)</source>
+        <translation>a %1 deve ser maior que 0, com o máximo igual ou acima do mínimo (%2 .. %3)</translation>
+    </message>
+    <message>
+        <source>the fixed pulse width, current and frequency must be above 0</source>
+        <translation>a largura de pulso, a corrente e a frequência fixas devem ser maiores que 0</translation>
+    </message>
+    <message>
+        <source>the fixed pulse width %1 us is outside the stimulator's %2 .. %3 us</source>
+        <translation>a largura de pulso fixa de %1 us está fora da faixa do estimulador, %2 .. %3 us</translation>
+    </message>
+    <message>
+        <source>the fixed current %1 mA is outside the stimulator's %2 .. %3 mA</source>
+        <translation>a corrente fixa de %1 mA está fora da faixa do estimulador, %2 .. %3 mA</translation>
+    </message>
+    <message>
+        <source>the fixed frequency %1 Hz is outside the stimulator's %2 .. %3 Hz</source>
+        <translation>a frequência fixa de %1 Hz está fora da faixa do estimulador, %2 .. %3 Hz</translation>
+    </message>
+    <message>
+        <source>the interphase gap must be 0 us or more</source>
+        <translation>o intervalo interfase deve ser de 0 us ou mais</translation>
+    </message>
+    <message>
+        <source>a pulse of %1 us does not fit in the %2 us between pulses</source>
+        <translation>um pulso de %1 us não cabe nos %2 us entre pulsos</translation>
+    </message>
+    <message>
+        <source>the recruitment curve needs 0 &lt;= threshold &lt; saturation (%1 .. %2 uC)</source>
+        <translation>a curva de recrutamento exige 0 &lt;= limiar &lt; saturação (%1 .. %2 uC)</translation>
+    </message>
+    <message>
+        <source>the plateau force must be above 0 N</source>
+        <translation>a força de platô deve ser maior que 0 N</translation>
+    </message>
+    <message>
+        <source>every limit of the safety envelope, the electrode area and the load must be above 0</source>
+        <translation>todos os limites do envelope de segurança, a área do eletrodo e a carga devem ser maiores que 0</translation>
+    </message>
+    <message>
+        <source>pulse width</source>
+        <translation>largura de pulso</translation>
+    </message>
+    <message>
+        <source>current</source>
+        <translation>corrente</translation>
+    </message>
+    <message>
+        <source>frequency</source>
+        <translation>frequência</translation>
+    </message>
+    <message>
+        <source>charge per phase</source>
+        <translation>carga por fase</translation>
+    </message>
+    <message>
+        <source>charge density</source>
+        <translation>densidade de carga</translation>
+    </message>
+    <message>
+        <source>energy per pulse</source>
+        <translation>energia por pulso</translation>
+    </message>
+    <message>
+        <source>%1 %2 %3 exceeds its limit of %4 %3 by %5 %3 (%6 %)</source>
+        <translation>%1 de %2 %3 excede o limite de %4 %3 em %5 %3 (%6 %)</translation>
+    </message>
 </context>
 <context>
     <name>rehab::io</name>
@@ -1512,6 +1640,14 @@
     <message>
         <source>The linear and angular responses were simulated over different times; simulate them again.</source>
         <translation>As respostas linear e angular foram simuladas em tempos diferentes; simule-as de novo.</translation>
+    </message>
+    <message>
+        <source>The patient file has no valid "%1.%2" (expected [low, high]).</source>
+        <translation>O arquivo do paciente não tem um "%1.%2" válido (esperado [mínimo, máximo]).</translation>
+    </message>
+    <message>
+        <source>The patient file's stimulation settings are invalid: %1</source>
+        <translation>As configurações de estimulação do arquivo do paciente são inválidas: %1</translation>
     </message>
 </context>
 <context>
@@ -3957,6 +4093,94 @@
         <source>The power-chair manuals ask for a braking-distance test on the chair after every change of the deceleration; this is the simulated value to compare with.</source>
         <translation>Os manuais de cadeiras motorizadas pedem um teste de distância de frenagem na cadeira após cada mudança da desaceleração; este é o valor simulado para comparar.</translation>
     </message>
+    <message>
+        <source>Stimulation</source>
+        <translation>Estimulação</translation>
+    </message>
+    <message>
+        <source>How the controller's output becomes pulses on the skin: the stimulator's modulation law, the patient's recruitment curve, and every pulse checked against the patient's safety envelope (a pulse outside a limit is refused, never clamped).</source>
+        <translation>Como a saída do controlador vira pulsos na pele: a lei de modulação do estimulador, a curva de recrutamento do paciente e cada pulso verificado contra o envelope de segurança do paciente (um pulso fora de um limite é recusado, nunca limitado em silêncio).</translation>
+    </message>
+    <message>
+        <source>pulse width, %1 .. %2 µs</source>
+        <translation>largura de pulso, %1 .. %2 µs</translation>
+    </message>
+    <message>
+        <source>current, %1 .. %2 mA</source>
+        <translation>corrente, %1 .. %2 mA</translation>
+    </message>
+    <message>
+        <source>frequency, %1 .. %2 Hz</source>
+        <translation>frequência, %1 .. %2 Hz</translation>
+    </message>
+    <message>
+        <source>Modulated by the D/A voltage</source>
+        <translation>Modulado pela tensão do D/A</translation>
+    </message>
+    <message>
+        <source>Fixed pulse</source>
+        <translation>Pulso fixo</translation>
+    </message>
+    <message>
+        <source>%1 µs, %2 mA, %3 Hz, biphasic with a %4 µs gap</source>
+        <translation>%1 µs, %2 mA, %3 Hz, bifásico com intervalo de %4 µs</translation>
+    </message>
+    <message>
+        <source>%1 µs, %2 mA, %3 Hz, monophasic</source>
+        <translation>%1 µs, %2 mA, %3 Hz, monofásico</translation>
+    </message>
+    <message>
+        <source>Recruitment curve</source>
+        <translation>Curva de recrutamento</translation>
+    </message>
+    <message>
+        <source>threshold %1 µs, saturation %2 µs at %3 mA, plateau force %4 N</source>
+        <translation>limiar %1 µs, saturação %2 µs a %3 mA, força de platô %4 N</translation>
+    </message>
+    <message>
+        <source>Limits set by</source>
+        <translation>Limites definidos por</translation>
+    </message>
+    <message>
+        <source>(not entered)</source>
+        <translation>(não informado)</translation>
+    </message>
+    <message>
+        <source>largest pulse %1 %2 of %3 %2: margin %4 %</source>
+        <translation>maior pulso %1 %2 de %3 %2: margem %4 %</translation>
+    </message>
+    <message>
+        <source>Safety envelope</source>
+        <translation>Envelope de segurança</translation>
+    </message>
+    <message>
+        <source>within every limit</source>
+        <translation>dentro de todos os limites</translation>
+    </message>
+    <message>
+        <source>REFUSED: %1</source>
+        <translation>RECUSADO: %1</translation>
+    </message>
+    <message>
+        <source>Settling time, linearized</source>
+        <translation>Tempo de estabelecimento, linearizado</translation>
+    </message>
+    <message>
+        <source>Settling time, without linearization</source>
+        <translation>Tempo de estabelecimento, sem linearização</translation>
+    </message>
+    <message>
+        <source>Pulse width [µs]</source>
+        <translation>Largura de pulso [µs]</translation>
+    </message>
+    <message>
+        <source>Force [N]</source>
+        <translation>Força [N]</translation>
+    </message>
+    <message>
+        <source>The patient's recruitment curve: force against pulse width at the fixed current, with its threshold and saturation.</source>
+        <translation>A curva de recrutamento do paciente: força em função da largura de pulso na corrente fixa, com o limiar e a saturação.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets::ChairPanel</name>
@@ -5020,6 +5244,14 @@
     <message>
         <source>Timing</source>
         <translation>Atraso</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>Dispositivo</translation>
+    </message>
+    <message>
+        <source>Stimulation</source>
+        <translation>Estimulação</translation>
     </message>
 </context>
 <context>
@@ -8116,6 +8348,281 @@
     <message>
         <source>The step response is not shown: this loop would run away. Lower Kp, or shorten the computation delay. The chair keeps the gains you chose until you change them.</source>
         <translation>A resposta ao degrau não é mostrada: esta malha divergiria. Diminua Kp ou encurte o atraso de computação. A cadeira mantém os ganhos escolhidos até que você os altere.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::StimulationView</name>
+    <message>
+        <source>Recruitment curve</source>
+        <translation>Curva de recrutamento</translation>
+    </message>
+    <message>
+        <source>Threshold and saturation</source>
+        <translation>Limiar e saturação</translation>
+    </message>
+    <message>
+        <source>Force, linearized</source>
+        <translation>Força, linearizada</translation>
+    </message>
+    <message>
+        <source>Force, without linearization</source>
+        <translation>Força, sem linearização</translation>
+    </message>
+    <message>
+        <source>Setpoint</source>
+        <translation>Referência</translation>
+    </message>
+    <message>
+        <source>Pulse width</source>
+        <translation>Largura de pulso</translation>
+    </message>
+    <message>
+        <source>Amplitude (current)</source>
+        <translation>Amplitude (corrente)</translation>
+    </message>
+    <message>
+        <source>Frequency</source>
+        <translation>Frequência</translation>
+    </message>
+    <message>
+        <source>The pulse parameter the controller's D/A voltage (0 to 0.1 V) sets; the other two stay fixed.</source>
+        <translation>O parâmetro do pulso que a tensão do D/A do controlador (0 a 0,1 V) define; os outros dois ficam fixos.</translation>
+    </message>
+    <message>
+        <source>Modulation:</source>
+        <translation>Modulação:</translation>
+    </message>
+    <message>
+        <source> µs</source>
+        <translation> µs</translation>
+    </message>
+    <message>
+        <source>Pulse width:</source>
+        <translation>Largura de pulso:</translation>
+    </message>
+    <message>
+        <source>Per phase, when the pulse width is not modulated.</source>
+        <translation>Por fase, quando a largura de pulso não é modulada.</translation>
+    </message>
+    <message>
+        <source> mA</source>
+        <translation> mA</translation>
+    </message>
+    <message>
+        <source>Current:</source>
+        <translation>Corrente:</translation>
+    </message>
+    <message>
+        <source>When the current is not modulated; the recruitment curve's pulse widths are at this current.</source>
+        <translation>Quando a corrente não é modulada; as larguras de pulso da curva de recrutamento são a esta corrente.</translation>
+    </message>
+    <message>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <source>Frequency:</source>
+        <translation>Frequência:</translation>
+    </message>
+    <message>
+        <source>The pulse rate when it is not modulated; the muscle model's nominal rate.</source>
+        <translation>A taxa de pulsos quando não é modulada; a taxa nominal do modelo do músculo.</translation>
+    </message>
+    <message>
+        <source>Piecewise linear</source>
+        <translation>Linear por partes</translation>
+    </message>
+    <message>
+        <source>Sigmoid</source>
+        <translation>Sigmoide</translation>
+    </message>
+    <message>
+        <source>Recruitment curve:</source>
+        <translation>Curva de recrutamento:</translation>
+    </message>
+    <message>
+        <source>Threshold:</source>
+        <translation>Limiar:</translation>
+    </message>
+    <message>
+        <source>No force below this pulse width (about 100 µs is only a typical figure: identify the patient's).</source>
+        <translation>Nenhuma força abaixo desta largura de pulso (cerca de 100 µs é só um valor típico: identifique o do paciente).</translation>
+    </message>
+    <message>
+        <source>Saturation:</source>
+        <translation>Saturação:</translation>
+    </message>
+    <message>
+        <source>The plateau force above this pulse width.</source>
+        <translation>A força de platô acima desta largura de pulso.</translation>
+    </message>
+    <message>
+        <source> N</source>
+        <translation> N</translation>
+    </message>
+    <message>
+        <source>Plateau force:</source>
+        <translation>Força de platô:</translation>
+    </message>
+    <message>
+        <source>The force at full recruitment.</source>
+        <translation>A força com recrutamento completo.</translation>
+    </message>
+    <message>
+        <source>Linearize (inverse of the recruitment curve)</source>
+        <translation>Linearizar (inversa da curva de recrutamento)</translation>
+    </message>
+    <message>
+        <source>The controller's output passes through the inverse of the recruitment curve, so that the PID designed on the linear model sees a linear plant again.</source>
+        <translation>A saída do controlador passa pela inversa da curva de recrutamento, para que o PID projetado no modelo linear volte a ver uma planta linear.</translation>
+    </message>
+    <message>
+        <source>Safety envelope (the patient's limits)</source>
+        <translation>Envelope de segurança (os limites do paciente)</translation>
+    </message>
+    <message>
+        <source>Largest pulse width:</source>
+        <translation>Maior largura de pulso:</translation>
+    </message>
+    <message>
+        <source>Largest current:</source>
+        <translation>Maior corrente:</translation>
+    </message>
+    <message>
+        <source>Largest frequency:</source>
+        <translation>Maior frequência:</translation>
+    </message>
+    <message>
+        <source> µC</source>
+        <translation> µC</translation>
+    </message>
+    <message>
+        <source>Largest charge per phase:</source>
+        <translation>Maior carga por fase:</translation>
+    </message>
+    <message>
+        <source>Q = I × PW</source>
+        <translation>Q = I × PW</translation>
+    </message>
+    <message>
+        <source> cm²</source>
+        <translation> cm²</translation>
+    </message>
+    <message>
+        <source>Electrode area:</source>
+        <translation>Área do eletrodo:</translation>
+    </message>
+    <message>
+        <source> µC/cm²</source>
+        <translation> µC/cm²</translation>
+    </message>
+    <message>
+        <source>Largest charge density:</source>
+        <translation>Maior densidade de carga:</translation>
+    </message>
+    <message>
+        <source>Charge per phase over the electrode area.</source>
+        <translation>Carga por fase dividida pela área do eletrodo.</translation>
+    </message>
+    <message>
+        <source> mJ</source>
+        <translation> mJ</translation>
+    </message>
+    <message>
+        <source>Largest energy per pulse:</source>
+        <translation>Maior energia por pulso:</translation>
+    </message>
+    <message>
+        <source>Into 500 Ω; IEC 60601-2-10 allows at most 300 mJ.</source>
+        <translation>Em 500 Ω; a IEC 60601-2-10 permite no máximo 300 mJ.</translation>
+    </message>
+    <message>
+        <source>Largest step per pulse:</source>
+        <translation>Maior passo por pulso:</translation>
+    </message>
+    <message>
+        <source>Slew limit of the pulse width (in pulse width modulation); a step becomes a ramp. The stop is never rate-limited.</source>
+        <translation>Limite de variação da largura de pulso (na modulação por largura de pulso); um degrau vira uma rampa. A parada nunca tem a taxa limitada.</translation>
+    </message>
+    <message>
+        <source>Clinician's name</source>
+        <translation>Nome do profissional</translation>
+    </message>
+    <message>
+        <source>Set by:</source>
+        <translation>Definido por:</translation>
+    </message>
+    <message>
+        <source>Envelope limit</source>
+        <translation>Limite do envelope</translation>
+    </message>
+    <message>
+        <source>Largest pulse</source>
+        <translation>Maior pulso</translation>
+    </message>
+    <message>
+        <source>Limit value</source>
+        <translation>Valor do limite</translation>
+    </message>
+    <message>
+        <source>Margin</source>
+        <translation>Margem</translation>
+    </message>
+    <message>
+        <source>Margin %</source>
+        <translation>Margem %</translation>
+    </message>
+    <message>
+        <source>Pulse width [µs]</source>
+        <translation>Largura de pulso [µs]</translation>
+    </message>
+    <message>
+        <source>Force [N]</source>
+        <translation>Força [N]</translation>
+    </message>
+    <message>
+        <source>Time [s]</source>
+        <translation>Tempo [s]</translation>
+    </message>
+    <message>
+        <source>limits set by: (not entered)</source>
+        <translation>limites definidos por: (não informado)</translation>
+    </message>
+    <message>
+        <source>limits set by %1</source>
+        <translation>limites definidos por %1</translation>
+    </message>
+    <message>
+        <source>Refused: the stimulator's largest pulse is outside the safety envelope. Nothing is clamped.</source>
+        <translation>Recusado: o maior pulso do estimulador está fora do envelope de segurança. Nada é limitado em silêncio.</translation>
+    </message>
+    <message>
+        <source>Within the safety envelope: every pulse the law makes is inside every limit.</source>
+        <translation>Dentro do envelope de segurança: todo pulso que a lei gera está dentro de todos os limites.</translation>
+    </message>
+    <message>
+        <source>Current [mA]</source>
+        <translation>Corrente [mA]</translation>
+    </message>
+    <message>
+        <source>Frequency [Hz]</source>
+        <translation>Frequência [Hz]</translation>
+    </message>
+    <message>
+        <source>Pulses (%1 delivered)</source>
+        <translation>Pulsos (%1 aplicados)</translation>
+    </message>
+    <message>
+        <source>Threshold</source>
+        <translation>Limiar</translation>
+    </message>
+    <message>
+        <source>No simulation: the stimulation is refused or cannot run.</source>
+        <translation>Sem simulação: a estimulação foi recusada ou não pode ser executada.</translation>
+    </message>
+    <message>
+        <source>No pulses.</source>
+        <translation>Nenhum pulso.</translation>
     </message>
 </context>
 <context>
