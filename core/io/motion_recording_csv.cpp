@@ -4,6 +4,7 @@
 
 #include <QCoreApplication>
 #include <QFileInfo>
+#include <QLocale>
 #include <QRegularExpression>
 
 namespace rehab::io {
@@ -91,8 +92,7 @@ wheelchair::MotionRecordingResult motionRecordingFromTable(const CsvTable &table
             r.error = tr("The time does not increase at data row %1 (t = %2 s after %3 s): the rows must be in time "
                          "order, without repeated times.")
                           .arg(i + 1)
-                          .arg(rec.t[i])
-                          .arg(rec.t[i - 1]);
+                          .arg(QLocale().toString(rec.t[i], 'g', 9), QLocale().toString(rec.t[i - 1], 'g', 9));
             return r;
         }
     if (wheels) {

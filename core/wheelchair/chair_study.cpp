@@ -184,12 +184,15 @@ QString BrakingCheckResult::confirmationText() const
         .arg(metres(s.stoppingDistanceM), QLocale().toString(std::abs(s.speedAtCommandMS), 'f', 2), metres(limitM));
 }
 
-BrakingCheckSpec setupBrakingSpec(const ChairSetup &s, std::optional<double> limitM)
+BrakingCheckSpec brakingSpecFor(const ChairStudySpec &spec, std::optional<double> limitM)
 {
+    const ChairSetup &s = spec.setup;
     BrakingCheckSpec b;
     b.forwardTopSpeedMS = std::min(s.speeds.cruiseSpeedMS, s.chair.maxSpeedMS);
     b.reverseTopSpeedMS = std::min(s.speeds.reverseSpeedMS, s.chair.maxSpeedMS);
-    b.decelerationMS2 = s.chair.maxAccelerationMS2;
+    b.decelerationMS2 = spec.decelerationMS2.value_or(s.chair.maxAccelerationMS2);
+    b.accelerationMS2 = spec.accelerationMS2;
+    b.tremorDampingPercent = spec.tremorDampingPercent;
     b.limitM = limitM.value_or(std::numeric_limits<double>::max());
     return b;
 }

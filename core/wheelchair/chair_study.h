@@ -87,9 +87,6 @@ struct BrakingCheckResult {
     QString confirmationText() const;
 };
 
-/// The setup's own braking test: from its cruise and reverse speeds (within the chair's maximum) at the chair's V
-/// ramp, with no limit (limitM the largest double) unless one is given.
-BrakingCheckSpec setupBrakingSpec(const ChairSetup &setup, std::optional<double> limitM = std::nullopt);
 
 /// Drives the setup's loops at each top speed until steady, gives "stop" and measures the distance to standstill.
 BrakingCheckResult brakingCheck(const ChairSetup &setup, const BrakingCheckSpec &spec);
@@ -113,6 +110,11 @@ struct ChairStudySpec {
     double tremorDampingPercent = 0.0;
     std::optional<BrakingCheckSpec> braking;
 };
+
+/// The braking test of a study's chair as the study drives it: from its cruise and reverse speeds (within the chair's
+/// maximum), with the study's deceleration (the chair's V ramp when it sets none), acceleration and tremor damping, so
+/// that the braking check and the drive of one study agree; no limit (the largest double) unless one is given.
+BrakingCheckSpec brakingSpecFor(const ChairStudySpec &spec, std::optional<double> limitM = std::nullopt);
 
 struct ChairStudyResult {
     LoopStudy left;

@@ -6,6 +6,7 @@
 #include "core/wheelchair/motor_loop.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 
 #include <algorithm>
 #include <cmath>
@@ -169,7 +170,7 @@ DriveSimResult simulateDrive(const DriveSimParams &p, const std::vector<TimedCom
         if (stop)
             stop->stoppingDistanceM += std::abs(mean.vMS) * ts;
         if (!std::isfinite(pose.xM) || !std::isfinite(pose.yM)) {
-            r.error = tr("The simulation diverged at t = %1 s: the speed-loop gains are unstable.").arg(t);
+            r.error = tr("The simulation diverged at t = %1 s: the speed-loop gains are unstable.").arg(QLocale().toString(t, 'g', 6));
             return r;
         }
     }

@@ -116,7 +116,7 @@ private slots:
             o.brakingLimitM = limit;
         QCOMPARE(widgets::writeChairReport(pdf, s, o), std::nullopt);
         const QString text = pdfText(pdf).simplified();
-        const wheelchair::BrakingCheckResult b = wheelchair::brakingCheck(s, wheelchair::setupBrakingSpec(s));
+        const wheelchair::BrakingCheckResult b = wheelchair::brakingCheck(s, wheelchair::brakingSpecFor([&] { wheelchair::ChairStudySpec sp; sp.setup = s; return sp; }()));
         QVERIFY(b.ok());
         QVERIFY2(text.contains(QStringLiteral("Stopping distance")), qPrintable(text.right(3000)));
         for (const wheelchair::StopDistance *d : {&b.forward, &b.reverse}) {

@@ -117,7 +117,7 @@ private slots:
         auto *label = child<QLabel>(&view, "motionStoppingDistance");
         QVERIFY(view.braking() && view.braking()->ok());
         const wheelchair::BrakingCheckResult expected =
-            wheelchair::brakingCheck(doc.setup(), wheelchair::setupBrakingSpec(doc.setup()));
+            wheelchair::brakingCheck(doc.setup(), wheelchair::brakingSpecFor([&] { wheelchair::ChairStudySpec sp; sp.setup = doc.setup(); return sp; }()));
         QCOMPARE(view.braking()->forward.stoppingDistanceM, expected.forward.stoppingDistanceM);
         QCOMPARE(view.braking()->reverse.stoppingDistanceM, expected.reverse.stoppingDistanceM);
         const auto shown = [](double v) { return QLocale().toString(v, 'g', 3); };

@@ -755,7 +755,7 @@ std::optional<QString> writeChairReport(const QString &pdfPath, const ChairSetup
     studySpec.motorStepDurationS = options.motorStepDurationS;
     studySpec.motionDurationS = options.motionDurationS;
     studySpec.motionCommands.assign(std::begin(ReportMotions), std::end(ReportMotions));
-    studySpec.braking = setupBrakingSpec(setup, options.brakingLimitM);
+    studySpec.braking = brakingSpecFor(studySpec, options.brakingLimitM);
     const ChairStudyResult study = runChairStudy(studySpec);
     if (!study.ok())
         return tr("Cannot write the chair report: %1").arg(study.error);

@@ -288,7 +288,7 @@ void MotionView::recomputeNow()
     spec.motionRecordEveryS = spec.motionDurationS / 4000.0;
     spec.motionCommands = {DriveCommand(m_linearCommand->currentData().toInt()),
                            DriveCommand(m_turnCommand->currentData().toInt())};
-    spec.braking = setupBrakingSpec(setup); // the view shows the distances; the limit belongs to a profile
+    spec.braking = brakingSpecFor(spec); // the view shows the distances; the limit belongs to a profile
     const ChairStudyResult study = runChairStudy(spec);
     if (study.ok()) {
         m_linear = study.motions.at(0);

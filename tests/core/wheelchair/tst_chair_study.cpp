@@ -310,7 +310,7 @@ private slots:
     {
         ChairStudySpec spec;
         spec.loops = false;
-        spec.braking = setupBrakingSpec(spec.setup);
+        spec.braking = brakingSpecFor(spec);
         const ChairStudyResult r = runChairStudy(spec);
         QVERIFY(r.braking && r.braking->ok());
         const BrakingCheckResult direct = brakingCheck(spec.setup, *spec.braking);
@@ -319,6 +319,27 @@ private slots:
         QVERIFY(std::abs(r.braking->forward.speedAtCommandMS - spec.setup.speeds.cruiseSpeedMS) < 1e-6);
         QVERIFY(std::abs(r.braking->reverse.speedAtCommandMS + spec.setup.speeds.reverseSpeedMS) < 1e-6);
         QVERIFY(!r.braking->overLimit());
+    }
+
+    /// The braking test follows the study's drive options (what `wheelchair simulate --decel-mps2 --tremor-damping`
+    /// drives): half the chair's ramp and tremor damping stop later than the chair's own ramp.
+    void brakingFollowsTheStudysDriveOptions()
+    {
+        ChairStudySpec spec;
+        spec.loops = false;
+        const BrakingCheckSpec own = brakingSpecFor(spec);
+        QCOMPARE(own.decelerationMS2, spec.setup.chair.maxAccelerationMS2);
+        QCOMPARE(own.tremorDampingPercent, 0.0);
+        spec.decelerationMS2 = spec.setup.chair.maxAccelerationMS2 / 2.0;
+        spec.tremorDampingPercent = 40.0;
+        const BrakingCheckSpec gentle = brakingSpecFor(spec);
+        QCOMPARE(gentle.decelerationMS2, *spec.decelerationMS2);
+        QCOMPARE(gentle.tremorDampingPercent, 40.0);
+        const BrakingCheckResult a = brakingCheck(spec.setup, own);
+        const BrakingCheckResult b = brakingCheck(spec.setup, gentle);
+        QVERIFY(a.ok() && b.ok());
+        QVERIFY2(b.forward.stoppingDistanceM > 1.5 * a.forward.stoppingDistanceM,
+                 qPrintable(QStringLiteral("%1 m against %2 m").arg(b.forward.stoppingDistanceM).arg(a.forward.stoppingDistanceM)));
     }
 
     void invalidSetupIsAnError()
