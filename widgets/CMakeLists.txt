@@ -14,6 +14,7 @@ add_library(rehab_widgets STATIC
   eenm/robustness_plots.cpp
   eenm/robustness_view.cpp
   eenm/timing_view.cpp
+  live_run.cpp
   eenm/identify_dialog.cpp
   report/eenm_report.cpp
   report/report_layout.cpp

@@ -103,7 +103,7 @@ RobustnessSpec robustnessAroundNominal(const StudySpec &nominal, double betaPct,
     return s;
 }
 
-RobustnessResult runRobustness(const RobustnessSpec &spec)
+RobustnessResult runRobustness(const RobustnessSpec &spec, const std::atomic<bool> *cancel)
 {
     RobustnessResult r;
     for (const auto &[name, range] : {std::pair{"beta", spec.beta}, std::pair{"xi", spec.xi}, std::pair{"wn", spec.wn}})
@@ -142,7 +142,40 @@ RobustnessResult runRobustness(const RobustnessSpec &spec)
         }
         plants.push_back(*plant);
     }
-    const auto outcomes = simulateBatch(plants, cfg, spec.nominal.simulation.metrics, spec.threads, &r.envelope);
+    std::vector<BatchOutcome> outcomes;
+    const auto cancelled = [&] {
+        if (!cancel || !cancel->load(std::memory_order_relaxed))
+            return false;
+        r = RobustnessResult{};
+        r.error = tr("Cancelled.");
+        return true;
+    };
+    if (!cancel) {
+        outcomes = simulateBatch(plants, cfg, spec.nominal.simulation.metrics, spec.threads, &r.envelope);
+    } else { // chunk after chunk, the envelope widened by each (min and max: the same numbers as in one batch)
+        outcomes.reserve(plants.size());
+        for (std::size_t begin = 0; begin < plants.size(); begin += CancelChunk) {
+            if (cancelled())
+                return r;
+            const std::vector<StateSpace> part(plants.begin() + std::ptrdiff_t(begin),
+                                               plants.begin() + std::ptrdiff_t(std::min(plants.size(), begin + CancelChunk)));
+            LoopEnvelope e;
+            const auto o = simulateBatch(part, cfg, spec.nominal.simulation.metrics, spec.threads, &e);
+            outcomes.insert(outcomes.end(), o.begin(), o.end());
+            if (begin == 0) {
+                r.envelope = std::move(e);
+                continue;
+            }
+            for (std::size_t k = 0; k < r.envelope.t.size() && k < e.t.size(); ++k) {
+                r.envelope.yMin[k] = std::min(r.envelope.yMin[k], e.yMin[k]);
+                r.envelope.yMax[k] = std::max(r.envelope.yMax[k], e.yMax[k]);
+                r.envelope.uMin[k] = std::min(r.envelope.uMin[k], e.uMin[k]);
+                r.envelope.uMax[k] = std::max(r.envelope.uMax[k], e.uMax[k]);
+            }
+        }
+        if (cancelled())
+            return r;
+    }
 
     const double te = spec.nominal.design.settlingTimeS;
     const double setpoint = cfg.setpoint;

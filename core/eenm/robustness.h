@@ -4,6 +4,7 @@
 
 #include "core/eenm/eenm_study.h"
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -68,7 +69,10 @@ struct RobustnessResult {
     bool ok() const { return error.isEmpty(); }
 };
 
-RobustnessResult runRobustness(const RobustnessSpec &spec);
+/// With `cancel`, the family runs in chunks of CancelChunk plants and stops between them once *cancel is set
+/// (the result then holds the error "Cancelled."); the numbers are the same as without.
+RobustnessResult runRobustness(const RobustnessSpec &spec, const std::atomic<bool> *cancel = nullptr);
+inline constexpr std::size_t CancelChunk = 128;
 
 enum class FatigueProfile { Linear, Exponential };
 

@@ -16,6 +16,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
 #include <QProcess>
@@ -27,6 +28,8 @@
 #include <QTextBrowser>
 #include <QtTest>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -84,6 +87,27 @@ QString writeRecording(const QString &dir, const eenm::Patient &p)
                                   {&t, &u, &f}))
         qFatal("cannot write %s", qPrintable(*e));
     return path;
+}
+
+/// Makes `view` the shown page of the tab's views (the tab shown first): a live view computes only when shown.
+void showView(EenmTab &tab, QWidget *view)
+{
+    tab.resize(1280, 800);
+    tab.show();
+    for (QWidget *w = view->parentWidget(); w; w = w->parentWidget())
+        if (auto *tabs = qobject_cast<QTabWidget *>(w)) {
+            tabs->setCurrentWidget(view);
+            break;
+        }
+    if (!view->isVisible())
+        qFatal("the view is not shown");
+}
+
+/// The median of a few measured times.
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
 }
 } // namespace
 
@@ -591,6 +615,259 @@ private slots:
             return img.isNull();
         }));
         QVERIFY(installTranslations(QStringLiteral("en")));
+    }
+
+    void editOfTheDesignRecomputesByItself()
+    {
+        EenmTab tab;
+        auto *view = tab.robustnessView();
+        view->setMonteCarlo(300, 5);
+        QVERIFY(!view->isRunning()); // hidden: nothing computed yet
+        QVERIFY(!view->lastRun());
+        showView(tab, view); // shown: the family is simulated without pressing anything
+        QTRY_VERIFY_WITH_TIMEOUT(view->currentRun(), 30000);
+        QCOMPARE(view->currentRun()->result.members.size(), std::size_t(300));
+        QVERIFY(view->envelopePlot()->isEnabled());
+        const double medianBefore = view->currentRun()->result.settlingTimeS.median;
+
+        // the patient (the nominal design follows) changes: the shown run greys at once, the new one replaces it
+        eenm::StudySpec spec = tab.studySpec();
+        spec.patient.beta *= 1.6;
+        spec.patient.xi *= 0.7;
+        tab.setStudySpec(spec);
+        QVERIFY(view->isStale());
+        QVERIFY(!view->envelopePlot()->isEnabled());
+        QVERIFY(!view->currentRun()); // the report would leave it out
+        QTRY_VERIFY_WITH_TIMEOUT(view->currentRun(), 30000);
+        QVERIFY(view->envelopePlot()->isEnabled());
+        const RobustnessRun *run = view->currentRun();
+        QCOMPARE(nominalKey(run->spec.nominal), nominalKey(tab.studySpec()));
+        eenm::RobustnessSpec direct = eenm::robustnessAroundNominal(tab.studySpec(), 20.0, 20.0, 20.0);
+        direct.samples = 300;
+        direct.seed = 5;
+        const eenm::RobustnessResult core = eenm::runRobustness(direct);
+        QVERIFY(core.ok());
+        QCOMPARE(run->result.members.size(), core.members.size());
+        QCOMPARE(run->result.shareMeetingSpec, core.shareMeetingSpec);
+        QCOMPARE(run->result.settlingTimeS.median, core.settlingTimeS.median);
+        QVERIFY(run->result.envelope.yMax == core.envelope.yMax); // the chunked run draws the same envelope
+        QVERIFY(run->result.envelope.uMin == core.envelope.uMin);
+        QVERIFY(run->result.settlingTimeS.median != medianBefore); // a new family, not the old one shown again
+    }
+
+    void coreStopsWhenCancelled()
+    {
+        eenm::RobustnessSpec spec = eenm::robustnessAroundNominal(EenmTab().studySpec(), 20.0, 20.0, 20.0);
+        spec.samples = 600;
+        std::atomic<bool> cancel{true};
+        const eenm::RobustnessResult stopped = eenm::runRobustness(spec, &cancel);
+        QVERIFY(!stopped.ok());
+        QVERIFY(stopped.members.empty());
+        cancel = false; // not set: the chunked run gives the numbers of the single batch
+        const eenm::RobustnessResult chunked = eenm::runRobustness(spec, &cancel);
+        const eenm::RobustnessResult whole = eenm::runRobustness(spec);
+        QVERIFY(chunked.ok() && whole.ok());
+        QVERIFY(spec.samples > int(eenm::CancelChunk) * 4);
+        QCOMPARE(chunked.members.size(), whole.members.size());
+        QCOMPARE(chunked.shareMeetingSpec, whole.shareMeetingSpec);
+        QVERIFY(chunked.envelope.t == whole.envelope.t);
+        QVERIFY(chunked.envelope.yMin == whole.envelope.yMin);
+        QVERIFY(chunked.envelope.yMax == whole.envelope.yMax);
+        QVERIFY(chunked.envelope.uMax == whole.envelope.uMax);
+        QCOMPARE(chunked.worst, whole.worst);
+    }
+
+    void twoQuickEditsGiveOneRunOfTheLast_data()
+    {
+        QTest::addColumn<bool>("duringRun"); // the second edit while the first one computes, not in the quiet time
+        QTest::newRow("within the quiet time") << false;
+        QTest::newRow("while the first computes") << true;
+    }
+
+    void twoQuickEditsGiveOneRunOfTheLast()
+    {
+        QFETCH(bool, duringRun);
+        EenmTab tab;
+        auto *view = tab.robustnessView();
+        view->setMonteCarlo(2000, 1);
+        showView(tab, view);
+        QTRY_VERIFY_WITH_TIMEOUT(view->currentRun(), 30000);
+
+        QSignalSpy started(view, &RobustnessView::started);
+        QList<double> previews, wholes; // the β range of what was shown
+        connect(view, &RobustnessView::previewShown, this, [&] { previews << view->lastRun()->betaPct; });
+        connect(view, &RobustnessView::finished, this, [&] { wholes << view->lastRun()->betaPct; });
+        auto *beta = child<QDoubleSpinBox>(view, "robustnessBetaSpin");
+        beta->setValue(25.0);
+        if (duringRun) // the first edit's family on the worker (its first patients maybe shown already)
+            QTRY_VERIFY(started.count() == 1 && view->isPreview());
+        beta->setValue(35.0);
+        QTRY_COMPARE_WITH_TIMEOUT(wholes, QList<double>{35.0}, 30000); // the first edit's family never shown
+        QVERIFY(!view->isRunning());
+        QCOMPARE(started.count(), duringRun ? 2 : 1);
+        QCOMPARE(previews.size(), duringRun ? 2 : 1);
+        QCOMPARE(previews.back(), 35.0);
+        const RobustnessRun *run = view->currentRun();
+        QVERIFY(run);
+        QCOMPARE(run->betaPct, 35.0);
+        QCOMPARE(run->result.members.size(), std::size_t(2000));
+        const double nominalBeta = tab.studySpec().patient.beta;
+        QCOMPARE(run->spec.beta.hi, nominalBeta * 1.35);
+    }
+
+    void firstPatientsThenTheWholeFamily_data()
+    {
+        QTest::addColumn<int>("sampling");
+        QTest::addColumn<int>("size");
+        QTest::addColumn<int>("first");
+        QTest::newRow("Monte Carlo 1000") << 0 << 1000 << 100;
+        QTest::newRow("grid 10^3") << 1 << 10 << 64;
+        QTest::newRow("Monte Carlo 80: no preview") << 0 << 80 << 0;
+    }
+
+    void firstPatientsThenTheWholeFamily()
+    {
+        QFETCH(int, sampling);
+        QFETCH(int, size);
+        QFETCH(int, first);
+        EenmTab tab;
+        auto *view = tab.robustnessView();
+        if (sampling == 0)
+            view->setMonteCarlo(size, 11);
+        else
+            view->setGrid(size);
+        showView(tab, view);
+        QTRY_VERIFY_WITH_TIMEOUT(view->currentRun(), 30000);
+        const std::size_t whole = sampling == 0 ? std::size_t(size) : std::size_t(size * size * size);
+
+        QStringList arrivals;
+        QElapsedTimer clock;
+        std::vector<double> toFirst, toWhole, computeFirst, computeWhole;
+        connect(view, &RobustnessView::previewShown, this, [&] {
+            arrivals << QStringLiteral("first %1").arg(view->lastRun()->result.members.size());
+            QVERIFY(view->isPreview());
+            QVERIFY(!view->currentRun()); // the report waits for the whole family
+            QVERIFY(view->envelopePlot()->isEnabled());
+            QVERIFY(child<QLabel>(view, "robustnessStatus")->text().contains(QStringLiteral("whole family")));
+            toFirst.push_back(double(clock.nsecsElapsed()) / 1e6);
+            computeFirst.push_back(view->lastRun()->elapsedMs);
+        });
+        connect(view, &RobustnessView::finished, this, [&] {
+            arrivals << QStringLiteral("all %1").arg(view->lastRun()->result.members.size());
+            toWhole.push_back(double(clock.nsecsElapsed()) / 1e6);
+            computeWhole.push_back(view->lastRun()->elapsedMs);
+        });
+        auto *xi = child<QDoubleSpinBox>(view, "robustnessXiSpin");
+        const QStringList expected = first ? QStringList{QStringLiteral("first %1").arg(first),
+                                                         QStringLiteral("all %1").arg(whole)}
+                                           : QStringList{QStringLiteral("all %1").arg(whole)};
+        for (int edit = 0; edit < 5; ++edit) {
+            arrivals.clear();
+            clock.start();
+            xi->setValue(10.0 + edit); // one edit of a field: no button pressed
+            QTRY_COMPARE_WITH_TIMEOUT(arrivals, expected, 30000);
+            QVERIFY(view->currentRun());
+            QCOMPARE(view->currentRun()->xiPct, 10.0 + edit);
+            QVERIFY(child<QLabel>(view, "robustnessStatus")->text().startsWith(QString::number(whole) + QStringLiteral(" patients")));
+        }
+        if (first)
+            qInfo("%zu patients: edit to the first %d shown %.1f ms (median of 5; computed in %.1f ms, debounce %d ms)",
+                  whole, first, median(toFirst), median(computeFirst), RobustnessView::DebounceMs);
+        qInfo("%zu patients: edit to the whole family shown %.1f ms (median of 5; computed in %.1f ms)", whole,
+              median(toWhole), median(computeWhole));
+    }
+
+    void wrongFieldsStillRefuse_data()
+    {
+        QTest::addColumn<QString>("field");
+        QTest::addColumn<QString>("entry");
+        QTest::addColumn<QString>("name");
+        QTest::newRow("patients") << QStringLiteral("robustnessSamplesSpin") << QStringLiteral("0") << QStringLiteral("Patients");
+        QTest::newRow("β range") << QStringLiteral("robustnessBetaSpin") << QStringLiteral("120") << QStringLiteral("β range");
+    }
+
+    void wrongFieldsStillRefuse()
+    {
+        QFETCH(QString, field);
+        QFETCH(QString, entry);
+        QFETCH(QString, name);
+        EenmTab tab;
+        auto *view = tab.robustnessView();
+        view->setMonteCarlo(150, 2);
+        showView(tab, view);
+        QTRY_VERIFY_WITH_TIMEOUT(view->currentRun(), 30000);
+        QSignalSpy started(view, &RobustnessView::started);
+        auto *status = child<QLabel>(view, "robustnessStatus");
+        auto *box = view->findChild<QAbstractSpinBox *>(field);
+        QVERIFY(box);
+        box->setFocus();
+        test::typeInto(box, entry);
+        QTRY_VERIFY(status->text().contains(QStringLiteral("Not computed")));
+        QVERIFY2(status->text().contains(name), qPrintable(status->text()));
+        QVERIFY(status->text().contains(QStringLiteral("c02020"))); // red
+        QCOMPARE(started.count(), 0);
+        QVERIFY(!view->isRunning());
+        QVERIFY(view->isStale()); // the last run stays, greyed, and out of the report
+        QVERIFY(!view->envelopePlot()->isEnabled());
+        QVERIFY(!view->currentRun());
+        QVERIFY(view->lastRun());
+        // a change of the design while the field is wrong still computes nothing
+        eenm::StudySpec spec = tab.studySpec();
+        spec.patient.beta *= 1.2;
+        tab.setStudySpec(spec);
+        QTRY_VERIFY(!view->isRunning() && status->text().contains(QStringLiteral("Not computed")));
+        QCOMPARE(started.count(), 0);
+        // pressing the button refuses too
+        QTest::mouseClick(child<QPushButton>(view, "robustnessRunButton"), Qt::LeftButton);
+        QCOMPARE(started.count(), 0);
+        QVERIFY(status->text().contains(name));
+    }
+
+    void fatigueRecomputesByItself()
+    {
+        EenmTab tab;
+        auto *view = tab.fatigueView();
+        auto *duration = child<QDoubleSpinBox>(view, "fatigueDurationSpin");
+        duration->setValue(20.0);
+        QVERIFY(!view->lastRun());
+        showView(tab, view);
+        QTRY_VERIFY_WITH_TIMEOUT(view->currentRun(), 30000);
+        QCOMPARE(view->currentRun()->spec.durationS, 20.0);
+
+        // two quick edits: one run, of the last
+        QSignalSpy started(view, &FatigueView::started);
+        QSignalSpy done(view, &FatigueView::finished);
+        duration->setValue(25.0);
+        duration->setValue(30.0);
+        QVERIFY(view->isStale());
+        QVERIFY(!view->forcePlot()->isEnabled());
+        QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 30000);
+        QCOMPARE(started.count(), 1);
+        QVERIFY(view->currentRun());
+        QCOMPARE(view->currentRun()->spec.durationS, 30.0);
+        QVERIFY(view->forcePlot()->isEnabled());
+
+        // the design changes: recomputed on the new patient
+        eenm::StudySpec spec = tab.studySpec();
+        spec.patient.beta *= 1.4;
+        tab.setStudySpec(spec);
+        QVERIFY(!view->currentRun());
+        QTRY_VERIFY_WITH_TIMEOUT(view->currentRun(), 30000);
+        QCOMPARE(nominalKey(view->currentRun()->spec.nominal), nominalKey(tab.studySpec()));
+        QCOMPARE(started.count(), 2);
+        eenm::FatigueSpec f = *view->fatigueSpec();
+        const eenm::FatigueResult core = eenm::runFatigue(f);
+        QCOMPARE(view->currentRun()->result.worstTrackingError, core.worstTrackingError);
+
+        // a wrong field refuses: nothing computed, the field named in red
+        auto *steps = child<QLineEdit>(view, "fatigueStepsEdit");
+        steps->setText(QStringLiteral("40:x"));
+        auto *status = child<QLabel>(view, "fatigueStatus");
+        QTRY_VERIFY(status->text().contains(QStringLiteral("40:x")));
+        QVERIFY(status->text().contains(QStringLiteral("c02020")));
+        QCOMPARE(started.count(), 2);
+        QVERIFY(!view->currentRun());
+        QVERIFY(view->lastRun());
     }
 
     void reportHasTheRobustnessSection()

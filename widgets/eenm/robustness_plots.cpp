@@ -37,7 +37,8 @@ std::optional<OverlayTrace> memberResponse(const RobustnessSpec &spec, const Rob
 }
 } // namespace
 
-RobustnessRun computeRobustnessRun(const RobustnessSpec &spec, double betaPct, double xiPct, double wnPct)
+RobustnessRun computeRobustnessRun(const RobustnessSpec &spec, double betaPct, double xiPct, double wnPct,
+                                   const std::atomic<bool> *cancel)
 {
     QElapsedTimer clock;
     clock.start();
@@ -46,8 +47,8 @@ RobustnessRun computeRobustnessRun(const RobustnessSpec &spec, double betaPct, d
     run.betaPct = betaPct;
     run.xiPct = xiPct;
     run.wnPct = wnPct;
-    run.result = runRobustness(spec);
-    if (run.result.ok()) {
+    run.result = runRobustness(spec, cancel);
+    if (run.result.ok() && !(cancel && cancel->load())) {
         // the nominal patient with the same gains
         {
             StudySpec s = spec.nominal;

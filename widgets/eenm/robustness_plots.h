@@ -31,7 +31,9 @@ struct FatigueRun {
 constexpr int RobustnessExampleCount = 4;
 
 /// Runs the family (pure, thread-safe: no widgets) and simulates up to RobustnessExampleCount members.
-RobustnessRun computeRobustnessRun(const eenm::RobustnessSpec &spec, double betaPct, double xiPct, double wnPct);
+/// With `cancel`, stops between chunks of the family once it is set (see eenm::runRobustness).
+RobustnessRun computeRobustnessRun(const eenm::RobustnessSpec &spec, double betaPct, double xiPct, double wnPct,
+                                   const std::atomic<bool> *cancel = nullptr);
 FatigueRun computeFatigueRun(const eenm::FatigueSpec &spec);
 
 /// True for the verdict lines the user must not miss (shown first, in red).

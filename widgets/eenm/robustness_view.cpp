@@ -4,6 +4,7 @@
 
 #include "core/io/study_json.h"
 #include "widgets/eenm/clinician_words.h"
+#include "widgets/live_run.h"
 #include "widgets/plot/response_plot.h"
 #include "widgets/spin_box.h"
 
@@ -22,7 +23,7 @@
 #include <QSizePolicy>
 #include <QSplitter>
 #include <QTextBrowser>
-#include <QThread>
+#include <QShowEvent>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -33,23 +34,6 @@ namespace rehab::widgets {
 using namespace rehab::eenm;
 
 namespace {
-/// Runs fn off the GUI thread and hands its result to done on the GUI thread; the thread deletes itself.
-template <typename T>
-void startWorker(QObject *context, std::function<T()> fn, std::function<void(T)> done)
-{
-    auto result = std::make_shared<T>();
-    QThread *thread = QThread::create([fn = std::move(fn), result] { *result = fn(); });
-    QObject::connect(thread, &QThread::finished, context, [thread, result, done = std::move(done)] {
-        thread->deleteLater();
-        done(std::move(*result));
-    });
-    QObject::connect(context, &QObject::destroyed, thread, [thread] {
-        thread->wait();
-        delete thread;
-    });
-    thread->start();
-}
-
 CheckedSpinBox *percentSpin(QWidget *parent, const char *name, const QString &accessibleName, const QString &tip)
 {
     CheckedSpinBox *s = makeSpinBox(parent, name, 0.0, 95.0, 1, 5.0, QStringLiteral(" %"));
@@ -164,9 +148,9 @@ RobustnessView::RobustnessView(QWidget *parent)
     m_seed->setToolTip(tr("The random seed: the same seed gives the same family."));
     m_grid = field(this, "robustnessGridSpin", 1, 21, 0, 1, QString(), 5, tr("Grid points"));
     m_grid->setToolTip(tr("Values per parameter; the grid has this number cubed patients."));
-    m_runButton = new QPushButton(tr("&Run robustness"), this);
+    m_runButton = new QPushButton(tr("&Recompute now"), this);
     m_runButton->setObjectName(QStringLiteral("robustnessRunButton"));
-    m_runButton->setToolTip(tr("Simulate the current design on every patient of the family."));
+    m_runButton->setToolTip(tr("The family is recomputed by itself after every change; this runs it again at once."));
     m_status = new QLabel(this);
     m_status->setObjectName(QStringLiteral("robustnessStatus"));
     m_status->setWordWrap(true);
@@ -209,6 +193,7 @@ RobustnessView::RobustnessView(QWidget *parent)
     tv->addWidget(summaryScroll, 1);
     summaryScroll->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     auto *plots = new QSplitter(Qt::Vertical, this);
+    m_results = plots;
     plots->addWidget(m_envelope);
     plots->addWidget(m_scatter);
     plots->addWidget(text);
@@ -221,10 +206,17 @@ RobustnessView::RobustnessView(QWidget *parent)
     layout->addWidget(family);
     layout->addWidget(plots, 1);
 
+    m_live = new LiveRun(DebounceMs, this);
+    connect(m_live, &LiveRun::due, this, &RobustnessView::run);
     connect(m_runButton, &QPushButton::clicked, this, &RobustnessView::run);
     connect(m_sampling, &QComboBox::currentIndexChanged, this, &RobustnessView::updateSampling);
     updateSampling();
-    m_status->setText(tr("Set the ranges and press Run."));
+    for (CheckedSpinBox *s : {m_beta, m_xi, m_wn, m_samples, m_seed, m_grid}) { // a wrong entry too: refused
+        connect(s, &QDoubleSpinBox::valueChanged, this, &RobustnessView::schedule);
+        connect(s, &CheckedSpinBox::entryEdited, this, &RobustnessView::schedule);
+    }
+    connect(m_sampling, &QComboBox::currentIndexChanged, this, &RobustnessView::schedule);
+    m_status->setText(tr("The family is simulated when this view is shown, and again after every change."));
     fillEnvelopePlot(*m_envelope, RobustnessRun{});
     fillMetricsScatter(*m_scatter, RobustnessRun{});
     guardWheelIn(this); // the wheel only when focused, also where the view is used on its own
@@ -273,12 +265,43 @@ RobustnessSpec RobustnessView::robustnessSpec() const
 
 void RobustnessView::nominalChanged(const StudySpec &spec)
 {
-    m_nominalKey = nominalKey(spec);
+    const QString key = nominalKey(spec);
+    if (key == m_nominalKey && (m_running || m_run))
+        return; // designed again on the same study: what is shown (or computing) is still its
+    m_nominalKey = key;
     const bool wasCurrent = m_current;
     m_current = m_run && nominalKey(m_run->spec.nominal) == m_nominalKey;
-    if (m_run && wasCurrent && !m_current && !m_running)
-        m_status->setText(tr("The patient or the design changed since this run: press Run again. The report leaves "
-                             "an out-of-date run out."));
+    schedule();
+    if (!isVisible() && m_run && wasCurrent && !m_current)
+        m_status->setText(tr("The patient or the design changed since this run: it is simulated again when this "
+                             "view is shown. The report leaves an out-of-date run out."));
+}
+
+void RobustnessView::showEvent(QShowEvent *event)
+{
+    QWidget::showEvent(event);
+    if (m_dirty || (!m_run && !m_running))
+        schedule();
+}
+
+void RobustnessView::schedule()
+{
+    setStale(true);
+    if (!isVisible()) { // nothing computed for a hidden view: it is when shown
+        m_dirty = true;
+        if (m_running) {
+            m_live->drop();
+            m_running = false;
+        }
+        return;
+    }
+    m_live->schedule();
+}
+
+void RobustnessView::setStale(bool stale)
+{
+    m_stale = stale;
+    m_results->setEnabled(!stale || !m_run); // the last run greyed until the new one replaces it
 }
 
 QStringList RobustnessView::problems() const
@@ -288,29 +311,57 @@ QStringList RobustnessView::problems() const
 
 void RobustnessView::run()
 {
-    if (m_running)
-        return;
+    m_live->drop(); // a run still going is of older inputs: whatever it hands over is dropped
+    m_dirty = false;
+    m_running = false;
+    setStale(true);
     if (const QStringList wrong = problems(); !wrong.isEmpty()) {
-        m_status->setText(redText(tr("Not run: %1 Correct the red fields, then press Run.").arg(wrong.join(QLatin1Char(' ')))));
+        m_status->setText(redText(tr("Not computed: %1 Correct the red fields.").arg(wrong.join(QLatin1Char(' ')))));
         return;
     }
     const RobustnessSpec spec = robustnessSpec();
     const double b = m_beta->value(), x = m_xi->value(), w = m_wn->value();
+    // the first patients of the same seeded draw (the grid: a coarser grid), shown while the rest computes
+    std::optional<RobustnessSpec> preview;
+    if (spec.sampling == FamilySampling::MonteCarlo && spec.samples > PreviewPatients) {
+        preview = spec;
+        preview->samples = PreviewPatients;
+    } else if (spec.sampling == FamilySampling::Grid && spec.gridPoints * spec.gridPoints * spec.gridPoints > PreviewPatients) {
+        preview = spec;
+        preview->gridPoints = int(std::floor(std::cbrt(double(PreviewPatients)) + 1e-9));
+    }
     m_running = true;
-    m_runButton->setEnabled(false);
-    m_status->setText(tr("Simulating the family…"));
-    startWorker<RobustnessRun>(
-        this, [spec, b, x, w] { return computeRobustnessRun(spec, b, x, w); },
-        [this](RobustnessRun r) { showRun(std::move(r)); });
+    if (!preview)
+        m_status->setText(tr("Simulating the family…"));
+    else if (preview->sampling == FamilySampling::Grid)
+        m_status->setText(tr("Simulating a coarser grid first, then the whole family…"));
+    else
+        m_status->setText(tr("Simulating the first %1 patients, then the whole family…").arg(preview->samples));
+    m_live->start([this, spec, preview, b, x, w](const std::atomic<bool> &cancelled, const LiveRun::Deliver &deliver) {
+        if (preview) {
+            auto first = std::make_shared<RobustnessRun>(computeRobustnessRun(*preview, b, x, w, &cancelled));
+            if (cancelled)
+                return;
+            deliver([this, first] { showRun(std::move(*first), true); });
+            if (!first->result.ok())
+                return; // the whole family would fail the same way
+        }
+        auto all = std::make_shared<RobustnessRun>(computeRobustnessRun(spec, b, x, w, &cancelled));
+        if (!cancelled)
+            deliver([this, all] { showRun(std::move(*all), false); });
+    });
+    emit started();
 }
 
-void RobustnessView::showRun(RobustnessRun run)
+void RobustnessView::showRun(RobustnessRun run, bool preview)
 {
-    m_running = false;
-    m_runButton->setEnabled(true);
+    if (!preview || !run.result.ok())
+        m_running = false;
     if (!run.result.ok()) {
         m_status->setText(QStringLiteral("<span style=\"color:#c02020\">%1</span>").arg(run.result.error.toHtmlEscaped()));
         m_run.reset();
+        m_preview = false;
+        setStale(false);
         m_summary->clear();
         m_verdict->clear();
         fillEnvelopePlot(*m_envelope, RobustnessRun{});
@@ -319,9 +370,19 @@ void RobustnessView::showRun(RobustnessRun run)
         return;
     }
     m_run = std::move(run);
+    m_preview = preview;
     const RobustnessResult &r = m_run->result;
     m_current = m_nominalKey.isEmpty() || nominalKey(m_run->spec.nominal) == m_nominalKey;
-    m_status->setText(tr("%1 patients simulated in %2 ms.").arg(r.members.size()).arg(QLocale().toString(m_run->elapsedMs, 'f', 0)));
+    if (preview && m_run->spec.sampling == FamilySampling::Grid)
+        m_status->setText(tr("A coarser grid of %1 patients shown (simulated in %2 ms); simulating the whole family…")
+                              .arg(r.members.size())
+                              .arg(QLocale().toString(m_run->elapsedMs, 'f', 0)));
+    else if (preview)
+        m_status->setText(tr("First %1 patients shown (simulated in %2 ms); simulating the whole family…")
+                              .arg(r.members.size())
+                              .arg(QLocale().toString(m_run->elapsedMs, 'f', 0)));
+    else
+        m_status->setText(tr("%1 patients simulated in %2 ms.").arg(r.members.size()).arg(QLocale().toString(m_run->elapsedMs, 'f', 0)));
     QString s = QStringLiteral("<b>%1</b><br>").arg(familyDescription(*m_run).toHtmlEscaped());
     s += tr("Meeting the specification: <b>%1 %</b>").arg(QLocale().toString(r.shareMeetingSpec * 100.0, 'f', 1)) + QStringLiteral("<br>");
     s += tr("Unstable or never settling: %1").arg(r.unstable) + QStringLiteral("<br>");
@@ -344,6 +405,11 @@ void RobustnessView::showRun(RobustnessRun run)
     m_verdict->setHtml(verdictHtml(r.verdict));
     fillEnvelopePlot(*m_envelope, *m_run);
     fillMetricsScatter(*m_scatter, *m_run);
+    setStale(false);
+    if (preview) {
+        emit previewShown();
+        return;
+    }
     emit statusMessage(tr("Robustness: %1 % of %2 patients meet the specification.")
                            .arg(QLocale().toString(r.shareMeetingSpec * 100.0, 'f', 1))
                            .arg(r.members.size()));
@@ -374,9 +440,9 @@ FatigueView::FatigueView(QWidget *parent)
     m_steps->setPlaceholderText(tr("e.g. 40:0.8, 80:1"));
     m_steps->setToolTip(tr("Optional setpoint changes as time:value pairs (seconds, volts); empty: hold the "
                            "setpoint of the specifications."));
-    m_runButton = new QPushButton(tr("Run &fatigue"), this);
+    m_runButton = new QPushButton(tr("Recompute &now"), this);
     m_runButton->setObjectName(QStringLiteral("fatigueRunButton"));
-    m_runButton->setToolTip(tr("Simulate the current design while the muscle tires."));
+    m_runButton->setToolTip(tr("The session is simulated again by itself after every change; this runs it again at once."));
     m_status = new QLabel(this);
     m_status->setObjectName(QStringLiteral("fatigueStatus"));
     m_status->setWordWrap(true);
@@ -398,6 +464,7 @@ FatigueView::FatigueView(QWidget *parent)
     m_beta = new ResponsePlot(this);
     m_beta->setObjectName(QStringLiteral("fatigueBetaPlot"));
     auto *plots = new QSplitter(Qt::Vertical, this);
+    m_results = plots;
     plots->addWidget(m_force);
     plots->addWidget(m_stimulus);
     plots->addWidget(m_beta);
@@ -411,8 +478,16 @@ FatigueView::FatigueView(QWidget *parent)
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(box);
     layout->addWidget(plots, 1);
+    m_live = new LiveRun(DebounceMs, this);
+    connect(m_live, &LiveRun::due, this, &FatigueView::run);
     connect(m_runButton, &QPushButton::clicked, this, &FatigueView::run);
-    m_status->setText(tr("Set the scenario and press Run."));
+    for (CheckedSpinBox *s : {m_final, m_time, m_duration}) {
+        connect(s, &QDoubleSpinBox::valueChanged, this, &FatigueView::schedule);
+        connect(s, &CheckedSpinBox::entryEdited, this, &FatigueView::schedule);
+    }
+    connect(m_profile, &QComboBox::currentIndexChanged, this, &FatigueView::schedule);
+    connect(m_steps, &QLineEdit::textChanged, this, &FatigueView::schedule);
+    m_status->setText(tr("The session is simulated when this view is shown, and again after every change."));
     const FatigueRun empty;
     fillFatigueForcePlot(*m_force, empty);
     fillFatigueStimulusPlot(*m_stimulus, empty);
@@ -422,19 +497,50 @@ FatigueView::FatigueView(QWidget *parent)
 
 void FatigueView::nominalChanged(const StudySpec &spec)
 {
-    m_nominalKey = nominalKey(spec);
+    const QString key = nominalKey(spec);
+    if (key == m_nominalKey && (m_running || m_run))
+        return; // designed again on the same study
+    m_nominalKey = key;
     const bool wasCurrent = m_current;
     m_current = m_run && nominalKey(m_run->spec.nominal) == m_nominalKey;
-    if (m_run && wasCurrent && !m_current && !m_running)
-        m_status->setText(tr("The patient or the design changed since this run: press Run again. The report leaves "
-                             "an out-of-date run out."));
+    schedule();
+    if (!isVisible() && m_run && wasCurrent && !m_current)
+        m_status->setText(tr("The patient or the design changed since this run: it is simulated again when this "
+                             "view is shown. The report leaves an out-of-date run out."));
+}
+
+void FatigueView::showEvent(QShowEvent *event)
+{
+    QWidget::showEvent(event);
+    if (m_dirty || (!m_run && !m_running))
+        schedule();
+}
+
+void FatigueView::schedule()
+{
+    setStale(true);
+    if (!isVisible()) {
+        m_dirty = true;
+        if (m_running) {
+            m_live->drop();
+            m_running = false;
+        }
+        return;
+    }
+    m_live->schedule();
+}
+
+void FatigueView::setStale(bool stale)
+{
+    m_stale = stale;
+    m_results->setEnabled(!stale || !m_run);
 }
 
 std::optional<FatigueSpec> FatigueView::fatigueSpec(QString *error) const
 {
     if (const QStringList wrong = problemsOf({m_final, m_time, m_duration}); !wrong.isEmpty()) {
         if (error)
-            *error = tr("Not run: %1 Correct the red fields, then press Run.").arg(wrong.join(QLatin1Char(' ')));
+            *error = tr("Not computed: %1 Correct the red fields.").arg(wrong.join(QLatin1Char(' ')));
         return std::nullopt;
     }
     FatigueSpec f;
@@ -452,8 +558,10 @@ std::optional<FatigueSpec> FatigueView::fatigueSpec(QString *error) const
 
 void FatigueView::run()
 {
-    if (m_running)
-        return;
+    m_live->drop();
+    m_dirty = false;
+    m_running = false;
+    setStale(true);
     QString error;
     const auto spec = fatigueSpec(&error);
     if (!spec) {
@@ -461,19 +569,23 @@ void FatigueView::run()
         return;
     }
     m_running = true;
-    m_runButton->setEnabled(false);
     m_status->setText(tr("Simulating the session…"));
-    const FatigueSpec s = *spec;
-    startWorker<FatigueRun>(this, [s] { return computeFatigueRun(s); }, [this](FatigueRun r) { showRun(std::move(r)); });
+    const FatigueSpec f = *spec;
+    m_live->start([this, f](const std::atomic<bool> &cancelled, const LiveRun::Deliver &deliver) {
+        auto r = std::make_shared<FatigueRun>(computeFatigueRun(f));
+        if (!cancelled) // one simulation, not cut short: a result of older inputs is dropped
+            deliver([this, r] { showRun(std::move(*r)); });
+    });
+    emit started();
 }
 
 void FatigueView::showRun(FatigueRun run)
 {
     m_running = false;
-    m_runButton->setEnabled(true);
     if (!run.result.ok()) {
         m_status->setText(QStringLiteral("<span style=\"color:#c02020\">%1</span>").arg(run.result.error.toHtmlEscaped()));
         m_run.reset();
+        setStale(false);
         m_verdict->clear();
         emit finished();
         return;
@@ -487,6 +599,7 @@ void FatigueView::showRun(FatigueRun run)
     fillFatigueForcePlot(*m_force, *m_run);
     fillFatigueStimulusPlot(*m_stimulus, *m_run);
     fillFatigueBetaPlot(*m_beta, *m_run);
+    setStale(false);
     emit finished();
 }
 

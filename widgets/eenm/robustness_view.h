@@ -15,11 +15,11 @@ class QLabel;
 class QLineEdit;
 class QPushButton;
 class QTextBrowser;
-class QThread;
 
 namespace rehab::widgets {
 
 class CheckedSpinBox;
+class LiveRun;
 class ResponsePlot;
 
 class RobustnessView : public QWidget {
@@ -30,7 +30,8 @@ public:
 
     /// The study the design is made on (patient and specifications as the tab shows them).
     void setSpecProvider(std::function<eenm::StudySpec()> provider) { m_provider = std::move(provider); }
-    /// Tells the view the nominal study changed: an earlier run is then marked out of date.
+    /// Tells the view the nominal study changed: an earlier run is then out of date, and the family recomputed
+    /// (debounced) while the view is shown, when it is shown otherwise.
     void nominalChanged(const eenm::StudySpec &spec);
 
     eenm::RobustnessSpec robustnessSpec() const; ///< the family as the controls give it, around the provider's study
@@ -39,24 +40,40 @@ public:
     void setGrid(int points);
 
     bool isRunning() const { return m_running; }
-    /// The last finished run, when it was made on the current nominal study.
-    const RobustnessRun *currentRun() const { return m_run && m_current ? &*m_run : nullptr; }
+    /// Grey: what is shown is not (yet) the current study's and fields'.
+    bool isStale() const { return m_stale; }
+    /// True while the first PreviewPatients of the family are shown and the whole family is still computing.
+    bool isPreview() const { return m_run && m_preview; }
+    /// The last run of the whole family, when it was made on the current nominal study and fields (never a greyed
+    /// one, never the preview).
+    const RobustnessRun *currentRun() const { return m_run && m_current && !m_stale && !m_preview ? &*m_run : nullptr; }
     const RobustnessRun *lastRun() const { return m_run ? &*m_run : nullptr; }
     ResponsePlot *envelopePlot() const { return m_envelope; }
     ResponsePlot *scatterPlot() const { return m_scatter; }
 
-    /// One line per enabled field holding a wrong entry (naming it and its range); run() refuses while there is one.
+    /// One line per enabled field holding a wrong entry (naming it and its range); nothing runs while there is one.
     QStringList problems() const;
 
+    static constexpr int DebounceMs = 60;
+    /// A larger family shows its first this many patients first (a coarser grid of at most this many for a grid).
+    static constexpr int PreviewPatients = 100;
+
 public slots:
-    void run();
+    void run();      ///< recompute now (the first patients, then the whole family)
+    void schedule(); ///< recompute after DebounceMs of quiet while shown, when shown otherwise
 
 signals:
-    void finished();
+    void started();      ///< a computation went to the worker (not when a wrong field refused it)
+    void previewShown(); ///< the first PreviewPatients are on screen; the whole family follows
+    void finished();     ///< the whole family is on screen (or the run failed)
     void statusMessage(const QString &message);
 
+protected:
+    void showEvent(QShowEvent *event) override;
+
 private:
-    void showRun(RobustnessRun run);
+    void showRun(RobustnessRun run, bool preview);
+    void setStale(bool stale);
     void updateSampling();
 
     std::function<eenm::StudySpec()> m_provider;
@@ -71,12 +88,17 @@ private:
     QLabel *m_status = nullptr;
     QLabel *m_summary = nullptr;
     QTextBrowser *m_verdict = nullptr;
+    QWidget *m_results = nullptr;
     ResponsePlot *m_envelope = nullptr;
     ResponsePlot *m_scatter = nullptr;
+    LiveRun *m_live = nullptr;
     std::optional<RobustnessRun> m_run;
     QString m_nominalKey;
     bool m_current = false;
     bool m_running = false;
+    bool m_preview = false;
+    bool m_dirty = true; ///< the inputs changed while the view was hidden
+    bool m_stale = true;
 };
 
 class FatigueView : public QWidget {
@@ -91,21 +113,31 @@ public:
     /// A field holding a wrong entry is an error too.
     std::optional<eenm::FatigueSpec> fatigueSpec(QString *error = nullptr) const;
     bool isRunning() const { return m_running; }
-    const FatigueRun *currentRun() const { return m_run && m_current ? &*m_run : nullptr; }
+    bool isStale() const { return m_stale; }
+    /// The last run, when it was made on the current nominal study and fields (never a greyed one).
+    const FatigueRun *currentRun() const { return m_run && m_current && !m_stale ? &*m_run : nullptr; }
     const FatigueRun *lastRun() const { return m_run ? &*m_run : nullptr; }
     ResponsePlot *forcePlot() const { return m_force; }
     ResponsePlot *stimulusPlot() const { return m_stimulus; }
     ResponsePlot *betaPlot() const { return m_beta; }
 
+    static constexpr int DebounceMs = 60;
+
 public slots:
-    void run();
+    void run();      ///< recompute now
+    void schedule(); ///< recompute after DebounceMs of quiet while shown, when shown otherwise
 
 signals:
+    void started(); ///< a computation went to the worker (not when a wrong field refused it)
     void finished();
     void statusMessage(const QString &message);
 
+protected:
+    void showEvent(QShowEvent *event) override;
+
 private:
     void showRun(FatigueRun run);
+    void setStale(bool stale);
 
     std::function<eenm::StudySpec()> m_provider;
     QComboBox *m_profile = nullptr;
@@ -116,13 +148,17 @@ private:
     QPushButton *m_runButton = nullptr;
     QLabel *m_status = nullptr;
     QTextBrowser *m_verdict = nullptr;
+    QWidget *m_results = nullptr;
     ResponsePlot *m_force = nullptr;
     ResponsePlot *m_stimulus = nullptr;
     ResponsePlot *m_beta = nullptr;
+    LiveRun *m_live = nullptr;
     std::optional<FatigueRun> m_run;
     QString m_nominalKey;
     bool m_current = false;
     bool m_running = false;
+    bool m_dirty = true;
+    bool m_stale = true;
 };
 
 /// A key that changes whenever anything the design or the simulation depends on changes.
