@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Every view of both tabs at 1280x800 and 1920x1080, en and pt_BR: no clipped text, no squeezed widget, no hidden data.
+#include "widgets/eenm/robustness_view.h"
 #include "widgets/eenm/timing_view.h"
 #include "widgets/main_window.h"
 #include "widgets/translations.h"
@@ -729,6 +730,10 @@ private slots:
             QVERIFY(!motion->importMeasured(MeasuredExample));
         if (auto *timing = w->findChild<TimingView *>(QStringLiteral("timingView")); timing && timing->isVisible())
             QTRY_VERIFY_WITH_TIMEOUT(timing->currentRun() && !timing->isRunning(), 20000); // computed on a worker
+        if (auto *rv = w->findChild<RobustnessView *>(QStringLiteral("robustnessView")); rv && rv->isVisible())
+            QTRY_VERIFY_WITH_TIMEOUT(rv->currentRun() && !rv->isRunning(), 20000); // recomputed when shown
+        if (auto *fv = w->findChild<FatigueView *>(QStringLiteral("fatigueView")); fv && fv->isVisible())
+            QTRY_VERIFY_WITH_TIMEOUT(fv->currentRun() && !fv->isRunning(), 20000);
         settle();
         for (QCustomPlot *plot : w->findChildren<QCustomPlot *>())
             if (plot->isVisible())

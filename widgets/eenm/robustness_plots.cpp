@@ -139,7 +139,9 @@ void fillEnvelopePlot(ResponsePlot &plot, const RobustnessRun &run)
 {
     plot.clear();
     plot.setAxisLabels(tr("Time [s]"), tr("Force signal y [V]"));
-    plot.setPlaceholder(tr("Press Run to simulate the current design on a family of patients around this one."));
+    // beside the plot: six entries would cover the responses of a low plot wherever they sat inside it
+    plot.setLegendCorner(Qt::AlignAbsolute | Qt::AlignRight | Qt::AlignTop);
+    plot.setPlaceholder(tr("The current design is simulated here, by itself, on a family of patients around this one."));
     const RobustnessResult &r = run.result;
     if (!r.ok() || r.envelope.t.empty()) {
         plot.finish();
@@ -229,7 +231,7 @@ void fillFatigueForcePlot(ResponsePlot &plot, const FatigueRun &run)
 {
     plot.clear();
     plot.setAxisLabels(tr("Time [s]"), tr("Force signal y [V]"));
-    plot.setPlaceholder(tr("Press Run to simulate the current design while the muscle tires."));
+    plot.setPlaceholder(tr("The current design is simulated here, by itself, while the muscle tires."));
     const control::LoopTrace &t = run.result.loop.trace;
     if (run.result.ok() && !t.t.empty()) {
         plot.addSeries(tr("Setpoint r(t)"), t.t, t.r, QColor(0x55, 0x55, 0x55), ResponsePlot::Style::Dashed, 1.4);
@@ -256,7 +258,8 @@ void fillFatigueStimulusPlot(ResponsePlot &plot, const FatigueRun &run)
 {
     plot.clear();
     plot.setAxisLabels(tr("Time [s]"), tr("Stimulus u [V]"));
-    plot.setLegendCorner(Qt::AlignLeft | Qt::AlignTop);
+    // beside the plot: u(t) rises from the bottom left to the limit lines at the top, no corner is free
+    plot.setLegendCorner(Qt::AlignAbsolute | Qt::AlignRight | Qt::AlignTop);
     const control::LoopTrace &t = run.result.loop.trace;
     if (run.result.ok() && !t.t.empty()) {
         const SimulationOptions &o = run.spec.nominal.simulation;
@@ -281,7 +284,7 @@ void fillFatigueBetaPlot(ResponsePlot &plot, const FatigueRun &run)
 {
     plot.clear();
     plot.setAxisLabels(tr("Time [s]"), tr("β / β at start"));
-    plot.setLegendCorner(Qt::AlignRight | Qt::AlignTop);
+    plot.setLegendAbove(2); // the falling curve and its final level fill the corners of this low plot
     const control::LoopTrace &t = run.result.loop.trace;
     if (run.result.ok() && !t.t.empty()) {
         const std::size_t n = std::min(t.t.size(), run.result.betaFraction.size());

@@ -181,7 +181,6 @@ RobustnessView::RobustnessView(QWidget *parent)
 
     m_envelope = new ResponsePlot(this);
     m_envelope->setObjectName(QStringLiteral("robustnessEnvelopePlot"));
-    m_envelope->setLegendCorner(Qt::AlignRight | Qt::AlignBottom);
     m_scatter = new ResponsePlot(this);
     m_scatter->setObjectName(QStringLiteral("robustnessScatterPlot"));
     // the plots one above the other across the whole width; below them the verdict (DANGER lines first) beside
