@@ -14,7 +14,6 @@ add_library(rehab_widgets STATIC
   eenm/robustness_plots.cpp
   eenm/robustness_view.cpp
   eenm/timing_view.cpp
-  live_run.cpp
   eenm/identify_dialog.cpp
   report/eenm_report.cpp
   report/report_layout.cpp
@@ -36,6 +35,7 @@ add_library(rehab_widgets STATIC
   device/dsp_panel.cpp
   device/frame_console.cpp
   spin_box.cpp
+  live_run.cpp
   device/port_combo.cpp
 )
 target_link_libraries(rehab_widgets
