@@ -698,10 +698,14 @@ private slots:
         connect(view, &RobustnessView::previewShown, this, [&] { previews << view->lastRun()->betaPct; });
         connect(view, &RobustnessView::finished, this, [&] { wholes << view->lastRun()->betaPct; });
         auto *beta = child<QDoubleSpinBox>(view, "robustnessBetaSpin");
+        if (duringRun) // the second edit as the first edit's first patients appear: its whole family is computing
+            connect(view, &RobustnessView::previewShown, this, [&] {
+                if (view->lastRun()->betaPct == 25.0)
+                    beta->setValue(35.0);
+            });
         beta->setValue(25.0);
-        if (duringRun) // the first edit's family on the worker (its first patients maybe shown already)
-            QTRY_VERIFY(started.count() == 1 && view->isPreview());
-        beta->setValue(35.0);
+        if (!duringRun)
+            beta->setValue(35.0);
         QTRY_COMPARE_WITH_TIMEOUT(wholes, QList<double>{35.0}, 30000); // the first edit's family never shown
         QVERIFY(!view->isRunning());
         QCOMPARE(started.count(), duringRun ? 2 : 1);
