@@ -36,6 +36,7 @@ add_library(rehab_widgets STATIC
   device/dsp_panel.cpp
   device/frame_console.cpp
   spin_box.cpp
+  live_run.cpp
   device/port_combo.cpp
 )
 target_link_libraries(rehab_widgets
