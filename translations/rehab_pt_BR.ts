@@ -1446,6 +1446,10 @@
         <source>%1 %2 %3 exceeds its limit of %4 %3 by %5 %3 (%6 %)</source>
         <translation>%1 de %2 %3 excede o limite de %4 %3 em %5 %3 (%6 %)</translation>
     </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Cancelado.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::io</name>
@@ -3534,10 +3538,6 @@
         <translation>Tempo de estabelecimento: o primeiro instante a partir do qual todas as amostras ficam dentro de ±%1 % de y_f (relativo à variação entre o início e y_f); quando isso vale por menos que os últimos %2 % do tempo simulado, a resposta ainda está a caminho e aparece como "não estabelecido".</translation>
     </message>
     <message>
-        <source>Press Run to simulate the current design on a family of patients around this one.</source>
-        <translation>Clique em Simular para simular o projeto atual em uma família de pacientes em torno deste.</translation>
-    </message>
-    <message>
         <source>Each patient of the family will be a dot here: its settling time and overshoot.</source>
         <translation>Cada paciente da família será um ponto aqui: seu tempo de estabelecimento e seu sobressinal.</translation>
     </message>
@@ -3560,10 +3560,6 @@
     <message>
         <source>Slowest settled %1 s</source>
         <translation>Mais lento estabelecido %1 s</translation>
-    </message>
-    <message>
-        <source>Press Run to simulate the current design while the muscle tires.</source>
-        <translation>Clique em Simular para simular o projeto atual enquanto o músculo se cansa.</translation>
     </message>
     <message>
         <source>As the stimulator runs it (firmware preset), for comparison</source>
@@ -4180,6 +4176,14 @@
     <message>
         <source>The patient's recruitment curve: force against pulse width at the fixed current, with its threshold and saturation.</source>
         <translation>A curva de recrutamento do paciente: força em função da largura de pulso na corrente fixa, com o limiar e a saturação.</translation>
+    </message>
+    <message>
+        <source>The current design is simulated here, by itself, on a family of patients around this one.</source>
+        <translation>O projeto atual é simulado aqui, sozinho, em uma família de pacientes em torno deste.</translation>
+    </message>
+    <message>
+        <source>The current design is simulated here, by itself, while the muscle tires.</source>
+        <translation>O projeto atual é simulado aqui, sozinho, enquanto o músculo se cansa.</translation>
     </message>
 </context>
 <context>
@@ -5317,22 +5321,6 @@
         <translation>Degraus de referência:</translation>
     </message>
     <message>
-        <source>Run &amp;fatigue</source>
-        <translation>Simular &amp;fadiga</translation>
-    </message>
-    <message>
-        <source>Simulate the current design while the muscle tires.</source>
-        <translation>Simula o projeto atual enquanto o músculo fadiga.</translation>
-    </message>
-    <message>
-        <source>Set the scenario and press Run.</source>
-        <translation>Defina o cenário e clique em Simular.</translation>
-    </message>
-    <message>
-        <source>The patient or the design changed since this run: press Run again. The report leaves an out-of-date run out.</source>
-        <translation>O paciente ou o projeto mudou desde esta simulação: simule de novo. O relatório omite uma simulação desatualizada.</translation>
-    </message>
-    <message>
         <source>Simulating the session…</source>
         <translation>Simulando a sessão…</translation>
     </message>
@@ -5353,8 +5341,24 @@
         <translation>Sessão</translation>
     </message>
     <message>
-        <source>Not run: %1 Correct the red fields, then press Run.</source>
-        <translation>Não simulado: %1 Corrija os campos em vermelho e clique em Simular.</translation>
+        <source>Recompute &amp;now</source>
+        <translation>Recalcular ago&amp;ra</translation>
+    </message>
+    <message>
+        <source>The session is simulated again by itself after every change; this runs it again at once.</source>
+        <translation>A sessão é simulada de novo sozinha após cada mudança; isto a simula de novo imediatamente.</translation>
+    </message>
+    <message>
+        <source>The session is simulated when this view is shown, and again after every change.</source>
+        <translation>A sessão é simulada quando esta vista é mostrada, e de novo após cada mudança.</translation>
+    </message>
+    <message>
+        <source>The patient or the design changed since this run: it is simulated again when this view is shown. The report leaves an out-of-date run out.</source>
+        <translation>O paciente ou o projeto mudou desde esta simulação: ela é refeita quando esta vista for mostrada. O relatório omite uma simulação desatualizada.</translation>
+    </message>
+    <message>
+        <source>Not computed: %1 Correct the red fields.</source>
+        <translation>Não calculado: %1 Corrija os campos em vermelho.</translation>
     </message>
 </context>
 <context>
@@ -7306,22 +7310,6 @@
         <translation>Pontos da grade:</translation>
     </message>
     <message>
-        <source>&amp;Run robustness</source>
-        <translation>&amp;Simular robustez</translation>
-    </message>
-    <message>
-        <source>Simulate the current design on every patient of the family.</source>
-        <translation>Simula o projeto atual em cada paciente da família.</translation>
-    </message>
-    <message>
-        <source>Set the ranges and press Run.</source>
-        <translation>Defina as faixas e clique em Simular.</translation>
-    </message>
-    <message>
-        <source>The patient or the design changed since this run: press Run again. The report leaves an out-of-date run out.</source>
-        <translation>O paciente ou o projeto mudou desde esta simulação: simule de novo. O relatório omite uma simulação desatualizada.</translation>
-    </message>
-    <message>
         <source>Simulating the family…</source>
         <translation>Simulando a família…</translation>
     </message>
@@ -7394,8 +7382,40 @@
         <translation>Pontos da grade</translation>
     </message>
     <message>
-        <source>Not run: %1 Correct the red fields, then press Run.</source>
-        <translation>Não simulado: %1 Corrija os campos em vermelho e clique em Simular.</translation>
+        <source>&amp;Recompute now</source>
+        <translation>&amp;Recalcular agora</translation>
+    </message>
+    <message>
+        <source>The family is recomputed by itself after every change; this runs it again at once.</source>
+        <translation>A família é recalculada sozinha após cada mudança; isto a simula de novo imediatamente.</translation>
+    </message>
+    <message>
+        <source>The family is simulated when this view is shown, and again after every change.</source>
+        <translation>A família é simulada quando esta vista é mostrada, e de novo após cada mudança.</translation>
+    </message>
+    <message>
+        <source>The patient or the design changed since this run: it is simulated again when this view is shown. The report leaves an out-of-date run out.</source>
+        <translation>O paciente ou o projeto mudou desde esta simulação: ela é refeita quando esta vista for mostrada. O relatório omite uma simulação desatualizada.</translation>
+    </message>
+    <message>
+        <source>Not computed: %1 Correct the red fields.</source>
+        <translation>Não calculado: %1 Corrija os campos em vermelho.</translation>
+    </message>
+    <message>
+        <source>Simulating a coarser grid first, then the whole family…</source>
+        <translation>Simulando primeiro uma grade mais grossa, depois a família inteira…</translation>
+    </message>
+    <message>
+        <source>Simulating the first %1 patients, then the whole family…</source>
+        <translation>Simulando os primeiros %1 pacientes, depois a família inteira…</translation>
+    </message>
+    <message>
+        <source>A coarser grid of %1 patients shown (simulated in %2 ms); simulating the whole family…</source>
+        <translation>Uma grade mais grossa de %1 pacientes mostrada (simulada em %2 ms); simulando a família inteira…</translation>
+    </message>
+    <message>
+        <source>First %1 patients shown (simulated in %2 ms); simulating the whole family…</source>
+        <translation>Primeiros %1 pacientes mostrados (simulados em %2 ms); simulando a família inteira…</translation>
     </message>
 </context>
 <context>
