@@ -119,6 +119,17 @@ void CheckedSpinBox::setValue(double value)
     refreshState();
 }
 
+bool CheckedSpinBox::showValue(double value)
+{
+    setValue(value);
+    if (this->value() == value)
+        return true;
+    QLocale loc = locale();
+    loc.setNumberOptions(QLocale::OmitGroupSeparator);
+    lineEdit()->setText(prefix() + loc.toString(value, 'g', 15) + suffix()); // held and flagged by textEdited
+    return false;
+}
+
 QString CheckedSpinBox::stripped(const QString &text) const
 {
     QString s = text;

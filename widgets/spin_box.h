@@ -37,6 +37,9 @@ public:
 
     /// Shows `value` (a held wrong entry is discarded). Hides QDoubleSpinBox::setValue.
     void setValue(double value);
+    /// Shows `value` from a file as it is: as setValue when the field can hold it exactly; outside the range or
+    /// finer than the decimals it is kept in full and flagged (never clamped or rounded). True when acceptable.
+    bool showValue(double value);
 
     QValidator::State validate(QString &text, int &pos) const override;
     void fixup(QString &text) const override;

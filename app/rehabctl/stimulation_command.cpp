@@ -138,7 +138,7 @@ Options stimulationOptions()
         opt("max-charge-uc", "Envelope: largest charge per phase Q = I PW.", "uC", "65").unit("uC").range("above 0"),
         opt("electrode-cm2", "Electrode area, for the charge density.", "cm2", "25").unit("cm2").range("above 0"),
         opt("max-density-uc-cm2", "Envelope: largest charge density per phase.", "uC/cm2", "2.6").unit("uC/cm2").range("above 0"),
-        opt("max-energy-mj", "Envelope: largest energy per pulse into --load-ohm (IEC 60601-2-10: 300 mJ into 500 ohm).", "mJ", "300").unit("mJ").range("above 0"),
+        opt("max-energy-mj", "Envelope: largest energy per pulse into --load-ohm (IEC 60601-2-10: 300 mJ into 500 ohm).", "mJ", "300").unit("mJ").range("above 0, at most 300 (IEC 60601-2-10)"),
         opt("load-ohm", "The load the energy is computed into.", "ohm", "500").unit("ohm").range("above 0"),
         opt("slew-pw-us", "Envelope: largest pulse width change per pulse.", "us", "50").unit("us").range("above 0"),
         opt("slew-current-ma", "Envelope: largest current change per pulse.", "mA", "10").unit("mA").range("above 0"),
@@ -194,6 +194,8 @@ int runStimulationCommand(const QCommandLineParser &p)
     e.maxPulseWidthStepUs = positive(p, "slew-pw-us", e.maxPulseWidthStepUs);
     e.maxCurrentStepMa = positive(p, "slew-current-ma", e.maxCurrentStepMa);
     e.maxFrequencyStepHz = positive(p, "slew-frequency-hz", e.maxFrequencyStepHz);
+    if (auto err = validateEnvelope(e)) // the IEC 60601-2-10 ceiling among them: refused, never clamped
+        throw UsageError(QStringLiteral("the safety envelope: %1").arg(*err));
     spec.linearize = !p.isSet(QStringLiteral("no-linearize"));
     if (auto s = optionalDouble(p, QStringLiteral("stop-at-s"))) {
         if (*s < 0.0)

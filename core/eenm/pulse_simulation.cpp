@@ -6,6 +6,7 @@
 #include "core/control/state_space.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 
 #include <Eigen/Dense>
 
@@ -76,8 +77,7 @@ std::optional<QString> validatePulseSimulation(const PulseSimulationSpec &s)
     if (s.linearize && s.stimulator.modulation == Modulation::Frequency &&
         s.recruitment.activation(s.stimulator.currentMa * s.stimulator.pulseWidthUs * 1e-3) <= 0.0)
         return tr("in frequency modulation the fixed pulse (%1 us at %2 mA) must be above the recruitment threshold")
-            .arg(s.stimulator.pulseWidthUs)
-            .arg(s.stimulator.currentMa);
+            .arg(QLocale().toString(s.stimulator.pulseWidthUs, 'g', 4), QLocale().toString(s.stimulator.currentMa, 'g', 4));
     return std::nullopt;
 }
 
@@ -143,7 +143,7 @@ PulseSimulationResult simulatePulses(const PulseSimulationSpec &s)
         const double y = rc.maxForceN * c.dot(x);
         if (s.stopAtS && !limiter.stopped() && tk + eps >= *s.stopAtS) {
             limiter.stop();
-            out.stoppedAtS = tk;
+            out.stoppedAtS = *s.stopAtS;
         }
 
         // the firmware's PID law, its output held in uLo .. uHi with conditional integration
@@ -198,6 +198,10 @@ PulseSimulationResult simulatePulses(const PulseSimulationSpec &s)
             if (tp - tNow > eps)
                 x = expAt(tp - tNow) * x;
             tNow = tp;
+            if (s.stopAtS && !limiter.stopped() && tp + eps >= *s.stopAtS) { // no pulse at or after the stop
+                limiter.stop();
+                out.stoppedAtS = *s.stopAtS;
+            }
             const std::optional<double> value = limiter.next(command);
             if (value && command && std::abs(*value - *command) > 1e-9 * std::max(1.0, std::abs(*command)))
                 ++out.slewLimitedPulses;

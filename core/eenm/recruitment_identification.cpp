@@ -5,6 +5,7 @@
 #include "core/eenm/patient_identification.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 
 #include <Eigen/Dense>
 
@@ -50,7 +51,9 @@ RecruitmentFit fromVector(const Eigen::Vector3d &p)
 
 QString number(double v)
 {
-    return QString::number(v, 'g', 4);
+    QLocale loc; // the user's language: a decimal comma in pt_BR
+    loc.setNumberOptions(QLocale::OmitGroupSeparator);
+    return loc.toString(v, 'g', 4);
 }
 } // namespace
 

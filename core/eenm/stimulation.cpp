@@ -218,6 +218,9 @@ std::optional<QString> validateEnvelope(const SafetyEnvelope &e)
     for (double v : values)
         if (!positive(v))
             return tr("every limit of the safety envelope, the electrode area and the load must be above 0");
+    if (e.maxEnergyPerPulseMj > IecMaxEnergyPerPulseMj)
+        return tr("the largest energy per pulse %1 mJ is above the %2 mJ that IEC 60601-2-10 allows; it can be lowered, never raised")
+            .arg(number(e.maxEnergyPerPulseMj), number(IecMaxEnergyPerPulseMj));
     return std::nullopt;
 }
 
@@ -250,6 +253,11 @@ QStringList EnvelopeCheck::violations() const
 
 EnvelopeCheck checkPulse(const Pulse &p, const SafetyEnvelope &e)
 {
+    if (auto err = validateEnvelope(e)) {
+        EnvelopeCheck unchecked;
+        unchecked.error = *err;
+        return unchecked;
+    }
     const double q = p.chargePerPhaseUc();
     const struct {
         const char *key, *unit;
@@ -273,11 +281,17 @@ EnvelopeCheck checkPulse(const Pulse &p, const SafetyEnvelope &e)
         if (m.exceeded())
             c.exceeded.push_back(m);
     }
+    c.checked = true;
     return c;
 }
 
 EnvelopeCheck checkStimulator(const StimulatorSpec &s, const SafetyEnvelope &e)
 {
+    if (auto err = validateStimulator(s)) {
+        EnvelopeCheck unchecked;
+        unchecked.error = *err;
+        return unchecked;
+    }
     return checkPulse(largestPulse(s), e);
 }
 

@@ -94,6 +94,7 @@ std::optional<QString> validateRecruitment(const RecruitmentCurve &c);
 /// The hard limits per channel that stand between any controller and the patient. A pulse outside any is refused,
 /// never clamped. The energy limit is IEC 60601-2-10's 300 mJ per pulse into 500 ohm; the other defaults are the
 /// RehaStim 2's ranges (500 us, 130 mA) and workbench defaults the clinician replaces with the patient's own.
+/// The energy limit can be lowered, never raised above 300 mJ (at any load).
 struct SafetyEnvelope {
     double maxPulseWidthUs = 500.0;
     double maxCurrentMa = 130.0;
@@ -111,6 +112,9 @@ struct SafetyEnvelope {
     QString setBy; ///< who set these limits (clinician's name), for the patient file and the report
 };
 
+/// The IEC 60601-2-10 ceiling of the energy per pulse [mJ]: a limit above it is refused.
+inline constexpr double IecMaxEnergyPerPulseMj = 300.0;
+
 std::optional<QString> validateEnvelope(const SafetyEnvelope &e);
 
 /// One limit of the envelope and how close a pulse comes to it.
@@ -121,22 +125,26 @@ struct LimitMargin {
     double limit = 0.0;
     double margin = 0.0;    ///< limit - value (negative: exceeded by that much)
     double marginPct = 0.0; ///< 100 margin / limit
-    bool exceeded() const { return margin < 0.0; }
+    bool exceeded() const { return !(margin >= 0.0); } ///< NaN counts as exceeded
 };
 
 struct EnvelopeCheck {
     std::vector<LimitMargin> margins; ///< every limit, in the order above
     std::vector<LimitMargin> exceeded; ///< the limits the pulse exceeds
-    bool within() const { return exceeded.empty(); }
+    /// The pulse was checked against a valid envelope; a default-constructed check is not, and is never within.
+    bool checked = false;
+    QString error; ///< why it was not checked (an invalid envelope or stimulator)
+    bool within() const { return checked && exceeded.empty(); }
     /// Translated: "charge per phase 70 uC exceeds its limit of 65 uC by 5 uC (7.7 %)", one per exceeded limit.
     QStringList violations() const;
 };
 
 QString limitName(const QString &key); ///< translated name of a limit key ("charge per phase")
 
-/// Checks one pulse against every limit.
+/// Checks one pulse against every limit; an invalid envelope leaves it unchecked (error set, never within).
 EnvelopeCheck checkPulse(const Pulse &pulse, const SafetyEnvelope &envelope);
-/// Checks the stimulator's law: its largest pulse (every pulse the law makes is at most this one).
+/// Checks the stimulator's law: its largest pulse (every pulse the law makes is at most this one). An invalid
+/// stimulator or envelope leaves it unchecked (error set, never within).
 EnvelopeCheck checkStimulator(const StimulatorSpec &s, const SafetyEnvelope &envelope);
 
 /// The slew limit per pulse on the modulated parameter. From no pulse the ramp starts at the parameter's minimum.

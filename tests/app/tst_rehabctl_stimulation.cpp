@@ -16,6 +16,8 @@ private slots:
     void stimulationJson();
     void everyLimitExitsTwo_data();
     void everyLimitExitsTwo();
+    void energyLimitAboveTheStandardRefused_data();
+    void energyLimitAboveTheStandardRefused();
     void recruitmentFromTheExample();
     void recruitmentRefusals_data();
     void recruitmentRefusals();
@@ -92,6 +94,28 @@ void TestRehabctlStimulation::everyLimitExitsTwo()
             exceeded << m.toObject().value("limit").toString();
     QCOMPARE(exceeded, QStringList{limit});
     QVERIFY(!r.json().contains("simulation")); // refused before any pulse
+}
+
+void TestRehabctlStimulation::energyLimitAboveTheStandardRefused_data()
+{
+    QTest::addColumn<QStringList>("args");
+    // 1 A x 500 us biphasic into 500 ohm: a 500 mJ pulse, which a raised limit of 1000 mJ would let through
+    const QStringList amp{"--current-range-ma", "1:2000", "--current-ma", "1000", "--max-current-ma", "2000",
+                          "--max-charge-uc", "1000", "--max-density-uc-cm2", "100"};
+    QTest::newRow("1000 mJ into 500 ohm") << amp + QStringList{"--max-energy-mj", "1000"};
+    QTest::newRow("1000 mJ into 1000 ohm") << amp + QStringList{"--max-energy-mj", "1000", "--load-ohm", "1000"};
+    QTest::newRow("300.5 mJ, small pulse") << QStringList{"--max-energy-mj", "300.5"};
+}
+
+/// IEC 60601-2-10's 300 mJ per pulse can be lowered, never raised: refused before any pulse, in words.
+void TestRehabctlStimulation::energyLimitAboveTheStandardRefused()
+{
+    QFETCH(QStringList, args);
+    const auto r = rehabctl(QStringList{"eenm", "stimulation", "--preset", "avg", "--json"} + args);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(QString::fromUtf8(r.err).contains(QStringLiteral("IEC 60601-2-10")), r.err.constData());
+    QVERIFY2(QString::fromUtf8(r.err).contains(QStringLiteral("300 mJ")), r.err.constData());
+    QVERIFY(!QString::fromUtf8(r.out).contains(QStringLiteral("simulation")));
 }
 
 void TestRehabctlStimulation::recruitmentFromTheExample()

@@ -9,6 +9,9 @@
 #include "widgets/spin_box.h"
 
 #include <QCheckBox>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QTabWidget>
@@ -126,6 +129,230 @@ private slots:
         StimulationView *view = shownView(tab);
         QCOMPARE(view->settings().envelope.maxCurrentMa, 60.0);
         QCOMPARE(view->settings().envelope.setBy, QStringLiteral("Dr. Silva"));
+    }
+
+    /// A law that cannot be checked (here an invalid stimulator from the settings) is never "within" in the report.
+    void reportNeverWithinUnchecked()
+    {
+        QTemporaryDir dir;
+        EenmTab tab;
+        tab.resize(1280, 800);
+        tab.show();
+        StimulationView *view = shownView(tab);
+        QVERIFY(view);
+        eenm::StimulationSettings bad;
+        bad.stimulator.currentMaxMa = 30.0; // the fixed 40 mA outside the stimulator's 1 .. 30 mA
+        view->setSettings(bad);
+        QVERIFY(!view->currentRun().law.checked);
+        QVERIFY(!view->currentRun().law.within());
+        QVERIFY(view->currentRun().error.contains(QStringLiteral("fixed current")));
+        const QString pdf = dir.filePath(QStringLiteral("r.pdf"));
+        const auto e = tab.exportReport(pdf);
+        QVERIFY2(!e, e ? qPrintable(*e) : "");
+        const QString text = test::pdfText(pdf).simplified();
+        QVERIFY2(text.contains(QStringLiteral("NOT CHECKED")), qPrintable(text.right(3000)));
+        QVERIFY(text.contains(QStringLiteral("fixed current")));
+        QVERIFY(!text.contains(QStringLiteral("within every limit")));
+    }
+
+    /// A recruitment curve that cannot be used still has the law checked: the margins, and why nothing was simulated.
+    void lawCheckedWithoutACurve()
+    {
+        EenmTab tab;
+        tab.resize(1280, 800);
+        tab.show();
+        StimulationView *view = shownView(tab);
+        QVERIFY(view);
+        test::typeInto(view->findChild<widgets::CheckedSpinBox *>(QStringLiteral("stimThresholdSpin")), QStringLiteral("20"));
+        QTRY_VERIFY(!view->currentRun().error.isEmpty());
+        QVERIFY(view->currentRun().law.checked);
+        QCOMPARE(int(view->currentRun().law.margins.size()), 6);
+        QVERIFY(!view->currentRun().linearized);
+        QCOMPARE(view->findChild<QTableWidget *>(QStringLiteral("stimMarginsTable"))->rowCount(), 6);
+    }
+
+    /// Open and save keep every stimulation setting of the file exactly, the ones the view has no field for too.
+    void openSaveKeepsTheFileExactly()
+    {
+        QTemporaryDir dir;
+        const QString in = dir.filePath(QStringLiteral("in.json")), out = dir.filePath(QStringLiteral("out.json"));
+        eenm::StudySpec spec;
+        spec.patient = *eenm::presetPatient(QStringLiteral("avg"));
+        eenm::StimulationSettings st;
+        st.stimulator.inputMinV = 0.01;
+        st.stimulator.inputMaxV = 0.09;
+        st.stimulator.pulseWidthMinUs = 30.0;
+        st.stimulator.pulseWidthMaxUs = 450.0;
+        st.stimulator.currentMinMa = 2.0;
+        st.stimulator.currentMaxMa = 100.0;
+        st.stimulator.frequencyMinHz = 15.0;
+        st.stimulator.frequencyMaxHz = 80.0;
+        st.stimulator.biphasic = false;
+        st.stimulator.interphaseGapUs = 50.0;
+        st.recruitment.thresholdUc = 3.99;
+        st.recruitment.saturationUc = 15.5;
+        st.envelope.maxChargePerPhaseUc = 6.55; // the largest pulse is refused: kept all the same
+        st.envelope.loadOhm = 1000.0;
+        st.envelope.maxCurrentStepMa = 5.0;
+        st.envelope.maxFrequencyStepHz = 3.0;
+        st.envelope.maxPulseWidthStepUs = 12.5;
+        st.envelope.setBy = QStringLiteral("Dra. Ana Prado");
+        spec.stimulation = st;
+        QVERIFY(!io::writePatientFile(in, spec));
+        EenmTab tab;
+        tab.show();
+        QVERIFY(shownView(tab));
+        const auto opened = tab.openPatient(in);
+        QVERIFY2(!opened, opened ? qPrintable(*opened) : "");
+        QVERIFY(!tab.isModified());
+        const auto saved = tab.savePatient(out);
+        QVERIFY2(!saved, saved ? qPrintable(*saved) : "");
+        const auto stimulationOf = [](const QString &path) {
+            QFile f(path);
+            return f.open(QIODevice::ReadOnly) ? QJsonDocument::fromJson(f.readAll()).object().value(QStringLiteral("stimulation")).toObject()
+                                               : QJsonObject();
+        };
+        QVERIFY(!stimulationOf(in).isEmpty());
+        QCOMPARE(stimulationOf(out), stimulationOf(in));
+    }
+
+    void fileValueTheFieldCannotHoldIsFlagged_data()
+    {
+        QTest::addColumn<int>("which");
+        QTest::addColumn<QString>("field");
+        QTest::addColumn<QString>("entry");
+        QTest::newRow("current below the field's range") << 0 << "stimCurrentSpin" << "0.5";
+        QTest::newRow("pulse width finer than the field") << 1 << "stimPulseWidthSpin" << "99.8";
+        QTest::newRow("charge finer than the field") << 2 << "stimMaxChargeSpin" << "6.555";
+    }
+
+    /// Kept and flagged, never clamped or rounded; the value stays the file's, and it blocks the save.
+    void fileValueTheFieldCannotHoldIsFlagged()
+    {
+        QFETCH(int, which);
+        QFETCH(QString, field);
+        QFETCH(QString, entry);
+        eenm::StimulationSettings st;
+        double expected = 0.0;
+        switch (which) {
+        case 0: st.stimulator.currentMinMa = 0.1; st.stimulator.currentMa = expected = 0.5; break;
+        case 1: st.stimulator.pulseWidthUs = expected = 99.8; break;
+        default: st.envelope.maxChargePerPhaseUc = expected = 6.555; break;
+        }
+        EenmTab tab;
+        tab.show();
+        StimulationView *view = shownView(tab);
+        QVERIFY(view);
+        eenm::StudySpec spec = tab.studySpec();
+        spec.stimulation = st;
+        tab.setStudySpec(spec);
+        auto *box = view->findChild<widgets::CheckedSpinBox *>(field);
+        QVERIFY(box);
+        QCOMPARE(box->entry(), entry);
+        QVERIFY(!box->isAcceptable());
+        QVERIFY(!view->isAcceptable());
+        const eenm::StimulationSettings got = view->settings();
+        QCOMPARE(which == 0 ? got.stimulator.currentMa : which == 1 ? got.stimulator.pulseWidthUs : got.envelope.maxChargePerPhaseUc,
+                 expected);
+        QTemporaryDir dir;
+        const auto saved = tab.savePatient(dir.filePath(QStringLiteral("p.json")));
+        QVERIFY(saved && saved->contains(box->fieldName()));
+    }
+
+    void nextPatientStartsFromTheDefaults_data()
+    {
+        QTest::addColumn<bool>("newPatient");
+        QTest::newRow("new patient") << true;
+        QTest::newRow("a file without stimulation settings") << false;
+    }
+
+    /// Patient A's limits and who set them never reach patient B.
+    void nextPatientStartsFromTheDefaults()
+    {
+        QFETCH(bool, newPatient);
+        QTemporaryDir dir;
+        const QString a = dir.filePath(QStringLiteral("a.json")), b = dir.filePath(QStringLiteral("b.json"));
+        eenm::StudySpec spec;
+        spec.patient = *eenm::presetPatient(QStringLiteral("avg"));
+        QVERIFY(!io::writePatientFile(b, spec)); // no stimulation section
+        eenm::StimulationSettings st;
+        st.envelope.maxCurrentMa = 60.0;
+        st.envelope.setBy = QStringLiteral("Dr. Silva");
+        spec.stimulation = st;
+        QVERIFY(!io::writePatientFile(a, spec));
+        EenmTab tab;
+        tab.show();
+        StimulationView *view = shownView(tab);
+        QVERIFY(view);
+        QVERIFY(!tab.openPatient(a));
+        QCOMPARE(view->settings().envelope.setBy, QStringLiteral("Dr. Silva"));
+        if (newPatient)
+            tab.newPatient();
+        else
+            QVERIFY(!tab.openPatient(b));
+        QVERIFY(!view->hasSettings());
+        QVERIFY(!tab.studySpec().stimulation);
+        QCOMPARE(view->settings().envelope.maxCurrentMa, eenm::SafetyEnvelope{}.maxCurrentMa);
+        QVERIFY(view->settings().envelope.setBy.isEmpty());
+        QCOMPARE(view->findChild<widgets::CheckedSpinBox *>(QStringLiteral("stimMaxCurrentSpin"))->value(), 130.0);
+        QVERIFY(view->findChild<QLineEdit *>(QStringLiteral("stimSetByEdit"))->text().isEmpty());
+    }
+
+    void invalidEntryBlocksAndModifies_data()
+    {
+        QTest::addColumn<QString>("field");
+        QTest::addColumn<QString>("typed");
+        QTest::addColumn<QString>("name");
+        QTest::newRow("charge above its range") << "stimMaxChargeSpin" << "5000" << "Largest charge per phase";
+        QTest::newRow("energy above IEC's 300 mJ") << "stimMaxEnergySpin" << "1000" << "Largest energy per pulse";
+        QTest::newRow("current, too many decimals") << "stimCurrentSpin" << "40.55" << "Current";
+    }
+
+    /// A red field is never used as its last valid number: the verdict, the save and the report name it.
+    void invalidEntryBlocksAndModifies()
+    {
+        QFETCH(QString, field);
+        QFETCH(QString, typed);
+        QFETCH(QString, name);
+        EenmTab tab;
+        tab.resize(1280, 800);
+        tab.show();
+        StimulationView *view = shownView(tab);
+        QVERIFY(view);
+        QVERIFY(!tab.isModified());
+        test::typeInto(view->findChild<widgets::CheckedSpinBox *>(field), typed);
+        QVERIFY(tab.isModified());
+        QVERIFY(!view->isAcceptable());
+        QVERIFY(!view->problems().isEmpty() && view->problems().front().contains(name));
+        QVERIFY(!view->currentRun().law.within());
+        QVERIFY(!view->currentRun().linearized);
+        auto *verdict = view->findChild<QLabel *>(QStringLiteral("stimVerdictLabel"));
+        QVERIFY2(verdict->text().contains(name) && !verdict->text().contains(QStringLiteral("Within")), qPrintable(verdict->text()));
+        QTemporaryDir dir;
+        const auto saved = tab.savePatient(dir.filePath(QStringLiteral("p.json")));
+        QVERIFY(saved && saved->contains(name));
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("p.json"))));
+        const auto report = tab.exportReport(dir.filePath(QStringLiteral("r.pdf")));
+        QVERIFY(report && report->contains(name));
+    }
+
+    /// The patient's curve is kept as identified, in charge per phase: the stimulator's current does not rescale it.
+    void currentDoesNotRescaleTheCurve()
+    {
+        EenmTab tab;
+        tab.resize(1280, 800);
+        tab.show();
+        StimulationView *view = shownView(tab);
+        QVERIFY(view);
+        const eenm::RecruitmentCurve before = view->settings().recruitment;
+        test::typeInto(view->findChild<widgets::CheckedSpinBox *>(QStringLiteral("stimCurrentSpin")), QStringLiteral("20"));
+        QTRY_COMPARE(view->settings().stimulator.currentMa, 20.0);
+        QCOMPARE(view->settings().recruitment.thresholdUc, before.thresholdUc);
+        QCOMPARE(view->settings().recruitment.saturationUc, before.saturationUc);
+        QCOMPARE(tab.studySpec().stimulation->recruitment.thresholdUc, before.thresholdUc);
+        // shown in the pulse widths the clinician reads at this current: 4 uC at 20 mA is 200 us
+        auto *hint = view->findChild<QLabel *>(QStringLiteral("stimCurveHintLabel"));
+        QVERIFY2(hint && hint->text().contains(QStringLiteral("200 µs")), hint ? qPrintable(hint->text()) : "");
     }
 };
 

@@ -201,6 +201,10 @@ EenmTab::EenmTab(QWidget *parent)
         setModified(true); // the specifications are part of the saved session
         scheduleDesign();
     });
+    connect(m_stimulation, &StimulationView::changed, this, [this] {
+        setModified(true); // the stimulation settings are saved with the patient
+        scheduleDesign();  // a wrong entry marks the design stale, naming the field; fixed, it designs again
+    });
 
     // every field of the tab takes the wheel only when focused; the wheel scrolls the panels
     guardWheelIn(this);
@@ -222,6 +226,8 @@ void EenmTab::setStudySpec(const StudySpec &spec)
     m_spec->setSpec(spec);
     if (spec.stimulation)
         m_stimulation->setSettings(*spec.stimulation);
+    else
+        m_stimulation->resetSettings(); // never the previous patient's limits
     designNow();
 }
 
@@ -240,14 +246,14 @@ void EenmTab::scheduleDesign()
 
 bool EenmTab::inputsAcceptable() const
 {
-    return m_patient->isAcceptable() && m_spec->isAcceptable();
+    return m_patient->isAcceptable() && m_spec->isAcceptable() && m_stimulation->isAcceptable();
 }
 
 void EenmTab::setStale(bool stale)
 {
     m_stale = stale;
     if (stale) {
-        QStringList lines = m_patient->problems() + m_spec->problems();
+        QStringList lines = m_patient->problems() + m_spec->problems() + m_stimulation->problems();
         for (QString &l : lines)
             l = l.toHtmlEscaped();
         m_staleLabel->setText(QStringLiteral("<b>%1</b><br>%2<br>%3")
@@ -335,6 +341,7 @@ void EenmTab::newPatient()
     StudySpec defaults;
     defaults.patient = p;
     m_spec->setSpec(defaults); // a new session starts from the default specifications
+    m_stimulation->resetSettings(); // and the default stimulation, not the previous patient's limits
     m_openedVersion = 0;
     m_path.clear();
     emit patientPathChanged(m_path);
@@ -351,6 +358,8 @@ std::optional<QString> EenmTab::openPatient(const QString &path)
     m_spec->setSpec(file.session);
     if (file.session.stimulation) // the patient's limits and who set them
         m_stimulation->setSettings(*file.session.stimulation);
+    else
+        m_stimulation->resetSettings(); // never the previous patient's limits
     m_openedVersion = file.version;
     m_path = path;
     emit patientPathChanged(m_path);
@@ -363,6 +372,8 @@ std::optional<QString> EenmTab::savePatient(const QString &path)
 {
     if (!m_patient->isAcceptable())
         return tr("The patient cannot be saved: %1").arg(m_patient->problems().join(QLatin1Char(' ')));
+    if (!m_stimulation->isAcceptable())
+        return tr("The patient cannot be saved: %1").arg(m_stimulation->problems().join(QLatin1Char(' ')));
     if (auto e = io::writePatientFile(path, studySpec()))
         return e;
     m_path = path;
@@ -411,6 +422,8 @@ std::optional<QString> EenmTab::exportReport(const QString &path, const Clinicia
 {
     if (m_debounce.isActive())
         designNow();
+    if (!m_stimulation->isAcceptable())
+        return tr("No report of values that are not shown: %1").arg(m_stimulation->problems().join(QLatin1Char(' ')));
     if (m_stale)
         return tr("No report of values that are not shown: fix the fields marked in red first.");
     ReportOptions options;

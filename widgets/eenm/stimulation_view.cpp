@@ -29,8 +29,16 @@ StimulationRun computeStimulationRun(const StudySpec &study, const StimulationSe
 {
     StimulationRun run;
     run.law = checkStimulator(settings.stimulator, settings.envelope);
+    if (!run.law.checked) { // an invalid stimulator or envelope: nothing is within anything
+        run.error = run.law.error;
+        return run;
+    }
     if (!run.law.within())
         return run;
+    if (auto e = validateRecruitment(settings.recruitment)) {
+        run.error = *e;
+        return run;
+    }
     const DesignResult design = designPid(study.patient, study.design);
     if (!design.design) {
         run.error = design.error;
@@ -105,7 +113,8 @@ StimulationView::StimulationView(QWidget *parent)
         s->setValue(value);
         s->setToolTip(tip);
         (into ? into : form)->addRow(label, s);
-        connect(s, &QDoubleSpinBox::valueChanged, this, &StimulationView::edited);
+        connect(s, &QDoubleSpinBox::valueChanged, this, [this, s] { edited(s); });
+        connect(s, &CheckedSpinBox::entryEdited, this, [this, s] { edited(s); }); // a wrong entry too: it blocks
         return s;
     };
     const StimulationSettings d;
@@ -120,10 +129,15 @@ StimulationView::StimulationView(QWidget *parent)
     m_shape->addItem(tr("Piecewise linear"), QStringLiteral("linear"));
     m_shape->addItem(tr("Sigmoid"), QStringLiteral("sigmoid"));
     form->addRow(tr("Recruitment curve:"), m_shape);
-    m_threshold = spin("stimThresholdSpin", 0, 500, 0, 5, 100, tr(" µs"), tr("Threshold:"),
-                       tr("No force below this pulse width (about 100 µs is only a typical figure: identify the patient's)."), nullptr);
-    m_saturation = spin("stimSaturationSpin", 1, 1000, 0, 5, 400, tr(" µs"), tr("Saturation:"),
-                        tr("The plateau force above this pulse width."), nullptr);
+    // the patient's curve in charge per phase, as identified: the stimulator's current does not rescale it
+    m_threshold = spin("stimThresholdSpin", 0, 500, 2, 0.5, d.recruitment.thresholdUc, tr(" µC"), tr("Threshold:"),
+                       tr("No force below this charge per phase (100 µs at 40 mA is only a typical figure: identify the patient's)."), nullptr);
+    m_saturation = spin("stimSaturationSpin", 0.01, 1000, 2, 0.5, d.recruitment.saturationUc, tr(" µC"), tr("Saturation:"),
+                        tr("The plateau force above this charge per phase."), nullptr);
+    m_curveHint = new QLabel(this);
+    m_curveHint->setObjectName(QStringLiteral("stimCurveHintLabel"));
+    m_curveHint->setWordWrap(true);
+    form->addRow(m_curveHint);
     m_maxForce = spin("stimMaxForceSpin", 0.01, 1000, 2, 0.1, d.recruitment.maxForceN, tr(" N"), tr("Plateau force:"),
                       tr("The force at full recruitment."), nullptr);
     m_linearize = new QCheckBox(tr("Linearize (inverse of the recruitment curve)"), this);
@@ -138,7 +152,7 @@ StimulationView::StimulationView(QWidget *parent)
     m_maxPw = spin("stimMaxPulseWidthSpin", 1, 1000, 0, 10, d.envelope.maxPulseWidthUs, tr(" µs"), tr("Largest pulse width:"), QString(), env);
     m_maxCurrent = spin("stimMaxCurrentSpin", 1, 500, 1, 1, d.envelope.maxCurrentMa, tr(" mA"), tr("Largest current:"), QString(), env);
     m_maxFrequency = spin("stimMaxFrequencySpin", 1, 200, 1, 1, d.envelope.maxFrequencyHz, tr(" Hz"), tr("Largest frequency:"), QString(), env);
-    m_maxCharge = spin("stimMaxChargeSpin", 0.1, 500, 1, 1, d.envelope.maxChargePerPhaseUc, tr(" µC"), tr("Largest charge per phase:"),
+    m_maxCharge = spin("stimMaxChargeSpin", 0.1, 500, 2, 1, d.envelope.maxChargePerPhaseUc, tr(" µC"), tr("Largest charge per phase:"),
                        tr("Q = I × PW"), env);
     m_area = spin("stimElectrodeAreaSpin", 0.1, 500, 1, 1, d.envelope.electrodeAreaCm2, tr(" cm²"), tr("Electrode area:"), QString(), env);
     m_maxDensity = spin("stimMaxDensitySpin", 0.01, 100, 2, 0.1, d.envelope.maxChargeDensityUcPerCm2, tr(" µC/cm²"),
@@ -215,33 +229,64 @@ StimulationView::StimulationView(QWidget *parent)
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(scroll);
 
-    connect(m_modulation, &QComboBox::currentIndexChanged, this, &StimulationView::edited);
-    connect(m_shape, &QComboBox::currentIndexChanged, this, &StimulationView::edited);
-    connect(m_setBy, &QLineEdit::textEdited, this, &StimulationView::edited);
+    connect(m_modulation, &QComboBox::currentIndexChanged, this, [this] { edited(m_modulation); });
+    connect(m_shape, &QComboBox::currentIndexChanged, this, [this] { edited(m_shape); });
+    connect(m_setBy, &QLineEdit::textEdited, this, [this] { edited(m_setBy); });
     connect(m_linearize, &QCheckBox::toggled, this, &StimulationView::showRun);
+    resetSettings();
+}
+
+QList<CheckedSpinBox *> StimulationView::fields() const
+{
+    return {m_pw,     m_current, m_frequency, m_threshold, m_saturation, m_maxForce, m_maxPw,
+            m_maxCurrent, m_maxFrequency, m_maxCharge, m_area, m_maxDensity, m_maxEnergy, m_slew};
+}
+
+bool StimulationView::isAcceptable() const
+{
+    for (const CheckedSpinBox *f : fields())
+        if (!f->isAcceptable())
+            return false;
+    return true;
+}
+
+QStringList StimulationView::problems() const
+{
+    QStringList out;
+    for (const CheckedSpinBox *f : fields())
+        if (auto p = f->problem())
+            out << *p;
+    return out;
 }
 
 StimulationSettings StimulationView::settings() const
 {
-    StimulationSettings s;
-    s.stimulator.modulation = modulationFromKey(m_modulation->currentData().toString()).value_or(Modulation::PulseWidth);
-    s.stimulator.pulseWidthUs = m_pw->value();
-    s.stimulator.currentMa = m_current->value();
-    s.stimulator.frequencyHz = m_frequency->value();
-    s.recruitment.shape = recruitmentShapeFromKey(m_shape->currentData().toString()).value_or(RecruitmentCurve::Shape::PiecewiseLinear);
-    s.recruitment.thresholdUc = m_current->value() * m_threshold->value() * 1e-3;
-    s.recruitment.saturationUc = m_current->value() * m_saturation->value() * 1e-3;
-    s.recruitment.maxForceN = m_maxForce->value();
+    StimulationSettings s = m_base;
+    const auto take = [this](const CheckedSpinBox *field, double &into) {
+        if (m_edited.contains(field))
+            into = field->value();
+    };
+    if (m_edited.contains(m_modulation))
+        s.stimulator.modulation = modulationFromKey(m_modulation->currentData().toString()).value_or(Modulation::PulseWidth);
+    take(m_pw, s.stimulator.pulseWidthUs);
+    take(m_current, s.stimulator.currentMa);
+    take(m_frequency, s.stimulator.frequencyHz);
+    if (m_edited.contains(m_shape))
+        s.recruitment.shape = recruitmentShapeFromKey(m_shape->currentData().toString()).value_or(RecruitmentCurve::Shape::PiecewiseLinear);
+    take(m_threshold, s.recruitment.thresholdUc);
+    take(m_saturation, s.recruitment.saturationUc);
+    take(m_maxForce, s.recruitment.maxForceN);
     SafetyEnvelope &e = s.envelope;
-    e.maxPulseWidthUs = m_maxPw->value();
-    e.maxCurrentMa = m_maxCurrent->value();
-    e.maxFrequencyHz = m_maxFrequency->value();
-    e.maxChargePerPhaseUc = m_maxCharge->value();
-    e.electrodeAreaCm2 = m_area->value();
-    e.maxChargeDensityUcPerCm2 = m_maxDensity->value();
-    e.maxEnergyPerPulseMj = m_maxEnergy->value();
-    e.maxPulseWidthStepUs = m_slew->value();
-    e.setBy = m_setBy->text();
+    take(m_maxPw, e.maxPulseWidthUs);
+    take(m_maxCurrent, e.maxCurrentMa);
+    take(m_maxFrequency, e.maxFrequencyHz);
+    take(m_maxCharge, e.maxChargePerPhaseUc);
+    take(m_area, e.electrodeAreaCm2);
+    take(m_maxDensity, e.maxChargeDensityUcPerCm2);
+    take(m_maxEnergy, e.maxEnergyPerPulseMj);
+    take(m_slew, e.maxPulseWidthStepUs);
+    if (m_edited.contains(m_setBy))
+        e.setBy = m_setBy->text();
     return s;
 }
 
@@ -253,30 +298,44 @@ void StimulationView::setSettings(const StimulationSettings &s)
                                        QSignalBlocker(m_maxCurrent), QSignalBlocker(m_maxFrequency), QSignalBlocker(m_maxCharge),
                                        QSignalBlocker(m_area), QSignalBlocker(m_maxDensity), QSignalBlocker(m_maxEnergy),
                                        QSignalBlocker(m_slew)};
+    m_base = s;
+    m_edited.clear();
     m_modulation->setCurrentIndex(m_modulation->findData(modulationKey(s.stimulator.modulation)));
     m_shape->setCurrentIndex(m_shape->findData(recruitmentShapeKey(s.recruitment.shape)));
-    m_pw->setValue(s.stimulator.pulseWidthUs);
-    m_current->setValue(s.stimulator.currentMa);
-    m_frequency->setValue(s.stimulator.frequencyHz);
-    m_threshold->setValue(s.recruitment.thresholdUc * 1e3 / s.stimulator.currentMa);
-    m_saturation->setValue(s.recruitment.saturationUc * 1e3 / s.stimulator.currentMa);
-    m_maxForce->setValue(s.recruitment.maxForceN);
-    m_maxPw->setValue(s.envelope.maxPulseWidthUs);
-    m_maxCurrent->setValue(s.envelope.maxCurrentMa);
-    m_maxFrequency->setValue(s.envelope.maxFrequencyHz);
-    m_maxCharge->setValue(s.envelope.maxChargePerPhaseUc);
-    m_area->setValue(s.envelope.electrodeAreaCm2);
-    m_maxDensity->setValue(s.envelope.maxChargeDensityUcPerCm2);
-    m_maxEnergy->setValue(s.envelope.maxEnergyPerPulseMj);
-    m_slew->setValue(s.envelope.maxPulseWidthStepUs);
+    // kept and flagged, never clamped or rounded: a value the field cannot hold stays the file's
+    m_pw->showValue(s.stimulator.pulseWidthUs);
+    m_current->showValue(s.stimulator.currentMa);
+    m_frequency->showValue(s.stimulator.frequencyHz);
+    m_threshold->showValue(s.recruitment.thresholdUc);
+    m_saturation->showValue(s.recruitment.saturationUc);
+    m_maxForce->showValue(s.recruitment.maxForceN);
+    m_maxPw->showValue(s.envelope.maxPulseWidthUs);
+    m_maxCurrent->showValue(s.envelope.maxCurrentMa);
+    m_maxFrequency->showValue(s.envelope.maxFrequencyHz);
+    m_maxCharge->showValue(s.envelope.maxChargePerPhaseUc);
+    m_area->showValue(s.envelope.electrodeAreaCm2);
+    m_maxDensity->showValue(s.envelope.maxChargeDensityUcPerCm2);
+    m_maxEnergy->showValue(s.envelope.maxEnergyPerPulseMj);
+    m_slew->showValue(s.envelope.maxPulseWidthStepUs);
     m_setBy->setText(s.envelope.setBy);
     m_kept = true;
-    recompute();
+    if (isVisible())
+        recompute();
+    else
+        m_dirty = true;
 }
 
-void StimulationView::edited()
+void StimulationView::resetSettings()
 {
+    setSettings(StimulationSettings{});
+    m_kept = false;
+}
+
+void StimulationView::edited(QObject *field)
+{
+    m_edited.insert(field);
     m_kept = true;
+    emit changed();
     recompute();
 }
 
@@ -312,12 +371,13 @@ void StimulationView::recompute()
     m_dirty = false;
     const StimulationSettings s = settings();
     m_run = {};
-    if (auto e = validateStimulator(s.stimulator))
-        m_run.error = *e;
-    else if (auto e2 = validateRecruitment(s.recruitment))
-        m_run.error = *e2;
-    else
-        m_run = computeStimulationRun(m_spec, s);
+    if (!isAcceptable()) { // an entry the field cannot use: nothing checked, nothing simulated
+        m_run.error = tr("Not checked: these entries cannot be used. %1").arg(problems().join(QLatin1Char(' ')));
+        showRun();
+        return;
+    }
+    // the law's largest pulse against the envelope needs no recruitment curve: always checked
+    m_run = computeStimulationRun(m_spec, s);
     showRun();
 }
 
@@ -352,6 +412,9 @@ void StimulationView::showRun()
     }
 
     const StimulationSettings s = settings();
+    m_curveHint->setText(tr("Threshold %1 µs and saturation %2 µs at the fixed current of %3 mA.")
+                             .arg(n(s.recruitment.thresholdUc * 1e3 / s.stimulator.currentMa),
+                                  n(s.recruitment.saturationUc * 1e3 / s.stimulator.currentMa), n(s.stimulator.currentMa)));
     fillRecruitmentPlot(*m_recruitment, s);
     m_pulses->clear();
     const bool lin = m_linearize->isChecked();

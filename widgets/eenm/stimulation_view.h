@@ -7,6 +7,9 @@
 
 #include <QWidget>
 
+#include <QSet>
+#include <QStringList>
+
 #include <functional>
 #include <optional>
 
@@ -46,8 +49,16 @@ public:
     void nominalChanged(const eenm::StudySpec &spec);
     /// The user changed a stimulation setting, or they came from a patient file: the patient file keeps them.
     bool hasSettings() const { return m_kept; }
-    eenm::StimulationSettings settings() const; ///< as the controls give them
+    /// The loaded (or default) settings with the fields the user edited replaced: a field not edited keeps the
+    /// file's value exactly, whatever the field can show.
+    eenm::StimulationSettings settings() const;
+    /// The settings of a patient file, kept as they are; a value a field cannot hold is shown flagged.
     void setSettings(const eenm::StimulationSettings &s);
+    /// Back to the defaults, not kept (a new patient, or a file without stimulation settings).
+    void resetSettings();
+    /// Every field holds a usable number; problems() names the ones that do not.
+    bool isAcceptable() const;
+    QStringList problems() const;
     const StimulationRun &currentRun() const { return m_run; }
     ResponsePlot *recruitmentPlot() const { return m_recruitment; }
     ResponsePlot *forcePlot() const { return m_force; }
@@ -59,16 +70,23 @@ public:
 public slots:
     void recompute();
 
+signals:
+    /// The user changed a setting (acceptable or not): the session is modified.
+    void changed();
+
 protected:
     void showEvent(QShowEvent *event) override;
     void resizeEvent(QResizeEvent *event) override;
 
 private:
     void showRun();
-    void edited();
+    void edited(QObject *field);
+    QList<CheckedSpinBox *> fields() const;
 
     eenm::StudySpec m_spec;
     bool m_kept = false;
+    eenm::StimulationSettings m_base; ///< the file's (or the default) settings the edits are applied to
+    QSet<const QObject *> m_edited;   ///< the controls the user changed since they were set
     bool m_dirty = true;
     bool m_wide = false;
     bool m_layoutSet = false;
@@ -92,6 +110,7 @@ private:
     CheckedSpinBox *m_slew = nullptr;
     QLineEdit *m_setBy = nullptr;
     QCheckBox *m_linearize = nullptr;
+    QLabel *m_curveHint = nullptr;
     QLabel *m_verdict = nullptr;
     QTableWidget *m_margins = nullptr;
     ResponsePlot *m_recruitment = nullptr;

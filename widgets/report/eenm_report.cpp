@@ -127,7 +127,13 @@ void stimulationSection(PageFlow &flow, const eenm::StimulationSettings &st, con
     };
     for (const eenm::LimitMargin &l : run.law.margins)
         rows.append({eenm::limitName(l.key), tr("largest pulse %1 %2 of %3 %2: margin %4 %").arg(n(l.value), unit(l.unit), n(l.limit), loc.toString(l.marginPct, 'f', 1))});
-    rows.append({tr("Safety envelope"), run.law.within() ? tr("within every limit") : tr("REFUSED: %1").arg(run.law.violations().join(QStringLiteral("; ")))});
+    // "within" only for a law that was checked; an unchecked one says why
+    const QString envelopeVerdict = !run.law.checked ? tr("NOT CHECKED: %1").arg(run.error.isEmpty() ? run.law.error : run.error)
+                                    : run.law.within() ? tr("within every limit")
+                                                       : tr("REFUSED: %1").arg(run.law.violations().join(QStringLiteral("; ")));
+    rows.append({tr("Safety envelope"), envelopeVerdict});
+    if (run.law.checked && !run.error.isEmpty())
+        rows.append({tr("Not simulated"), run.error});
     if (run.linearized && run.linearized->ok() && run.direct && run.direct->ok()) {
         rows.append({tr("Settling time, linearized"), settlingText(run.linearized->metrics)});
         rows.append({tr("Settling time, without linearization"), settlingText(run.direct->metrics)});

@@ -21,6 +21,9 @@ private slots:
     void pulsesAtTheStimulationFrequency();
     void slewLimitRampsTheStep();
     void stopIsImmediate();
+    void stopBetweenSamples_data();
+    void stopBetweenSamples();
+    void messagesInTheUsersLocale();
     void pulseOutsideTheEnvelopeStopsTheStimulation();
 };
 
@@ -160,6 +163,50 @@ void TestPulseSimulation::stopIsImmediate()
     QVERIFY2(p.pulses.t.back() < 5.0, qPrintable(QString::number(p.pulses.t.back())));
     QVERIFY(p.pulses.pulseWidthUs.back() > 100.0); // it was stimulating right up to the stop
     QVERIFY(p.loop.y.back() < 0.05 * s.setpointN); // the muscle relaxes
+}
+
+void TestPulseSimulation::stopBetweenSamples_data()
+{
+    QTest::addColumn<double>("frequencyHz");
+    QTest::addColumn<double>("stopAtS");
+    QTest::addColumn<int>("pulses");
+    // 33 Hz: pulse 67 at 2.030303 s, between the samples at 2.030 and 2.031 s
+    QTest::newRow("33 Hz, stop 0.1 ms before a pulse") << 33.0 << 2.0302 << 67;
+    QTest::newRow("33 Hz, stop at the pulse") << 33.0 << 67.0 / 33.0 << 67;
+    QTest::newRow("33 Hz, stop just after the pulse") << 33.0 << 2.0304 << 68;
+    QTest::newRow("40 Hz, stop on a sample and a pulse") << 40.0 << 2.0 << 80;
+}
+
+/// No pulse at or after the stop, even between two samples of the loop; stoppedAtS is the time asked.
+void TestPulseSimulation::stopBetweenSamples()
+{
+    QFETCH(double, frequencyHz);
+    QFETCH(double, stopAtS);
+    QFETCH(int, pulses);
+    PulseSimulationSpec s = averageSpec();
+    s.stimulator.frequencyHz = frequencyHz;
+    s.durationS = 3.0;
+    s.stopAtS = stopAtS;
+    const PulseSimulationResult p = simulatePulses(s);
+    QVERIFY2(p.ok(), qPrintable(p.error));
+    QCOMPARE(p.stoppedAtS, std::optional<double>(stopAtS));
+    QVERIFY2(p.pulses.t.back() < stopAtS, qPrintable(QString::number(p.pulses.t.back(), 'g', 10)));
+    QCOMPARE(int(p.pulses.t.size()), pulses);
+}
+
+/// pt_BR: the numbers of a message the view shows have a decimal comma.
+void TestPulseSimulation::messagesInTheUsersLocale()
+{
+    const QLocale before;
+    QLocale::setDefault(QLocale(QLocale::Portuguese, QLocale::Brazil));
+    PulseSimulationSpec s = averageSpec();
+    s.stimulator.modulation = Modulation::Frequency;
+    s.stimulator.pulseWidthUs = 87.5; // 3.5 uC at 40 mA, below the 4 uC threshold
+    s.stimulator.currentMa = 40.0;
+    const PulseSimulationResult p = simulatePulses(s);
+    QLocale::setDefault(before);
+    QVERIFY(!p.ok());
+    QVERIFY2(p.error.contains(QStringLiteral("87,5 us")), qPrintable(p.error));
 }
 
 void TestPulseSimulation::pulseOutsideTheEnvelopeStopsTheStimulation()

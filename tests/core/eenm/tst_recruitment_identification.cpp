@@ -17,6 +17,7 @@ private slots:
     void recoversKnownCurves();
     void refusals_data();
     void refusals();
+    void messagesInTheUsersLocale();
 };
 
 namespace {
@@ -123,6 +124,19 @@ void TestRecruitmentIdentification::refusals()
     const RecruitmentIdentification r = identifyRecruitment(rec, dyn);
     QVERIFY(!r.fit);
     QVERIFY2(r.error.contains(mentions), qPrintable(r.error));
+}
+
+/// pt_BR: the numbers of a refusal have a decimal comma.
+void TestRecruitmentIdentification::messagesInTheUsersLocale()
+{
+    const QLocale before;
+    QLocale::setDefault(QLocale(QLocale::Portuguese, QLocale::Brazil));
+    const Patient dyn = *presetPatient(QStringLiteral("avg"));
+    const RecruitmentRecording rec = record(dyn, 100.0, 350.0, 25.0, false, 150.5, 500.0, 0.02, 7u);
+    const RecruitmentIdentification r = identifyRecruitment(rec, dyn);
+    QLocale::setDefault(before);
+    QVERIFY(!r.fit);
+    QVERIFY2(r.error.contains(QStringLiteral("150,5 us")), qPrintable(r.error));
 }
 
 QTEST_GUILESS_MAIN(TestRecruitmentIdentification)

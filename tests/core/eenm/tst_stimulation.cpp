@@ -5,6 +5,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <limits>
 
 using namespace rehab::eenm;
 
@@ -23,6 +24,11 @@ private slots:
     void slewRampsAndStopIsImmediate();
     void invalidStimulator_data();
     void invalidStimulator();
+    void uncheckedIsNeverWithin();
+    void nanIsExceeded_data();
+    void nanIsExceeded();
+    void energyCeilingOfTheStandard_data();
+    void energyCeilingOfTheStandard();
 };
 
 void TestStimulation::chargeEnergyDensity_data()
@@ -258,6 +264,87 @@ void TestStimulation::invalidStimulator()
     const auto e = validateStimulator(s);
     QVERIFY(e);
     QVERIFY2(e->contains(mentions), qPrintable(*e));
+}
+
+/// An envelope check that was never made is not "within"; checkStimulator and checkPulse check their inputs.
+void TestStimulation::uncheckedIsNeverWithin()
+{
+    QVERIFY(!EnvelopeCheck{}.within());
+    const EnvelopeCheck ok = checkStimulator(StimulatorSpec{}, SafetyEnvelope{});
+    QVERIFY(ok.checked && ok.within() && ok.error.isEmpty());
+    StimulatorSpec bad;
+    bad.inputMaxV = 0.0;
+    const EnvelopeCheck c = checkStimulator(bad, SafetyEnvelope{});
+    QVERIFY(!c.checked && !c.within());
+    QVERIFY2(c.error.contains(QStringLiteral("input range")), qPrintable(c.error));
+    SafetyEnvelope zero;
+    zero.maxCurrentMa = 0.0;
+    const EnvelopeCheck z = checkPulse(largestPulse(StimulatorSpec{}), zero);
+    QVERIFY(!z.checked && !z.within() && !z.error.isEmpty());
+}
+
+void TestStimulation::nanIsExceeded_data()
+{
+    QTest::addColumn<int>("which");
+    QTest::newRow("pulse width NaN") << 0;
+    QTest::newRow("current NaN") << 1;
+    QTest::newRow("limit NaN") << 2;
+    QTest::newRow("electrode area NaN") << 3;
+}
+
+void TestStimulation::nanIsExceeded()
+{
+    QFETCH(int, which);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    LimitMargin m;
+    m.margin = nan;
+    QVERIFY(m.exceeded());
+    Pulse p = largestPulse(StimulatorSpec{});
+    SafetyEnvelope e;
+    switch (which) {
+    case 0: p.pulseWidthUs = nan; break;
+    case 1: p.currentMa = nan; break;
+    case 2: e.maxChargePerPhaseUc = nan; break;
+    default: e.electrodeAreaCm2 = nan; break;
+    }
+    QVERIFY(!checkPulse(p, e).within());
+}
+
+void TestStimulation::energyCeilingOfTheStandard_data()
+{
+    QTest::addColumn<double>("maxEnergyMj");
+    QTest::addColumn<double>("loadOhm");
+    QTest::addColumn<bool>("accepted");
+    QTest::newRow("300 mJ into 500 ohm") << 300.0 << 500.0 << true;
+    QTest::newRow("0.5 mJ") << 0.5 << 500.0 << true;
+    QTest::newRow("1000 mJ into 500 ohm") << 1000.0 << 500.0 << false;
+    QTest::newRow("300.01 mJ") << 300.01 << 500.0 << false;
+    QTest::newRow("1000 mJ into 1000 ohm") << 1000.0 << 1000.0 << false;
+    QTest::newRow("301 mJ into 100 ohm") << 301.0 << 100.0 << false;
+}
+
+/// IEC 60601-2-10's 300 mJ per pulse can be lowered, never raised; a 500 mJ pulse never passes.
+void TestStimulation::energyCeilingOfTheStandard()
+{
+    QFETCH(double, maxEnergyMj);
+    QFETCH(double, loadOhm);
+    QFETCH(bool, accepted);
+    SafetyEnvelope e;
+    e.maxEnergyPerPulseMj = maxEnergyMj;
+    e.loadOhm = loadOhm;
+    const auto err = validateEnvelope(e);
+    QCOMPARE(!err.has_value(), accepted);
+    if (accepted)
+        return;
+    QVERIFY2(err->contains(QStringLiteral("IEC 60601-2-10")) && err->contains(QStringLiteral("300 mJ")), qPrintable(*err));
+    Pulse big; // 1 A for 500 us into 500 ohm, monophasic: 250 mJ; biphasic 500 mJ
+    big.currentMa = 1000.0;
+    big.pulseWidthUs = 500.0;
+    big.frequencyHz = 40.0;
+    e.maxCurrentMa = 2000.0;
+    e.maxChargePerPhaseUc = 1000.0;
+    e.maxChargeDensityUcPerCm2 = 100.0;
+    QVERIFY(!checkPulse(big, e).within());
 }
 
 QTEST_GUILESS_MAIN(TestStimulation)
