@@ -218,6 +218,8 @@ int runStimulationCommand(const QCommandLineParser &p)
 
     // the law's largest pulse against the envelope: refused before any pulse, never clamped
     const EnvelopeCheck lawCheck = checkStimulator(st, e);
+    if (!lawCheck.checked) // never "within" unchecked
+        throw UsageError(lawCheck.error);
     const Pulse largest = largestPulse(st);
     QJsonObject json{{QStringLiteral("modulation"), law},
                      {QStringLiteral("largestPulse"), QJsonObject{{QStringLiteral("pulseWidthUs"), largest.pulseWidthUs},
