@@ -1450,6 +1450,10 @@
         <source>Cancelled.</source>
         <translation>Cancelado.</translation>
     </message>
+    <message>
+        <source>the largest energy per pulse %1 mJ is above the %2 mJ that IEC 60601-2-10 allows; it can be lowered, never raised</source>
+        <translation>a maior energia por pulso, %1 mJ, está acima dos %2 mJ que a IEC 60601-2-10 permite; ela pode ser reduzida, nunca aumentada</translation>
+    </message>
 </context>
 <context>
     <name>rehab::io</name>
@@ -4185,6 +4189,14 @@
         <source>The current design is simulated here, by itself, while the muscle tires.</source>
         <translation>O projeto atual é simulado aqui, sozinho, enquanto o músculo se cansa.</translation>
     </message>
+    <message>
+        <source>NOT CHECKED: %1</source>
+        <translation>NÃO VERIFICADO: %1</translation>
+    </message>
+    <message>
+        <source>Not simulated</source>
+        <translation>Não simulado</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets::ChairPanel</name>
@@ -5256,6 +5268,10 @@
     <message>
         <source>Stimulation</source>
         <translation>Estimulação</translation>
+    </message>
+    <message>
+        <source>No report of values that are not shown: %1</source>
+        <translation>Nenhum relatório de valores que não estão na tela: %1</translation>
     </message>
 </context>
 <context>
@@ -8465,16 +8481,8 @@
         <translation>Limiar:</translation>
     </message>
     <message>
-        <source>No force below this pulse width (about 100 µs is only a typical figure: identify the patient's).</source>
-        <translation>Nenhuma força abaixo desta largura de pulso (cerca de 100 µs é só um valor típico: identifique o do paciente).</translation>
-    </message>
-    <message>
         <source>Saturation:</source>
         <translation>Saturação:</translation>
-    </message>
-    <message>
-        <source>The plateau force above this pulse width.</source>
-        <translation>A força de platô acima desta largura de pulso.</translation>
     </message>
     <message>
         <source> N</source>
@@ -8643,6 +8651,22 @@
     <message>
         <source>No pulses.</source>
         <translation>Nenhum pulso.</translation>
+    </message>
+    <message>
+        <source>No force below this charge per phase (100 µs at 40 mA is only a typical figure: identify the patient's).</source>
+        <translation>Nenhuma força abaixo desta carga por fase (100 µs a 40 mA é só um valor típico: identifique a do paciente).</translation>
+    </message>
+    <message>
+        <source>The plateau force above this charge per phase.</source>
+        <translation>A força de platô acima desta carga por fase.</translation>
+    </message>
+    <message>
+        <source>Not checked: these entries cannot be used. %1</source>
+        <translation>Não verificado: estes valores não podem ser usados. %1</translation>
+    </message>
+    <message>
+        <source>Threshold %1 µs and saturation %2 µs at the fixed current of %3 mA.</source>
+        <translation>Limiar de %1 µs e saturação de %2 µs na corrente fixa de %3 mA.</translation>
     </message>
 </context>
 <context>
