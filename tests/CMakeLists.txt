@@ -27,7 +27,7 @@ rehab_precompile(rehab_test_runner support/test_main.h ${REHAB_PCH_CORE})
 # Seconds each long test took (ASan build, -j2, the slowest of the two builds): ctest -j starts the costliest first
 # when it has no timings of its own yet (a clean clone), so a long test does not start last and run alone.
 set(REHAB_TEST_COSTS
-  tst_session_recovery=39 tst_language_switch=39 tst_robustness_view=36 tst_chair_report=32 tst_main_window=26
+  tst_robustness_view=80 tst_language_switch=56 tst_session_recovery=42 tst_chair_report=32 tst_main_window=26
   tst_value_fields=21 tst_rehabctl_eenm=21 tst_pic18_panel=19 tst_pic18_device=15 tst_device_cli=15 tst_dsp_panel=15
   tst_chair_files=13 tst_speed_loop_view=12 tst_wheelchair_device=11 tst_layout_screenshots=10 tst_routh=16
   tst_stability_region=14)

@@ -30,4 +30,8 @@ if(REHAB_SANITIZE)
   # PCH built at another optimisation level).
   set_source_files_properties(polynomial.cpp routh.cpp jury.cpp stability_region.cpp state_space.cpp
     TARGET_DIRECTORY rehab_core PROPERTIES COMPILE_OPTIONS -O1 SKIP_PRECOMPILE_HEADERS ON)
+  # The batch's lane kernel and the metrics it calls: at -O0 every vector operation goes through memory, and the
+  # Robustness view, which now recomputes a 1,000-patient family on every edit, ran past its test's 120 s.
+  set_source_files_properties(loop_lanes.cpp step_metrics.cpp
+    TARGET_DIRECTORY rehab_core PROPERTIES COMPILE_OPTIONS -O1 SKIP_PRECOMPILE_HEADERS ON)
 endif()

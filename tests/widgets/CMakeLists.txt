@@ -8,7 +8,7 @@ rehab_add_test(tst_eenm_report LIBS rehab_widgets LABELS widgets DEPENDS rehabct
 rehab_add_test(tst_translations LIBS rehab_widgets LABELS widgets)
 target_compile_definitions(tst_widgets PRIVATE REHAB_LUPDATE="$<TARGET_FILE:Qt6::lupdate>")
 rehab_add_test(tst_pic18_panel LIBS rehab_widgets LABELS widgets device TIMEOUT 120)
-rehab_add_test(tst_robustness_view LIBS rehab_widgets LABELS widgets)
+rehab_add_test(tst_robustness_view LIBS rehab_widgets LABELS widgets TIMEOUT 300) # 76 s under ASan alone: live families
 rehab_add_test(tst_chair_panel LIBS rehab_widgets LABELS widgets)
 rehab_add_test(tst_chair_files LIBS rehab_widgets LABELS widgets)
 rehab_add_test(tst_motion_view LIBS rehab_widgets LABELS widgets)
