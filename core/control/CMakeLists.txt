@@ -32,6 +32,9 @@ if(REHAB_SANITIZE)
     TARGET_DIRECTORY rehab_core PROPERTIES COMPILE_OPTIONS -O1 SKIP_PRECOMPILE_HEADERS ON)
   # The batch's lane kernel and the metrics it calls: at -O0 every vector operation goes through memory, and the
   # Robustness view, which now recomputes a 1,000-patient family on every edit, ran past its test's 120 s.
-  set_source_files_properties(loop_lanes.cpp step_metrics.cpp
+  # The single loop (loop_simulator.cpp: its scalar lanes run every view's nominal step and the Fatigue view's runs) too:
+  # at -O0 it was the largest share of the widget tests' time under the sanitizers (tst_language_switch, perf: 9 % in
+  # its runLanes alone, most of the rest std::array's operator[] called from it).
+  set_source_files_properties(loop_lanes.cpp step_metrics.cpp loop_simulator.cpp
     TARGET_DIRECTORY rehab_core PROPERTIES COMPILE_OPTIONS -O1 SKIP_PRECOMPILE_HEADERS ON)
 endif()

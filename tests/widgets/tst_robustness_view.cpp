@@ -663,7 +663,7 @@ private slots:
         QFETCH(bool, duringRun);
         EenmTab tab;
         auto *view = tab.robustnessView();
-        view->setMonteCarlo(2000, 1);
+        view->setMonteCarlo(600, 1); // more than the first 100 and several cancel chunks
         showView(tab, view);
         QTRY_VERIFY_WITH_TIMEOUT(view->currentRun(), 30000);
 
@@ -688,7 +688,7 @@ private slots:
         const RobustnessRun *run = view->currentRun();
         QVERIFY(run);
         QCOMPARE(run->betaPct, 35.0);
-        QCOMPARE(run->result.members.size(), std::size_t(2000));
+        QCOMPARE(run->result.members.size(), std::size_t(600));
         const double nominalBeta = tab.studySpec().patient.beta;
         QCOMPARE(run->spec.beta.hi, nominalBeta * 1.35);
     }
@@ -739,7 +739,10 @@ private slots:
         const QStringList expected = first ? QStringList{QStringLiteral("first %1").arg(first),
                                                          QStringLiteral("all %1").arg(whole)}
                                            : QStringList{QStringLiteral("all %1").arg(whole)};
-        for (int edit = 0; edit < 5; ++edit) {
+        // Two edits: the second proves the first left nothing behind (the times are bench_workbench's to measure: under
+        // the sanitizers five edits of 1,000 patients took 78 s of this test's 137).
+        constexpr int Edits = 2;
+        for (int edit = 0; edit < Edits; ++edit) {
             arrivals.clear();
             clock.start();
             xi->setValue(10.0 + edit); // one edit of a field: no button pressed
@@ -749,10 +752,10 @@ private slots:
             QVERIFY(child<QLabel>(view, "robustnessStatus")->text().startsWith(QString::number(whole) + QStringLiteral(" patients")));
         }
         if (first)
-            qInfo("%zu patients: edit to the first %d shown %.1f ms (median of 5; computed in %.1f ms, debounce %d ms)",
-                  whole, first, median(toFirst), median(computeFirst), RobustnessView::DebounceMs);
-        qInfo("%zu patients: edit to the whole family shown %.1f ms (median of 5; computed in %.1f ms)", whole,
-              median(toWhole), median(computeWhole));
+            qInfo("%zu patients: edit to the first %d shown %.1f ms (median of %d; computed in %.1f ms, debounce %d ms)",
+                  whole, first, median(toFirst), Edits, median(computeFirst), RobustnessView::DebounceMs);
+        qInfo("%zu patients: edit to the whole family shown %.1f ms (median of %d; computed in %.1f ms)", whole,
+              median(toWhole), Edits, median(computeWhole));
     }
 
     void wrongFieldsStillRefuse_data()

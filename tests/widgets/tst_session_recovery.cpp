@@ -119,6 +119,7 @@ eenm::StudySpec unusualStudy()
 class TestSessionRecovery : public QObject {
     Q_OBJECT
     QTemporaryDir m_dir;
+    QByteArray m_crashedSession; ///< the bytes of recoveryFileForTheWorkbench, made once
     int m_n = 0;
 
     QString freshPath() { return m_dir.filePath(QStringLiteral("recovery%1/session-recovery.json").arg(++m_n)); }
@@ -161,20 +162,28 @@ class TestSessionRecovery : public QObject {
     }
 
     /// The recovery file of an in-process window after editBoth(), copied where the workbench looks for it.
+    /// A recovery file as a crashed workbench leaves it, at the place the real workbench looks for it under
+    /// dataHome. Made once by a window destroyed without a close (as by a crash), then copied: every test that needs
+    /// one reads the same bytes (a window under the sanitizers takes seconds to build).
     void recoveryFileForTheWorkbench(const QString &dataHome, QString *target)
     {
-        const QString path = freshPath();
-        {
-            MainWindow w;
-            startRecovery(w, path);
-            editBoth(w);
-            QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(path), 5000);
-            QTRY_VERIFY(w.sessionRecovery()->pending().has_value() && w.sessionRecovery()->pending()->chairModified);
-        } // destroyed without a close, as by a crash: the file stays
+        if (m_crashedSession.isEmpty()) {
+            const QString path = freshPath();
+            {
+                MainWindow w;
+                startRecovery(w, path);
+                editBoth(w);
+                QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(path), 5000);
+                QTRY_VERIFY(w.sessionRecovery()->pending().has_value() && w.sessionRecovery()->pending()->chairModified);
+            } // destroyed without a close: the file stays
+            m_crashedSession = readAll(path);
+            QVERIFY(!m_crashedSession.isEmpty());
+        }
         *target = QDir(dataHome).filePath(QStringLiteral("rehab-workbench/rehab-workbench/session-recovery.json"));
         QDir().mkpath(QFileInfo(*target).absolutePath());
-        QFile::remove(*target);
-        QVERIFY(QFile::copy(path, *target));
+        QFile out(*target);
+        QVERIFY(out.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        QCOMPARE(out.write(m_crashedSession), qint64(m_crashedSession.size()));
     }
 
     /// The real workbench on an isolated home, started until it offers the recovery file.
