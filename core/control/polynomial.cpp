@@ -2,7 +2,9 @@
 // Real polynomials: arithmetic, evaluation, roots (companion matrix) and construction from roots.
 #include "core/control/polynomial.h"
 
-#include <Eigen/Dense>
+#include "core/control/eigenvalues.h"
+
+#include <Eigen/Core>
 
 #include <algorithm>
 #include <cmath>
@@ -94,10 +96,8 @@ std::vector<std::complex<double>> Polynomial::roots() const
         companion(0, j) = -c_[static_cast<std::size_t>(n - 1 - j) + lowest] / lead;
     for (int i = 1; i < n; ++i)
         companion(i, i - 1) = 1.0;
-    Eigen::EigenSolver<Eigen::MatrixXd> solver(companion, false);
-    const auto &ev = solver.eigenvalues();
-    for (int i = 0; i < n; ++i)
-        result.push_back(ev[i]);
+    const std::vector<std::complex<double>> ev = eigenvalues(companion);
+    result.insert(result.end(), ev.begin(), ev.end());
     return result;
 }
 

@@ -2,6 +2,8 @@
 // SISO state-space models: realisation of a transfer function and the way back.
 #include "core/control/state_space.h"
 
+#include "core/control/eigenvalues.h"
+
 namespace rehab::control {
 
 std::optional<StateSpace> realize(const TransferFunction &tf)
@@ -33,9 +35,7 @@ Polynomial characteristicPolynomial(const Eigen::MatrixXd &a)
 {
     if (a.rows() == 0)
         return Polynomial::constant(1.0);
-    Eigen::EigenSolver<Eigen::MatrixXd> solver(a, false);
-    std::vector<std::complex<double>> roots(solver.eigenvalues().begin(), solver.eigenvalues().end());
-    return Polynomial::fromRoots(roots);
+    return Polynomial::fromRoots(eigenvalues(a));
 }
 } // namespace
 

@@ -15,9 +15,3 @@ target_sources(rehab_core PRIVATE
   recruitment_identification.cpp
   pulse_simulation.cpp
 )
-if(REHAB_SANITIZE)
-  # Instantiates Eigen::EigenSolver<MatrixXd> as core/control's -O1 files do: the same level, so that whichever copy
-  # the linker keeps is the fast one (see core/control/CMakeLists.txt).
-  set_source_files_properties(pid_design.cpp TARGET_DIRECTORY rehab_core
-    PROPERTIES COMPILE_OPTIONS -O1 SKIP_PRECOMPILE_HEADERS ON)
-endif()

@@ -4,6 +4,7 @@
 
 #include "core/control/digital_loop.h"
 #include "core/control/discretize.h"
+#include "core/control/eigenvalues.h"
 #include "core/control/state_space.h"
 
 #include <QCoreApplication>
@@ -56,8 +57,7 @@ std::vector<std::complex<double>> digitalLoopPoles(const PidDesign &d)
     a.topRightCorner(n, m) = plant->b * pid->c;
     a.bottomLeftCorner(m, n) = -pid->b * plant->c;
     a.bottomRightCorner(m, m) = pid->a;
-    Eigen::EigenSolver<Eigen::MatrixXd> solver(a, false);
-    return {solver.eigenvalues().begin(), solver.eigenvalues().end()};
+    return control::eigenvalues(a);
 }
 
 DesignResult designZPlane(const Patient &patient, const DesignSpec &spec)
