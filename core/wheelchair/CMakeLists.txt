@@ -6,6 +6,7 @@ target_sources(rehab_core PRIVATE
   drive_command.cpp
   motor_identification.cpp
   sip_puff_decoder.cpp
+  sip_puff_hpa.cpp
   drive_simulator.cpp
   motor_loop.cpp
   speed_loop_margins.cpp

@@ -58,6 +58,8 @@ std::optional<QString> validateSipPuffParams(const SipPuffParams &p)
         return tr("The minimum gap must be at least 0 and shorter than the shortest pulse.");
     if (!(p.baselineTimeConstantS >= 0.0) || !std::isfinite(p.baselineTimeConstantS))
         return tr("The baseline time constant must be at least 0 s (0 turns drift tracking off).");
+    if (!(p.hardThreshold == 0.0 || (p.hardThreshold > p.threshold && p.hardThreshold <= 1.0)))
+        return tr("The hard threshold must be above the threshold and at most the full scale (1), or 0 for none.");
     return std::nullopt;
 }
 
@@ -96,12 +98,16 @@ DecodeResult decodeSipPuff(const std::vector<double> &t, const std::vector<doubl
     }
     const double on = p.threshold * p.fullScale;
     const double off = (p.threshold - p.hysteresis) * p.fullScale;
+    const double hard = p.hardThreshold * p.fullScale;
     enum class State { Idle, Active, Releasing } state = State::Idle;
     PulseKind kind = PulseKind::Puff;
     double start = 0.0, end = 0.0;
+    bool hardFired = false; // this pulse already stopped the chair: it gives nothing else
     double baseline = std::abs(flow.front()) < off ? flow.front() : 0.0;
 
     auto classify = [&](double decidedAt) {
+        if (hardFired)
+            return;
         const double d = end - start;
         const std::pair<double, DriveCommand> windows[3] = {
             {p.shortS, DriveCommand::Stop},
@@ -132,6 +138,17 @@ DecodeResult decodeSipPuff(const std::vector<double> &t, const std::vector<doubl
         r.rejected.push_back(rej);
     };
 
+    // An active pulse (of the current kind) whose |flow| passed the hard level: Stop now, once a pulse.
+    auto checkHard = [&](std::size_t i, double prevSignedX, double signedX) {
+        if (hard <= 0.0 || hardFired || !(signedX > hard))
+            return;
+        double at = i == 0 ? t[i] : std::max(start, crossing(t[i - 1], prevSignedX, t[i], signedX, hard));
+        if (!r.commands.empty()) // the previous pulse was decided on this very sample: keep the commands in order
+            at = std::max(at, r.commands.back().tS);
+        r.commands.push_back({at, DriveCommand::Stop, kind, start, at - start, true});
+        hardFired = true;
+    };
+
     double prevT = t.front();
     double prevX = flow.front() - baseline;
     for (std::size_t i = 0; i < t.size(); ++i) {
@@ -144,12 +161,15 @@ DecodeResult decodeSipPuff(const std::vector<double> &t, const std::vector<doubl
                 kind = x > on ? PulseKind::Puff : PulseKind::Sip;
                 start = i == 0 ? t[i] : crossing(prevT, std::abs(prevX), t[i], std::abs(x), on);
                 state = State::Active;
+                hardFired = false;
+                checkHard(i, kind == PulseKind::Puff ? prevX : -prevX, kind == PulseKind::Puff ? x : -x);
             } else if (p.baselineTimeConstantS > 0.0 && std::abs(x) < off && i > 0) {
                 const double alpha = std::min(1.0, (t[i] - prevT) / p.baselineTimeConstantS);
                 baseline += alpha * (flow[i] - baseline);
             }
             break;
         case State::Active:
+            checkHard(i, prevSigned, signedX);
             if (signedX < off) {
                 end = crossing(prevT, prevSigned, t[i], signedX, off);
                 state = State::Releasing;
@@ -162,6 +182,7 @@ DecodeResult decodeSipPuff(const std::vector<double> &t, const std::vector<doubl
         case State::Releasing:
             if (signedX > on) {
                 state = State::Active; // a short dip inside the same pulse
+                checkHard(i, prevSigned, signedX);
             } else if (-signedX > on || t[i] - end >= p.minGapS) {
                 classify(t[i]);
                 state = State::Idle;
@@ -169,6 +190,8 @@ DecodeResult decodeSipPuff(const std::vector<double> &t, const std::vector<doubl
                     kind = kind == PulseKind::Puff ? PulseKind::Sip : PulseKind::Puff;
                     start = crossing(prevT, -prevSigned, t[i], -signedX, on);
                     state = State::Active;
+                    hardFired = false;
+                    checkHard(i, -prevSigned, -signedX);
                 }
             }
             break;
@@ -178,7 +201,7 @@ DecodeResult decodeSipPuff(const std::vector<double> &t, const std::vector<doubl
     }
     if (state == State::Releasing) {
         classify(t.back());
-    } else if (state == State::Active) {
+    } else if (state == State::Active && !hardFired) {
         r.rejected.push_back({start, t.back() - start, kind, QStringLiteral("unfinished"),
                               tr("%1 still going when the recording ended at %2 s.").arg(pulseKindKey(kind)).arg(t.back())});
     }

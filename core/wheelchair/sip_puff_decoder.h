@@ -17,6 +17,10 @@ namespace rehab::wheelchair {
 /// (threshold - hysteresis) * fullScale for at least minGapS (shorter dips are part of the pulse).
 /// Its duration is measured between those two crossings and must fall within +/- toleranceS of a
 /// window centre. The baseline follows slow sensor drift while the flow is idle.
+/// The hard level (hardThreshold > 0): a pulse whose |flow| (minus the baseline) passes hardThreshold * fullScale
+/// stops the chair at once: a Stop command (hard = true) at the moment it passes, whatever the pulse's length; the
+/// rest of that pulse (until it ends as any pulse ends) gives no other command and no rejection. 0 turns it off,
+/// and then the decoder gives exactly what it gave before the hard level existed.
 struct SipPuffParams {
     double fullScale = 1.0;
     double threshold = 0.2;        ///< fraction of the full scale
@@ -27,6 +31,7 @@ struct SipPuffParams {
     double toleranceS = 0.2;
     double minGapS = 0.05;
     double baselineTimeConstantS = 5.0; ///< 0: no drift tracking (the baseline stays 0)
+    double hardThreshold = 0.0;    ///< fraction of the full scale, above the threshold and at most 1; 0: no hard level
 };
 
 std::optional<QString> validateSipPuffParams(const SipPuffParams &p);
@@ -39,7 +44,8 @@ struct DecodedCommand {
     DriveCommand command = DriveCommand::Stop;
     PulseKind kind = PulseKind::Puff;
     double startS = 0.0;
-    double durationS = 0.0;
+    double durationS = 0.0; ///< for a hard stop: from the start of the pulse to the hard crossing
+    bool hard = false;      ///< a hard puff/sip: Stop at the moment |flow| passed the hard level
 };
 
 struct RejectedPulse {

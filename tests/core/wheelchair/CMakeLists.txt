@@ -2,6 +2,7 @@
 rehab_add_test(tst_kinematics LABELS wheelchair)
 rehab_add_test(tst_motor_identification LABELS wheelchair)
 rehab_add_test(tst_sip_puff_decoder LABELS wheelchair)
+rehab_add_test(tst_sip_puff_hpa LABELS wheelchair)
 rehab_add_test(tst_drive_simulator LABELS wheelchair)
 rehab_add_test(tst_chair_setup LABELS wheelchair)
 rehab_add_test(tst_motion_response LABELS wheelchair)
