@@ -175,7 +175,8 @@ QJsonArray commandsJson(const DecodeResult &r)
                              {QStringLiteral("command"), driveCommandKey(c.command)},
                              {QStringLiteral("kind"), pulseKindKey(c.kind)},
                              {QStringLiteral("startS"), c.startS},
-                             {QStringLiteral("durationS"), c.durationS}});
+                             {QStringLiteral("durationS"), c.durationS},
+                             {QStringLiteral("hard"), c.hard}});
     return a;
 }
 

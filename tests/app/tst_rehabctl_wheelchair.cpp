@@ -209,6 +209,105 @@ private slots:
         QVERIFY(o.value(QStringLiteral("nrmse")).toDouble() > 0.0 && o.value(QStringLiteral("nrmse")).toDouble() < 5.0);
     }
 
+    /// The example calibration recording in hPa, with the thresholds in hPa or as the same fractions of 20 hPa.
+    void decodePressureRecording_data()
+    {
+        QTest::addColumn<QStringList>("thresholds");
+        QTest::newRow("hPa") << QStringList{"--threshold-hpa", "4", "--hysteresis-hpa", "1", "--hard-threshold-hpa", "14"};
+        QTest::newRow("fractions of 20 hPa") << QStringList{"--threshold", "0.2", "--hysteresis", "0.05", "--hard-threshold", "0.7"};
+        QTest::newRow("hPa on a 28 hPa sensor") << QStringList{"--threshold-hpa", "4", "--hysteresis-hpa", "1", "--hard-threshold-hpa",
+                                                               "14", "--sensor-full-scale-hpa", "28"};
+    }
+    void decodePressureRecording()
+    {
+        QFETCH(QStringList, thresholds);
+        const QString example = QStringLiteral(REHAB_SOURCE_DIR "/resources/examples/sip_puff_pressure_hpa.csv");
+        const Run r = rehabctl(QStringList{"decode", "--csv", example, "--json"} + thresholds);
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject o = json(r);
+        QCOMPARE(o.value(QStringLiteral("unit")).toString(), QStringLiteral("hPa"));
+        const QJsonObject th = o.value(QStringLiteral("thresholds")).toObject();
+        QVERIFY(std::abs(th.value(QStringLiteral("softThresholdHpa")).toDouble() - 4.0) < 1e-12);
+        QVERIFY(std::abs(th.value(QStringLiteral("deadbandHpa")).toDouble() - 1.0) < 1e-12);
+        QVERIFY(std::abs(th.value(QStringLiteral("hardThresholdHpa")).toDouble() - 14.0) < 1e-12);
+        const double fs = thresholds.contains(QStringLiteral("28")) ? 28.0 : 20.0;
+        QCOMPARE(th.value(QStringLiteral("sensorFullScaleHpa")).toDouble(), fs);
+        QVERIFY(std::abs(th.value(QStringLiteral("threshold")).toDouble() - 4.0 / fs) < 1e-12);
+        const QJsonArray cmds = o.value(QStringLiteral("commands")).toArray();
+        const QStringList expected{"forward", "left", "stop", "stop"};
+        QCOMPARE(cmds.size(), expected.size());
+        for (int i = 0; i < expected.size(); ++i) {
+            QCOMPARE(cmds[i].toObject().value(QStringLiteral("command")).toString(), expected[i]);
+            QCOMPARE(cmds[i].toObject().value(QStringLiteral("hard")).toBool(), i == 3);
+        }
+        // The hard puff starts at 10 s: stopped on its rising edge, not after the pulse.
+        const double hardAt = cmds[3].toObject().value(QStringLiteral("t")).toDouble();
+        QVERIFY2(hardAt > 10.0 && hardAt < 10.06, qPrintable(QString::number(hardAt)));
+        const QJsonArray rej = o.value(QStringLiteral("rejected")).toArray();
+        QCOMPARE(rej.size(), 1);
+        QCOMPARE(rej[0].toObject().value(QStringLiteral("code")).toString(), QStringLiteral("too-short"));
+
+        const Run text = rehabctl(QStringList{"decode", "--csv", example} + thresholds);
+        QCOMPARE(text.exitCode, 0);
+        QVERIFY2(text.out.contains("stop      (hard puff: stop at once)"), text.out.constData());
+    }
+
+    /// What does not fit together is refused in words (exit 2).
+    void decodeUnitRefusals_data()
+    {
+        QTest::addColumn<bool>("pressureFile");
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("words");
+        QTest::newRow("hPa thresholds on a flow recording") << false << QStringList{"--threshold-hpa", "4"}
+                                                            << QStringLiteral("thresholds in hPa need --sensor-full-scale-hpa");
+        QTest::newRow("hPa and fractions") << true << QStringList{"--threshold-hpa", "4", "--threshold", "0.2"}
+                                           << QStringLiteral("not both");
+        QTest::newRow("flow full scale on hPa") << true << QStringList{"--full-scale", "2"}
+                                                << QStringLiteral("--full-scale is the scale of a flow column");
+        QTest::newRow("hard below soft") << true << QStringList{"--threshold-hpa", "4", "--hard-threshold-hpa", "3"}
+                                         << QStringLiteral("hard threshold (3 hPa) must be above the soft threshold (4 hPa)");
+        QTest::newRow("deadband above soft") << true << QStringList{"--threshold-hpa", "4", "--hysteresis-hpa", "5"}
+                                             << QStringLiteral("deadband (5 hPa) must be at least 0 hPa and below the soft threshold (4 hPa)");
+        QTest::newRow("soft above the sensor") << false << QStringList{"--threshold-hpa", "30", "--sensor-full-scale-hpa", "20"}
+                                               << QStringLiteral("below the sensor's full scale (20 hPa)");
+    }
+    void decodeUnitRefusals()
+    {
+        QFETCH(bool, pressureFile);
+        QFETCH(QStringList, args);
+        QFETCH(QString, words);
+        const QString path = dir.filePath(pressureFile ? QStringLiteral("refusal_hpa.csv") : QStringLiteral("refusal_flow.csv"));
+        writeText(path, pressureFile ? QStringLiteral("t_s,pressure_hpa\n0,0\n0.01,5\n0.02,0\n")
+                                     : QStringLiteral("t_s,flow\n0,0\n0.01,0.5\n0.02,0\n"));
+        const Run r = rehabctl(QStringList{"decode", "--csv", path} + args);
+        QCOMPARE(r.exitCode, 2);
+        const QString err = QString::fromUtf8(r.err).trimmed();
+        QVERIFY2(err.contains(words), qPrintable(err));
+    }
+
+    /// A normalized flow recording with hPa thresholds and the sensor's scale decodes as the same fractions.
+    void decodeFlowWithHpaThresholds()
+    {
+        QString text = QStringLiteral("t_s,flow\n");
+        for (int k = 0; k <= 500; ++k) {
+            const double t = k * 0.01;
+            text += QStringLiteral("%1,%2\n").arg(t).arg(t >= 1.0 && t < 2.0 ? 0.7 : (t >= 3.0 && t < 3.5 ? 0.35 : 0.0));
+        }
+        const QString path = dir.filePath(QStringLiteral("flow_hpa_thresholds.csv"));
+        writeText(path, text);
+        // 0.35 of full scale on a 20 hPa sensor is 7 hPa: a pulse with the default 4 hPa, nothing with 8 hPa.
+        const Run lo = rehabctl({"decode", "--csv", path, "--json", "--sensor-full-scale-hpa", "20", "--threshold-hpa", "4"});
+        QVERIFY2(lo.exitCode == 0, lo.err.constData());
+        QCOMPARE(json(lo).value(QStringLiteral("unit")).toString(), QStringLiteral("flow"));
+        QCOMPARE(json(lo).value(QStringLiteral("commands")).toArray().size(), 2);
+        const Run hi = rehabctl({"decode", "--csv", path, "--json", "--sensor-full-scale-hpa", "20", "--threshold-hpa", "8"});
+        QVERIFY2(hi.exitCode == 0, hi.err.constData());
+        const QJsonArray cmds = json(hi).value(QStringLiteral("commands")).toArray();
+        QCOMPARE(cmds.size(), 1);
+        QCOMPARE(cmds[0].toObject().value(QStringLiteral("command")).toString(), QStringLiteral("forward"));
+        QVERIFY(std::abs(json(hi).value(QStringLiteral("thresholds")).toObject().value(QStringLiteral("threshold")).toDouble() - 0.4) < 1e-12);
+    }
+
     void decodeAndSimulateFlow()
     {
         QString text = QStringLiteral("t,flow\n");
