@@ -128,7 +128,7 @@ Command wheelchairDecodeCommand()
     o << decoderOptions();
     o << Options{
         opt("hard-threshold", "Hard level, fraction of full scale: a pulse passing it stops at once (0: none).", "F").unit("none").def("0").range("0, or above the threshold and at most 1"),
-        opt("sensor-full-scale-hpa", "Pressure that reads as the sensor's full scale (needed for hPa thresholds on a flow recording).", "HPA").unit("hPa").def("20 for a pressure_hpa recording; none for flow").range("above 0"),
+        opt("sensor-full-scale-hpa", "Pressure that reads as the sensor's full scale (needed for hPa thresholds on a flow recording).", "HPA").unit("hPa").def("20 for pressure_hpa, none for flow").range("above 0"),
         opt("threshold-hpa", "Soft threshold: a pulse starts when |p| passes it.", "HPA").unit("hPa").def("4").range("above 0, below the sensor's full scale"),
         opt("hysteresis-hpa", "Deadband: a pulse ends when |p| falls below the soft threshold minus it.", "HPA").unit("hPa").def("1").range("0 or above, below the soft threshold"),
         opt("hard-threshold-hpa", "Hard threshold: a pulse whose |p| passes it stops the chair at once (0: none).", "HPA").unit("hPa").def("0").range("0, or above the soft threshold and at most the full scale"),
