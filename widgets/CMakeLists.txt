@@ -34,6 +34,7 @@ add_library(rehab_widgets STATIC
   translations.cpp
   plot/strip_chart.cpp
   device/dsp_panel.cpp
+  device/pressure_calibration.cpp
   device/frame_console.cpp
   spin_box.cpp
   live_run.cpp

@@ -36,6 +36,13 @@ SipPuffPressure pressureThresholdsOf(const SipPuffParams &chair, double sensorFu
 /// fractions, so that a threshold of T hPa on p [hPa] gives the same commands as T / fullScale on p / fullScale.
 SipPuffParams sipPuffParamsForHpa(const PressureDecoderSpec &spec);
 
+/// The chair's flow sensor (raw units, |raw| = rawFullScale at the sensor's full scale: the DSP's sp_full_scale)
+/// in hPa: raw / rawFullScale * sensorFullScaleHpa.
+inline double pressureHpaOfRaw(double raw, double rawFullScale, double sensorFullScaleHpa)
+{
+    return raw / rawFullScale * sensorFullScaleHpa;
+}
+
 /// Decodes a recording of the pressure in hPa (puff > 0, sip < 0): validateSipPuffPressure, then decodeSipPuff with
 /// sipPuffParamsForHpa.
 DecodeResult decodeSipPuffPressure(const std::vector<double> &timeS, const std::vector<double> &pressureHpa,

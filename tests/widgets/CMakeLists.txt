@@ -23,3 +23,4 @@ rehab_add_test(tst_layout_screenshots LIBS rehab_widgets LABELS widgets TIMEOUT 
 rehab_add_test(tst_frequency_view LIBS rehab_widgets LABELS widgets)
 rehab_add_test(tst_timing_view LIBS rehab_widgets LABELS widgets)
 rehab_add_test(tst_stimulation_view LIBS rehab_widgets LABELS widgets)
+rehab_add_test(tst_pressure_calibration LIBS rehab_widgets LABELS widgets device TIMEOUT 120)

@@ -6,6 +6,7 @@
 #include "core/io/chair_file.h"
 #include "widgets/device/frame_console.h"
 #include "widgets/device/port_combo.h"
+#include "widgets/device/pressure_calibration.h"
 #include "widgets/plot/strip_chart.h"
 #include "widgets/spin_box.h"
 #include "widgets/wheelchair/chair_document.h"
@@ -25,6 +26,7 @@
 #include <QScrollBar>
 #include <QStackedWidget>
 #include <QStandardPaths>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -438,12 +440,28 @@ DspPanel::DspPanel(ChairDocument *document, QWidget *parent)
     th->addStretch(1);
     tv->addLayout(th);
     tv->addWidget(m_telemetryStatus);
-    auto *plots = new QGridLayout;
+    auto *plotPage = new QWidget(this);
+    auto *plots = new QGridLayout(plotPage);
+    plots->setContentsMargins(0, 0, 0, 0);
     plots->addWidget(m_leftPlot, 0, 0);
     plots->addWidget(m_rightPlot, 0, 1);
     plots->addWidget(m_dutyPlot, 1, 0);
     plots->addWidget(m_flowPlot, 1, 1);
-    tv->addLayout(plots, 1);
+    // The sip-and-puff calibration: the same telemetry's flow sensor in hPa, the thresholds on it.
+    m_calibration = new PressureCalibration(this);
+    m_calibration->setObjectName(QStringLiteral("pressureCalibration"));
+    if (m_document) {
+        const wheelchair::SipPuffParams &sp = m_document->setup().sipPuff;
+        m_calibration->setRawFullScale(sp.fullScale);
+        m_calibration->setWindows(sp);
+        m_calibration->setPressure(wheelchair::pressureThresholdsOf(sp, wheelchair::SipPuffPressure{}.sensorFullScaleHpa));
+    }
+    connect(m_calibration, &PressureCalibration::thresholdsChosen, this, &DspPanel::usePressureThresholds);
+    auto *telemetryTabs = new QTabWidget(this);
+    telemetryTabs->setObjectName(QStringLiteral("telemetryTabs"));
+    telemetryTabs->addTab(plotPage, tr("Wheels and flow"));
+    telemetryTabs->addTab(m_calibration, tr("Sip-and-puff calibration (hPa)"));
+    tv->addWidget(telemetryTabs, 1);
     tv->addWidget(m_flowBox);
 
     // --- console ---------------------------------------------------------------------------------------------
@@ -485,6 +503,8 @@ DspPanel::DspPanel(ChairDocument *document, QWidget *parent)
     connect(&m_redrawTimer, &QTimer::timeout, this, &DspPanel::redrawTelemetry);
     if (m_document)
         connect(m_document, &ChairDocument::setupChanged, this, [this] {
+            m_calibration->setRawFullScale(m_document->setup().sipPuff.fullScale);
+            m_calibration->setWindows(m_document->setup().sipPuff);
             if (m_deviceValues && m_tables->currentWidget() == m_compareTable)
                 showComparison();
         });
@@ -1128,6 +1148,18 @@ void DspPanel::addTelemetrySample(const TelemetrySample &sample)
     if (!m_hostClock.isValid())
         m_hostClock.start();
     m_recorder.add(sample, m_hostClock.nsecsElapsed() / 1e9);
+    m_calibration->addSample(sample.timeMs / 1000.0, sample.flow);
+}
+
+void DspPanel::usePressureThresholds(const wheelchair::SipPuffPressure &pressure)
+{
+    if (!m_document)
+        return;
+    wheelchair::ChairSetup s = m_document->setup();
+    s.sipPuff = wheelchair::withPressureThresholds(s.sipPuff, pressure);
+    m_document->setSetup(s);
+    emit statusMessage(tr("Sip-and-puff thresholds set from %1 hPa (soft), %2 hPa (deadband): push to send them to the chair.")
+                           .arg(number(pressure.softThresholdHpa), number(pressure.deadbandHpa)));
 }
 
 void DspPanel::redrawTelemetry()
@@ -1170,6 +1202,7 @@ void DspPanel::redrawTelemetry()
     m_dutyPlot->setSeriesData(1, m_columns.tS, m_columns.dutyRight);
     m_flowPlot->setSeriesData(0, m_columns.tS, m_columns.flow);
     m_flowPlot->setSeriesData(1, m_columns.tS, m_columns.command);
+    m_calibration->showTrace(m_columns.tS, m_columns.flow, PlotWindowS);
     for (StripChart *p : {m_leftPlot, m_rightPlot, m_dutyPlot, m_flowPlot})
         p->redraw(std::max(end, PlotWindowS), PlotWindowS);
     emit telemetryRedrawn(cost.nsecsElapsed() / 1e6);

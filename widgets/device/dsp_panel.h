@@ -7,6 +7,7 @@
 #include "virtual/wheelchair_device.h"
 
 #include "core/io/chair_file.h"
+#include "core/wheelchair/sip_puff_pressure.h"
 
 #include <QElapsedTimer>
 #include <QJsonObject>
@@ -32,6 +33,7 @@ namespace rehab::widgets {
 class ChairDocument;
 class FrameConsole;
 class PortCombo;
+class PressureCalibration;
 class StripChart;
 
 /// Everything here only drives device::DspLink (the link on its own thread) and device::WheelchairVirtualDevice and shows what they report;
@@ -72,6 +74,7 @@ public:
     /// The in-process chair while it runs (the virtual entry is connected), else null.
     device::WheelchairVirtualDevice *virtualChair() const { return m_chair.get(); }
     std::optional<device::DspPushResult> lastPush() const { return m_lastPush; }
+    PressureCalibration *calibration() const { return m_calibration; }
 
     /// The open link with its virtual chair and telemetry, handed from one panel to its successor (the window rebuilds
     /// its widgets on a language switch); empty while an operation runs or nothing is connected.
@@ -91,6 +94,9 @@ public slots:
     void readFromChair();
     void useChairValues();
     void setTelemetry(bool on);
+    /// The calibration's thresholds in hPa into the chair setup's sip-and-puff thresholds, as fractions of the full
+    /// scale (wheelchair::withPressureThresholds); the one way they reach the setup. Nothing is pushed.
+    void usePressureThresholds(const rehab::wheelchair::SipPuffPressure &pressure);
     /// What arrives from the chair: into the ring buffer, nothing else (the plots are redrawn by a timer).
     void addTelemetrySample(const rehab::device::dsp::TelemetrySample &sample);
     /// Redraws the plots and counters from the ring buffer (the timer calls it RedrawIntervalMs apart).
@@ -181,6 +187,7 @@ private:
     StripChart *m_rightPlot = nullptr;
     StripChart *m_dutyPlot = nullptr;
     StripChart *m_flowPlot = nullptr;
+    PressureCalibration *m_calibration = nullptr;
     QGroupBox *m_flowBox = nullptr;
     QPushButton *m_puff = nullptr;
     QPushButton *m_sip = nullptr;
