@@ -2,6 +2,8 @@
 // Every view of both tabs at 1280x800 and 1920x1080, en and pt_BR: no clipped text, no squeezed widget, no hidden data.
 #include "widgets/eenm/robustness_view.h"
 #include "widgets/eenm/timing_view.h"
+#include "core/io/flow_recording.h"
+#include "widgets/device/pressure_calibration.h"
 #include "widgets/main_window.h"
 #include "widgets/translations.h"
 #include "widgets/wheelchair/motion_view.h"
@@ -72,6 +74,7 @@ const ViewSpec Views[] = {
     {"chair.sipPuffLive", 1, "wheelchairViews", 2, "live"},
     {"chair.device", 1, "wheelchairViews", 3},
     {"chair.deviceFrames", 1, "wheelchairViews", 3, "frames"},
+    {"chair.deviceCalibration", 1, "wheelchairViews", 3, "calibration"}, // the Device view's calibration tab, decoded
 };
 
 /// Plots that must keep room for their data: the height of the axis rectangle, in px, whatever their legends take.
@@ -82,6 +85,7 @@ struct PlotRoom {
 };
 
 const PlotRoom PlotRooms[] = {
+    {"chair.deviceCalibration", "pressureCalibration", 100},
     {"eenm.step", "forcePlot", 160},
     {"eenm.step", "controlPlot", 160}, // the issue: its legend above took three rows, and it kept about 90 px
     {"eenm.timing", "timingSettlingPlot", 100},
@@ -618,6 +622,29 @@ private:
         return m_window.get();
     }
 
+    /// The calibration tab as after a session: the example hPa recording as the trace (raw units of full scale 1),
+    /// recorded and decoded, a hard level set.
+    static void showCalibration(widgets::PressureCalibration *c)
+    {
+        QVERIFY(c);
+        const io::FlowRecordingReadResult r =
+            io::readFlowRecording(QStringLiteral(REHAB_SOURCE_DIR "/resources/examples/sip_puff_pressure_hpa.csv"));
+        QVERIFY2(r.recording, qPrintable(r.error));
+        c->setRawFullScale(1.0);
+        c->setPressure({20.0, 4.0, 1.0, 14.0});
+        std::vector<double> raw;
+        for (double p : r.recording->flow)
+            raw.push_back(p / 20.0);
+        auto *record = c->findChild<QPushButton *>(QStringLiteral("recordPressureButton"));
+        if (!c->isRecording())
+            record->click();
+        for (std::size_t i = 0; i < raw.size(); ++i)
+            c->addSample(r.recording->tS[i], raw[i]);
+        record->click();
+        c->findChild<QPushButton *>(QStringLiteral("decodePressureButton"))->click();
+        c->showTrace(r.recording->tS, raw, 20.0);
+    }
+
     /// Drives the sip-and-puff view live with a controlled clock: a long puff that ends at the newest sample.
     void driveLive(SipPuffView *view)
     {
@@ -718,6 +745,10 @@ private slots:
             QVERIFY(frames);
             frames->setChecked(true);
         }
+        if (auto *telemetryTabs = w->findChild<QTabWidget *>(QStringLiteral("telemetryTabs")))
+            telemetryTabs->setCurrentIndex(state == "calibration" ? 1 : 0);
+        if (state == "calibration")
+            showCalibration(w->findChild<widgets::PressureCalibration *>(QStringLiteral("pressureCalibration")));
         if (state == "frequency" || spec.innerTabs == QByteArray("wheelchairViews")) {
             auto *loops = w->findChild<QWidget *>(QStringLiteral("speedLoopView"));
             auto *scroll = loops ? loops->findChild<QScrollArea *>() : nullptr;

@@ -7,6 +7,7 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLocale>
@@ -119,28 +120,32 @@ PressureCalibration::PressureCalibration(QWidget *parent)
     m_decoded = new QPlainTextEdit(this);
     m_decoded->setObjectName(QStringLiteral("pressureDecodeText"));
     m_decoded->setReadOnly(true);
-    m_decoded->setMaximumHeight(110);
+    m_decoded->setMinimumHeight(90);
+    m_decoded->setMaximumHeight(130);
     m_decoded->setPlaceholderText(tr("Record puffs and sips, then Decode."));
 
-    auto *side = new QVBoxLayout;
-    side->addLayout(form);
-    side->addWidget(m_fractions);
-    auto *buttons = new QHBoxLayout;
-    buttons->addWidget(m_record);
-    buttons->addWidget(m_save);
-    buttons->addWidget(m_decode);
-    side->addLayout(buttons);
-    side->addWidget(m_apply);
-    side->addWidget(m_recordLabel);
-    side->addWidget(m_decoded, 1);
-    auto *sideWidget = new QWidget(this);
-    sideWidget->setLayout(side);
-    side->setContentsMargins(0, 0, 0, 0);
-    sideWidget->setMaximumWidth(360);
-    auto *layout = new QHBoxLayout(this);
+    // The plot over the full width; below it the fields (left) and the recording (right).
+    auto *fields = new QVBoxLayout;
+    fields->addLayout(form);
+    fields->addWidget(m_fractions);
+    fields->addStretch(1);
+    auto *buttons = new QGridLayout;
+    buttons->addWidget(m_record, 0, 0);
+    buttons->addWidget(m_save, 0, 1);
+    buttons->addWidget(m_decode, 1, 0);
+    buttons->addWidget(m_apply, 1, 1);
+    auto *rec = new QVBoxLayout;
+    rec->addLayout(buttons);
+    rec->addWidget(m_recordLabel);
+    rec->addWidget(m_decoded, 1);
+    auto *below = new QHBoxLayout;
+    below->addLayout(fields, 1);
+    below->addSpacing(8);
+    below->addLayout(rec, 1);
+    auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_plot, 1);
-    layout->addWidget(sideWidget);
+    layout->addLayout(below);
 
     m_plot->xAxis->setRange(0.0, 20.0);
     fieldsChanged();
