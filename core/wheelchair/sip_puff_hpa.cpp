@@ -3,6 +3,7 @@
 #include "core/wheelchair/sip_puff_hpa.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 
 #include <cmath>
 
@@ -14,9 +15,9 @@ QString tr(const char *text)
     return QCoreApplication::translate("rehab::wheelchair", text);
 }
 
-QString hpa(double v)
+QString hpa(double v) ///< in the user's locale (a decimal comma in pt_BR)
 {
-    return QString::number(v, 'g', 6);
+    return QLocale().toString(v, 'g', 6);
 }
 } // namespace
 
