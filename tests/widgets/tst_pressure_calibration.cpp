@@ -132,7 +132,7 @@ private slots:
         QFETCH(double, expected);
         PressureCalibration c;
         c.setPressure({20.0, 4.0, 1.0, 15.0});
-        c.resize(1000, 500);
+        c.resize(1000, 800);
         c.show();
         QVERIFY(QTest::qWaitForWindowExposed(&c));
         c.plot()->replot();
@@ -150,7 +150,8 @@ private slots:
         QVERIFY2(words.contains(QLocale().toString(soft / 20.0, 'f', 4)), qPrintable(words));
         // A press far from every line drags nothing.
         const double before = calibSpin(&c, "softThresholdHpaSpin");
-        calibDrag(plot, px(-9.0), px(-1.0));
+        QVERIFY(std::abs(px(-11.0).y() - px(-before).y()) > 2 * PressureCalibration::DragPixels);
+        calibDrag(plot, px(-11.0), px(-1.0)); // 3 hPa from the sip soft line, 4 from the hard one
         QCOMPARE(calibSpin(&c, "softThresholdHpaSpin"), before);
     }
 
