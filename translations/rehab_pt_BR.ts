@@ -1574,10 +1574,6 @@
         <translation>O "turn_while_moving" do arquivo da cadeira deve ser true ou false.</translation>
     </message>
     <message>
-        <source>The flow recording needs a "t_s" and a "flow" column (found: %1).</source>
-        <translation>O registro de fluxo precisa de uma coluna "t_s" e de uma coluna "flow" (encontradas: %1).</translation>
-    </message>
-    <message>
         <source>The flow recording has fewer than two samples.</source>
         <translation>O registro de fluxo tem menos de duas amostras.</translation>
     </message>
@@ -1656,6 +1652,10 @@
     <message>
         <source>The patient file's stimulation settings are invalid: %1</source>
         <translation>As configurações de estimulação do arquivo do paciente são inválidas: %1</translation>
+    </message>
+    <message>
+        <source>The flow recording needs a "t_s" column and a "flow" or "pressure_hpa" column (found: %1).</source>
+        <translation>O registro de fluxo precisa de uma coluna "t_s" e de uma coluna "flow" ou "pressure_hpa" (encontradas: %1).</translation>
     </message>
 </context>
 <context>
@@ -2078,6 +2078,26 @@
     <message>
         <source>The recording gives only one wheel speed; give both wl and wr, or v and w.</source>
         <translation>A gravação traz a velocidade de uma roda só; dê wl e wr, ou v e w.</translation>
+    </message>
+    <message>
+        <source>The hard threshold must be above the threshold and at most the full scale (1), or 0 for none.</source>
+        <translation>O limiar forte deve estar acima do limiar e ser no máximo o fundo de escala (1), ou 0 para nenhum.</translation>
+    </message>
+    <message>
+        <source>The sensor's full scale must be a pressure above 0 hPa (default 20 hPa).</source>
+        <translation>O fundo de escala do sensor deve ser uma pressão acima de 0 hPa (padrão 20 hPa).</translation>
+    </message>
+    <message>
+        <source>The soft threshold (%1 hPa) must be above 0 hPa and below the sensor's full scale (%2 hPa).</source>
+        <translation>O limiar suave (%1 hPa) deve estar acima de 0 hPa e abaixo do fundo de escala do sensor (%2 hPa).</translation>
+    </message>
+    <message>
+        <source>The deadband (%1 hPa) must be at least 0 hPa and below the soft threshold (%2 hPa).</source>
+        <translation>A zona morta (%1 hPa) deve ser pelo menos 0 hPa e abaixo do limiar suave (%2 hPa).</translation>
+    </message>
+    <message>
+        <source>The hard threshold (%1 hPa) must be above the soft threshold (%2 hPa) and at most the sensor's full scale (%3 hPa), or 0 for none.</source>
+        <translation>O limiar forte (%1 hPa) deve estar acima do limiar suave (%2 hPa) e ser no máximo o fundo de escala do sensor (%3 hPa), ou 0 para nenhum.</translation>
     </message>
 </context>
 <context>
@@ -5142,6 +5162,18 @@
         <source>%1 Nothing was sent. Correct the red fields, then push again.</source>
         <translation>%1 Nada foi enviado. Corrija os campos em vermelho e envie de novo.</translation>
     </message>
+    <message>
+        <source>Wheels and flow</source>
+        <translation>Rodas e fluxo</translation>
+    </message>
+    <message>
+        <source>Sip-and-puff calibration (hPa)</source>
+        <translation>Calibração do sopro e sucção (hPa)</translation>
+    </message>
+    <message>
+        <source>Sip-and-puff thresholds set from %1 hPa (soft), %2 hPa (deadband): push to send them to the chair.</source>
+        <translation>Limiares de sopro e sucção definidos a partir de %1 hPa (suave) e %2 hPa (zona morta): envie à cadeira para gravá-los.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets::EenmTab</name>
@@ -6897,6 +6929,157 @@
     <message>
         <source>%1 (used recently)</source>
         <translation>%1 (usada recentemente)</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::PressureCalibration</name>
+    <message>
+        <source>The pressure that reads as the sensor's full scale (the DSP's flow sensor full scale).</source>
+        <translation>A pressão lida como fundo de escala do sensor (o fundo de escala do sensor de fluxo do DSP).</translation>
+    </message>
+    <message>
+        <source>A puff or sip starts when the pressure passes it.</source>
+        <translation>Um sopro ou sucção começa quando a pressão o ultrapassa.</translation>
+    </message>
+    <message>
+        <source>The puff or sip ends when the pressure falls below the soft threshold minus the deadband.</source>
+        <translation>O sopro ou sucção termina quando a pressão cai abaixo do limiar suave menos a zona morta.</translation>
+    </message>
+    <message>
+        <source>A puff or sip that passes it stops the chair at once, whatever its length (0: none).</source>
+        <translation>Um sopro ou sucção que o ultrapassa para a cadeira na hora, qualquer que seja sua duração (0: nenhum).</translation>
+    </message>
+    <message>
+        <source>Sensor full scale:</source>
+        <translation>Fundo de escala do sensor:</translation>
+    </message>
+    <message>
+        <source>Soft threshold:</source>
+        <translation>Limiar suave:</translation>
+    </message>
+    <message>
+        <source>Deadband:</source>
+        <translation>Zona morta:</translation>
+    </message>
+    <message>
+        <source>Hard threshold:</source>
+        <translation>Limiar forte:</translation>
+    </message>
+    <message>
+        <source>pressure</source>
+        <translation>pressão</translation>
+    </message>
+    <message>
+        <source>chair time (s)</source>
+        <translation>tempo da cadeira (s)</translation>
+    </message>
+    <message>
+        <source>pressure (hPa)</source>
+        <translation>pressão (hPa)</translation>
+    </message>
+    <message>
+        <source>Drag a line to set its level: blue soft threshold, grey dashed release (soft minus deadband), red hard threshold; puff above 0, sip below.</source>
+        <translation>Arraste uma linha para ajustar seu nível: azul o limiar suave, cinza tracejada a liberação (suave menos zona morta), vermelha o limiar forte; sopro acima de 0, sucção abaixo.</translation>
+    </message>
+    <message>
+        <source>&amp;Record</source>
+        <translation>&amp;Gravar</translation>
+    </message>
+    <message>
+        <source>Keeps the pressure from the chair's telemetry until pressed again.</source>
+        <translation>Guarda a pressão da telemetria da cadeira até ser pressionado de novo.</translation>
+    </message>
+    <message>
+        <source>Save recording...</source>
+        <translation>Salvar gravação...</translation>
+    </message>
+    <message>
+        <source>&amp;Decode</source>
+        <translation>&amp;Decodificar</translation>
+    </message>
+    <message>
+        <source>Decodes the recording with these thresholds and the chair's pulse windows.</source>
+        <translation>Decodifica a gravação com estes limiares e as janelas de pulso da cadeira.</translation>
+    </message>
+    <message>
+        <source>Use in the chair setup</source>
+        <translation>Usar na configuração da cadeira</translation>
+    </message>
+    <message>
+        <source>Puts these thresholds into the chair's sip-and-puff setup as fractions of the full scale; Push sends them to the chair.</source>
+        <translation>Coloca estes limiares na configuração de sopro e sucção da cadeira como frações do fundo de escala; Enviar os grava na cadeira.</translation>
+    </message>
+    <message>
+        <source>Record puffs and sips, then Decode.</source>
+        <translation>Grave sopros e sucções e depois Decodifique.</translation>
+    </message>
+    <message>
+        <source>hard %1 (the workbench's decoder)</source>
+        <translation>forte %1 (o decodificador da bancada)</translation>
+    </message>
+    <message>
+        <source>no hard level</source>
+        <translation>sem nível forte</translation>
+    </message>
+    <message>
+        <source>As fractions of the full scale: threshold %1, hysteresis %2; %3.</source>
+        <translation>Como frações do fundo de escala: limiar %1, histerese %2; %3.</translation>
+    </message>
+    <message>
+        <source>Recording the chair's pressure (start the telemetry)...</source>
+        <translation>Gravando a pressão da cadeira (inicie a telemetria)...</translation>
+    </message>
+    <message>
+        <source>Recorded %1 samples over %2 s.</source>
+        <translation>Gravadas %1 amostras em %2 s.</translation>
+    </message>
+    <message>
+        <source>Stop &amp;recording</source>
+        <translation>Parar a &amp;gravação</translation>
+    </message>
+    <message>
+        <source>Save the pressure recording</source>
+        <translation>Salvar a gravação de pressão</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Arquivos CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Não salvo: %1</translation>
+    </message>
+    <message>
+        <source>Saved %1 (t_s, pressure_hpa).</source>
+        <translation>Salvo %1 (t_s, pressure_hpa).</translation>
+    </message>
+    <message>
+        <source>Not decoded: %1</source>
+        <translation>Não decodificado: %1</translation>
+    </message>
+    <message>
+        <source>puff</source>
+        <translation>sopro</translation>
+    </message>
+    <message>
+        <source>sip</source>
+        <translation>sucção</translation>
+    </message>
+    <message>
+        <source>%1 s: %2 (hard %3: stop at once)</source>
+        <translation>%1 s: %2 (%3 forte: parada imediata)</translation>
+    </message>
+    <message>
+        <source>%1 s: %2 (%3 of %4 s)</source>
+        <translation>%1 s: %2 (%3 de %4 s)</translation>
+    </message>
+    <message>
+        <source>%1 s: rejected: %2</source>
+        <translation>%1 s: rejeitado: %2</translation>
+    </message>
+    <message>
+        <source>No puff or sip passed the soft threshold.</source>
+        <translation>Nenhum sopro ou sucção ultrapassou o limiar suave.</translation>
     </message>
 </context>
 <context>
