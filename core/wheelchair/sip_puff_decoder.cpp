@@ -3,6 +3,7 @@
 #include "core/wheelchair/sip_puff_decoder.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 
 #include <cmath>
 
@@ -12,6 +13,20 @@ namespace {
 QString tr(const char *text)
 {
     return QCoreApplication::translate("rehab::wheelchair", text);
+}
+
+/// "puff" / "sip" in the user's language, inside a sentence.
+QString kindWord(PulseKind k)
+{
+    return k == PulseKind::Puff ? tr("puff") : tr("sip");
+}
+
+/// Seconds with 3 decimals in the user's language (a decimal comma in pt_BR).
+QString seconds(double s)
+{
+    QLocale loc;
+    loc.setNumberOptions(QLocale::OmitGroupSeparator);
+    return loc.toString(s, 'f', 3);
 }
 
 bool finitePositive(double v)
@@ -99,6 +114,10 @@ DecodeResult decodeSipPuff(const std::vector<double> &t, const std::vector<doubl
     const double on = p.threshold * p.fullScale;
     const double off = (p.threshold - p.hysteresis) * p.fullScale;
     const double hard = p.hardThreshold * p.fullScale;
+    // The baseline follows the signal only while it is quiet: within half the release level of the baseline. Across
+    // the whole band below the release level, a long sub-threshold puff pulled the baseline up, and a sub-threshold sip
+    // right after it passed the threshold and was decoded as 'left' (12 hPa puff then 12 hPa sip, soft 13 hPa).
+    const double quiet = 0.5 * off;
     enum class State { Idle, Active, Releasing } state = State::Idle;
     PulseKind kind = PulseKind::Puff;
     double start = 0.0, end = 0.0;
@@ -121,19 +140,15 @@ DecodeResult decodeSipPuff(const std::vector<double> &t, const std::vector<doubl
         RejectedPulse rej{start, d, kind, {}, {}};
         if (d < p.shortS - p.toleranceS) {
             rej.code = QStringLiteral("too-short");
-            rej.reason = tr("%1 of %2 s is shorter than the shortest window (%3 s): noise or a glitch.")
-                             .arg(pulseKindKey(kind))
-                             .arg(d, 0, 'f', 3)
-                             .arg(p.shortS - p.toleranceS);
+            rej.reason = tr("A %1 of %2 s is shorter than the shortest window (%3 s): noise or a glitch.")
+                             .arg(kindWord(kind), seconds(d), seconds(p.shortS - p.toleranceS));
         } else if (d > p.longS + p.toleranceS) {
             rej.code = QStringLiteral("too-long");
-            rej.reason = tr("%1 of %2 s is longer than the longest window (%3 s).")
-                             .arg(pulseKindKey(kind))
-                             .arg(d, 0, 'f', 3)
-                             .arg(p.longS + p.toleranceS);
+            rej.reason = tr("A %1 of %2 s is longer than the longest window (%3 s).")
+                             .arg(kindWord(kind), seconds(d), seconds(p.longS + p.toleranceS));
         } else {
             rej.code = QStringLiteral("between-windows");
-            rej.reason = tr("%1 of %2 s falls between two windows.").arg(pulseKindKey(kind)).arg(d, 0, 'f', 3);
+            rej.reason = tr("A %1 of %2 s falls between two windows.").arg(kindWord(kind), seconds(d));
         }
         r.rejected.push_back(rej);
     };
@@ -163,7 +178,7 @@ DecodeResult decodeSipPuff(const std::vector<double> &t, const std::vector<doubl
                 state = State::Active;
                 hardFired = false;
                 checkHard(i, kind == PulseKind::Puff ? prevX : -prevX, kind == PulseKind::Puff ? x : -x);
-            } else if (p.baselineTimeConstantS > 0.0 && std::abs(x) < off && i > 0) {
+            } else if (p.baselineTimeConstantS > 0.0 && std::abs(x) < quiet && i > 0) {
                 const double alpha = std::min(1.0, (t[i] - prevT) / p.baselineTimeConstantS);
                 baseline += alpha * (flow[i] - baseline);
             }
@@ -203,7 +218,7 @@ DecodeResult decodeSipPuff(const std::vector<double> &t, const std::vector<doubl
         classify(t.back());
     } else if (state == State::Active && !hardFired) {
         r.rejected.push_back({start, t.back() - start, kind, QStringLiteral("unfinished"),
-                              tr("%1 still going when the recording ended at %2 s.").arg(pulseKindKey(kind)).arg(t.back())});
+                              tr("A %1 still going when the recording ended at %2 s.").arg(kindWord(kind), seconds(t.back()))});
     }
     return r;
 }

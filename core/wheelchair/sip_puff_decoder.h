@@ -16,7 +16,8 @@ namespace rehab::wheelchair {
 /// (minus the baseline) passes threshold * fullScale and ends when it falls back below
 /// (threshold - hysteresis) * fullScale for at least minGapS (shorter dips are part of the pulse).
 /// Its duration is measured between those two crossings and must fall within +/- toleranceS of a
-/// window centre. The baseline follows slow sensor drift while the flow is idle.
+/// window centre. The baseline follows slow sensor drift while the flow is idle and quiet: within half the release
+/// level ((threshold - hysteresis) / 2 of the full scale) of the baseline, so that a sub-threshold pulse does not move it.
 /// The hard level (hardThreshold > 0): a pulse whose |flow| (minus the baseline) passes hardThreshold * fullScale
 /// stops the chair at once: a Stop command (hard = true) at the moment it passes, whatever the pulse's length; the
 /// rest of that pulse (until it ends as any pulse ends) gives no other command and no rejection. 0 turns it off,

@@ -121,6 +121,26 @@ private slots:
         QVERIFY(r.commands.size() < 8);
     }
 
+    /// A long puff just below the release level, then a sip as weak: neither is a command. When the baseline followed
+    /// everything below the release level, the puff pulled it up and the sip then passed the threshold ('left').
+    void subThresholdPulsesLeaveTheBaseline_data()
+    {
+        QTest::addColumn<double>("amplitude");
+        QTest::newRow("just below the release level (0.145)") << 0.145;
+        QTest::newRow("between the quiet band and the release level (0.1)") << 0.1;
+    }
+    void subThresholdPulsesLeaveTheBaseline()
+    {
+        QFETCH(double, amplitude);
+        const Recording rec = synthesize({{1.0, 3.0, amplitude}, {4.2, 1.0, -amplitude}, {7.0, 1.0, 0.7}}, 10.0, 0.002, 0.0, 3);
+        const DecodeResult r = decodeSipPuff(rec.t, rec.flow); // threshold 0.2, hysteresis 0.05: release at 0.15
+        QVERIFY(r.error.isEmpty());
+        QCOMPARE(r.commands.size(), std::size_t(1)); // only the real puff at 7 s
+        QCOMPARE(r.commands[0].command, DriveCommand::Forward);
+        QVERIFY(std::abs(r.commands[0].startS - 7.0) < 0.05);
+        QVERIFY(r.rejected.empty());
+    }
+
     void hysteresisSuppressesChatter()
     {
         // A 1 s puff whose plateau chatters +/- 0.04 around 0.22, just above the threshold.
