@@ -2,6 +2,8 @@
 // The virtual chair's drive: reference ramps, wheelchair::SpeedLoop per motor on encoder feedback, the motor models.
 #include "virtual/chair_drive.h"
 
+#include "core/wheelchair/drive_simulator.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -27,6 +29,7 @@ void VirtualChairDrive::command(wheelchair::DriveCommand c)
     cs.cruiseSpeedMS = param("cruise_speed_m_s");
     cs.reverseSpeedMS = param("reverse_speed_m_s");
     cs.turnRateRadS = param("turn_rate_rad_s");
+    cs.turnWhileMoving = param("turn_while_moving") != 0.0;
     m_target = wheelchair::setPointFor(c, cs, m_target);
     m_target.vMS = std::clamp(m_target.vMS, -param("max_speed_m_s"), param("max_speed_m_s"));
     m_target.wRadS = std::clamp(m_target.wRadS, -param("max_turn_rate_rad_s"), param("max_turn_rate_rad_s"));
@@ -61,9 +64,14 @@ void VirtualChairDrive::step(Motor &m, bool left)
     }
     if (left) {
         // The reference ramps run with the left loop.
-        auto ramp = [&](double &x, double target, double rate) { x += std::clamp(target - x, -rate * ts, rate * ts); };
-        ramp(m_ref.vMS, m_target.vMS, param("max_accel_m_s2"));
-        ramp(m_ref.wRadS, m_target.wRadS, param("max_ang_accel_rad_s2"));
+        const double tau = param("tremor_damping_pct") / 100.0 * wheelchair::TremorDampingFullScaleS;
+        const double alpha = tau > 0.0 ? 1.0 - std::exp(-ts / tau) : 1.0;
+        m_damped.vMS += alpha * (m_target.vMS - m_damped.vMS);
+        m_damped.wRadS += alpha * (m_target.wRadS - m_damped.wRadS);
+        m_ref.vMS = wheelchair::rampSpeed(m_ref.vMS, m_damped.vMS, param("max_accel_m_s2") * ts, param("decel_m_s2") * ts);
+        const bool mayTurn = param("turn_while_moving") != 0.0 || std::abs(m_ref.vMS) < wheelchair::StandstillSpeedMS;
+        const double wRate = param("max_ang_accel_rad_s2") * ts;
+        m_ref.wRadS += std::clamp((mayTurn ? m_damped.wRadS : 0.0) - m_ref.wRadS, -wRate, wRate);
         m_wheelRef = wheelchair::inverseKinematics({param("wheel_radius_m"), param("track_width_m")}, m_ref);
     }
     const double ref = (left ? m_wheelRef.leftRadS : m_wheelRef.rightRadS) * gear;

@@ -16,7 +16,9 @@ constexpr int ChairEncoderCountsPerRev = 4096; ///< 1024-line quadrature encoder
 
 /// What the DSP's control interrupt does, in simulated time: every left period the V/W reference ramps and the
 /// inverse kinematics, every period of each motor its SpeedLoop (the workbench's own law) on the speed the
-/// encoder measured over the last period, and the motor advanced exactly over the period (ZOH).
+/// encoder measured over the last period, and the motor advanced exactly over the period (ZOH). The references follow
+/// `simulateDrive`: the tremor low-pass (tremor_damping_pct), the V ramp at max_accel_m_s2 growing and decel_m_s2
+/// shrinking, and without turn_while_moving no W while V's reference is not 0.
 class VirtualChairDrive {
 public:
     explicit VirtualChairDrive(const dsp::ParamValues &params);
@@ -53,7 +55,7 @@ private:
 
     dsp::ParamValues m_params;
     Motor m_left, m_right;
-    wheelchair::BodySpeed m_target, m_ref;
+    wheelchair::BodySpeed m_target, m_damped, m_ref; ///< the command's set point, after the tremor low-pass, after the ramps
     wheelchair::WheelSpeeds m_wheelRef;
 };
 

@@ -34,50 +34,78 @@ std::uint32_t getU32(QByteArrayView b, qsizetype at)
     return v;
 }
 
-/// The set in one sector, or why not.
-std::optional<ParamValues> decodeSector(QByteArrayView s, std::uint32_t *generation, QString *why)
+int paramCountOf(std::uint8_t format)
+{
+    return format == ChairFlashFormat1 ? Protocol1ParamCount : int(paramTable().size());
+}
+
+int recordBytesOf(std::uint8_t format)
+{
+    return ChairFlashHeaderBytes + paramCountOf(format) * 6 + 4;
+}
+
+/// The set in one sector (a format-2 record migrated to today's table), or why not.
+std::optional<ParamValues> decodeSector(QByteArrayView s, std::uint32_t *generation, std::uint8_t *format, QString *why)
 {
     const auto &table = paramTable();
-    const qsizetype want = chairFlashRecordBytes();
-    if (s.size() < want || !s.startsWith(QByteArrayView(Magic, 4))) {
+    if (s.size() < ChairFlashHeaderBytes || !s.startsWith(QByteArrayView(Magic, 4))) {
         *why = tr("blank");
         return std::nullopt;
     }
-    if (std::uint8_t(s[4]) != ChairFlashFormat || std::uint8_t(s[5]) != table.size()) {
-        *why = tr("not a format-%1 record of %2 parameters").arg(ChairFlashFormat).arg(table.size());
+    const std::uint8_t f = std::uint8_t(s[4]);
+    const int count = paramCountOf(f);
+    if ((f != ChairFlashFormat && f != ChairFlashFormat1) || std::uint8_t(s[5]) != count) {
+        *why = tr("not a format-%1 record of %2 parameters (nor a format-%3 record of %4)")
+                   .arg(ChairFlashFormat)
+                   .arg(table.size())
+                   .arg(ChairFlashFormat1)
+                   .arg(Protocol1ParamCount);
         return std::nullopt;
     }
-    if (crc32IsoHdlc(s.first(want - 4)) != getU32(s, want - 4)) {
+    const qsizetype want = recordBytesOf(f);
+    if (s.size() < want || crc32IsoHdlc(s.first(want - 4)) != getU32(s, want - 4)) {
         *why = tr("its CRC-32 does not match (a torn or damaged record)");
         return std::nullopt;
     }
-    ParamValues v;
-    for (std::size_t i = 0; i < table.size(); ++i) {
+    ParamValues v = defaultParamValues();
+    for (int i = 0; i < count; ++i) {
         const qsizetype at = ChairFlashHeaderBytes + qsizetype(i) * 6;
-        if (std::uint8_t(s[at]) != table[i].id || std::uint8_t(s[at + 1]) != std::uint8_t(table[i].type)) {
-            *why = tr("entry %1 is not parameter %2").arg(i).arg(table[i].id);
+        if (std::uint8_t(s[at]) != table[std::size_t(i)].id || std::uint8_t(s[at + 1]) != std::uint8_t(table[std::size_t(i)].type)) {
+            *why = tr("entry %1 is not parameter %2").arg(i).arg(table[std::size_t(i)].id);
             return std::nullopt;
         }
-        v.push_back(decodeValue(table[i].type, s.sliced(at + 2, 4)));
+        v[std::size_t(i)] = decodeValue(table[std::size_t(i)].type, s.sliced(at + 2, 4));
+    }
+    if (f == ChairFlashFormat1) {
+        // A 1.x chair braked on its one V ramp: the migrated set keeps that braking.
+        const auto index = [&](const char *key) { return std::size_t(findParam(QString::fromLatin1(key)) - table.data()); };
+        v[index("decel_m_s2")] = v[index("max_accel_m_s2")];
     }
     *generation = getU32(s, 6);
+    *format = f;
     return v;
 }
 } // namespace
 
 int chairFlashRecordBytes()
 {
-    return ChairFlashHeaderBytes + int(paramTable().size()) * 6 + 4;
+    return recordBytesOf(ChairFlashFormat);
 }
 
-QByteArray encodeChairFlashRecord(const ParamValues &values, std::uint32_t generation)
+int chairFlashFormat1RecordBytes()
+{
+    return recordBytesOf(ChairFlashFormat1);
+}
+
+QByteArray encodeChairFlashRecord(const ParamValues &values, std::uint32_t generation, std::uint8_t format)
 {
     const auto &table = paramTable();
+    const std::size_t count = std::size_t(paramCountOf(format));
     QByteArray b(Magic, 4);
-    b.append(char(ChairFlashFormat));
-    b.append(char(table.size()));
+    b.append(char(format));
+    b.append(char(count));
     putU32(b, generation);
-    for (std::size_t i = 0; i < table.size(); ++i) {
+    for (std::size_t i = 0; i < count; ++i) {
         b.append(char(table[i].id));
         b.append(char(table[i].type));
         b.append(encodeValue(table[i].type, values.at(i)));
@@ -103,8 +131,9 @@ ChairFlashContent readChairFlash(const QString &path)
     QStringList why;
     for (int s = 0; s < ChairFlashSectors; ++s) {
         std::uint32_t generation = 0;
+        std::uint8_t format = 0;
         QString w;
-        const auto v = decodeSector(QByteArrayView(image).sliced(s * ChairFlashSectorBytes, ChairFlashSectorBytes), &generation, &w);
+        const auto v = decodeSector(QByteArrayView(image).sliced(s * ChairFlashSectorBytes, ChairFlashSectorBytes), &generation, &format, &w);
         if (!v) {
             why << tr("sector %1: %2").arg(QString(QLatin1Char(char('A' + s))), w);
             continue;
@@ -113,6 +142,7 @@ ChairFlashContent readChairFlash(const QString &path)
             c.values = v;
             c.generation = generation;
             c.sector = s;
+            c.format = format;
         }
     }
     if (!c.values)

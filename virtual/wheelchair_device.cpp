@@ -99,8 +99,15 @@ public:
         if (flash.values) {
             const BootCheck check = checkBootSet(*flash.values);
             m_ram = check.values;
-            m_flashHash = paramSetHash(*flash.values);
+            // A 1.x record: the flash hash is the record's (its 27 values); RAM holds more, so HASH says dirty
+            // until a COMMIT writes the 2.0 record.
+            const bool old = flash.format == ChairFlashFormat1;
+            m_flashHash = paramSetHash(old || legacy() ? visible(*flash.values) : *flash.values);
             m_bootRepaired = check.replacedIds;
+            if (old)
+                s.log(QStringLiteral("the flash holds a protocol-1.x record (format %1): decel_m_s2 = its max_accel_m_s2, "
+                                     "ids 29-31 at their defaults; COMMIT to store the 2.0 set")
+                          .arg(ChairFlashFormat1));
             s.log(QStringLiteral("parameters loaded from flash %1, sector %2, generation %3 (hash %4)")
                       .arg(s.params.flashPath, QString(QLatin1Char(char('A' + flash.sector))))
                       .arg(flash.generation)
@@ -121,7 +128,7 @@ public:
             m_flashHash = 0;
             s.log(QStringLiteral("defaults in RAM (%1)").arg(s.params.flashPath.isEmpty() ? QStringLiteral("no flash file given") : flash.error));
         }
-        m_drive.setParams(m_ram);
+        m_drive.setParams(driveParams());
         m_start = Clock::now();
         publish();
     }
@@ -256,7 +263,7 @@ private:
         case MsgType::Hello: {
             if (!expect(2))
                 return;
-            if (std::uint8_t(f.payload[0]) != ProtocolMajor) {
+            if (std::uint8_t(f.payload[0]) != protocolMajor()) {
                 nack(f.type, f.seq, NackCode::VersionMismatch);
                 return;
             }
@@ -264,7 +271,9 @@ private:
             id.firmwareMajor = 1;
             id.serial = m_s.params.serial;
             id.capabilities = CapTelemetry | CapSipPuff | (m_s.params.flashPath.isEmpty() ? 0u : CapFlash);
-            id.paramCount = std::uint8_t(table.size());
+            id.paramCount = std::uint8_t(legacy() ? Protocol1ParamCount : int(table.size()));
+            id.protocolMajor = protocolMajor();
+            id.protocolMinor = 0;
             send(MsgType::Identity, f.seq, encodeIdentity(id));
             return;
         }
@@ -273,7 +282,7 @@ private:
             if (!expect(MsgType(f.type) == MsgType::Read ? 1 : 5))
                 return;
             const ParamSpec *spec = findParam(std::uint8_t(f.payload[0]));
-            if (!spec) {
+            if (!spec || (legacy() && spec->id > Protocol1ParamCount)) {
                 nack(f.type, f.seq, NackCode::UnknownParam);
                 return;
             }
@@ -283,7 +292,7 @@ private:
                 const WriteOutcome o = applyWriteRule(m_ram, i, decodeValue(spec->type, QByteArrayView(f.payload).sliced(1, 4)));
                 m_ram[i] = o.value;
                 status = std::uint8_t(o.status);
-                m_drive.setParams(m_ram);
+                m_drive.setParams(driveParams());
                 publish();
             }
             send(MsgType::Value, f.seq, encodeValueReply({spec->id, status, spec->type, m_ram[i]}));
@@ -303,7 +312,7 @@ private:
                 return;
             }
             // The hash of what the flash now holds, read back; the boot flag clears with a good record.
-            m_flashHash = paramSetHash(*c.current->values);
+            m_flashHash = paramSetHash(visible(*c.current->values));
             m_bootRepaired.clear();
             m_s.update([&](WheelchairDeviceStatus &st) {
                 ++st.commits;
@@ -324,7 +333,7 @@ private:
         case MsgType::GetHash: {
             if (!expect(0))
                 return;
-            const std::uint32_t ram = paramSetHash(m_ram);
+            const std::uint32_t ram = paramSetHash(visible(m_ram));
             QByteArray b;
             for (std::uint32_t h : {ram, m_flashHash})
                 for (int k = 0; k < 4; ++k)
@@ -353,7 +362,7 @@ private:
 
     void publish()
     {
-        const std::uint32_t ram = paramSetHash(m_ram);
+        const std::uint32_t ram = paramSetHash(visible(m_ram));
         const double pulse = PulseAmplitude * param("sp_full_scale");
         m_s.update([&](WheelchairDeviceStatus &st) {
             st.ramHash = ram;
@@ -363,6 +372,24 @@ private:
     }
 
     double param(const char *key) const { return paramValue(m_ram, key); }
+
+    /// `--protocol 1.0`: the firmware before driving profiles (HELLO 1.0, 27 parameters, their hash; it brakes on
+    /// max_accel_m_s2 and has no tremor damping, hard threshold or turning option).
+    bool legacy() const { return m_s.params.protocolMajor == 1; }
+    std::uint8_t protocolMajor() const { return std::uint8_t(m_s.params.protocolMajor); }
+    ParamValues visible(const ParamValues &v) const
+    {
+        return legacy() ? ParamValues(v.begin(), v.begin() + std::min<std::ptrdiff_t>(Protocol1ParamCount, std::ptrdiff_t(v.size()))) : v;
+    }
+    ParamValues driveParams() const
+    {
+        if (!legacy())
+            return m_ram;
+        ParamValues v = defaultParamValues();
+        std::copy(m_ram.begin(), m_ram.begin() + Protocol1ParamCount, v.begin());
+        v[std::size_t(findParam(QStringLiteral("decel_m_s2")) - paramTable().data())] = paramValue(m_ram, "max_accel_m_s2");
+        return v;
+    }
 
     /// The sensor at time t: an injected pulse (sendPulse), else the live flow, else the script.
     double sensorAt(double t)
@@ -383,6 +410,29 @@ private:
         return live ? *live : flowAt(t);
     }
 
+    /// sp_hard_threshold: a pulse whose |flow| passes it stops the chair at that sample, and is not decoded again.
+    void hardLevel(double t, double flow)
+    {
+        const double hard = param("sp_hard_threshold") * param("sp_full_scale");
+        if (legacy() || hard <= 0.0)
+            return;
+        const bool above = std::abs(flow) > hard;
+        const bool inPulse = std::abs(flow) > param("sp_threshold") * param("sp_full_scale");
+        if (above && !m_hardActive) {
+            m_hardActive = true;
+            m_hardStartS = t;
+            m_command = int(wheelchair::DriveCommand::Stop);
+            ++m_commandCount;
+            m_s.update([](WheelchairDeviceStatus &st) { ++st.commandsDecoded; });
+            m_drive.command(wheelchair::DriveCommand::Stop);
+            m_s.log(QStringLiteral("hard %1 at %2 s: stop").arg(flow > 0 ? QStringLiteral("puff") : QStringLiteral("sip")).arg(t, 0, 'f', 2));
+        }
+        if (m_hardActive)
+            m_hardEndS = t;
+        if (m_hardActive && !inPulse)
+            m_hardActive = false;
+    }
+
     double flowAt(double t) const { return flowScriptValueAt(m_s.params.flowScript, t, sipPuffParams(m_ram)); }
 
     void simulate(double now)
@@ -391,6 +441,7 @@ private:
         while (m_nextFlowS <= now) {
             m_flowT.push_back(m_nextFlowS);
             m_flow.push_back(sensorAt(m_nextFlowS));
+            hardLevel(m_nextFlowS, m_flow.back());
             m_nextFlowS += FlowSampleS;
             while (!m_flowT.empty() && m_flowT.front() < m_nextFlowS - DecodeHistoryS) {
                 m_flowT.pop_front();
@@ -403,7 +454,10 @@ private:
             const auto r = wheelchair::decodeSipPuff(t, f, sipPuffParams(m_ram));
             for (const auto &c : r.commands) {
                 // Each decode sees the whole history again: a pulse is new when it starts after the last one ended.
-                if (c.startS > m_lastPulseEndS + FlowSampleS * 1.5 && c.startS > m_flowT.front() + 0.1) {
+                const bool hard = m_hardStartS >= 0.0 && c.startS <= m_hardEndS + FlowSampleS && c.startS + c.durationS >= m_hardStartS - FlowSampleS;
+                if (hard && c.startS > m_lastPulseEndS + FlowSampleS * 1.5)
+                    m_lastPulseEndS = c.startS + c.durationS; // the hard pulse already stopped the chair
+                else if (c.startS > m_lastPulseEndS + FlowSampleS * 1.5 && c.startS > m_flowT.front() + 0.1) {
                     m_lastPulseEndS = c.startS + c.durationS;
                     m_command = int(c.command);
                     ++m_commandCount;
@@ -463,6 +517,8 @@ private:
     double m_nextFlowS = 0.0;
     double m_nextDecodeS = 0.0;
     double m_lastPulseEndS = -1.0;
+    bool m_hardActive = false;           ///< a hard pulse (sp_hard_threshold) is under way
+    double m_hardStartS = -1.0, m_hardEndS = -1.0; ///< the last hard pulse's samples
     std::optional<wheelchair::FlowPulse> m_pulse; ///< an injected pulse (sendPulse) in progress
     int m_command = 0;
     int m_commandCount = 0;

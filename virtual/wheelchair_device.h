@@ -39,6 +39,9 @@ struct WheelchairDeviceParams {
     FlowScript flowScript;   ///< the flow sensor's signal over time since power-up (empty: 0)
     WheelchairDeviceFault fault;
     QByteArray serial = "VWC-0001";
+    /// The protocol's major version the firmware speaks: dsp::ProtocolMajor, or 1 to act as the firmware before the
+    /// driving profiles (`--protocol 1.0`: HELLO 1.x only, parameters 1-27 and their hash).
+    int protocolMajor = dsp::ProtocolMajor;
     std::function<void(const QString &)> log; ///< any thread
 };
 

@@ -171,6 +171,8 @@ Options wheelchairDevsimOptions()
         opt("flow-script", "Flow sensor script: lines \"time_s flow\" or \"time_s command\".", "file").unit("path").def("none").range("a readable script"),
         opt("fault", "Inject a fault at received frame N (from 0): drop:N, corrupt:N, stop:N, disconnect:N.", "kind:N").unit("frames").def("none").range("drop|corrupt|stop|disconnect : N >= 0"),
         opt("serial", "Serial number the chair reports.", "text").unit("text").def("VWC-0001").range("up to 16 characters"),
+        opt("protocol", "Protocol version the firmware speaks: 1.0 acts as the firmware before driving profiles (27 "
+                        "parameters; a 2.0 host's HELLO is refused).", "version").unit("-").def("2.0").range("1.0 or 2.0"),
         opt("run-for", "Exit after this many seconds.", "seconds").unit("s").def("0 (until interrupted)").range("0 or above"),
         flag("keys", "Drive the flow sensor from the keyboard (needs a terminal on standard input): p puff and s sip "
                      "on/off, f/b/l/r/x the exact pulse of forward/backward/left/right/stop; it overrides the flow script "
@@ -203,6 +205,13 @@ int runWheelchairDevsim(const QCommandLineParser &p)
     }
     if (p.isSet(QStringLiteral("serial")))
         params.serial = p.value(QStringLiteral("serial")).toLatin1().left(16);
+    if (p.isSet(QStringLiteral("protocol"))) {
+        const QString v = p.value(QStringLiteral("protocol"));
+        if (v == QStringLiteral("1.0"))
+            params.protocolMajor = 1;
+        else if (v != QStringLiteral("%1.%2").arg(ProtocolMajor).arg(ProtocolMinor))
+            throw UsageError(QStringLiteral("--protocol must be 1.0 (the firmware before driving profiles) or %1.%2").arg(ProtocolMajor).arg(ProtocolMinor));
+    }
     const double runFor = doubleOption(p, QStringLiteral("run-for"), 0.0);
     static std::mutex outMutex;
     params.log = [keys](const QString &s) {
@@ -216,8 +225,8 @@ int runWheelchairDevsim(const QCommandLineParser &p)
         return ExitFailure;
     }
     std::fprintf(stdout, "Virtual wheelchair DSP on %s (%s), flash %s, protocol %d.%d, 115200 8N1.\n", qPrintable(params.linkPath),
-                 qPrintable(device.slaveName()), params.flashPath.isEmpty() ? "(none)" : qPrintable(params.flashPath), ProtocolMajor,
-                 ProtocolMinor);
+                 qPrintable(device.slaveName()), params.flashPath.isEmpty() ? "(none)" : qPrintable(params.flashPath), params.protocolMajor,
+                 params.protocolMajor == ProtocolMajor ? int(ProtocolMinor) : 0);
     std::fflush(stdout);
     // The window's port list shows the links of running devsims (removed again on exit).
     const auto announced = announceDevsimLink({QStringLiteral("wheelchair"), params.linkPath, device.slaveName(), QCoreApplication::applicationPid()});

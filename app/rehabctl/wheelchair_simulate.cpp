@@ -2,6 +2,7 @@
 // `rehabctl wheelchair simulate`: the chair driven by commands or a flow recording, with the distance after each stop.
 #include "wheelchair_common.h"
 
+#include "core/io/chair_file.h"
 #include "core/wheelchair/chair_study.h"
 
 namespace rehab::cli {
@@ -41,6 +42,29 @@ int runSimulate(const QCommandLineParser &p)
     spec.regions = false;
     spec.motionCommands.clear();
     ChairSetup &setup = spec.setup;
+    // --chair FILE [--profile NAME]: that chair (motors, loops) driving with that profile (default: its active one).
+    const bool hasChair = p.isSet(QStringLiteral("chair"));
+    if (p.isSet(QStringLiteral("profile")) && !hasChair)
+        throw UsageError(QStringLiteral("--profile NAME needs --chair FILE (the chair file that holds the profile)"));
+    if (hasChair) {
+        const io::ChairFileResult file = io::readChairFile(p.value(QStringLiteral("chair")));
+        if (!file.config)
+            throw UsageError(QStringLiteral("--chair: %1").arg(file.error));
+        setup = io::chairSetupOf(*file.config);
+        int index = setup.profiles.active;
+        if (p.isSet(QStringLiteral("profile"))) {
+            index = setup.profiles.indexOf(p.value(QStringLiteral("profile")));
+            if (index < 0) {
+                QStringList names;
+                for (const DrivingProfile &d : setup.profiles.profiles)
+                    names << QStringLiteral("\"%1\"").arg(d.name);
+                throw UsageError(QStringLiteral("--profile: the chair has no profile \"%1\"; its profiles: %2")
+                                     .arg(p.value(QStringLiteral("profile")), names.join(QStringLiteral(", "))));
+            }
+        }
+        selectProfile(setup, index);
+        applyProfile(spec, setup.profiles.activeProfile()); // its ramps, tremor damping and braking check
+    }
     const QString flowPath = p.value(QStringLiteral("flow"));
     if (hasCommands) {
         const CommandListResult c = parseCommandList(p.value(QStringLiteral("commands")));
@@ -48,7 +72,8 @@ int runSimulate(const QCommandLineParser &p)
             throw UsageError(QStringLiteral("--commands: %1").arg(c.error));
         spec.commands = c.commands;
     } else {
-        setup.sipPuff = decoderParams(p);
+        if (!hasChair) // with --chair the decoder is the profile's
+            setup.sipPuff = decoderParams(p);
         const io::CsvTable table = readTable(flowPath, 2, "time [s], flow");
         spec.flowTimeS = table.columns[0];
         spec.flow = table.columns[1];
@@ -58,9 +83,12 @@ int runSimulate(const QCommandLineParser &p)
     setup.speeds.cruiseSpeedMS = doubleOption(p, QStringLiteral("cruise"), setup.speeds.cruiseSpeedMS);
     setup.speeds.reverseSpeedMS = doubleOption(p, QStringLiteral("reverse"), setup.speeds.reverseSpeedMS);
     setup.speeds.turnRateRadS = doubleOption(p, QStringLiteral("turn-rate"), setup.speeds.turnRateRadS);
-    setup.speeds.turnWhileMoving = p.isSet(QStringLiteral("turn-while-moving"));
+    if (p.isSet(QStringLiteral("turn-while-moving")))
+        setup.speeds.turnWhileMoving = true;
     const std::optional<PidGains> gains = gainsOption(p);
     for (const MotorSide side : {MotorSide::Left, MotorSide::Right}) {
+        if (hasChair && !gains && !p.isSet(QStringLiteral("ts")))
+            break; // the chair file's loops
         MotorLoopSetup &loop = setup.loop(side);
         loop.samplingTimeS = ts;
         loop.gains = gains.value_or(ts > 0.0 ? defaultSpeedGains(setup.motor(side), ts) : PidGains{});
@@ -71,9 +99,11 @@ int runSimulate(const QCommandLineParser &p)
             throw UsageError(QStringLiteral("--delay-s: %1").arg(*e));
         setup.leftLoop.computationDelayS = setup.rightLoop.computationDelayS = *d;
     }
-    spec.accelerationMS2 = optionalDouble(p, QStringLiteral("accel-mps2"));
-    spec.decelerationMS2 = optionalDouble(p, QStringLiteral("decel-mps2"));
-    spec.tremorDampingPercent = doubleOption(p, QStringLiteral("tremor-damping"), 0.0);
+    if (const auto a = optionalDouble(p, QStringLiteral("accel-mps2")); a || !hasChair)
+        spec.accelerationMS2 = a;
+    if (const auto d = optionalDouble(p, QStringLiteral("decel-mps2")); d || !hasChair)
+        spec.decelerationMS2 = d;
+    spec.tremorDampingPercent = doubleOption(p, QStringLiteral("tremor-damping"), spec.tremorDampingPercent);
     const ChairStudyResult study = runChairStudy(spec);
     if (!study.ok())
         throw UsageError(study.error);
@@ -117,6 +147,14 @@ int runSimulate(const QCommandLineParser &p)
         o.insert(QStringLiteral("decelerationMS2"),
                  params.decelerationMS2.value_or(params.accelerationMS2.value_or(params.chair.maxAccelerationMS2)));
         o.insert(QStringLiteral("tremorDampingPercent"), params.tremorDampingPercent);
+        o.insert(QStringLiteral("turnWhileMoving"), params.speeds.turnWhileMoving);
+        if (hasChair)
+            o.insert(QStringLiteral("profile"), setup.profiles.activeProfile().name);
+        if (study.braking && study.braking->ok() && hasChair)
+            o.insert(QStringLiteral("braking"), QJsonObject{{QStringLiteral("forwardStoppingDistanceM"), study.braking->forward.stoppingDistanceM},
+                                                            {QStringLiteral("reverseStoppingDistanceM"), study.braking->reverse.stoppingDistanceM},
+                                                            {QStringLiteral("limitM"), study.braking->limitM},
+                                                            {QStringLiteral("overLimit"), study.braking->overLimit()}});
         QJsonArray stops;
         for (const StopDistance &st : r.stops)
             stops.append(QJsonObject{{QStringLiteral("t"), st.commandTimeS},
@@ -155,6 +193,13 @@ int runSimulate(const QCommandLineParser &p)
                       .arg(r.finalPose.headingRad, 0, 'f', 3)
                       .arg(r.distanceM, 0, 'f', 3));
         printLine(QStringLiteral("PWM at its limit: left %1 s, right %2 s").arg(r.leftSaturatedS).arg(r.rightSaturatedS));
+        if (hasChair && study.braking && study.braking->ok())
+            printLine(QStringLiteral("profile \"%1\": braking from its top speeds %2 m forward, %3 m in reverse, limit %4 m%5")
+                          .arg(setup.profiles.activeProfile().name)
+                          .arg(study.braking->forward.stoppingDistanceM, 0, 'f', 3)
+                          .arg(study.braking->reverse.stoppingDistanceM, 0, 'f', 3)
+                          .arg(study.braking->limitM, 0, 'f', 2)
+                          .arg(study.braking->overLimit() ? QStringLiteral(": OVER THE LIMIT") : QString()));
         for (const StopDistance &st : r.stops)
             printLine(st.reached ? QStringLiteral("stop at %1 s from %2 m/s: %3 m to standstill in %4 s")
                                        .arg(st.commandTimeS)
@@ -176,6 +221,16 @@ Command wheelchairSimulateCommand()
     Options o = Options{
         opt("commands", "Command list, e.g. \"forward@0,left@3,stop@5\"; or give --flow.", "LIST").unit("command@s").def("none").range("forward|backward|left|right|stop @ times in order"),
         opt("flow", "Flow recording (time, flow) to decode into commands; or give --commands.", "FILE").unit("path").def("none").range("a CSV of 2 columns"),
+        opt("chair", "Chair file (rehab-workbench/chair JSON): its motors, speed loops and driving profiles; the options "
+                     "below still override it, except the decoder's (the profile's).", "FILE")
+            .unit("path")
+            .def("the example chair (the paper's motors)")
+            .range("a chair file, version 1 to 3"),
+        opt("profile", "Drive with the chair file's driving profile of this name (its speeds, ramps, deceleration, tremor "
+                       "damping, thresholds, turning rule and braking limit); needs --chair.", "NAME")
+            .unit("text")
+            .def("the file's active profile")
+            .range("a profile name of the file"),
         opt("duration", "Simulated time.", "S").unit("s").def("last command + 5 s, or the recording + 2 s").range("above 0"),
         opt("ts", "Control period.", "SECONDS").unit("s").def("0.001").range("above 0"),
         opt("cruise", "Forward speed.", "MS").unit("m/s").def("0.6").range("above 0"),

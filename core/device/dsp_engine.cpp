@@ -178,6 +178,17 @@ void DspEngine::onFrame(const Frame &f, qint64 nowMs)
     }
     if (f.seq == m_seq) {
         m_waiting = false;
+        if (m_stage == Stage::Hello && code == std::uint8_t(NackCode::VersionMismatch)) {
+            // HELLO negotiation (docs/dsp-protocol.md section 4): the chair speaks another major version.
+            m_result.error = tr("The chair's firmware speaks an older or newer protocol than this workbench's %1.%2 (it "
+                                "refused HELLO %1.%2). Protocol 2.0 carries the driving profile (deceleration, tremor "
+                                "damping, hard threshold, turning while moving); a 1.x chair cannot hold it. Update the "
+                                "chair's firmware to protocol %1.x, or use a workbench that speaks the chair's version.")
+                                 .arg(ProtocolMajor)
+                                 .arg(ProtocolMinor);
+            onRequestFailed(m_result.error);
+            return;
+        }
         onRequestFailed(tr("the chair refused the request: %1").arg(nackCodeText(code)));
     }
 }

@@ -212,6 +212,11 @@ const std::vector<ParamSpec> &paramTable()
             {25, "sp_long_ms", ParamType::U32, "ms", 100, 5000, sp.longS * 1000.0, "long window centre (backward / right)"},
             {26, "sp_tolerance_ms", ParamType::U32, "ms", 10, 1000, sp.toleranceS * 1000.0, "half width of each window"},
             {27, "sp_min_gap_ms", ParamType::U32, "ms", 0, 1000, sp.minGapS * 1000.0, "dips shorter than this belong to the pulse"},
+            // Protocol 2.0: the rest of the active driving profile (docs/dsp-protocol.md section 5).
+            {28, "decel_m_s2", ParamType::F32, "m/s^2", 0.05, 3.0, f(float(chair.maxAccelerationMS2)), "ramp on the V reference while |V| shrinks (braking)"},
+            {29, "tremor_damping_pct", ParamType::F32, "%", 0.0, 100.0, 0.0, "low-pass on the command, time constant pct/100 x 1 s (0: off)"},
+            {30, "sp_hard_threshold", ParamType::F32, "fraction", 0.0, 1.0, 0.0, "hard puff/sip: stop at once above it (0: none; else > sp_threshold)"},
+            {31, "turn_while_moving", ParamType::U32, "-", 0, 1, 0.0, "1: 'left'/'right' keep V; 0: stop first, then turn on the spot"},
         };
     }();
     return table;
@@ -306,7 +311,7 @@ WriteOutcome applyWriteRule(const ParamValues &current, std::size_t index, doubl
     // Cross-parameter rules: the windows stay ordered and apart, the hysteresis stays below the threshold.
     ParamValues next = current;
     next[index] = o.value;
-    if (validateSipPuffParams(sipPuffParams(next)))
+    if (sipPuffProblem(next))
         return {current[index], WriteStatus::RefusedInconsistent};
     return o;
 }
@@ -328,7 +333,7 @@ BootCheck checkBootSet(const ParamValues &fromFlash)
             replaced[i] = true;
         }
     }
-    if (validateSipPuffParams(sipPuffParams(c.values))) {
+    if (sipPuffProblem(c.values)) {
         for (std::size_t i = 0; i < table.size(); ++i)
             if (QByteArrayView(table[i].key).startsWith("sp_")) {
                 replaced[i] = replaced[i] || c.values[i] != defaults[i];
@@ -339,6 +344,13 @@ BootCheck checkBootSet(const ParamValues &fromFlash)
         if (replaced[i])
             c.replacedIds.push_back(table[i].id);
     return c;
+}
+
+bool sipPuffProblem(const ParamValues &values)
+{
+    const double hard = paramValue(values, "sp_hard_threshold");
+    return validateSipPuffParams(sipPuffParams(values)).has_value()
+           || (hard != 0.0 && !(hard > paramValue(values, "sp_threshold")));
 }
 
 double paramValue(const ParamValues &values, const char *key)

@@ -24,8 +24,10 @@ constexpr int MaxFrameBytes = HeaderBytes + MaxPayload + CrcBytes;
 constexpr int InterByteTimeoutMs = 50;         ///< a partial frame older than this is discarded
 constexpr int ReplyTimeoutMs = 250;            ///< the host's wait for an answer before a retry
 constexpr int MaxRetries = 3;                  ///< retries after the first try (same sequence number)
-constexpr std::uint8_t ProtocolMajor = 1;
+/// 2.0: the driving profile's parameters 28-31 (a new parameter count and hash: a major version, section 4).
+constexpr std::uint8_t ProtocolMajor = 2;
 constexpr std::uint8_t ProtocolMinor = 0;
+constexpr int Protocol1ParamCount = 27; ///< the parameters of protocol 1.x (ids 1-27), for the virtual 1.0 chair
 constexpr int TelemetryPeriodMs = 20;          ///< 50 Hz
 
 enum class MsgType : std::uint8_t {
@@ -133,6 +135,9 @@ ParamValues defaultParamValues();
 
 /// The value of the parameter `key` in a set (0 when there is no such key).
 double paramValue(const ParamValues &values, const char *key);
+/// True when the sip-and-puff parameters together break the rules of section 5 (the decoder's, and a hard threshold
+/// that is neither 0 nor above sp_threshold).
+bool sipPuffProblem(const ParamValues &values);
 /// The decoder's parameters held in a set (the DSP runs the same decoder as the workbench).
 wheelchair::SipPuffParams sipPuffParams(const ParamValues &values);
 
@@ -155,7 +160,7 @@ WriteOutcome applyWriteRule(const ParamValues &current, std::size_t index, doubl
 
 /// The boot check of a set loaded from flash, by the same rules as a write: a value that is not finite, outside its
 /// range or (U32) not an integer takes its default; when the sip-and-puff parameters together break the rules,
-/// all of them (ids 20 .. 27) take their defaults. `replacedIds` lists what was replaced, ascending.
+/// all of them (ids 20 .. 27 and 30, every sp_ key) take their defaults. `replacedIds` lists what was replaced, ascending.
 struct BootCheck {
     ParamValues values;
     std::vector<std::uint8_t> replacedIds;

@@ -5,6 +5,7 @@
 #include "core/i18n.h"
 #include <QCoreApplication>
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSaveFile>
@@ -20,6 +21,98 @@ namespace {
 QString tr(const char *s)
 {
     return rehab::translateIn({"rehab::io::ChairFile", "rehab::io"}, s);
+}
+
+void setParam(ParamValues &v, const char *key, double value);
+
+/// A profile's numeric fields under their file keys (the doubles written as JSON numbers: shortest round-trip form).
+struct ProfileField {
+    const char *key;
+    double wheelchair::DrivingProfile::*member;
+    double wheelchair::SipPuffPressure::*pressureMember;
+};
+const std::vector<ProfileField> &profileFields()
+{
+    using P = wheelchair::DrivingProfile;
+    using S = wheelchair::SipPuffPressure;
+    static const std::vector<ProfileField> fields{
+        {"max_forward_speed_m_s", &P::maxForwardSpeedMS, nullptr},
+        {"max_reverse_speed_m_s", &P::maxReverseSpeedMS, nullptr},
+        {"max_turn_rate_rad_s", &P::maxTurnRateRadS, nullptr},
+        {"acceleration_m_s2", &P::accelerationMS2, nullptr},
+        {"deceleration_m_s2", &P::decelerationMS2, nullptr},
+        {"turn_acceleration_rad_s2", &P::turnAccelerationRadS2, nullptr},
+        {"tremor_damping_percent", &P::tremorDampingPercent, nullptr},
+        {"sensor_full_scale_hpa", nullptr, &S::sensorFullScaleHpa},
+        {"soft_threshold_hpa", nullptr, &S::softThresholdHpa},
+        {"deadband_hpa", nullptr, &S::deadbandHpa},
+        {"hard_threshold_hpa", nullptr, &S::hardThresholdHpa},
+        {"short_window_s", &P::shortS, nullptr},
+        {"medium_window_s", &P::mediumS, nullptr},
+        {"long_window_s", &P::longS, nullptr},
+        {"window_tolerance_s", &P::toleranceS, nullptr},
+        {"min_gap_s", &P::minGapS, nullptr},
+        {"braking_limit_m", &P::brakingLimitM, nullptr},
+    };
+    return fields;
+}
+
+double &fieldOf(wheelchair::DrivingProfile &p, const ProfileField &f)
+{
+    return f.member ? p.*(f.member) : p.pressure.*(f.pressureMember);
+}
+
+QJsonObject profileToJson(wheelchair::DrivingProfile p)
+{
+    QJsonObject o{{QStringLiteral("name"), p.name}};
+    for (const ProfileField &f : profileFields())
+        o.insert(QLatin1String(f.key), fieldOf(p, f));
+    o.insert(QStringLiteral("turn_while_moving"), p.turnWhileMoving);
+    return o;
+}
+
+/// The profile at `index` of the file; a missing field takes the default profile's value (listed in `defaulted`).
+std::optional<wheelchair::DrivingProfile> profileFromJson(const QJsonValue &v, int index, QStringList &defaulted, QString &error)
+{
+    if (!v.isObject()) {
+        error = tr("The chair file's profile %1 is not an object.").arg(index + 1);
+        return std::nullopt;
+    }
+    const QJsonObject o = v.toObject();
+    wheelchair::DrivingProfile p = wheelchair::defaultDrivingProfile();
+    if (!o.value(QStringLiteral("name")).isString()) {
+        error = tr("The chair file's profile %1 has no \"name\".").arg(index + 1);
+        return std::nullopt;
+    }
+    p.name = o.value(QStringLiteral("name")).toString();
+    QStringList known{QStringLiteral("name"), QStringLiteral("turn_while_moving")};
+    for (const ProfileField &f : profileFields()) {
+        known << QLatin1String(f.key);
+        const QJsonValue x = o.value(QLatin1String(f.key));
+        if (x.isUndefined()) {
+            defaulted << QStringLiteral("profiles[%1].%2").arg(index).arg(QLatin1String(f.key));
+            continue;
+        }
+        if (!x.isDouble() || !std::isfinite(x.toDouble())) {
+            error = tr("The chair file's profile \"%1\": \"%2\" is not a number.").arg(p.name, QLatin1String(f.key));
+            return std::nullopt;
+        }
+        fieldOf(p, f) = x.toDouble();
+    }
+    const QJsonValue turn = o.value(QStringLiteral("turn_while_moving"));
+    if (!turn.isUndefined() && !turn.isBool()) {
+        error = tr("The chair file's profile \"%1\": \"turn_while_moving\" must be true or false.").arg(p.name);
+        return std::nullopt;
+    }
+    if (turn.isUndefined())
+        defaulted << QStringLiteral("profiles[%1].turn_while_moving").arg(index);
+    p.turnWhileMoving = turn.toBool(false);
+    for (auto it = o.begin(); it != o.end(); ++it)
+        if (!known.contains(it.key())) {
+            error = tr("The chair file's profile \"%1\" has an unknown field \"%2\".").arg(p.name, it.key());
+            return std::nullopt;
+        }
+    return p;
 }
 } // namespace
 
@@ -41,7 +134,15 @@ QByteArray chairToJson(const ChairConfig &c)
                   {QStringLiteral("parameters"), params},
                   {QStringLiteral("motors"), QJsonObject{{QStringLiteral("left"), motor(c.leftMotor, c.leftController, c.leftComputationDelayS)},
                                                          {QStringLiteral("right"), motor(c.rightMotor, c.rightController, c.rightComputationDelayS)}}}};
-    o.insert(QStringLiteral("commands"), QJsonObject{{QStringLiteral("turn_while_moving"), c.turnWhileMoving}});
+    QJsonArray profiles;
+    for (const wheelchair::DrivingProfile &p : c.profiles.profiles)
+        profiles.append(profileToJson(p));
+    o.insert(QStringLiteral("profiles"), profiles);
+    const auto nameAt = [&](int i) {
+        return i >= 0 && i < int(c.profiles.profiles.size()) ? QJsonValue(c.profiles.profiles[std::size_t(i)].name) : QJsonValue();
+    };
+    o.insert(QStringLiteral("active_profile"), nameAt(c.profiles.active));
+    o.insert(QStringLiteral("attendant_profile"), nameAt(c.profiles.attendant));
     return QJsonDocument(o).toJson(QJsonDocument::Indented);
 }
 
@@ -133,12 +234,62 @@ ChairFileResult chairFromJson(const QByteArray &json)
         (left ? c.leftController : c.rightController) = *kind;
         (left ? c.leftComputationDelayS : c.rightComputationDelayS) = delayS;
     }
-    const QJsonValue turn = o.value(QStringLiteral("commands")).toObject().value(QStringLiteral("turn_while_moving"));
-    if (!turn.isUndefined() && !turn.isBool()) {
-        r.error = tr("The chair file's \"turn_while_moving\" must be true or false.");
+    if (version < 3) {
+        // One profile made from the parameters (and version 2's command behaviour).
+        const QJsonValue turn = o.value(QStringLiteral("commands")).toObject().value(QStringLiteral("turn_while_moving"));
+        if (!turn.isUndefined() && !turn.isBool()) {
+            r.error = tr("The chair file's \"turn_while_moving\" must be true or false.");
+            return r;
+        }
+        // Before protocol 2.0 the one V ramp (max_accel_m_s2) also braked: an old set keeps braking as it did.
+        if (!params.contains(QStringLiteral("decel_m_s2")))
+            setParam(c.values, "decel_m_s2", paramValue(c.values, "max_accel_m_s2"));
+        if (!params.contains(QStringLiteral("turn_while_moving")))
+            setParam(c.values, "turn_while_moving", turn.toBool(false) ? 1.0 : 0.0);
+        const wheelchair::DrivingProfile p = profileWithParams(wheelchair::defaultDrivingProfile(), c.values);
+        c.profiles = wheelchair::ChairProfiles{{p}, 0, -1};
+    } else {
+        const QJsonValue list = o.value(QStringLiteral("profiles"));
+        if (!list.isArray() || list.toArray().isEmpty()) {
+            r.error = tr("The chair file (version 3) needs \"profiles\": a list of 1 to %1 driving profiles.")
+                          .arg(wheelchair::MaxProfiles);
+            return r;
+        }
+        wheelchair::ChairProfiles profiles;
+        profiles.profiles.clear();
+        const QJsonArray array = list.toArray();
+        for (int i = 0; i < array.size(); ++i) {
+            auto p = profileFromJson(array.at(i), i, r.defaulted, r.error);
+            if (!p)
+                return r;
+            profiles.profiles.push_back(*p);
+        }
+        const auto indexOfName = [&](const char *key, bool required, int &index) {
+            const QJsonValue v = o.value(QLatin1String(key));
+            if (!required && (v.isUndefined() || v.isNull())) {
+                index = -1;
+                return true;
+            }
+            index = v.isString() ? profiles.indexOf(v.toString()) : -1;
+            if (index < 0) {
+                r.error = tr("The chair file's \"%1\" must be the name of one of its profiles.").arg(QLatin1String(key));
+                return false;
+            }
+            return true;
+        };
+        if (!indexOfName("active_profile", true, profiles.active) || !indexOfName("attendant_profile", false, profiles.attendant))
+            return r;
+        if (auto e = wheelchair::validateChairProfiles(profiles)) {
+            r.error = tr("The chair file's driving profiles: %1").arg(*e);
+            return r;
+        }
+        c.profiles = profiles;
+        setProfileParams(c.values, c.profiles.activeProfile()); // the active profile wins over "parameters"
+    }
+    if (auto e = wheelchair::validateChairProfiles(c.profiles)) {
+        r.error = tr("The chair file's driving profiles: %1").arg(*e);
         return r;
     }
-    c.turnWhileMoving = turn.toBool(false);
     r.config = c;
     return r;
 }
@@ -149,7 +300,70 @@ void setParam(ParamValues &v, const char *key, double value)
     const ParamSpec *spec = findParam(QString::fromLatin1(key));
     v[std::size_t(spec - paramTable().data())] = representable(spec->type, value);
 }
+
+/// `field` from the set's `key` unless the set holds field's value already (as the device would). `toDevice` and
+/// `fromDevice` convert the profile's unit to the parameter's and back.
+template<typename To, typename From>
+void takeParam(double &field, const ParamValues &v, const char *key, To toDevice, From fromDevice)
+{
+    const ParamSpec *spec = findParam(QString::fromLatin1(key));
+    const double held = v[std::size_t(spec - paramTable().data())];
+    if (representable(spec->type, toDevice(field)) != held)
+        field = fromDevice(held);
+}
+void takeParam(double &field, const ParamValues &v, const char *key)
+{
+    takeParam(field, v, key, [](double x) { return x; }, [](double x) { return x; });
+}
+void takeMs(double &fieldS, const ParamValues &v, const char *key)
+{
+    takeParam(fieldS, v, key, [](double s) { return std::round(s * 1000.0); }, [](double ms) { return ms / 1000.0; });
+}
 } // namespace
+
+void setProfileParams(ParamValues &v, const wheelchair::DrivingProfile &p)
+{
+    setParam(v, "max_accel_m_s2", p.accelerationMS2);
+    setParam(v, "max_ang_accel_rad_s2", p.turnAccelerationRadS2);
+    setParam(v, "cruise_speed_m_s", p.maxForwardSpeedMS);
+    setParam(v, "reverse_speed_m_s", p.maxReverseSpeedMS);
+    setParam(v, "turn_rate_rad_s", p.maxTurnRateRadS);
+    setParam(v, "sp_threshold", wheelchair::fractionOfFullScale(p.pressure.softThresholdHpa, p.pressure));
+    setParam(v, "sp_hysteresis", wheelchair::fractionOfFullScale(p.pressure.deadbandHpa, p.pressure));
+    setParam(v, "sp_short_ms", std::round(p.shortS * 1000.0));
+    setParam(v, "sp_medium_ms", std::round(p.mediumS * 1000.0));
+    setParam(v, "sp_long_ms", std::round(p.longS * 1000.0));
+    setParam(v, "sp_tolerance_ms", std::round(p.toleranceS * 1000.0));
+    setParam(v, "sp_min_gap_ms", std::round(p.minGapS * 1000.0));
+    setParam(v, "decel_m_s2", p.decelerationMS2);
+    setParam(v, "tremor_damping_pct", p.tremorDampingPercent);
+    setParam(v, "sp_hard_threshold", wheelchair::fractionOfFullScale(p.pressure.hardThresholdHpa, p.pressure));
+    setParam(v, "turn_while_moving", p.turnWhileMoving ? 1.0 : 0.0);
+}
+
+wheelchair::DrivingProfile profileWithParams(wheelchair::DrivingProfile p, const ParamValues &v)
+{
+    takeParam(p.accelerationMS2, v, "max_accel_m_s2");
+    takeParam(p.turnAccelerationRadS2, v, "max_ang_accel_rad_s2");
+    takeParam(p.maxForwardSpeedMS, v, "cruise_speed_m_s");
+    takeParam(p.maxReverseSpeedMS, v, "reverse_speed_m_s");
+    takeParam(p.maxTurnRateRadS, v, "turn_rate_rad_s");
+    const wheelchair::SipPuffPressure scale = p.pressure;
+    const auto toFraction = [&](double hpa) { return wheelchair::fractionOfFullScale(hpa, scale); };
+    const auto toHpa = [&](double fraction) { return wheelchair::hpaOfFraction(fraction, scale); };
+    takeParam(p.pressure.softThresholdHpa, v, "sp_threshold", toFraction, toHpa);
+    takeParam(p.pressure.deadbandHpa, v, "sp_hysteresis", toFraction, toHpa);
+    takeMs(p.shortS, v, "sp_short_ms");
+    takeMs(p.mediumS, v, "sp_medium_ms");
+    takeMs(p.longS, v, "sp_long_ms");
+    takeMs(p.toleranceS, v, "sp_tolerance_ms");
+    takeMs(p.minGapS, v, "sp_min_gap_ms");
+    takeParam(p.decelerationMS2, v, "decel_m_s2");
+    takeParam(p.tremorDampingPercent, v, "tremor_damping_pct");
+    takeParam(p.pressure.hardThresholdHpa, v, "sp_hard_threshold", toFraction, toHpa);
+    p.turnWhileMoving = paramValue(v, "turn_while_moving") != 0.0;
+    return p;
+}
 
 ChairConfig chairConfigOf(const wheelchair::ChairSetup &s)
 {
@@ -161,7 +375,8 @@ ChairConfig chairConfigOf(const wheelchair::ChairSetup &s)
     c.rightController = s.rightLoop.controller;
     c.leftComputationDelayS = s.leftLoop.computationDelayS;
     c.rightComputationDelayS = s.rightLoop.computationDelayS;
-    c.turnWhileMoving = s.speeds.turnWhileMoving;
+    c.profiles = s.profiles;
+    c.profiles.activeProfile() = wheelchair::activeProfileOf(s);
     ParamValues &v = c.values;
     const control::PidGains l = s.leftLoop.effectiveGains();
     const control::PidGains rg = s.rightLoop.effectiveGains();
@@ -192,6 +407,7 @@ ChairConfig chairConfigOf(const wheelchair::ChairSetup &s)
     setParam(v, "sp_long_ms", std::round(s.sipPuff.longS * 1000.0));
     setParam(v, "sp_tolerance_ms", std::round(s.sipPuff.toleranceS * 1000.0));
     setParam(v, "sp_min_gap_ms", std::round(s.sipPuff.minGapS * 1000.0));
+    setProfileParams(v, c.profiles.activeProfile());
     return c;
 }
 
@@ -221,8 +437,12 @@ wheelchair::ChairSetup chairSetupOf(const ChairConfig &c)
     s.speeds.cruiseSpeedMS = paramValue(v, "cruise_speed_m_s");
     s.speeds.reverseSpeedMS = paramValue(v, "reverse_speed_m_s");
     s.speeds.turnRateRadS = paramValue(v, "turn_rate_rad_s");
-    s.speeds.turnWhileMoving = c.turnWhileMoving;
     s.sipPuff = sipPuffParams(v);
+    s.profiles = c.profiles;
+    if (s.profiles.active >= 0 && s.profiles.active < int(s.profiles.profiles.size())) {
+        s.profiles.activeProfile() = profileWithParams(s.profiles.activeProfile(), v); // what the set holds wins
+        wheelchair::applyProfile(s, s.profiles.activeProfile());
+    }
     return s;
 }
 

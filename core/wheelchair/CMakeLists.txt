@@ -10,6 +10,7 @@ target_sources(rehab_core PRIVATE
   motor_loop.cpp
   speed_loop_margins.cpp
   dsp_budget.cpp
+  driving_profile.cpp
   chair_setup.cpp
   motion_response.cpp
   motion_recording.cpp

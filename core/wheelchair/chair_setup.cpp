@@ -21,7 +21,44 @@ ChairSetup defaultChairSetup()
     s.name = tr("Default chair"); // in the language of the user who starts a new chair; a file keeps what they saved
     s.leftLoop.gains = defaultSpeedGains(s.chair.left, s.leftLoop.samplingTimeS);
     s.rightLoop.gains = defaultSpeedGains(s.chair.right, s.rightLoop.samplingTimeS);
+    applyProfile(s, s.profiles.activeProfile()); // today's defaults: nothing moves
     return s;
+}
+
+void applyProfile(ChairSetup &s, const DrivingProfile &p)
+{
+    s.speeds = commandSpeedsOf(p);
+    s.chair.maxAccelerationMS2 = p.accelerationMS2;
+    s.chair.maxAngularAccelerationRadS2 = p.turnAccelerationRadS2;
+    s.sipPuff = sipPuffParamsOf(p, s.sipPuff);
+}
+
+DrivingProfile activeProfileOf(const ChairSetup &s)
+{
+    DrivingProfile p = s.profiles.activeProfile();
+    p.maxForwardSpeedMS = s.speeds.cruiseSpeedMS;
+    p.maxReverseSpeedMS = s.speeds.reverseSpeedMS;
+    p.maxTurnRateRadS = s.speeds.turnRateRadS;
+    p.turnWhileMoving = s.speeds.turnWhileMoving;
+    p.accelerationMS2 = s.chair.maxAccelerationMS2;
+    p.turnAccelerationRadS2 = s.chair.maxAngularAccelerationRadS2;
+    // Read back only what differs, so that a profile's hPa values stay bit-exact when the setup was not edited.
+    const SipPuffParams now = sipPuffParamsOf(p, s.sipPuff);
+    if (now.threshold != s.sipPuff.threshold || now.hysteresis != s.sipPuff.hysteresis || now.shortS != s.sipPuff.shortS
+        || now.mediumS != s.sipPuff.mediumS || now.longS != s.sipPuff.longS || now.toleranceS != s.sipPuff.toleranceS
+        || now.minGapS != s.sipPuff.minGapS)
+        setFromSipPuffParams(p, s.sipPuff);
+    return p;
+}
+
+bool selectProfile(ChairSetup &s, int index)
+{
+    if (index < 0 || index >= int(s.profiles.profiles.size()))
+        return false;
+    s.profiles.activeProfile() = activeProfileOf(s);
+    s.profiles.active = index;
+    applyProfile(s, s.profiles.activeProfile());
+    return true;
 }
 
 std::optional<QString> validateChairSetup(const ChairSetup &s)
@@ -29,6 +66,11 @@ std::optional<QString> validateChairSetup(const ChairSetup &s)
     if (auto e = validateChairParams(s.chair))
         return e;
     if (auto e = validateSipPuffParams(s.sipPuff))
+        return e;
+    ChairProfiles profiles = s.profiles; // as the setup drives them: the active one with the setup's edits
+    if (profiles.active >= 0 && profiles.active < int(profiles.profiles.size()))
+        profiles.activeProfile() = activeProfileOf(s);
+    if (auto e = validateChairProfiles(profiles))
         return e;
     for (const MotorLoopSetup *l : {&s.leftLoop, &s.rightLoop}) {
         if (!(l->samplingTimeS > 0.0 && l->samplingTimeS <= 0.1))

@@ -197,6 +197,30 @@ BrakingCheckSpec brakingSpecFor(const ChairStudySpec &spec, std::optional<double
     return b;
 }
 
+BrakingCheckSpec brakingSpecOf(const ChairSetup &setup, const DrivingProfile &profile)
+{
+    ChairStudySpec s;
+    s.setup = setup;
+    applyProfile(s, profile);
+    return *s.braking;
+}
+
+BrakingCheckResult profileBrakingCheck(const ChairSetup &setup, const DrivingProfile &profile)
+{
+    ChairSetup applied = setup;
+    applyProfile(applied, profile);
+    return brakingCheck(applied, brakingSpecOf(setup, profile));
+}
+
+void applyProfile(ChairStudySpec &spec, const DrivingProfile &profile)
+{
+    applyProfile(spec.setup, profile);
+    spec.accelerationMS2 = profile.accelerationMS2;
+    spec.decelerationMS2 = profile.decelerationMS2;
+    spec.tremorDampingPercent = profile.tremorDampingPercent;
+    spec.braking = brakingSpecFor(spec, profile.brakingLimitM);
+}
+
 BrakingCheckResult brakingCheck(const ChairSetup &setup, const BrakingCheckSpec &spec)
 {
     BrakingCheckResult r;

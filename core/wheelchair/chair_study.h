@@ -116,6 +116,14 @@ struct ChairStudySpec {
 /// that the braking check and the drive of one study agree; no limit (the largest double) unless one is given.
 BrakingCheckSpec brakingSpecFor(const ChairStudySpec &spec, std::optional<double> limitM = std::nullopt);
 
+/// The braking check of one driving profile: from its top speeds (within the chair's maximum), with its deceleration,
+/// acceleration and tremor damping, against its braking-distance limit, on the setup with the profile applied.
+BrakingCheckSpec brakingSpecOf(const ChairSetup &setup, const DrivingProfile &profile);
+BrakingCheckResult profileBrakingCheck(const ChairSetup &setup, const DrivingProfile &profile);
+/// A study that drives with `profile`: the profile applied to the setup, its ramps and tremor damping as the drive
+/// options, and its braking check (with its limit).
+void applyProfile(ChairStudySpec &spec, const DrivingProfile &profile);
+
 struct ChairStudyResult {
     LoopStudy left;
     LoopStudy right;

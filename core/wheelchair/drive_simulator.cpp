@@ -30,15 +30,13 @@ double rimSpeedMS(const ChairGeometry &g, const WheelSpeeds &w)
     return std::max(std::abs(w.leftRadS), std::abs(w.rightRadS)) * g.wheelRadiusM;
 }
 
-/// The V ramp: at the deceleration while |V| shrinks (towards 0, a slower command or across 0 to reverse), at the
-/// acceleration while it grows. The period that crosses 0 takes the deceleration's step whole.
+} // namespace
+
 double rampSpeed(double current, double target, double accelStep, double decelStep)
 {
     const bool shrinking = current != 0.0 && (current > 0.0) != (target > current);
     return rampTowards(current, target, shrinking ? decelStep : accelStep);
 }
-
-} // namespace
 
 control::PidGains defaultSpeedGains(const MotorModel &m, double ts, double settlingTimeS)
 {
@@ -149,7 +147,10 @@ DriveSimResult simulateDrive(const DriveSimParams &p, const std::vector<TimedCom
             damped = limited;
         }
         ref.vMS = rampSpeed(ref.vMS, damped.vMS, accel * ts, decel * ts);
-        ref.wRadS = rampTowards(ref.wRadS, damped.wRadS, c.maxAngularAccelerationRadS2 * ts);
+        // Turning while moving not allowed: a turn given while V's reference is not (yet) 0 waits for it (the chair
+        // first stops at the deceleration, then turns on the spot); docs/driving-profiles.md.
+        const bool mayTurn = p.speeds.turnWhileMoving || std::abs(ref.vMS) < StandstillSpeedMS;
+        ref.wRadS = rampTowards(ref.wRadS, mayTurn ? damped.wRadS : 0.0, c.maxAngularAccelerationRadS2 * ts);
         const WheelSpeeds wheelRef = inverseKinematics(c.geometry, ref);
         const auto [ul, satL] = left.update(wheelRef.leftRadS * c.gearRatio, leftMotor.speed());
         const auto [ur, satR] = right.update(wheelRef.rightRadS * c.gearRatio, rightMotor.speed());

@@ -48,6 +48,11 @@ constexpr double StandstillSpeedMS = 1e-3;
 
 std::optional<QString> validateDriveSimParams(const DriveSimParams &p);
 
+/// The V reference's ramp over one period: at the deceleration step while |V| shrinks (towards 0, a slower command or
+/// across 0 to reverse), at the acceleration step while it grows; the period that crosses 0 takes the deceleration's
+/// step whole. The simulation and the (virtual) DSP use this one function.
+double rampSpeed(double current, double target, double accelStep, double decelStep);
+
 /// One recorded sample. Wheel speeds are at the wheel (shaft speed / gear ratio).
 struct DriveSample {
     double tS = 0.0;
@@ -92,7 +97,9 @@ struct DriveSimResult {
 /// measurement, as the firmware law of the EENM engine; u = P + I + D clamped to +/- pwmLimitV;
 /// the motor advances exactly over Ts (ZOH). The command's (V, W), within the chair's limits, goes through the tremor
 /// low-pass, then the V reference ramps at the acceleration (|V| growing) or the deceleration (|V| shrinking) and W at
-/// maxAngularAccelerationRadS2. A command at t applies from the first period at or after t.
+/// maxAngularAccelerationRadS2. A command at t applies from the first period at or after t. Without
+/// CommandSpeeds::turnWhileMoving, W's reference is held at 0 while |V's reference| >= StandstillSpeedMS: "left" or
+/// "right" while moving first stops the chair, then turns it on the spot.
 DriveSimResult simulateDrive(const DriveSimParams &params, const std::vector<TimedCommand> &commands);
 
 } // namespace rehab::wheelchair

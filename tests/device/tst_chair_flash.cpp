@@ -50,18 +50,60 @@ private slots:
 
     void recordLayout()
     {
-        // docs/dsp-protocol.md section 7: magic, format, count, generation, 27 x 6 bytes, CRC-32 of what precedes it.
+        // docs/dsp-protocol.md section 7: magic, format, count, generation, 31 x 6 bytes, CRC-32 of what precedes it.
         const QByteArray r = encodeChairFlashRecord(defaultParamValues(), 7);
         QCOMPARE(r.size(), chairFlashRecordBytes());
-        QCOMPARE(r.size(), 176);
+        QCOMPARE(r.size(), 200);
+        QVERIFY(r.size() <= ChairFlashSectorBytes);
         QCOMPARE(r.left(4), QByteArray("RWCF"));
+        QCOMPARE(int(r[4]), 3);
         QCOMPARE(int(r[4]), int(ChairFlashFormat));
-        QCOMPARE(int(r[5]), 27);
+        QCOMPARE(int(r[5]), 31);
         QCOMPARE(r.mid(6, 4).toHex(), QByteArray("07000000"));
         std::uint32_t crc = 0;
         for (int i = 0; i < 4; ++i)
-            crc |= std::uint32_t(std::uint8_t(r[172 + i])) << (8 * i);
-        QCOMPARE(crc, crc32IsoHdlc(QByteArrayView(r).first(172)));
+            crc |= std::uint32_t(std::uint8_t(r[196 + i])) << (8 * i);
+        QCOMPARE(crc, crc32IsoHdlc(QByteArrayView(r).first(196)));
+        // A protocol-1.x record: format 2, 27 parameters, 176 bytes.
+        const QByteArray old = encodeChairFlashRecord(defaultParamValues(), 7, ChairFlashFormat1);
+        QCOMPARE(old.size(), 176);
+        QCOMPARE(old.size(), chairFlashFormat1RecordBytes());
+        QCOMPARE(int(old[4]), 2);
+        QCOMPARE(int(old[5]), 27);
+    }
+
+    /// A record a 1.x firmware committed (format 2) loads after the update: ids 1-27 from it, decel_m_s2 = its
+    /// max_accel_m_s2 (the chair brakes as before), 29-31 at their defaults; the next COMMIT writes format 3 over the
+    /// other sector.
+    void protocolOneRecordLoadsWithTheNewIdsDecided()
+    {
+        const QString path = freshPath();
+        ParamValues v = setWithGear(25.0);
+        const auto index = [](const char *key) { return std::size_t(findParam(QString::fromLatin1(key)) - paramTable().data()); };
+        v[index("max_accel_m_s2")] = double(0.4f);
+        v[index("decel_m_s2")] = double(2.5f); // not in a format-2 record: must not come back
+        v[index("tremor_damping_pct")] = 50.0;
+        QByteArray image = encodeChairFlashRecord(v, 5, ChairFlashFormat1);
+        image.append(QByteArray(2 * ChairFlashSectorBytes - image.size(), char(0xFF)));
+        {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            QCOMPARE(f.write(image), image.size());
+        }
+        const ChairFlashContent c = readChairFlash(path);
+        QVERIFY2(c.values, qPrintable(c.error));
+        QCOMPARE(int(c.format), int(ChairFlashFormat1));
+        QCOMPARE(c.generation, 5u);
+        QCOMPARE((*c.values)[index("gear_ratio")], 25.0);
+        QCOMPARE((*c.values)[index("decel_m_s2")], double(0.4f));
+        QCOMPARE((*c.values)[index("tremor_damping_pct")], 0.0);
+        QCOMPARE((*c.values)[index("sp_hard_threshold")], 0.0);
+        QCOMPARE((*c.values)[index("turn_while_moving")], 0.0);
+        const ChairFlashCommit next = commitChairFlash(path, *c.values);
+        QVERIFY2(next.current, qPrintable(next.error));
+        QCOMPARE(int(next.current->format), int(ChairFlashFormat));
+        QCOMPARE(next.current->sector, 1);
+        QCOMPARE(next.current->generation, 6u);
     }
 
     // A power cut at any point of COMMIT's programming: the next boot loads the older set.
@@ -71,7 +113,7 @@ private slots:
         QTest::newRow("right after the erase") << 0;
         QTest::newRow("inside the header") << 5;
         QTest::newRow("half the record") << 88;
-        QTest::newRow("all but the CRC's last byte") << 175;
+        QTest::newRow("all but the CRC's last byte") << 199;
     }
     void powerCutInMidCommit()
     {

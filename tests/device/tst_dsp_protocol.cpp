@@ -40,8 +40,21 @@ private slots:
     }
     void documentedExampleFrame()
     {
-        // docs/dsp-protocol.md, "Example frames": HELLO 1.0 with sequence 1, and READ of parameter 1 with sequence 2.
+        // docs/dsp-protocol.md, "Example frames": HELLO 2.0 (and 1.0) with sequence 1, and READ of parameter 1 with sequence 2.
+        QCOMPARE(encodeFrame(Frame{0x01, 0x01, QByteArray::fromHex("0200")}).toHex(' '),
+                 QByteArray("a5 02 01 01 02 00 72 69"));
         QCOMPARE(encodeFrame(Frame{0x01, 0x01, QByteArray::fromHex("0100")}).toHex(' '), QByteArray("a5 02 01 01 01 00 27 3a"));
+        QCOMPARE(encodeFrame(Frame{0x7F, 1, QByteArray::fromHex("0107")}).toHex(' '), QByteArray("a5 02 7f 01 01 07 b7 f2"));
+        QCOMPARE(encodeFrame(Frame{0x03, 7, QByteArray(1, '\x1c') + encodeValue(ParamType::F32, 0.4)}).toHex(' '),
+                 QByteArray("a5 05 03 07 1c cd cc cc 3e bb 22"));
+        QCOMPARE(encodeFrame(Frame{0x82, 7, encodeValueReply({28, 0, ParamType::F32, 0.4})}).toHex(' '),
+                 QByteArray("a5 07 82 07 1c 00 01 cd cc cc 3e d1 5f"));
+        QCOMPARE(encodeFrame(Frame{0x03, 8, QByteArray(1, '\x1f') + encodeValue(ParamType::U32, 1.0)}).toHex(' '),
+                 QByteArray("a5 05 03 08 1f 01 00 00 00 bb 57"));
+        QCOMPARE(encodeFrame(Frame{0x82, 8, encodeValueReply({31, 0, ParamType::U32, 1.0})}).toHex(' '),
+                 QByteArray("a5 07 82 08 1f 00 02 01 00 00 00 15 69"));
+        QCOMPARE(findParam(28)->key, "decel_m_s2");
+        QCOMPARE(findParam(31)->key, "turn_while_moving");
         QCOMPARE(encodeFrame(Frame{0x02, 0x02, QByteArray::fromHex("01")}).toHex(' '), QByteArray("a5 01 02 02 01 ea 57"));
         QCOMPARE(encodeFrame(Frame{0x03, 3, QByteArray(1, '\x03') + encodeValue(ParamType::F32, 25.0)}).toHex(' '),
                  QByteArray("a5 05 03 03 03 00 00 c8 41 46 28"));
@@ -167,8 +180,13 @@ private slots:
             QVERIFY(keys.insert(QLatin1String(p.key)).second);
             QVERIFY2(p.defaultValue >= p.minValue && p.defaultValue <= p.maxValue, p.key);
         }
-        QCOMPARE(int(paramTable().size()), 27);
+        QCOMPARE(int(paramTable().size()), 31);
+        QCOMPARE(int(ProtocolMajor), 2); // new parameters: a major version (docs/dsp-protocol.md section 4)
         QVERIFY(!rehab::wheelchair::validateSipPuffParams(sipPuffParams(defaultParamValues())));
+        QVERIFY(!sipPuffProblem(defaultParamValues()));
+        // Ids 1-27 keep their meaning: the 1.0 set's hash is the hash of the first 27 values.
+        const ParamValues v = defaultParamValues();
+        QCOMPARE(paramSetHash(ParamValues(v.begin(), v.begin() + Protocol1ParamCount)), 0xa2b6af61u);
     }
     void writeRule()
     {
@@ -190,6 +208,14 @@ private slots:
         o = applyWriteRule(v, shortMs, 1000.0); // on top of the medium window
         QCOMPARE(o.status, WriteStatus::RefusedInconsistent);
         QCOMPARE(o.value, v[shortMs]);
+        // The hard threshold: 0 (none) or above sp_threshold (0.2).
+        const std::size_t hard = std::size_t(findParam(QStringLiteral("sp_hard_threshold")) - paramTable().data());
+        QCOMPARE(applyWriteRule(v, hard, 0.5).status, WriteStatus::Ok);
+        QCOMPARE(applyWriteRule(v, hard, 0.15).status, WriteStatus::RefusedInconsistent);
+        QCOMPARE(applyWriteRule(v, hard, 0.0).status, WriteStatus::Ok);
+        const std::size_t turn = std::size_t(findParam(QStringLiteral("turn_while_moving")) - paramTable().data());
+        QCOMPARE(applyWriteRule(v, turn, 2.0).status, WriteStatus::Clamped);
+        QCOMPARE(applyWriteRule(v, turn, 2.0).value, 1.0);
     }
     // docs/dsp-protocol.md section 5: every limit and default in the table is the device's float32 (9 significant
     // digits for the defaults), and the default set's CRC-32 printed under it is the device's.
@@ -357,7 +383,7 @@ private slots:
         id.firmwarePatch = 9;
         id.serial = "SN-42";
         id.capabilities = CapFlash | CapTelemetry;
-        id.paramCount = 27;
+        id.paramCount = 31;
         const auto back = decodeIdentity(encodeIdentity(id));
         QVERIFY(back);
         QCOMPARE(back->serial, QByteArray("SN-42"));
@@ -395,10 +421,10 @@ private slots:
         QCOMPARE(r.config->values, c.values);
         QCOMPARE(r.config->name, c.name);
         QVERIFY(r.defaulted.isEmpty());
-        QByteArray newer = rehab::io::chairToJson(c).replace("\"version\": 2", "\"version\": 3");
+        QByteArray newer = rehab::io::chairToJson(c).replace("\"version\": 3", "\"version\": 4");
         const auto rn = rehab::io::chairFromJson(newer);
         QVERIFY(!rn.config);
-        QVERIFY(rn.error.contains(QLatin1String("version 3")));
+        QVERIFY(rn.error.contains(QLatin1String("version 4")));
         const auto ru = rehab::io::chairFromJson(R"({"format":"rehab-workbench/chair","version":1,"parameters":{"warp":1}})");
         QVERIFY(!ru.config);
         QVERIFY(ru.error.contains(QLatin1String("warp")));
@@ -406,7 +432,7 @@ private slots:
         QVERIFY(!rr.config);
         const auto rd = rehab::io::chairFromJson(R"({"format":"rehab-workbench/chair","version":1,"parameters":{"gear_ratio":20}})");
         QVERIFY(rd.config);
-        QCOMPARE(rd.defaulted.size(), 26);
+        QCOMPARE(rd.defaulted.size(), 30);
     }
 };
 

@@ -69,6 +69,56 @@ private slots:
         QVERIFY(!o.value(QStringLiteral("uncommitted")).toBool());
     }
 
+    /// A chair file with two profiles, the active one far from the defaults: the push carries the active profile's
+    /// values (ids 14-31 as the profile sets them), verified end to end; a 1.0 chair refuses the 2.0 host in words.
+    void pushCarriesTheActiveProfile()
+    {
+        const QString link = m_dir.filePath(QStringLiteral("chair-profile"));
+        const QString flash = m_dir.filePath(QStringLiteral("flash-profile.bin"));
+        const QString config = m_dir.filePath(QStringLiteral("chair-profile.json"));
+        rehab::wheelchair::ChairSetup s = rehab::wheelchair::defaultChairSetup();
+        rehab::wheelchair::DrivingProfile p = rehab::wheelchair::defaultDrivingProfile();
+        p.name = QStringLiteral("Outdoor");
+        p.maxForwardSpeedMS = 0.45;
+        p.accelerationMS2 = 0.3;
+        p.decelerationMS2 = 0.35;
+        p.tremorDampingPercent = 25.0;
+        p.pressure.softThresholdHpa = 5.0;
+        p.pressure.hardThresholdHpa = 10.0;
+        p.turnWhileMoving = true;
+        s.profiles.profiles.push_back(p);
+        QVERIFY(rehab::wheelchair::selectProfile(s, 1));
+        QVERIFY(!rehab::io::writeChairFile(config, rehab::io::chairConfigOf(s)));
+        {
+            ChairSim sim;
+            QVERIFY(sim.start({QStringLiteral("--flash"), flash}, link));
+            const Run push = runRehabctl({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--port"), link,
+                                          QStringLiteral("--device"), QStringLiteral("wheelchair"), QStringLiteral("--config"), config,
+                                          QStringLiteral("--json")});
+            QVERIFY2(push.exitCode == 0, push.out.constData());
+            QVERIFY(push.json().value(QStringLiteral("verified")).toBool());
+            const Run read = runRehabctl({QStringLiteral("device"), QStringLiteral("read"), QStringLiteral("--port"), link,
+                                          QStringLiteral("--device"), QStringLiteral("wheelchair"), QStringLiteral("--json")});
+            QVERIFY2(read.exitCode == 0, read.out.constData());
+            const QJsonObject params = read.json().value(QStringLiteral("parameters")).toObject();
+            const auto held = [&](const char *key) { return params.value(QLatin1String(key)).toDouble(); };
+            QCOMPARE(held("cruise_speed_m_s"), double(0.45f));
+            QCOMPARE(held("max_accel_m_s2"), double(0.3f));
+            QCOMPARE(held("decel_m_s2"), double(0.35f));
+            QCOMPARE(held("tremor_damping_pct"), 25.0);
+            QCOMPARE(held("sp_threshold"), double(0.25f));     // 5 hPa of the 20 hPa sensor
+            QCOMPARE(held("sp_hard_threshold"), 0.5);          // 10 hPa
+            QCOMPARE(held("turn_while_moving"), 1.0);
+            QVERIFY(sim.stop());
+        }
+        ChairSim old;
+        QVERIFY(old.start({QStringLiteral("--protocol"), QStringLiteral("1.0")}, link));
+        const Run refused = runRehabctl({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--port"), link,
+                                         QStringLiteral("--device"), QStringLiteral("wheelchair"), QStringLiteral("--config"), config});
+        QCOMPARE(refused.exitCode, 1);
+        QVERIFY2(refused.err.contains("refused HELLO 2.0") && refused.err.contains("Update the chair's firmware"), refused.err.constData());
+    }
+
     void faultGivesAClearErrorAndExit1()
     {
         const QString link = m_dir.filePath(QStringLiteral("chair2"));

@@ -178,6 +178,42 @@ private slots:
         QCOMPARE(*values, defaultParamValues());
     }
 
+    /// HELLO negotiation (docs/dsp-protocol.md section 4): a 2.0 host facing a 1.0 chair (the virtual chair with
+    /// `--protocol 1.0`) gets NACK VERSION_MISMATCH and says in words what is wrong and what to do; a 1.0 host's HELLO
+    /// is answered by IDENTITY 1.0 with 27 parameters, and the new ids are unknown there.
+    void olderChairIsRefusedInWords()
+    {
+        WheelchairVirtualDevice dev;
+        WheelchairDeviceParams p;
+        p.linkPath = link();
+        p.protocolMajor = 1;
+        QVERIFY(!dev.start(p));
+        {
+            DspSession s;
+            const auto e = s.open(link());
+            QVERIFY(e);
+            QVERIFY2(e->contains(QStringLiteral("refused HELLO 2.0")) && e->contains(QStringLiteral("Update the chair's firmware"))
+                         && e->contains(QStringLiteral("deceleration")),
+                     qPrintable(*e));
+        }
+        RawClient raw(link());
+        QVERIFY(raw.ok());
+        const auto nack = raw.request(MsgType::Hello, 1, QByteArray::fromHex("0200"));
+        QVERIFY(nack);
+        QCOMPARE(int(nack->type), int(MsgType::Nack));
+        QCOMPARE(nack->payload, QByteArray::fromHex("0107"));
+        const auto hello = raw.request(MsgType::Hello, 2, QByteArray::fromHex("0100"));
+        QVERIFY(hello && hello->type == std::uint8_t(MsgType::Identity));
+        const auto id = decodeIdentity(hello->payload);
+        QVERIFY(id);
+        QCOMPARE(int(id->protocolMajor), 1);
+        QCOMPARE(int(id->paramCount), 27);
+        const auto unknown = raw.request(MsgType::Read, 3, QByteArray(1, char(28)));
+        QVERIFY(unknown && unknown->type == std::uint8_t(MsgType::Nack));
+        QCOMPARE(int(std::uint8_t(unknown->payload[1])), int(NackCode::UnknownParam));
+        QCOMPARE(dev.status().ramHash, 0xa2b6af61u); // the 1.0 default set's hash
+    }
+
     void pushVerifiesAndCommitSurvivesRestart()
     {
         const ParamValues wanted = changedValues();
@@ -395,11 +431,18 @@ private slots:
         QTest::addColumn<double>("pwmLimit");
         QTest::addColumn<double>("counts");   // tolerance on the wheel speeds, in encoder counts per period
         QTest::addColumn<double>("duty");     // tolerance on the duties
-        QTest::newRow("forward, defaults") << "forward" << 0.6 << 24.0 << 2.0 << 0.02;
-        QTest::newRow("backward") << "backward" << 0.6 << 24.0 << 2.0 << 0.02;
-        QTest::newRow("left turn") << "left" << 0.6 << 24.0 << 2.0 << 0.02;
+        QTest::addColumn<double>("decel");    // protocol 2.0's driving-profile parameters
+        QTest::addColumn<double>("tremor");
+        QTest::addColumn<bool>("turnWhileMoving");
+        QTest::newRow("forward, defaults") << "forward@0" << 0.6 << 24.0 << 2.0 << 0.02 << 0.6 << 0.0 << false;
+        QTest::newRow("backward") << "backward@0" << 0.6 << 24.0 << 2.0 << 0.02 << 0.6 << 0.0 << false;
+        QTest::newRow("left turn") << "left@0" << 0.6 << 24.0 << 2.0 << 0.02 << 0.6 << 0.0 << false;
         // In and out of saturation the encoder's half-period lag moves the switching of the anti-windup by a period.
-        QTest::newRow("forward, hard ramp, saturating 8 V PWM") << "forward" << 3.0 << 8.0 << 5.0 << 0.1;
+        QTest::newRow("forward, hard ramp, saturating 8 V PWM") << "forward@0" << 3.0 << 8.0 << 5.0 << 0.1 << 0.6 << 0.0 << false;
+        QTest::newRow("stop on a gentle deceleration") << "forward@0,stop@1.5" << 0.6 << 24.0 << 2.0 << 0.02 << 0.2 << 0.0 << false;
+        QTest::newRow("stop with 40 % tremor damping") << "forward@0,stop@1.5" << 0.6 << 24.0 << 2.0 << 0.02 << 0.6 << 40.0 << false;
+        QTest::newRow("left while moving: stop, then turn") << "forward@0,left@1.5" << 0.6 << 24.0 << 2.0 << 0.02 << 0.6 << 0.0 << false;
+        QTest::newRow("left while moving, allowed") << "forward@0,left@1.5" << 0.6 << 24.0 << 2.0 << 0.02 << 0.6 << 0.0 << true;
     }
     void driveFollowsTheWorkbenchSimulation()
     {
@@ -408,13 +451,18 @@ private slots:
         QFETCH(double, pwmLimit);
         QFETCH(double, counts);
         QFETCH(double, duty);
+        QFETCH(double, decel);
+        QFETCH(double, tremor);
+        QFETCH(bool, turnWhileMoving);
         ParamValues v = defaultParamValues();
         v[indexOf("max_accel_m_s2")] = representable(ParamType::F32, accel);
         v[indexOf("pwm_limit_v")] = representable(ParamType::F32, pwmLimit);
-        const auto c = rehab::wheelchair::driveCommandFromKey(command);
-        QVERIFY(c);
+        v[indexOf("decel_m_s2")] = representable(ParamType::F32, decel);
+        v[indexOf("tremor_damping_pct")] = representable(ParamType::F32, tremor);
+        v[indexOf("turn_while_moving")] = turnWhileMoving ? 1.0 : 0.0;
+        const auto commands = rehab::wheelchair::parseCommandList(command);
+        QVERIFY2(commands.error.isEmpty(), qPrintable(commands.error));
         VirtualChairDrive drive(v);
-        drive.command(*c);
 
         rehab::wheelchair::DriveSimParams sim;
         sim.chair.geometry = {paramValue(v, "wheel_radius_m"), paramValue(v, "track_width_m")};
@@ -424,18 +472,27 @@ private slots:
         sim.chair.maxTurnRateRadS = paramValue(v, "max_turn_rate_rad_s");
         sim.chair.maxAccelerationMS2 = paramValue(v, "max_accel_m_s2");
         sim.chair.maxAngularAccelerationRadS2 = paramValue(v, "max_ang_accel_rad_s2");
-        sim.speeds = {paramValue(v, "cruise_speed_m_s"), paramValue(v, "reverse_speed_m_s"), paramValue(v, "turn_rate_rad_s")};
+        sim.speeds = {paramValue(v, "cruise_speed_m_s"), paramValue(v, "reverse_speed_m_s"), paramValue(v, "turn_rate_rad_s"),
+                      turnWhileMoving};
+        sim.decelerationMS2 = paramValue(v, "decel_m_s2");
+        sim.tremorDampingPercent = paramValue(v, "tremor_damping_pct");
         sim.leftGains = rehab::control::PidGains{paramValue(v, "left_kp"), paramValue(v, "left_ki"), paramValue(v, "left_kd")};
         sim.rightGains = rehab::control::PidGains{paramValue(v, "right_kp"), paramValue(v, "right_ki"), paramValue(v, "right_kd")};
         sim.samplingTimeS = paramValue(v, "left_ts_s"); // the float32 period the DSP runs
         sim.durationS = 4.0;
         sim.recordEveryS = 0.02;
-        const auto r = rehab::wheelchair::simulateDrive(sim, {{0.0, *c}});
+        const auto r = rehab::wheelchair::simulateDrive(sim, commands.commands);
         QVERIFY2(r.error.isEmpty(), qPrintable(r.error));
         // One encoder count per period, at the wheel: the resolution of the chair's measured speed.
         const double countRadS = 2.0 * std::numbers::pi / ChairEncoderCountsPerRev / 1e-3 / sim.chair.gearRatio;
         double worstSpeed = 0.0, worstDuty = 0.0, worstRef = 0.0;
+        std::size_t next = 0;
         for (const auto &s : r.trace) {
+            // A command at t reaches the loop period at or after t, as in the simulation.
+            for (; next < commands.commands.size() && commands.commands[next].tS <= s.tS + 1e-9; ++next) {
+                drive.advanceTo(commands.commands[next].tS - 0.5 * sim.samplingTimeS);
+                drive.command(commands.commands[next].command);
+            }
             drive.advanceTo(s.tS);
             const VirtualChairDrive::State d = drive.state();
             worstSpeed = std::max({worstSpeed, std::abs(d.wheelLeftRadS - s.wheel.leftRadS), std::abs(d.wheelRightRadS - s.wheel.rightRadS)});

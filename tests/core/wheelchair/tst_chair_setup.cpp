@@ -110,8 +110,11 @@ private slots:
         QCOMPARE(back.chair.left.timeConstantS, 0.12);
         QVERIFY(back.rightLoop.controller == control::ControllerKind::PID);
         QCOMPARE(back.rightLoop.gains.kd, double(0.001f)); // as the DSP holds it: float32
-        QCOMPARE(back.sipPuff.threshold, double(0.3f));
-        QCOMPARE(back.speeds.cruiseSpeedMS, double(0.8f));
+        // The active driving profile's values come back exact (the file keeps the profile's doubles; the DSP's set
+        // holds them as float32).
+        QCOMPARE(back.sipPuff.threshold, s.sipPuff.threshold);
+        QCOMPARE(back.speeds.cruiseSpeedMS, 0.8);
+        QCOMPARE(device::dsp::paramValue(io::chairConfigOf(back).values, "cruise_speed_m_s"), double(0.8f));
         QCOMPARE(back.chair.gearRatio, 32.0);
         QVERIFY(back.speeds.turnWhileMoving);
         // Version 1 (no motors): the paper's motors.

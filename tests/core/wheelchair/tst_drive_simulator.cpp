@@ -40,8 +40,9 @@ private slots:
         QVERIFY(cmds.error.isEmpty());
         const DriveSimResult r = simulateDrive(p, cmds.commands);
         QVERIFY(r.error.isEmpty());
-        // Left turns on the spot counterclockwise at 0.5 rad/s for about 2 s.
-        QVERIFY2(r.finalPose.headingRad > 0.8 && r.finalPose.headingRad < 1.05, qPrintable(QString::number(r.finalPose.headingRad)));
+        // Left while moving first stops the chair (1 s from 0.6 m/s at 0.6 m/s2: turning while moving is not allowed),
+        // then turns on the spot counterclockwise at 0.5 rad/s for about 1 s.
+        QVERIFY2(r.finalPose.headingRad > 0.35 && r.finalPose.headingRad < 0.55, qPrintable(QString::number(r.finalPose.headingRad)));
         QVERIFY(std::abs(r.trace.back().measured.vMS) < 1e-3);
         QVERIFY(std::abs(r.trace.back().measured.wRadS) < 1e-3);
         // During the turn the paper's W is negative and the right wheel is the faster one.
