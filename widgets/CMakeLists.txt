@@ -23,6 +23,7 @@ add_library(rehab_widgets STATIC
   wheelchair/chair_document.cpp
   wheelchair/wheelchair_tab.cpp
   wheelchair/chair_panel.cpp
+  wheelchair/profile_panel.cpp
   wheelchair/motor_identify_dialog.cpp
   wheelchair/motion_view.cpp
   wheelchair/floor_plan_view.cpp
@@ -56,7 +57,7 @@ rehab_unity_group(rehab_widgets chair_b wheelchair/speed_loop_view.cpp wheelchai
   eenm/study_plots.cpp)
 rehab_unity_group(rehab_widgets device device/pic18_panel.cpp device/frame_console.cpp device/port_combo.cpp spin_box.cpp
   translations.cpp wheelchair/sip_puff_view.cpp report/chair_report.cpp)
-rehab_unity_group(rehab_widgets main main_window.cpp session_recovery.cpp)
+rehab_unity_group(rehab_widgets main main_window.cpp session_recovery.cpp wheelchair/profile_panel.cpp)
 
 qt_add_resources(rehab_widgets rehab_widgets_icons
   PREFIX /rehab

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // End-to-end tests of `rehabctl wheelchair`: runs the built binary, checks its JSON, CSV output and bad-input handling.
 #include "../support/cli_harness.h"
+#include "core/io/chair_file.h"
 #include "core/io/csv.h"
+#include "core/wheelchair/chair_study.h"
 #include "core/wheelchair/drive_simulator.h"
 #include "core/wheelchair/motor_model.h"
 
@@ -256,8 +258,66 @@ private slots:
         const QJsonObject o = json(r);
         QCOMPARE(o.value(QStringLiteral("commands")).toArray().size(), 3);
         const double heading = o.value(QStringLiteral("finalPose")).toObject().value(QStringLiteral("heading")).toDouble();
-        QVERIFY(heading > 0.8 && heading < 1.05);
+        // "left" while moving first stops the chair (1 s), then turns on the spot for about 1 s.
+        QVERIFY(heading > 0.35 && heading < 0.55);
         QVERIFY(QFile::exists(traj));
+    }
+
+    /// `simulate --chair FILE --profile NAME` drives with that profile: the core's chair study with the profile
+    /// applied gives the same stop, the JSON names the profile and its braking check; a name the file lacks, or
+    /// --profile without --chair, exits 2 in words.
+    void simulateWithAProfile()
+    {
+        using namespace rehab::wheelchair;
+        ChairSetup s = defaultChairSetup();
+        DrivingProfile outdoor = defaultDrivingProfile();
+        outdoor.name = QStringLiteral("Outdoor");
+        outdoor.maxForwardSpeedMS = 0.9;
+        outdoor.decelerationMS2 = 0.3;
+        outdoor.tremorDampingPercent = 20.0;
+        outdoor.brakingLimitM = 0.5;
+        s.profiles.profiles.push_back(outdoor);
+        const QString chair = dir.filePath(QStringLiteral("profiles.json"));
+        QVERIFY(!rehab::io::writeChairFile(chair, rehab::io::chairConfigOf(s)));
+        const Run r = rehabctl({QStringLiteral("simulate"), QStringLiteral("--chair"), chair, QStringLiteral("--profile"),
+                                QStringLiteral("Outdoor"), QStringLiteral("--commands"), QStringLiteral("forward@0,stop@4"),
+                                QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        const QJsonObject o = json(r);
+        QCOMPARE(o.value(QStringLiteral("profile")).toString(), QStringLiteral("Outdoor"));
+        QCOMPARE(o.value(QStringLiteral("decelerationMS2")).toDouble(), 0.3);
+        QCOMPARE(o.value(QStringLiteral("tremorDampingPercent")).toDouble(), 20.0);
+        const QJsonObject braking = o.value(QStringLiteral("braking")).toObject();
+        QVERIFY(braking.value(QStringLiteral("overLimit")).toBool()); // about 0.9^2 / 0.6 + 0.2 * 0.9 m > 0.5 m
+        QCOMPARE(braking.value(QStringLiteral("limitM")).toDouble(), 0.5);
+        ChairStudySpec spec;
+        spec.setup = rehab::io::chairSetupOf(*rehab::io::readChairFile(chair).config);
+        QVERIFY(selectProfile(spec.setup, 1));
+        applyProfile(spec, spec.setup.profiles.activeProfile());
+        spec.loops = spec.regions = false;
+        spec.motionCommands.clear();
+        spec.commands = {{0.0, DriveCommand::Forward}, {4.0, DriveCommand::Stop}};
+        const ChairStudyResult core = runChairStudy(spec);
+        QVERIFY2(core.ok() && core.drive, qPrintable(core.error));
+        const QJsonArray stops = o.value(QStringLiteral("stops")).toArray();
+        QCOMPARE(stops.size(), 1);
+        QCOMPARE(stops.at(0).toObject().value(QStringLiteral("stoppingDistanceM")).toDouble(), core.drive->stops.at(0).stoppingDistanceM);
+        QVERIFY(stops.at(0).toObject().value(QStringLiteral("speedMS")).toDouble() > 0.89);
+        QCOMPARE(braking.value(QStringLiteral("forwardStoppingDistanceM")).toDouble(), core.braking->forward.stoppingDistanceM);
+        // The active profile ("Standard") without --profile: today's defaults.
+        const Run standard = rehabctl({QStringLiteral("simulate"), QStringLiteral("--chair"), chair, QStringLiteral("--commands"),
+                                       QStringLiteral("forward@0,stop@4"), QStringLiteral("--json")});
+        QCOMPARE(standard.exitCode, 0);
+        QCOMPARE(json(standard).value(QStringLiteral("profile")).toString(), s.profiles.profiles[0].name);
+        QVERIFY(json(standard).value(QStringLiteral("stops")).toArray().at(0).toObject().value(QStringLiteral("speedMS")).toDouble() < 0.61);
+        const Run unknown = rehabctl({QStringLiteral("simulate"), QStringLiteral("--chair"), chair, QStringLiteral("--profile"),
+                                      QStringLiteral("Beach"), QStringLiteral("--commands"), QStringLiteral("forward@0")});
+        QCOMPARE(unknown.exitCode, 2);
+        QVERIFY2(unknown.err.contains("no profile \"Beach\"") && unknown.err.contains("\"Outdoor\""), unknown.err.constData());
+        const Run alone = rehabctl({QStringLiteral("simulate"), QStringLiteral("--profile"), QStringLiteral("Outdoor"),
+                                    QStringLiteral("--commands"), QStringLiteral("forward@0")});
+        QCOMPARE(alone.exitCode, 2);
+        QVERIFY(alone.err.contains("--profile NAME needs --chair FILE"));
     }
 
     /// --delay-s reaches both speed loops of the drive: the final pose is the core's drive simulation with that delay

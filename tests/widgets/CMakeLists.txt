@@ -10,6 +10,7 @@ target_compile_definitions(tst_widgets PRIVATE REHAB_LUPDATE="$<TARGET_FILE:Qt6:
 rehab_add_test(tst_pic18_panel LIBS rehab_widgets LABELS widgets device TIMEOUT 120)
 rehab_add_test(tst_robustness_view LIBS rehab_widgets LABELS widgets TIMEOUT 300) # 76 s under ASan alone: live families
 rehab_add_test(tst_chair_panel LIBS rehab_widgets LABELS widgets)
+rehab_add_test(tst_profile_panel LIBS rehab_widgets LABELS widgets)
 rehab_add_test(tst_chair_files LIBS rehab_widgets LABELS widgets)
 rehab_add_test(tst_motion_view LIBS rehab_widgets LABELS widgets)
 rehab_add_test(tst_sip_puff_view LIBS rehab_widgets LABELS widgets)

@@ -131,6 +131,32 @@ private slots:
             QVERIFY2(text.contains(verdict), qPrintable(verdict));
     }
 
+    /// The report lists the chair's driving profiles with their braking checks; one over its limit is named in red
+    /// words with its distance and limit.
+    void reportListsTheProfiles()
+    {
+        QTemporaryDir dir;
+        const QString pdf = dir.filePath(QStringLiteral("profiles.pdf"));
+        wheelchair::ChairSetup s = testChair();
+        wheelchair::DrivingProfile slow = wheelchair::defaultDrivingProfile();
+        slow.name = QStringLiteral("Gentle stop");
+        slow.decelerationMS2 = 0.15;
+        slow.tremorDampingPercent = 30.0;
+        s.profiles.profiles.push_back(slow);
+        s.profiles.attendant = 1;
+        QCOMPARE(widgets::writeChairReport(pdf, s, {}), std::nullopt);
+        const QString text = pdfText(pdf).simplified();
+        QVERIFY2(text.contains(QStringLiteral("Driving profiles")), qPrintable(text.right(2000)));
+        QVERIFY(text.contains(s.profiles.profiles[0].name + QStringLiteral(" (active)")));
+        QVERIFY(text.contains(QStringLiteral("Gentle stop (attendant)")));
+        const wheelchair::BrakingCheckResult b = wheelchair::profileBrakingCheck(s, slow);
+        QVERIFY(b.overLimit());
+        const QString over = QStringLiteral("Profile “Gentle stop” needs %1 m to stop, more than its limit of 1 m.")
+                                 .arg(QLocale().toString(b.worstDistanceM, 'g', 3));
+        QVERIFY2(text.contains(over), qPrintable(over));
+        QVERIFY(!text.contains(QStringLiteral("Profile “%1” needs").arg(s.profiles.profiles[0].name)));
+    }
+
     void reportHasTheChairAndRenders()
     {
         QTemporaryDir dir;

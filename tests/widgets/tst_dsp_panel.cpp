@@ -5,6 +5,7 @@
 #include "core/device/audit_log.h"
 #include "core/device/devsim_registry.h"
 #include "core/io/chair_file.h"
+#include "core/wheelchair/chair_study.h"
 #include "widgets/device/dsp_panel.h"
 #include "widgets/plot/strip_chart.h"
 #include "widgets/spin_box.h"
@@ -190,6 +191,58 @@ private slots:
         QVERIFY(!panel.lastPush());
         QCOMPARE(panel.virtualChair()->status().framesReceived, framesBefore);
         QVERIFY(!QFile::exists(panel.virtualFlashPath()));
+    }
+
+    /// A profile over its braking-distance limit is not pushed without a confirmation naming the distance and the
+    /// limit: "No" sends nothing; "Yes" goes on to the usual confirmation and the push.
+    void pushOverTheBrakingLimitAsksFirst_data()
+    {
+        QTest::addColumn<bool>("confirm");
+        QTest::newRow("no: nothing sent") << false;
+        QTest::newRow("yes: pushed") << true;
+    }
+    void pushOverTheBrakingLimitAsksFirst()
+    {
+        QFETCH(bool, confirm);
+        ChairDocument doc;
+        wheelchair::ChairSetup s = doc.setup();
+        s.profiles.activeProfile().decelerationMS2 = 0.1; // 0.6 m/s: 1.8 m and more against 1 m
+        doc.setSetup(s);
+        const wheelchair::BrakingCheckResult expected = wheelchair::profileBrakingCheck(s, wheelchair::activeProfileOf(s));
+        QVERIFY(expected.forwardOverLimit);
+        DspPanel panel(&doc);
+        connectVirtual(panel);
+        const int framesBefore = panel.virtualChair()->status().framesReceived;
+        QString name, body, pushName, pushBody;
+        rehab::test::answerNextMessageBox(confirm ? QMessageBox::Yes : QMessageBox::No, [&](QMessageBox *box) {
+            name = box->objectName();
+            body = box->text();
+            if (confirm) // then the usual confirmation of the push
+                answerNextBox(QMessageBox::Yes, &pushName, &pushBody);
+        });
+        click(&panel, "pushButton");
+        QTRY_COMPARE(name, QStringLiteral("brakingConfirmDialog"));
+        const QString distance = QLocale().toString(expected.forward.stoppingDistanceM, 'f', 2) + QStringLiteral(" m");
+        QVERIFY2(body.contains(distance) && body.contains(QStringLiteral("1.00 m allowed")) && body.contains(s.profiles.activeProfile().name),
+                 qPrintable(body));
+        if (!confirm) {
+            QTest::qWait(50);
+            QVERIFY(!panel.lastPush());
+            QCOMPARE(panel.virtualChair()->status().framesReceived, framesBefore);
+            QVERIFY(!QFile::exists(panel.virtualFlashPath()));
+            return;
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(panel.lastPush().has_value(), OpMs);
+        QCOMPARE(pushName, QStringLiteral("dspConfirmDialog"));
+        const DspPushResult push = *panel.lastPush();
+        QVERIFY(push.verified);
+        bool sent = false;
+        for (const DspParamCheck &c : push.checks)
+            if (c.key == QLatin1String("decel_m_s2")) {
+                QCOMPARE(c.sent, double(0.1f));
+                sent = c.ok;
+            }
+        QVERIFY(sent);
     }
 
     void readComparesAndUsesTheChairsValues()

@@ -127,7 +127,7 @@ private slots:
         // 0.6 m/s at 0.6 m/s2: 0.3 m of ramp and about 24 mm of loop lag.
         QVERIFY(expected.forward.stoppingDistanceM > 0.3 && expected.forward.stoppingDistanceM < 0.35);
         wheelchair::ChairSetup s = doc.setup();
-        s.chair.maxAccelerationMS2 = 1.2;
+        s.profiles.activeProfile().decelerationMS2 = 1.2; // the active driving profile's braking ramp
         doc.setSetup(s);
         QTRY_VERIFY(view.braking() && view.braking()->forward.stoppingDistanceM < 0.2);
         QVERIFY(label->text().contains(shown(view.braking()->forward.stoppingDistanceM)));

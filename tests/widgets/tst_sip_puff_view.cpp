@@ -91,9 +91,10 @@ void TstSipPuffView::sequenceDecodesAndDrives()
     QVERIFY(std::abs(end.xM - expected.finalPose.xM) < 1e-9);
     QVERIFY(std::abs(end.yM - expected.finalPose.yM) < 1e-9);
     QVERIFY(std::abs(end.headingRad - expected.finalPose.headingRad) < 1e-9);
-    // Forward about 3 s at 0.6 m/s, then a left turn on the spot: counterclockwise, heading up.
+    // Forward about 3 s at 0.6 m/s, then "left": the chair first stops (1 s), then turns on the spot until "stop":
+    // counterclockwise, heading up.
     QVERIFY2(end.xM > 1.4 && end.xM < 2.0, qPrintable(QString::number(end.xM)));
-    QVERIFY(end.headingRad > 0.8);
+    QVERIFY2(end.headingRad > 0.5, qPrintable(QString::number(end.headingRad)));
     QVERIFY(child<QLabel>(view, "sipPuffSummary")->text().contains(QLatin1String("Commands decoded: 3; pulses rejected: 0")));
     QCOMPARE(child<QTableWidget>(view, "pulseTable")->rowCount(), 3);
 }

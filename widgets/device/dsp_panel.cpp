@@ -4,6 +4,7 @@
 
 #include "core/device/audit_log.h"
 #include "core/io/chair_file.h"
+#include "core/wheelchair/chair_study.h"
 #include "widgets/device/frame_console.h"
 #include "widgets/device/port_combo.h"
 #include "widgets/plot/strip_chart.h"
@@ -914,6 +915,34 @@ void DspPanel::push()
         showResult(false, tr("These parameters cannot be pushed."), tr("%1 Nothing was sent.").arg(*invalid));
         return;
     }
+    // The braking check of the profile being pushed (the active one): over its limit only with a confirmation that
+    // names the distance and the limit; "No" sends nothing.
+    const wheelchair::ChairSetup &setup = m_document->setup();
+    const wheelchair::DrivingProfile profile = wheelchair::activeProfileOf(setup);
+    const wheelchair::BrakingCheckResult braking = wheelchair::profileBrakingCheck(setup, profile);
+    if (!braking.ok()) {
+        showResult(false, tr("The braking check of profile \"%1\" failed.").arg(profile.name),
+                   tr("%1 Nothing was sent.").arg(braking.error));
+        return;
+    }
+    if (braking.overLimit()) {
+        const QString btitle = tr("Over the braking-distance limit");
+        const QString btext = tr("<p>Driving profile \"%1\": %2</p>").arg(profile.name.toHtmlEscaped(), braking.confirmationText().toHtmlEscaped());
+        bool pushAnyway = false;
+        if (m_confirm) {
+            pushAnyway = m_confirm(btitle, btext);
+        } else {
+            QMessageBox box(QMessageBox::Warning, btitle, btext, QMessageBox::Yes | QMessageBox::No, this);
+            box.setObjectName(QStringLiteral("brakingConfirmDialog"));
+            box.setTextFormat(Qt::RichText);
+            box.setDefaultButton(QMessageBox::No);
+            pushAnyway = box.exec() == QMessageBox::Yes;
+        }
+        if (!pushAnyway) {
+            emit statusMessage(tr("Push cancelled: profile \"%1\" is over its braking-distance limit; nothing was sent.").arg(profile.name));
+            return;
+        }
+    }
     const io::ChairConfig config = io::chairConfigOf(m_document->setup());
     const QString title = tr("Push to the chair?");
     const QString text = tr("<p>Write these %1 values to %2, check each answer and commit them to its flash?</p>%3"
@@ -1065,8 +1094,7 @@ void DspPanel::useChairValues()
     io::ChairConfig config = io::chairConfigOf(before);
     config.values = *m_deviceValues;
     wheelchair::ChairSetup after = io::chairSetupOf(config);
-    // Not DSP parameters: the workbench's own stay.
-    after.speeds.turnWhileMoving = before.speeds.turnWhileMoving;
+    // Not DSP parameters: the workbench's own stay. (Turning while moving is one since protocol 2.0: the chair's.)
     after.sipPuff.baselineTimeConstantS = before.sipPuff.baselineTimeConstantS;
     m_document->setSetup(after);
     emit statusMessage(tr("The workbench now has the values read from the chair."));

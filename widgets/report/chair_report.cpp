@@ -656,7 +656,7 @@ void brakingSection(ReportContext &c)
     flow.paragraph(tr("After “stop” from the command speed, at the chair's deceleration ramp of %1 m/s² on the V "
                       "reference, both speed loops and motors simulated: the path from the command to standstill (both "
                       "wheels below 1 mm/s).")
-                       .arg(num(c.s.chair.maxAccelerationMS2)));
+                       .arg(num(activeProfileOf(c.s).decelerationMS2)));
     const auto row = [&](const QString &name, const StopDistance &d) {
         return QStringList{name, withUnit(std::abs(d.speedAtCommandMS), tr("m/s"), 3), withUnit(d.stoppingDistanceM, tr("m"), 3),
                            withUnit(d.stoppingTimeS, tr("s"), 3)};
@@ -674,6 +674,51 @@ void brakingSection(ReportContext &c)
     flow.paragraph(tr("The power-chair manuals ask for a braking-distance test on the chair after every change of the "
                       "deceleration; this is the simulated value to compare with."),
                    Grey, true);
+}
+
+/// The chair's driving profiles, each with its braking check against its own limit (red when over it).
+void profilesSection(ReportContext &c)
+{
+    PageFlow &flow = c.flow;
+    const ChairSetup &s = c.s;
+    flow.ensure(160);
+    flow.heading(tr("Driving profiles"));
+    flow.paragraph(tr("What the clinician set for each user or situation; the active profile is the one pushed to the "
+                      "chair. The braking check stops from each profile's top speeds at its deceleration and tremor "
+                      "damping."),
+                   Grey, true);
+    QList<QStringList> rows;
+    QStringList over;
+    for (std::size_t i = 0; i < s.profiles.profiles.size(); ++i) {
+        const bool active = int(i) == s.profiles.active;
+        const DrivingProfile p = active ? activeProfileOf(s) : s.profiles.profiles[i];
+        QStringList marks;
+        if (active)
+            marks << tr("active");
+        if (int(i) == s.profiles.attendant)
+            marks << tr("attendant");
+        const QString name = marks.isEmpty() ? p.name : tr("%1 (%2)").arg(p.name, marks.join(QStringLiteral(", ")));
+        const BrakingCheckResult b = profileBrakingCheck(s, p);
+        const QString braking = !b.ok() ? b.error
+                                        : tr("%1 / %2 m, limit %3 m%4")
+                                              .arg(num(b.forward.stoppingDistanceM, 3), num(b.reverse.stoppingDistanceM, 3),
+                                                   num(p.brakingLimitM, 3), b.overLimit() ? tr(": OVER") : QString());
+        if (b.ok() && b.overLimit())
+            over << tr("Profile “%1” needs %2 m to stop, more than its limit of %3 m.")
+                        .arg(p.name, num(b.worstDistanceM, 3), num(p.brakingLimitM, 3));
+        rows.append({name, tr("%1 / %2 m/s, %3 rad/s").arg(num(p.maxForwardSpeedMS), num(p.maxReverseSpeedMS), num(p.maxTurnRateRadS)),
+                     tr("%1 / %2 m/s²").arg(num(p.accelerationMS2), num(p.decelerationMS2)),
+                     tr("%1 %").arg(num(p.tremorDampingPercent)),
+                     p.pressure.hardThresholdHpa > 0.0
+                         ? tr("%1 / %2 hPa").arg(num(p.pressure.softThresholdHpa), num(p.pressure.hardThresholdHpa))
+                         : tr("%1 hPa, no hard level").arg(num(p.pressure.softThresholdHpa)),
+                     p.turnWhileMoving ? tr("yes") : tr("no"), braking});
+    }
+    flow.grid({tr("Profile"), tr("Forward / reverse, turn"), tr("Accel. / decel."), tr("Tremor damping"),
+               tr("Soft / hard threshold"), tr("Turn while moving"), tr("Stopping forward / reverse")},
+              rows, {0.17, 0.17, 0.13, 0.1, 0.15, 0.1, 0.18});
+    for (const QString &line : over)
+        flow.paragraph(line, Danger);
 }
 
 void sipPuffSection(ReportContext &c)
@@ -755,6 +800,7 @@ std::optional<QString> writeChairReport(const QString &pdfPath, const ChairSetup
     studySpec.motorStepDurationS = options.motorStepDurationS;
     studySpec.motionDurationS = options.motionDurationS;
     studySpec.motionCommands.assign(std::begin(ReportMotions), std::end(ReportMotions));
+    applyProfile(studySpec, activeProfileOf(setup)); // the active profile's deceleration and tremor damping
     studySpec.braking = brakingSpecFor(studySpec, options.brakingLimitM);
     const ChairStudyResult study = runChairStudy(studySpec);
     if (!study.ok())
@@ -783,6 +829,7 @@ std::optional<QString> writeChairReport(const QString &pdfPath, const ChairSetup
         motionSection(c, 0);
         motionSection(c, 1);
         brakingSection(c);
+        profilesSection(c);
         sipPuffSection(c);
         dspSetSection(c, config, hash);
         conventionsSection(c);

@@ -288,7 +288,7 @@ void MotionView::recomputeNow()
     spec.motionRecordEveryS = spec.motionDurationS / 4000.0;
     spec.motionCommands = {DriveCommand(m_linearCommand->currentData().toInt()),
                            DriveCommand(m_turnCommand->currentData().toInt())};
-    spec.braking = brakingSpecFor(spec); // the view shows the distances; the limit belongs to a profile
+    applyProfile(spec, activeProfileOf(setup)); // the active profile's ramps, tremor damping and braking limit
     const ChairStudyResult study = runChairStudy(spec);
     if (study.ok()) {
         m_linear = study.motions.at(0);
@@ -327,7 +327,7 @@ void MotionView::showStopping()
     }
     m_stopping->setText(tr("<b>Stopping distance</b> after “stop” at %1: %2 in %3 from %4 forward, %5 in %6 from %7 in "
                            "reverse.")
-                            .arg(numberText(m_document->setup().chair.maxAccelerationMS2, tr("m/s²"), 3),
+                            .arg(numberText(activeProfileOf(m_document->setup()).decelerationMS2, tr("m/s²"), 3),
                                  numberText(b.forward.stoppingDistanceM, tr("m"), 3), numberText(b.forward.stoppingTimeS, tr("s"), 3),
                                  numberText(std::abs(b.forward.speedAtCommandMS), tr("m/s"), 3),
                                  numberText(b.reverse.stoppingDistanceM, tr("m"), 3), numberText(b.reverse.stoppingTimeS, tr("s"), 3),

@@ -477,6 +477,8 @@ void SipPuffView::decodeAndSimulate()
     if (m_recording.tS.size() >= 2) {
         ChairStudySpec spec; // the decoder and the trajectory of the chair study
         spec.setup = setup;
+        applyProfile(spec, activeProfileOf(setup)); // its deceleration, tremor damping and turning rule
+        spec.braking.reset();
         spec.loops = false;
         spec.motionCommands.clear();
         spec.flowTimeS = m_recording.tS;

@@ -4,6 +4,7 @@
 
 #include "widgets/wheelchair/chair_document.h"
 #include "widgets/wheelchair/chair_panel.h"
+#include "widgets/wheelchair/profile_panel.h"
 #include "widgets/wheelchair/motion_view.h"
 #include "widgets/wheelchair/sip_puff_view.h"
 #include "widgets/device/dsp_panel.h"
@@ -32,6 +33,9 @@ WheelchairTab::WheelchairTab(QWidget *parent)
     auto *chairPanel = new ChairPanel(m_document, side);
     m_sideColumn->addWidget(chairPanel);
     connect(chairPanel, &ChairPanel::statusMessage, this, &WheelchairTab::statusMessage);
+    auto *profilePanel = new ProfilePanel(m_document, side);
+    m_sideColumn->addWidget(profilePanel);
+    connect(profilePanel, &ProfilePanel::statusMessage, this, &WheelchairTab::statusMessage);
     m_sideColumn->addStretch(1);
     auto *scroll = new QScrollArea;
     scroll->setObjectName(QStringLiteral("chairParametersScroll"));
