@@ -390,6 +390,48 @@ private slots:
         QVERIFY(std::abs(last.wheelRightRadS - last.refRightRadS) < 0.3f * last.refRightRadS);
     }
 
+    /// sp_hard_threshold (protocol 2.0): a puff above it stops the chair at that sample, long before its window
+    /// ends, and the pulse is not decoded again (a medium puff would otherwise be "forward").
+    void hardPuffStopsAtOnce_data()
+    {
+        QTest::addColumn<double>("hard");
+        QTest::newRow("hard level below the pulse: stop at once") << 0.5;
+        QTest::newRow("no hard level: forward") << 0.0;
+    }
+    void hardPuffStopsAtOnce()
+    {
+        QFETCH(double, hard);
+        WheelchairDeviceParams p;
+        p.linkPath = link();
+        p.flowScript = parseFlowScript(QStringLiteral("0 0\n"));
+        WheelchairVirtualDevice dev;
+        QVERIFY(!dev.start(p));
+        DspSession s;
+        QVERIFY(!s.open(link()));
+        const auto w = s.writeParam(30, hard);
+        QVERIFY2(w.error.isEmpty(), qPrintable(w.error));
+        QVERIFY(w.value);
+        QCOMPARE(w.value->value, double(float(hard)));
+        std::vector<TelemetrySample> got;
+        connect(&s, &DspSession::telemetryReceived, this, [&](const TelemetrySample &t) { got.push_back(t); });
+        QVERIFY(!s.setTelemetry(true));
+        QTRY_VERIFY(!got.empty());
+        QTest::qWait(300); // the decoder's history before the pulse
+        QElapsedTimer clock;
+        clock.start();
+        dev.sendPulse(rehab::wheelchair::DriveCommand::Forward); // a puff of 1 s at 0.6 of full scale
+        QTRY_COMPARE_WITH_TIMEOUT(int(got.back().commandCount), 1, 3000);
+        if (hard > 0.0) {
+            QCOMPARE(int(got.back().command), int(rehab::wheelchair::DriveCommand::Stop));
+            QVERIFY2(clock.elapsed() < 800, qPrintable(QString::number(clock.elapsed()))); // before the window could end
+            QTest::qWait(1500); // the pulse ends: no "forward" after it
+            QCOMPARE(int(got.back().commandCount), 1);
+        } else {
+            QCOMPARE(int(got.back().command), int(rehab::wheelchair::DriveCommand::Forward));
+        }
+        QVERIFY(!s.setTelemetry(false));
+    }
+
     void liveFlowAndPulsesAreDecoded()
     {
         WheelchairDeviceParams p;
