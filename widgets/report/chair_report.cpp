@@ -716,7 +716,7 @@ void profilesSection(ReportContext &c)
     }
     flow.grid({tr("Profile"), tr("Forward / reverse, turn"), tr("Accel. / decel."), tr("Tremor damping"),
                tr("Soft / hard threshold"), tr("Turn while moving"), tr("Stopping forward / reverse")},
-              rows, {0.17, 0.17, 0.13, 0.1, 0.15, 0.1, 0.18});
+              rows, {0.19, 0.15, 0.13, 0.11, 0.14, 0.11, 0.17});
     for (const QString &line : over)
         flow.paragraph(line, Danger);
 }
