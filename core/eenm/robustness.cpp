@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <random>
 
 namespace rehab::eenm {
 
@@ -46,25 +45,9 @@ std::vector<Patient> family(const RobustnessSpec &s)
         p.name = QStringLiteral("β %L1 N·s, ξ %L2, ωn %L3 rad/s").arg(b, 0, 'g', 4).arg(x, 0, 'g', 3).arg(w, 0, 'g', 4);
         out.push_back(p);
     };
-    if (s.sampling == FamilySampling::Grid) {
-        const int n = std::max(1, s.gridPoints);
-        const auto axis = [n](const ParameterRange &r, int i) {
-            return n == 1 ? 0.5 * (r.lo + r.hi) : r.lo + (r.hi - r.lo) * i / (n - 1);
-        };
-        for (int i = 0; i < n; ++i)
-            for (int j = 0; j < n; ++j)
-                for (int k = 0; k < n; ++k)
-                    make(axis(s.beta, i), axis(s.xi, j), axis(s.wn, k));
-    } else {
-        std::mt19937_64 rng(s.seed);
-        std::uniform_real_distribution<double> unit(0.0, 1.0);
-        for (int i = 0; i < s.samples; ++i) {
-            const double b = s.beta.lo + (s.beta.hi - s.beta.lo) * unit(rng);
-            const double x = s.xi.lo + (s.xi.hi - s.xi.lo) * unit(rng);
-            const double w = s.wn.lo + (s.wn.hi - s.wn.lo) * unit(rng);
-            make(b, x, w);
-        }
-    }
+    for (const std::vector<double> &v :
+         sampleParameterFamily({s.beta, s.xi, s.wn}, s.sampling, s.gridPoints, s.samples, s.seed))
+        make(v[0], v[1], v[2]);
     return out;
 }
 } // namespace

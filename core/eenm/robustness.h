@@ -2,6 +2,7 @@
 // One design over a family of patients (grid or seeded Monte Carlo), and the fatigue scenario.
 #pragma once
 
+#include "core/control/parameter_family.h"
 #include "core/eenm/eenm_study.h"
 
 #include <atomic>
@@ -11,12 +12,8 @@
 
 namespace rehab::eenm {
 
-struct ParameterRange {
-    double lo = 0.0;
-    double hi = 0.0;
-};
-
-enum class FamilySampling { Grid, MonteCarlo };
+using control::FamilySampling; // the sampling the wheelchair's motor families share (core/control/parameter_family)
+using control::ParameterRange;
 
 /// What "meets the specification" means for one plant of the family.
 struct Acceptance {

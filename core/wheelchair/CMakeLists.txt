@@ -8,6 +8,7 @@ target_sources(rehab_core PRIVATE
   sip_puff_decoder.cpp
   drive_simulator.cpp
   motor_loop.cpp
+  motor_family.cpp
   speed_loop_margins.cpp
   dsp_budget.cpp
   chair_setup.cpp
