@@ -372,22 +372,137 @@ private slots:
         QVERIFY(f->view->lastStep(MotorSide::Left).speedRadS.empty());
     }
 
-    /// REHAB_GRAB_DIR keeps PNGs of the tab at 1600x1000 (PI stable, PID with Kd, an unstable right loop) for a person to look at.
+    /// The whole family's envelope of this side is on screen and of the gains and fields shown now.
+    static bool envelopeCurrent(const Fixture &f, MotorSide side)
+    {
+        const auto &e = f.view->lastEnvelope(side);
+        if (!e || !e->ok() || f.view->envelopeIsPreview(side) || f.view->envelopeStale(side))
+            return false;
+        const wheelchair::MotorFamilySpec now = f.view->envelopeSpecOf(side), &shown = f.view->lastEnvelopeSpec(side);
+        return now.loop.gains.kp == shown.loop.gains.kp && now.loop.gains.ki == shown.loop.gains.ki
+               && now.gainSpreadPct == shown.gainSpreadPct && now.timeConstantSpreadPct == shown.timeConstantSpreadPct
+               && now.samples == shown.samples;
+    }
+
+    void dragUpdatesTheEnvelopeByItself()
+    {
+        auto f = makeView();
+        QVERIFY(f);
+        // the view computes the envelope of both motors by itself when built
+        QTRY_VERIFY_WITH_TIMEOUT(envelopeCurrent(*f, MotorSide::Right), 30000);
+        QCOMPARE(f->view->lastEnvelope(MotorSide::Right)->members.size(), std::size_t(1000));
+        const std::vector<double> before = f->view->lastEnvelope(MotorSide::Right)->envelope.yMax;
+        auto *plot = f->child<RegionPlot>(QStringLiteral("rightRegionPlot"));
+        auto *speed = f->child<ResponsePlot>(QStringLiteral("rightSpeedPlot"));
+        QVERIFY(plot && speed);
+        const wheelchair::MotorLoopSetup loop = f->document->setup().rightLoop;
+        dragMarkerTo(plot, loop.gains.kp + 0.3 * (plot->kpMax() - loop.gains.kp), 1.5 * loop.gains.ki);
+        QVERIFY(f->document->setup().rightLoop.gains.kp != loop.gains.kp);
+        // at once: the old band greyed under the new step
+        QVERIFY(f->view->envelopeStale(MotorSide::Right));
+        QVERIFY(speed->drawnPointCount(QStringLiteral("Envelope of the last gains (recomputing)")) > 0);
+        // then, with no call but the event loop, the new family's band
+        QTRY_VERIFY_WITH_TIMEOUT(envelopeCurrent(*f, MotorSide::Right), 30000);
+        QCOMPARE(f->view->lastEnvelopeSpec(MotorSide::Right).loop.gains.kp, f->document->setup().rightLoop.gains.kp);
+        QCOMPARE(f->view->lastEnvelopeSpec(MotorSide::Right).loop.gains.ki, f->document->setup().rightLoop.gains.ki);
+        QVERIFY(f->view->lastEnvelope(MotorSide::Right)->envelope.yMax != before);
+        QVERIFY(speed->drawnPointCount(QStringLiteral("Envelope of 1000 motors (min .. max)")) > 0);
+        QVERIFY(f->child<QLabel>(QStringLiteral("rightEnvelopeLabel"))->text().contains(QStringLiteral("Envelope of 1000 motors")));
+    }
+
+    void twoQuickMovesGiveOneRunOfTheLast()
+    {
+        auto f = makeView();
+        QVERIFY(f);
+        QTRY_VERIFY_WITH_TIMEOUT(envelopeCurrent(*f, MotorSide::Left), 30000);
+        const int runs = f->view->envelopeRuns(MotorSide::Left);
+        auto *plot = f->child<RegionPlot>(QStringLiteral("leftRegionPlot"));
+        QWidget *area = plot->plotArea();
+        const QPoint from = plot->pixelOf(plot->markerKp(), plot->markerKi());
+        QTest::mousePress(area, Qt::LeftButton, {}, from);
+        QTest::mouseMove(area, from + QPoint(12, -6));
+        const double firstKp = f->document->setup().leftLoop.gains.kp;
+        QTest::mouseMove(area, from + QPoint(24, -12)); // within the debounce time of the first
+        QTest::mouseRelease(area, Qt::LeftButton, {}, from + QPoint(24, -12));
+        const double lastKp = f->document->setup().leftLoop.gains.kp;
+        QVERIFY(lastKp != firstKp);
+        QCOMPARE(f->view->envelopeRuns(MotorSide::Left), runs); // nothing started during the moves
+        QTRY_VERIFY_WITH_TIMEOUT(envelopeCurrent(*f, MotorSide::Left), 30000);
+        QCOMPARE(f->view->envelopeRuns(MotorSide::Left), runs + 1);
+        QCOMPARE(f->view->lastEnvelopeSpec(MotorSide::Left).loop.gains.kp, lastKp);
+    }
+
+    void envelopeContainsTheNominalStepAndFollowsTheSpreads()
+    {
+        auto f = makeView();
+        QVERIFY(f);
+        QTRY_VERIFY_WITH_TIMEOUT(envelopeCurrent(*f, MotorSide::Left), 30000);
+        const auto &e = *f->view->lastEnvelope(MotorSide::Left);
+        const wheelchair::MotorStepResult &step = f->view->lastStep(MotorSide::Left);
+        QCOMPARE(e.envelope.t, step.t);
+        bool wide = false;
+        for (std::size_t k = 0; k < step.t.size(); ++k) {
+            QVERIFY2(e.envelope.yMin[k] <= step.speedRadS[k] && step.speedRadS[k] <= e.envelope.yMax[k], qPrintable(QString::number(k)));
+            QVERIFY(e.envelope.uMin[k] <= step.voltageV[k] && step.voltageV[k] <= e.envelope.uMax[k]);
+            wide = wide || e.envelope.yMax[k] - e.envelope.yMin[k] > 1.0;
+        }
+        QVERIFY(wide); // K and T +/- 10 % by default: a band, not a line
+        // no spread: the band is the step itself
+        auto *k = f->child<QDoubleSpinBox>(QStringLiteral("leftGainSpreadSpin"));
+        auto *t = f->child<QDoubleSpinBox>(QStringLiteral("leftTimeSpreadSpin"));
+        auto *n = f->child<QDoubleSpinBox>(QStringLiteral("leftFamilySizeSpin"));
+        QVERIFY(k && t && n);
+        k->setValue(0.0);
+        t->setValue(0.0);
+        n->setValue(50.0);
+        QTRY_VERIFY_WITH_TIMEOUT(envelopeCurrent(*f, MotorSide::Left), 30000);
+        const auto &flat = *f->view->lastEnvelope(MotorSide::Left);
+        QCOMPARE(flat.members.size(), std::size_t(50));
+        QCOMPARE(flat.envelope.yMin, step.speedRadS);
+        QCOMPARE(flat.envelope.yMax, step.speedRadS);
+    }
+
+    void unstableCornerIsCountedInTheLabel()
+    {
+        auto f = makeView();
+        QVERIFY(f);
+        QTRY_VERIFY_WITH_TIMEOUT(envelopeCurrent(*f, MotorSide::Left), 30000);
+        // Kp a little inside the nominal's digital boundary: motors with a higher gain are beyond theirs
+        const wheelchair::ChairSetup &s = f->document->setup();
+        double hi = 0.0;
+        for (const control::GainInterval &iv : digitalKp(s, MotorSide::Left).intervals)
+            if (std::isfinite(iv.hi))
+                hi = std::max(hi, iv.hi);
+        QVERIFY(hi > 0.0);
+        wheelchair::MotorLoopSetup loop = s.leftLoop;
+        loop.gains.kp = 0.97 * hi;
+        f->document->setLoop(MotorSide::Left, loop);
+        QTRY_VERIFY_WITH_TIMEOUT(envelopeCurrent(*f, MotorSide::Left), 30000);
+        const auto &e = *f->view->lastEnvelope(MotorSide::Left);
+        QVERIFY(e.unstable > 0);
+        QVERIFY(e.members.front().stable);
+        QVERIFY(f->child<QLabel>(QStringLiteral("leftEnvelopeLabel"))->text().contains(QStringLiteral("make this loop unstable")));
+    }
+
+    /// REHAB_GRAB_DIR keeps PNGs of the tab at 1600x1000, 1280x800 and 1920x1080 (the left envelope drawn; PI stable, PID with Kd, an unstable right loop) for a person to look at.
     void rendersInBothLanguages_data()
     {
         QTest::addColumn<QString>("language");
-        QTest::newRow("en") << QStringLiteral("en");
-        QTest::newRow("pt_BR") << QStringLiteral("pt_BR");
+        QTest::addColumn<QSize>("size");
+        for (const QString &language : {QStringLiteral("en"), QStringLiteral("pt_BR")})
+            for (const QSize size : {QSize(1600, 1000), QSize(1280, 800), QSize(1920, 1080)})
+                QTest::addRow("%s %dx%d", qPrintable(language), size.width(), size.height()) << language << size;
     }
     void rendersInBothLanguages()
     {
         QFETCH(QString, language);
+        QFETCH(QSize, size);
         QVERIFY(installTranslations(language));
         QLocale::setDefault(language == QLatin1String("pt_BR") ? QLocale(QLocale::Portuguese, QLocale::Brazil)
                                                                : QLocale(QLocale::English, QLocale::UnitedStates));
         {
             WheelchairTab tab;
-            tab.resize(1600, 1000);
+            tab.resize(size);
             auto *views = tab.findChild<QTabWidget *>(QStringLiteral("wheelchairViews"));
             auto *view = tab.findChild<SpeedLoopView *>(QStringLiteral("speedLoopView"));
             QVERIFY(views && view);
@@ -399,11 +514,16 @@ private slots:
             tab.document()->setLoop(MotorSide::Right, right);
             tab.show();
             QVERIFY(QTest::qWaitForWindowExposed(&tab));
+            // the left motor's envelope drawn (the right loop is unstable: no step, no envelope)
+            QTRY_VERIFY_WITH_TIMEOUT(view->lastEnvelope(MotorSide::Left) && !view->envelopeIsPreview(MotorSide::Left)
+                                         && !view->envelopeStale(MotorSide::Left),
+                                     30000);
+            QVERIFY(!view->lastEnvelope(MotorSide::Right));
             const QImage image = tab.grab().toImage();
             QVERIFY(!image.isNull());
             const QString dir = qEnvironmentVariable("REHAB_GRAB_DIR");
             if (!dir.isEmpty())
-                QVERIFY(image.save(dir + QStringLiteral("/speed_loops_%1.png").arg(language)));
+                QVERIFY(image.save(dir + QStringLiteral("/speed_loops_%1_%2x%3.png").arg(language).arg(size.width()).arg(size.height())));
         }
         QVERIFY(installTranslations(QStringLiteral("en")));
         QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));

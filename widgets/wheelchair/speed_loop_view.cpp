@@ -2,6 +2,7 @@
 // The "Speed loops" view: per motor the controller and gains, the stability region with a draggable marker, the step.
 #include "widgets/wheelchair/speed_loop_view.h"
 
+#include "widgets/live_run.h"
 #include "widgets/plot/frequency_view.h"
 #include "widgets/plot/region_plot.h"
 #include "widgets/plot/response_plot.h"
@@ -9,6 +10,7 @@
 #include "widgets/wheelchair/chair_document.h"
 
 #include <QComboBox>
+#include <QElapsedTimer>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -24,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace rehab::widgets {
 
@@ -35,6 +38,18 @@ constexpr int RegionRowCount = 200;  ///< Ki rows of the (Kp, Ki) region
 constexpr double StepDurationS = 1.0;
 constexpr double KiRowsFactor = 4.0; ///< the rows span 0 .. this many times the current Ki
 constexpr int FrequencyMinHeightPx = 460; ///< the margins, the Bode pair and the Nyquist plot, readable
+const QColor EnvelopeColor(0x1f, 0x5f, 0xa8);  ///< as the Robustness view's
+const QColor StaleColor(0x9a, 0x9a, 0x9a);     ///< an envelope of older inputs, until the new one replaces it
+
+/// The step the view shows for a motor of this setup: the cruise speed at the shaft from rest, 1 s.
+wheelchair::MotorStepSpec stepSpecOf(const wheelchair::ChairSetup &setup)
+{
+    wheelchair::MotorStepSpec spec;
+    spec.stepRadS = wheelchair::cruiseShaftSpeedRadS(setup);
+    spec.durationS = StepDurationS;
+    spec.pwmLimitV = setup.chair.pwmLimitV;
+    return spec;
+}
 
 QString sideKey(MotorSide side)
 {
@@ -124,6 +139,31 @@ const wheelchair::SpeedLoopMarginsResult &SpeedLoopView::lastMargins(MotorSide s
     return pane(side).margins;
 }
 
+const std::optional<wheelchair::MotorFamilyResult> &SpeedLoopView::lastEnvelope(MotorSide side) const
+{
+    return pane(side).envelope;
+}
+
+const wheelchair::MotorFamilySpec &SpeedLoopView::lastEnvelopeSpec(MotorSide side) const
+{
+    return pane(side).envelopeSpec;
+}
+
+bool SpeedLoopView::envelopeStale(MotorSide side) const
+{
+    return pane(side).envelopeStale;
+}
+
+bool SpeedLoopView::envelopeIsPreview(MotorSide side) const
+{
+    return pane(side).envelopePreview;
+}
+
+int SpeedLoopView::envelopeRuns(MotorSide side) const
+{
+    return pane(side).envelopeRuns;
+}
+
 QWidget *SpeedLoopView::buildPane(MotorSide side, QWidget *parent)
 {
     Pane &p = pane(side);
@@ -157,6 +197,23 @@ QWidget *SpeedLoopView::buildPane(MotorSide side, QWidget *parent)
     p.delayUs->setToolTip(tr("The DSP's computation time: the voltage computed from a sample reaches the motor this "
                              "long after it (0 to 10 sampling periods). The step and the margins use it."));
     form->addRow(tr("Computation delay"), p.delayUs);
+
+    // the envelope of a family of motors around this one, under the same loop
+    p.gainSpread = spin(controls, 0.0, 99.0, 1, 1.0, tr(" %"));
+    p.gainSpread->setValue(10.0);
+    p.gainSpread->setToolTip(tr("How far the motor gain K (rad/s per volt) of the motors in the family may lie from "
+                                "this motor's: another motor of the same type, a worn one, a different load."));
+    p.timeSpread = spin(controls, 0.0, 99.0, 1, 1.0, tr(" %"));
+    p.timeSpread->setValue(10.0);
+    p.timeSpread->setToolTip(tr("How far the time constant T of the motors in the family may lie from this motor's "
+                                "(more inertia: a heavier user, a longer T)."));
+    p.familySize = spin(controls, 1.0, 20000.0, 0, 100.0);
+    p.familySize->setValue(1000.0);
+    p.familySize->setToolTip(tr("How many motors the envelope is drawn from: this one and motors drawn at random "
+                                "(seed 1) within the spreads above, each under the same digital loop."));
+    form->addRow(tr("Motor gain K ±"), p.gainSpread);
+    form->addRow(tr("Time constant T ±"), p.timeSpread);
+    form->addRow(tr("Motors in the family"), p.familySize);
 
     p.settlingS = spin(controls, 0.02, 5.0, 3, 0.05, tr(" s"));
     p.settlingS->setValue(0.25);
@@ -224,8 +281,12 @@ QWidget *SpeedLoopView::buildPane(MotorSide side, QWidget *parent)
     }
     p.metrics->resizeRowsToContents();
     p.metrics->setFixedHeight(p.metrics->horizontalHeader()->sizeHint().height() + p.metrics->rowHeight(0) + 4);
+    p.envelopeLabel = new QLabel(stepPage);
+    p.envelopeLabel->setWordWrap(true);
+    p.envelopeLabel->setTextFormat(Qt::RichText);
     stepLayout->addWidget(p.speedPlot, 1);
     stepLayout->addWidget(p.voltagePlot, 1);
+    stepLayout->addWidget(p.envelopeLabel);
     p.warning = new QLabel(p.stepStack);
     p.warning->setWordWrap(true);
     p.warning->setAlignment(Qt::AlignCenter);
@@ -272,10 +333,16 @@ QWidget *SpeedLoopView::buildPane(MotorSide side, QWidget *parent)
     p.metrics->setObjectName(key + QStringLiteral("MetricsTable"));
     p.warning->setObjectName(key + QStringLiteral("UnstableWarning"));
     p.problem->setObjectName(key + QStringLiteral("ProblemLabel"));
+    p.gainSpread->setObjectName(key + QStringLiteral("GainSpreadSpin"));
+    p.timeSpread->setObjectName(key + QStringLiteral("TimeSpreadSpin"));
+    p.familySize->setObjectName(key + QStringLiteral("FamilySizeSpin"));
+    p.envelopeLabel->setObjectName(key + QStringLiteral("EnvelopeLabel"));
     // the messages name the motor: both panes have a "Kp"
     const std::pair<CheckedSpinBox *, QString> names[] = {
         {p.kp, tr("Kp")}, {p.ki, tr("Ki")}, {p.kd, tr("Kd")}, {p.tsMs, tr("Sampling period Ts")},
-        {p.delayUs, tr("Computation delay")}, {p.settlingS, tr("Settling time")}, {p.damping, tr("Damping")}};
+        {p.delayUs, tr("Computation delay")}, {p.settlingS, tr("Settling time")}, {p.damping, tr("Damping")},
+        {p.gainSpread, tr("Motor gain K ±")}, {p.timeSpread, tr("Time constant T ±")},
+        {p.familySize, tr("Motors in the family")}};
     for (const auto &[box, name] : names) {
         box->setAccessibleName(side == MotorSide::Left ? tr("%1 of the left motor").arg(name)
                                                        : tr("%1 of the right motor").arg(name));
@@ -289,6 +356,16 @@ QWidget *SpeedLoopView::buildPane(MotorSide side, QWidget *parent)
     connect(p.region, &RegionPlot::gainsDragFinished, this,
             [this, side](double kp, double ki) { dragged(side, kp, ki, true); });
     connect(p.design, &QPushButton::clicked, this, [this, side] { designLoop(side); });
+    p.live = new LiveRun(EnvelopeDebounceMs, this);
+    connect(p.live, &LiveRun::due, this, [this, side] { runEnvelope(side); });
+    for (CheckedSpinBox *s : {p.gainSpread, p.timeSpread, p.familySize})
+        connect(s, &QDoubleSpinBox::valueChanged, this, [this, side] {
+            if (pane(side).stepStack->currentIndex() == 0) { // no envelope of a step that is not shown
+                pane(side).envelopeStale = pane(side).envelope.has_value();
+                drawStep(side);
+                scheduleEnvelope(side);
+            }
+        });
     return p.box;
 }
 
@@ -333,7 +410,7 @@ QStringList SpeedLoopView::problemsOf(MotorSide side, bool withDesign) const
     QStringList out;
     std::vector<const CheckedSpinBox *> boxes{p.kp, p.ki, p.kd, p.tsMs};
     if (withDesign) // the fields the DSP is not sent: flagged in the pane, not blocking a push
-        boxes.insert(boxes.end(), {p.delayUs, p.settlingS, p.damping});
+        boxes.insert(boxes.end(), {p.delayUs, p.settlingS, p.damping, p.gainSpread, p.timeSpread, p.familySize});
     for (const CheckedSpinBox *box : boxes)
         if (box->isEnabled())
             if (const auto e = box->problem())
@@ -594,6 +671,7 @@ void SpeedLoopView::updateLoopResults(MotorSide side)
                                        "you chose until you change them.")
                                         .toHtmlEscaped()));
         p.stepStack->setCurrentWidget(p.warning);
+        dropEnvelope(side);
         return;
     }
     if (p.margins.ok() && !p.margins.margins.stable) {
@@ -610,32 +688,22 @@ void SpeedLoopView::updateLoopResults(MotorSide side)
                                        "change them.")
                                         .toHtmlEscaped()));
         p.stepStack->setCurrentWidget(p.warning);
+        dropEnvelope(side);
         return;
     }
 
-    wheelchair::MotorStepSpec spec;
-    spec.stepRadS = wheelchair::cruiseShaftSpeedRadS(setup);
-    spec.durationS = StepDurationS;
-    spec.pwmLimitV = setup.chair.pwmLimitV;
+    const wheelchair::MotorStepSpec spec = stepSpecOf(setup);
     p.step = wheelchair::simulateMotorStep(setup.motor(side), loop, spec);
     if (!p.step.error.isEmpty()) {
         p.warning->setText(QStringLiteral("<p style=\"color:#b00020\"><b>%1</b></p>").arg(p.step.error.toHtmlEscaped()));
         p.stepStack->setCurrentWidget(p.warning);
+        dropEnvelope(side);
         return;
     }
-    const double end = p.step.t.empty() ? StepDurationS : p.step.t.back();
-    p.speedPlot->clear();
-    p.speedPlot->addLevel(tr("Reference"), spec.stepRadS, 0.0, end, QColor(90, 90, 90));
-    p.speedPlot->addSeries(tr("Speed"), p.step.t, p.step.speedRadS, QColor(31, 119, 180));
-    p.speedPlot->finish();
-    p.voltagePlot->clear();
-    p.voltagePlot->addSeries(tr("Voltage"), p.step.t, p.step.voltageV, QColor(214, 39, 40));
-    const control::Range u = control::rangeOf(p.step.voltageV);
-    if (u.max > 0.0)
-        p.voltagePlot->addLevel(tr("PWM limit"), spec.pwmLimitV, 0.0, end, QColor(120, 120, 120), ResponsePlot::Style::Dotted);
-    if (u.min < 0.0)
-        p.voltagePlot->addLevel(tr("PWM limit"), -spec.pwmLimitV, 0.0, end, QColor(120, 120, 120), ResponsePlot::Style::Dotted);
-    p.voltagePlot->finish();
+    // the envelope on screen is of older inputs now: greyed under the new step until the new one replaces it
+    p.envelopeStale = p.envelope.has_value();
+    drawStep(side);
+    scheduleEnvelope(side);
 
     const control::StepMetrics &m = p.step.metrics;
     const QLocale locale;
@@ -663,6 +731,169 @@ void SpeedLoopView::updateMargins(MotorSide side)
         p.frequency->showNothing(p.margins.error);
     else
         p.frequency->showLoop(p.margins.openLoop, p.margins.margins, p.margins.findings);
+}
+
+wheelchair::MotorFamilySpec SpeedLoopView::envelopeSpecOf(MotorSide side) const
+{
+    const Pane &p = pane(side);
+    const wheelchair::ChairSetup &setup = m_document->setup();
+    wheelchair::MotorFamilySpec spec;
+    spec.nominal = setup.motor(side);
+    spec.loop = setup.loop(side);
+    spec.step = stepSpecOf(setup);
+    spec.gainSpreadPct = p.gainSpread->value();
+    spec.timeConstantSpreadPct = p.timeSpread->value();
+    spec.sampling = control::FamilySampling::MonteCarlo;
+    spec.samples = int(p.familySize->value());
+    spec.seed = 1;
+    return spec;
+}
+
+void SpeedLoopView::drawStep(MotorSide side)
+{
+    Pane &p = pane(side);
+    const wheelchair::MotorStepSpec spec = stepSpecOf(m_document->setup());
+    const double end = p.step.t.empty() ? StepDurationS : p.step.t.back();
+    const bool band = p.envelope && p.envelope->ok() && !p.envelope->envelope.t.empty();
+    const QColor bandColor = p.envelopeStale ? StaleColor : EnvelopeColor;
+    const QString bandName = !band ? QString()
+                             : p.envelopeStale
+                                 ? tr("Envelope of the last gains (recomputing)")
+                                 : tr("Envelope of %1 motors (min .. max)").arg(p.envelope->members.size() - p.envelope->unstable);
+    p.speedPlot->clear();
+    if (band)
+        p.speedPlot->addEnvelope(bandName, p.envelope->envelope.t, p.envelope->envelope.yMin, p.envelope->envelope.yMax,
+                                 bandColor);
+    p.speedPlot->addLevel(tr("Reference"), spec.stepRadS, 0.0, end, QColor(90, 90, 90));
+    p.speedPlot->addSeries(tr("Speed"), p.step.t, p.step.speedRadS, QColor(31, 119, 180));
+    p.speedPlot->finish();
+    p.voltagePlot->clear();
+    if (band)
+        p.voltagePlot->addEnvelope(bandName, p.envelope->envelope.t, p.envelope->envelope.uMin,
+                                   p.envelope->envelope.uMax, bandColor);
+    p.voltagePlot->addSeries(tr("Voltage"), p.step.t, p.step.voltageV, QColor(214, 39, 40));
+    control::Range u = control::rangeOf(p.step.voltageV);
+    if (band) {
+        u.min = std::min(u.min, control::rangeOf(p.envelope->envelope.uMin).min);
+        u.max = std::max(u.max, control::rangeOf(p.envelope->envelope.uMax).max);
+    }
+    if (u.max > 0.0)
+        p.voltagePlot->addLevel(tr("PWM limit"), spec.pwmLimitV, 0.0, end, QColor(120, 120, 120), ResponsePlot::Style::Dotted);
+    if (u.min < 0.0)
+        p.voltagePlot->addLevel(tr("PWM limit"), -spec.pwmLimitV, 0.0, end, QColor(120, 120, 120), ResponsePlot::Style::Dotted);
+    p.voltagePlot->finish();
+}
+
+void SpeedLoopView::dropEnvelope(MotorSide side)
+{
+    Pane &p = pane(side);
+    p.live->drop();
+    p.envelope.reset();
+    p.envelopeStale = false;
+    p.envelopePreview = false;
+    p.envelopeLabel->clear();
+}
+
+void SpeedLoopView::scheduleEnvelope(MotorSide side)
+{
+    Pane &p = pane(side);
+    if (const QStringList wrong = problemsOf(side, true); !wrong.isEmpty()) {
+        p.live->drop();
+        p.envelopeLabel->setText(QStringLiteral("<span style=\"color:#b00020\">%1</span>")
+                                     .arg(tr("Envelope not computed: %1").arg(wrong.join(QLatin1Char(' '))).toHtmlEscaped()));
+        return;
+    }
+    p.live->schedule();
+    if (p.envelope)
+        p.envelopeLabel->setText(tr("Envelope: recomputing for the new values (the grey band is of the last ones)…"));
+}
+
+void SpeedLoopView::runEnvelope(MotorSide side)
+{
+    Pane &p = pane(side);
+    if (p.stepStack->currentIndex() != 0 || !problemsOf(side, true).isEmpty())
+        return;
+    const wheelchair::MotorFamilySpec spec = envelopeSpecOf(side);
+    std::optional<wheelchair::MotorFamilySpec> preview;
+    if (spec.samples > PreviewMotors) {
+        preview = spec;
+        preview->samples = PreviewMotors; // the first motors of the same seeded draw
+    }
+    ++p.envelopeRuns;
+    if (!p.envelope)
+        p.envelopeLabel->setText(preview ? tr("Envelope: simulating the first %1 motors, then all %2…")
+                                               .arg(PreviewMotors)
+                                               .arg(spec.samples)
+                                         : tr("Envelope: simulating %1 motors…").arg(spec.samples));
+    p.live->start([this, side, spec, preview](const std::atomic<bool> &cancelled, const LiveRun::Deliver &deliver) {
+        const auto runOne = [&](const wheelchair::MotorFamilySpec &s, bool isPreview) {
+            QElapsedTimer timer;
+            timer.start();
+            auto r = std::make_shared<wheelchair::MotorFamilyResult>(wheelchair::runMotorFamily(s, &cancelled));
+            const double ms = double(timer.nsecsElapsed()) / 1e6;
+            if (cancelled)
+                return false;
+            deliver([this, side, s, r, isPreview, ms] { showEnvelope(side, s, std::move(*r), isPreview, ms); });
+            return r->ok();
+        };
+        if (preview && !runOne(*preview, true))
+            return; // cancelled, or the whole family would fail the same way
+        runOne(spec, false);
+    });
+}
+
+void SpeedLoopView::showEnvelope(MotorSide side, wheelchair::MotorFamilySpec spec, wheelchair::MotorFamilyResult r,
+                                 bool preview, double elapsedMs)
+{
+    Pane &p = pane(side);
+    p.envelopeSpec = std::move(spec);
+    p.envelope = std::move(r);
+    p.envelopeStale = false;
+    p.envelopePreview = preview;
+    p.envelopeMs = elapsedMs;
+    drawStep(side);
+    describeEnvelope(side);
+    emit envelopeDrawn(side, !preview);
+}
+
+void SpeedLoopView::describeEnvelope(MotorSide side)
+{
+    Pane &p = pane(side);
+    if (!p.envelope)
+        return;
+    const wheelchair::MotorFamilyResult &r = *p.envelope;
+    if (!r.ok()) {
+        p.envelopeLabel->setText(QStringLiteral("<span style=\"color:#b00020\">%1</span>").arg(r.error.toHtmlEscaped()));
+        return;
+    }
+    const QLocale locale;
+    const QString ms = locale.toString(p.envelopeMs, 'f', 0);
+    QString text;
+    if (p.envelopePreview)
+        text = tr("Envelope of the first %1 motors (simulated in %2 ms); simulating all %3…")
+                   .arg(r.members.size())
+                   .arg(ms)
+                   .arg(int(p.familySize->value()))
+                   .toHtmlEscaped();
+    else
+        text = tr("Envelope of %1 motors, K ± %2 % and T ± %3 % (simulated in %4 ms).")
+                   .arg(r.members.size())
+                   .arg(locale.toString(p.envelopeSpec.gainSpreadPct, 'f', 1),
+                        locale.toString(p.envelopeSpec.timeConstantSpreadPct, 'f', 1), ms)
+                   .toHtmlEscaped();
+    const QString settling = std::isfinite(r.worstSettlingS) ? seconds(r.worstSettlingS) : tr("n/a");
+    const QString overshoot = std::isfinite(r.worstOvershootPct) ? tr("%1 %").arg(locale.toString(r.worstOvershootPct, 'f', 1))
+                                                                 : tr("n/a");
+    text += QStringLiteral(" ") + tr("Worst settling (2 %): %1; worst overshoot: %2.").arg(settling, overshoot).toHtmlEscaped();
+    if (r.unsettled > 0)
+        text += QStringLiteral(" ") + tr("%1 not settled within %2 s.").arg(r.unsettled).arg(locale.toString(StepDurationS, 'g', 3)).toHtmlEscaped();
+    if (r.unstable > 0)
+        text += QStringLiteral(" <span style=\"color:#b00020\"><b>%1</b></span>")
+                    .arg(tr("%1 of %2 motors make this loop unstable; the band shows the stable ones only.")
+                             .arg(r.unstable)
+                             .arg(r.members.size())
+                             .toHtmlEscaped());
+    p.envelopeLabel->setText(text);
 }
 
 } // namespace rehab::widgets

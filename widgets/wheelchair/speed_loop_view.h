@@ -4,11 +4,13 @@
 
 #include "core/control/stability_region.h"
 #include "core/wheelchair/chair_setup.h"
+#include "core/wheelchair/motor_family.h"
 #include "core/wheelchair/speed_loop_margins.h"
 
 #include <QWidget>
 
 #include <array>
+#include <optional>
 
 class QComboBox;
 class QGroupBox;
@@ -22,6 +24,7 @@ namespace rehab::widgets {
 class CheckedSpinBox;
 class ChairDocument;
 class FrequencyView;
+class LiveRun;
 class RegionPlot;
 class ResponsePlot;
 
@@ -37,6 +40,9 @@ class ResponsePlot;
 /// A wrong entry in a gain or Ts field is kept, flagged and not used; it is reported to
 /// ChairDocument::setWrongEntries (the DSP panel then refuses to push), and a wrong entry in the pane refuses a design.
 /// A wrong delay entry is kept, flagged and not used either (the DSP is not sent a delay: it does not block a push).
+/// The step plots also show the envelope of a motor family around the motor (<side>GainSpreadSpin,
+/// <side>TimeSpreadSpin, <side>FamilySizeSpin, <side>EnvelopeLabel): recomputed on a worker (LiveRun) after every
+/// edit and during a drag, first PreviewMotors motors then the whole family; the last one greyed until it is replaced.
 class SpeedLoopView : public QWidget {
     Q_OBJECT
 public:
@@ -49,6 +55,24 @@ public:
     const wheelchair::MotorStepResult &lastStep(wheelchair::MotorSide side) const;
     /// The margins shown in that motor's Frequency tab.
     const wheelchair::SpeedLoopMarginsResult &lastMargins(wheelchair::MotorSide side) const;
+
+    /// The envelope on screen (nullopt: none yet, or the step is not shown), the family it is of, and whether it is
+    /// greyed (of older gains or motor than the step: a newer one is being computed).
+    const std::optional<wheelchair::MotorFamilyResult> &lastEnvelope(wheelchair::MotorSide side) const;
+    const wheelchair::MotorFamilySpec &lastEnvelopeSpec(wheelchair::MotorSide side) const;
+    bool envelopeStale(wheelchair::MotorSide side) const;
+    bool envelopeIsPreview(wheelchair::MotorSide side) const;
+    /// How many family runs went to the worker (one per quiet time after edits, preview and whole together).
+    int envelopeRuns(wheelchair::MotorSide side) const;
+    /// The family spec the fields and the document give now.
+    wheelchair::MotorFamilySpec envelopeSpecOf(wheelchair::MotorSide side) const;
+
+    static constexpr int EnvelopeDebounceMs = 60;
+    static constexpr int PreviewMotors = 100;
+
+signals:
+    /// An envelope was drawn: the first PreviewMotors (whole false) or the whole family (whole true).
+    void envelopeDrawn(wheelchair::MotorSide side, bool whole);
 
 private:
     struct RegionKey {
@@ -80,6 +104,17 @@ private:
         ResponsePlot *voltagePlot = nullptr;
         QTableWidget *metrics = nullptr;
         QLabel *warning = nullptr;
+        CheckedSpinBox *gainSpread = nullptr;
+        CheckedSpinBox *timeSpread = nullptr;
+        CheckedSpinBox *familySize = nullptr;
+        QLabel *envelopeLabel = nullptr;
+        LiveRun *live = nullptr;
+        std::optional<wheelchair::MotorFamilyResult> envelope;
+        wheelchair::MotorFamilySpec envelopeSpec;
+        bool envelopeStale = false;
+        bool envelopePreview = false;
+        double envelopeMs = 0.0;
+        int envelopeRuns = 0;
         RegionKey key;
         bool hasRegion = false;
         double rowsKiLow = 0.0;
@@ -106,6 +141,13 @@ private:
     void recomputeRegion(wheelchair::MotorSide side);
     void updateLoopResults(wheelchair::MotorSide side);
     void updateMargins(wheelchair::MotorSide side);
+    void drawStep(wheelchair::MotorSide side);      ///< the nominal step with the envelope (greyed when stale)
+    void scheduleEnvelope(wheelchair::MotorSide side);
+    void dropEnvelope(wheelchair::MotorSide side);  ///< no step shown: no envelope, no run
+    void runEnvelope(wheelchair::MotorSide side);
+    void showEnvelope(wheelchair::MotorSide side, wheelchair::MotorFamilySpec spec, wheelchair::MotorFamilyResult r,
+                      bool preview, double elapsedMs);
+    void describeEnvelope(wheelchair::MotorSide side);
     RegionKey regionKeyOf(wheelchair::MotorSide side) const;
 
     ChairDocument *m_document = nullptr;
