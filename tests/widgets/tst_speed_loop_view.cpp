@@ -519,6 +519,7 @@ private slots:
                                          && !view->envelopeStale(MotorSide::Left),
                                      30000);
             QVERIFY(!view->lastEnvelope(MotorSide::Right));
+            QCoreApplication::processEvents(); // the plots' queued replots
             const QImage image = tab.grab().toImage();
             QVERIFY(!image.isNull());
             const QString dir = qEnvironmentVariable("REHAB_GRAB_DIR");

@@ -28,6 +28,10 @@
 #include <cmath>
 #include <memory>
 
+#ifdef Q_OS_LINUX
+#include <sys/resource.h>
+#endif
+
 namespace rehab::widgets {
 
 using control::ControllerKind;
@@ -38,6 +42,7 @@ constexpr int RegionRowCount = 200;  ///< Ki rows of the (Kp, Ki) region
 constexpr double StepDurationS = 1.0;
 constexpr double KiRowsFactor = 4.0; ///< the rows span 0 .. this many times the current Ki
 constexpr int FrequencyMinHeightPx = 460; ///< the margins, the Bode pair and the Nyquist plot, readable
+constexpr int EnvelopeWorkerNice = 10;
 const QColor EnvelopeColor(0x1f, 0x5f, 0xa8);  ///< as the Robustness view's
 const QColor StaleColor(0x9a, 0x9a, 0x9a);     ///< an envelope of older inputs, until the new one replaces it
 
@@ -284,6 +289,9 @@ QWidget *SpeedLoopView::buildPane(MotorSide side, QWidget *parent)
     p.envelopeLabel = new QLabel(stepPage);
     p.envelopeLabel->setWordWrap(true);
     p.envelopeLabel->setTextFormat(Qt::RichText);
+    // three lines kept for it: the stacked page does not pass a wrapped label's height for its width on
+    p.envelopeLabel->setMinimumHeight(3 * p.envelopeLabel->fontMetrics().lineSpacing() + 4);
+    p.envelopeLabel->setAlignment(Qt::AlignLeft | Qt::AlignTop);
     stepLayout->addWidget(p.speedPlot, 1);
     stepLayout->addWidget(p.voltagePlot, 1);
     stepLayout->addWidget(p.envelopeLabel);
@@ -760,12 +768,17 @@ void SpeedLoopView::drawStep(MotorSide side)
                              : p.envelopeStale
                                  ? tr("Envelope of the last gains (recomputing)")
                                  : tr("Envelope of %1 motors (min .. max)").arg(p.envelope->members.size() - p.envelope->unstable);
+    // during a drag drawn without antialiasing, as the Frequency view: the band's fill doubles the cost of a repaint
+    p.speedPlot->setDraft(m_dragging);
+    p.voltagePlot->setDraft(m_dragging);
     p.speedPlot->clear();
     if (band)
         p.speedPlot->addEnvelope(bandName, p.envelope->envelope.t, p.envelope->envelope.yMin, p.envelope->envelope.yMax,
                                  bandColor);
     p.speedPlot->addLevel(tr("Reference"), spec.stepRadS, 0.0, end, QColor(90, 90, 90));
     p.speedPlot->addSeries(tr("Speed"), p.step.t, p.step.speedRadS, QColor(31, 119, 180));
+    if (band) // named under the plots (envelopeLabel): a third legend entry would cover the rise of a small plot
+        p.speedPlot->hideFromLegend(bandName);
     p.speedPlot->finish();
     p.voltagePlot->clear();
     if (band)
@@ -781,6 +794,8 @@ void SpeedLoopView::drawStep(MotorSide side)
         p.voltagePlot->addLevel(tr("PWM limit"), spec.pwmLimitV, 0.0, end, QColor(120, 120, 120), ResponsePlot::Style::Dotted);
     if (u.min < 0.0)
         p.voltagePlot->addLevel(tr("PWM limit"), -spec.pwmLimitV, 0.0, end, QColor(120, 120, 120), ResponsePlot::Style::Dotted);
+    if (band)
+        p.voltagePlot->hideFromLegend(bandName);
     p.voltagePlot->finish();
 }
 
@@ -826,6 +841,11 @@ void SpeedLoopView::runEnvelope(MotorSide side)
                                                .arg(spec.samples)
                                          : tr("Envelope: simulating %1 motors…").arg(spec.samples));
     p.live->start([this, side, spec, preview](const std::atomic<bool> &cancelled, const LiveRun::Deliver &deliver) {
+#ifdef Q_OS_LINUX
+        // below the GUI thread: the marker follows the mouse first, the family fills the idle time (Linux nices a
+        // thread by itself; LiveRun starts a new thread for every run, so this does not outlive the run)
+        setpriority(PRIO_PROCESS, 0, EnvelopeWorkerNice);
+#endif
         const auto runOne = [&](const wheelchair::MotorFamilySpec &s, bool isPreview) {
             QElapsedTimer timer;
             timer.start();
@@ -868,15 +888,15 @@ void SpeedLoopView::describeEnvelope(MotorSide side)
     }
     const QLocale locale;
     const QString ms = locale.toString(p.envelopeMs, 'f', 0);
-    QString text;
+    QString text = tr("Shaded band:").toHtmlEscaped() + QLatin1Char(' ');
     if (p.envelopePreview)
-        text = tr("Envelope of the first %1 motors (simulated in %2 ms); simulating all %3…")
+        text += tr("Envelope of the first %1 motors (simulated in %2 ms); simulating all %3…")
                    .arg(r.members.size())
                    .arg(ms)
                    .arg(int(p.familySize->value()))
                    .toHtmlEscaped();
     else
-        text = tr("Envelope of %1 motors, K ± %2 % and T ± %3 % (simulated in %4 ms).")
+        text += tr("Envelope of %1 motors, K ± %2 % and T ± %3 % (simulated in %4 ms).")
                    .arg(r.members.size())
                    .arg(locale.toString(p.envelopeSpec.gainSpreadPct, 'f', 1),
                         locale.toString(p.envelopeSpec.timeConstantSpreadPct, 'f', 1), ms)
