@@ -407,7 +407,7 @@ private slots:
         QCOMPARE(f->view->lastEnvelopeSpec(MotorSide::Right).loop.gains.ki, f->document->setup().rightLoop.gains.ki);
         QVERIFY(f->view->lastEnvelope(MotorSide::Right)->envelope.yMax != before);
         QVERIFY(speed->drawnPointCount(QStringLiteral("Envelope of 1000 motors (min .. max)")) > 0);
-        QVERIFY(f->child<QLabel>(QStringLiteral("rightEnvelopeLabel"))->text().contains(QStringLiteral("Envelope of 1000 motors")));
+        QVERIFY(f->child<QLabel>(QStringLiteral("rightEnvelopeLabel"))->text().contains(QStringLiteral("envelope of 1000 motors")));
     }
 
     void twoQuickMovesGiveOneRunOfTheLast()

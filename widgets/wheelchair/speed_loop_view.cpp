@@ -888,15 +888,15 @@ void SpeedLoopView::describeEnvelope(MotorSide side)
     }
     const QLocale locale;
     const QString ms = locale.toString(p.envelopeMs, 'f', 0);
-    QString text = tr("Shaded band:").toHtmlEscaped() + QLatin1Char(' ');
+    QString text;
     if (p.envelopePreview)
-        text += tr("Envelope of the first %1 motors (simulated in %2 ms); simulating all %3…")
+        text = tr("Shaded band: the envelope of the first %1 motors (simulated in %2 ms); simulating all %3…")
                    .arg(r.members.size())
                    .arg(ms)
                    .arg(int(p.familySize->value()))
                    .toHtmlEscaped();
     else
-        text += tr("Envelope of %1 motors, K ± %2 % and T ± %3 % (simulated in %4 ms).")
+        text = tr("Shaded band: the envelope of %1 motors, K ± %2 % and T ± %3 % (simulated in %4 ms).")
                    .arg(r.members.size())
                    .arg(locale.toString(p.envelopeSpec.gainSpreadPct, 'f', 1),
                         locale.toString(p.envelopeSpec.timeConstantSpreadPct, 'f', 1), ms)
