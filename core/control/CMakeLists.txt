@@ -7,6 +7,7 @@ target_sources(rehab_core PRIVATE
   discretize.cpp
   loop_simulator.cpp
   loop_lanes.cpp
+  parameter_family.cpp
   step_metrics.cpp
   routh.cpp
   jury.cpp
@@ -16,7 +17,6 @@ target_sources(rehab_core PRIVATE
   frequency_response.cpp
   margin_rules.cpp
   interrupt_budget.cpp
-  parameter_family.cpp
 )
 # Eigen's eigenvalue solver is instantiated once for the three files that use it. (The rest of rehab_core is not in
 # unity groups: nearly every file defines its own tr() helper for lupdate's contexts, and its compile time is Eigen's
