@@ -2079,6 +2079,18 @@
         <source>The recording gives only one wheel speed; give both wl and wr, or v and w.</source>
         <translation>A gravação traz a velocidade de uma roda só; dê wl e wr, ou v e w.</translation>
     </message>
+    <message>
+        <source>The spreads of the motor gain K and the time constant T must be from 0 to less than 100 %.</source>
+        <translation>As dispersões do ganho do motor K e da constante de tempo T devem ir de 0 a menos de 100 %.</translation>
+    </message>
+    <message>
+        <source>The family must have between 1 and %1 motors (asked for %2).</source>
+        <translation>A família deve ter entre 1 e %1 motores (pedidos: %2).</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Cancelado.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::wheelchair::BrakingCheckResult</name>
@@ -8384,6 +8396,78 @@
     <message>
         <source>The step response is not shown: this loop would run away. Lower Kp, or shorten the computation delay. The chair keeps the gains you chose until you change them.</source>
         <translation>A resposta ao degrau não é mostrada: esta malha divergiria. Diminua Kp ou encurte o atraso de computação. A cadeira mantém os ganhos escolhidos até que você os altere.</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source>How far the motor gain K (rad/s per volt) of the motors in the family may lie from this motor's: another motor of the same type, a worn one, a different load.</source>
+        <translation>Quanto o ganho K (rad/s por volt) dos motores da família pode se afastar do deste motor: outro motor do mesmo tipo, um motor gasto, outra carga.</translation>
+    </message>
+    <message>
+        <source>How far the time constant T of the motors in the family may lie from this motor's (more inertia: a heavier user, a longer T).</source>
+        <translation>Quanto a constante de tempo T dos motores da família pode se afastar da deste motor (mais inércia: um usuário mais pesado, um T maior).</translation>
+    </message>
+    <message>
+        <source>How many motors the envelope is drawn from: this one and motors drawn at random (seed 1) within the spreads above, each under the same digital loop.</source>
+        <translation>De quantos motores a envoltória é traçada: este e motores sorteados (semente 1) dentro das dispersões acima, cada um sob a mesma malha digital.</translation>
+    </message>
+    <message>
+        <source>Motor gain K ±</source>
+        <translation>Ganho do motor K ±</translation>
+    </message>
+    <message>
+        <source>Time constant T ±</source>
+        <translation>Constante de tempo T ±</translation>
+    </message>
+    <message>
+        <source>Motors in the family</source>
+        <translation>Motores na família</translation>
+    </message>
+    <message>
+        <source>Envelope of the last gains (recomputing)</source>
+        <translation>Envoltória dos últimos ganhos (recalculando)</translation>
+    </message>
+    <message>
+        <source>Envelope of %1 motors (min .. max)</source>
+        <translation>Envoltória de %1 motores (mín. .. máx.)</translation>
+    </message>
+    <message>
+        <source>Envelope not computed: %1</source>
+        <translation>Envoltória não calculada: %1</translation>
+    </message>
+    <message>
+        <source>Envelope: recomputing for the new values (the grey band is of the last ones)…</source>
+        <translation>Envoltória: recalculando para os novos valores (a faixa cinza é dos anteriores)…</translation>
+    </message>
+    <message>
+        <source>Envelope: simulating the first %1 motors, then all %2…</source>
+        <translation>Envoltória: simulando os primeiros %1 motores, depois todos os %2…</translation>
+    </message>
+    <message>
+        <source>Envelope: simulating %1 motors…</source>
+        <translation>Envoltória: simulando %1 motores…</translation>
+    </message>
+    <message>
+        <source>Shaded band: the envelope of the first %1 motors (simulated in %2 ms); simulating all %3…</source>
+        <translation>Faixa sombreada: a envoltória dos primeiros %1 motores (simulados em %2 ms); simulando todos os %3…</translation>
+    </message>
+    <message>
+        <source>Shaded band: the envelope of %1 motors, K ± %2 % and T ± %3 % (simulated in %4 ms).</source>
+        <translation>Faixa sombreada: a envoltória de %1 motores, K ± %2 % e T ± %3 % (simulados em %4 ms).</translation>
+    </message>
+    <message>
+        <source>Worst settling (2 %): %1; worst overshoot: %2.</source>
+        <translation>Pior tempo de estabelecimento (2 %): %1; pior sobressinal: %2.</translation>
+    </message>
+    <message>
+        <source>%1 not settled within %2 s.</source>
+        <translation>%1 não estabelecidos em %2 s.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 motors make this loop unstable; the band shows the stable ones only.</source>
+        <translation>%1 de %2 motores tornam esta malha instável; a faixa mostra apenas os estáveis.</translation>
     </message>
 </context>
 <context>
