@@ -7,6 +7,7 @@ target_sources(rehab_core PRIVATE
   discretize.cpp
   loop_simulator.cpp
   loop_lanes.cpp
+  parameter_family.cpp
   step_metrics.cpp
   routh.cpp
   jury.cpp
