@@ -348,9 +348,7 @@ BootCheck checkBootSet(const ParamValues &fromFlash)
 
 bool sipPuffProblem(const ParamValues &values)
 {
-    const double hard = paramValue(values, "sp_hard_threshold");
-    return validateSipPuffParams(sipPuffParams(values)).has_value()
-           || (hard != 0.0 && !(hard > paramValue(values, "sp_threshold")));
+    return validateSipPuffParams(sipPuffParams(values)).has_value(); // the hard level's rule too (sp_hard_threshold)
 }
 
 double paramValue(const ParamValues &values, const char *key)
@@ -365,6 +363,7 @@ wheelchair::SipPuffParams sipPuffParams(const ParamValues &v)
     p.fullScale = paramValue(v, "sp_full_scale");
     p.threshold = paramValue(v, "sp_threshold");
     p.hysteresis = paramValue(v, "sp_hysteresis");
+    p.hardThreshold = paramValue(v, "sp_hard_threshold");
     p.shortS = paramValue(v, "sp_short_ms") / 1000.0;
     p.mediumS = paramValue(v, "sp_medium_ms") / 1000.0;
     p.longS = paramValue(v, "sp_long_ms") / 1000.0;

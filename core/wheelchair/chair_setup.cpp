@@ -44,7 +44,8 @@ DrivingProfile activeProfileOf(const ChairSetup &s)
     p.turnAccelerationRadS2 = s.chair.maxAngularAccelerationRadS2;
     // Read back only what differs, so that a profile's hPa values stay bit-exact when the setup was not edited.
     const SipPuffParams now = sipPuffParamsOf(p, s.sipPuff);
-    if (now.threshold != s.sipPuff.threshold || now.hysteresis != s.sipPuff.hysteresis || now.shortS != s.sipPuff.shortS
+    if (now.threshold != s.sipPuff.threshold || now.hysteresis != s.sipPuff.hysteresis
+        || now.hardThreshold != s.sipPuff.hardThreshold || now.shortS != s.sipPuff.shortS
         || now.mediumS != s.sipPuff.mediumS || now.longS != s.sipPuff.longS || now.toleranceS != s.sipPuff.toleranceS
         || now.minGapS != s.sipPuff.minGapS)
         setFromSipPuffParams(p, s.sipPuff);

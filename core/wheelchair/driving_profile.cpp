@@ -167,6 +167,7 @@ SipPuffParams sipPuffParamsOf(const DrivingProfile &p, const SipPuffParams &chai
     SipPuffParams s = chair;
     s.threshold = fractionOfFullScale(p.pressure.softThresholdHpa, p.pressure);
     s.hysteresis = fractionOfFullScale(p.pressure.deadbandHpa, p.pressure);
+    s.hardThreshold = fractionOfFullScale(p.pressure.hardThresholdHpa, p.pressure);
     s.shortS = p.shortS;
     s.mediumS = p.mediumS;
     s.longS = p.longS;
@@ -179,6 +180,7 @@ void setFromSipPuffParams(DrivingProfile &p, const SipPuffParams &s)
 {
     p.pressure.softThresholdHpa = hpaOfFraction(s.threshold, p.pressure);
     p.pressure.deadbandHpa = hpaOfFraction(s.hysteresis, p.pressure);
+    p.pressure.hardThresholdHpa = hpaOfFraction(s.hardThreshold, p.pressure);
     p.shortS = s.shortS;
     p.mediumS = s.mediumS;
     p.longS = s.longS;

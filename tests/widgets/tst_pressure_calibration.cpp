@@ -225,6 +225,18 @@ private slots:
         QCOMPARE(doc.setup().sipPuff.hardThreshold, 0.8);
         QCOMPARE(doc.setup().sipPuff.fullScale, 512.0);
         QVERIFY(!panel.lastPush());
+        // The active driving profile holds them in hPa on the scale they were dragged on (25 hPa, not the profile's
+        // earlier 20: converted on 20, the soft threshold would read 4 hPa), and a new panel shows them again.
+        const wheelchair::DrivingProfile profile = wheelchair::activeProfileOf(doc.setup());
+        QCOMPARE(profile.pressure.sensorFullScaleHpa, 25.0);
+        QCOMPARE(profile.pressure.softThresholdHpa, 5.0);
+        QCOMPARE(profile.pressure.deadbandHpa, 1.5);
+        QCOMPARE(profile.pressure.hardThresholdHpa, 20.0);
+        {
+            DspPanel again(&doc);
+            QCOMPARE(again.calibration()->pressure().softThresholdHpa, 5.0);
+            QCOMPARE(again.calibration()->pressure().sensorFullScaleHpa, 25.0);
+        }
         // Thresholds that do not hold together do not reach the setup.
         panel.calibration()->setPressure({25.0, 5.0, 6.0, 0.0});
         QTest::mouseClick(calibChild<QPushButton>(&panel, "usePressureThresholdsButton"), Qt::LeftButton);

@@ -455,7 +455,7 @@ DspPanel::DspPanel(ChairDocument *document, QWidget *parent)
         const wheelchair::SipPuffParams &sp = m_document->setup().sipPuff;
         m_calibration->setRawFullScale(sp.fullScale);
         m_calibration->setWindows(sp);
-        m_calibration->setPressure(wheelchair::pressureThresholdsOf(sp, wheelchair::SipPuffPressure{}.sensorFullScaleHpa));
+        m_calibration->setPressure(wheelchair::activeProfileOf(m_document->setup()).pressure); // the profile's hPa, exact
     }
     connect(m_calibration, &PressureCalibration::thresholdsChosen, this, &DspPanel::usePressureThresholds);
     auto *telemetryTabs = new QTabWidget(this);
@@ -1183,8 +1183,13 @@ void DspPanel::usePressureThresholds(const wheelchair::SipPuffPressure &pressure
 {
     if (!m_document)
         return;
+    // Into the active driving profile, in hPa with the sensor's scale (the profile holds both), then onto the setup's
+    // fractions: the scale the thresholds were dragged on is the one they are converted with.
     wheelchair::ChairSetup s = m_document->setup();
-    s.sipPuff = wheelchair::withPressureThresholds(s.sipPuff, pressure);
+    wheelchair::DrivingProfile p = wheelchair::activeProfileOf(s);
+    p.pressure = pressure;
+    s.profiles.activeProfile() = p;
+    wheelchair::applyProfile(s, p);
     m_document->setSetup(s);
     emit statusMessage(tr("Sip-and-puff thresholds set from %1 hPa (soft), %2 hPa (deadband): push to send them to the chair.")
                            .arg(number(pressure.softThresholdHpa), number(pressure.deadbandHpa)));

@@ -168,6 +168,8 @@ private slots:
         QCOMPARE(s.sipPuff.hysteresis, 0.4 / 30.0);
         QCOMPARE(s.sipPuff.longS, 1.6);
         QCOMPARE(s.sipPuff.fullScale, 1.0); // the sensor's raw scale is the chair's
+        QCOMPARE(s.sipPuff.hardThreshold, fractionOfFullScale(p.pressure.hardThresholdHpa, p.pressure)); // the decoder's
+        QVERIFY(s.sipPuff.hardThreshold > 0.0);
         s.profiles.activeProfile() = p;
         QVERIFY(activeProfileOf(s) == p);
         s.speeds.cruiseSpeedMS = 0.9; // an edit of the setup is the active profile's edit
@@ -175,6 +177,9 @@ private slots:
         const DrivingProfile edited = activeProfileOf(s);
         QCOMPARE(edited.maxForwardSpeedMS, 0.9);
         QCOMPARE(edited.pressure.softThresholdHpa, 0.25 * 30.0);
+        QCOMPARE(edited.pressure.hardThresholdHpa, p.pressure.hardThresholdHpa);
+        s.sipPuff.hardThreshold = 0.0; // the hard level turned off in the setup (e.g. the Device view): the profile's too
+        QCOMPARE(activeProfileOf(s).pressure.hardThresholdHpa, 0.0);
         QCOMPARE(edited.decelerationMS2, p.decelerationMS2);
 
         DriveSimParams sim;
