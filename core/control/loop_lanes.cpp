@@ -176,6 +176,7 @@ struct Constants {
     bool saturates;
     double uMin, uMax;
     bool dacWraps;
+    bool mapped;
 
     explicit Constants(const LoopConfig &cfg)
         : ts(static_cast<Real>(cfg.samplingTimeS)), kp(static_cast<Real>(cfg.gains.kp)),
@@ -194,7 +195,7 @@ struct Constants {
           inputGainLast(cfg.plantInputGain.empty() ? 0 : cfg.plantInputGain.size() - 1),
           hasInputGain(!cfg.plantInputGain.empty()), saturates(cfg.actuatorMinV || cfg.actuatorMaxV),
           uMin(cfg.actuatorMinV.value_or(-HUGE_VAL)), uMax(cfg.actuatorMaxV.value_or(HUGE_VAL)),
-          dacWraps(cfg.dac.overflow == Overflow::Wrap)
+          dacWraps(cfg.dac.overflow == Overflow::Wrap), mapped(cfg.plantInputMap.has_value())
     {
     }
 };
@@ -211,13 +212,17 @@ struct Quad {
     L4 alive, dacWrapCount, saturationCount;
     bool anyAlive;
     int first; ///< the block's lane of this quad's lane 0
+    PlantInputMap map[Half]; ///< each lane's plant input map (used when the block or the config has maps)
 };
 
 template <typename Real, int Order>
-[[gnu::always_inline]] inline void loadQuad(Quad<Real, Order> &q, const LaneBlock &p, int n, int first)
+[[gnu::always_inline]] inline void loadQuad(Quad<Real, Order> &q, const LaneBlock &p, const LoopConfig &cfg, int n,
+                                            int first)
 {
     using R4 = typename Quad<Real, Order>::R4;
     q.first = first;
+    for (int l = 0; l < Half; ++l)
+        q.map[l] = p.mapped ? p.map[first + l] : cfg.plantInputMap.value_or(PlantInputMap{});
     for (int i = 0; i < n; ++i) {
         std::memcpy(&q.b[i], &p.b[i][first], sizeof(D4));
         std::memcpy(&q.c[i], &p.c[i][first], sizeof(D4));
@@ -330,6 +335,9 @@ template <typename Real, int Order>
         q.saturationCount -= (clamped != output) & q.alive;
         output = clamped;
     }
+    if (K.mapped) // the muscle receives the map of the applied voltage: the scalar function, lane by lane
+        for (int l = 0; l < Half; ++l)
+            output[l] = q.map[l].apply(output[l]);
     q.applied = output;
     const D4 uOut = widen(u);
     for (int l = 0; l < Half; ++l) { // each lane's samples in a row of their own, as the metrics read them
@@ -355,15 +363,16 @@ template <typename Real, int Order>
 {
     const int n = Order > 0 ? Order : p.n;
     const std::size_t count = cfg.sampleCount();
-    const Constants<Real> K(cfg);
+    Constants<Real> K(cfg);
+    K.mapped = K.mapped || p.mapped;
     out.count = count;
     out.y.resize(count * LaneCount);
     out.u.resize(count * LaneCount);
     out.end.fill(count);
     // Two quads side by side: their chains of dependent operations (divisions, conversions) overlap.
     Quad<Real, Order> lo, hi;
-    loadQuad(lo, p, n, 0);
-    loadQuad(hi, p, n, Half);
+    loadQuad(lo, p, cfg, n, 0);
+    loadQuad(hi, p, cfg, n, Half);
     for (std::size_t k = 0; k < count; ++k) {
         const bool loAlive = stepQuad(lo, K, n, k, out);
         const bool hiAlive = stepQuad(hi, K, n, k, out);

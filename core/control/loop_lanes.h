@@ -22,9 +22,18 @@ struct LaneBlock {
     alignas(64) double b[LaneMaxOrder][LaneCount];
     alignas(64) double c[LaneMaxOrder][LaneCount];
     alignas(64) double d[LaneCount];
+    /// The plant input map of each lane, when `mapped`; otherwise every lane takes the config's plantInputMap.
+    PlantInputMap map[LaneCount];
+    bool mapped = false;
 
     /// Lane `lane` takes `plant` (its order must be n, at most LaneMaxOrder).
     void set(int lane, const StateSpace &plant);
+    /// Lane `lane`'s plant receives map.apply(v) for the applied voltage v (and the block becomes `mapped`).
+    void setMap(int lane, const PlantInputMap &m)
+    {
+        map[lane] = m;
+        mapped = true;
+    }
 };
 
 /// What the kernel keeps of each lane: y and u per sample (lane after lane: y(lane)[k]), where it diverged (the

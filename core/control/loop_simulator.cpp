@@ -261,6 +261,8 @@ void runLanes(const FlatPlant *const *plants, const LoopConfig &cfg, Sink &sink,
     const double uMax = cfg.actuatorMaxV.value_or(HUGE_VAL);
     const double setpointOut = cfg.setpoint;
     const double period = cfg.periodS();
+    const bool mapped = cfg.plantInputMap.has_value();
+    const PlantInputMap inputMap = cfg.plantInputMap.value_or(PlantInputMap{});
 
     std::array<std::array<double, Width>, Lanes> x{};
     std::array<double, Lanes> applied{};
@@ -351,13 +353,14 @@ void runLanes(const FlatPlant *const *plants, const LoopConfig &cfg, Sink &sink,
                 sink.saturation(l, t, clamped != out && alive[l], out);
                 out = clamped;
             }
-            applied[l] = out;
             sink.sample(l, k, t, referenceOut, y[l], static_cast<double>(u[l]), out, static_cast<double>(error[l]));
+            const double received = mapped ? inputMap.apply(out) : out; // what the muscle receives
+            applied[l] = received;
 
             if (schedule) // one lane: plants[0] is the schedule's plant
                 schedule->load(k);
             const FlatPlant &p = *plants[l];
-            const double input = hasInputGain ? out * gain : out;
+            const double input = hasInputGain ? received * gain : received;
             std::array<double, Width> next;
             for (int i = 0; i < n; ++i) {
                 double acc = p.b[static_cast<std::size_t>(i)] * input;
@@ -452,6 +455,17 @@ std::optional<QString> computationDelayProblem(double delayS, double periodS)
         .arg(delayS);
 }
 
+std::optional<QString> validatePlantInputMap(const PlantInputMap &m)
+{
+    if (!std::isfinite(m.gain) || m.gain < 0.0)
+        return tr("The plant input map's gain must be a finite number of 0 or more (got %1).").arg(m.gain);
+    if (!std::isfinite(m.offsetV))
+        return tr("The plant input map's offset must be a finite number of volts.");
+    if (!(m.inputMaxV > 0.0) || !(m.outputMaxV >= 0.0))
+        return tr("The plant input map's limits must be above 0 V.");
+    return std::nullopt;
+}
+
 std::optional<QString> validateLoopConfig(const LoopConfig &c)
 {
     if (!std::isfinite(c.samplingTimeS) || c.samplingTimeS <= 0.0)
@@ -481,6 +495,9 @@ std::optional<QString> validateLoopConfig(const LoopConfig &c)
         return e;
     if (!std::isfinite(c.trackingTimeS) || c.trackingTimeS < 0.0)
         return tr("The anti-windup tracking time must be 0 (automatic) or a positive number of seconds.");
+    if (c.plantInputMap)
+        if (auto e = validatePlantInputMap(*c.plantInputMap))
+            return e;
     for (const auto *profile : {&c.setpointProfile, &c.plantInputGain})
         for (double v : *profile)
             if (!std::isfinite(v))
@@ -672,8 +689,18 @@ void widenEnvelope(LoopEnvelope &e, const double *const *y, const double *const 
 std::vector<BatchOutcome> simulateBatch(const std::vector<StateSpace> &plants, const LoopConfig &config,
                                         const StepMetricsSpec &metricsSpec, unsigned threads, LoopEnvelope *envelope)
 {
+    return simulateBatch(plants, {}, config, metricsSpec, threads, envelope);
+}
+
+std::vector<BatchOutcome> simulateBatch(const std::vector<StateSpace> &plants, const std::vector<PlantInputMap> &maps,
+                                        const LoopConfig &config, const StepMetricsSpec &metricsSpec, unsigned threads,
+                                        LoopEnvelope *envelope)
+{
     std::vector<BatchOutcome> out(plants.size());
-    if (validateLoopConfig(config)) {
+    const bool badMaps = (!maps.empty() && maps.size() != plants.size())
+                         || std::any_of(maps.begin(), maps.end(),
+                                        [](const PlantInputMap &m) { return validatePlantInputMap(m).has_value(); });
+    if (badMaps || validateLoopConfig(config)) {
         for (auto &o : out)
             o.diverged = true;
         return out;
@@ -705,8 +732,16 @@ std::vector<BatchOutcome> simulateBatch(const std::vector<StateSpace> &plants, c
             while (group < std::size_t{detail::LaneCount} && i + group < end
                    && plants[i + group].order() == plants[i].order())
                 ++group;
-            for (int l = 0; l < detail::LaneCount; ++l)
-                block.set(l, plants[i + std::min(static_cast<std::size_t>(l), group - 1)]);
+            for (int l = 0; l < detail::LaneCount; ++l) {
+                const std::size_t at = i + std::min(static_cast<std::size_t>(l), group - 1);
+                block.set(l, plants[at]);
+                if (!maps.empty())
+                    block.setMap(l, maps[at]);
+                else if (config.plantInputMap)
+                    block.setMap(l, *config.plantInputMap);
+                else
+                    block.mapped = false;
+            }
             detail::runLaneBlock(block, config, lanes);
             std::array<const double *, detail::LaneCount> keptY{}, keptU{};
             std::size_t kept = 0;

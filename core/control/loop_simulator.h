@@ -9,6 +9,7 @@
 
 #include <QString>
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -27,6 +28,29 @@ enum class Arithmetic { Double, Float32 };
 /// None keeps integrating (the firmware), ConditionalIntegration skips the step that pushes further into the
 /// limit, BackCalculation feeds (u_limited - u) Ts / Tt back into the integrator.
 enum class AntiWindup { None, ConditionalIntegration, BackCalculation };
+
+/// A static map between the stimulator's input voltage and the plant's input: what the muscle receives for a D/A
+/// voltage v when the controller linearizes with one recruitment curve and the patient has another.
+/// apply(v) = 0 for v <= 0 (no pulse), else clamp(gain (min(v, inputMaxV) - offsetV), 0, outputMaxV): a residual
+/// deadband of offsetV (a patient threshold above the one linearized), a gain error (another slope or plateau), and
+/// the plateau. The loop applies it after the D/A and the actuator, before plantInputGain.
+struct PlantInputMap {
+    double gain = 1.0;
+    double offsetV = 0.0;
+    double inputMaxV = HUGE_VAL;  ///< the command at which the linearization's inverse saturates
+    double outputMaxV = HUGE_VAL; ///< the patient's plateau, in the plant's input volts
+
+    double apply(double v) const
+    {
+        if (!(v > 0.0))
+            return 0.0;
+        const double w = gain * ((v < inputMaxV ? v : inputMaxV) - offsetV);
+        return w < 0.0 ? 0.0 : (outputMaxV < w ? outputMaxV : w);
+    }
+};
+
+/// Null when the map can run (finite gain >= 0 and offset, positive limits); otherwise one line naming the field.
+std::optional<QString> validatePlantInputMap(const PlantInputMap &map);
 
 /// Everything the loop needs besides the plant. The controller law is the firmware's (thesis eqs. 2.9-2.14):
 /// I(k) = I(k-1) + Ki*e(k)*Ts, P = Kp*e(k), D = (Kd/Ts)*(e(k)-e(k-1)) or (Kd/Ts)*(y(k-1)-y(k)),
@@ -49,6 +73,9 @@ struct LoopConfig {
     double trackingTimeS = 0.0;      ///< back-calculation Tt; 0: sqrt(Ti Td), or Ti without derivative
     std::vector<double> setpointProfile; ///< r(k) per sample (the last value holds); empty: the step `setpoint`
     std::vector<double> plantInputGain;  ///< multiplies the plant input per sample (fatigue); empty: 1
+    /// The static map from the applied voltage to the plant's input (a recruitment curve that differs from the one
+    /// the controller linearizes with); unset: the plant receives the applied voltage. In a batch, every plant's.
+    std::optional<PlantInputMap> plantInputMap;
     /// The controller's computation and conversion time: u(k), computed from the sample at t_k, reaches the plant
     /// at t_k + computationDelayS (c2dZohDelayed). Used where the loop discretizes a continuous plant itself.
     double computationDelayS = 0.0;
@@ -170,6 +197,13 @@ struct LoopEnvelope {
 /// Runs the same loop on many discretized plants, over `threads` worker threads (0: all cores); fills the
 /// envelope of y and u over the plants that did not diverge when one is given.
 std::vector<BatchOutcome> simulateBatch(const std::vector<StateSpace> &plantsDiscrete, const LoopConfig &config,
+                                        const StepMetricsSpec &metricsSpec, unsigned threads = 0,
+                                        LoopEnvelope *envelope = nullptr);
+/// The same with a plant input map per plant (inputMaps[i] for plant i, in place of config.plantInputMap; empty:
+/// config's for every plant). Every plant's outcome is bit for bit that of simulateLoop with config.plantInputMap
+/// set to its map. A size other than the plants' or an invalid map: every outcome diverged.
+std::vector<BatchOutcome> simulateBatch(const std::vector<StateSpace> &plantsDiscrete,
+                                        const std::vector<PlantInputMap> &inputMaps, const LoopConfig &config,
                                         const StepMetricsSpec &metricsSpec, unsigned threads = 0,
                                         LoopEnvelope *envelope = nullptr);
 

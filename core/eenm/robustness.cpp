@@ -33,41 +33,147 @@ std::optional<QString> checkRange(const char *name, const ParameterRange &r)
     return std::nullopt;
 }
 
-std::vector<Patient> family(const RobustnessSpec &s)
+/// The nominal recruitment curve of a study: its patient file's, or the default one.
+RecruitmentCurve nominalCurveOf(const StudySpec &s)
 {
-    std::vector<Patient> out;
+    return s.stimulation ? s.stimulation->recruitment : RecruitmentCurve{};
+}
+
+StimulatorSpec stimulatorOf(const StudySpec &s)
+{
+    return s.stimulation ? s.stimulation->stimulator : StimulatorSpec{};
+}
+
+/// +/- pct around v.
+ParameterRange around(double v, double pct)
+{
+    return {v * (1 - pct / 100), v * (1 + pct / 100)};
+}
+
+struct Plant {
+    Patient patient;
+    RecruitmentCurve curve;
+};
+
+std::vector<Plant> family(const RobustnessSpec &s)
+{
+    std::vector<Plant> out;
     const Patient base = s.nominal.patient;
-    const auto make = [&](double b, double x, double w) {
+    const RecruitmentCurve nominalCurve = nominalCurveOf(s.nominal);
+    const bool spread = s.recruitment.any();
+    const ParameterRange threshold = around(nominalCurve.thresholdUc, s.recruitment.thresholdPct);
+    const ParameterRange saturation = around(nominalCurve.saturationUc, s.recruitment.saturationPct);
+    const ParameterRange plateau = around(nominalCurve.maxForceN, s.recruitment.plateauPct);
+    const auto make = [&](double b, double x, double w, double t, double sat, double f) {
         Patient p = base;
         p.beta = b;
         p.xi = x;
         p.wnRadS = w;
         // the symbols and the decimal separator of the user's language (%L: QLocale's default)
         p.name = QStringLiteral("β %L1 N·s, ξ %L2, ωn %L3 rad/s").arg(b, 0, 'g', 4).arg(x, 0, 'g', 3).arg(w, 0, 'g', 4);
-        out.push_back(p);
+        RecruitmentCurve c = nominalCurve;
+        if (spread) {
+            c.thresholdUc = t;
+            c.saturationUc = sat;
+            c.maxForceN = f;
+            p.name += QStringLiteral(", %1 %L2 µC, %3 %L4 µC, %5 %L6 N")
+                          .arg(tr("threshold"))
+                          .arg(t, 0, 'g', 3)
+                          .arg(tr("saturation"))
+                          .arg(sat, 0, 'g', 3)
+                          .arg(tr("plateau"))
+                          .arg(f, 0, 'g', 3);
+        }
+        out.push_back({p, c});
     };
     if (s.sampling == FamilySampling::Grid) {
         const int n = std::max(1, s.gridPoints);
-        const auto axis = [n](const ParameterRange &r, int i) {
-            return n == 1 ? 0.5 * (r.lo + r.hi) : r.lo + (r.hi - r.lo) * i / (n - 1);
+        const auto axis = [](const ParameterRange &r, int points, int i) {
+            return points == 1 ? 0.5 * (r.lo + r.hi) : r.lo + (r.hi - r.lo) * i / (points - 1);
         };
+        // the recruitment axes without a spread hold one point: the nominal curve's value
+        const int nt = s.recruitment.thresholdPct > 0.0 ? n : 1;
+        const int ns = s.recruitment.saturationPct > 0.0 ? n : 1;
+        const int nf = s.recruitment.plateauPct > 0.0 ? n : 1;
         for (int i = 0; i < n; ++i)
             for (int j = 0; j < n; ++j)
                 for (int k = 0; k < n; ++k)
-                    make(axis(s.beta, i), axis(s.xi, j), axis(s.wn, k));
+                    for (int a = 0; a < nt; ++a)
+                        for (int b = 0; b < ns; ++b)
+                            for (int c = 0; c < nf; ++c)
+                                make(axis(s.beta, n, i), axis(s.xi, n, j), axis(s.wn, n, k),
+                                     nt == 1 ? nominalCurve.thresholdUc : axis(threshold, nt, a),
+                                     ns == 1 ? nominalCurve.saturationUc : axis(saturation, ns, b),
+                                     nf == 1 ? nominalCurve.maxForceN : axis(plateau, nf, c));
     } else {
         std::mt19937_64 rng(s.seed);
+        // the curves from a stream of their own: the muscle parameters stay those drawn without a spread
+        std::mt19937_64 curveRng(s.seed ^ 0x9E3779B97F4A7C15ull);
         std::uniform_real_distribution<double> unit(0.0, 1.0);
+        const auto draw = [&](const ParameterRange &r, double pct, double nominal) {
+            return pct > 0.0 ? r.lo + (r.hi - r.lo) * unit(curveRng) : nominal;
+        };
         for (int i = 0; i < s.samples; ++i) {
             const double b = s.beta.lo + (s.beta.hi - s.beta.lo) * unit(rng);
             const double x = s.xi.lo + (s.xi.hi - s.xi.lo) * unit(rng);
             const double w = s.wn.lo + (s.wn.hi - s.wn.lo) * unit(rng);
-            make(b, x, w);
+            const double t = draw(threshold, s.recruitment.thresholdPct, nominalCurve.thresholdUc);
+            const double sat = draw(saturation, s.recruitment.saturationPct, nominalCurve.saturationUc);
+            const double f = draw(plateau, s.recruitment.plateauPct, nominalCurve.maxForceN);
+            make(b, x, w, t, sat, f);
         }
     }
     return out;
 }
+
+std::size_t axisPoints(const RobustnessSpec &s)
+{
+    const std::size_t n = static_cast<std::size_t>(std::max(1, s.gridPoints));
+    std::size_t size = n * n * n;
+    for (double pct : {s.recruitment.thresholdPct, s.recruitment.saturationPct, s.recruitment.plateauPct})
+        if (pct > 0.0)
+            size = size > MaxFamilySize ? size : size * n;
+    return size;
+}
 } // namespace
+
+std::optional<control::PlantInputMap> recruitmentMismatchMap(const RecruitmentCurve &nominal,
+                                                             const RecruitmentCurve &patient,
+                                                             const StimulatorSpec &stimulator, double nominalBeta,
+                                                             QString *error)
+{
+    const auto fail = [error](const QString &why) -> std::optional<control::PlantInputMap> {
+        if (error)
+            *error = why;
+        return std::nullopt;
+    };
+    if (auto e = validateRecruitment(nominal))
+        return fail(*e);
+    if (auto e = validateRecruitment(patient))
+        return fail(tr("A patient's recruitment curve of the family is invalid (%1): narrow the curve's spreads.").arg(*e));
+    if (nominal.shape != RecruitmentCurve::Shape::PiecewiseLinear || patient.shape != RecruitmentCurve::Shape::PiecewiseLinear)
+        return fail(tr("The recruitment curve's spread is modelled for the piecewise-linear curve only; set the "
+                       "curve's shape to piecewise linear, or its spreads to 0 %."));
+    if (!(nominalBeta > 0.0) || !std::isfinite(nominalBeta))
+        return fail(tr("The nominal patient's beta must be above 0."));
+    const double full = nominal.maxForceN / nominalBeta; // the command of full activation
+    control::PlantInputMap m;
+    m.inputMaxV = full;
+    if (stimulator.modulation == Modulation::Frequency) {
+        const double q = stimulator.currentMa * stimulator.pulseWidthUs * 1e-3;
+        const double a0 = nominal.activation(q);
+        if (!(a0 > 0.0))
+            return fail(tr("In frequency modulation the fixed pulse must be above the nominal recruitment threshold."));
+        m.gain = (patient.maxForceN * patient.activation(q)) / (nominal.maxForceN * a0);
+        m.outputMaxV = m.gain * full;
+        return m;
+    }
+    const double nominalSpan = nominal.saturationUc - nominal.thresholdUc;
+    m.gain = (patient.maxForceN / nominal.maxForceN) * (nominalSpan / (patient.saturationUc - patient.thresholdUc));
+    m.offsetV = full * ((patient.thresholdUc - nominal.thresholdUc) / nominalSpan);
+    m.outputMaxV = full * (patient.maxForceN / nominal.maxForceN);
+    return m;
+}
 
 Distribution distributionOf(std::vector<double> v)
 {
@@ -111,9 +217,13 @@ RobustnessResult runRobustness(const RobustnessSpec &spec, const std::atomic<boo
             r.error = *e;
             return r;
         }
-    const std::size_t size = spec.sampling == FamilySampling::Grid
-                                 ? static_cast<std::size_t>(std::pow(std::max(1, spec.gridPoints), 3))
-                                 : static_cast<std::size_t>(std::max(0, spec.samples));
+    for (double pct : {spec.recruitment.thresholdPct, spec.recruitment.saturationPct, spec.recruitment.plateauPct})
+        if (!(pct >= 0.0) || !(pct < 100.0)) {
+            r.error = tr("The recruitment curve's spreads must be from 0 to below 100 % (got %L1 %).").arg(pct);
+            return r;
+        }
+    const std::size_t size = spec.sampling == FamilySampling::Grid ? axisPoints(spec)
+                                                                   : static_cast<std::size_t>(std::max(0, spec.samples));
     if (size == 0 || size > MaxFamilySize) {
         r.error = tr("The family must have between 1 and %1 plants (asked for %2).").arg(MaxFamilySize).arg(size);
         return r;
@@ -127,10 +237,25 @@ RobustnessResult runRobustness(const RobustnessSpec &spec, const std::atomic<boo
     const double timerPeriod = nominal.timer.config ? nominal.timer.config->actualTsS : 0.0;
     const LoopConfig cfg = loopConfigFor(spec.nominal, r.gains, timerPeriod);
 
-    const std::vector<Patient> patients = family(spec);
+    r.recruitmentSpread = spec.recruitment;
+    r.nominalRecruitment = nominalCurveOf(spec.nominal);
+    const bool spread = spec.recruitment.any();
+    const std::vector<Plant> members = family(spec);
     std::vector<StateSpace> plants;
-    plants.reserve(patients.size());
-    for (const Patient &p : patients) {
+    std::vector<PlantInputMap> maps;
+    plants.reserve(members.size());
+    for (const auto &[p, curve] : members) {
+        if (spread) {
+            QString why;
+            const auto map = recruitmentMismatchMap(r.nominalRecruitment, curve, stimulatorOf(spec.nominal),
+                                                    spec.nominal.patient.beta, &why);
+            if (!map) {
+                r = RobustnessResult{};
+                r.error = why;
+                return r;
+            }
+            maps.push_back(*map);
+        }
         if (auto e = validatePatient(p)) {
             r.error = tr("A plant of the family is invalid: %1").arg(*e);
             return r;
@@ -151,7 +276,7 @@ RobustnessResult runRobustness(const RobustnessSpec &spec, const std::atomic<boo
         return true;
     };
     if (!cancel) {
-        outcomes = simulateBatch(plants, cfg, spec.nominal.simulation.metrics, spec.threads, &r.envelope);
+        outcomes = simulateBatch(plants, maps, cfg, spec.nominal.simulation.metrics, spec.threads, &r.envelope);
     } else { // chunk after chunk, the envelope widened by each (min and max: the same numbers as in one batch)
         outcomes.reserve(plants.size());
         for (std::size_t begin = 0; begin < plants.size(); begin += CancelChunk) {
@@ -159,8 +284,13 @@ RobustnessResult runRobustness(const RobustnessSpec &spec, const std::atomic<boo
                 return r;
             const std::vector<StateSpace> part(plants.begin() + std::ptrdiff_t(begin),
                                                plants.begin() + std::ptrdiff_t(std::min(plants.size(), begin + CancelChunk)));
+            const std::size_t stop = std::min(plants.size(), begin + CancelChunk);
+            const std::vector<PlantInputMap> partMaps =
+                maps.empty() ? std::vector<PlantInputMap>{}
+                             : std::vector<PlantInputMap>(maps.begin() + std::ptrdiff_t(begin),
+                                                          maps.begin() + std::ptrdiff_t(stop));
             LoopEnvelope e;
-            const auto o = simulateBatch(part, cfg, spec.nominal.simulation.metrics, spec.threads, &e);
+            const auto o = simulateBatch(part, partMaps, cfg, spec.nominal.simulation.metrics, spec.threads, &e);
             outcomes.insert(outcomes.end(), o.begin(), o.end());
             if (begin == 0) {
                 r.envelope = std::move(e);
@@ -186,12 +316,19 @@ RobustnessResult runRobustness(const RobustnessSpec &spec, const std::atomic<boo
         const double s = o.metrics.settled ? o.metrics.settlingTimeS : 1e9;
         return (o.diverged || !o.metrics.settled ? 2e12 : 0.0) + (o.dacWrapSamples > 0 ? 1e12 : 0.0) + s;
     };
-    for (std::size_t i = 0; i < patients.size(); ++i) {
-        FamilyMember m{patients[i], outcomes[i], false};
+    const double band = spec.nominal.simulation.metrics.settlingBand * std::abs(setpoint);
+    for (std::size_t i = 0; i < members.size(); ++i) {
+        FamilyMember m{members[i].patient, members[i].curve,
+                       spread ? std::optional<PlantInputMap>(maps[i]) : std::nullopt, outcomes[i], false, true};
         const StepMetrics &mt = m.outcome.metrics;
         const bool unstable = m.outcome.diverged || !mt.settled;
         if (unstable)
             ++r.unstable;
+        // came within the band at some sample: its range reaches the band's near edge
+        m.reachesSetpoint = m.outcome.diverged
+                            || (setpoint >= 0.0 ? m.outcome.y.max >= setpoint - band : m.outcome.y.min <= setpoint + band);
+        if (!m.reachesSetpoint)
+            ++r.neverReachSetpoint;
         if (m.outcome.dacWrapSamples > 0)
             ++r.dacWrapPlants;
         m.meetsSpec = !unstable && m.outcome.dacWrapSamples == 0
@@ -211,7 +348,8 @@ RobustnessResult runRobustness(const RobustnessSpec &spec, const std::atomic<boo
     r.overshootPct = distributionOf(overshoot);
     r.steadyStateError = distributionOf(sse);
     r.peakOutputV = distributionOf(peakU);
-    r.shareMeetingSpec = static_cast<double>(meeting) / static_cast<double>(patients.size());
+    const std::size_t total = members.size();
+    r.shareMeetingSpec = static_cast<double>(meeting) / static_cast<double>(total);
 
     const QString worstName = r.worst ? r.members[*r.worst].patient.name : QString();
     if (r.unstable > 0)
@@ -220,19 +358,35 @@ RobustnessResult runRobustness(const RobustnessSpec &spec, const std::atomic<boo
                                 "gains (worst: %3). Do not use this design on a patient whose parameters are "
                                 "uncertain in this range; ask for a longer settling time.")
                                  .arg(r.unstable)
-                                 .arg(patients.size())
+                                 .arg(total)
                                  .arg(worstName)});
+    if (r.neverReachSetpoint > 0)
+        r.verdict.push_back(
+            {QStringLiteral("family-never-reaches"),
+             spread ? tr("DANGER: %1 of %2 patients never come within %L3 % of the setpoint in the %L4 s run: force is "
+                         "lost where the patient's recruitment threshold lies above the curve the controller "
+                         "linearizes with (a residual deadband the integrator must cross), or at the patient's "
+                         "plateau. Identify this patient's recruitment curve before stimulating.")
+                          .arg(r.neverReachSetpoint)
+                          .arg(total)
+                          .arg(spec.nominal.simulation.metrics.settlingBand * 100.0)
+                          .arg(cfg.durationS)
+                    : tr("DANGER: %1 of %2 patients never come within %L3 % of the setpoint in the %L4 s run.")
+                          .arg(r.neverReachSetpoint)
+                          .arg(total)
+                          .arg(spec.nominal.simulation.metrics.settlingBand * 100.0)
+                          .arg(cfg.durationS)});
     if (r.dacWrapPlants > 0)
         r.verdict.push_back({QStringLiteral("family-dac-wrap"),
                              tr("DANGER: for %1 of %2 patients the stimulator output wraps around (D/A out of range). "
                                 "Widen the D/A range or soften the design.")
                                  .arg(r.dacWrapPlants)
-                                 .arg(patients.size())});
+                                 .arg(total)});
     r.verdict.push_back({QStringLiteral("family-share"),
                          tr("%L1 % of the %2 patients meet the specification (settling within %L3 s, overshoot at most "
                             "%L4 %, steady-state error at most %L5 % of the setpoint). Slowest settling: %L6 s (%7).")
                              .arg(r.shareMeetingSpec * 100.0, 0, 'f', 1)
-                             .arg(patients.size())
+                             .arg(total)
                              .arg(te * (1.0 + spec.acceptance.settlingTolerance), 0, 'g', 4)
                              .arg(spec.acceptance.maxOvershootPct)
                              .arg(spec.acceptance.maxSteadyStateErrorFraction * 100.0)

@@ -234,18 +234,23 @@ static LoopConfig firmwareLike()
 
 /// Runs `plants` in a batch and each alone; every outcome (metrics, ranges, event counts) must be the single run's bit
 /// for bit, and the envelope that of the single traces. Counts the plants that diverged, wrapped, saturated.
+/// With `maps`, plant i receives maps[i] of its applied voltage: alone, as the config's plantInputMap.
 static void compareBatchWithSingleRuns(const std::vector<StateSpace> &plants, const LoopConfig &c,
                                        const StepMetricsSpec &spec, unsigned threads, int &diverged, int &wrapping,
-                                       int &saturating)
+                                       int &saturating, const std::vector<PlantInputMap> &maps = {})
 {
     LoopEnvelope envelope;
-    const auto batch = simulateBatch(plants, c, spec, threads, &envelope);
+    const auto batch = maps.empty() ? simulateBatch(plants, c, spec, threads, &envelope)
+                                    : simulateBatch(plants, maps, c, spec, threads, &envelope);
     QCOMPARE(batch.size(), plants.size());
 
     const std::size_t n = c.sampleCount();
     std::vector<double> yMin(n, HUGE_VAL), yMax(n, -HUGE_VAL), uMin(n, HUGE_VAL), uMax(n, -HUGE_VAL);
     for (std::size_t i = 0; i < plants.size(); ++i) {
-        const LoopResult single = simulateLoop(plants[i], c);
+        LoopConfig alone = c;
+        if (!maps.empty())
+            alone.plantInputMap = maps[i];
+        const LoopResult single = simulateLoop(plants[i], alone);
         const StepMetrics m = computeStepMetrics(single.trace.t, single.trace.y, c.setpoint, spec);
         const BatchOutcome &b = batch[i];
         const QByteArray where = QByteArray::number(qulonglong(i));
@@ -360,6 +365,8 @@ void TestLoopSimulator::everyLaneMatchesTheSingleRun_data()
         "float, 12-bit A/D and 8-bit D/A to nearest, clamped, derivative on error",
         "firmware preset, computation delay (third-order plants)",
         "float, 31-bit D/A (codes beyond the 32-bit lanes)",
+        "firmware preset, a recruitment mismatch map per plant (deadband, gain, plateau)",
+        "double, no converters, the config's map for every plant",
     };
     for (int variant = 0; variant < int(std::size(names)); ++variant)
         for (int plants : {1, 7, 8, 9, 17})
@@ -367,8 +374,10 @@ void TestLoopSimulator::everyLaneMatchesTheSingleRun_data()
 }
 
 /// The configuration and the random plants of row `variant` of the lane tests (see everyLaneMatchesTheSingleRun_data).
-static void laneVariant(int variant, int plants, LoopConfig &c, std::vector<StateSpace> &family)
+static void laneVariant(int variant, int plants, LoopConfig &c, std::vector<StateSpace> &family,
+                        std::vector<PlantInputMap> &maps)
 {
+    maps.clear();
     c = firmwareLike();
     c.gains = {0.12, 0.3, 1e-3}; // Kp e(0) beyond the D/A's 0.1 V: the first samples wrap
     family = randomFamily(plants, 100u * unsigned(variant) + unsigned(plants));
@@ -448,6 +457,20 @@ static void laneVariant(int variant, int plants, LoopConfig &c, std::vector<Stat
         c.dac.highV = 0.1;
         c.dac.codeOffset = 1 << 30;
         break;
+    case 9: { // every plant its own map: deadbands both ways, gain errors, plateaus below and above the D/A's top
+        c.gains = {4e-3, 4e-2, 2e-4};
+        std::mt19937 rng{static_cast<unsigned>(plants) + 9u};
+        std::uniform_real_distribution<double> gain(0.6, 1.5), offset(-0.01, 0.03), top(0.03, 0.12);
+        for (int i = 0; i < plants; ++i)
+            maps.push_back({gain(rng), offset(rng), 0.1, top(rng)});
+        break;
+    }
+    case 10:
+        c = LoopConfig{};
+        c.durationS = 2.0;
+        c.gains = {4e-3, 4e-2, 2e-4};
+        c.plantInputMap = PlantInputMap{1.2, 0.004, 0.05, 0.05};
+        break;
     default: break;
     }
 }
@@ -460,14 +483,25 @@ void TestLoopSimulator::everyLaneMatchesTheSingleRun()
     QFETCH(int, plants);
     LoopConfig c;
     std::vector<StateSpace> family;
-    laneVariant(variant, plants, c, family);
+    std::vector<PlantInputMap> maps;
+    laneVariant(variant, plants, c, family, maps);
     if (variant == 7)
         QCOMPARE(family.front().order(), 3);
     QVERIFY(!validateLoopConfig(c));
     int diverged = 0, wrapping = 0, saturating = 0;
-    compareBatchWithSingleRuns(family, c, {0.02, 0.1, 0.9}, unsigned(plants % 2 + 1), diverged, wrapping, saturating);
+    compareBatchWithSingleRuns(family, c, {0.02, 0.1, 0.9}, unsigned(plants % 2 + 1), diverged, wrapping, saturating,
+                               maps);
     if (QTest::currentTestFailed())
         return;
+    if (variant == 9 || variant == 10) { // the maps change the runs: without them no plant runs the same
+        LoopConfig plain = c;
+        plain.plantInputMap.reset();
+        const auto mapped = maps.empty() ? simulateBatch(family, c, {0.02, 0.1, 0.9}, 1)
+                                         : simulateBatch(family, maps, c, {0.02, 0.1, 0.9}, 1);
+        const auto without = simulateBatch(family, plain, {0.02, 0.1, 0.9}, 1);
+        for (std::size_t i = 0; i < family.size(); ++i)
+            QVERIFY(!sameBits(mapped[i].y.max, without[i].y.max));
+    }
     if (variant == 0 || variant == 7)
         QVERIFY(wrapping > 0);
     if (plants == 17 && (variant == 3 || variant == 5 || variant == 6))
@@ -489,7 +523,8 @@ void TestLoopSimulator::laneKernelKeepsEverySampleOfEveryLane()
     QFETCH(int, plants);
     LoopConfig c;
     std::vector<StateSpace> family;
-    laneVariant(variant, plants, c, family);
+    std::vector<PlantInputMap> maps;
+    laneVariant(variant, plants, c, family, maps);
     const std::size_t n = c.sampleCount();
     rehab::control::detail::LaneBlock block;
     rehab::control::detail::LaneOutput out;
@@ -498,8 +533,12 @@ void TestLoopSimulator::laneKernelKeepsEverySampleOfEveryLane()
         if (std::any_of(family.begin() + long(first), family.begin() + long(first + group),
                         [&](const StateSpace &p) { return p.order() != family[first].order(); }))
             continue; // the kernel takes plants of one order (the batch splits its groups there)
-        for (int l = 0; l < rehab::control::detail::LaneCount; ++l)
+        block.mapped = false;
+        for (int l = 0; l < rehab::control::detail::LaneCount; ++l) {
             block.set(l, family[first + std::min<std::size_t>(std::size_t(l), group - 1)]);
+            if (!maps.empty())
+                block.setMap(l, maps[first + std::min<std::size_t>(std::size_t(l), group - 1)]);
+        }
         // both builds of the kernel: the AVX2 one (where the processor has it) and the baseline x86-64 one
         rehab::control::detail::LaneOutput baseline;
         rehab::control::detail::runLaneBlock(block, c, baseline, rehab::control::detail::LaneKernel::Baseline);
@@ -510,7 +549,10 @@ void TestLoopSimulator::laneKernelKeepsEverySampleOfEveryLane()
                 if (!sameBits(baseline.yOf(l)[k], out.yOf(l)[k]) || !sameBits(baseline.uOf(l)[k], out.uOf(l)[k]))
                     QFAIL(qPrintable(QStringLiteral("the baseline kernel differs: lane %1, sample %2").arg(l).arg(k)));
         for (std::size_t l = 0; l < std::size_t(rehab::control::detail::LaneCount); ++l) {
-            const LoopResult single = simulateLoop(family[first + std::min(l, group - 1)], c);
+            LoopConfig alone = c;
+            if (!maps.empty())
+                alone.plantInputMap = maps[first + std::min(l, group - 1)];
+            const LoopResult single = simulateLoop(family[first + std::min(l, group - 1)], alone);
             const QByteArray where = QByteArray::number(qulonglong(first + l));
             QCOMPARE(out.end[l], single.diverged ? single.samples : n);
             for (std::size_t k = 0; k < out.end[l]; ++k) {
@@ -557,6 +599,18 @@ void TestLoopSimulator::batchLaneKeepsEverySample()
 
 void TestLoopSimulator::invalidConfig()
 {
+    {
+        LoopConfig mapped = baseConfig();
+        mapped.plantInputMap = PlantInputMap{std::nan(""), 0.0, 1.0, 1.0};
+        QVERIFY(validateLoopConfig(mapped));
+        mapped.plantInputMap = PlantInputMap{1.0, 0.0, 0.0, 1.0};
+        QVERIFY(validateLoopConfig(mapped));
+        mapped.plantInputMap = PlantInputMap{1.2, -0.1, 1.0, 1.0};
+        QVERIFY(!validateLoopConfig(mapped));
+        // a batch whose maps do not match its plants runs none of them
+        const auto none = simulateBatch({firstOrder(), firstOrder()}, {PlantInputMap{}}, baseConfig(), {});
+        QVERIFY(none.size() == 2 && none[0].diverged && none[1].diverged);
+    }
     LoopConfig c = baseConfig();
     c.samplingTimeS = 0.0;
     QVERIFY(validateLoopConfig(c));
