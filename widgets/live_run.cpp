@@ -3,6 +3,7 @@
 #include "widgets/live_run.h"
 
 #include <QThread>
+#include <QWidget>
 
 namespace rehab::widgets {
 
@@ -74,6 +75,44 @@ void LiveRun::launch()
         launch();
     });
     m_thread->start();
+}
+
+LiveViewState::Nominal LiveViewState::nominalChanged(const QString &key, const std::optional<QString> &runKey)
+{
+    if (key == nominalKey && (running || runKey))
+        return Nominal::Same; // designed again on the same study: what is shown (or computing) is still its
+    nominalKey = key;
+    const bool wasCurrent = current;
+    current = runKey && *runKey == nominalKey;
+    schedule(runKey.has_value());
+    return !m_view.isVisible() && runKey && wasCurrent && !current ? Nominal::OutOfDate : Nominal::Changed;
+}
+
+void LiveViewState::shown(bool hasRun)
+{
+    if (dirty || (!hasRun && !running))
+        schedule(hasRun);
+}
+
+void LiveViewState::schedule(bool hasRun)
+{
+    setStale(true, hasRun);
+    if (!m_view.isVisible()) { // nothing computed for a hidden view: it is when shown
+        dirty = true;
+        if (running) {
+            m_live.drop();
+            running = false;
+        }
+        return;
+    }
+    m_live.schedule();
+}
+
+void LiveViewState::setStale(bool s, bool hasRun)
+{
+    stale = s;
+    if (m_results)
+        m_results->setEnabled(!s || !hasRun); // the last run greyed until the new one replaces it
 }
 
 } // namespace rehab::widgets

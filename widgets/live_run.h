@@ -8,8 +8,12 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
+
+#include <QString>
 
 class QThread;
+class QWidget;
 
 namespace rehab::widgets {
 
@@ -45,6 +49,38 @@ private:
     std::shared_ptr<std::atomic<bool>> m_cancel;
     QThread *m_thread = nullptr;   ///< the running worker, maybe one whose results are dropped
     std::unique_ptr<Job> m_queued; ///< started while an older worker was still stopping
+};
+
+/// The shape the live views share around their LiveRun (the Robustness and Fatigue views): a hidden view computes
+/// nothing and is recomputed when shown (dirty); an edit greys the shown run (stale) at once, until the new one
+/// replaces it; a new nominal study makes the shown run out of date (not current), a design made again on the same
+/// study keeps it. The view keeps its run and calls these from its slots and its showEvent.
+class LiveViewState {
+public:
+    /// `view` is shown or not; `results` is greyed while stale (when a run is shown).
+    LiveViewState(QWidget &view, LiveRun &live, QWidget *results) : m_view(view), m_live(live), m_results(results) {}
+
+    enum class Nominal { Same, Changed, OutOfDate };
+    /// The nominal study's key changed to `key` (runKey: the shown run's study, if a run is shown). Same: the same
+    /// study with a run shown or computing, nothing to do. Otherwise the run's currency is updated and a recompute
+    /// scheduled; OutOfDate when the view is hidden and the shown run just went out of date (the view says so).
+    Nominal nominalChanged(const QString &key, const std::optional<QString> &runKey);
+    /// From showEvent: recompute when an edit came while hidden, or when nothing is shown nor computing.
+    void shown(bool hasRun);
+    /// After an edit: stale at once; recompute after the quiet time while shown, when shown otherwise.
+    void schedule(bool hasRun);
+    void setStale(bool stale, bool hasRun);
+
+    QString nominalKey;   ///< the current nominal study's
+    bool current = false; ///< the shown run was made on the current nominal study
+    bool running = false;
+    bool dirty = true;    ///< the inputs changed while the view was hidden
+    bool stale = true;
+
+private:
+    QWidget &m_view;
+    LiveRun &m_live;
+    QWidget *m_results;
 };
 
 } // namespace rehab::widgets

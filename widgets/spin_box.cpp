@@ -130,6 +130,36 @@ bool CheckedSpinBox::showValue(double value)
     return false;
 }
 
+void CheckedSpinBox::setLimits(double min, double max, const QString &minName, const QString &maxName)
+{
+    m_minName = minName;
+    m_maxName = maxName;
+    if (min == minimum() && max == maximum())
+        return;
+    const QSignalBlocker block(this);
+    const QString text = lineEdit()->displayText();
+    const bool held = m_held.has_value();
+    const double v = value();
+    setRange(min, max); // clamps value() and may rewrite the text: both put back below
+    if (held) { // the wrong entry as typed, judged against the new range
+        QString copy = text;
+        int pos = 0;
+        bool ok = false;
+        const double typed = locale().toDouble(stripped(text), &ok);
+        if (validate(copy, pos) == QValidator::Acceptable && ok) {
+            setValue(typed); // acceptable now: its value, not the one before it was typed
+        } else {
+            if (lineEdit()->displayText() != text)
+                lineEdit()->setText(text);
+            m_held = stripped(text);
+            m_heldValue = value();
+        }
+    } else {
+        showValue(v); // outside the new range: shown as it was, flagged
+    }
+    refreshState();
+}
+
 QString CheckedSpinBox::stripped(const QString &text) const
 {
     QString s = text;
@@ -222,6 +252,10 @@ std::optional<QString> CheckedSpinBox::problem() const
     const double x = loc.toDouble(typed, &ok);
     if (!ok || typed.contains(QLatin1Char('e'), Qt::CaseInsensitive))
         return tr("%1: \"%2\" is not a number; enter %3.").arg(fieldName(), typed, range);
+    if (x < minimum() && !m_minName.isEmpty())
+        return tr("%1: %2 is below %3, %4%5.").arg(fieldName(), typed, m_minName, number(minimum()), suffix());
+    if (x > maximum() && !m_maxName.isEmpty())
+        return tr("%1: %2 is above %3, %4%5.").arg(fieldName(), typed, m_maxName, number(maximum()), suffix());
     if (x < minimum() || x > maximum())
         return tr("%1: %2 is outside the accepted range, %3.").arg(fieldName(), typed, range);
     if (decimals() == 0)

@@ -40,6 +40,10 @@ public:
     /// Shows `value` from a file as it is: as setValue when the field can hold it exactly; outside the range or
     /// finer than the decimals it is kept in full and flagged (never clamped or rounded). True when acceptable.
     bool showValue(double value);
+    /// Moves the accepted range to min .. max, named in problem() ("below the stimulator's shortest pulse width").
+    /// Never clamps: a value or entry outside the new range stays as it is, kept and flagged; one inside it again
+    /// becomes acceptable. No valueChanged or entryEdited is emitted.
+    void setLimits(double min, double max, const QString &minName = {}, const QString &maxName = {});
 
     QValidator::State validate(QString &text, int &pos) const override;
     void fixup(QString &text) const override;
@@ -60,6 +64,7 @@ private:
     std::optional<QString> m_held; ///< the wrong entry (without prefix and suffix) while the field shows it
     double m_heldValue = 0.0;      ///< value() when it was typed
     bool m_acceptable = true;
+    QString m_minName, m_maxName; ///< what the range's ends are, for problem()
 };
 
 /// A named CheckedSpinBox with range, decimals, step and unit suffix; the wheel only when focused.

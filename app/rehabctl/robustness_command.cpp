@@ -42,6 +42,19 @@ ParameterRange rangeOption(const QCommandLineParser &p, const QString &name, dou
     return {lo, hi};
 }
 
+/// "P%" or "P": a spread of 0 to below 100 percent.
+double spreadOption(const QCommandLineParser &p, const QString &name)
+{
+    if (!p.isSet(name))
+        return 0.0;
+    const QString v = p.value(name).trimmed();
+    bool ok = false;
+    const double pct = (v.endsWith(QLatin1Char('%')) ? v.chopped(1) : v).toDouble(&ok);
+    if (!ok || !(pct >= 0.0) || pct >= 100.0)
+        throw UsageError(QStringLiteral("--%1: \"%2\" must be a percentage from 0 to below 100, e.g. 20%").arg(name, v));
+    return pct;
+}
+
 QJsonObject distributionToJson(const Distribution &d)
 {
     return {{QStringLiteral("min"), io::jsonNumber(d.min)},   {QStringLiteral("p5"), io::jsonNumber(d.p5)},
@@ -70,6 +83,10 @@ Options robustnessOptions()
         opt("samples", "Monte Carlo plants.", "N").unit("plants").def("200").range("1 to 100000"),
         opt("grid", "Grid of N points per parameter instead of Monte Carlo.", "N").unit("points").def("none (Monte Carlo)").range("1 to 46"),
         opt("seed", "Monte Carlo seed.", "seed").unit("none").def("1").range("0 to 2147483647"),
+        opt("threshold-spread", "Spread of the patients' recruitment threshold around the nominal curve's (the patient "
+                                "file's, or 4 uC); the controller linearizes with the nominal curve.", "P%").unit("%").def("0%").range("0 <= P < 100"),
+        opt("saturation-spread", "Spread of the patients' recruitment saturation around the nominal curve's (16 uC).", "P%").unit("%").def("0%").range("0 <= P < 100"),
+        opt("plateau-spread", "Spread of the patients' plateau force around the nominal curve's (3.05 N).", "P%").unit("%").def("0%").range("0 <= P < 100"),
     };
     return o;
 }
@@ -90,6 +107,9 @@ int runRobustnessCommand(const QCommandLineParser &p)
     }
     spec.samples = optionalInt(p, QStringLiteral("samples"), 1, 100000).value_or(200);
     spec.seed = static_cast<std::uint64_t>(optionalInt(p, QStringLiteral("seed"), 0, 2147483647).value_or(1));
+    spec.recruitment.thresholdPct = spreadOption(p, QStringLiteral("threshold-spread"));
+    spec.recruitment.saturationPct = spreadOption(p, QStringLiteral("saturation-spread"));
+    spec.recruitment.plateauPct = spreadOption(p, QStringLiteral("plateau-spread"));
     runStudyOrThrow(spec.nominal); // the nominal design must be valid first
     const RobustnessResult r = runRobustness(spec);
     if (!r.ok())
@@ -97,8 +117,12 @@ int runRobustnessCommand(const QCommandLineParser &p)
     noteAveragePatient(p);
 
     if (p.isSet(QStringLiteral("csv"))) {
-        std::vector<double> beta, xi, wn, settling, overshoot, sse, peakU, meets;
+        std::vector<double> beta, xi, wn, settling, overshoot, sse, peakU, meets, threshold, saturation, plateau, reaches;
         for (const FamilyMember &m : r.members) {
+            threshold.push_back(m.recruitment.thresholdUc);
+            saturation.push_back(m.recruitment.saturationUc);
+            plateau.push_back(m.recruitment.maxForceN);
+            reaches.push_back(m.reachesSetpoint ? 1.0 : 0.0);
             beta.push_back(m.patient.beta);
             xi.push_back(m.patient.xi);
             wn.push_back(m.patient.wnRadS);
@@ -109,14 +133,25 @@ int runRobustnessCommand(const QCommandLineParser &p)
             meets.push_back(m.meetsSpec ? 1.0 : 0.0);
         }
         if (auto e = io::writeCsvFile(p.value(QStringLiteral("csv")),
-                                      {"beta", "xi", "wn", "settlingTime", "overshootPct", "steadyStateError", "peakU", "meetsSpec"},
-                                      {&beta, &xi, &wn, &settling, &overshoot, &sse, &peakU, &meets}))
+                                      {"beta", "xi", "wn", "settlingTime", "overshootPct", "steadyStateError", "peakU", "meetsSpec",
+                                       "thresholdUc", "saturationUc", "plateauN", "reachesSetpoint"},
+                                      {&beta, &xi, &wn, &settling, &overshoot, &sse, &peakU, &meets, &threshold, &saturation,
+                                       &plateau, &reaches}))
             throw UsageError(QStringLiteral("--csv: %1").arg(*e));
     }
     QJsonObject o{{QStringLiteral("plants"), static_cast<qint64>(r.members.size())},
                   {QStringLiteral("shareMeetingSpec"), r.shareMeetingSpec},
                   {QStringLiteral("unstable"), static_cast<qint64>(r.unstable)},
                   {QStringLiteral("dacWrapPlants"), static_cast<qint64>(r.dacWrapPlants)},
+                  {QStringLiteral("neverReachSetpoint"), static_cast<qint64>(r.neverReachSetpoint)},
+                  {QStringLiteral("recruitmentSpread"),
+                   QJsonObject{{QStringLiteral("thresholdPct"), r.recruitmentSpread.thresholdPct},
+                               {QStringLiteral("saturationPct"), r.recruitmentSpread.saturationPct},
+                               {QStringLiteral("plateauPct"), r.recruitmentSpread.plateauPct}}},
+                  {QStringLiteral("nominalRecruitment"),
+                   QJsonObject{{QStringLiteral("thresholdUc"), r.nominalRecruitment.thresholdUc},
+                               {QStringLiteral("saturationUc"), r.nominalRecruitment.saturationUc},
+                               {QStringLiteral("maxForceN"), r.nominalRecruitment.maxForceN}}},
                   {QStringLiteral("settlingTime"), distributionToJson(r.settlingTimeS)},
                   {QStringLiteral("overshootPct"), distributionToJson(r.overshootPct)},
                   {QStringLiteral("steadyStateError"), distributionToJson(r.steadyStateError)},
@@ -128,7 +163,12 @@ int runRobustnessCommand(const QCommandLineParser &p)
         o.insert(QStringLiteral("worst"), QJsonObject{{QStringLiteral("patient"), io::patientToJsonObject(w.patient)},
                                                       {QStringLiteral("settlingTime"), io::jsonNumber(w.outcome.metrics.settlingTimeS)},
                                                       {QStringLiteral("overshootPct"), io::jsonNumber(w.outcome.metrics.overshootPct)},
-                                                      {QStringLiteral("dacWrapSamples"), static_cast<qint64>(w.outcome.dacWrapSamples)}});
+                                                      {QStringLiteral("dacWrapSamples"), static_cast<qint64>(w.outcome.dacWrapSamples)},
+                                                      {QStringLiteral("reachesSetpoint"), w.reachesSetpoint},
+                                                      {QStringLiteral("recruitment"),
+                                                       QJsonObject{{QStringLiteral("thresholdUc"), w.recruitment.thresholdUc},
+                                                                   {QStringLiteral("saturationUc"), w.recruitment.saturationUc},
+                                                                   {QStringLiteral("maxForceN"), w.recruitment.maxForceN}}}});
     }
     if (p.isSet(QStringLiteral("json"))) {
         printJson(o);

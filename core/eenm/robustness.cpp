@@ -395,6 +395,21 @@ RobustnessResult runRobustness(const RobustnessSpec &spec, const std::atomic<boo
     return r;
 }
 
+std::optional<LoopResult> memberLoop(const RobustnessSpec &spec, const RobustnessResult &result, std::size_t index)
+{
+    if (index >= result.members.size())
+        return std::nullopt;
+    const StudyResult nominal = runStudy(spec.nominal);
+    if (!nominal.ok())
+        return std::nullopt;
+    LoopConfig cfg = loopConfigFor(spec.nominal, result.gains, nominal.timer.config ? nominal.timer.config->actualTsS : 0.0);
+    cfg.plantInputMap = result.members[index].inputMap;
+    const auto plant = loopPlant(plantTransferFunction(result.members[index].patient), cfg);
+    if (!plant)
+        return std::nullopt;
+    return simulateLoop(*plant, cfg);
+}
+
 FatigueResult runFatigue(const FatigueSpec &spec)
 {
     FatigueResult r;

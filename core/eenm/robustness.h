@@ -110,6 +110,11 @@ struct RobustnessResult {
 RobustnessResult runRobustness(const RobustnessSpec &spec, const std::atomic<bool> *cancel = nullptr);
 inline constexpr std::size_t CancelChunk = 128;
 
+/// The trace of member `index` of a run of `spec` (its patient, the run's gains, its plant input map), bit for bit
+/// what the batch ran; nullopt when it cannot run.
+std::optional<control::LoopResult> memberLoop(const RobustnessSpec &spec, const RobustnessResult &result,
+                                              std::size_t index);
+
 enum class FatigueProfile { Linear, Exponential };
 
 struct FatigueSpec {

@@ -493,6 +493,21 @@ void TestRehabctlEenm::robustnessAndFatigue()
     QCOMPARE(grid.exitCode, 0);
     QCOMPARE(json(grid.out).value("plants").toInt(), 8);
     QCOMPARE(rehabctl({"eenm", "robustness", "--beta-range", "-1:3"}).exitCode, 2);
+    // The recruitment curve's spread: 0 % is the family without one; a low plateau loses the force.
+    QCOMPARE(json(rehabctl(args + QStringList{"--threshold-spread", "0%"}).out), o);
+    QCOMPARE(o.value("neverReachSetpoint").toInt(), 0);
+    const Run weak = rehabctl({"eenm", "robustness", "--grid", "2", "--beta-range", "0%", "--xi-range", "0%",
+                               "--wn-range", "0%", "--plateau-spread", "70%", "--threshold-spread", "25", "--json"});
+    QCOMPARE(weak.exitCode, 0);
+    const QJsonObject w = json(weak.out);
+    QCOMPARE(w.value("plants").toInt(), 32);
+    QCOMPARE(w.value("neverReachSetpoint").toInt(), 16); // the plateau 0.915 N < 1 N, whatever the threshold
+    QCOMPARE(w.value("recruitmentSpread").toObject().value("plateauPct").toDouble(), 70.0);
+    QCOMPARE(w.value("recruitmentSpread").toObject().value("thresholdPct").toDouble(), 25.0);
+    QCOMPARE(w.value("nominalRecruitment").toObject().value("thresholdUc").toDouble(), 4.0);
+    QVERIFY(!w.value("worst").toObject().value("reachesSetpoint").toBool());
+    QCOMPARE(rehabctl({"eenm", "robustness", "--saturation-spread", "100%"}).exitCode, 2);
+    QCOMPARE(rehabctl({"eenm", "robustness", "--plateau-spread", "x"}).exitCode, 2);
     QCOMPARE(rehabctl({"eenm", "robustness", "--grid", "3", "--samples", "3"}).exitCode, 2);
     // the verdict's numbers are written with '.' even when the system speaks Portuguese
     const Run pt = rehabctl(args, QStringLiteral("pt_BR.UTF-8"));

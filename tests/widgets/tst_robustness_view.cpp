@@ -476,6 +476,7 @@ private slots:
             auto *rv = tab.robustnessView();
             rv->setRanges(20.0, 20.0, 20.0);
             rv->setMonteCarlo(200, 1);
+            rv->setRecruitmentSpread(20.0, 10.0, 10.0); // the recruitment curve's fields in use
             QSignalSpy done(rv, &RobustnessView::finished);
             rv->run();
             QVERIFY(done.wait(30000) || done.count() == 1);
@@ -762,6 +763,47 @@ private slots:
         QTest::addColumn<QString>("name");
         QTest::newRow("patients") << QStringLiteral("robustnessSamplesSpin") << QStringLiteral("0") << QStringLiteral("Patients");
         QTest::newRow("β range") << QStringLiteral("robustnessBetaSpin") << QStringLiteral("120") << QStringLiteral("β range");
+        QTest::newRow("threshold spread") << QStringLiteral("robustnessThresholdSpin") << QStringLiteral("120")
+                                          << QStringLiteral("Threshold spread");
+    }
+
+    void recruitmentSpreadIsLive()
+    {
+        // The recruitment curve's spreads recompute the family by themselves, as the core runs it; a weak plateau
+        // loses the force and says so first.
+        EenmTab tab;
+        auto *view = tab.robustnessView();
+        view->setMonteCarlo(120, 4);
+        showView(tab, view);
+        QTRY_VERIFY_WITH_TIMEOUT(view->currentRun(), 30000);
+        QCOMPARE(view->currentRun()->result.neverReachSetpoint, std::size_t{0});
+        QVERIFY(!view->currentRun()->result.members.front().inputMap);
+        auto *threshold = child<QDoubleSpinBox>(view, "robustnessThresholdSpin");
+        QCOMPARE(threshold->value(), 0.0);
+        threshold->setFocus();
+        test::typeInto(threshold, QStringLiteral("30"));
+        QTRY_VERIFY_WITH_TIMEOUT(view->currentRun() && view->currentRun()->spec.recruitment.thresholdPct == 30.0, 30000);
+        eenm::RobustnessSpec direct = eenm::robustnessAroundNominal(tab.studySpec(), 20.0, 20.0, 20.0);
+        direct.samples = 120;
+        direct.seed = 4;
+        direct.recruitment.thresholdPct = 30.0;
+        const eenm::RobustnessResult core = eenm::runRobustness(direct);
+        QVERIFY2(core.ok(), qPrintable(core.error));
+        QCOMPARE(view->currentRun()->result.settlingTimeS.max, core.settlingTimeS.max);
+        QVERIFY(view->currentRun()->result.envelope.yMin == core.envelope.yMin);
+        QVERIFY(view->currentRun()->result.members.front().inputMap);
+        QVERIFY(child<QLabel>(view, "robustnessSummary")->text().contains(QStringLiteral("Never reaching the setpoint: 0")));
+        QVERIFY(child<QLabel>(view, "robustnessSummary")->text().contains(QStringLiteral("recruitment threshold ±30 %")));
+
+        view->setRecruitmentSpread(30.0, 0.0, 70.0);
+        QTRY_VERIFY_WITH_TIMEOUT(view->currentRun() && view->currentRun()->spec.recruitment.plateauPct == 70.0, 30000);
+        const eenm::RobustnessResult &weak = view->currentRun()->result;
+        QCOMPARE_GT(weak.neverReachSetpoint, std::size_t{0});
+        QVERIFY(child<QLabel>(view, "robustnessSummary")
+                    ->text()
+                    .contains(QStringLiteral("Never reaching the setpoint: %1").arg(weak.neverReachSetpoint)));
+        QVERIFY(child<QTextBrowser>(view, "robustnessVerdict")->toPlainText().startsWith(QStringLiteral("DANGER")));
+        QVERIFY(child<QTextBrowser>(view, "robustnessVerdict")->toPlainText().contains(QStringLiteral("never come within")));
     }
 
     void wrongFieldsStillRefuse()
@@ -861,6 +903,7 @@ private slots:
 
         auto *view = tab.robustnessView();
         view->setMonteCarlo(80, 3);
+        view->setRecruitmentSpread(30.0, 0.0, 10.0);
         QSignalSpy done(view, &RobustnessView::finished);
         view->run();
         QVERIFY(done.wait(30000) || done.count() == 1);
@@ -878,6 +921,9 @@ private slots:
         const double share = view->currentRun()->result.shareMeetingSpec * 100.0;
         QVERIFY2(text.contains(QString::number(share, 'f', 1) + QStringLiteral(" %")), qPrintable(text.right(2000)));
         QVERIFY(text.contains(QStringLiteral("Monte Carlo, 80 patients, seed 3")));
+        QVERIFY2(text.contains(QStringLiteral("threshold 4 µC ±30 %, saturation 16 µC ±0 %, plateau 3.05 N ±10 %")),
+                 qPrintable(text.right(3000)));
+        QVERIFY(text.contains(QStringLiteral("Never reaching the setpoint")));
         QVERIFY(text.contains(QStringLiteral("Figure 3.")));
         QVERIFY(text.contains(QStringLiteral("Worst tracking error")));
         // the envelope is vector graphics: the PDF holds no image for it (pdfimages lists none)

@@ -14,6 +14,7 @@
 #include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -141,17 +142,20 @@ private slots:
         StimulationView *view = shownView(tab);
         QVERIFY(view);
         eenm::StimulationSettings bad;
-        bad.stimulator.currentMaxMa = 30.0; // the fixed 40 mA outside the stimulator's 1 .. 30 mA
+        // an input range of no width: no field holds it (a fixed value outside the stimulator's range is flagged in
+        // its field instead, see fixedFieldsFollowTheStimulatorAndTheEnvelope)
+        bad.stimulator.inputMaxV = bad.stimulator.inputMinV;
         view->setSettings(bad);
+        QVERIFY(view->isAcceptable());
         QVERIFY(!view->currentRun().law.checked);
         QVERIFY(!view->currentRun().law.within());
-        QVERIFY(view->currentRun().error.contains(QStringLiteral("fixed current")));
+        QVERIFY(view->currentRun().error.contains(QStringLiteral("input range")));
         const QString pdf = dir.filePath(QStringLiteral("r.pdf"));
         const auto e = tab.exportReport(pdf);
         QVERIFY2(!e, e ? qPrintable(*e) : "");
         const QString text = test::pdfText(pdf).simplified();
         QVERIFY2(text.contains(QStringLiteral("NOT CHECKED")), qPrintable(text.right(3000)));
-        QVERIFY(text.contains(QStringLiteral("fixed current")));
+        QVERIFY(text.contains(QStringLiteral("input range")));
         QVERIFY(!text.contains(QStringLiteral("within every limit")));
     }
 
@@ -235,7 +239,7 @@ private slots:
         eenm::StimulationSettings st;
         double expected = 0.0;
         switch (which) {
-        case 0: st.stimulator.currentMinMa = 0.1; st.stimulator.currentMa = expected = 0.5; break;
+        case 0: st.stimulator.currentMa = expected = 0.5; break; // below the stimulator's 1 mA
         case 1: st.stimulator.pulseWidthUs = expected = 99.8; break;
         default: st.envelope.maxChargePerPhaseUc = expected = 6.555; break;
         }
@@ -257,6 +261,89 @@ private slots:
         QTemporaryDir dir;
         const auto saved = tab.savePatient(dir.filePath(QStringLiteral("p.json")));
         QVERIFY(saved && saved->contains(box->fieldName()));
+    }
+
+    void fixedFieldsFollowTheStimulatorAndTheEnvelope_data()
+    {
+        QTest::addColumn<int>("setup");
+        QTest::addColumn<QString>("field");
+        QTest::addColumn<QString>("typed"); // empty: the file's value
+        QTest::addColumn<QString>("named");
+        QTest::newRow("pulse width above the envelope, from the file")
+            << 0 << "stimPulseWidthSpin" << "" << "is above the safety envelope's largest pulse width, 250 µs";
+        QTest::newRow("current above the envelope, typed")
+            << 1 << "stimCurrentSpin" << "70" << "is above the safety envelope's largest current, 60 mA";
+        QTest::newRow("frequency below the stimulator's, typed")
+            << 2 << "stimFrequencySpin" << "15" << "is below the stimulator's lowest frequency, 20 Hz";
+        QTest::newRow("modulated pulse width above the stimulator's, from the file")
+            << 3 << "stimPulseWidthSpin" << "" << "is above the stimulator's longest pulse width, 400 µs";
+    }
+
+    /// The fixed pulse width, current and frequency accept what the stimulator makes and the envelope allows; a value
+    /// outside is kept, flagged in red naming the limit, and blocks the run; a limit moved to admit it accepts it.
+    void fixedFieldsFollowTheStimulatorAndTheEnvelope()
+    {
+        QFETCH(int, setup);
+        QFETCH(QString, field);
+        QFETCH(QString, typed);
+        QFETCH(QString, named);
+        eenm::StimulationSettings st;
+        double kept = 0.0;
+        QString limitField, admitting;
+        switch (setup) {
+        case 0:
+            st.stimulator.modulation = eenm::Modulation::Amplitude;
+            st.envelope.maxPulseWidthUs = 250.0;
+            kept = st.stimulator.pulseWidthUs = 300.0;
+            limitField = QStringLiteral("stimMaxPulseWidthSpin");
+            admitting = QStringLiteral("350");
+            break;
+        case 1:
+            st.envelope.maxCurrentMa = 60.0;
+            kept = 70.0;
+            limitField = QStringLiteral("stimMaxCurrentSpin");
+            admitting = QStringLiteral("80");
+            break;
+        case 2: st.stimulator.frequencyMinHz = 20.0; kept = 15.0; break;
+        default:
+            st.stimulator.pulseWidthMaxUs = 400.0;
+            kept = st.stimulator.pulseWidthUs = 450.0;
+            break;
+        }
+        EenmTab tab;
+        tab.resize(1280, 800);
+        tab.show();
+        StimulationView *view = shownView(tab);
+        QVERIFY(view);
+        eenm::StudySpec spec = tab.studySpec();
+        spec.stimulation = st;
+        tab.setStudySpec(spec);
+        auto *box = view->findChild<widgets::CheckedSpinBox *>(field);
+        QVERIFY(box);
+        QVERIFY(view->isAcceptable() == !typed.isEmpty());
+        if (!typed.isEmpty())
+            test::typeInto(box, typed);
+        QVERIFY(!box->isAcceptable());
+        QCOMPARE(box->property("invalid").toBool(), true); // red
+        QVERIFY2(box->problem() && box->problem()->contains(named), qPrintable(box->problem().value_or(QString())));
+        QCOMPARE(box->entry(), QLocale().toString(kept)); // as it was: never clamped
+        QVERIFY(!view->isAcceptable());
+        QVERIFY(!view->currentRun().linearized);
+        auto *verdict = view->findChild<QLabel *>(QStringLiteral("stimVerdictLabel"));
+        QVERIFY2(verdict->text().contains(named.toHtmlEscaped()), qPrintable(verdict->text()));
+        if (typed.isEmpty()) { // the file's value stays the file's
+            const eenm::StimulationSettings got = view->settings();
+            QCOMPARE(field == QLatin1String("stimPulseWidthSpin") ? got.stimulator.pulseWidthUs : got.stimulator.currentMa, kept);
+        }
+        if (limitField.isEmpty())
+            return;
+        // the clinician widens the envelope: the same value is accepted, and runs
+        test::typeInto(view->findChild<widgets::CheckedSpinBox *>(limitField), admitting);
+        QTRY_VERIFY(box->isAcceptable());
+        QCOMPARE(box->value(), kept);
+        QVERIFY(view->isAcceptable());
+        QTRY_VERIFY(view->currentRun().law.within());
+        QVERIFY(view->currentRun().linearized.has_value());
     }
 
     void nextPatientStartsFromTheDefaults_data()

@@ -27,6 +27,12 @@ const QColor DangerColor(0xc0, 0x20, 0x20);
 std::optional<OverlayTrace> memberResponse(const RobustnessSpec &spec, const RobustnessResult &r, std::size_t index,
                                            const QString &label)
 {
+    if (r.members[index].inputMap) { // its recruitment curve: the loop with its map, as the batch ran it
+        const auto loop = memberLoop(spec, r, index);
+        if (!loop)
+            return std::nullopt;
+        return OverlayTrace{label, loop->trace.t, loop->trace.y, loop->trace.u};
+    }
     StudySpec s = spec.nominal;
     s.patient = r.members[index].patient;
     s.simulation.gainsOverride = r.gains;
@@ -122,7 +128,12 @@ QString familyDescription(const RobustnessRun &run)
                                   .arg(run.spec.gridPoints)
                                   .arg(run.result.members.size())
                             : tr("Monte Carlo, %1 patients, seed %2").arg(run.result.members.size()).arg(run.spec.seed);
-    return tr("%1 · %2").arg(ranges, how);
+    const RecruitmentSpread &c = run.spec.recruitment;
+    if (!c.any())
+        return tr("%1 · %2").arg(ranges, how);
+    const QString curve = tr("recruitment threshold ±%1 %, saturation ±%2 %, plateau ±%3 %")
+                              .arg(numberText(c.thresholdPct), numberText(c.saturationPct), numberText(c.plateauPct));
+    return tr("%1 · %2 · %3").arg(ranges, curve, how);
 }
 
 QString distributionText(const Distribution &d, int digits)

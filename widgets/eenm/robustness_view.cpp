@@ -147,7 +147,21 @@ RobustnessView::RobustnessView(QWidget *parent)
     m_seed = field(this, "robustnessSeedSpin", 0, 2147483647, 0, 1, QString(), 1, tr("Seed"));
     m_seed->setToolTip(tr("The random seed: the same seed gives the same family."));
     m_grid = field(this, "robustnessGridSpin", 1, 21, 0, 1, QString(), 5, tr("Grid points"));
-    m_grid->setToolTip(tr("Values per parameter; the grid has this number cubed patients."));
+    m_grid->setToolTip(tr("Values per parameter; the grid has this number cubed patients, times this number again for "
+                          "each recruitment spread set."));
+    const QString curveTip = tr("The controller linearizes with the nominal recruitment curve (the patient's, from "
+                                "Stimulator > Stimulation); the patients' own curves spread by this much around it.");
+    m_threshold = percentSpin(this, "robustnessThresholdSpin", tr("Threshold spread"),
+                              tr("Uncertainty of the recruitment threshold. A patient whose threshold lies above the "
+                                 "nominal one gets no force until the integrator crosses the difference. ") + curveTip);
+    m_saturation = percentSpin(this, "robustnessSaturationSpin", tr("Saturation spread"),
+                               tr("Uncertainty of the recruitment saturation: a steeper or flatter curve is a higher "
+                                  "or lower muscle gain. ") + curveTip);
+    m_plateau = percentSpin(this, "robustnessPlateauSpin", tr("Plateau spread"),
+                            tr("Uncertainty of the plateau force: a weaker patient may not reach the setpoint at "
+                               "all. ") + curveTip);
+    for (CheckedSpinBox *c : {m_threshold, m_saturation, m_plateau})
+        c->setValue(0.0);
     m_runButton = new QPushButton(tr("&Recompute now"), this);
     m_runButton->setObjectName(QStringLiteral("robustnessRunButton"));
     m_runButton->setToolTip(tr("The family is recomputed by itself after every change; this runs it again at once."));
@@ -164,8 +178,11 @@ RobustnessView::RobustnessView(QWidget *parent)
     addField(grid, 2, 1, tr("Seed:"), m_seed);
     addField(grid, 3, 1, tr("Grid points:"), m_grid);
     grid->addWidget(m_runButton, 3, 0, 1, 2);
-    // the hint on a row of its own across the whole box, not squeezed into the last column
-    grid->addWidget(m_status, 4, 0, 1, 5);
+    // the recruitment curve's spreads below; the status beside the last one (a row more would take it from the plots)
+    addField(grid, 4, 0, tr("Threshold spread:"), m_threshold);
+    addField(grid, 4, 1, tr("Saturation spread:"), m_saturation);
+    addField(grid, 5, 0, tr("Plateau spread:"), m_plateau);
+    grid->addWidget(m_status, 5, 2, 1, 3);
     grid->setColumnStretch(4, 1);
 
     m_summary = new QLabel(this);
@@ -196,9 +213,9 @@ RobustnessView::RobustnessView(QWidget *parent)
     plots->addWidget(m_envelope);
     plots->addWidget(m_scatter);
     plots->addWidget(text);
-    plots->setStretchFactor(0, 5);
-    plots->setStretchFactor(1, 4);
-    plots->setStretchFactor(2, 3);
+    plots->setStretchFactor(0, 10); // the text a little less than before the recruitment fields' row: it scrolls
+    plots->setStretchFactor(1, 8);
+    plots->setStretchFactor(2, 5);
 
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -206,11 +223,13 @@ RobustnessView::RobustnessView(QWidget *parent)
     layout->addWidget(plots, 1);
 
     m_live = new LiveRun(DebounceMs, this);
+    m_state = std::make_unique<LiveViewState>(*this, *m_live, m_results);
     connect(m_live, &LiveRun::due, this, &RobustnessView::run);
     connect(m_runButton, &QPushButton::clicked, this, &RobustnessView::run);
     connect(m_sampling, &QComboBox::currentIndexChanged, this, &RobustnessView::updateSampling);
     updateSampling();
-    for (CheckedSpinBox *s : {m_beta, m_xi, m_wn, m_samples, m_seed, m_grid}) { // a wrong entry too: refused
+    for (CheckedSpinBox *s : {m_beta, m_xi, m_wn, m_samples, m_seed, m_grid, m_threshold, m_saturation, m_plateau}) {
+        // a wrong entry too: refused
         connect(s, &QDoubleSpinBox::valueChanged, this, &RobustnessView::schedule);
         connect(s, &CheckedSpinBox::entryEdited, this, &RobustnessView::schedule);
     }
@@ -251,6 +270,13 @@ void RobustnessView::setGrid(int points)
     m_grid->setValue(points);
 }
 
+void RobustnessView::setRecruitmentSpread(double thresholdPct, double saturationPct, double plateauPct)
+{
+    m_threshold->setValue(thresholdPct);
+    m_saturation->setValue(saturationPct);
+    m_plateau->setValue(plateauPct);
+}
+
 RobustnessSpec RobustnessView::robustnessSpec() const
 {
     const StudySpec nominal = m_provider ? m_provider() : StudySpec{};
@@ -259,19 +285,14 @@ RobustnessSpec RobustnessView::robustnessSpec() const
     s.samples = int(m_samples->value());
     s.seed = std::uint64_t(m_seed->value());
     s.gridPoints = int(m_grid->value());
+    s.recruitment = {m_threshold->value(), m_saturation->value(), m_plateau->value()};
     return s;
 }
 
 void RobustnessView::nominalChanged(const StudySpec &spec)
 {
-    const QString key = nominalKey(spec);
-    if (key == m_nominalKey && (m_running || m_run))
-        return; // designed again on the same study: what is shown (or computing) is still its
-    m_nominalKey = key;
-    const bool wasCurrent = m_current;
-    m_current = m_run && nominalKey(m_run->spec.nominal) == m_nominalKey;
-    schedule();
-    if (!isVisible() && m_run && wasCurrent && !m_current)
+    const auto runKey = m_run ? std::optional<QString>(nominalKey(m_run->spec.nominal)) : std::nullopt;
+    if (m_state->nominalChanged(nominalKey(spec), runKey) == LiveViewState::Nominal::OutOfDate)
         m_status->setText(tr("The patient or the design changed since this run: it is simulated again when this "
                              "view is shown. The report leaves an out-of-date run out."));
 }
@@ -279,40 +300,29 @@ void RobustnessView::nominalChanged(const StudySpec &spec)
 void RobustnessView::showEvent(QShowEvent *event)
 {
     QWidget::showEvent(event);
-    if (m_dirty || (!m_run && !m_running))
-        schedule();
+    m_state->shown(m_run.has_value());
 }
 
 void RobustnessView::schedule()
 {
-    setStale(true);
-    if (!isVisible()) { // nothing computed for a hidden view: it is when shown
-        m_dirty = true;
-        if (m_running) {
-            m_live->drop();
-            m_running = false;
-        }
-        return;
-    }
-    m_live->schedule();
+    m_state->schedule(m_run.has_value());
 }
 
 void RobustnessView::setStale(bool stale)
 {
-    m_stale = stale;
-    m_results->setEnabled(!stale || !m_run); // the last run greyed until the new one replaces it
+    m_state->setStale(stale, m_run.has_value());
 }
 
 QStringList RobustnessView::problems() const
 {
-    return problemsOf({m_beta, m_xi, m_wn, m_samples, m_seed, m_grid});
+    return problemsOf({m_beta, m_xi, m_wn, m_samples, m_seed, m_grid, m_threshold, m_saturation, m_plateau});
 }
 
 void RobustnessView::run()
 {
     m_live->drop(); // a run still going is of older inputs: whatever it hands over is dropped
-    m_dirty = false;
-    m_running = false;
+    m_state->dirty = false;
+    m_state->running = false;
     setStale(true);
     if (const QStringList wrong = problems(); !wrong.isEmpty()) {
         m_status->setText(redText(tr("Not computed: %1 Correct the red fields.").arg(wrong.join(QLatin1Char(' ')))));
@@ -325,11 +335,13 @@ void RobustnessView::run()
     if (spec.sampling == FamilySampling::MonteCarlo && spec.samples > PreviewPatients) {
         preview = spec;
         preview->samples = PreviewPatients;
-    } else if (spec.sampling == FamilySampling::Grid && spec.gridPoints * spec.gridPoints * spec.gridPoints > PreviewPatients) {
+    } else if (const int axes = 3 + (spec.recruitment.thresholdPct > 0.0) + (spec.recruitment.saturationPct > 0.0) +
+                                (spec.recruitment.plateauPct > 0.0);
+               spec.sampling == FamilySampling::Grid && std::pow(double(spec.gridPoints), axes) > PreviewPatients) {
         preview = spec;
-        preview->gridPoints = int(std::floor(std::cbrt(double(PreviewPatients)) + 1e-9));
+        preview->gridPoints = int(std::floor(std::pow(double(PreviewPatients), 1.0 / axes) + 1e-9));
     }
-    m_running = true;
+    m_state->running = true;
     if (!preview)
         m_status->setText(tr("Simulating the family…"));
     else if (preview->sampling == FamilySampling::Grid)
@@ -355,7 +367,7 @@ void RobustnessView::run()
 void RobustnessView::showRun(RobustnessRun run, bool preview)
 {
     if (!preview || !run.result.ok())
-        m_running = false;
+        m_state->running = false;
     if (!run.result.ok()) {
         m_status->setText(QStringLiteral("<span style=\"color:#c02020\">%1</span>").arg(run.result.error.toHtmlEscaped()));
         m_run.reset();
@@ -371,7 +383,7 @@ void RobustnessView::showRun(RobustnessRun run, bool preview)
     m_run = std::move(run);
     m_preview = preview;
     const RobustnessResult &r = m_run->result;
-    m_current = m_nominalKey.isEmpty() || nominalKey(m_run->spec.nominal) == m_nominalKey;
+    m_state->current = m_state->nominalKey.isEmpty() || nominalKey(m_run->spec.nominal) == m_state->nominalKey;
     if (preview && m_run->spec.sampling == FamilySampling::Grid)
         m_status->setText(tr("A coarser grid of %1 patients shown (simulated in %2 ms); simulating the whole family…")
                               .arg(r.members.size())
@@ -386,6 +398,7 @@ void RobustnessView::showRun(RobustnessRun run, bool preview)
     s += tr("Meeting the specification: <b>%1 %</b>").arg(QLocale().toString(r.shareMeetingSpec * 100.0, 'f', 1)) + QStringLiteral("<br>");
     s += tr("Unstable or never settling: %1").arg(r.unstable) + QStringLiteral("<br>");
     s += tr("D/A wrap-around: %1").arg(r.dacWrapPlants) + QStringLiteral("<br>");
+    s += tr("Never reaching the setpoint: %1").arg(r.neverReachSetpoint) + QStringLiteral("<br>");
     s += tr("Gains: Kp = %1, Ki = %2, Kd = %3")
              .arg(numberText(r.gains.kp), numberText(r.gains.ki), numberText(r.gains.kd)) +
          QStringLiteral("<br><br>");
@@ -478,6 +491,7 @@ FatigueView::FatigueView(QWidget *parent)
     layout->addWidget(box);
     layout->addWidget(plots, 1);
     m_live = new LiveRun(DebounceMs, this);
+    m_state = std::make_unique<LiveViewState>(*this, *m_live, m_results);
     connect(m_live, &LiveRun::due, this, &FatigueView::run);
     connect(m_runButton, &QPushButton::clicked, this, &FatigueView::run);
     for (CheckedSpinBox *s : {m_final, m_time, m_duration}) {
@@ -494,16 +508,12 @@ FatigueView::FatigueView(QWidget *parent)
     guardWheelIn(this); // the wheel only when focused, also where the view is used on its own
 }
 
+FatigueView::~FatigueView() = default;
+
 void FatigueView::nominalChanged(const StudySpec &spec)
 {
-    const QString key = nominalKey(spec);
-    if (key == m_nominalKey && (m_running || m_run))
-        return; // designed again on the same study
-    m_nominalKey = key;
-    const bool wasCurrent = m_current;
-    m_current = m_run && nominalKey(m_run->spec.nominal) == m_nominalKey;
-    schedule();
-    if (!isVisible() && m_run && wasCurrent && !m_current)
+    const auto runKey = m_run ? std::optional<QString>(nominalKey(m_run->spec.nominal)) : std::nullopt;
+    if (m_state->nominalChanged(nominalKey(spec), runKey) == LiveViewState::Nominal::OutOfDate)
         m_status->setText(tr("The patient or the design changed since this run: it is simulated again when this "
                              "view is shown. The report leaves an out-of-date run out."));
 }
@@ -511,28 +521,17 @@ void FatigueView::nominalChanged(const StudySpec &spec)
 void FatigueView::showEvent(QShowEvent *event)
 {
     QWidget::showEvent(event);
-    if (m_dirty || (!m_run && !m_running))
-        schedule();
+    m_state->shown(m_run.has_value());
 }
 
 void FatigueView::schedule()
 {
-    setStale(true);
-    if (!isVisible()) {
-        m_dirty = true;
-        if (m_running) {
-            m_live->drop();
-            m_running = false;
-        }
-        return;
-    }
-    m_live->schedule();
+    m_state->schedule(m_run.has_value());
 }
 
 void FatigueView::setStale(bool stale)
 {
-    m_stale = stale;
-    m_results->setEnabled(!stale || !m_run);
+    m_state->setStale(stale, m_run.has_value());
 }
 
 std::optional<FatigueSpec> FatigueView::fatigueSpec(QString *error) const
@@ -558,8 +557,8 @@ std::optional<FatigueSpec> FatigueView::fatigueSpec(QString *error) const
 void FatigueView::run()
 {
     m_live->drop();
-    m_dirty = false;
-    m_running = false;
+    m_state->dirty = false;
+    m_state->running = false;
     setStale(true);
     QString error;
     const auto spec = fatigueSpec(&error);
@@ -567,7 +566,7 @@ void FatigueView::run()
         m_status->setText(QStringLiteral("<span style=\"color:#c02020\">%1</span>").arg(error.toHtmlEscaped()));
         return;
     }
-    m_running = true;
+    m_state->running = true;
     m_status->setText(tr("Simulating the session…"));
     const FatigueSpec f = *spec;
     m_live->start([this, f](const std::atomic<bool> &cancelled, const LiveRun::Deliver &deliver) {
@@ -580,7 +579,7 @@ void FatigueView::run()
 
 void FatigueView::showRun(FatigueRun run)
 {
-    m_running = false;
+    m_state->running = false;
     if (!run.result.ok()) {
         m_status->setText(QStringLiteral("<span style=\"color:#c02020\">%1</span>").arg(run.result.error.toHtmlEscaped()));
         m_run.reset();
@@ -590,7 +589,7 @@ void FatigueView::showRun(FatigueRun run)
         return;
     }
     m_run = std::move(run);
-    m_current = m_nominalKey.isEmpty() || nominalKey(m_run->spec.nominal) == m_nominalKey;
+    m_state->current = m_state->nominalKey.isEmpty() || nominalKey(m_run->spec.nominal) == m_state->nominalKey;
     m_status->setText(tr("Session of %1 s simulated in %2 ms.")
                           .arg(numberText(m_run->spec.durationS))
                           .arg(QLocale().toString(m_run->elapsedMs, 'f', 0)));

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "widgets/eenm/robustness_plots.h"
+#include "widgets/live_run.h"
 
 #include <QWidget>
 
@@ -19,7 +20,6 @@ class QTextBrowser;
 namespace rehab::widgets {
 
 class CheckedSpinBox;
-class LiveRun;
 class ResponsePlot;
 
 class RobustnessView : public QWidget {
@@ -38,15 +38,17 @@ public:
     void setRanges(double betaPct, double xiPct, double wnPct);
     void setMonteCarlo(int samples, std::uint64_t seed);
     void setGrid(int points);
+    /// The spreads of the patients' recruitment curves around the nominal one (percent; 0: none).
+    void setRecruitmentSpread(double thresholdPct, double saturationPct, double plateauPct);
 
-    bool isRunning() const { return m_running; }
+    bool isRunning() const { return m_state->running; }
     /// Grey: what is shown is not (yet) the current study's and fields'.
-    bool isStale() const { return m_stale; }
+    bool isStale() const { return m_state->stale; }
     /// True while the first PreviewPatients of the family are shown and the whole family is still computing.
     bool isPreview() const { return m_run && m_preview; }
     /// The last run of the whole family, when it was made on the current nominal study and fields (never a greyed
     /// one, never the preview).
-    const RobustnessRun *currentRun() const { return m_run && m_current && !m_stale && !m_preview ? &*m_run : nullptr; }
+    const RobustnessRun *currentRun() const { return m_run && m_state->current && !m_state->stale && !m_preview ? &*m_run : nullptr; }
     const RobustnessRun *lastRun() const { return m_run ? &*m_run : nullptr; }
     ResponsePlot *envelopePlot() const { return m_envelope; }
     ResponsePlot *scatterPlot() const { return m_scatter; }
@@ -84,6 +86,9 @@ private:
     CheckedSpinBox *m_samples = nullptr;
     CheckedSpinBox *m_seed = nullptr;
     CheckedSpinBox *m_grid = nullptr;
+    CheckedSpinBox *m_threshold = nullptr;
+    CheckedSpinBox *m_saturation = nullptr;
+    CheckedSpinBox *m_plateau = nullptr;
     QPushButton *m_runButton = nullptr;
     QLabel *m_status = nullptr;
     QLabel *m_summary = nullptr;
@@ -93,18 +98,15 @@ private:
     ResponsePlot *m_scatter = nullptr;
     LiveRun *m_live = nullptr;
     std::optional<RobustnessRun> m_run;
-    QString m_nominalKey;
-    bool m_current = false;
-    bool m_running = false;
+    std::unique_ptr<LiveViewState> m_state; ///< the live-recompute shape the Fatigue view shares
     bool m_preview = false;
-    bool m_dirty = true; ///< the inputs changed while the view was hidden
-    bool m_stale = true;
 };
 
 class FatigueView : public QWidget {
     Q_OBJECT
 public:
     explicit FatigueView(QWidget *parent = nullptr);
+    ~FatigueView() override;
 
     void setSpecProvider(std::function<eenm::StudySpec()> provider) { m_provider = std::move(provider); }
     void nominalChanged(const eenm::StudySpec &spec);
@@ -112,10 +114,10 @@ public:
     /// The scenario as the controls give it; the error when the setpoint steps cannot be read.
     /// A field holding a wrong entry is an error too.
     std::optional<eenm::FatigueSpec> fatigueSpec(QString *error = nullptr) const;
-    bool isRunning() const { return m_running; }
-    bool isStale() const { return m_stale; }
+    bool isRunning() const { return m_state->running; }
+    bool isStale() const { return m_state->stale; }
     /// The last run, when it was made on the current nominal study and fields (never a greyed one).
-    const FatigueRun *currentRun() const { return m_run && m_current && !m_stale ? &*m_run : nullptr; }
+    const FatigueRun *currentRun() const { return m_run && m_state->current && !m_state->stale ? &*m_run : nullptr; }
     const FatigueRun *lastRun() const { return m_run ? &*m_run : nullptr; }
     ResponsePlot *forcePlot() const { return m_force; }
     ResponsePlot *stimulusPlot() const { return m_stimulus; }
@@ -154,11 +156,7 @@ private:
     ResponsePlot *m_beta = nullptr;
     LiveRun *m_live = nullptr;
     std::optional<FatigueRun> m_run;
-    QString m_nominalKey;
-    bool m_current = false;
-    bool m_running = false;
-    bool m_dirty = true;
-    bool m_stale = true;
+    std::unique_ptr<LiveViewState> m_state;
 };
 
 /// A key that changes whenever anything the design or the simulation depends on changes.

@@ -21,6 +21,9 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <cmath>
+
 namespace rehab::widgets {
 
 using namespace rehab::eenm;
@@ -300,6 +303,7 @@ void StimulationView::setSettings(const StimulationSettings &s)
                                        QSignalBlocker(m_slew)};
     m_base = s;
     m_edited.clear();
+    followLimits(s); // before the values: a file's value outside the ranges is shown flagged, never clamped
     m_modulation->setCurrentIndex(m_modulation->findData(modulationKey(s.stimulator.modulation)));
     m_shape->setCurrentIndex(m_shape->findData(recruitmentShapeKey(s.recruitment.shape)));
     // kept and flagged, never clamped or rounded: a value the field cannot hold stays the file's
@@ -366,10 +370,43 @@ void StimulationView::showEvent(QShowEvent *event)
         recompute();
 }
 
+void StimulationView::followLimits(const StimulationSettings &s)
+{
+    const StimulatorSpec &st = s.stimulator;
+    const SafetyEnvelope &e = s.envelope;
+    struct Limit {
+        CheckedSpinBox *field;
+        Modulation modulation;
+        double lo, hi, envelopeMax;
+        const char *loName, *hiName, *envelopeName;
+    };
+    const Limit limits[] = {
+        {m_pw, Modulation::PulseWidth, st.pulseWidthMinUs, st.pulseWidthMaxUs, e.maxPulseWidthUs,
+         QT_TR_NOOP("the stimulator's shortest pulse width"), QT_TR_NOOP("the stimulator's longest pulse width"),
+         QT_TR_NOOP("the safety envelope's largest pulse width")},
+        {m_current, Modulation::Amplitude, st.currentMinMa, st.currentMaxMa, e.maxCurrentMa,
+         QT_TR_NOOP("the stimulator's smallest current"), QT_TR_NOOP("the stimulator's largest current"),
+         QT_TR_NOOP("the safety envelope's largest current")},
+        {m_frequency, Modulation::Frequency, st.frequencyMinHz, st.frequencyMaxHz, e.maxFrequencyHz,
+         QT_TR_NOOP("the stimulator's lowest frequency"), QT_TR_NOOP("the stimulator's highest frequency"),
+         QT_TR_NOOP("the safety envelope's largest frequency")},
+    };
+    for (const Limit &l : limits) {
+        if (!(l.lo > 0.0) || !(l.hi >= l.lo) || !std::isfinite(l.hi))
+            continue; // an invalid stimulator: its own error says so, the field keeps its range
+        // the modulated parameter's fixed value is not used; the law's largest pulse is checked against the envelope
+        const bool envelopeFirst = st.modulation != l.modulation && l.envelopeMax > 0.0 && l.envelopeMax < l.hi;
+        // (an envelope below the stimulator's smallest value leaves that one value, named by the envelope)
+        l.field->setLimits(l.lo, envelopeFirst ? std::max(l.lo, l.envelopeMax) : l.hi, tr(l.loName),
+                           tr(envelopeFirst ? l.envelopeName : l.hiName));
+    }
+}
+
 void StimulationView::recompute()
 {
     m_dirty = false;
     const StimulationSettings s = settings();
+    followLimits(s);
     m_run = {};
     if (!isAcceptable()) { // an entry the field cannot use: nothing checked, nothing simulated
         m_run.error = tr("Not checked: these entries cannot be used. %1").arg(problems().join(QLatin1Char(' ')));

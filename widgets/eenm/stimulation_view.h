@@ -79,6 +79,9 @@ protected:
     void resizeEvent(QResizeEvent *event) override;
 
 private:
+    /// The fixed pulse width, current and frequency fields accept the stimulator's range, and, for a parameter the
+    /// law does not modulate, no more than the safety envelope's limit (a value outside stays, flagged, naming it).
+    void followLimits(const eenm::StimulationSettings &s);
     void showRun();
     void edited(QObject *field);
     QList<CheckedSpinBox *> fields() const;

@@ -76,8 +76,19 @@ void robustnessSection(PageFlow &flow, const RobustnessRun &run)
         {tr("Ranges"), tr("β %1 .. %2 N·s, ξ %3 .. %4, ωn %5 .. %6 rad/s")
                            .arg(num(run.spec.beta.lo, 4), num(run.spec.beta.hi, 4), num(run.spec.xi.lo, 4),
                                 num(run.spec.xi.hi, 4), num(run.spec.wn.lo, 4), num(run.spec.wn.hi, 4))},
+        {tr("Recruitment curve"),
+         r.recruitmentSpread.any()
+             ? tr("threshold %1 µC ±%2 %, saturation %3 µC ±%4 %, plateau %5 N ±%6 % (the controller linearizes with "
+                  "the nominal curve)")
+                   .arg(num(r.nominalRecruitment.thresholdUc, 4), num(r.recruitmentSpread.thresholdPct, 3),
+                        num(r.nominalRecruitment.saturationUc, 4), num(r.recruitmentSpread.saturationPct, 3),
+                        num(r.nominalRecruitment.maxForceN, 4), num(r.recruitmentSpread.plateauPct, 3))
+             : tr("no spread: every patient has the nominal curve (threshold %1 µC, saturation %2 µC, plateau %3 N)")
+                   .arg(num(r.nominalRecruitment.thresholdUc, 4), num(r.nominalRecruitment.saturationUc, 4),
+                        num(r.nominalRecruitment.maxForceN, 4))},
         {tr("Share meeting the specification"), tr("%1 %").arg(QLocale().toString(r.shareMeetingSpec * 100.0, 'f', 1))},
         {tr("Unstable or never settling"), QString::number(r.unstable)},
+        {tr("Never reaching the setpoint"), QString::number(r.neverReachSetpoint)},
         {tr("D/A wrap-around"), QString::number(r.dacWrapPlants)},
         {tr("Settling time [s]"), distributionText(r.settlingTimeS)},
         {tr("Overshoot [%]"), distributionText(r.overshootPct, 3)},
