@@ -326,11 +326,17 @@ private slots:
         QVERIFY(!box->isAcceptable());
         QCOMPARE(box->property("invalid").toBool(), true); // red
         QVERIFY2(box->problem() && box->problem()->contains(named), qPrintable(box->problem().value_or(QString())));
+        QVERIFY2(box->problem()->startsWith(field == QLatin1String("stimPulseWidthSpin") ? QStringLiteral("Pulse width: ")
+                                            : field == QLatin1String("stimCurrentSpin") ? QStringLiteral("Current: ")
+                                                                                        : QStringLiteral("Frequency: ")),
+                 qPrintable(*box->problem())); // the field's label, not its object name
         QCOMPARE(box->entry(), QLocale().toString(kept)); // as it was: never clamped
         QVERIFY(!view->isAcceptable());
         QVERIFY(!view->currentRun().linearized);
         auto *verdict = view->findChild<QLabel *>(QStringLiteral("stimVerdictLabel"));
         QVERIFY2(verdict->text().contains(named.toHtmlEscaped()), qPrintable(verdict->text()));
+        if (const QString dir = qEnvironmentVariable("REHAB_GRAB_DIR"); !dir.isEmpty()) // for a person to look at
+            QVERIFY(tab.grab().save(QStringLiteral("%1/stimulation_flagged_%2.png").arg(dir).arg(setup)));
         if (typed.isEmpty()) { // the file's value stays the file's
             const eenm::StimulationSettings got = view->settings();
             QCOMPARE(field == QLatin1String("stimPulseWidthSpin") ? got.stimulator.pulseWidthUs : got.stimulator.currentMa, kept);

@@ -178,11 +178,13 @@ RobustnessView::RobustnessView(QWidget *parent)
     addField(grid, 2, 1, tr("Seed:"), m_seed);
     addField(grid, 3, 1, tr("Grid points:"), m_grid);
     grid->addWidget(m_runButton, 3, 0, 1, 2);
-    // the recruitment curve's spreads below; the status beside the last one (a row more would take it from the plots)
+    // the recruitment curve's spreads below; rows closer together, so that the plots keep their height
     addField(grid, 4, 0, tr("Threshold spread:"), m_threshold);
     addField(grid, 4, 1, tr("Saturation spread:"), m_saturation);
     addField(grid, 5, 0, tr("Plateau spread:"), m_plateau);
-    grid->addWidget(m_status, 5, 2, 1, 3);
+    grid->setVerticalSpacing(2);
+    // the hint on a row of its own across the whole box, not squeezed into the last column
+    grid->addWidget(m_status, 6, 0, 1, 5);
     grid->setColumnStretch(4, 1);
 
     m_summary = new QLabel(this);

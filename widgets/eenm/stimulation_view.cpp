@@ -115,6 +115,8 @@ StimulationView::StimulationView(QWidget *parent)
         CheckedSpinBox *s = makeSpinBox(this, name, min, max, decimals, step, suffix);
         s->setValue(value);
         s->setToolTip(tip);
+        // named in the messages as its label says (the form is nested: the field cannot find its label itself)
+        s->setAccessibleName(QString(label).remove(QLatin1Char('&')).remove(QLatin1Char(':')).trimmed());
         (into ? into : form)->addRow(label, s);
         connect(s, &QDoubleSpinBox::valueChanged, this, [this, s] { edited(s); });
         connect(s, &CheckedSpinBox::entryEdited, this, [this, s] { edited(s); }); // a wrong entry too: it blocks
