@@ -207,6 +207,18 @@
         <source>%1: sensitivity peak %2 (above %3): disturbances near %4 rad/s are amplified and the loop is close to unstable.</source>
         <translation>%1: pico de sensibilidade %2 (acima de %3): perturbações perto de %4 rad/s são amplificadas e a malha está perto da instabilidade.</translation>
     </message>
+    <message>
+        <source>The plant input map's gain must be a finite number of 0 or more (got %1).</source>
+        <translation>O ganho do mapa de entrada da planta deve ser um número finito de 0 ou mais (recebido %1).</translation>
+    </message>
+    <message>
+        <source>The plant input map's offset must be a finite number of volts.</source>
+        <translation>O deslocamento do mapa de entrada da planta deve ser um número finito de volts.</translation>
+    </message>
+    <message>
+        <source>The plant input map's limits must be above 0 V.</source>
+        <translation>Os limites do mapa de entrada da planta devem ser maiores que 0 V.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::device</name>
@@ -1453,6 +1465,46 @@
     <message>
         <source>the largest energy per pulse %1 mJ is above the %2 mJ that IEC 60601-2-10 allows; it can be lowered, never raised</source>
         <translation>a maior energia por pulso, %1 mJ, está acima dos %2 mJ que a IEC 60601-2-10 permite; ela pode ser reduzida, nunca aumentada</translation>
+    </message>
+    <message>
+        <source>threshold</source>
+        <translation>limiar</translation>
+    </message>
+    <message>
+        <source>saturation</source>
+        <translation>saturação</translation>
+    </message>
+    <message>
+        <source>plateau</source>
+        <translation>platô</translation>
+    </message>
+    <message>
+        <source>A patient's recruitment curve of the family is invalid (%1): narrow the curve's spreads.</source>
+        <translation>A curva de recrutamento de um paciente da família é inválida (%1): reduza as dispersões da curva.</translation>
+    </message>
+    <message>
+        <source>The recruitment curve's spread is modelled for the piecewise-linear curve only; set the curve's shape to piecewise linear, or its spreads to 0 %.</source>
+        <translation>A dispersão da curva de recrutamento é modelada apenas para a curva linear por partes; use a forma linear por partes, ou dispersões de 0 %.</translation>
+    </message>
+    <message>
+        <source>The nominal patient's beta must be above 0.</source>
+        <translation>O beta do paciente nominal deve ser maior que 0.</translation>
+    </message>
+    <message>
+        <source>In frequency modulation the fixed pulse must be above the nominal recruitment threshold.</source>
+        <translation>Na modulação em frequência, o pulso fixo deve estar acima do limiar de recrutamento nominal.</translation>
+    </message>
+    <message>
+        <source>The recruitment curve's spreads must be from 0 to below 100 % (got %L1 %).</source>
+        <translation>As dispersões da curva de recrutamento devem ir de 0 a menos de 100 % (recebido %L1 %).</translation>
+    </message>
+    <message>
+        <source>DANGER: %1 of %2 patients never come within %L3 % of the setpoint in the %L4 s run: force is lost where the patient's recruitment threshold lies above the curve the controller linearizes with (a residual deadband the integrator must cross), or at the patient's plateau. Identify this patient's recruitment curve before stimulating.</source>
+        <translation>PERIGO: %1 de %2 pacientes nunca chegam a %L3 % da referência nos %L4 s simulados: a força se perde onde o limiar de recrutamento do paciente fica acima da curva com que o controlador lineariza (uma zona morta residual que o integrador precisa vencer), ou no platô do paciente. Identifique a curva de recrutamento deste paciente antes de estimular.</translation>
+    </message>
+    <message>
+        <source>DANGER: %1 of %2 patients never come within %L3 % of the setpoint in the %L4 s run.</source>
+        <translation>PERIGO: %1 de %2 pacientes nunca chegam a %L3 % da referência nos %L4 s simulados.</translation>
     </message>
 </context>
 <context>
@@ -4197,6 +4249,26 @@
         <source>Not simulated</source>
         <translation>Não simulado</translation>
     </message>
+    <message>
+        <source>recruitment threshold ±%1 %, saturation ±%2 %, plateau ±%3 %</source>
+        <translation>limiar de recrutamento ±%1 %, saturação ±%2 %, platô ±%3 %</translation>
+    </message>
+    <message>
+        <source>%1 · %2 · %3</source>
+        <translation>%1 · %2 · %3</translation>
+    </message>
+    <message>
+        <source>threshold %1 µC ±%2 %, saturation %3 µC ±%4 %, plateau %5 N ±%6 % (the controller linearizes with the nominal curve)</source>
+        <translation>limiar %1 µC ±%2 %, saturação %3 µC ±%4 %, platô %5 N ±%6 % (o controlador lineariza com a curva nominal)</translation>
+    </message>
+    <message>
+        <source>no spread: every patient has the nominal curve (threshold %1 µC, saturation %2 µC, plateau %3 N)</source>
+        <translation>sem dispersão: todos os pacientes têm a curva nominal (limiar %1 µC, saturação %2 µC, platô %3 N)</translation>
+    </message>
+    <message>
+        <source>Never reaching the setpoint</source>
+        <translation>Nunca alcançam a referência</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets::ChairPanel</name>
@@ -4522,6 +4594,14 @@
     <message>
         <source>%1: %2 has more than %3 decimals.</source>
         <translation>%1: %2 tem mais de %3 casas decimais.</translation>
+    </message>
+    <message>
+        <source>%1: %2 is below %3, %4%5.</source>
+        <translation>%1: %2 está abaixo de %3, %4%5.</translation>
+    </message>
+    <message>
+        <source>%1: %2 is above %3, %4%5.</source>
+        <translation>%1: %2 está acima de %3, %4%5.</translation>
     </message>
 </context>
 <context>
@@ -7318,10 +7398,6 @@
         <translation>Semente:</translation>
     </message>
     <message>
-        <source>Values per parameter; the grid has this number cubed patients.</source>
-        <translation>Valores por parâmetro; a grade tem este número ao cubo de pacientes.</translation>
-    </message>
-    <message>
         <source>Grid points:</source>
         <translation>Pontos da grade:</translation>
     </message>
@@ -7432,6 +7508,54 @@
     <message>
         <source>First %1 patients shown (simulated in %2 ms); simulating the whole family…</source>
         <translation>Primeiros %1 pacientes mostrados (simulados em %2 ms); simulando a família inteira…</translation>
+    </message>
+    <message>
+        <source>Values per parameter; the grid has this number cubed patients, times this number again for each recruitment spread set.</source>
+        <translation>Valores por parâmetro; a grade tem este número ao cubo de pacientes, vezes este número de novo para cada dispersão de recrutamento definida.</translation>
+    </message>
+    <message>
+        <source>The controller linearizes with the nominal recruitment curve (the patient's, from Stimulator &gt; Stimulation); the patients' own curves spread by this much around it.</source>
+        <translation>O controlador lineariza com a curva de recrutamento nominal (a do paciente, em Estimulador &gt; Estimulação); as curvas próprias dos pacientes se dispersam isto em torno dela.</translation>
+    </message>
+    <message>
+        <source>Threshold spread</source>
+        <translation>Dispersão do limiar</translation>
+    </message>
+    <message>
+        <source>Uncertainty of the recruitment threshold. A patient whose threshold lies above the nominal one gets no force until the integrator crosses the difference. </source>
+        <translation>Incerteza do limiar de recrutamento. Um paciente cujo limiar fica acima do nominal não recebe força até que o integrador vença a diferença. </translation>
+    </message>
+    <message>
+        <source>Saturation spread</source>
+        <translation>Dispersão da saturação</translation>
+    </message>
+    <message>
+        <source>Uncertainty of the recruitment saturation: a steeper or flatter curve is a higher or lower muscle gain. </source>
+        <translation>Incerteza da saturação de recrutamento: uma curva mais íngreme ou mais plana é um ganho muscular maior ou menor. </translation>
+    </message>
+    <message>
+        <source>Plateau spread</source>
+        <translation>Dispersão do platô</translation>
+    </message>
+    <message>
+        <source>Uncertainty of the plateau force: a weaker patient may not reach the setpoint at all. </source>
+        <translation>Incerteza da força de platô: um paciente mais fraco pode nem alcançar a referência. </translation>
+    </message>
+    <message>
+        <source>Threshold spread:</source>
+        <translation>Dispersão do limiar:</translation>
+    </message>
+    <message>
+        <source>Saturation spread:</source>
+        <translation>Dispersão da saturação:</translation>
+    </message>
+    <message>
+        <source>Plateau spread:</source>
+        <translation>Dispersão do platô:</translation>
+    </message>
+    <message>
+        <source>Never reaching the setpoint: %1</source>
+        <translation>Nunca alcançam a referência: %1</translation>
     </message>
 </context>
 <context>
@@ -8667,6 +8791,42 @@
     <message>
         <source>Threshold %1 µs and saturation %2 µs at the fixed current of %3 mA.</source>
         <translation>Limiar de %1 µs e saturação de %2 µs na corrente fixa de %3 mA.</translation>
+    </message>
+    <message>
+        <source>the stimulator's shortest pulse width</source>
+        <translation>a menor largura de pulso do estimulador</translation>
+    </message>
+    <message>
+        <source>the stimulator's longest pulse width</source>
+        <translation>a maior largura de pulso do estimulador</translation>
+    </message>
+    <message>
+        <source>the safety envelope's largest pulse width</source>
+        <translation>a maior largura de pulso do envelope de segurança</translation>
+    </message>
+    <message>
+        <source>the stimulator's smallest current</source>
+        <translation>a menor corrente do estimulador</translation>
+    </message>
+    <message>
+        <source>the stimulator's largest current</source>
+        <translation>a maior corrente do estimulador</translation>
+    </message>
+    <message>
+        <source>the safety envelope's largest current</source>
+        <translation>a maior corrente do envelope de segurança</translation>
+    </message>
+    <message>
+        <source>the stimulator's lowest frequency</source>
+        <translation>a menor frequência do estimulador</translation>
+    </message>
+    <message>
+        <source>the stimulator's highest frequency</source>
+        <translation>a maior frequência do estimulador</translation>
+    </message>
+    <message>
+        <source>the safety envelope's largest frequency</source>
+        <translation>a maior frequência do envelope de segurança</translation>
     </message>
 </context>
 <context>
