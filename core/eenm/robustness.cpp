@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <random>
+#include <tuple>
 
 namespace rehab::eenm {
 
@@ -86,42 +86,35 @@ std::vector<Plant> family(const RobustnessSpec &s)
         }
         out.push_back({p, c});
     };
-    if (s.sampling == FamilySampling::Grid) {
-        const int n = std::max(1, s.gridPoints);
-        const auto axis = [](const ParameterRange &r, int points, int i) {
-            return points == 1 ? 0.5 * (r.lo + r.hi) : r.lo + (r.hi - r.lo) * i / (points - 1);
-        };
-        // the recruitment axes without a spread hold one point: the nominal curve's value
-        const int nt = s.recruitment.thresholdPct > 0.0 ? n : 1;
-        const int ns = s.recruitment.saturationPct > 0.0 ? n : 1;
-        const int nf = s.recruitment.plateauPct > 0.0 ? n : 1;
-        for (int i = 0; i < n; ++i)
-            for (int j = 0; j < n; ++j)
-                for (int k = 0; k < n; ++k)
-                    for (int a = 0; a < nt; ++a)
-                        for (int b = 0; b < ns; ++b)
-                            for (int c = 0; c < nf; ++c)
-                                make(axis(s.beta, n, i), axis(s.xi, n, j), axis(s.wn, n, k),
-                                     nt == 1 ? nominalCurve.thresholdUc : axis(threshold, nt, a),
-                                     ns == 1 ? nominalCurve.saturationUc : axis(saturation, ns, b),
-                                     nf == 1 ? nominalCurve.maxForceN : axis(plateau, nf, c));
-    } else {
-        std::mt19937_64 rng(s.seed);
-        // the curves from a stream of their own: the muscle parameters stay those drawn without a spread
-        std::mt19937_64 curveRng(s.seed ^ 0x9E3779B97F4A7C15ull);
-        std::uniform_real_distribution<double> unit(0.0, 1.0);
-        const auto draw = [&](const ParameterRange &r, double pct, double nominal) {
-            return pct > 0.0 ? r.lo + (r.hi - r.lo) * unit(curveRng) : nominal;
-        };
-        for (int i = 0; i < s.samples; ++i) {
-            const double b = s.beta.lo + (s.beta.hi - s.beta.lo) * unit(rng);
-            const double x = s.xi.lo + (s.xi.hi - s.xi.lo) * unit(rng);
-            const double w = s.wn.lo + (s.wn.hi - s.wn.lo) * unit(rng);
-            const double t = draw(threshold, s.recruitment.thresholdPct, nominalCurve.thresholdUc);
-            const double sat = draw(saturation, s.recruitment.saturationPct, nominalCurve.saturationUc);
-            const double f = draw(plateau, s.recruitment.plateauPct, nominalCurve.maxForceN);
-            make(b, x, w, t, sat, f);
+    // the recruitment axes with a spread come after the muscle's (the others hold the nominal curve's value)
+    std::vector<ParameterRange> curveAxes;
+    std::vector<int> curveAxis; // 0 threshold, 1 saturation, 2 plateau
+    for (const auto &[axis, range, pct] : {std::tuple{0, threshold, s.recruitment.thresholdPct},
+                                           std::tuple{1, saturation, s.recruitment.saturationPct},
+                                           std::tuple{2, plateau, s.recruitment.plateauPct}})
+        if (pct > 0.0) {
+            curveAxes.push_back(range);
+            curveAxis.push_back(axis);
         }
+    const auto makeWith = [&](double b, double x, double w, const double *curve) {
+        double v[3] = {nominalCurve.thresholdUc, nominalCurve.saturationUc, nominalCurve.maxForceN};
+        for (std::size_t k = 0; k < curveAxis.size(); ++k)
+            v[curveAxis[k]] = curve[k];
+        make(b, x, w, v[0], v[1], v[2]);
+    };
+    if (s.sampling == FamilySampling::Grid) { // every combination, the curve's axes turning fastest
+        std::vector<ParameterRange> ranges{s.beta, s.xi, s.wn};
+        ranges.insert(ranges.end(), curveAxes.begin(), curveAxes.end());
+        for (const std::vector<double> &v : sampleParameterFamily(ranges, s.sampling, s.gridPoints, s.samples, s.seed))
+            makeWith(v[0], v[1], v[2], v.data() + 3);
+    } else { // the curves from a stream of their own: the muscle parameters stay those drawn without a spread
+        const auto muscles = sampleParameterFamily({s.beta, s.xi, s.wn}, s.sampling, s.gridPoints, s.samples, s.seed);
+        const auto curves = curveAxes.empty()
+                                ? std::vector<std::vector<double>>(muscles.size())
+                                : sampleParameterFamily(curveAxes, s.sampling, s.gridPoints, s.samples,
+                                                        s.seed ^ 0x9E3779B97F4A7C15ull);
+        for (std::size_t i = 0; i < muscles.size(); ++i)
+            makeWith(muscles[i][0], muscles[i][1], muscles[i][2], curves[i].data());
     }
     return out;
 }

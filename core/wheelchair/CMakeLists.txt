@@ -6,10 +6,13 @@ target_sources(rehab_core PRIVATE
   drive_command.cpp
   motor_identification.cpp
   sip_puff_decoder.cpp
+  sip_puff_hpa.cpp
   drive_simulator.cpp
   motor_loop.cpp
+  motor_family.cpp
   speed_loop_margins.cpp
   dsp_budget.cpp
+  driving_profile.cpp
   chair_setup.cpp
   motion_response.cpp
   motion_recording.cpp

@@ -3,6 +3,7 @@
 #include "core/wheelchair/sip_puff_decoder.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 
 #include <cmath>
 
@@ -12,6 +13,20 @@ namespace {
 QString tr(const char *text)
 {
     return QCoreApplication::translate("rehab::wheelchair", text);
+}
+
+/// "puff" / "sip" in the user's language, inside a sentence.
+QString kindWord(PulseKind k)
+{
+    return k == PulseKind::Puff ? tr("puff") : tr("sip");
+}
+
+/// Seconds with 3 decimals in the user's language (a decimal comma in pt_BR).
+QString seconds(double s)
+{
+    QLocale loc;
+    loc.setNumberOptions(QLocale::OmitGroupSeparator);
+    return loc.toString(s, 'f', 3);
 }
 
 bool finitePositive(double v)
@@ -58,6 +73,8 @@ std::optional<QString> validateSipPuffParams(const SipPuffParams &p)
         return tr("The minimum gap must be at least 0 and shorter than the shortest pulse.");
     if (!(p.baselineTimeConstantS >= 0.0) || !std::isfinite(p.baselineTimeConstantS))
         return tr("The baseline time constant must be at least 0 s (0 turns drift tracking off).");
+    if (!(p.hardThreshold == 0.0 || (p.hardThreshold > p.threshold && p.hardThreshold <= 1.0)))
+        return tr("The hard threshold must be above the threshold and at most the full scale (1), or 0 for none.");
     return std::nullopt;
 }
 
@@ -96,12 +113,20 @@ DecodeResult decodeSipPuff(const std::vector<double> &t, const std::vector<doubl
     }
     const double on = p.threshold * p.fullScale;
     const double off = (p.threshold - p.hysteresis) * p.fullScale;
+    const double hard = p.hardThreshold * p.fullScale;
+    // The baseline follows the signal only while it is quiet: within half the release level of the baseline. Across
+    // the whole band below the release level, a long sub-threshold puff pulled the baseline up, and a sub-threshold sip
+    // right after it passed the threshold and was decoded as 'left' (12 hPa puff then 12 hPa sip, soft 13 hPa).
+    const double quiet = 0.5 * off;
     enum class State { Idle, Active, Releasing } state = State::Idle;
     PulseKind kind = PulseKind::Puff;
     double start = 0.0, end = 0.0;
+    bool hardFired = false; // this pulse already stopped the chair: it gives nothing else
     double baseline = std::abs(flow.front()) < off ? flow.front() : 0.0;
 
     auto classify = [&](double decidedAt) {
+        if (hardFired)
+            return;
         const double d = end - start;
         const std::pair<double, DriveCommand> windows[3] = {
             {p.shortS, DriveCommand::Stop},
@@ -115,21 +140,28 @@ DecodeResult decodeSipPuff(const std::vector<double> &t, const std::vector<doubl
         RejectedPulse rej{start, d, kind, {}, {}};
         if (d < p.shortS - p.toleranceS) {
             rej.code = QStringLiteral("too-short");
-            rej.reason = tr("%1 of %2 s is shorter than the shortest window (%3 s): noise or a glitch.")
-                             .arg(pulseKindKey(kind))
-                             .arg(d, 0, 'f', 3)
-                             .arg(p.shortS - p.toleranceS);
+            rej.reason = tr("A %1 of %2 s is shorter than the shortest window (%3 s): noise or a glitch.")
+                             .arg(kindWord(kind), seconds(d), seconds(p.shortS - p.toleranceS));
         } else if (d > p.longS + p.toleranceS) {
             rej.code = QStringLiteral("too-long");
-            rej.reason = tr("%1 of %2 s is longer than the longest window (%3 s).")
-                             .arg(pulseKindKey(kind))
-                             .arg(d, 0, 'f', 3)
-                             .arg(p.longS + p.toleranceS);
+            rej.reason = tr("A %1 of %2 s is longer than the longest window (%3 s).")
+                             .arg(kindWord(kind), seconds(d), seconds(p.longS + p.toleranceS));
         } else {
             rej.code = QStringLiteral("between-windows");
-            rej.reason = tr("%1 of %2 s falls between two windows.").arg(pulseKindKey(kind)).arg(d, 0, 'f', 3);
+            rej.reason = tr("A %1 of %2 s falls between two windows.").arg(kindWord(kind), seconds(d));
         }
         r.rejected.push_back(rej);
+    };
+
+    // An active pulse (of the current kind) whose |flow| passed the hard level: Stop now, once a pulse.
+    auto checkHard = [&](std::size_t i, double prevSignedX, double signedX) {
+        if (hard <= 0.0 || hardFired || !(signedX > hard))
+            return;
+        double at = i == 0 ? t[i] : std::max(start, crossing(t[i - 1], prevSignedX, t[i], signedX, hard));
+        if (!r.commands.empty()) // the previous pulse was decided on this very sample: keep the commands in order
+            at = std::max(at, r.commands.back().tS);
+        r.commands.push_back({at, DriveCommand::Stop, kind, start, at - start, true});
+        hardFired = true;
     };
 
     double prevT = t.front();
@@ -144,12 +176,15 @@ DecodeResult decodeSipPuff(const std::vector<double> &t, const std::vector<doubl
                 kind = x > on ? PulseKind::Puff : PulseKind::Sip;
                 start = i == 0 ? t[i] : crossing(prevT, std::abs(prevX), t[i], std::abs(x), on);
                 state = State::Active;
-            } else if (p.baselineTimeConstantS > 0.0 && std::abs(x) < off && i > 0) {
+                hardFired = false;
+                checkHard(i, kind == PulseKind::Puff ? prevX : -prevX, kind == PulseKind::Puff ? x : -x);
+            } else if (p.baselineTimeConstantS > 0.0 && std::abs(x) < quiet && i > 0) {
                 const double alpha = std::min(1.0, (t[i] - prevT) / p.baselineTimeConstantS);
                 baseline += alpha * (flow[i] - baseline);
             }
             break;
         case State::Active:
+            checkHard(i, prevSigned, signedX);
             if (signedX < off) {
                 end = crossing(prevT, prevSigned, t[i], signedX, off);
                 state = State::Releasing;
@@ -162,6 +197,7 @@ DecodeResult decodeSipPuff(const std::vector<double> &t, const std::vector<doubl
         case State::Releasing:
             if (signedX > on) {
                 state = State::Active; // a short dip inside the same pulse
+                checkHard(i, prevSigned, signedX);
             } else if (-signedX > on || t[i] - end >= p.minGapS) {
                 classify(t[i]);
                 state = State::Idle;
@@ -169,6 +205,8 @@ DecodeResult decodeSipPuff(const std::vector<double> &t, const std::vector<doubl
                     kind = kind == PulseKind::Puff ? PulseKind::Sip : PulseKind::Puff;
                     start = crossing(prevT, -prevSigned, t[i], -signedX, on);
                     state = State::Active;
+                    hardFired = false;
+                    checkHard(i, -prevSigned, -signedX);
                 }
             }
             break;
@@ -178,9 +216,9 @@ DecodeResult decodeSipPuff(const std::vector<double> &t, const std::vector<doubl
     }
     if (state == State::Releasing) {
         classify(t.back());
-    } else if (state == State::Active) {
+    } else if (state == State::Active && !hardFired) {
         r.rejected.push_back({start, t.back() - start, kind, QStringLiteral("unfinished"),
-                              tr("%1 still going when the recording ended at %2 s.").arg(pulseKindKey(kind)).arg(t.back())});
+                              tr("A %1 still going when the recording ended at %2 s.").arg(kindWord(kind), seconds(t.back()))});
     }
     return r;
 }

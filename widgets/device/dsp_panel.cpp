@@ -4,8 +4,10 @@
 
 #include "core/device/audit_log.h"
 #include "core/io/chair_file.h"
+#include "core/wheelchair/chair_study.h"
 #include "widgets/device/frame_console.h"
 #include "widgets/device/port_combo.h"
+#include "widgets/device/pressure_calibration.h"
 #include "widgets/plot/strip_chart.h"
 #include "widgets/spin_box.h"
 #include "widgets/wheelchair/chair_document.h"
@@ -25,6 +27,7 @@
 #include <QScrollBar>
 #include <QStackedWidget>
 #include <QStandardPaths>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -438,12 +441,28 @@ DspPanel::DspPanel(ChairDocument *document, QWidget *parent)
     th->addStretch(1);
     tv->addLayout(th);
     tv->addWidget(m_telemetryStatus);
-    auto *plots = new QGridLayout;
+    auto *plotPage = new QWidget(this);
+    auto *plots = new QGridLayout(plotPage);
+    plots->setContentsMargins(0, 0, 0, 0);
     plots->addWidget(m_leftPlot, 0, 0);
     plots->addWidget(m_rightPlot, 0, 1);
     plots->addWidget(m_dutyPlot, 1, 0);
     plots->addWidget(m_flowPlot, 1, 1);
-    tv->addLayout(plots, 1);
+    // The sip-and-puff calibration: the same telemetry's flow sensor in hPa, the thresholds on it.
+    m_calibration = new PressureCalibration(this);
+    m_calibration->setObjectName(QStringLiteral("pressureCalibration"));
+    if (m_document) {
+        const wheelchair::SipPuffParams &sp = m_document->setup().sipPuff;
+        m_calibration->setRawFullScale(sp.fullScale);
+        m_calibration->setWindows(sp);
+        m_calibration->setPressure(wheelchair::pressureThresholdsOf(sp, wheelchair::SipPuffPressure{}.sensorFullScaleHpa));
+    }
+    connect(m_calibration, &PressureCalibration::thresholdsChosen, this, &DspPanel::usePressureThresholds);
+    auto *telemetryTabs = new QTabWidget(this);
+    telemetryTabs->setObjectName(QStringLiteral("telemetryTabs"));
+    telemetryTabs->addTab(plotPage, tr("Wheels and flow"));
+    telemetryTabs->addTab(m_calibration, tr("Sip-and-puff calibration (hPa)"));
+    tv->addWidget(telemetryTabs, 1);
     tv->addWidget(m_flowBox);
 
     // --- console ---------------------------------------------------------------------------------------------
@@ -485,6 +504,8 @@ DspPanel::DspPanel(ChairDocument *document, QWidget *parent)
     connect(&m_redrawTimer, &QTimer::timeout, this, &DspPanel::redrawTelemetry);
     if (m_document)
         connect(m_document, &ChairDocument::setupChanged, this, [this] {
+            m_calibration->setRawFullScale(m_document->setup().sipPuff.fullScale);
+            m_calibration->setWindows(m_document->setup().sipPuff);
             if (m_deviceValues && m_tables->currentWidget() == m_compareTable)
                 showComparison();
         });
@@ -914,6 +935,34 @@ void DspPanel::push()
         showResult(false, tr("These parameters cannot be pushed."), tr("%1 Nothing was sent.").arg(*invalid));
         return;
     }
+    // The braking check of the profile being pushed (the active one): over its limit only with a confirmation that
+    // names the distance and the limit; "No" sends nothing.
+    const wheelchair::ChairSetup &setup = m_document->setup();
+    const wheelchair::DrivingProfile profile = wheelchair::activeProfileOf(setup);
+    const wheelchair::BrakingCheckResult braking = wheelchair::profileBrakingCheck(setup, profile);
+    if (!braking.ok()) {
+        showResult(false, tr("The braking check of profile \"%1\" failed.").arg(profile.name),
+                   tr("%1 Nothing was sent.").arg(braking.error));
+        return;
+    }
+    if (braking.overLimit()) {
+        const QString btitle = tr("Over the braking-distance limit");
+        const QString btext = tr("<p>Driving profile \"%1\": %2</p>").arg(profile.name.toHtmlEscaped(), braking.confirmationText().toHtmlEscaped());
+        bool pushAnyway = false;
+        if (m_confirm) {
+            pushAnyway = m_confirm(btitle, btext);
+        } else {
+            QMessageBox box(QMessageBox::Warning, btitle, btext, QMessageBox::Yes | QMessageBox::No, this);
+            box.setObjectName(QStringLiteral("brakingConfirmDialog"));
+            box.setTextFormat(Qt::RichText);
+            box.setDefaultButton(QMessageBox::No);
+            pushAnyway = box.exec() == QMessageBox::Yes;
+        }
+        if (!pushAnyway) {
+            emit statusMessage(tr("Push cancelled: profile \"%1\" is over its braking-distance limit; nothing was sent.").arg(profile.name));
+            return;
+        }
+    }
     const io::ChairConfig config = io::chairConfigOf(m_document->setup());
     const QString title = tr("Push to the chair?");
     const QString text = tr("<p>Write these %1 values to %2, check each answer and commit them to its flash?</p>%3"
@@ -1065,8 +1114,7 @@ void DspPanel::useChairValues()
     io::ChairConfig config = io::chairConfigOf(before);
     config.values = *m_deviceValues;
     wheelchair::ChairSetup after = io::chairSetupOf(config);
-    // Not DSP parameters: the workbench's own stay.
-    after.speeds.turnWhileMoving = before.speeds.turnWhileMoving;
+    // Not DSP parameters: the workbench's own stay. (Turning while moving is one since protocol 2.0: the chair's.)
     after.sipPuff.baselineTimeConstantS = before.sipPuff.baselineTimeConstantS;
     m_document->setSetup(after);
     emit statusMessage(tr("The workbench now has the values read from the chair."));
@@ -1128,6 +1176,18 @@ void DspPanel::addTelemetrySample(const TelemetrySample &sample)
     if (!m_hostClock.isValid())
         m_hostClock.start();
     m_recorder.add(sample, m_hostClock.nsecsElapsed() / 1e9);
+    m_calibration->addSample(sample.timeMs / 1000.0, sample.flow);
+}
+
+void DspPanel::usePressureThresholds(const wheelchair::SipPuffPressure &pressure)
+{
+    if (!m_document)
+        return;
+    wheelchair::ChairSetup s = m_document->setup();
+    s.sipPuff = wheelchair::withPressureThresholds(s.sipPuff, pressure);
+    m_document->setSetup(s);
+    emit statusMessage(tr("Sip-and-puff thresholds set from %1 hPa (soft), %2 hPa (deadband): push to send them to the chair.")
+                           .arg(number(pressure.softThresholdHpa), number(pressure.deadbandHpa)));
 }
 
 void DspPanel::redrawTelemetry()
@@ -1170,6 +1230,7 @@ void DspPanel::redrawTelemetry()
     m_dutyPlot->setSeriesData(1, m_columns.tS, m_columns.dutyRight);
     m_flowPlot->setSeriesData(0, m_columns.tS, m_columns.flow);
     m_flowPlot->setSeriesData(1, m_columns.tS, m_columns.command);
+    m_calibration->showTrace(m_columns.tS, m_columns.flow, PlotWindowS);
     for (StripChart *p : {m_leftPlot, m_rightPlot, m_dutyPlot, m_flowPlot})
         p->redraw(std::max(end, PlotWindowS), PlotWindowS);
     emit telemetryRedrawn(cost.nsecsElapsed() / 1e6);
