@@ -399,10 +399,6 @@
         <translation>apagado</translation>
     </message>
     <message>
-        <source>not a format-%1 record of %2 parameters</source>
-        <translation>não é um registro no formato %1 de %2 parâmetros</translation>
-    </message>
-    <message>
         <source>its CRC-32 does not match (a torn or damaged record)</source>
         <translation>seu CRC-32 não confere (registro incompleto ou danificado)</translation>
     </message>
@@ -437,6 +433,10 @@
     <message>
         <source>the flash does not read back what was programmed</source>
         <translation>a leitura da flash não confere com o que foi gravado</translation>
+    </message>
+    <message>
+        <source>not a format-%1 record of %2 parameters (nor a format-%3 record of %4)</source>
+        <translation>não é um registro de formato %1 com %2 parâmetros (nem um registro de formato %3 com %4)</translation>
     </message>
 </context>
 <context>
@@ -586,6 +586,10 @@
     <message>
         <source>A commit was sent: its flash holds either the previous set or the one in RAM; read the chair.</source>
         <translation>Uma gravação foi pedida: a flash guarda o conjunto anterior ou o da RAM; leia a cadeira.</translation>
+    </message>
+    <message>
+        <source>The chair's firmware speaks an older or newer protocol than this workbench's %1.%2 (it refused HELLO %1.%2). Protocol 2.0 carries the driving profile (deceleration, tremor damping, hard threshold, turning while moving); a 1.x chair cannot hold it. Update the chair's firmware to protocol %1.x, or use a workbench that speaks the chair's version.</source>
+        <translation>O firmware da cadeira fala um protocolo mais antigo ou mais novo que o %1.%2 desta bancada (recusou o HELLO %1.%2). O protocolo 2.0 leva o perfil de condução (desaceleração, amortecimento de tremor, limiar forte, girar em movimento); uma cadeira 1.x não consegue guardá-lo. Atualize o firmware da cadeira para o protocolo %1.x, ou use uma bancada que fale a versão da cadeira.</translation>
     </message>
 </context>
 <context>
@@ -1626,10 +1630,6 @@
         <translation>O "turn_while_moving" do arquivo da cadeira deve ser true ou false.</translation>
     </message>
     <message>
-        <source>The flow recording needs a "t_s" and a "flow" column (found: %1).</source>
-        <translation>O registro de fluxo precisa de uma coluna "t_s" e de uma coluna "flow" (encontradas: %1).</translation>
-    </message>
-    <message>
         <source>The flow recording has fewer than two samples.</source>
         <translation>O registro de fluxo tem menos de duas amostras.</translation>
     </message>
@@ -1708,6 +1708,42 @@
     <message>
         <source>The patient file's stimulation settings are invalid: %1</source>
         <translation>As configurações de estimulação do arquivo do paciente são inválidas: %1</translation>
+    </message>
+    <message>
+        <source>The chair file's profile %1 is not an object.</source>
+        <translation>O perfil %1 do arquivo da cadeira não é um objeto.</translation>
+    </message>
+    <message>
+        <source>The chair file's profile %1 has no "name".</source>
+        <translation>O perfil %1 do arquivo da cadeira não tem "name".</translation>
+    </message>
+    <message>
+        <source>The chair file's profile "%1": "%2" is not a number.</source>
+        <translation>Perfil "%1" do arquivo da cadeira: "%2" não é um número.</translation>
+    </message>
+    <message>
+        <source>The chair file's profile "%1": "turn_while_moving" must be true or false.</source>
+        <translation>Perfil "%1" do arquivo da cadeira: "turn_while_moving" deve ser true ou false.</translation>
+    </message>
+    <message>
+        <source>The chair file's profile "%1" has an unknown field "%2".</source>
+        <translation>O perfil "%1" do arquivo da cadeira tem um campo desconhecido "%2".</translation>
+    </message>
+    <message>
+        <source>The chair file (version 3) needs "profiles": a list of 1 to %1 driving profiles.</source>
+        <translation>O arquivo da cadeira (versão 3) precisa de "profiles": uma lista de 1 a %1 perfis de condução.</translation>
+    </message>
+    <message>
+        <source>The chair file's "%1" must be the name of one of its profiles.</source>
+        <translation>"%1" do arquivo da cadeira deve ser o nome de um dos seus perfis.</translation>
+    </message>
+    <message>
+        <source>The chair file's driving profiles: %1</source>
+        <translation>Perfis de condução do arquivo da cadeira: %1</translation>
+    </message>
+    <message>
+        <source>The flow recording needs a "t_s" column and a "flow" or "pressure_hpa" column (found: %1).</source>
+        <translation>O registro de fluxo precisa de uma coluna "t_s" e de uma coluna "flow" ou "pressure_hpa" (encontradas: %1).</translation>
     </message>
 </context>
 <context>
@@ -1912,22 +1948,6 @@
         <translation>A linha %1 do registro de fluxo não é um número finito.</translation>
     </message>
     <message>
-        <source>%1 of %2 s is shorter than the shortest window (%3 s): noise or a glitch.</source>
-        <translation>%1 de %2 s é mais curto que a janela mais curta (%3 s): ruído ou falha.</translation>
-    </message>
-    <message>
-        <source>%1 of %2 s is longer than the longest window (%3 s).</source>
-        <translation>%1 de %2 s é mais longo que a janela mais longa (%3 s).</translation>
-    </message>
-    <message>
-        <source>%1 of %2 s falls between two windows.</source>
-        <translation>%1 de %2 s cai entre duas janelas.</translation>
-    </message>
-    <message>
-        <source>%1 still going when the recording ended at %2 s.</source>
-        <translation>%1 ainda em curso quando o registro terminou em %2 s.</translation>
-    </message>
-    <message>
         <source>The speed loop's sampling period must be between 0 and 0.1 s.</source>
         <translation>O período de amostragem da malha de velocidade deve estar entre 0 e 0,1 s.</translation>
     </message>
@@ -2130,6 +2150,174 @@
     <message>
         <source>The recording gives only one wheel speed; give both wl and wr, or v and w.</source>
         <translation>A gravação traz a velocidade de uma roda só; dê wl e wr, ou v e w.</translation>
+    </message>
+    <message>
+        <source>The %1 must be between %2 and %3 %4.</source>
+        <translation>%1 deve estar entre %2 e %3 %4.</translation>
+    </message>
+    <message>
+        <source>Standard</source>
+        <translation>Padrão</translation>
+    </message>
+    <message>
+        <source>A driving profile needs a name.</source>
+        <translation>Um perfil de condução precisa de um nome.</translation>
+    </message>
+    <message>
+        <source>The profile name "%1" is longer than %2 characters.</source>
+        <translation>O nome de perfil "%1" tem mais de %2 caracteres.</translation>
+    </message>
+    <message>
+        <source>Profile "%1": %2</source>
+        <translation>Perfil "%1": %2</translation>
+    </message>
+    <message>
+        <source>maximum forward speed</source>
+        <translation>a velocidade máxima para frente</translation>
+    </message>
+    <message>
+        <source>maximum reverse speed</source>
+        <translation>a velocidade máxima em ré</translation>
+    </message>
+    <message>
+        <source>maximum turn rate</source>
+        <translation>a taxa máxima de giro</translation>
+    </message>
+    <message>
+        <source>acceleration</source>
+        <translation>a aceleração</translation>
+    </message>
+    <message>
+        <source>deceleration</source>
+        <translation>a desaceleração</translation>
+    </message>
+    <message>
+        <source>turn acceleration</source>
+        <translation>a aceleração de giro</translation>
+    </message>
+    <message>
+        <source>tremor damping</source>
+        <translation>o amortecimento de tremor</translation>
+    </message>
+    <message>
+        <source>sensor's full scale</source>
+        <translation>o fundo de escala do sensor</translation>
+    </message>
+    <message>
+        <source>soft threshold</source>
+        <translation>o limiar suave</translation>
+    </message>
+    <message>
+        <source>the deadband must be at least 0 hPa, below the soft threshold (%1 hPa) and at most %2 hPa.</source>
+        <translation>a zona morta deve ser de pelo menos 0 hPa, abaixo do limiar suave (%1 hPa) e de no máximo %2 hPa.</translation>
+    </message>
+    <message>
+        <source>the hard threshold must be 0 hPa (none) or above the soft threshold (%1 hPa) and at most the sensor's full scale (%2 hPa).</source>
+        <translation>o limiar forte deve ser 0 hPa (nenhum) ou acima do limiar suave (%1 hPa) e no máximo o fundo de escala do sensor (%2 hPa).</translation>
+    </message>
+    <message>
+        <source>short window</source>
+        <translation>a janela curta</translation>
+    </message>
+    <message>
+        <source>medium window</source>
+        <translation>a janela média</translation>
+    </message>
+    <message>
+        <source>long window</source>
+        <translation>a janela longa</translation>
+    </message>
+    <message>
+        <source>window tolerance</source>
+        <translation>a tolerância das janelas</translation>
+    </message>
+    <message>
+        <source>minimum gap</source>
+        <translation>o intervalo mínimo</translation>
+    </message>
+    <message>
+        <source>the %1 must be a whole number of milliseconds between %2 and %3 s.</source>
+        <translation>%1 deve ser um número inteiro de milissegundos entre %2 e %3 s.</translation>
+    </message>
+    <message>
+        <source>the windows must be in the order short &lt; medium &lt; long.</source>
+        <translation>as janelas devem estar na ordem curta &lt; média &lt; longa.</translation>
+    </message>
+    <message>
+        <source>braking-distance limit</source>
+        <translation>o limite da distância de frenagem</translation>
+    </message>
+    <message>
+        <source>A chair holds 1 to %1 driving profiles; this one has %2.</source>
+        <translation>Uma cadeira guarda de 1 a %1 perfis de condução; esta tem %2.</translation>
+    </message>
+    <message>
+        <source>Two driving profiles are named "%1": each needs its own name.</source>
+        <translation>Dois perfis de condução se chamam "%1": cada um precisa de um nome próprio.</translation>
+    </message>
+    <message>
+        <source>Exactly one driving profile must be active.</source>
+        <translation>Exatamente um perfil de condução deve estar ativo.</translation>
+    </message>
+    <message>
+        <source>The attendant's profile must be one of the chair's profiles, or none.</source>
+        <translation>O perfil do acompanhante deve ser um dos perfis da cadeira, ou nenhum.</translation>
+    </message>
+    <message>
+        <source>The spreads of the motor gain K and the time constant T must be from 0 to less than 100 %.</source>
+        <translation>As dispersões do ganho do motor K e da constante de tempo T devem ir de 0 a menos de 100 %.</translation>
+    </message>
+    <message>
+        <source>The family must have between 1 and %1 motors (asked for %2).</source>
+        <translation>A família deve ter entre 1 e %1 motores (pedidos: %2).</translation>
+    </message>
+    <message>
+        <source>Cancelled.</source>
+        <translation>Cancelado.</translation>
+    </message>
+    <message>
+        <source>puff</source>
+        <translation>sopro</translation>
+    </message>
+    <message>
+        <source>sip</source>
+        <translation>sucção</translation>
+    </message>
+    <message>
+        <source>The hard threshold must be above the threshold and at most the full scale (1), or 0 for none.</source>
+        <translation>O limiar forte deve estar acima do limiar e ser no máximo o fundo de escala (1), ou 0 para nenhum.</translation>
+    </message>
+    <message>
+        <source>A %1 of %2 s is shorter than the shortest window (%3 s): noise or a glitch.</source>
+        <translation>Um pulso de %1 de %2 s é mais curto que a janela mais curta (%3 s): ruído ou falha.</translation>
+    </message>
+    <message>
+        <source>A %1 of %2 s is longer than the longest window (%3 s).</source>
+        <translation>Um pulso de %1 de %2 s é mais longo que a janela mais longa (%3 s).</translation>
+    </message>
+    <message>
+        <source>A %1 of %2 s falls between two windows.</source>
+        <translation>Um pulso de %1 de %2 s cai entre duas janelas.</translation>
+    </message>
+    <message>
+        <source>A %1 still going when the recording ended at %2 s.</source>
+        <translation>Um pulso de %1 ainda em curso quando a gravação terminou, em %2 s.</translation>
+    </message>
+    <message>
+        <source>The sensor's full scale must be a pressure above 0 hPa (default 20 hPa).</source>
+        <translation>O fundo de escala do sensor deve ser uma pressão acima de 0 hPa (padrão 20 hPa).</translation>
+    </message>
+    <message>
+        <source>The soft threshold (%1 hPa) must be above 0 hPa and below the sensor's full scale (%2 hPa).</source>
+        <translation>O limiar suave (%1 hPa) deve estar acima de 0 hPa e abaixo do fundo de escala do sensor (%2 hPa).</translation>
+    </message>
+    <message>
+        <source>The deadband (%1 hPa) must be at least 0 hPa and below the soft threshold (%2 hPa).</source>
+        <translation>A zona morta (%1 hPa) deve ser pelo menos 0 hPa e abaixo do limiar suave (%2 hPa).</translation>
+    </message>
+    <message>
+        <source>The hard threshold (%1 hPa) must be above the soft threshold (%2 hPa) and at most the sensor's full scale (%3 hPa), or 0 for none.</source>
+        <translation>O limiar forte (%1 hPa) deve estar acima do limiar suave (%2 hPa) e ser no máximo o fundo de escala do sensor (%3 hPa), ou 0 para nenhum.</translation>
     </message>
 </context>
 <context>
@@ -4269,6 +4457,78 @@
         <source>Never reaching the setpoint</source>
         <translation>Nunca alcançam a referência</translation>
     </message>
+    <message>
+        <source>Driving profiles</source>
+        <translation>Perfis de condução</translation>
+    </message>
+    <message>
+        <source>What the clinician set for each user or situation; the active profile is the one pushed to the chair. The braking check stops from each profile's top speeds at its deceleration and tremor damping.</source>
+        <translation>O que o clínico definiu para cada usuário ou situação; o perfil ativo é o enviado para a cadeira. A verificação de frenagem para a partir das velocidades máximas de cada perfil, com sua desaceleração e amortecimento de tremor.</translation>
+    </message>
+    <message>
+        <source>active</source>
+        <translation>ativo</translation>
+    </message>
+    <message>
+        <source>attendant</source>
+        <translation>acompanhante</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1 / %2 m, limit %3 m%4</source>
+        <translation>%1 / %2 m, limite de %3 m%4</translation>
+    </message>
+    <message>
+        <source>: OVER</source>
+        <translation>: ACIMA</translation>
+    </message>
+    <message>
+        <source>Profile “%1” needs %2 m to stop, more than its limit of %3 m.</source>
+        <translation>O perfil “%1” precisa de %2 m para parar, mais que o seu limite de %3 m.</translation>
+    </message>
+    <message>
+        <source>%1 / %2 m/s, %3 rad/s</source>
+        <translation>%1 / %2 m/s, %3 rad/s</translation>
+    </message>
+    <message>
+        <source>%1 / %2 m/s²</source>
+        <translation>%1 / %2 m/s²</translation>
+    </message>
+    <message>
+        <source>%1 / %2 hPa</source>
+        <translation>%1 / %2 hPa</translation>
+    </message>
+    <message>
+        <source>%1 hPa, no hard level</source>
+        <translation>%1 hPa, sem nível forte</translation>
+    </message>
+    <message>
+        <source>Forward / reverse, turn</source>
+        <translation>Frente / ré, giro</translation>
+    </message>
+    <message>
+        <source>Accel. / decel.</source>
+        <translation>Acel. / desacel.</translation>
+    </message>
+    <message>
+        <source>Tremor damping</source>
+        <translation>Amortec. tremor</translation>
+    </message>
+    <message>
+        <source>Soft / hard threshold</source>
+        <translation>Limiar suave / forte</translation>
+    </message>
+    <message>
+        <source>Turn while moving</source>
+        <translation>Gira andando</translation>
+    </message>
+    <message>
+        <source>Stopping forward / reverse</source>
+        <translation>Parada frente / ré</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets::ChairPanel</name>
@@ -5221,6 +5481,34 @@
     <message>
         <source>%1 Nothing was sent. Correct the red fields, then push again.</source>
         <translation>%1 Nada foi enviado. Corrija os campos em vermelho e envie de novo.</translation>
+    </message>
+    <message>
+        <source>Wheels and flow</source>
+        <translation>Rodas e fluxo</translation>
+    </message>
+    <message>
+        <source>Sip-and-puff calibration (hPa)</source>
+        <translation>Calibração do sopro e sucção (hPa)</translation>
+    </message>
+    <message>
+        <source>The braking check of profile "%1" failed.</source>
+        <translation>A verificação de frenagem do perfil "%1" falhou.</translation>
+    </message>
+    <message>
+        <source>Over the braking-distance limit</source>
+        <translation>Acima do limite de distância de frenagem</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Driving profile "%1": %2&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Perfil de condução "%1": %2&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Push cancelled: profile "%1" is over its braking-distance limit; nothing was sent.</source>
+        <translation>Envio cancelado: o perfil "%1" está acima do seu limite de distância de frenagem; nada foi enviado.</translation>
+    </message>
+    <message>
+        <source>Sip-and-puff thresholds set from %1 hPa (soft), %2 hPa (deadband): push to send them to the chair.</source>
+        <translation>Limiares de sopro e sucção definidos a partir de %1 hPa (suave) e %2 hPa (zona morta): envie à cadeira para gravá-los.</translation>
     </message>
 </context>
 <context>
@@ -6980,6 +7268,296 @@
     </message>
 </context>
 <context>
+    <name>rehab::widgets::PressureCalibration</name>
+    <message>
+        <source>The pressure that reads as the sensor's full scale (the DSP's flow sensor full scale).</source>
+        <translation>A pressão lida como fundo de escala do sensor (o fundo de escala do sensor de fluxo do DSP).</translation>
+    </message>
+    <message>
+        <source>A puff or sip starts when the pressure passes it.</source>
+        <translation>Um sopro ou sucção começa quando a pressão o ultrapassa.</translation>
+    </message>
+    <message>
+        <source>The puff or sip ends when the pressure falls below the soft threshold minus the deadband.</source>
+        <translation>O sopro ou sucção termina quando a pressão cai abaixo do limiar suave menos a zona morta.</translation>
+    </message>
+    <message>
+        <source>A puff or sip that passes it stops the chair at once, whatever its length (0: none).</source>
+        <translation>Um sopro ou sucção que o ultrapassa para a cadeira na hora, qualquer que seja sua duração (0: nenhum).</translation>
+    </message>
+    <message>
+        <source>Sensor full scale:</source>
+        <translation>Fundo de escala do sensor:</translation>
+    </message>
+    <message>
+        <source>Soft threshold:</source>
+        <translation>Limiar suave:</translation>
+    </message>
+    <message>
+        <source>Deadband:</source>
+        <translation>Zona morta:</translation>
+    </message>
+    <message>
+        <source>Hard threshold:</source>
+        <translation>Limiar forte:</translation>
+    </message>
+    <message>
+        <source>pressure</source>
+        <translation>pressão</translation>
+    </message>
+    <message>
+        <source>chair time (s)</source>
+        <translation>tempo da cadeira (s)</translation>
+    </message>
+    <message>
+        <source>pressure (hPa)</source>
+        <translation>pressão (hPa)</translation>
+    </message>
+    <message>
+        <source>Drag a line to set its level: blue soft threshold, grey dashed release (soft minus deadband), red hard threshold; puff above 0, sip below.</source>
+        <translation>Arraste uma linha para ajustar seu nível: azul o limiar suave, cinza tracejada a liberação (suave menos zona morta), vermelha o limiar forte; sopro acima de 0, sucção abaixo.</translation>
+    </message>
+    <message>
+        <source>&amp;Record</source>
+        <translation>&amp;Gravar</translation>
+    </message>
+    <message>
+        <source>Keeps the pressure from the chair's telemetry until pressed again.</source>
+        <translation>Guarda a pressão da telemetria da cadeira até ser pressionado de novo.</translation>
+    </message>
+    <message>
+        <source>Save recording...</source>
+        <translation>Salvar gravação...</translation>
+    </message>
+    <message>
+        <source>&amp;Decode</source>
+        <translation>&amp;Decodificar</translation>
+    </message>
+    <message>
+        <source>Decodes the recording with these thresholds and the chair's pulse windows.</source>
+        <translation>Decodifica a gravação com estes limiares e as janelas de pulso da cadeira.</translation>
+    </message>
+    <message>
+        <source>Use in the chair setup</source>
+        <translation>Usar na configuração da cadeira</translation>
+    </message>
+    <message>
+        <source>Puts these thresholds into the chair's sip-and-puff setup as fractions of the full scale; Push sends them to the chair.</source>
+        <translation>Coloca estes limiares na configuração de sopro e sucção da cadeira como frações do fundo de escala; Enviar os grava na cadeira.</translation>
+    </message>
+    <message>
+        <source>Record puffs and sips, then Decode.</source>
+        <translation>Grave sopros e sucções e depois Decodifique.</translation>
+    </message>
+    <message>
+        <source>hard %1 (the workbench's decoder)</source>
+        <translation>forte %1 (o decodificador da bancada)</translation>
+    </message>
+    <message>
+        <source>no hard level</source>
+        <translation>sem nível forte</translation>
+    </message>
+    <message>
+        <source>As fractions of the full scale: threshold %1, hysteresis %2; %3.</source>
+        <translation>Como frações do fundo de escala: limiar %1, histerese %2; %3.</translation>
+    </message>
+    <message>
+        <source>Recording the chair's pressure (start the telemetry)...</source>
+        <translation>Gravando a pressão da cadeira (inicie a telemetria)...</translation>
+    </message>
+    <message>
+        <source>Recorded %1 samples over %2 s.</source>
+        <translation>Gravadas %1 amostras em %2 s.</translation>
+    </message>
+    <message>
+        <source>Stop &amp;recording</source>
+        <translation>Parar a &amp;gravação</translation>
+    </message>
+    <message>
+        <source>Save the pressure recording</source>
+        <translation>Salvar a gravação de pressão</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Arquivos CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Não salvo: %1</translation>
+    </message>
+    <message>
+        <source>Saved %1 (t_s, pressure_hpa).</source>
+        <translation>Salvo %1 (t_s, pressure_hpa).</translation>
+    </message>
+    <message>
+        <source>Not decoded: %1</source>
+        <translation>Não decodificado: %1</translation>
+    </message>
+    <message>
+        <source>puff</source>
+        <translation>sopro</translation>
+    </message>
+    <message>
+        <source>sip</source>
+        <translation>sucção</translation>
+    </message>
+    <message>
+        <source>%1 s: %2 (hard %3: stop at once)</source>
+        <translation>%1 s: %2 (%3 forte: parada imediata)</translation>
+    </message>
+    <message>
+        <source>%1 s: %2 (%3 of %4 s)</source>
+        <translation>%1 s: %2 (%3 de %4 s)</translation>
+    </message>
+    <message>
+        <source>%1 s: rejected: %2</source>
+        <translation>%1 s: rejeitado: %2</translation>
+    </message>
+    <message>
+        <source>No puff or sip passed the soft threshold.</source>
+        <translation>Nenhum sopro ou sucção ultrapassou o limiar suave.</translation>
+    </message>
+</context>
+<context>
+    <name>rehab::widgets::ProfilePanel</name>
+    <message>
+        <source>Driving profiles</source>
+        <translation>Perfis de condução</translation>
+    </message>
+    <message>
+        <source>The profile picked here is the active one: the command speeds, ramps and decoder fields edit it, the simulations drive with it and the push sends it to the chair.</source>
+        <translation>O perfil escolhido aqui é o ativo: os campos de velocidades dos comandos, rampas e decodificador o editam, as simulações rodam com ele e o envio o manda para a cadeira.</translation>
+    </message>
+    <message>
+        <source>Acti&amp;ve profile:</source>
+        <translation>Perfil ati&amp;vo:</translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation>Adicionar</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>Duplicar</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Excluir</translation>
+    </message>
+    <message>
+        <source>&amp;Name:</source>
+        <translation>&amp;Nome:</translation>
+    </message>
+    <message>
+        <source>For the &amp;attendant</source>
+        <translation>Para o &amp;acompanhante</translation>
+    </message>
+    <message>
+        <source>Mark this profile as the attendant's (at most one profile).</source>
+        <translation>Marca este perfil como o do acompanhante (no máximo um perfil).</translation>
+    </message>
+    <message>
+        <source> m/s²</source>
+        <translation> m/s²</translation>
+    </message>
+    <message>
+        <source>The ramp on the speed while it shrinks, braking included (%1 to %2 m/s²).</source>
+        <translation>A rampa da velocidade enquanto ela diminui, frenagem incluída (%1 a %2 m/s²).</translation>
+    </message>
+    <message>
+        <source>&amp;Deceleration:</source>
+        <translation>&amp;Desaceleração:</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source>A low-pass on the command against tremor: 100 % is a 1 s time constant. Stronger damping, longer stopping distance.</source>
+        <translation>Um passa-baixa no comando contra tremor: 100 % é uma constante de tempo de 1 s. Amortecimento mais forte, distância de parada maior.</translation>
+    </message>
+    <message>
+        <source>&amp;Tremor damping:</source>
+        <translation>Amortecimento de &amp;tremor:</translation>
+    </message>
+    <message>
+        <source> hPa</source>
+        <translation> hPa</translation>
+    </message>
+    <message>
+        <source>A puff or sip above this pressure stops the chair at once; 0: no hard level.</source>
+        <translation>Um sopro ou sucção acima desta pressão para a cadeira na hora; 0: sem nível forte.</translation>
+    </message>
+    <message>
+        <source>&amp;Hard threshold:</source>
+        <translation>Limiar &amp;forte:</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source>The largest stopping distance allowed from the profile's top speeds; a push over it asks for a confirmation.</source>
+        <translation>A maior distância de parada permitida a partir das velocidades máximas do perfil; um envio acima dela pede confirmação.</translation>
+    </message>
+    <message>
+        <source>&amp;Braking limit:</source>
+        <translation>Limite de &amp;frenagem:</translation>
+    </message>
+    <message>
+        <source>Driving with profile "%1".</source>
+        <translation>Conduzindo com o perfil "%1".</translation>
+    </message>
+    <message>
+        <source>%1 (attendant)</source>
+        <translation>%1 (acompanhante)</translation>
+    </message>
+    <message>
+        <source>Stops in %1 m from %2 m/s forward and %3 m from %4 m/s in reverse; limit %5 m.</source>
+        <translation>Para em %1 m a partir de %2 m/s para frente e em %3 m a partir de %4 m/s em ré; limite de %5 m.</translation>
+    </message>
+    <message>
+        <source>Over the braking limit: %1</source>
+        <translation>Acima do limite de frenagem: %1</translation>
+    </message>
+    <message>
+        <source>Another profile is named "%1": the name is not used.</source>
+        <translation>Outro perfil se chama "%1": o nome não é usado.</translation>
+    </message>
+    <message>
+        <source>A driving profile needs a name.</source>
+        <translation>Um perfil de condução precisa de um nome.</translation>
+    </message>
+    <message>
+        <source>%1 (copy)</source>
+        <translation>%1 (cópia)</translation>
+    </message>
+    <message>
+        <source>Profile %1</source>
+        <translation>Perfil %1</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>Added profile "%1"; it is the active one.</source>
+        <translation>Perfil "%1" adicionado; ele é o ativo.</translation>
+    </message>
+    <message>
+        <source>Delete the driving profile "%1"?</source>
+        <translation>Excluir o perfil de condução "%1"?</translation>
+    </message>
+    <message>
+        <source>Delete profile</source>
+        <translation>Excluir perfil</translation>
+    </message>
+    <message>
+        <source>Deleted profile "%1"; "%2" is the active one.</source>
+        <translation>Perfil "%1" excluído; "%2" é o ativo.</translation>
+    </message>
+</context>
+<context>
     <name>rehab::widgets::RegionPlot</name>
     <message>
         <source>Drag the marker (or click the plot) to choose Kp and Ki; drag empty space to pan, wheel to zoom.</source>
@@ -8508,6 +9086,78 @@
     <message>
         <source>The step response is not shown: this loop would run away. Lower Kp, or shorten the computation delay. The chair keeps the gains you chose until you change them.</source>
         <translation>A resposta ao degrau não é mostrada: esta malha divergiria. Diminua Kp ou encurte o atraso de computação. A cadeira mantém os ganhos escolhidos até que você os altere.</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+    <message>
+        <source>How far the motor gain K (rad/s per volt) of the motors in the family may lie from this motor's: another motor of the same type, a worn one, a different load.</source>
+        <translation>Quanto o ganho K (rad/s por volt) dos motores da família pode se afastar do deste motor: outro motor do mesmo tipo, um motor gasto, outra carga.</translation>
+    </message>
+    <message>
+        <source>How far the time constant T of the motors in the family may lie from this motor's (more inertia: a heavier user, a longer T).</source>
+        <translation>Quanto a constante de tempo T dos motores da família pode se afastar da deste motor (mais inércia: um usuário mais pesado, um T maior).</translation>
+    </message>
+    <message>
+        <source>How many motors the envelope is drawn from: this one and motors drawn at random (seed 1) within the spreads above, each under the same digital loop.</source>
+        <translation>De quantos motores a envoltória é traçada: este e motores sorteados (semente 1) dentro das dispersões acima, cada um sob a mesma malha digital.</translation>
+    </message>
+    <message>
+        <source>Motor gain K ±</source>
+        <translation>Ganho do motor K ±</translation>
+    </message>
+    <message>
+        <source>Time constant T ±</source>
+        <translation>Constante de tempo T ±</translation>
+    </message>
+    <message>
+        <source>Motors in the family</source>
+        <translation>Motores na família</translation>
+    </message>
+    <message>
+        <source>Envelope of the last gains (recomputing)</source>
+        <translation>Envoltória dos últimos ganhos (recalculando)</translation>
+    </message>
+    <message>
+        <source>Envelope of %1 motors (min .. max)</source>
+        <translation>Envoltória de %1 motores (mín. .. máx.)</translation>
+    </message>
+    <message>
+        <source>Envelope not computed: %1</source>
+        <translation>Envoltória não calculada: %1</translation>
+    </message>
+    <message>
+        <source>Envelope: recomputing for the new values (the grey band is of the last ones)…</source>
+        <translation>Envoltória: recalculando para os novos valores (a faixa cinza é dos anteriores)…</translation>
+    </message>
+    <message>
+        <source>Envelope: simulating the first %1 motors, then all %2…</source>
+        <translation>Envoltória: simulando os primeiros %1 motores, depois todos os %2…</translation>
+    </message>
+    <message>
+        <source>Envelope: simulating %1 motors…</source>
+        <translation>Envoltória: simulando %1 motores…</translation>
+    </message>
+    <message>
+        <source>Shaded band: the envelope of the first %1 motors (simulated in %2 ms); simulating all %3…</source>
+        <translation>Faixa sombreada: a envoltória dos primeiros %1 motores (simulados em %2 ms); simulando todos os %3…</translation>
+    </message>
+    <message>
+        <source>Shaded band: the envelope of %1 motors, K ± %2 % and T ± %3 % (simulated in %4 ms).</source>
+        <translation>Faixa sombreada: a envoltória de %1 motores, K ± %2 % e T ± %3 % (simulados em %4 ms).</translation>
+    </message>
+    <message>
+        <source>Worst settling (2 %): %1; worst overshoot: %2.</source>
+        <translation>Pior tempo de estabelecimento (2 %): %1; pior sobressinal: %2.</translation>
+    </message>
+    <message>
+        <source>%1 not settled within %2 s.</source>
+        <translation>%1 não estabelecidos em %2 s.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 motors make this loop unstable; the band shows the stable ones only.</source>
+        <translation>%1 de %2 motores tornam esta malha instável; a faixa mostra apenas os estáveis.</translation>
     </message>
 </context>
 <context>
