@@ -102,7 +102,7 @@ public:
             // A 1.x record: the flash hash is the record's (its 27 values); RAM holds more, so HASH says dirty
             // until a COMMIT writes the 2.0 record.
             const bool old = flash.format == ChairFlashFormat1;
-            m_flashHash = paramSetHash(old || legacy() ? visible(*flash.values) : *flash.values);
+            m_flashHash = paramSetHash(old ? firstOfProtocol1(*flash.values) : visible(*flash.values));
             m_bootRepaired = check.replacedIds;
             if (old)
                 s.log(QStringLiteral("the flash holds a protocol-1.x record (format %1): decel_m_s2 = its max_accel_m_s2, "
@@ -377,10 +377,11 @@ private:
     /// max_accel_m_s2 and has no tremor damping, hard threshold or turning option).
     bool legacy() const { return m_s.params.protocolMajor == 1; }
     std::uint8_t protocolMajor() const { return std::uint8_t(m_s.params.protocolMajor); }
-    ParamValues visible(const ParamValues &v) const
+    static ParamValues firstOfProtocol1(const ParamValues &v) ///< ids 1-27, the set of a 1.x chair
     {
-        return legacy() ? ParamValues(v.begin(), v.begin() + std::min<std::ptrdiff_t>(Protocol1ParamCount, std::ptrdiff_t(v.size()))) : v;
+        return ParamValues(v.begin(), v.begin() + std::min<std::ptrdiff_t>(Protocol1ParamCount, std::ptrdiff_t(v.size())));
     }
+    ParamValues visible(const ParamValues &v) const { return legacy() ? firstOfProtocol1(v) : v; }
     ParamValues driveParams() const
     {
         if (!legacy())

@@ -8,6 +8,7 @@
 #include "core/device/dsp_session.h"
 #include "virtual/wheelchair_device.h"
 #include "core/io/chair_file.h"
+#include "core/wheelchair/chair_study.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -17,6 +18,7 @@
 #include <QTimer>
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <memory>
 #include <optional>
@@ -299,6 +301,8 @@ Options wheelchairDevicePushOptions()
 {
     return {deviceOption(), chairPortOption(),
             opt("config", "Chair configuration file (rehab-workbench/chair JSON).", "file").unit("path").def("required").range("a chair file"),
+            flag("accept-over-braking-limit", "Push even when the active driving profile stops farther than its braking "
+                                              "limit (refused otherwise, naming the distance)."),
             flag("json", "Print JSON instead of text.")};
 }
 
@@ -315,6 +319,28 @@ int runWheelchairDevicePush(const QCommandLineParser &p)
     const io::ChairFileResult file = io::readChairFile(p.value(QStringLiteral("config")));
     if (!file.config)
         throw UsageError(file.error);
+    // The active profile's braking check, as the window's push asks it: over the limit only when told so.
+    {
+        const wheelchair::ChairSetup setup = io::chairSetupOf(*file.config);
+        const wheelchair::DrivingProfile &profile = setup.profiles.activeProfile();
+        const wheelchair::BrakingCheckResult braking = wheelchair::profileBrakingCheck(setup, profile);
+        if (!braking.ok())
+            throw UsageError(QStringLiteral("the braking check of profile \"%1\" failed: %2; nothing was sent")
+                                 .arg(profile.name, braking.error));
+        if (braking.overLimit() && !p.isSet(QStringLiteral("accept-over-braking-limit"))) {
+            const bool forward = braking.forwardOverLimit
+                                 && (!braking.reverseOverLimit || braking.forward.stoppingDistanceM >= braking.reverse.stoppingDistanceM);
+            const wheelchair::StopDistance &d = forward ? braking.forward : braking.reverse;
+            throw UsageError(QStringLiteral("driving profile \"%1\" needs %2 m to stop from its top %3 speed of %4 m/s, more "
+                                            "than its braking limit of %5 m. Nothing was sent; fix the profile, or pass "
+                                            "--accept-over-braking-limit to push it anyway.")
+                                 .arg(profile.name)
+                                 .arg(d.stoppingDistanceM, 0, 'f', 2)
+                                 .arg(forward ? QStringLiteral("forward") : QStringLiteral("reverse"))
+                                 .arg(std::abs(d.speedAtCommandMS), 0, 'f', 2)
+                                 .arg(braking.limitM, 0, 'f', 2));
+        }
+    }
     const bool json = p.isSet(QStringLiteral("json"));
     QElapsedTimer clock;
     clock.start();

@@ -3,7 +3,9 @@
 #include "wheelchair_common.h"
 
 #include "core/io/chair_file.h"
+#include "core/io/flow_recording.h"
 #include "core/wheelchair/chair_study.h"
+#include "core/wheelchair/sip_puff_hpa.h"
 
 namespace rehab::cli {
 
@@ -74,9 +76,14 @@ int runSimulate(const QCommandLineParser &p)
     } else {
         if (!hasChair) // with --chair the decoder is the profile's
             setup.sipPuff = decoderParams(p);
-        const io::CsvTable table = readTable(flowPath, 2, "time [s], flow");
-        spec.flowTimeS = table.columns[0];
-        spec.flow = table.columns[1];
+        const io::FlowRecordingReadResult rec = io::readFlowRecording(flowPath);
+        if (!rec.recording)
+            throw UsageError(QStringLiteral("%1: %2").arg(flowPath, rec.error));
+        spec.flowTimeS = rec.recording->tS;
+        spec.flow = rec.recording->flow;
+        if (rec.recording->unit == io::FlowUnit::Hpa) // a pressure_hpa recording: into the sensor units the decoder reads
+            for (double &x : spec.flow)
+                x = rawOfPressureHpa(x, setup.sipPuff.fullScale, activeProfileOf(setup).pressure.sensorFullScaleHpa);
     }
     spec.driveDurationS = optionalDouble(p, QStringLiteral("duration"));
     const double ts = doubleOption(p, QStringLiteral("ts"), setup.leftLoop.samplingTimeS);
@@ -104,6 +111,8 @@ int runSimulate(const QCommandLineParser &p)
     if (const auto d = optionalDouble(p, QStringLiteral("decel-mps2")); d || !hasChair)
         spec.decelerationMS2 = d;
     spec.tremorDampingPercent = doubleOption(p, QStringLiteral("tremor-damping"), spec.tremorDampingPercent);
+    if (spec.braking) // the profile's braking check, of the speeds, ramps and damping this run drives with
+        spec.braking = brakingSpecFor(spec, spec.braking->limitM);
     const ChairStudyResult study = runChairStudy(spec);
     if (!study.ok())
         throw UsageError(study.error);

@@ -35,8 +35,15 @@ DspEngine::DspEngine(DspEngineOptions options)
 
 int DspEngine::pushTotal()
 {
-    return int(2 * paramTable().size() + 2);
+    return int(2 * paramTable().size() + 3); // the hard level off, every write, COMMIT, every read, GET_HASH
 }
+
+namespace {
+const ParamSpec *hardThresholdParam()
+{
+    return findParam(QStringLiteral("sp_hard_threshold"));
+}
+} // namespace
 
 bool DspEngine::start(const DspRequest &request, qint64 nowMs)
 {
@@ -51,6 +58,7 @@ bool DspEngine::start(const DspRequest &request, qint64 nowMs)
     m_index = 0;
     m_pushDone = 0;
     m_pushCommitSent = false;
+    m_hardOffPending = false;
     m_read.clear();
     m_intended.clear();
     switch (request.op) {
@@ -100,6 +108,7 @@ bool DspEngine::start(const DspRequest &request, qint64 nowMs)
         for (std::size_t i = 0; i < table.size(); ++i)
             m_intended.push_back(representable(table[i].type, request.values[i]));
         m_result.push.expectedHash = paramSetHash(m_intended);
+        m_hardOffPending = hardThresholdParam() != nullptr;
         nextPushStep(nowMs);
         break;
     }
@@ -222,7 +231,8 @@ void DspEngine::onAnswer(const Frame &f, qint64 nowMs)
     case Stage::Write: {
         const std::uint8_t want = (m_request.op == DspRequest::Op::ReadParam || m_request.op == DspRequest::Op::WriteParam)
                                       ? m_request.id
-                                      : table[m_index].id;
+                                      : (m_stage == Stage::Write && m_hardOffPending) ? hardThresholdParam()->id
+                                                                                      : table[m_index].id;
         const auto v = decodeValueReply(f.payload);
         if (!v || v->id != want) {
             onRequestFailed(tr("the chair's answer for parameter %1 is malformed").arg(want));
@@ -231,6 +241,21 @@ void DspEngine::onAnswer(const Frame &f, qint64 nowMs)
         if (m_request.op == DspRequest::Op::ReadParam || m_request.op == DspRequest::Op::WriteParam) {
             m_result.value = *v;
             finish();
+            return;
+        }
+        if (m_stage == Stage::Write && m_hardOffPending) { // the push's first write: the hard level off
+            m_hardOffPending = false;
+            ++m_pushDone;
+            if (v->status != std::uint8_t(WriteStatus::Ok) || v->value != 0.0) {
+                m_result.push.error = tr("The chair did not turn its hard sip-and-puff level off before the push (it holds %1, "
+                                         "%2), so nothing was written: check the link and push again.")
+                                          .arg(v->value, 0, 'g', 9)
+                                          .arg(writeStatusText(v->status));
+                m_result.error = m_result.push.error;
+                finish();
+                return;
+            }
+            nextPushStep(nowMs);
             return;
         }
         if (m_stage == Stage::Write) { // a push
@@ -303,6 +328,11 @@ void DspEngine::nextPushStep(qint64 nowMs)
 {
     const auto &table = paramTable();
     if (m_stage == Stage::Write) {
+        if (m_hardOffPending) {
+            const ParamSpec &hard = *hardThresholdParam();
+            sendRequest(MsgType::Write, QByteArray(1, char(hard.id)) + encodeValue(hard.type, 0.0), MsgType::Value, nowMs);
+            return;
+        }
         if (m_index < table.size()) {
             const ParamSpec &p = table[m_index];
             sendRequest(MsgType::Write, QByteArray(1, char(p.id)) + encodeValue(p.type, m_intended[m_index]), MsgType::Value, nowMs);

@@ -149,6 +149,9 @@ private:
     dsp::ParamValues m_intended;
     dsp::ParamValues m_read;
     bool m_pushCommitSent = false;
+    /// A push's first write: sp_hard_threshold = 0 (always consistent), so that the ascending writes can raise
+    /// sp_threshold to or above the chair's current hard level; id 30 then takes its value in its turn.
+    bool m_hardOffPending = false;
     int m_pushDone = 0;
     QString m_lastState; ///< deviceStateText() when the last operation ended
 };

@@ -99,9 +99,9 @@ std::optional<QString> validateDrivingProfile(const DrivingProfile &p)
         return in(tr("the deadband must be at least 0 hPa, below the soft threshold (%1 hPa) and at most %2 hPa.")
                       .arg(num(sp.softThresholdHpa), num(0.5 * fs)));
     if (!(sp.hardThresholdHpa == 0.0 || (std::isfinite(sp.hardThresholdHpa) && sp.hardThresholdHpa > sp.softThresholdHpa
-                                          && sp.hardThresholdHpa <= fs)))
-        return in(tr("the hard threshold must be 0 hPa (none) or above the soft threshold (%1 hPa) and at most the "
-                     "sensor's full scale (%2 hPa).")
+                                          && sp.hardThresholdHpa < fs)))
+        return in(tr("the hard threshold must be 0 hPa (none) or above the soft threshold (%1 hPa) and below the "
+                     "sensor's full scale (%2 hPa), which a saturated sensor reads and never passes.")
                       .arg(num(sp.softThresholdHpa), num(fs)));
     struct Window {
         double v;

@@ -73,8 +73,10 @@ std::optional<QString> validateSipPuffParams(const SipPuffParams &p)
         return tr("The minimum gap must be at least 0 and shorter than the shortest pulse.");
     if (!(p.baselineTimeConstantS >= 0.0) || !std::isfinite(p.baselineTimeConstantS))
         return tr("The baseline time constant must be at least 0 s (0 turns drift tracking off).");
-    if (!(p.hardThreshold == 0.0 || (p.hardThreshold > p.threshold && p.hardThreshold <= 1.0)))
-        return tr("The hard threshold must be above the threshold and at most the full scale (1), or 0 for none.");
+    // Below the full scale: a saturated sensor reads exactly the full scale, and a hard level there is never passed.
+    if (!(p.hardThreshold == 0.0 || (p.hardThreshold > p.threshold && p.hardThreshold < 1.0)))
+        return tr("The hard threshold must be above the threshold and below the full scale (1), which a saturated sensor "
+                  "reads and never passes, or 0 for none.");
     return std::nullopt;
 }
 

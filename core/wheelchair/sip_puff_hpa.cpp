@@ -31,9 +31,9 @@ std::optional<QString> validateSipPuffPressure(const SipPuffPressure &p)
     if (!(p.deadbandHpa >= 0.0 && p.deadbandHpa < p.softThresholdHpa))
         return tr("The deadband (%1 hPa) must be at least 0 hPa and below the soft threshold (%2 hPa).")
             .arg(hpa(p.deadbandHpa), hpa(p.softThresholdHpa));
-    if (!(p.hardThresholdHpa == 0.0 || (p.hardThresholdHpa > p.softThresholdHpa && p.hardThresholdHpa <= p.sensorFullScaleHpa)))
-        return tr("The hard threshold (%1 hPa) must be above the soft threshold (%2 hPa) and at most the sensor's full "
-                  "scale (%3 hPa), or 0 for none.")
+    if (!(p.hardThresholdHpa == 0.0 || (p.hardThresholdHpa > p.softThresholdHpa && p.hardThresholdHpa < p.sensorFullScaleHpa)))
+        return tr("The hard threshold (%1 hPa) must be above the soft threshold (%2 hPa) and below the sensor's full "
+                  "scale (%3 hPa), which a saturated sensor reads and never passes, or 0 for none.")
             .arg(hpa(p.hardThresholdHpa), hpa(p.softThresholdHpa), hpa(p.sensorFullScaleHpa));
     return std::nullopt;
 }

@@ -42,6 +42,11 @@ inline double pressureHpaOfRaw(double raw, double rawFullScale, double sensorFul
 {
     return raw / rawFullScale * sensorFullScaleHpa;
 }
+/// The inverse: hPa -> the sensor's raw units (a pressure_hpa recording decoded by the chair's own decoder).
+inline double rawOfPressureHpa(double hpa, double rawFullScale, double sensorFullScaleHpa)
+{
+    return hpa / sensorFullScaleHpa * rawFullScale;
+}
 
 /// Decodes a recording of the pressure in hPa (puff > 0, sip < 0): validateSipPuffPressure, then decodeSipPuff with
 /// sipPuffParamsForHpa.

@@ -348,6 +348,27 @@ private slots:
         QCOMPARE(t.table->header.first(), QStringLiteral("t"));
     }
 
+    /// A pressure_hpa recording (the Device view's calibration) drives the chair as `decode` reads it: in hPa on the
+    /// profile's sensor (20 hPa, soft 4, deadband 1), not as a normalized flow (its 1.5 hPa drift alone passed 0.2).
+    void simulateReadsAPressureRecordingInHpa()
+    {
+        const QString example = QStringLiteral(REHAB_SOURCE_DIR "/resources/examples/sip_puff_pressure_hpa.csv");
+        const Run d = rehabctl({"decode", "--csv", example, "--threshold-hpa", "4", "--hysteresis-hpa", "1", "--json"});
+        QVERIFY2(d.exitCode == 0, d.err.constData());
+        const Run s = rehabctl({"simulate", "--flow", example, "--json"});
+        QVERIFY2(s.exitCode == 0, s.err.constData());
+        const QJsonArray decoded = json(d).value(QStringLiteral("commands")).toArray();
+        const QJsonArray driven = json(s).value(QStringLiteral("commands")).toArray();
+        QVERIFY(decoded.size() >= 3);
+        QCOMPARE(driven.size(), decoded.size());
+        for (int i = 0; i < decoded.size(); ++i) {
+            QCOMPARE(driven[i].toObject().value(QStringLiteral("command")).toString(),
+                     decoded[i].toObject().value(QStringLiteral("command")).toString());
+            QVERIFY(std::abs(driven[i].toObject().value(QStringLiteral("t")).toDouble()
+                             - decoded[i].toObject().value(QStringLiteral("t")).toDouble()) < 1e-9);
+        }
+    }
+
     void simulateCommands()
     {
         const QString traj = dir.filePath(QStringLiteral("cmd.csv"));
@@ -409,6 +430,16 @@ private slots:
         QCOMPARE(standard.exitCode, 0);
         QCOMPARE(json(standard).value(QStringLiteral("profile")).toString(), s.profiles.profiles[0].name);
         QVERIFY(json(standard).value(QStringLiteral("stops")).toArray().at(0).toObject().value(QStringLiteral("speedMS")).toDouble() < 0.61);
+        // The braking check is of what the run drives with: the Standard profile (limit 1 m, within it at 0.6 m/s and
+        // 0.6 m/s^2) driven at 1.5 m/s braking at 0.2 m/s^2 stops after more than 1.5^2 / 0.4 = 5.6 m: over the limit.
+        const Run faster = rehabctl({QStringLiteral("simulate"), QStringLiteral("--chair"), chair, QStringLiteral("--cruise"),
+                                     QStringLiteral("1.5"), QStringLiteral("--decel-mps2"), QStringLiteral("0.2"),
+                                     QStringLiteral("--commands"), QStringLiteral("forward@0,stop@8"), QStringLiteral("--json")});
+        QVERIFY2(faster.exitCode == 0, faster.err.constData());
+        QVERIFY(!json(standard).value(QStringLiteral("braking")).toObject().value(QStringLiteral("overLimit")).toBool());
+        const QJsonObject fasterBraking = json(faster).value(QStringLiteral("braking")).toObject();
+        QVERIFY(fasterBraking.value(QStringLiteral("overLimit")).toBool());
+        QVERIFY(fasterBraking.value(QStringLiteral("forwardStoppingDistanceM")).toDouble() > 5.6);
         const Run unknown = rehabctl({QStringLiteral("simulate"), QStringLiteral("--chair"), chair, QStringLiteral("--profile"),
                                       QStringLiteral("Beach"), QStringLiteral("--commands"), QStringLiteral("forward@0")});
         QCOMPARE(unknown.exitCode, 2);

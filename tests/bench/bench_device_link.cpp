@@ -107,7 +107,7 @@ int main(int argc, char **argv)
     line("connected, idle", idle, idle);
     slowest(idleSlowest, app);
 
-    // Pushes back to back: each one 2 x 31 + 2 requests with read-back, commit and hash check.
+    // Pushes back to back: each one 2 x 31 + 3 requests (the hard level off first) with read-back, commit and hash check.
     int pushes = 0, verified = 0;
     int pauseMs = 0;
     bool pushing = true;

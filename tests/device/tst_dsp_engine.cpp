@@ -163,14 +163,16 @@ private slots:
         QTest::addColumn<int>("retries");
         QTest::addColumn<int>("minElapsedMs"); // from the first request to the result
         QTest::addColumn<int>("maxElapsedMs");
-        const int clean = (2 * N + 2) * 3;
+        // Request 0 turns the hard level off (docs/dsp-protocol.md section 9), 1..N write, N + 1 commits, then N reads
+        // and the hash: 2 N + 3 requests.
+        const int clean = (2 * N + 3) * 3;
         QTest::newRow("clean") << -1 << int(Fault::None) << 0 << clean << clean + 10;
         // A write that gets no answer is sent again after exactly the reply timeout.
         QTest::newRow("silent write") << 2 << int(Fault::Silent) << 1 << clean + ReplyTimeoutMs << clean + ReplyTimeoutMs + 10;
         // A damaged frame reported by the chair: sent again at once.
-        QTest::newRow("nack crc on commit") << N << int(Fault::NackCrc) << 1 << clean + 3 << clean + 13;
+        QTest::newRow("nack crc on commit") << N + 1 << int(Fault::NackCrc) << 1 << clean + 3 << clean + 13;
         // A damaged answer (bad CRC on the way back) is dropped; the request is sent again on its timeout.
-        QTest::newRow("garbled re-read") << N + 4 << int(Fault::Garbled) << 1 << clean + ReplyTimeoutMs - 3 << clean + ReplyTimeoutMs + 10;
+        QTest::newRow("garbled re-read") << N + 5 << int(Fault::Garbled) << 1 << clean + ReplyTimeoutMs - 3 << clean + ReplyTimeoutMs + 10;
     }
     void pushSequenceAndRetries()
     {
@@ -188,7 +190,7 @@ private slots:
         QVERIFY(r->ok);
         QCOMPARE(r->push.retries, retries);
         QCOMPARE(r->retries, retries);
-        QCOMPARE(h.framesSent, 2 * N + 2 + retries);
+        QCOMPARE(h.framesSent, 2 * N + 3 + retries);
         QCOMPARE(int(r->push.checks.size()), N);
         ParamValues intended;
         for (int i = 0; i < N; ++i)
@@ -219,10 +221,10 @@ private slots:
     void refusalAndWrongProtocolEndAtOnce()
     {
         Harness h;
-        h.chair.faults[1] = Fault::Refuse; // the second write
+        h.chair.faults[2] = Fault::Refuse; // the second parameter's write (request 0 turns the hard level off)
         auto r = h.run(pushOf(changedSet()));
         QVERIFY(r && !r->push.verified && !r->push.committed);
-        QCOMPARE(h.framesSent, 2);
+        QCOMPARE(h.framesSent, 3);
         QVERIFY2(r->push.error.contains(QLatin1String("refused")) && r->push.error.contains(QLatin1String("Nothing was committed")),
                  qPrintable(r->push.error));
         QVERIFY2(h.engine.deviceStateText().contains(QStringLiteral("1 of %1").arg(N)), qPrintable(h.engine.deviceStateText()));
@@ -241,7 +243,7 @@ private slots:
         v[0] = 1e6; // far above the wheel radius's range: clamped
         const auto r = h.run(pushOf(v));
         QVERIFY(r && !r->push.verified && !r->push.committed);
-        QCOMPARE(h.framesSent, N); // every write, no commit
+        QCOMPARE(h.framesSent, N + 1); // the hard level off, every write, no commit
         QVERIFY2(r->push.error.contains(QLatin1String("wheel_radius_m")), qPrintable(r->push.error));
         QCOMPARE(h.chair.flash, defaultParamValues());
     }
@@ -252,10 +254,10 @@ private slots:
         QTest::addColumn<bool>("cancel"); // else the link is lost
         QTest::addColumn<QString>("error");
         QTest::addColumn<QString>("state");
-        QTest::newRow("lost while writing") << 5 << false << QStringLiteral("Writing ") << QStringLiteral("5 of %1 values").arg(N);
-        QTest::newRow("cancelled while writing") << 3 << true << QStringLiteral("Cancelled") << QStringLiteral("3 of %1 values").arg(N);
-        QTest::newRow("cancelled at the commit") << N << true << QStringLiteral("Cancelled") << QStringLiteral("commit was sent");
-        QTest::newRow("lost while re-reading") << N + 3 << false << QStringLiteral("Committed, but the re-read failed")
+        QTest::newRow("lost while writing") << 6 << false << QStringLiteral("Writing ") << QStringLiteral("5 of %1 values").arg(N);
+        QTest::newRow("cancelled while writing") << 4 << true << QStringLiteral("Cancelled") << QStringLiteral("3 of %1 values").arg(N);
+        QTest::newRow("cancelled at the commit") << N + 1 << true << QStringLiteral("Cancelled") << QStringLiteral("commit was sent");
+        QTest::newRow("lost while re-reading") << N + 4 << false << QStringLiteral("Committed, but the re-read failed")
                                                << QStringLiteral("Committed to flash");
     }
     void linkLostAndCancelSayWhatTheChairHolds()

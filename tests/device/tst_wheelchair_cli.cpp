@@ -89,9 +89,24 @@ private slots:
         s.profiles.profiles.push_back(p);
         QVERIFY(rehab::wheelchair::selectProfile(s, 1));
         QVERIFY(!rehab::io::writeChairFile(config, rehab::io::chairConfigOf(s)));
+        // The same profile with a braking limit it does not meet (it stops after about 0.3 m from 0.45 m/s).
+        const QString overLimit = m_dir.filePath(QStringLiteral("chair-over-limit.json"));
+        s.profiles.activeProfile().brakingLimitM = 0.1;
+        QVERIFY(!rehab::io::writeChairFile(overLimit, rehab::io::chairConfigOf(s)));
         {
             ChairSim sim;
             QVERIFY(sim.start({QStringLiteral("--flash"), flash}, link));
+            const Run refusedOverLimit = runRehabctl({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--port"), link,
+                                                      QStringLiteral("--device"), QStringLiteral("wheelchair"),
+                                                      QStringLiteral("--config"), overLimit});
+            QCOMPARE(refusedOverLimit.exitCode, 2);
+            QVERIFY2(refusedOverLimit.err.contains("more than its braking limit of 0.10 m"), refusedOverLimit.err.constData());
+            QVERIFY2(refusedOverLimit.err.contains("Nothing was sent") && refusedOverLimit.err.contains("--accept-over-braking-limit"),
+                     refusedOverLimit.err.constData());
+            const Run before = runRehabctl({QStringLiteral("device"), QStringLiteral("read"), QStringLiteral("--port"), link,
+                                            QStringLiteral("--device"), QStringLiteral("wheelchair"), QStringLiteral("--json")});
+            QCOMPARE(before.json().value(QStringLiteral("parameters")).toObject().value(QStringLiteral("cruise_speed_m_s")).toDouble(),
+                     double(0.6f)); // the chair's defaults: nothing written
             const Run push = runRehabctl({QStringLiteral("device"), QStringLiteral("push"), QStringLiteral("--port"), link,
                                           QStringLiteral("--device"), QStringLiteral("wheelchair"), QStringLiteral("--config"), config,
                                           QStringLiteral("--json")});

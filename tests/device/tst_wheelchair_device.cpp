@@ -244,6 +244,53 @@ private slots:
         QVERIFY(!h->dirty);
     }
 
+    /// A profile switch that raises the soft threshold above the chair's current hard level: the push turns the hard
+    /// level off first, so the ascending writes are never refused on the way (soft 0.15 / hard 0.4 -> 0.6 / 0.8).
+    void pushRaisesTheThresholdAboveTheOldHardLevel()
+    {
+        WheelchairVirtualDevice dev;
+        QVERIFY(!startDevice(dev));
+        DspSession s;
+        QVERIFY(!s.open(link()));
+        QVERIFY(s.writeParam(21, 0.15).value);
+        const auto hard = s.writeParam(30, 0.4);
+        QVERIFY(hard.value && hard.value->status == std::uint8_t(WriteStatus::Ok));
+        ParamValues wanted = defaultParamValues();
+        wanted[indexOf("sp_threshold")] = double(0.6f);
+        wanted[indexOf("sp_hard_threshold")] = double(0.8f);
+        const DspPushResult r = s.push(wanted);
+        QVERIFY2(r.verified, qPrintable(r.error));
+        QCOMPARE(r.flashHash, paramSetHash(wanted));
+    }
+
+    /// A chair updated to 2.0 boots its 1.x (format-2) record: the flash hash is the record's own, over its 27
+    /// parameters, so HASH says dirty until the next COMMIT writes the 31 of 2.0 (docs/dsp-protocol.md section 7).
+    void formerRecordBootsDirty()
+    {
+        const ParamValues v = defaultParamValues();
+        QByteArray image = encodeChairFlashRecord(v, 3, ChairFlashFormat1);
+        image.append(QByteArray(2 * ChairFlashSectorBytes - image.size(), char(0xFF)));
+        {
+            QFile f(flash());
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            QCOMPARE(f.write(image), image.size());
+        }
+        WheelchairVirtualDevice dev;
+        QVERIFY(!startDevice(dev));
+        DspSession s;
+        QVERIFY(!s.open(link()));
+        QString error;
+        const auto h = s.hashes(&error);
+        QVERIFY2(h, qPrintable(error));
+        QCOMPARE(h->flash, paramSetHash(ParamValues(v.begin(), v.begin() + 27)));
+        QVERIFY(h->dirty);
+        const auto c = s.commit(&error);
+        QVERIFY2(c, qPrintable(error));
+        const auto after = s.hashes(&error);
+        QVERIFY(after && !after->dirty);
+        QCOMPARE(after->flash, paramSetHash(v));
+    }
+
     void uncommittedWritesAreLostAtPowerOff()
     {
         {

@@ -237,6 +237,19 @@ private slots:
             QCOMPARE(again.calibration()->pressure().softThresholdHpa, 5.0);
             QCOMPARE(again.calibration()->pressure().sensorFullScaleHpa, 25.0);
         }
+        // The profile's hard level changed elsewhere (its panel): the tab takes it, and 'Use' does not put the old one back.
+        {
+            wheelchair::ChairSetup edited = doc.setup();
+            wheelchair::DrivingProfile p = wheelchair::activeProfileOf(edited);
+            p.pressure.hardThresholdHpa = 15.0;
+            edited.profiles.activeProfile() = p;
+            wheelchair::applyProfile(edited, p);
+            doc.setSetup(edited);
+        }
+        QCOMPARE(panel.calibration()->pressure().hardThresholdHpa, 15.0);
+        QTest::mouseClick(calibChild<QPushButton>(&panel, "usePressureThresholdsButton"), Qt::LeftButton);
+        QCOMPARE(wheelchair::activeProfileOf(doc.setup()).pressure.hardThresholdHpa, 15.0);
+        QCOMPARE(wheelchair::activeProfileOf(doc.setup()).pressure.softThresholdHpa, 5.0);
         // Thresholds that do not hold together do not reach the setup.
         panel.calibration()->setPressure({25.0, 5.0, 6.0, 0.0});
         QTest::mouseClick(calibChild<QPushButton>(&panel, "usePressureThresholdsButton"), Qt::LeftButton);

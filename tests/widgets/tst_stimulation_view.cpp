@@ -350,6 +350,15 @@ private slots:
         QVERIFY(view->isAcceptable());
         QTRY_VERIFY(view->currentRun().law.within());
         QVERIFY(view->currentRun().linearized.has_value());
+        // ... and the run is of the value shown, not of the field's last value before it was flagged
+        const QString key = field == QLatin1String("stimPulseWidthSpin") ? QStringLiteral("pulseWidth") : QStringLiteral("current");
+        bool found = false;
+        for (const eenm::LimitMargin &m : view->currentRun().law.margins)
+            if (m.key == key) {
+                QCOMPARE(m.value, kept);
+                found = true;
+            }
+        QVERIFY(found);
     }
 
     void nextPatientStartsFromTheDefaults_data()

@@ -455,7 +455,7 @@ DspPanel::DspPanel(ChairDocument *document, QWidget *parent)
         const wheelchair::SipPuffParams &sp = m_document->setup().sipPuff;
         m_calibration->setRawFullScale(sp.fullScale);
         m_calibration->setWindows(sp);
-        m_calibration->setPressure(wheelchair::activeProfileOf(m_document->setup()).pressure); // the profile's hPa, exact
+        followProfilePressure();
     }
     connect(m_calibration, &PressureCalibration::thresholdsChosen, this, &DspPanel::usePressureThresholds);
     auto *telemetryTabs = new QTabWidget(this);
@@ -506,6 +506,7 @@ DspPanel::DspPanel(ChairDocument *document, QWidget *parent)
         connect(m_document, &ChairDocument::setupChanged, this, [this] {
             m_calibration->setRawFullScale(m_document->setup().sipPuff.fullScale);
             m_calibration->setWindows(m_document->setup().sipPuff);
+            followProfilePressure();
             if (m_deviceValues && m_tables->currentWidget() == m_compareTable)
                 showComparison();
         });
@@ -1179,6 +1180,19 @@ void DspPanel::addTelemetrySample(const TelemetrySample &sample)
     m_calibration->addSample(sample.timeMs / 1000.0, sample.flow);
 }
 
+void DspPanel::followProfilePressure()
+{
+    const wheelchair::SipPuffPressure p = wheelchair::activeProfileOf(m_document->setup()).pressure;
+    const auto same = [](const wheelchair::SipPuffPressure &a, const wheelchair::SipPuffPressure &b) {
+        return a.sensorFullScaleHpa == b.sensorFullScaleHpa && a.softThresholdHpa == b.softThresholdHpa
+               && a.deadbandHpa == b.deadbandHpa && a.hardThresholdHpa == b.hardThresholdHpa;
+    };
+    if (m_calibrationFrom && same(p, *m_calibrationFrom))
+        return; // unchanged: the lines being dragged stay where they are
+    m_calibrationFrom = p;
+    m_calibration->setPressure(p); // the profile's hPa, exact
+}
+
 void DspPanel::usePressureThresholds(const wheelchair::SipPuffPressure &pressure)
 {
     if (!m_document)
@@ -1191,8 +1205,9 @@ void DspPanel::usePressureThresholds(const wheelchair::SipPuffPressure &pressure
     s.profiles.activeProfile() = p;
     wheelchair::applyProfile(s, p);
     m_document->setSetup(s);
-    emit statusMessage(tr("Sip-and-puff thresholds set from %1 hPa (soft), %2 hPa (deadband): push to send them to the chair.")
-                           .arg(number(pressure.softThresholdHpa), number(pressure.deadbandHpa)));
+    emit statusMessage(tr("Sip-and-puff thresholds set from %1 hPa (soft), %2 hPa (deadband), %3 hPa (hard; 0: none): push to "
+                          "send them to the chair.")
+                           .arg(number(pressure.softThresholdHpa), number(pressure.deadbandHpa), number(pressure.hardThresholdHpa)));
 }
 
 void DspPanel::redrawTelemetry()

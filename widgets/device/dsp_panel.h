@@ -188,6 +188,10 @@ private:
     StripChart *m_dutyPlot = nullptr;
     StripChart *m_flowPlot = nullptr;
     PressureCalibration *m_calibration = nullptr;
+    /// The active profile's hPa the calibration tab last took: when the profile's change elsewhere (its panel, another
+    /// profile, another file), the tab takes them again, so that 'Use' never writes back a stale hard level or scale.
+    std::optional<wheelchair::SipPuffPressure> m_calibrationFrom;
+    void followProfilePressure();
     QGroupBox *m_flowBox = nullptr;
     QPushButton *m_puff = nullptr;
     QPushButton *m_sip = nullptr;

@@ -189,7 +189,7 @@ void PressureCalibration::fieldsChanged()
         m_fractions->setText(QStringLiteral("<span style='color:#b00020'>%1</span>").arg(e->toHtmlEscaped()));
     } else {
         const QString hard = p.hardThresholdHpa > 0.0
-                                 ? tr("hard %1 (the workbench's decoder)").arg(localNumber(fractionOfFullScale(p.hardThresholdHpa, p), 4))
+                                 ? tr("hard %1 (sp_hard_threshold)").arg(localNumber(fractionOfFullScale(p.hardThresholdHpa, p), 4))
                                  : tr("no hard level");
         m_fractions->setText(tr("As fractions of the full scale: threshold %1, hysteresis %2; %3.")
                                  .arg(localNumber(fractionOfFullScale(p.softThresholdHpa, p), 4),

@@ -407,8 +407,8 @@ void StimulationView::followLimits(const StimulationSettings &s)
 void StimulationView::recompute()
 {
     m_dirty = false;
+    followLimits(settings()); // the ranges first: a field they accept again gives its entry to this run, not its last value
     const StimulationSettings s = settings();
-    followLimits(s);
     m_run = {};
     if (!isAcceptable()) { // an entry the field cannot use: nothing checked, nothing simulated
         m_run.error = tr("Not checked: these entries cannot be used. %1").arg(problems().join(QLatin1Char(' ')));

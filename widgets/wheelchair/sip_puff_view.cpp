@@ -4,6 +4,7 @@
 
 #include "core/wheelchair/chair_setup.h"
 #include "core/wheelchair/chair_study.h"
+#include "core/wheelchair/sip_puff_hpa.h"
 #include "widgets/plot/response_plot.h"
 #include "widgets/spin_box.h"
 #include "widgets/wheelchair/chair_document.h"
@@ -701,6 +702,13 @@ std::optional<QString> SipPuffView::loadRecording(const QString &path)
     if (m_live)
         setLive(false);
     m_recording = *r.recording;
+    if (m_recording.unit == io::FlowUnit::Hpa) { // the calibration's recording: into the sensor units the decoder reads
+        const double rawFullScale = m_document->setup().sipPuff.fullScale;
+        const double hpaFullScale = wheelchair::activeProfileOf(m_document->setup()).pressure.sensorFullScaleHpa;
+        for (double &x : m_recording.flow)
+            x = wheelchair::rawOfPressureHpa(x, rawFullScale, hpaFullScale);
+        m_recording.unit = io::FlowUnit::Flow;
+    }
     m_recordingName = QFileInfo(path).fileName();
     m_source = Source::Recording;
     m_playTimeS = 0.0;

@@ -97,7 +97,8 @@ private slots:
         QTest::newRow("soft") << F([](DrivingProfile &p) { p.pressure.softThresholdHpa = 19.5; }) << "soft threshold must be between 0.2 and 19 hPa";
         QTest::newRow("deadband") << F([](DrivingProfile &p) { p.pressure.deadbandHpa = 4.0; }) << "deadband must be at least 0 hPa, below the soft threshold (4 hPa)";
         QTest::newRow("hard below soft") << F([](DrivingProfile &p) { p.pressure.hardThresholdHpa = 3.0; }) << "hard threshold must be 0 hPa (none) or above the soft threshold (4 hPa)";
-        QTest::newRow("hard above scale") << F([](DrivingProfile &p) { p.pressure.hardThresholdHpa = 21.0; }) << "at most the sensor's full scale (20 hPa)";
+        QTest::newRow("hard above scale") << F([](DrivingProfile &p) { p.pressure.hardThresholdHpa = 21.0; }) << "below the sensor's full scale (20 hPa)";
+        QTest::newRow("hard at the scale") << F([](DrivingProfile &p) { p.pressure.hardThresholdHpa = 20.0; }) << "which a saturated sensor reads";
         QTest::newRow("short") << F([](DrivingProfile &p) { p.shortS = 0.05; }) << "short window must be a whole number of milliseconds between 0.1 and 5 s";
         QTest::newRow("medium fraction of ms") << F([](DrivingProfile &p) { p.mediumS = 1.0005; }) << "medium window must be a whole number";
         QTest::newRow("long") << F([](DrivingProfile &p) { p.longS = 6.0; }) << "long window";

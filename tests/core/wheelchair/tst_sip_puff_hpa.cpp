@@ -164,7 +164,7 @@ private slots:
         QTest::newRow("defaults, hard 15") << 20.0 << 4.0 << 1.0 << 15.0;
         QTest::newRow("25 hPa sensor") << 25.0 << 3.3 << 0.7 << 17.5;
         QTest::newRow("high soft, no deadband") << 20.0 << 7.9 << 0.0 << 12.1;
-        QTest::newRow("hard at full scale") << 18.0 << 2.9 << 1.3 << 18.0;
+        QTest::newRow("hard just below full scale") << 18.0 << 2.9 << 1.3 << 17.9;
     }
     void sameAsItsFractionOnTheNormalizedDecoder()
     {
@@ -267,7 +267,8 @@ private slots:
         QTest::newRow("deadband = soft") << 20.0 << 4.0 << 4.0 << 0.0 << QStringLiteral("deadband (4 hPa) must be at least 0 hPa and below the soft threshold (4 hPa)");
         QTest::newRow("deadband < 0") << 20.0 << 4.0 << -0.5 << 0.0 << QStringLiteral("deadband (-0.5 hPa)");
         QTest::newRow("hard below soft") << 20.0 << 4.0 << 1.0 << 3.5 << QStringLiteral("hard threshold (3.5 hPa) must be above the soft threshold (4 hPa)");
-        QTest::newRow("hard over full scale") << 20.0 << 4.0 << 1.0 << 21.0 << QStringLiteral("at most the sensor's full scale (20 hPa)");
+        QTest::newRow("hard over full scale") << 20.0 << 4.0 << 1.0 << 21.0 << QStringLiteral("below the sensor's full scale (20 hPa)");
+        QTest::newRow("hard at full scale (never passed)") << 20.0 << 4.0 << 1.0 << 20.0 << QStringLiteral("which a saturated sensor reads");
         QTest::newRow("not a number") << 20.0 << qQNaN() << 1.0 << 0.0 << QStringLiteral("soft threshold (nan hPa)");
     }
     void validationInHpa()
@@ -285,7 +286,7 @@ private slots:
         s.pressure = p;
         QCOMPARE(decodeSipPuffPressure({0.0, 0.01}, {0.0, 0.0}, s).error, *e);
         QVERIFY(!validateSipPuffPressure({}));
-        QVERIFY(!validateSipPuffPressure({20.0, 4.0, 1.0, 20.0}));
+        QVERIFY(!validateSipPuffPressure({20.0, 4.0, 1.0, 19.9}));
     }
 
     void normalizedDecoderRefusesABadHardLevel()
@@ -295,7 +296,9 @@ private slots:
         QVERIFY(validateSipPuffParams(p));
         p.hardThreshold = 1.2;
         QVERIFY(validateSipPuffParams(p));
-        p.hardThreshold = 1.0;
+        p.hardThreshold = 1.0; // the full scale: a saturated sensor reads it and never passes it
+        QVERIFY(validateSipPuffParams(p));
+        p.hardThreshold = 0.99;
         QVERIFY(!validateSipPuffParams(p));
     }
 
