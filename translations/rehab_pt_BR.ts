@@ -207,6 +207,18 @@
         <source>%1: sensitivity peak %2 (above %3): disturbances near %4 rad/s are amplified and the loop is close to unstable.</source>
         <translation>%1: pico de sensibilidade %2 (acima de %3): perturbações perto de %4 rad/s são amplificadas e a malha está perto da instabilidade.</translation>
     </message>
+    <message>
+        <source>The plant input map's gain must be a finite number of 0 or more (got %1).</source>
+        <translation>O ganho do mapa de entrada da planta deve ser um número finito de 0 ou mais (recebido %1).</translation>
+    </message>
+    <message>
+        <source>The plant input map's offset must be a finite number of volts.</source>
+        <translation>O deslocamento do mapa de entrada da planta deve ser um número finito de volts.</translation>
+    </message>
+    <message>
+        <source>The plant input map's limits must be above 0 V.</source>
+        <translation>Os limites do mapa de entrada da planta devem ser maiores que 0 V.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::device</name>
@@ -578,6 +590,10 @@
     <message>
         <source>The chair's firmware speaks an older or newer protocol than this workbench's %1.%2 (it refused HELLO %1.%2). Protocol 2.0 carries the driving profile (deceleration, tremor damping, hard threshold, turning while moving); a 1.x chair cannot hold it. Update the chair's firmware to protocol %1.x, or use a workbench that speaks the chair's version.</source>
         <translation>O firmware da cadeira fala um protocolo mais antigo ou mais novo que o %1.%2 desta bancada (recusou o HELLO %1.%2). O protocolo 2.0 leva o perfil de condução (desaceleração, amortecimento de tremor, limiar forte, girar em movimento); uma cadeira 1.x não consegue guardá-lo. Atualize o firmware da cadeira para o protocolo %1.x, ou use uma bancada que fale a versão da cadeira.</translation>
+    </message>
+    <message>
+        <source>The chair did not turn its hard sip-and-puff level off before the push (it holds %1, %2), so nothing was written: check the link and push again.</source>
+        <translation>A cadeira não desligou o seu nível forte de sopro e sucção antes do envio (ela guarda %1, %2), então nada foi escrito: verifique a conexão e envie de novo.</translation>
     </message>
 </context>
 <context>
@@ -1458,6 +1474,46 @@
         <source>the largest energy per pulse %1 mJ is above the %2 mJ that IEC 60601-2-10 allows; it can be lowered, never raised</source>
         <translation>a maior energia por pulso, %1 mJ, está acima dos %2 mJ que a IEC 60601-2-10 permite; ela pode ser reduzida, nunca aumentada</translation>
     </message>
+    <message>
+        <source>threshold</source>
+        <translation>limiar</translation>
+    </message>
+    <message>
+        <source>saturation</source>
+        <translation>saturação</translation>
+    </message>
+    <message>
+        <source>plateau</source>
+        <translation>platô</translation>
+    </message>
+    <message>
+        <source>A patient's recruitment curve of the family is invalid (%1): narrow the curve's spreads.</source>
+        <translation>A curva de recrutamento de um paciente da família é inválida (%1): reduza as dispersões da curva.</translation>
+    </message>
+    <message>
+        <source>The recruitment curve's spread is modelled for the piecewise-linear curve only; set the curve's shape to piecewise linear, or its spreads to 0 %.</source>
+        <translation>A dispersão da curva de recrutamento é modelada apenas para a curva linear por partes; use a forma linear por partes, ou dispersões de 0 %.</translation>
+    </message>
+    <message>
+        <source>The nominal patient's beta must be above 0.</source>
+        <translation>O beta do paciente nominal deve ser maior que 0.</translation>
+    </message>
+    <message>
+        <source>In frequency modulation the fixed pulse must be above the nominal recruitment threshold.</source>
+        <translation>Na modulação em frequência, o pulso fixo deve estar acima do limiar de recrutamento nominal.</translation>
+    </message>
+    <message>
+        <source>The recruitment curve's spreads must be from 0 to below 100 % (got %L1 %).</source>
+        <translation>As dispersões da curva de recrutamento devem ir de 0 a menos de 100 % (recebido %L1 %).</translation>
+    </message>
+    <message>
+        <source>DANGER: %1 of %2 patients never come within %L3 % of the setpoint in the %L4 s run: force is lost where the patient's recruitment threshold lies above the curve the controller linearizes with (a residual deadband the integrator must cross), or at the patient's plateau. Identify this patient's recruitment curve before stimulating.</source>
+        <translation>PERIGO: %1 de %2 pacientes nunca chegam a %L3 % da referência nos %L4 s simulados: a força se perde onde o limiar de recrutamento do paciente fica acima da curva com que o controlador lineariza (uma zona morta residual que o integrador precisa vencer), ou no platô do paciente. Identifique a curva de recrutamento deste paciente antes de estimular.</translation>
+    </message>
+    <message>
+        <source>DANGER: %1 of %2 patients never come within %L3 % of the setpoint in the %L4 s run.</source>
+        <translation>PERIGO: %1 de %2 pacientes nunca chegam a %L3 % da referência nos %L4 s simulados.</translation>
+    </message>
 </context>
 <context>
     <name>rehab::io</name>
@@ -2100,10 +2156,6 @@
         <translation>A gravação traz a velocidade de uma roda só; dê wl e wr, ou v e w.</translation>
     </message>
     <message>
-        <source>The hard threshold must be above the threshold and at most the full scale (1), or 0 for none.</source>
-        <translation>O limiar forte deve estar acima do limiar e ser no máximo o fundo de escala (1), ou 0 para nenhum.</translation>
-    </message>
-    <message>
         <source>The sensor's full scale must be a pressure above 0 hPa (default 20 hPa).</source>
         <translation>O fundo de escala do sensor deve ser uma pressão acima de 0 hPa (padrão 20 hPa).</translation>
     </message>
@@ -2114,10 +2166,6 @@
     <message>
         <source>The deadband (%1 hPa) must be at least 0 hPa and below the soft threshold (%2 hPa).</source>
         <translation>A zona morta (%1 hPa) deve ser pelo menos 0 hPa e abaixo do limiar suave (%2 hPa).</translation>
-    </message>
-    <message>
-        <source>The hard threshold (%1 hPa) must be above the soft threshold (%2 hPa) and at most the sensor's full scale (%3 hPa), or 0 for none.</source>
-        <translation>O limiar forte (%1 hPa) deve estar acima do limiar suave (%2 hPa) e ser no máximo o fundo de escala do sensor (%3 hPa), ou 0 para nenhum.</translation>
     </message>
     <message>
         <source>The %1 must be between %2 and %3 %4.</source>
@@ -2178,10 +2226,6 @@
     <message>
         <source>the deadband must be at least 0 hPa, below the soft threshold (%1 hPa) and at most %2 hPa.</source>
         <translation>a zona morta deve ser de pelo menos 0 hPa, abaixo do limiar suave (%1 hPa) e de no máximo %2 hPa.</translation>
-    </message>
-    <message>
-        <source>the hard threshold must be 0 hPa (none) or above the soft threshold (%1 hPa) and at most the sensor's full scale (%2 hPa).</source>
-        <translation>o limiar forte deve ser 0 hPa (nenhum) ou acima do limiar suave (%1 hPa) e no máximo o fundo de escala do sensor (%2 hPa).</translation>
     </message>
     <message>
         <source>short window</source>
@@ -2266,6 +2310,18 @@
     <message>
         <source>A %1 still going when the recording ended at %2 s.</source>
         <translation>Um pulso de %1 ainda em curso quando a gravação terminou, em %2 s.</translation>
+    </message>
+    <message>
+        <source>the hard threshold must be 0 hPa (none) or above the soft threshold (%1 hPa) and below the sensor's full scale (%2 hPa), which a saturated sensor reads and never passes.</source>
+        <translation>o limiar forte deve ser 0 hPa (nenhum) ou acima do limiar suave (%1 hPa) e abaixo do fundo de escala do sensor (%2 hPa), que um sensor saturado lê e nunca ultrapassa.</translation>
+    </message>
+    <message>
+        <source>The hard threshold must be above the threshold and below the full scale (1), which a saturated sensor reads and never passes, or 0 for none.</source>
+        <translation>O limiar forte deve estar acima do limiar e abaixo do fundo de escala (1), que um sensor saturado lê e nunca ultrapassa, ou 0 para nenhum.</translation>
+    </message>
+    <message>
+        <source>The hard threshold (%1 hPa) must be above the soft threshold (%2 hPa) and below the sensor's full scale (%3 hPa), which a saturated sensor reads and never passes, or 0 for none.</source>
+        <translation>O limiar forte (%1 hPa) deve estar acima do limiar suave (%2 hPa) e abaixo do fundo de escala do sensor (%3 hPa), que um sensor saturado lê e nunca ultrapassa, ou 0 para nenhum.</translation>
     </message>
 </context>
 <context>
@@ -4457,6 +4513,26 @@
         <source>Stopping forward / reverse</source>
         <translation>Parada frente / ré</translation>
     </message>
+    <message>
+        <source>recruitment threshold ±%1 %, saturation ±%2 %, plateau ±%3 %</source>
+        <translation>limiar de recrutamento ±%1 %, saturação ±%2 %, platô ±%3 %</translation>
+    </message>
+    <message>
+        <source>%1 · %2 · %3</source>
+        <translation>%1 · %2 · %3</translation>
+    </message>
+    <message>
+        <source>threshold %1 µC ±%2 %, saturation %3 µC ±%4 %, plateau %5 N ±%6 % (the controller linearizes with the nominal curve)</source>
+        <translation>limiar %1 µC ±%2 %, saturação %3 µC ±%4 %, platô %5 N ±%6 % (o controlador lineariza com a curva nominal)</translation>
+    </message>
+    <message>
+        <source>no spread: every patient has the nominal curve (threshold %1 µC, saturation %2 µC, plateau %3 N)</source>
+        <translation>sem dispersão: todos os pacientes têm a curva nominal (limiar %1 µC, saturação %2 µC, platô %3 N)</translation>
+    </message>
+    <message>
+        <source>Never reaching the setpoint</source>
+        <translation>Nunca alcançam a referência</translation>
+    </message>
 </context>
 <context>
     <name>rehab::widgets::ChairPanel</name>
@@ -4782,6 +4858,14 @@
     <message>
         <source>%1: %2 has more than %3 decimals.</source>
         <translation>%1: %2 tem mais de %3 casas decimais.</translation>
+    </message>
+    <message>
+        <source>%1: %2 is below %3, %4%5.</source>
+        <translation>%1: %2 está abaixo de %3, %4%5.</translation>
+    </message>
+    <message>
+        <source>%1: %2 is above %3, %4%5.</source>
+        <translation>%1: %2 está acima de %3, %4%5.</translation>
     </message>
 </context>
 <context>
@@ -5411,10 +5495,6 @@
         <translation>Calibração do sopro e sucção (hPa)</translation>
     </message>
     <message>
-        <source>Sip-and-puff thresholds set from %1 hPa (soft), %2 hPa (deadband): push to send them to the chair.</source>
-        <translation>Limiares de sopro e sucção definidos a partir de %1 hPa (suave) e %2 hPa (zona morta): envie à cadeira para gravá-los.</translation>
-    </message>
-    <message>
         <source>The braking check of profile "%1" failed.</source>
         <translation>A verificação de frenagem do perfil "%1" falhou.</translation>
     </message>
@@ -5429,6 +5509,10 @@
     <message>
         <source>Push cancelled: profile "%1" is over its braking-distance limit; nothing was sent.</source>
         <translation>Envio cancelado: o perfil "%1" está acima do seu limite de distância de frenagem; nada foi enviado.</translation>
+    </message>
+    <message>
+        <source>Sip-and-puff thresholds set from %1 hPa (soft), %2 hPa (deadband), %3 hPa (hard; 0: none): push to send them to the chair.</source>
+        <translation>Limiares de sopro e sucção definidos a partir de %1 hPa (suave), %2 hPa (zona morta), %3 hPa (forte; 0: nenhum): envie-os à cadeira.</translation>
     </message>
 </context>
 <context>
@@ -7270,10 +7354,6 @@
         <translation>Grave sopros e sucções e depois Decodifique.</translation>
     </message>
     <message>
-        <source>hard %1 (the workbench's decoder)</source>
-        <translation>forte %1 (o decodificador da bancada)</translation>
-    </message>
-    <message>
         <source>no hard level</source>
         <translation>sem nível forte</translation>
     </message>
@@ -7336,6 +7416,10 @@
     <message>
         <source>No puff or sip passed the soft threshold.</source>
         <translation>Nenhum sopro ou sucção ultrapassou o limiar suave.</translation>
+    </message>
+    <message>
+        <source>hard %1 (sp_hard_threshold)</source>
+        <translation>forte %1 (sp_hard_threshold)</translation>
     </message>
 </context>
 <context>
@@ -7896,10 +7980,6 @@
         <translation>Semente:</translation>
     </message>
     <message>
-        <source>Values per parameter; the grid has this number cubed patients.</source>
-        <translation>Valores por parâmetro; a grade tem este número ao cubo de pacientes.</translation>
-    </message>
-    <message>
         <source>Grid points:</source>
         <translation>Pontos da grade:</translation>
     </message>
@@ -8010,6 +8090,54 @@
     <message>
         <source>First %1 patients shown (simulated in %2 ms); simulating the whole family…</source>
         <translation>Primeiros %1 pacientes mostrados (simulados em %2 ms); simulando a família inteira…</translation>
+    </message>
+    <message>
+        <source>Values per parameter; the grid has this number cubed patients, times this number again for each recruitment spread set.</source>
+        <translation>Valores por parâmetro; a grade tem este número ao cubo de pacientes, vezes este número de novo para cada dispersão de recrutamento definida.</translation>
+    </message>
+    <message>
+        <source>The controller linearizes with the nominal recruitment curve (the patient's, from Stimulator &gt; Stimulation); the patients' own curves spread by this much around it.</source>
+        <translation>O controlador lineariza com a curva de recrutamento nominal (a do paciente, em Estimulador &gt; Estimulação); as curvas próprias dos pacientes se dispersam isto em torno dela.</translation>
+    </message>
+    <message>
+        <source>Threshold spread</source>
+        <translation>Dispersão do limiar</translation>
+    </message>
+    <message>
+        <source>Uncertainty of the recruitment threshold. A patient whose threshold lies above the nominal one gets no force until the integrator crosses the difference. </source>
+        <translation>Incerteza do limiar de recrutamento. Um paciente cujo limiar fica acima do nominal não recebe força até que o integrador vença a diferença. </translation>
+    </message>
+    <message>
+        <source>Saturation spread</source>
+        <translation>Dispersão da saturação</translation>
+    </message>
+    <message>
+        <source>Uncertainty of the recruitment saturation: a steeper or flatter curve is a higher or lower muscle gain. </source>
+        <translation>Incerteza da saturação de recrutamento: uma curva mais íngreme ou mais plana é um ganho muscular maior ou menor. </translation>
+    </message>
+    <message>
+        <source>Plateau spread</source>
+        <translation>Dispersão do platô</translation>
+    </message>
+    <message>
+        <source>Uncertainty of the plateau force: a weaker patient may not reach the setpoint at all. </source>
+        <translation>Incerteza da força de platô: um paciente mais fraco pode nem alcançar a referência. </translation>
+    </message>
+    <message>
+        <source>Threshold spread:</source>
+        <translation>Dispersão do limiar:</translation>
+    </message>
+    <message>
+        <source>Saturation spread:</source>
+        <translation>Dispersão da saturação:</translation>
+    </message>
+    <message>
+        <source>Plateau spread:</source>
+        <translation>Dispersão do platô:</translation>
+    </message>
+    <message>
+        <source>Never reaching the setpoint: %1</source>
+        <translation>Nunca alcançam a referência: %1</translation>
     </message>
 </context>
 <context>
@@ -9317,6 +9445,42 @@
     <message>
         <source>Threshold %1 µs and saturation %2 µs at the fixed current of %3 mA.</source>
         <translation>Limiar de %1 µs e saturação de %2 µs na corrente fixa de %3 mA.</translation>
+    </message>
+    <message>
+        <source>the stimulator's shortest pulse width</source>
+        <translation>a menor largura de pulso do estimulador</translation>
+    </message>
+    <message>
+        <source>the stimulator's longest pulse width</source>
+        <translation>a maior largura de pulso do estimulador</translation>
+    </message>
+    <message>
+        <source>the safety envelope's largest pulse width</source>
+        <translation>a maior largura de pulso do envelope de segurança</translation>
+    </message>
+    <message>
+        <source>the stimulator's smallest current</source>
+        <translation>a menor corrente do estimulador</translation>
+    </message>
+    <message>
+        <source>the stimulator's largest current</source>
+        <translation>a maior corrente do estimulador</translation>
+    </message>
+    <message>
+        <source>the safety envelope's largest current</source>
+        <translation>a maior corrente do envelope de segurança</translation>
+    </message>
+    <message>
+        <source>the stimulator's lowest frequency</source>
+        <translation>a menor frequência do estimulador</translation>
+    </message>
+    <message>
+        <source>the stimulator's highest frequency</source>
+        <translation>a maior frequência do estimulador</translation>
+    </message>
+    <message>
+        <source>the safety envelope's largest frequency</source>
+        <translation>a maior frequência do envelope de segurança</translation>
     </message>
 </context>
 <context>
