@@ -43,11 +43,7 @@ DrivingProfile activeProfileOf(const ChairSetup &s)
     p.accelerationMS2 = s.chair.maxAccelerationMS2;
     p.turnAccelerationRadS2 = s.chair.maxAngularAccelerationRadS2;
     // Read back only what differs, so that a profile's hPa values stay bit-exact when the setup was not edited.
-    const SipPuffParams now = sipPuffParamsOf(p, s.sipPuff);
-    if (now.threshold != s.sipPuff.threshold || now.hysteresis != s.sipPuff.hysteresis
-        || now.hardThreshold != s.sipPuff.hardThreshold || now.shortS != s.sipPuff.shortS
-        || now.mediumS != s.sipPuff.mediumS || now.longS != s.sipPuff.longS || now.toleranceS != s.sipPuff.toleranceS
-        || now.minGapS != s.sipPuff.minGapS)
+    if (sipPuffParamsOf(p, s.sipPuff) != s.sipPuff) // (its full scale and baseline are the setup's own)
         setFromSipPuffParams(p, s.sipPuff);
     return p;
 }

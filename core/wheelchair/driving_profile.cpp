@@ -44,19 +44,6 @@ QString rangeError(const QString &field, double lo, double hi, const QString &un
 }
 } // namespace
 
-bool operator==(const DrivingProfile &a, const DrivingProfile &b)
-{
-    return a.name == b.name && a.maxForwardSpeedMS == b.maxForwardSpeedMS && a.maxReverseSpeedMS == b.maxReverseSpeedMS
-           && a.maxTurnRateRadS == b.maxTurnRateRadS && a.accelerationMS2 == b.accelerationMS2
-           && a.decelerationMS2 == b.decelerationMS2 && a.turnAccelerationRadS2 == b.turnAccelerationRadS2
-           && a.tremorDampingPercent == b.tremorDampingPercent
-           && a.pressure.sensorFullScaleHpa == b.pressure.sensorFullScaleHpa
-           && a.pressure.softThresholdHpa == b.pressure.softThresholdHpa && a.pressure.deadbandHpa == b.pressure.deadbandHpa
-           && a.pressure.hardThresholdHpa == b.pressure.hardThresholdHpa && a.shortS == b.shortS && a.mediumS == b.mediumS
-           && a.longS == b.longS && a.toleranceS == b.toleranceS && a.minGapS == b.minGapS
-           && a.turnWhileMoving == b.turnWhileMoving && a.brakingLimitM == b.brakingLimitM;
-}
-
 DrivingProfile defaultDrivingProfile()
 {
     DrivingProfile p;

@@ -34,9 +34,9 @@ struct DrivingProfile {
     bool turnWhileMoving = false;          ///< false: "left"/"right" while moving first stop the chair, then turn
     double brakingLimitM = 1.0;            ///< the largest stopping distance the clinician allows (braking check)
 
+    /// Every field equal (as a file or protocol round trip must give them back).
+    friend bool operator==(const DrivingProfile &, const DrivingProfile &) = default;
 };
-/// Every field equal (the doubles bit for bit, as a file or protocol round trip must give them back).
-bool operator==(const DrivingProfile &a, const DrivingProfile &b);
 
 constexpr int MaxProfiles = 8;
 constexpr int MaxProfileNameLength = 32;

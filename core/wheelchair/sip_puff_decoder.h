@@ -32,7 +32,9 @@ struct SipPuffParams {
     double toleranceS = 0.2;
     double minGapS = 0.05;
     double baselineTimeConstantS = 5.0; ///< 0: no drift tracking (the baseline stays 0)
-    double hardThreshold = 0.0;    ///< fraction of the full scale, above the threshold and at most 1; 0: no hard level
+    double hardThreshold = 0.0;    ///< fraction of the full scale, above the threshold and below 1; 0: no hard level
+
+    friend bool operator==(const SipPuffParams &, const SipPuffParams &) = default;
 };
 
 std::optional<QString> validateSipPuffParams(const SipPuffParams &p);

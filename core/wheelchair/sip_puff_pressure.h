@@ -12,6 +12,8 @@ struct SipPuffPressure {
     double softThresholdHpa = 4.0;    ///< a pulse starts when |p| passes it (the decoder's threshold)
     double deadbandHpa = 1.0;         ///< the pulse ends when |p| falls below soft - deadband (the decoder's hysteresis)
     double hardThresholdHpa = 0.0;    ///< a pulse whose |p| passes it is a hard puff/sip: stop at once; 0: no hard level
+
+    friend bool operator==(const SipPuffPressure &, const SipPuffPressure &) = default;
 };
 
 /// hPa -> fraction of the sensor's full scale (the unit of the decoder's and the DSP's sp_* parameters).

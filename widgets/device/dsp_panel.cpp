@@ -1183,11 +1183,7 @@ void DspPanel::addTelemetrySample(const TelemetrySample &sample)
 void DspPanel::followProfilePressure()
 {
     const wheelchair::SipPuffPressure p = wheelchair::activeProfileOf(m_document->setup()).pressure;
-    const auto same = [](const wheelchair::SipPuffPressure &a, const wheelchair::SipPuffPressure &b) {
-        return a.sensorFullScaleHpa == b.sensorFullScaleHpa && a.softThresholdHpa == b.softThresholdHpa
-               && a.deadbandHpa == b.deadbandHpa && a.hardThresholdHpa == b.hardThresholdHpa;
-    };
-    if (m_calibrationFrom && same(p, *m_calibrationFrom))
+    if (m_calibrationFrom == p)
         return; // unchanged: the lines being dragged stay where they are
     m_calibrationFrom = p;
     m_calibration->setPressure(p); // the profile's hPa, exact
